@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.25)
+project(biimaps VERSION 0.1.0
+        DESCRIPTION "Toolchain for BIIMAPS multi-AUV mission plans"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(BIIMAPS_BUILD_TESTS "Build the test suite" ON)
+option(BIIMAPS_FUZZ "Build libFuzzer targets (clang only)" OFF)
+set(BIIMAPS_SANITIZE "" CACHE STRING
+    "Sanitizers to build with, e.g. address,undefined")
+
+if(BIIMAPS_SANITIZE)
+  add_compile_options(-fsanitize=${BIIMAPS_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${BIIMAPS_SANITIZE})
+endif()
+
+include(GNUInstallDirs)
+
+find_package(XercesC REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc libcgraph)
+
+# Warnings for our own code only.
+set(BIIMAPS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+    -Wno-sign-conversion)
+
+# biimaps_library(NAME SOURCES...): a static component library whose
+# headers are included from the repository root ("compiler/plan.h").
+function(biimaps_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/biimaps>)
+  target_compile_options(${name} PRIVATE ${BIIMAPS_WARNINGS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+# The pipeline, bottom up.
+add_subdirectory(compiler)
+add_subdirectory(schema)
+add_subdirectory(lint)
+add_subdirectory(render)
+add_subdirectory(executor)
+add_subdirectory(cli)
+
+if(BIIMAPS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+# ------------------------------------------------------------ install
+include(CMakePackageConfigHelpers)
+set(BIIMAPS_LIBRARIES)
+foreach(lib biimaps_compiler biimaps_schema biimaps_lint biimaps_render
+            biimaps_executor)
+  if(TARGET ${lib})
+    list(APPEND BIIMAPS_LIBRARIES ${lib})
+  endif()
+endforeach()
+install(TARGETS ${BIIMAPS_LIBRARIES} EXPORT biimapsTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY compiler schema lint render executor
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/biimaps
+        FILES_MATCHING PATTERN "*.h" PATTERN "*.def")
+install(FILES schema/biimaps.xsd
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/biimaps)
+install(EXPORT biimapsTargets NAMESPACE biimaps::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/biimaps)
+configure_package_config_file(cmake/biimapsConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/biimapsConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/biimaps)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/biimapsConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/biimapsConfig.cmake
+              ${PROJECT_BINARY_DIR}/biimapsConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/biimaps)

@@ -1,0 +1,77 @@
+// RunCli: the `biimaps` command line, one CLI11 subcommand per row of the
+// command table (cli/commands.cc).
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "cli/command.h"
+
+namespace biimaps::cli {
+namespace {
+
+struct Subcommand {
+  CLI::App* app;
+  RunFn run;
+};
+
+std::vector<Subcommand> AddSubcommands(CLI::App& app) {
+  std::vector<Subcommand> subcommands;
+  for (const Command& command : AllCommands()) {
+    CLI::App* sub = app.add_subcommand(std::string(command.name),
+                                       std::string(command.summary));
+    subcommands.push_back({sub, command.setup(*sub)});
+  }
+  return subcommands;
+}
+
+// Help and --version are successful "errors" in CLI11: print them to out
+// and return 0. Real parse errors print CLI11's message to err.
+int ReportParseError(const CLI::App& app, const CLI::ParseError& error,
+                     const Io& io) {
+  int code = app.exit(error, io.out, io.err);
+  io.out.flush();
+  return code == static_cast<int>(CLI::ExitCodes::Success) ? kExitOk
+                                                           : kExitUsage;
+}
+
+int ParseAndRun(std::span<const std::string> args, const Io& io) {
+  CLI::App app{"biimaps: lint, compile, render and simulate BIIMAPS "
+               "multi-vehicle mission plans",
+               "biimaps"};
+  app.set_version_flag("--version", std::string("biimaps ") + BIIMAPS_VERSION);
+  app.require_subcommand(1);
+  // Lets `biimaps lint --version` (and so `biimaps-lint --version`) work.
+  app.fallthrough();
+  std::vector<Subcommand> subcommands = AddSubcommands(app);
+  // CLI11 consumes its argument vector from the back.
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& error) {
+    return ReportParseError(app, error, io);
+  }
+  for (const Subcommand& sub : subcommands) {
+    if (sub.app->parsed()) return sub.run(io);
+  }
+  return kExitUsage;  // unreachable: require_subcommand(1)
+}
+
+}  // namespace
+
+int RunCli(std::span<const std::string> args, const Io& io) {
+  try {
+    return ParseAndRun(args, io);
+  } catch (const std::exception& e) {
+    io.out.flush();
+    io.err << "biimaps: " << e.what() << '\n';
+    return kExitUsage;
+  } catch (...) {
+    io.err << "biimaps: unknown internal error\n";
+    return kExitUsage;
+  }
+}
+
+}  // namespace biimaps::cli

@@ -1,0 +1,24 @@
+// The table of subcommands: help, dispatch and docs come from it.
+#include <array>
+
+#include "cli/command.h"
+
+namespace biimaps::cli {
+
+RunFn SetupLint(CLI::App& sub);
+RunFn SetupRules(CLI::App& sub);
+RunFn SetupExplain(CLI::App& sub);
+RunFn SetupSchema(CLI::App& sub);
+
+namespace {
+constexpr std::array kCommands = {
+    Command{"lint", "check plans for errors and report diagnostics", SetupLint},
+    Command{"rules", "list every diagnostic code", SetupRules},
+    Command{"explain", "explain one diagnostic code with examples", SetupExplain},
+    Command{"schema", "print the plan language's XSD", SetupSchema},
+};
+}  // namespace
+
+std::span<const Command> AllCommands() { return kCommands; }
+
+}  // namespace biimaps::cli

@@ -1,0 +1,17 @@
+// `biimaps lint --format json`: the report as one JSON document, shape
+// version 1 (docs/cli.md). Keys are in a fixed order and the output is
+// byte-deterministic: 2-space indent, UTF-8, a final newline.
+#ifndef BIIMAPS_CLI_JSON_OUTPUT_H_
+#define BIIMAPS_CLI_JSON_OUTPUT_H_
+
+#include <iosfwd>
+
+#include "cli/lint_report.h"
+
+namespace biimaps::cli {
+
+void WriteJsonReport(const LintReport& report, std::ostream& out);
+
+}  // namespace biimaps::cli
+
+#endif  // BIIMAPS_CLI_JSON_OUTPUT_H_

@@ -1,0 +1,120 @@
+// `biimaps lint FILE...` (installed also as biimaps-lint): front end and
+// linter on every file, then one report in text, JSON or SARIF.
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+#include "cli/diagnostic_printer.h"
+#include "cli/json_output.h"
+#include "cli/lint_pipeline.h"
+#include "cli/lint_report.h"
+#include "cli/sarif_output.h"
+#include "cli/source_cache.h"
+#include "cli/terminal.h"
+
+namespace biimaps::cli {
+namespace {
+
+struct LintCommandOptions {
+  std::vector<std::string> files;
+  std::string format = "text";
+  bool werror = false;
+  std::vector<std::string> disable;  // codes or slugs, validated
+  std::string color = "auto";
+};
+
+CLI::Validator CodeValidator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (ParseCode(text)) return "";
+        return "unknown diagnostic code '" + text +
+               "' (see `biimaps rules`)";
+      },
+      "CODE");
+}
+
+std::vector<Code> DisabledCodes(const LintCommandOptions& options) {
+  std::vector<Code> codes;
+  for (const std::string& text : options.disable) {
+    if (auto code = ParseCode(text)) codes.push_back(*code);
+  }
+  return codes;
+}
+
+// Lints every file; I/O failures are reported on `err` as they happen.
+LintReport LintAll(const LintCommandOptions& options, std::ostream& err) {
+  std::vector<Code> disabled = DisabledCodes(options);
+  LintReport report;
+  for (const std::string& path : options.files) {
+    FileResult result = LintFile(path, disabled);
+    FileEntry entry{path, std::nullopt};
+    if (result.io_error) {
+      err << "error: " << result.io_error->message << '\n';
+      entry.io_error = result.io_error->message;
+    }
+    report.files.push_back(std::move(entry));
+    for (Diagnostic& d : result.diagnostics) {
+      report.diagnostics.push_back(std::move(d));
+    }
+    report.suppressed += result.suppressed;
+  }
+  SortDiagnostics(report.diagnostics);
+  return report;
+}
+
+int ExitCode(const LintReport& report, bool werror) {
+  for (const FileEntry& file : report.files) {
+    if (file.io_error) return kExitUsage;
+  }
+  Tally tally = CountDiagnostics(report);
+  if (tally.errors > 0 || (werror && tally.warnings > 0)) return kExitFindings;
+  return kExitOk;
+}
+
+int RunLint(const LintCommandOptions& options, const Io& io) {
+  LintReport report = LintAll(options, io.err);
+  SourceCache sources;
+  if (options.format == "json") {
+    WriteJsonReport(report, io.out);
+  } else if (options.format == "sarif") {
+    WriteSarifReport(report, sources, BIIMAPS_VERSION, io.out);
+  } else {
+    PrintTextReport(report, sources, ResolveColorChoice(options.color, io.color),
+                    io.out);
+  }
+  io.out.flush();
+  return ExitCode(report, options.werror);
+}
+
+}  // namespace
+
+RunFn SetupLint(CLI::App& sub) {
+  auto options = std::make_shared<LintCommandOptions>();
+  sub.add_option("files", options->files, "plan files (XML) to check")
+      ->required()
+      ->type_name("FILE");
+  sub.add_option("--format", options->format,
+                 "output format: text, json or sarif (default text)")
+      ->check(CLI::IsMember({"text", "json", "sarif"}))
+      ->type_name("FORMAT");
+  sub.add_flag("--werror", options->werror,
+               "exit with 1 when there are warnings, too");
+  sub.add_option("--disable", options->disable,
+                 "never report these codes (BIM101 or a slug such as "
+                 "duplicate-goal-name; comma-separated, repeatable)")
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->check(CodeValidator())
+      ->type_name("CODE,...");
+  sub.add_option("--color", options->color,
+                 "colour the text output: auto (on a terminal, unless "
+                 "NO_COLOR is set), always or never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->type_name("WHEN");
+  return [options](const Io& io) { return RunLint(*options, io); };
+}
+
+}  // namespace biimaps::cli

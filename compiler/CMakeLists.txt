@@ -1,0 +1,13 @@
+biimaps_library(biimaps_compiler
+  atomic_file.cc
+  bit_stream.cc
+  diagnostic.cc
+  fingerprint.cc
+  plan_builder.cc
+  plan.cc
+  rule_help.cc
+  source_loc.cc
+  status_frame.cc
+  xml_frontend.cc
+)
+target_link_libraries(biimaps_compiler PUBLIC fmt::fmt PRIVATE XercesC::XercesC)

@@ -1,0 +1,22 @@
+// Writing output files so that a failure never leaves a half-written file:
+// the bytes go to a temporary file beside the target, which is flushed and
+// then renamed over it. An earlier file at the path stays intact on error.
+#ifndef BIIMAPS_COMPILER_ATOMIC_FILE_H_
+#define BIIMAPS_COMPILER_ATOMIC_FILE_H_
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "compiler/xml_frontend.h"
+
+namespace biimaps {
+
+// Writes `bytes` to `path` atomically. Returns the failure, if any
+// ("cannot write 'out.bpl': No space left on device").
+[[nodiscard]] std::optional<IoError> WriteFileAtomically(
+    const std::string& path, std::string_view bytes);
+
+}  // namespace biimaps
+
+#endif  // BIIMAPS_COMPILER_ATOMIC_FILE_H_

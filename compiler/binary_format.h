@@ -1,0 +1,188 @@
+// The binary plan format (.bpl), version 1: constants and tags shared by
+// the writer, the reader and `biimaps inspect`. The layout, byte by byte
+// and bit by bit, is docs/binary-format.md. The numbers below are written
+// to disk and must never change meaning; a retired tag stays as a comment.
+//
+// File:
+//   magic[8] | version u16 | flags u16 | fingerprint u64 | length u32 |
+//   section count u8 | (tag u8, size LEB128) * count | section bodies |
+//   CRC-32 u32            (all integers little-endian)
+// Section bodies are bit streams (MSB first), zero-padded to a byte.
+#ifndef BIIMAPS_COMPILER_BINARY_FORMAT_H_
+#define BIIMAPS_COMPILER_BINARY_FORMAT_H_
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace biimaps::bpl {
+
+// "\x89BPL\r\n\x1a\n": a non-ASCII first byte and the line-ending bytes
+// catch text-mode transfers, as PNG's signature does.
+inline constexpr std::array<uint8_t, 8> kMagic = {0x89, 'B',  'P',  'L',
+                                                  '\r', '\n', 0x1A, '\n'};
+inline constexpr uint16_t kVersion = 1;
+
+// Byte offsets of the fixed header.
+inline constexpr size_t kVersionOffset = 8;
+inline constexpr size_t kFlagsOffset = 10;
+inline constexpr size_t kFingerprintOffset = 12;
+inline constexpr size_t kLengthOffset = 20;
+inline constexpr size_t kSectionCountOffset = 24;
+inline constexpr size_t kFixedHeaderSize = 25;
+inline constexpr size_t kChecksumSize = 4;
+
+// Header flags.
+inline constexpr uint16_t kFlagNames = 1u << 0;  // a names section is present
+inline constexpr uint16_t kKnownFlags = kFlagNames;
+
+// Section tags, in the order sections appear (strictly ascending).
+enum class Tag : uint8_t {
+  kPlan = 1,         // required: format, id-bits, field widths, goal counts
+  kNames = 2,        // optional (absent with --strip-names)
+  kSymbols = 3,      // required: strings that mean something to a vehicle
+  kNumbers = 4,      // required: the number pool
+  kDefinitions = 5,  // required
+  kWorld = 6,        // present iff the plan has <world>
+  kFleet = 7,        // present iff the plan has <fleet>
+  kTargets = 8,      // present iff the plan has <targets>
+  kGoals = 9,        // required
+  kExpressions = 10,  // required
+  kOperations = 11,   // required
+};
+inline constexpr uint8_t kFirstTag = 1;
+inline constexpr uint8_t kLastTag = 11;
+
+// "plan", "names", ...; "?" for an unknown tag.
+constexpr std::string_view TagName(uint8_t tag) {
+  constexpr std::array<std::string_view, 12> kNamesByTag = {
+      "?",        "plan",  "names", "symbols", "numbers",     "definitions",
+      "world",    "fleet", "targets", "goals", "expressions", "operations"};
+  return tag < kNamesByTag.size() ? kNamesByTag[tag] : "?";
+}
+
+// Expression kinds in the expressions section (3 bits). Same numbering as
+// biimaps::ExprKind.
+inline constexpr uint32_t kExprKindBits = 3;
+// Operation kinds (4 bits), same numbering as biimaps::OpKind.
+inline constexpr uint32_t kOpKindBits = 4;
+// A goal's condition (2 bits).
+enum class ConditionMode : uint8_t {
+  kNone = 0,      // floating goal without a condition
+  kDefault = 1,   // the front end's default (no <condition> element)
+  kExplicit = 2,  // a tree follows in the expressions section
+};
+// A coordinate operand (2 bits).
+enum class CoordMode : uint8_t { kValue = 0, kDefinition = 1, kTarget = 2 };
+
+// Operation fields, in the order they are written. Each kind writes a
+// presence bit for each field it allows (kOpFieldsByKind), then the values
+// of the present ones.
+enum class OpField : uint8_t {
+  kPosition = 0,
+  kHeading,
+  kSpeed,
+  kPositionTolerance,
+  kHeadingTolerance,
+  kEnable,
+  kAbsolute,
+  kLocal,
+  kMode,
+  kLegs,
+  kLegLength,
+  kSpacing,
+  kDuration,
+  kRadius,
+  kRange,
+  kActionType,
+  kCapability,
+  kParams,
+};
+inline constexpr uint32_t kOpFieldCount = 18;
+constexpr uint32_t Bit(OpField f) { return 1u << static_cast<uint32_t>(f); }
+// Indexed by OpKind.
+inline constexpr std::array<uint32_t, 10> kOpFieldsByKind = {
+    // waypoint
+    Bit(OpField::kPosition) | Bit(OpField::kHeading) | Bit(OpField::kSpeed) |
+        Bit(OpField::kPositionTolerance) | Bit(OpField::kHeadingTolerance) |
+        Bit(OpField::kEnable) | Bit(OpField::kAbsolute) |
+        Bit(OpField::kLocal) | Bit(OpField::kMode),
+    // lawnmower
+    Bit(OpField::kPosition) | Bit(OpField::kHeading) | Bit(OpField::kSpeed) |
+        Bit(OpField::kLegs) | Bit(OpField::kLegLength) |
+        Bit(OpField::kSpacing),
+    // loiter
+    Bit(OpField::kPosition) | Bit(OpField::kDuration) | Bit(OpField::kRadius),
+    // inspect
+    Bit(OpField::kPosition) | Bit(OpField::kDuration),
+    // sidescan, camera, video
+    Bit(OpField::kRange), Bit(OpField::kRange), Bit(OpField::kRange),
+    // surface, abort
+    0, 0,
+    // action
+    Bit(OpField::kActionType) | Bit(OpField::kCapability) |
+        Bit(OpField::kDuration) | Bit(OpField::kParams),
+};
+
+// The widths, in bits, of the plan-sized fields; stored in the plan
+// section in this order, each as w-1 in 5 bits (so 1..32).
+struct Widths {
+  uint32_t goal = 1;        // a goal index: IndexBits(goals)
+  uint32_t symbol = 1;      // a symbol index: IndexBits(symbols)
+  uint32_t number = 1;      // a number-pool index: IndexBits(pool)
+  uint32_t definition = 1;  // a definition index
+  uint32_t variable = 1;    // a world-variable index
+  uint32_t count = 1;       // any list length inside a record: ValueBits(max)
+  uint32_t vehicle_id = 1;  // a vehicle id: ValueBits(max id)
+  friend bool operator==(const Widths&, const Widths&) = default;
+};
+inline constexpr uint32_t kWidthCount = 7;
+
+// Widths fixed by the format.
+inline constexpr uint32_t kWidthFieldBits = 5;  // a width w is stored as w-1
+inline constexpr uint32_t kIdBitsFieldBits = 5;  // id-bits stored as n-1
+inline constexpr uint32_t kPriorityBits = 4;
+inline constexpr uint32_t kCodeBits = 10;  // suppressed codes, 0..999
+inline constexpr uint32_t kEnableLengthBits = 5;
+inline constexpr uint32_t kCompareOpBits = 3;
+
+// CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, init and final
+// xor 0xFFFFFFFF; "123456789" -> 0xCBF43926). Detects every error burst
+// of up to 32 bits, so every single-byte change.
+constexpr std::array<uint32_t, 256> MakeCrcTable() {
+  std::array<uint32_t, 256> table{};
+  for (uint32_t i = 0; i < 256; ++i) {
+    uint32_t c = i;
+    for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+    table[i] = c;
+  }
+  return table;
+}
+inline constexpr std::array<uint32_t, 256> kCrcTable = MakeCrcTable();
+
+constexpr uint32_t Crc32(std::string_view bytes) {
+  uint32_t c = 0xFFFFFFFFu;
+  for (char ch : bytes) {
+    c = kCrcTable[(c ^ static_cast<uint8_t>(ch)) & 0xFF] ^ (c >> 8);
+  }
+  return c ^ 0xFFFFFFFFu;
+}
+
+// Bits needed to tell n values apart, at least 1: the width of an index
+// into a table of n entries.
+constexpr uint32_t IndexBits(uint64_t n) {
+  uint32_t bits = 1;
+  while (bits < 64 && (uint64_t{1} << bits) < n) ++bits;
+  return bits;
+}
+// Bits needed to write the value v, at least 1.
+constexpr uint32_t ValueBits(uint64_t v) {
+  uint32_t bits = 1;
+  while (bits < 64 && (v >> bits) != 0) ++bits;
+  return bits;
+}
+
+}  // namespace biimaps::bpl
+
+#endif  // BIIMAPS_COMPILER_BINARY_FORMAT_H_

@@ -1,0 +1,93 @@
+#include "compiler/bit_stream.h"
+
+namespace biimaps {
+
+void BitWriter::Write(uint64_t value, uint32_t bits) {
+  for (uint32_t i = bits; i-- > 0;) {
+    if (bits_ % 8 == 0) bytes_.push_back(0);
+    if ((value >> i) & 1) {
+      bytes_.back() |= static_cast<uint8_t>(0x80u >> (bits_ % 8));
+    }
+    ++bits_;
+  }
+}
+
+void BitWriter::WriteVarint(uint64_t value) {
+  do {
+    uint64_t group = value & 0x7F;
+    value >>= 7;
+    Write(value != 0 ? group | 0x80 : group, 8);
+  } while (value != 0);
+}
+
+void BitWriter::WriteBytes(std::string_view text) {
+  for (char c : text) Write(static_cast<uint8_t>(c), 8);
+}
+
+void BitWriter::WriteLittleEndian(uint64_t value, uint32_t bytes) {
+  for (uint32_t i = 0; i < bytes; ++i) Write((value >> (8 * i)) & 0xFF, 8);
+}
+
+void BitWriter::Align() {
+  while (bits_ % 8 != 0) Write(0, 1);
+}
+
+uint64_t BitReader::Read(uint32_t bits) {
+  if (failed_ || bits > 64 || bits > bytes_.size() * 8 - pos_) {
+    failed_ = true;
+    return 0;
+  }
+  uint64_t value = 0;
+  for (uint32_t i = 0; i < bits; ++i) {
+    uint8_t byte = bytes_[pos_ / 8];
+    value = (value << 1) | ((byte >> (7 - pos_ % 8)) & 1);
+    ++pos_;
+  }
+  return value;
+}
+
+uint64_t BitReader::ReadVarint(uint32_t max_bits) {
+  uint64_t value = 0;
+  for (uint32_t shift = 0; !failed_; shift += 7) {
+    uint64_t byte = Read(8);
+    uint64_t group = byte & 0x7F;
+    // The group must fit in max_bits, and a last group of 0 after the first
+    // would be a longer spelling of a shorter number.
+    if (shift >= max_bits ||
+        (max_bits - shift < 7 && (group >> (max_bits - shift)) != 0)) {
+      failed_ = true;
+      break;
+    }
+    value |= group << shift;
+    if ((byte & 0x80) == 0) {
+      if (shift > 0 && group == 0) failed_ = true;
+      break;
+    }
+  }
+  return failed_ ? 0 : value;
+}
+
+std::string BitReader::ReadBytes(uint64_t n) {
+  if (failed_ || n > remaining_bits() / 8) {
+    failed_ = true;
+    return {};
+  }
+  std::string out;
+  out.reserve(n);  // bounded by the bytes that remain
+  for (uint64_t i = 0; i < n; ++i) out.push_back(static_cast<char>(Read(8)));
+  return out;
+}
+
+uint64_t BitReader::ReadLittleEndian(uint32_t bytes) {
+  uint64_t value = 0;
+  for (uint32_t i = 0; i < bytes; ++i) value |= Read(8) << (8 * i);
+  return failed_ ? 0 : value;
+}
+
+void BitReader::AlignZero() {
+  while (!failed_ && pos_ % 8 != 0) {
+    if (Read(1) != 0) failed_ = true;
+  }
+}
+
+}  // namespace biimaps

@@ -1,0 +1,80 @@
+// Bit-level writing and reading, MSB first: the first field occupies the
+// most significant bits of the first byte. Used by the binary plan format
+// and the status frame (docs/binary-format.md).
+#ifndef BIIMAPS_COMPILER_BIT_STREAM_H_
+#define BIIMAPS_COMPILER_BIT_STREAM_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace biimaps {
+
+class BitWriter {
+ public:
+  // Appends the low `bits` bits of `value` (bits <= 64), MSB first.
+  void Write(uint64_t value, uint32_t bits);
+  void WriteBool(bool value) { Write(value ? 1 : 0, 1); }
+  // Unsigned LEB128 in whole 8-bit groups, minimal length.
+  void WriteVarint(uint64_t value);
+  // The bytes of `text`, each as an 8-bit field.
+  void WriteBytes(std::string_view text);
+  // Little-endian bytes of a 32- or 64-bit pattern.
+  void WriteLittleEndian(uint64_t value, uint32_t bytes);
+  // Zero bits up to the next byte boundary.
+  void Align();
+
+  [[nodiscard]] uint64_t bit_count() const { return bits_; }
+  [[nodiscard]] const std::vector<uint8_t>& bytes() const { return bytes_; }
+  [[nodiscard]] std::string str() const {
+    return std::string(bytes_.begin(), bytes_.end());
+  }
+
+ private:
+  std::vector<uint8_t> bytes_;
+  uint64_t bits_ = 0;
+};
+
+// Reads a borrowed buffer. Failure is sticky: a read past the end sets
+// failed(), returns 0, and every later read returns 0, so a decoder may
+// check once per record; values must still be range-checked before use.
+class BitReader {
+ public:
+  explicit BitReader(std::span<const uint8_t> bytes) : bytes_(bytes) {}
+  explicit BitReader(std::string_view bytes)
+      : bytes_(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()) {}
+
+  uint64_t Read(uint32_t bits);
+  bool ReadBool() { return Read(1) != 0; }
+  // LEB128 of at most `max_bits` significant bits. Fails (sticky) on a
+  // value that does not fit or a non-minimal encoding.
+  uint64_t ReadVarint(uint32_t max_bits = 32);
+  // `n` bytes as a string. REQUIRES: n <= remaining_bits() / 8 (checked:
+  // fails otherwise, returning "").
+  std::string ReadBytes(uint64_t n);
+  uint64_t ReadLittleEndian(uint32_t bytes);
+  // Skips to the next byte boundary; fails if a skipped bit is set.
+  void AlignZero();
+
+  [[nodiscard]] bool failed() const { return failed_; }
+  [[nodiscard]] bool ok() const { return !failed_; }
+  void Fail() { failed_ = true; }
+  [[nodiscard]] uint64_t position() const { return pos_; }  // in bits
+  [[nodiscard]] uint64_t byte_position() const { return pos_ / 8; }
+  [[nodiscard]] uint64_t remaining_bits() const {
+    return failed_ ? 0 : bytes_.size() * 8 - pos_;
+  }
+  [[nodiscard]] bool at_end() const { return pos_ == bytes_.size() * 8; }
+
+ private:
+  std::span<const uint8_t> bytes_;
+  uint64_t pos_ = 0;
+  bool failed_ = false;
+};
+
+}  // namespace biimaps
+
+#endif  // BIIMAPS_COMPILER_BIT_STREAM_H_

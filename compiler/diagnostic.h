@@ -1,0 +1,143 @@
+// Diagnostics: the table of codes (diagnostics.def), the Diagnostic value,
+// and sinks that receive them. Findings about a plan go to a sink; they
+// never abort the phase that found them.
+#ifndef BIIMAPS_COMPILER_DIAGNOSTIC_H_
+#define BIIMAPS_COMPILER_DIAGNOSTIC_H_
+
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "compiler/source_loc.h"
+
+namespace biimaps {
+
+enum class Severity : uint8_t { kNote, kWarning, kError };
+
+// "note", "warning", "error".
+std::string_view SeverityName(Severity severity);
+
+enum class Code : uint16_t {
+#define BIIMAPS_DIAG(number, name, severity, slug, summary, format) name = number,
+#include "compiler/diagnostics.def"
+#undef BIIMAPS_DIAG
+};
+
+// One row of the table.
+struct Rule {
+  Code code;
+  Severity severity;     // default severity
+  std::string_view slug;  // e.g. "duplicate-goal-name"
+  std::string_view summary;
+  std::string_view format;  // fmt format string of the message
+};
+
+// Every row, in code order.
+std::span<const Rule> AllRules();
+// REQUIRES: code is a row of the table.
+const Rule& RuleOf(Code code);
+// Accepts "BIM101" (any case) or the slug; nullopt when unknown.
+std::optional<Code> ParseCode(std::string_view text);
+// "BIM101".
+std::string CodeName(Code code);
+
+struct Note {
+  std::string file;  // empty: same file as the diagnostic
+  SourceLoc loc;
+  std::string message;
+};
+
+struct Diagnostic {
+  Code code{};
+  Severity severity = Severity::kError;
+  std::string file;
+  SourceLoc loc;
+  std::string message;
+  std::vector<Note> notes;  // related locations, in the order to print
+  std::string help;         // the usual fix, one line; may be empty
+};
+
+namespace internal {
+constexpr const char* FormatOf(Code code) {
+  switch (code) {
+#define BIIMAPS_DIAG(number, name, severity, slug, summary, format) \
+  case Code::name:                                                  \
+    return format;
+#include "compiler/diagnostics.def"
+#undef BIIMAPS_DIAG
+  }
+  return "";
+}
+constexpr Severity SeverityOf(Code code) {
+  switch (code) {
+#define BIIMAPS_DIAG(number, name, severity, slug, summary, format) \
+  case Code::name:                                                  \
+    return Severity::severity;
+#include "compiler/diagnostics.def"
+#undef BIIMAPS_DIAG
+  }
+  return Severity::kError;
+}
+}  // namespace internal
+
+// Builds a diagnostic of code C with the table's severity and message
+// format; the arguments are checked against the format at compile time.
+template <Code C, typename... Args>
+Diagnostic MakeDiagnostic(std::string file, SourceLoc loc, Args&&... args) {
+  Diagnostic d;
+  d.code = C;
+  d.severity = internal::SeverityOf(C);
+  d.file = std::move(file);
+  d.loc = loc;
+  d.message = fmt::format(fmt::format_string<Args...>(internal::FormatOf(C)),
+                          std::forward<Args>(args)...);
+  return d;
+}
+
+// Receives findings. Implementations decide what to keep.
+class DiagnosticSink {
+ public:
+  virtual ~DiagnosticSink() = default;
+  virtual void Report(Diagnostic diagnostic) = 0;
+};
+
+// Keeps every diagnostic in arrival order.
+class DiagnosticList : public DiagnosticSink {
+ public:
+  void Report(Diagnostic diagnostic) override;
+
+  [[nodiscard]] const std::vector<Diagnostic>& items() const { return items_; }
+  [[nodiscard]] std::vector<Diagnostic> Take() { return std::move(items_); }
+  [[nodiscard]] size_t Count(Severity severity) const;
+  [[nodiscard]] bool HasErrors() const { return Count(Severity::kError) > 0; }
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+// Counts errors that pass through to another sink, so a phase can tell
+// whether it found any.
+class ErrorCounter : public DiagnosticSink {
+ public:
+  explicit ErrorCounter(DiagnosticSink& next) : next_(next) {}
+  void Report(Diagnostic diagnostic) override;
+  [[nodiscard]] size_t errors() const { return errors_; }
+
+ private:
+  DiagnosticSink& next_;
+  size_t errors_ = 0;
+};
+
+// Sorts by file, then location, then code; stable for equal keys. Output is
+// printed in this order so it does not depend on the order of the checks.
+void SortDiagnostics(std::vector<Diagnostic>& diagnostics);
+
+}  // namespace biimaps
+
+#endif  // BIIMAPS_COMPILER_DIAGNOSTIC_H_

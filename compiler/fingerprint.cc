@@ -1,0 +1,220 @@
+#include "compiler/fingerprint.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <vector>
+
+
+namespace biimaps {
+
+void Fnv1a64::Bytes(std::string_view bytes) {
+  for (char c : bytes) {
+    hash_ ^= static_cast<uint8_t>(c);
+    hash_ *= kFnvPrime;
+  }
+}
+
+void Fnv1a64::U8(uint8_t v) {
+  hash_ ^= v;
+  hash_ *= kFnvPrime;
+}
+
+void Fnv1a64::U32(uint32_t v) {
+  for (int i = 0; i < 4; ++i) U8(static_cast<uint8_t>(v >> (8 * i)));
+}
+
+void Fnv1a64::U64(uint64_t v) {
+  for (int i = 0; i < 8; ++i) U8(static_cast<uint8_t>(v >> (8 * i)));
+}
+
+void Fnv1a64::F64(double v) { U64(std::bit_cast<uint64_t>(v)); }
+
+void Fnv1a64::Str(std::string_view s) {
+  U32(static_cast<uint32_t>(s.size()));
+  Bytes(s);
+}
+
+namespace {
+
+// Serialises the meaning of a plan into the hash, section by section, in
+// the order docs/binary-format.md lists.
+class FingerprintWriter {
+ public:
+  explicit FingerprintWriter(const Plan& plan) : plan_(plan) {}
+
+  uint64_t Run() {
+    h_.Str("biimaps-fingerprint-1");
+    h_.U32(plan_.format);
+    h_.U32(plan_.id_bits);
+    World();
+    Fleet();
+    Targets();
+    Goals();
+    return h_.value();
+  }
+
+ private:
+  void OptionalF64(const std::optional<double>& v) {
+    h_.U8(v.has_value());
+    if (v) h_.F64(*v);
+  }
+
+  void World() {
+    h_.U8(plan_.has_world);
+    h_.U32(static_cast<uint32_t>(plan_.variables.size()));
+    for (const WorldVariable& v : plan_.variables) {
+      h_.Str(v.name);
+      h_.U8(static_cast<uint8_t>(v.type));
+      OptionalF64(v.min);
+      OptionalF64(v.max);
+      OptionalF64(v.initial);
+      h_.Str(v.source);
+    }
+  }
+
+  void Fleet() {
+    h_.U8(plan_.has_fleet);
+    h_.U32(static_cast<uint32_t>(plan_.fleet.size()));
+    for (const Vehicle& v : plan_.fleet) {
+      h_.U32(v.id);
+      h_.F64(v.speed);
+      Vec(v.start);
+      std::vector<std::string> caps = v.capabilities;
+      std::sort(caps.begin(), caps.end());
+      h_.U32(static_cast<uint32_t>(caps.size()));
+      for (const std::string& c : caps) h_.Str(c);
+    }
+  }
+
+  void Targets() {
+    h_.U8(plan_.targets.has_value());
+    if (!plan_.targets) return;
+    h_.U32(plan_.targets->max_per_vehicle);
+    h_.U32(static_cast<uint32_t>(plan_.targets->priority));
+    h_.U32(plan_.targets->goal_count);
+  }
+
+  void Goals() {
+    h_.U32(plan_.static_goal_count);
+    h_.U32(static_cast<uint32_t>(plan_.goals.size()));
+    for (const Goal& g : plan_.goals) {
+      h_.U32(g.id);
+      h_.U32(static_cast<uint32_t>(g.priority));
+      h_.U8(static_cast<uint8_t>(g.floating | (g.execution_lock << 1) |
+                                 (g.completion_lock << 2)));
+      h_.U32(g.parent);
+      h_.U32(static_cast<uint32_t>(g.children.size()));
+      h_.U32(static_cast<uint32_t>(g.dependencies.size()));
+      for (ExprIndex e : g.dependencies) Tree(e);
+      h_.U32(static_cast<uint32_t>(g.constraints.size()));
+      for (ExprIndex e : g.constraints) Tree(e);
+      h_.U8(g.condition != kNone);
+      if (g.condition != kNone) Tree(g.condition);
+      h_.U8(g.operation.has_value());
+      if (g.operation) Op(*g.operation);
+    }
+  }
+
+  // Pre-order, iteratively. An index that breaks the plan.h invariant
+  // (out of range, or not after its parent) hashes as a marker instead of
+  // being followed, so a malformed IR cannot loop here.
+  void Tree(ExprIndex root) {
+    std::vector<std::pair<ExprIndex, ExprIndex>> stack = {{root, kNone}};
+    while (!stack.empty()) {
+      auto [i, parent] = stack.back();
+      stack.pop_back();
+      if (i >= plan_.exprs.size() || (parent != kNone && i <= parent)) {
+        h_.U8(0xFF);
+        continue;
+      }
+      const Expr& e = plan_.exprs[i];
+      Node(e);
+      for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
+        stack.emplace_back(*it, i);
+      }
+    }
+  }
+
+  void Node(const Expr& e) {
+    h_.U8(static_cast<uint8_t>(e.kind));
+    switch (e.kind) {
+      case ExprKind::kCompleted:
+        h_.U8(e.is_this);
+        h_.U32(e.goal);
+        return;
+      case ExprKind::kMessage:
+        h_.Str(e.text);
+        h_.Str(e.source);
+        return;
+      case ExprKind::kVar:
+        h_.U32(e.variable);
+        h_.U8(static_cast<uint8_t>(e.op));
+        h_.F64(e.value);
+        return;
+      case ExprKind::kAtLeast:
+        h_.U32(e.n);
+        [[fallthrough]];
+      default:
+        h_.U32(static_cast<uint32_t>(e.children.size()));
+        return;
+    }
+  }
+
+  void Vec(const Vec3& v) {
+    h_.F64(v.x);
+    h_.F64(v.y);
+    h_.F64(v.z);
+  }
+  void Coord(const std::optional<Coordinate>& c) {
+    h_.U8(!c ? 0 : c->target ? 2 : 1);
+    if (c && !c->target) Vec(c->value);
+  }
+  void Num(const std::optional<Number>& n) {
+    h_.U8(n.has_value());
+    if (n) h_.F64(n->value);
+  }
+
+  void Op(const Operation& op) {
+    h_.U8(static_cast<uint8_t>(op.kind));
+    Coord(op.position);
+    Num(op.heading);
+    Num(op.speed);
+    Coord(op.position_tolerance);
+    Num(op.heading_tolerance);
+    h_.Str(op.enable);
+    h_.U8(op.absolute ? 1 + *op.absolute : 0);
+    h_.U8(op.local ? 1 + *op.local : 0);
+    h_.U8(op.mode.has_value());
+    h_.U32(op.mode.value_or(0));
+    h_.U32(op.legs);
+    h_.F64(op.leg_length);
+    h_.F64(op.spacing);
+    OptionalF64(op.duration);
+    OptionalF64(op.radius);
+    OptionalF64(op.range);
+    h_.Str(op.action_type);
+    h_.Str(op.capability);
+    h_.U32(static_cast<uint32_t>(op.params.size()));
+    for (const ActionParam& p : op.params) {
+      h_.Str(p.name);
+      h_.Str(p.value);
+    }
+  }
+
+  const Plan& plan_;
+  Fnv1a64 h_;
+};
+
+}  // namespace
+
+uint64_t PlanFingerprint(const Plan& plan) {
+  return FingerprintWriter(plan).Run();
+}
+
+std::string FingerprintHex(uint64_t fingerprint) {
+  return fmt::format("0x{:016x}", fingerprint);
+}
+
+}  // namespace biimaps

@@ -1,0 +1,281 @@
+// The plan IR: what the XML front end builds, what the binary reader
+// rebuilds, and what lint, render and the executor read. Value types,
+// index-linked (no pointers), so a Plan can be copied and compared.
+//
+// Ordering invariants (the front end and the binary reader both keep them):
+//  - goals[0] is the root goal; goals[0, static_goal_count) is the static
+//    goal tree in document pre-order. The target template's goals, if any,
+//    follow in pre-order, starting at targets->root.
+//  - A goal's children have larger indices than the goal; so do an Expr's
+//    children. Iterating indices backwards visits children before parents,
+//    which is how analyses avoid recursion on plan depth.
+#ifndef BIIMAPS_COMPILER_PLAN_H_
+#define BIIMAPS_COMPILER_PLAN_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "compiler/diagnostic.h"
+#include "compiler/source_loc.h"
+
+namespace biimaps {
+
+inline constexpr uint32_t kNone = UINT32_MAX;
+
+using GoalIndex = uint32_t;  // position in Plan::goals
+using ExprIndex = uint32_t;  // position in Plan::exprs
+
+struct Vec3 {
+  double x = 0;
+  double y = 0;
+  double z = 0;
+  friend bool operator==(const Vec3&, const Vec3&) = default;
+};
+
+// ---------------------------------------------------------------- values
+
+struct Definition {
+  enum class Kind : uint8_t { kNumber, kCoordinate };
+  Kind kind = Kind::kNumber;
+  std::string name;
+  double number = 0;  // kNumber
+  Vec3 coordinate;    // kCoordinate
+  SourceLoc loc;
+};
+
+// A number operand: its value with any definition already resolved.
+struct Number {
+  double value = 0;
+  uint32_t definition = kNone;  // index in Plan::definitions, if by ref
+  SourceLoc loc;
+};
+
+// A coordinate operand. target: the discovered target's position
+// (ref="target", or an inspect without a coordinate, inside the template).
+struct Coordinate {
+  Vec3 value;
+  uint32_t definition = kNone;
+  bool target = false;
+  SourceLoc loc;
+};
+
+// ---------------------------------------------------------- world, fleet
+
+enum class VarType : uint8_t { kNumber, kBool };
+
+struct WorldVariable {
+  std::string name;
+  VarType type = VarType::kNumber;
+  std::optional<double> min;
+  std::optional<double> max;
+  std::optional<double> initial;  // bools: 0 or 1
+  std::string source;             // publishing module; empty = none
+  SourceLoc loc;
+};
+
+struct Vehicle {
+  std::string name;
+  uint32_t id = 0;
+  double speed = 0;                       // m/s
+  std::vector<std::string> capabilities;  // as written, duplicates removed
+  Vec3 start;
+  SourceLoc loc;
+};
+
+// ----------------------------------------------------------- expressions
+
+enum class ExprKind : uint8_t {
+  kCompleted,  // goal logic: goal `goal` is complete (or, if is_this, own op)
+  kMessage,    // goal logic: message `text` [from `source`] received
+  kAnd,        // both logics
+  kOr,         // both logics
+  kAtLeast,    // goal logic: n of the children
+  kNot,        // world logic
+  kVar,        // world logic: variables[variable] op value
+};
+
+enum class CompareOp : uint8_t { kEq, kNe, kLt, kLe, kGt, kGe };
+
+struct Expr {
+  ExprKind kind = ExprKind::kAnd;
+  SourceLoc loc;
+  GoalIndex owner = kNone;          // the goal whose element holds it
+  std::vector<ExprIndex> children;  // kAnd, kOr, kAtLeast, kNot
+  uint32_t n = 0;                   // kAtLeast
+  // kCompleted: the name as written and what it resolved to. For
+  // ref="this", is_this is set and goal == owner.
+  std::string ref;
+  GoalIndex goal = kNone;
+  bool is_this = false;
+  // kMessage: text is the message type, source the module (may be empty).
+  std::string text;
+  std::string source;
+  // kVar: variable index (kNone if undeclared), comparison, operand.
+  // Bools compare 0/1. value_text is the operand as written.
+  uint32_t variable = kNone;
+  CompareOp op = CompareOp::kEq;
+  double value = 0;
+  std::string value_text;
+  // Set on expressions the front end made up (default conditions,
+  // dependency ref="X" shorthand) so writers can leave them implicit.
+  bool implicit = false;
+};
+
+// ------------------------------------------------------------ operations
+
+enum class OpKind : uint8_t {
+  kWaypoint,
+  kLawnmower,
+  kLoiter,
+  kInspect,
+  kSidescan,
+  kCamera,
+  kVideo,
+  kSurface,
+  kAbort,
+  kAction,
+};
+
+// "waypoint", "lawnmower", ... (the XML element name).
+std::string_view OpKindName(OpKind kind);
+// Motion operations move the vehicle; payloads combine with sub-goals.
+bool IsMotion(OpKind kind);
+bool IsPayload(OpKind kind);
+
+struct ActionParam {
+  std::string name;
+  std::string value;
+};
+
+// One operation. Which fields apply depends on kind:
+//   waypoint:  position (request coordinate), heading, speed,
+//              position_tolerance, heading_tolerance, enable, absolute,
+//              local, mode
+//   lawnmower: position (origin), speed, legs, leg_length, spacing, heading
+//   loiter:    position (optional), duration, radius
+//   inspect:   position (optional inside the template), duration
+//   sidescan/camera/video: range (optional)
+//   action:    action_type, capability, duration, params
+struct Operation {
+  OpKind kind = OpKind::kSurface;
+  SourceLoc loc;
+  std::optional<Coordinate> position;
+  std::optional<Number> heading;
+  std::optional<Number> speed;
+  std::optional<Coordinate> position_tolerance;
+  std::optional<Number> heading_tolerance;
+  std::string enable;
+  std::optional<bool> absolute;
+  std::optional<bool> local;
+  std::optional<uint32_t> mode;
+  uint32_t legs = 0;
+  double leg_length = 0;
+  double spacing = 0;
+  std::optional<double> duration;
+  std::optional<double> radius;
+  std::optional<double> range;
+  std::string action_type;
+  std::string capability;
+  std::vector<ActionParam> params;
+};
+
+// Capabilities an operation needs (sidescan -> sidescan; camera, video,
+// inspect -> camera; inspect -> hover; action -> its capability).
+std::vector<std::string> RequiredCapabilities(const Operation& op);
+
+// ----------------------------------------------------------------- goals
+
+struct Goal {
+  std::string name;
+  SourceLoc loc;
+  GoalIndex parent = kNone;
+  std::vector<GoalIndex> children;
+  uint32_t depth = 0;  // root: 0
+  // Static goals: the allocated id (DESIGN §3). Template goals: the offset
+  // of the goal inside its target's id block (0 for the template root).
+  uint32_t id = 0;
+  bool explicit_id = false;
+  SourceLoc id_loc;
+  int priority = 5;
+  bool floating = false;
+  bool execution_lock = false;
+  bool completion_lock = false;
+  bool in_template = false;
+  std::vector<ExprIndex> dependencies;  // each a goal-logic root; ANDed
+  std::vector<ExprIndex> constraints;   // each a world-logic root; ANDed
+  // The condition; never kNone after the front end: a missing condition is
+  // made explicit (leaf: completed this; non-leaf: and of the non-floating
+  // sub-goals) with Expr::implicit set. Floating goals: kNone.
+  ExprIndex condition = kNone;
+  std::optional<Operation> operation;
+  std::vector<Code> suppressed;  // the suppress attribute
+  SourceLoc suppress_loc;
+};
+
+struct TargetTemplate {
+  uint32_t max_per_vehicle = 16;
+  int priority = 10;
+  GoalIndex root = kNone;  // first template goal in Plan::goals
+  uint32_t goal_count = 0;  // T: goals in the template
+  SourceLoc loc;
+};
+
+// ------------------------------------------------------------------ plan
+
+struct Plan {
+  std::string file;  // the path diagnostics name
+  std::string name;
+  uint32_t format = 1;
+  uint32_t id_bits = 16;
+  SourceLoc loc;
+
+  std::vector<Definition> definitions;
+  bool has_world = false;
+  std::vector<WorldVariable> variables;
+  bool has_fleet = false;  // a <fleet> element was present
+  std::vector<Vehicle> fleet;
+  std::optional<TargetTemplate> targets;
+
+  std::vector<Goal> goals;
+  uint32_t static_goal_count = 0;
+  std::vector<Expr> exprs;
+
+  // One past the highest static id (S of DESIGN §3).
+  uint32_t static_id_end = 0;
+
+  // Lookups built by the front end / binary reader (see IndexPlan).
+  std::unordered_map<std::string, GoalIndex> goal_by_name;
+  std::unordered_map<uint32_t, GoalIndex> goal_by_id;  // static goals
+};
+
+// Rebuilds goal_by_name and goal_by_id from goals.
+void IndexPlan(Plan& plan);
+
+// Name lookup; kNone when absent.
+GoalIndex FindGoal(const Plan& plan, std::string_view name);
+uint32_t FindDefinition(const Plan& plan, std::string_view name);
+uint32_t FindVariable(const Plan& plan, std::string_view name);
+
+inline bool IsLeaf(const Goal& goal) { return goal.children.empty(); }
+
+// True when `ancestor` is a strict ancestor of `goal`. O(depth).
+bool IsAncestor(const Plan& plan, GoalIndex ancestor, GoalIndex goal);
+
+// Number of ids the target blocks need: fleet size * M * T (0 without
+// targets or fleet). 64-bit: it can exceed any id-bits.
+uint64_t TargetIdCount(const Plan& plan);
+// First id of vehicle i's k-th target block: S + (i*M + k)*T.
+uint64_t TargetBlockStart(const Plan& plan, uint32_t vehicle_index,
+                          uint32_t k);
+
+// The instantiated name of a target goal: "Target [x,y,z]", numbers in
+// shortest round-trip form.
+std::string TargetGoalName(std::string_view template_name, const Vec3& at);
+
+}  // namespace biimaps
+
+#endif  // BIIMAPS_COMPILER_PLAN_H_

@@ -1,0 +1,1069 @@
+#include "compiler/plan_builder.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace biimaps {
+namespace {
+
+// Where an element sits, as far as the builder cares.
+enum class Ctx : uint8_t {
+  kDocument,
+  kPlan,
+  kDefinitions,
+  kWorld,
+  kFleet,
+  kTargets,
+  kGoal,
+  kDependency,
+  kConstraint,
+  kCondition,
+  kExpr,
+  kOperation,
+  kOpBody,  // inside waypoint, lawnmower, loiter, inspect, action
+  kRequest,
+  kTolerance,
+  kIgnore,  // content the schema reports on, or leaf values
+};
+
+struct Frame {
+  Ctx ctx = Ctx::kDocument;
+  uint32_t goal = kNone;  // enclosing goal (document-order index)
+  uint32_t expr = kNone;  // kExpr: this node; kDependency: its shorthand
+  bool has_expr = false;  // kDependency/kConstraint/kCondition: got one
+  SourceLoc loc;
+};
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' ||
+                        s.front() == '\n' || s.front() == '\r')) {
+    s.remove_prefix(1);
+  }
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' ||
+                        s.back() == '\n' || s.back() == '\r')) {
+    s.remove_suffix(1);
+  }
+  return s;
+}
+
+// xs:double: decimal or scientific notation, INF, -INF, NaN.
+std::optional<double> ParseDouble(std::string_view text) {
+  text = Trim(text);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text == "INF") return HUGE_VAL;
+  if (text == "-INF") return -HUGE_VAL;
+  if (text == "NaN") return std::nan("");
+  double value = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(),
+                                   value, std::chars_format::general);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty()) {
+    return std::nullopt;
+  }
+  // from_chars also takes "inf"/"nan" spelled otherwise; xs:double does not.
+  if (!std::isfinite(value) && text.find_first_of("iInN") != std::string_view::npos) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<uint64_t> ParseUnsigned(std::string_view text) {
+  text = Trim(text);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  uint64_t value = 0;
+  auto [end, ec] =
+      std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty()) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<bool> ParseBool(std::string_view text) {
+  text = Trim(text);
+  if (text == "true" || text == "1") return true;
+  if (text == "false" || text == "0") return false;
+  return std::nullopt;
+}
+
+std::optional<CompareOp> ParseOp(std::string_view text) {
+  static constexpr std::pair<std::string_view, CompareOp> kOps[] = {
+      {"eq", CompareOp::kEq}, {"ne", CompareOp::kNe}, {"lt", CompareOp::kLt},
+      {"le", CompareOp::kLe}, {"gt", CompareOp::kGt}, {"ge", CompareOp::kGe}};
+  for (const auto& [name, op] : kOps) {
+    if (text == name) return op;
+  }
+  return std::nullopt;
+}
+
+std::optional<OpKind> ParseOpKind(std::string_view name) {
+  static constexpr OpKind kKinds[] = {
+      OpKind::kWaypoint, OpKind::kLawnmower, OpKind::kLoiter, OpKind::kInspect,
+      OpKind::kSidescan, OpKind::kCamera,    OpKind::kVideo,  OpKind::kSurface,
+      OpKind::kAbort,    OpKind::kAction};
+  for (OpKind kind : kKinds) {
+    if (OpKindName(kind) == name) return kind;
+  }
+  return std::nullopt;
+}
+
+// The attributes of one element, looked up by name.
+class Attributes {
+ public:
+  explicit Attributes(std::span<const XmlAttribute> attrs) : attrs_(attrs) {}
+  [[nodiscard]] std::optional<std::string_view> Get(std::string_view name) const {
+    for (const XmlAttribute& a : attrs_) {
+      if (a.name == name) return a.value;
+    }
+    return std::nullopt;
+  }
+  [[nodiscard]] std::string String(std::string_view name) const {
+    return std::string(Get(name).value_or(""));
+  }
+  [[nodiscard]] std::optional<double> Double(std::string_view name) const {
+    auto v = Get(name);
+    return v ? ParseDouble(*v) : std::nullopt;
+  }
+  [[nodiscard]] std::optional<uint64_t> Unsigned(std::string_view name) const {
+    auto v = Get(name);
+    return v ? ParseUnsigned(*v) : std::nullopt;
+  }
+  [[nodiscard]] bool Bool(std::string_view name, bool fallback) const {
+    auto v = Get(name);
+    return v ? ParseBool(*v).value_or(fallback) : fallback;
+  }
+
+ private:
+  std::span<const XmlAttribute> attrs_;
+};
+
+}  // namespace
+
+class PlanBuilder::Impl {
+ public:
+  Impl(std::string file, const FrontEndLimits& limits, DiagnosticSink& sink)
+      : limits_(limits), sink_(sink) {
+    plan_.file = std::move(file);
+    frames_.push_back(Frame{});
+  }
+
+  Status Start(std::string_view name, const Attributes& attrs,
+               const ElementSite& site);
+  void End();
+  std::optional<Plan> Finish(bool phase1_clean);
+  bool unsupported_format = false;
+
+ private:
+  // Element handlers, one per construct.
+  Status StartPlan(const Attributes& attrs, const ElementSite& site);
+  void StartDefinition(std::string_view name, const Attributes& attrs,
+                       const ElementSite& site);
+  void StartVariable(const Attributes& attrs, const ElementSite& site);
+  void StartVehicle(const Attributes& attrs, const ElementSite& site);
+  void StartTargets(const Attributes& attrs, const ElementSite& site);
+  Status StartGoal(const Attributes& attrs, const ElementSite& site);
+  void StartDependency(const Attributes& attrs, const ElementSite& site);
+  Status StartExpr(std::string_view name, const Attributes& attrs,
+                   const ElementSite& site);
+  void StartOperation(std::string_view name, const Attributes& attrs,
+                      const ElementSite& site);
+  void StartOperand(std::string_view name, const Attributes& attrs,
+                    const ElementSite& site);
+  void StartParam(const Attributes& attrs);
+
+  // Phase 2 helpers.
+  void ReorderGoals();
+  void CheckGoalNames();
+  void ResolveGoalRefs();
+  void CheckThisRefs();
+  void AllocateIds();
+  void CheckIdSpace();
+  void CheckVehicles();
+  void CheckUnusedDefinitions();
+  void MaterializeDefaultConditions();
+
+  void Push(Ctx ctx, const ElementSite& site, uint32_t expr = kNone) {
+    Frame f;
+    f.ctx = ctx;
+    f.goal = frames_.back().goal;
+    f.expr = expr;
+    f.loc = site.loc();
+    frames_.push_back(f);
+  }
+  Goal& CurrentGoal() { return plan_.goals[frames_.back().goal]; }
+  Operation& CurrentOp() { return *CurrentGoal().operation; }
+  template <Code C, typename... Args>
+  void Later(SourceLoc loc, Args&&... args) {
+    phase2_.Report(
+        MakeDiagnostic<C>(plan_.file, loc, std::forward<Args>(args)...));
+  }
+  std::optional<Number> ParseNumber(std::string_view element,
+                                    const Attributes& attrs,
+                                    const ElementSite& site);
+  Coordinate ParseCoordinate(std::string_view element, const Attributes& attrs,
+                             const ElementSite& site);
+  uint32_t ResolveDefinition(std::string_view ref, Definition::Kind want,
+                             SourceLoc loc);
+
+  FrontEndLimits limits_;
+  DiagnosticSink& sink_;
+  DiagnosticList phase2_;
+  Plan plan_;
+  std::vector<Frame> frames_;
+  std::vector<bool> goal_in_template_;  // by document-order index
+  std::vector<uint32_t> expr_nodes_;    // per goal, for the expression limit
+  std::unordered_map<std::string, uint32_t> definition_by_name_;
+  std::unordered_map<std::string, uint32_t> variable_by_name_;
+  std::vector<bool> definition_used_;
+  bool seen_root_goal_ = false;
+};
+
+// ------------------------------------------------------------- dispatch
+
+PlanBuilder::Status PlanBuilder::Impl::Start(std::string_view name,
+                                             const Attributes& attrs,
+                                             const ElementSite& site) {
+  if (frames_.size() > limits_.max_depth) {
+    sink_.Report(MakeDiagnostic<Code::kLimitExceeded>(
+        plan_.file, site.loc(), "element nesting depth", limits_.max_depth));
+    return Status::kStop;
+  }
+  const Ctx ctx = frames_.back().ctx;
+  switch (ctx) {
+    case Ctx::kDocument:
+      if (name == "plan") return StartPlan(attrs, site);
+      break;
+    case Ctx::kPlan:
+      if (name == "definitions") return Push(Ctx::kDefinitions, site), Status::kContinue;
+      if (name == "world") {
+        plan_.has_world = true;
+        return Push(Ctx::kWorld, site), Status::kContinue;
+      }
+      if (name == "fleet") {
+        plan_.has_fleet = true;
+        return Push(Ctx::kFleet, site), Status::kContinue;
+      }
+      if (name == "targets") return StartTargets(attrs, site), Status::kContinue;
+      if (name == "goal") return StartGoal(attrs, site);
+      break;
+    case Ctx::kDefinitions:
+      return StartDefinition(name, attrs, site), Status::kContinue;
+    case Ctx::kWorld:
+      if (name == "variable") return StartVariable(attrs, site), Status::kContinue;
+      break;
+    case Ctx::kFleet:
+      if (name == "vehicle") return StartVehicle(attrs, site), Status::kContinue;
+      break;
+    case Ctx::kTargets:
+    case Ctx::kGoal:
+      if (name == "goal") return StartGoal(attrs, site);
+      if (ctx == Ctx::kTargets) break;
+      if (name == "dependency") return StartDependency(attrs, site), Status::kContinue;
+      if (name == "constraint") return Push(Ctx::kConstraint, site), Status::kContinue;
+      if (name == "condition") return Push(Ctx::kCondition, site), Status::kContinue;
+      if (name == "operation") return Push(Ctx::kOperation, site), Status::kContinue;
+      break;
+    case Ctx::kDependency:
+    case Ctx::kConstraint:
+    case Ctx::kCondition:
+    case Ctx::kExpr:
+      return StartExpr(name, attrs, site);
+    case Ctx::kOperation:
+      return StartOperation(name, attrs, site), Status::kContinue;
+    case Ctx::kOpBody:
+    case Ctx::kRequest:
+    case Ctx::kTolerance:
+      if (name == "request") return Push(Ctx::kRequest, site), Status::kContinue;
+      if (name == "tolerance") return Push(Ctx::kTolerance, site), Status::kContinue;
+      if (name == "param") {
+        StartParam(attrs);
+        return Push(Ctx::kIgnore, site), Status::kContinue;
+      }
+      return StartOperand(name, attrs, site), Status::kContinue;
+    case Ctx::kIgnore:
+      break;
+  }
+  // Not part of the language here: the schema validator reports it.
+  Push(Ctx::kIgnore, site);
+  return Status::kContinue;
+}
+
+void PlanBuilder::Impl::End() {
+  Frame frame = frames_.back();
+  frames_.pop_back();
+  if (frame.ctx == Ctx::kDependency && !frame.has_expr &&
+      frame.expr == kNone) {
+    Later<Code::kAmbiguousOperand>(
+        frame.loc, "dependency needs either a ref or an expression");
+  }
+}
+
+// ------------------------------------------------------------- sections
+
+PlanBuilder::Status PlanBuilder::Impl::StartPlan(const Attributes& attrs,
+                                                 const ElementSite& site) {
+  plan_.loc = site.loc();
+  plan_.name = attrs.String("name");
+  std::string_view format = Trim(attrs.Get("format").value_or(""));
+  // A plan of another format may use constructs this schema does not know,
+  // so its schema errors would only mislead: stop here.
+  if (attrs.Get("format") && format != "1") {
+    unsupported_format = true;
+    sink_.Report(MakeDiagnostic<Code::kUnsupportedFormat>(
+        plan_.file, site.AttributeLoc("format"), format));
+    return Status::kStop;
+  }
+  if (auto bits = attrs.Unsigned("id-bits"); bits && *bits >= 1 && *bits <= 32) {
+    plan_.id_bits = static_cast<uint32_t>(*bits);
+  }
+  Push(Ctx::kPlan, site);
+  return Status::kContinue;
+}
+
+void PlanBuilder::Impl::StartDefinition(std::string_view name,
+                                        const Attributes& attrs,
+                                        const ElementSite& site) {
+  Push(Ctx::kIgnore, site);
+  Definition def;
+  if (name == "number") {
+    def.kind = Definition::Kind::kNumber;
+    def.number = attrs.Double("value").value_or(0);
+  } else if (name == "coordinate") {
+    def.kind = Definition::Kind::kCoordinate;
+    def.coordinate = {attrs.Double("x").value_or(0), attrs.Double("y").value_or(0),
+                      attrs.Double("z").value_or(0)};
+  } else {
+    return;
+  }
+  def.name = attrs.String("name");
+  def.loc = site.loc();
+  auto index = static_cast<uint32_t>(plan_.definitions.size());
+  definition_by_name_.emplace(def.name, index);
+  plan_.definitions.push_back(std::move(def));
+  definition_used_.push_back(false);
+}
+
+void PlanBuilder::Impl::StartVariable(const Attributes& attrs,
+                                      const ElementSite& site) {
+  Push(Ctx::kIgnore, site);
+  WorldVariable var;
+  var.name = attrs.String("name");
+  var.type = attrs.Get("type") == "bool" ? VarType::kBool : VarType::kNumber;
+  var.min = attrs.Double("min");
+  var.max = attrs.Double("max");
+  var.source = attrs.String("source");
+  var.loc = site.loc();
+  if (auto initial = attrs.Get("initial")) {
+    if (var.type == VarType::kBool) {
+      auto b = ParseBool(*initial);
+      if (b) var.initial = *b ? 1.0 : 0.0;
+    } else {
+      var.initial = ParseDouble(*initial);
+    }
+    if (!var.initial) {
+      Later<Code::kBadWorldVariable>(
+          site.AttributeLoc("initial"),
+          fmt::format("initial value '{}' is not a {} for world variable '{}'",
+                      *initial, var.type == VarType::kBool ? "bool" : "number",
+                      var.name));
+    }
+  }
+  variable_by_name_.emplace(var.name, static_cast<uint32_t>(plan_.variables.size()));
+  plan_.variables.push_back(std::move(var));
+}
+
+void PlanBuilder::Impl::StartVehicle(const Attributes& attrs,
+                                     const ElementSite& site) {
+  Push(Ctx::kIgnore, site);
+  Vehicle v;
+  v.name = attrs.String("name");
+  v.id = static_cast<uint32_t>(attrs.Unsigned("id").value_or(0));
+  v.speed = attrs.Double("speed").value_or(0);
+  v.start = {attrs.Double("x").value_or(0), attrs.Double("y").value_or(0),
+             attrs.Double("z").value_or(0)};
+  v.loc = site.loc();
+  std::string_view caps = attrs.Get("capabilities").value_or("");
+  while (!caps.empty()) {
+    size_t skip = caps.find_first_not_of(" \t\r\n");
+    if (skip == std::string_view::npos) break;
+    caps.remove_prefix(skip);
+    size_t end = caps.find_first_of(" \t\r\n");
+    std::string cap(caps.substr(0, end));
+    if (std::find(v.capabilities.begin(), v.capabilities.end(), cap) ==
+        v.capabilities.end()) {
+      v.capabilities.push_back(std::move(cap));
+    }
+    caps.remove_prefix(end == std::string_view::npos ? caps.size() : end);
+  }
+  plan_.fleet.push_back(std::move(v));
+}
+
+void PlanBuilder::Impl::StartTargets(const Attributes& attrs,
+                                     const ElementSite& site) {
+  TargetTemplate t;
+  if (auto m = attrs.Unsigned("max-per-vehicle"); m && *m >= 1 && *m <= 1'000'000) {
+    t.max_per_vehicle = static_cast<uint32_t>(*m);
+  }
+  if (auto p = attrs.Unsigned("priority"); p && *p >= 1 && *p <= 10) {
+    t.priority = static_cast<int>(*p);
+  }
+  t.loc = site.loc();
+  plan_.targets = t;
+  Push(Ctx::kTargets, site);
+}
+
+// ---------------------------------------------------------------- goals
+
+PlanBuilder::Status PlanBuilder::Impl::StartGoal(const Attributes& attrs,
+                                                 const ElementSite& site) {
+  const Frame& parent = frames_.back();
+  if (plan_.goals.size() >= limits_.max_goals) {
+    sink_.Report(MakeDiagnostic<Code::kLimitExceeded>(
+        plan_.file, site.loc(), "number of goals", limits_.max_goals));
+    return Status::kStop;
+  }
+  if (parent.ctx == Ctx::kPlan) {
+    if (seen_root_goal_) return Push(Ctx::kIgnore, site), Status::kContinue;
+    seen_root_goal_ = true;
+  }
+  auto index = static_cast<uint32_t>(plan_.goals.size());
+  Goal goal;
+  goal.name = attrs.String("name");
+  goal.loc = site.loc();
+  bool in_template = parent.ctx == Ctx::kTargets ||
+                     (parent.ctx == Ctx::kGoal && goal_in_template_[parent.goal]);
+  if (parent.ctx == Ctx::kGoal) {
+    goal.parent = parent.goal;
+    goal.depth = plan_.goals[parent.goal].depth + 1;
+    plan_.goals[parent.goal].children.push_back(index);
+  }
+  if (auto id = attrs.Unsigned("id"); id && *id <= UINT32_MAX) {
+    goal.explicit_id = true;
+    goal.id = static_cast<uint32_t>(*id);
+    goal.id_loc = site.AttributeLoc("id");
+  }
+  if (auto p = attrs.Unsigned("priority"); p && *p >= 1 && *p <= 10) {
+    goal.priority = static_cast<int>(*p);
+  }
+  goal.floating = attrs.Bool("floating", false);
+  goal.execution_lock = attrs.Bool("execution-lock", false);
+  goal.completion_lock = attrs.Bool("completion-lock", false);
+  goal.in_template = in_template;
+  if (auto suppress = attrs.Get("suppress")) {
+    goal.suppress_loc = site.AttributeLoc("suppress");
+    std::string_view list = *suppress;
+    while (!list.empty()) {
+      size_t skip = list.find_first_not_of(" \t\r\n");
+      if (skip == std::string_view::npos) break;
+      list.remove_prefix(skip);
+      size_t end = std::min(list.find_first_of(" \t\r\n"), list.size());
+      if (auto code = ParseCode(list.substr(0, end))) {
+        goal.suppressed.push_back(*code);
+      } else {
+        Later<Code::kSchemaViolation>(
+            goal.suppress_loc,
+            fmt::format("unknown diagnostic code '{}' in suppress", list.substr(0, end)));
+      }
+      list.remove_prefix(end);
+    }
+  }
+  plan_.goals.push_back(std::move(goal));
+  goal_in_template_.push_back(in_template);
+  expr_nodes_.push_back(0);
+  Push(Ctx::kGoal, site);
+  frames_.back().goal = index;
+  return Status::kContinue;
+}
+
+void PlanBuilder::Impl::StartDependency(const Attributes& attrs,
+                                        const ElementSite& site) {
+  uint32_t shorthand = kNone;
+  if (auto ref = attrs.Get("ref")) {
+    Expr e;
+    e.kind = ExprKind::kCompleted;
+    e.loc = site.AttributeLoc("ref");
+    e.owner = frames_.back().goal;
+    e.ref = std::string(Trim(*ref));
+    e.is_this = e.ref == "this";
+    e.implicit = true;
+    shorthand = static_cast<uint32_t>(plan_.exprs.size());
+    plan_.exprs.push_back(std::move(e));
+    CurrentGoal().dependencies.push_back(shorthand);
+  }
+  Push(Ctx::kDependency, site, shorthand);
+}
+
+PlanBuilder::Status PlanBuilder::Impl::StartExpr(std::string_view name,
+                                                 const Attributes& attrs,
+                                                 const ElementSite& site) {
+  Expr e;
+  e.loc = site.loc();
+  e.owner = frames_.back().goal;
+  if (name == "completed") {
+    e.kind = ExprKind::kCompleted;
+    e.ref = attrs.String("ref");
+    e.is_this = e.ref == "this";
+  } else if (name == "message") {
+    e.kind = ExprKind::kMessage;
+    e.text = attrs.String("type");
+    e.source = attrs.String("source");
+  } else if (name == "and" || name == "or") {
+    e.kind = name == "and" ? ExprKind::kAnd : ExprKind::kOr;
+  } else if (name == "atleast") {
+    e.kind = ExprKind::kAtLeast;
+    e.n = static_cast<uint32_t>(std::min<uint64_t>(attrs.Unsigned("n").value_or(0), UINT32_MAX));
+  } else if (name == "not") {
+    e.kind = ExprKind::kNot;
+  } else if (name == "var") {
+    e.kind = ExprKind::kVar;
+    e.op = ParseOp(attrs.String("op")).value_or(CompareOp::kEq);
+    e.value_text = attrs.String("value");
+    std::string var_name = attrs.String("name");
+    e.ref = var_name;
+    auto it = variable_by_name_.find(var_name);
+    if (it == variable_by_name_.end()) {
+      Later<Code::kBadWorldVariable>(
+          e.loc, fmt::format("constraint reads undeclared world variable '{}'", var_name));
+    } else {
+      e.variable = it->second;
+      const WorldVariable& var = plan_.variables[it->second];
+      if (var.type == VarType::kBool) {
+        auto b = ParseBool(e.value_text);
+        if (e.op != CompareOp::kEq && e.op != CompareOp::kNe) {
+          Later<Code::kBadWorldVariable>(
+              e.loc, fmt::format("bool world variable '{}' can only be compared with eq or ne",
+                                 var_name));
+        } else if (!b) {
+          Later<Code::kBadWorldVariable>(
+              site.AttributeLoc("value"),
+              fmt::format("value '{}' is not true or false, as bool world variable '{}' needs",
+                          e.value_text, var_name));
+        }
+        e.value = b.value_or(false) ? 1 : 0;
+      } else {
+        auto d = ParseDouble(e.value_text);
+        if (!d) {
+          Later<Code::kBadWorldVariable>(
+              site.AttributeLoc("value"),
+              fmt::format("value '{}' is not a number, as world variable '{}' needs",
+                          e.value_text, var_name));
+        }
+        e.value = d.value_or(0);
+      }
+    }
+  } else {
+    Push(Ctx::kIgnore, site);
+    return Status::kContinue;
+  }
+  uint32_t owner = frames_.back().goal;
+  if (++expr_nodes_[owner] > limits_.max_expr_nodes) {
+    sink_.Report(MakeDiagnostic<Code::kLimitExceeded>(
+        plan_.file, site.loc(), "number of expression nodes in one goal",
+        limits_.max_expr_nodes));
+    return Status::kStop;
+  }
+  auto index = static_cast<uint32_t>(plan_.exprs.size());
+  plan_.exprs.push_back(std::move(e));
+  Frame& parent = frames_.back();
+  Goal& goal = CurrentGoal();
+  switch (parent.ctx) {
+    case Ctx::kDependency:
+      if (parent.expr != kNone) {
+        Later<Code::kAmbiguousOperand>(
+            parent.loc, "dependency has both a ref and an expression");
+      } else if (!parent.has_expr) {
+        goal.dependencies.push_back(index);
+      }
+      break;
+    case Ctx::kConstraint:
+      if (!parent.has_expr) goal.constraints.push_back(index);
+      break;
+    case Ctx::kCondition:
+      if (!parent.has_expr) goal.condition = index;
+      break;
+    default:
+      plan_.exprs[parent.expr].children.push_back(index);
+      break;
+  }
+  parent.has_expr = true;
+  Push(Ctx::kExpr, site, index);
+  return Status::kContinue;
+}
+
+// ----------------------------------------------------------- operations
+
+void PlanBuilder::Impl::StartOperation(std::string_view name,
+                                       const Attributes& attrs,
+                                       const ElementSite& site) {
+  auto kind = ParseOpKind(name);
+  if (!kind || CurrentGoal().operation) {
+    Push(Ctx::kIgnore, site);
+    return;
+  }
+  Operation op;
+  op.kind = *kind;
+  op.loc = site.loc();
+  switch (op.kind) {
+    case OpKind::kWaypoint:
+      op.enable = attrs.String("enable");
+      if (auto v = attrs.Get("absolute")) op.absolute = ParseBool(*v);
+      if (auto v = attrs.Get("local")) op.local = ParseBool(*v);
+      if (auto v = attrs.Unsigned("mode"); v && *v <= UINT32_MAX) {
+        op.mode = static_cast<uint32_t>(*v);
+      }
+      break;
+    case OpKind::kLawnmower:
+      op.legs = static_cast<uint32_t>(std::min<uint64_t>(attrs.Unsigned("legs").value_or(0), UINT32_MAX));
+      op.leg_length = attrs.Double("leg-length").value_or(0);
+      op.spacing = attrs.Double("spacing").value_or(0);
+      op.heading = Number{attrs.Double("heading").value_or(0), kNone,
+                          site.AttributeLoc("heading")};
+      break;
+    case OpKind::kLoiter:
+      op.duration = attrs.Double("duration");
+      op.radius = attrs.Double("radius").value_or(5);
+      break;
+    case OpKind::kInspect:
+      op.duration = attrs.Double("duration").value_or(30);
+      break;
+    case OpKind::kSidescan:
+    case OpKind::kCamera:
+    case OpKind::kVideo:
+      op.range = attrs.Double("range");
+      break;
+    case OpKind::kAction:
+      op.action_type = attrs.String("type");
+      op.capability = attrs.String("capability");
+      op.duration = attrs.Double("duration");
+      break;
+    case OpKind::kSurface:
+    case OpKind::kAbort:
+      break;
+  }
+  CurrentGoal().operation = std::move(op);
+  Push(Ctx::kOpBody, site);
+}
+
+uint32_t PlanBuilder::Impl::ResolveDefinition(std::string_view ref,
+                                              Definition::Kind want,
+                                              SourceLoc loc) {
+  auto it = definition_by_name_.find(std::string(ref));
+  std::string_view wanted = want == Definition::Kind::kNumber ? "number" : "coordinate";
+  if (it == definition_by_name_.end()) {
+    Later<Code::kBadDefinitionRef>(
+        loc, fmt::format("reference to unknown {} definition '{}'", wanted, ref));
+    return kNone;
+  }
+  const Definition& def = plan_.definitions[it->second];
+  definition_used_[it->second] = true;
+  if (def.kind != want) {
+    Diagnostic d = MakeDiagnostic<Code::kBadDefinitionRef>(
+        plan_.file, loc,
+        fmt::format("'{}' is a {} definition, but a {} is needed here", ref,
+                    def.kind == Definition::Kind::kNumber ? "number" : "coordinate",
+                    wanted));
+    d.notes.push_back(Note{"", def.loc, fmt::format("'{}' is defined here", ref)});
+    phase2_.Report(std::move(d));
+    return kNone;
+  }
+  return it->second;
+}
+
+std::optional<Number> PlanBuilder::Impl::ParseNumber(std::string_view element,
+                                                     const Attributes& attrs,
+                                                     const ElementSite& site) {
+  Number n;
+  n.loc = site.loc();
+  auto ref = attrs.Get("ref");
+  auto value = attrs.Get("value");
+  if (ref && value) {
+    Later<Code::kAmbiguousOperand>(
+        n.loc, fmt::format("'{}' has both a value and a ref", element));
+    if (auto it = definition_by_name_.find(std::string(*ref)); it != definition_by_name_.end()) {
+      definition_used_[it->second] = true;  // no second finding for the same slip
+    }
+  } else if (!ref && !value) {
+    Later<Code::kAmbiguousOperand>(
+        n.loc, fmt::format("'{}' needs a value or a ref", element));
+  } else if (ref) {
+    n.definition = ResolveDefinition(*ref, Definition::Kind::kNumber, site.AttributeLoc("ref"));
+    if (n.definition != kNone) n.value = plan_.definitions[n.definition].number;
+  } else {
+    n.value = ParseDouble(*value).value_or(0);
+  }
+  return n;
+}
+
+Coordinate PlanBuilder::Impl::ParseCoordinate(std::string_view element,
+                                              const Attributes& attrs,
+                                              const ElementSite& site) {
+  Coordinate c;
+  c.loc = site.loc();
+  auto ref = attrs.Get("ref");
+  bool has_xyz = attrs.Get("x") || attrs.Get("y") || attrs.Get("z");
+  if (ref && has_xyz) {
+    Later<Code::kAmbiguousOperand>(
+        c.loc, fmt::format("'{}' has both x/y/z and a ref", element));
+  } else if (ref && Trim(*ref) == "target") {
+    c.target = true;
+  } else if (ref) {
+    c.definition =
+        ResolveDefinition(*ref, Definition::Kind::kCoordinate, site.AttributeLoc("ref"));
+    if (c.definition != kNone) c.value = plan_.definitions[c.definition].coordinate;
+  } else {
+    c.value = {attrs.Double("x").value_or(0), attrs.Double("y").value_or(0),
+               attrs.Double("z").value_or(0)};
+  }
+  return c;
+}
+
+void PlanBuilder::Impl::StartOperand(std::string_view name,
+                                     const Attributes& attrs,
+                                     const ElementSite& site) {
+  const Ctx ctx = frames_.back().ctx;
+  Push(Ctx::kIgnore, site);
+  Operation& op = CurrentOp();
+  if (name == "coordinate" || name == "origin") {
+    Coordinate c = ParseCoordinate(name, attrs, site);
+    if (ctx == Ctx::kTolerance) {
+      op.position_tolerance = c;
+    } else {
+      op.position = c;
+    }
+  } else if (name == "heading") {
+    auto n = ParseNumber(name, attrs, site);
+    if (ctx == Ctx::kTolerance) {
+      op.heading_tolerance = n;
+    } else {
+      op.heading = n;
+    }
+  } else if (name == "speed") {
+    op.speed = ParseNumber(name, attrs, site);
+  }
+}
+
+void PlanBuilder::Impl::StartParam(const Attributes& attrs) {
+  CurrentOp().params.push_back(
+      ActionParam{attrs.String("name"), attrs.String("value")});
+}
+
+// -------------------------------------------------------------- phase 2
+
+std::optional<Plan> PlanBuilder::Impl::Finish(bool phase1_clean) {
+  if (!phase1_clean || plan_.goals.empty()) return std::nullopt;
+  ReorderGoals();
+  IndexPlan(plan_);
+  CheckGoalNames();
+  ResolveGoalRefs();
+  CheckThisRefs();
+  AllocateIds();
+  IndexPlan(plan_);
+  CheckIdSpace();
+  CheckVehicles();
+  CheckUnusedDefinitions();
+  MaterializeDefaultConditions();
+  for (Diagnostic& d : phase2_.Take()) sink_.Report(std::move(d));
+  return std::move(plan_);
+}
+
+// Template goals come before the root goal in the document, but after the
+// static tree in the IR (plan.h). Both groups keep their document order.
+void PlanBuilder::Impl::ReorderGoals() {
+  const auto n = static_cast<uint32_t>(plan_.goals.size());
+  std::vector<uint32_t> new_index(n);
+  uint32_t next = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    if (!goal_in_template_[i]) new_index[i] = next++;
+  }
+  plan_.static_goal_count = next;
+  uint32_t template_root = kNone;
+  for (uint32_t i = 0; i < n; ++i) {
+    if (goal_in_template_[i]) {
+      if (template_root == kNone) template_root = next;
+      new_index[i] = next++;
+    }
+  }
+  std::vector<Goal> goals(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    Goal& g = plan_.goals[i];
+    if (g.parent != kNone) g.parent = new_index[g.parent];
+    for (GoalIndex& c : g.children) c = new_index[c];
+    goals[new_index[i]] = std::move(g);
+  }
+  plan_.goals = std::move(goals);
+  for (Expr& e : plan_.exprs) {
+    if (e.owner != kNone) e.owner = new_index[e.owner];
+  }
+  if (plan_.targets) {
+    plan_.targets->root = template_root;
+    plan_.targets->goal_count = n - plan_.static_goal_count;
+  }
+}
+
+void PlanBuilder::Impl::CheckGoalNames() {
+  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+    const Goal& g = plan_.goals[i];
+    GoalIndex first = FindGoal(plan_, g.name);
+    if (first == i) continue;
+    Diagnostic d = MakeDiagnostic<Code::kDuplicateGoalName>(plan_.file, g.loc, g.name);
+    d.notes.push_back(Note{"", plan_.goals[first].loc,
+                           fmt::format("previous goal named '{}' is here", g.name)});
+    d.help = "give every goal its own name: references use names";
+    phase2_.Report(std::move(d));
+  }
+}
+
+}  // namespace biimaps
+
+namespace biimaps {
+namespace {
+
+// Edit distance, capped: names further apart than `cap` are not similar.
+size_t EditDistance(std::string_view a, std::string_view b, size_t cap) {
+  if (a.size() > b.size() + cap || b.size() > a.size() + cap) return cap + 1;
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
+                         diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// Suggestions are only looked for among this many goals, so a plan full of
+// typos stays linear.
+constexpr size_t kMaxSuggestionScan = 20'000;
+
+std::string SuggestGoal(const Plan& plan, std::string_view name) {
+  if (plan.goals.size() > kMaxSuggestionScan) return {};
+  size_t cap = std::max<size_t>(1, name.size() / 3);
+  size_t best = cap + 1;
+  std::string_view best_name;
+  for (const Goal& g : plan.goals) {
+    size_t d = EditDistance(name, g.name, cap);
+    if (d < best) {
+      best = d;
+      best_name = g.name;
+    }
+  }
+  return std::string(best_name);
+}
+
+}  // namespace
+
+void PlanBuilder::Impl::ResolveGoalRefs() {
+  for (Expr& e : plan_.exprs) {
+    if (e.kind != ExprKind::kCompleted) continue;
+    if (e.is_this) {
+      e.goal = e.owner;
+      continue;
+    }
+    e.goal = FindGoal(plan_, e.ref);
+    if (e.goal != kNone) continue;
+    Diagnostic d = MakeDiagnostic<Code::kUnknownGoal>(plan_.file, e.loc, e.ref);
+    if (std::string similar = SuggestGoal(plan_, e.ref); !similar.empty()) {
+      d.help = fmt::format("did you mean '{}'?", similar);
+    }
+    phase2_.Report(std::move(d));
+  }
+}
+
+// ref="this" means "my own operation finished": only a leaf's condition
+// can say that.
+void PlanBuilder::Impl::CheckThisRefs() {
+  std::vector<ExprIndex> stack;
+  auto check = [&](ExprIndex root, bool allowed, std::string_view where) {
+    stack.assign(1, root);
+    while (!stack.empty()) {
+      const Expr& e = plan_.exprs[stack.back()];
+      stack.pop_back();
+      if (e.kind == ExprKind::kCompleted && e.is_this && !allowed) {
+        Diagnostic d = MakeDiagnostic<Code::kMisplacedThis>(
+            plan_.file, e.loc,
+            fmt::format("ref=\"this\" in {}; only a leaf goal's condition can "
+                        "refer to its own operation",
+                        where));
+        d.help = "name the goal the expression waits for instead";
+        phase2_.Report(std::move(d));
+      }
+      stack.insert(stack.end(), e.children.begin(), e.children.end());
+    }
+  };
+  for (const Goal& g : plan_.goals) {
+    for (ExprIndex dep : g.dependencies) check(dep, false, "a dependency");
+    if (g.condition != kNone) {
+      check(g.condition, IsLeaf(g), "the condition of a goal with sub-goals");
+    }
+  }
+}
+
+void PlanBuilder::Impl::AllocateIds() {
+  const uint64_t id_limit = uint64_t{1} << plan_.id_bits;
+  std::unordered_map<uint32_t, GoalIndex> explicit_ids;
+  for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
+    const Goal& g = plan_.goals[i];
+    if (!g.explicit_id) continue;
+    if (g.id >= id_limit) {
+      Diagnostic d = MakeDiagnostic<Code::kBadGoalId>(
+          plan_.file, g.id_loc,
+          fmt::format("goal id {} does not fit in id-bits={} (ids go up to {})",
+                      g.id, plan_.id_bits, id_limit - 1));
+      d.help = "raise id-bits on <plan> or choose a smaller id";
+      phase2_.Report(std::move(d));
+      continue;
+    }
+    auto [it, inserted] = explicit_ids.emplace(g.id, i);
+    if (!inserted) {
+      Diagnostic d = MakeDiagnostic<Code::kBadGoalId>(
+          plan_.file, g.id_loc, fmt::format("duplicate goal id {}", g.id));
+      const Goal& first = plan_.goals[it->second];
+      d.notes.push_back(Note{"", first.id_loc,
+                             fmt::format("id {} is also given to '{}' here", g.id, first.name)});
+      phase2_.Report(std::move(d));
+    }
+  }
+  for (GoalIndex i = plan_.static_goal_count; i < plan_.goals.size(); ++i) {
+    if (plan_.goals[i].explicit_id) {
+      phase2_.Report(MakeDiagnostic<Code::kBadGoalId>(
+          plan_.file, plan_.goals[i].id_loc,
+          "a target template goal cannot have an explicit id: its id comes "
+          "from the target's id block"));
+    }
+  }
+  // Pre-order, skipping explicit ids (DESIGN §3).
+  uint64_t next = 0;
+  uint64_t end = 0;
+  for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
+    Goal& g = plan_.goals[i];
+    if (!g.explicit_id) {
+      while (explicit_ids.count(static_cast<uint32_t>(next)) != 0) ++next;
+      g.id = static_cast<uint32_t>(std::min<uint64_t>(next, UINT32_MAX));
+      ++next;
+    }
+    end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
+  }
+  plan_.static_id_end = static_cast<uint32_t>(std::min<uint64_t>(end, UINT32_MAX));
+  // Template goals: their offset in the block, in template pre-order.
+  for (GoalIndex i = plan_.static_goal_count; i < plan_.goals.size(); ++i) {
+    plan_.goals[i].id = i - plan_.static_goal_count;
+  }
+}
+
+void PlanBuilder::Impl::CheckIdSpace() {
+  const uint64_t id_limit = uint64_t{1} << plan_.id_bits;
+  const uint64_t needed = uint64_t{plan_.static_id_end} + TargetIdCount(plan_);
+  if (needed <= id_limit) return;
+  std::string detail;
+  if (plan_.targets && !plan_.fleet.empty()) {
+    detail = fmt::format(
+        "{} static ids + {} vehicles x {} targets x {} goals = {} ids", plan_.static_id_end,
+        plan_.fleet.size(), plan_.targets->max_per_vehicle, plan_.targets->goal_count, needed);
+  } else {
+    detail = fmt::format("{} static ids", needed);
+  }
+  Diagnostic d = MakeDiagnostic<Code::kIdSpaceExhausted>(
+      plan_.file, plan_.loc,
+      fmt::format("the plan needs {}, but id-bits={} allows {}", detail, plan_.id_bits,
+                  id_limit));
+  d.help = plan_.targets ? "raise id-bits or lower max-per-vehicle" : "raise id-bits";
+  phase2_.Report(std::move(d));
+}
+
+void PlanBuilder::Impl::CheckVehicles() {
+  std::unordered_map<std::string, size_t> by_name;
+  std::unordered_map<uint32_t, size_t> by_id;
+  for (size_t i = 0; i < plan_.fleet.size(); ++i) {
+    const Vehicle& v = plan_.fleet[i];
+    if (auto [it, fresh] = by_name.emplace(v.name, i); !fresh) {
+      Diagnostic d = MakeDiagnostic<Code::kDuplicateVehicle>(plan_.file, v.loc, "name", v.name);
+      d.notes.push_back(Note{"", plan_.fleet[it->second].loc,
+                             fmt::format("previous vehicle named '{}' is here", v.name)});
+      phase2_.Report(std::move(d));
+    }
+    if (auto [it, fresh] = by_id.emplace(v.id, i); !fresh) {
+      Diagnostic d = MakeDiagnostic<Code::kDuplicateVehicle>(plan_.file, v.loc, "id",
+                                                              fmt::format("{}", v.id));
+      d.notes.push_back(Note{"", plan_.fleet[it->second].loc,
+                             fmt::format("vehicle '{}' already has id {}",
+                                         plan_.fleet[it->second].name, v.id)});
+      phase2_.Report(std::move(d));
+    }
+  }
+}
+
+void PlanBuilder::Impl::CheckUnusedDefinitions() {
+  for (size_t i = 0; i < plan_.definitions.size(); ++i) {
+    if (definition_used_[i]) continue;
+    const Definition& def = plan_.definitions[i];
+    Diagnostic d = MakeDiagnostic<Code::kUnusedDefinition>(plan_.file, def.loc, def.name);
+    d.help = "remove it, or refer to it with ref=\"" + def.name + "\"";
+    phase2_.Report(std::move(d));
+  }
+}
+
+// DESIGN §2: a leaf completes when its operation finishes; a non-leaf when
+// all its non-floating sub-goals complete. Floating goals have none.
+void PlanBuilder::Impl::MaterializeDefaultConditions() {
+  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+    Goal& g = plan_.goals[i];
+    if (g.condition != kNone || g.floating) continue;
+    auto make = [&](ExprKind kind, GoalIndex ref) {
+      Expr e;
+      e.kind = kind;
+      e.loc = g.loc;
+      e.owner = i;
+      e.implicit = true;
+      if (kind == ExprKind::kCompleted) {
+        e.goal = ref;
+        e.is_this = ref == i;
+        e.ref = e.is_this ? "this" : plan_.goals[ref].name;
+      }
+      plan_.exprs.push_back(std::move(e));
+      return static_cast<ExprIndex>(plan_.exprs.size() - 1);
+    };
+    if (IsLeaf(g)) {
+      g.condition = make(ExprKind::kCompleted, i);
+      continue;
+    }
+    ExprIndex all = make(ExprKind::kAnd, kNone);
+    g.condition = all;
+    for (GoalIndex child : plan_.goals[i].children) {
+      if (plan_.goals[child].floating) continue;
+      ExprIndex c = make(ExprKind::kCompleted, child);
+      plan_.exprs[all].children.push_back(c);
+    }
+  }
+}
+
+// ------------------------------------------------------------ interface
+
+PlanBuilder::PlanBuilder(std::string file, const FrontEndLimits& limits,
+                         DiagnosticSink& sink)
+    : impl_(std::make_unique<Impl>(std::move(file), limits, sink)) {}
+PlanBuilder::~PlanBuilder() = default;
+
+PlanBuilder::Status PlanBuilder::StartElement(
+    std::string_view name, std::span<const XmlAttribute> attributes,
+    const ElementSite& site) {
+  return impl_->Start(name, Attributes(attributes), site);
+}
+
+void PlanBuilder::EndElement() { impl_->End(); }
+
+bool PlanBuilder::unsupported_format() const { return impl_->unsupported_format; }
+
+std::optional<Plan> PlanBuilder::Finish(bool phase1_clean) {
+  return impl_->Finish(phase1_clean);
+}
+
+}  // namespace biimaps

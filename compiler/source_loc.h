@@ -1,0 +1,47 @@
+// Source locations in plan files.
+#ifndef BIIMAPS_COMPILER_SOURCE_LOC_H_
+#define BIIMAPS_COMPILER_SOURCE_LOC_H_
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace biimaps {
+
+// A position in a text file. line and column count from 1; column counts
+// UTF-16 code units (what xerces-c reports, and SARIF's "utf16CodeUnits").
+// line == 0 means "no location" (e.g. a whole-file problem).
+struct SourceLoc {
+  uint32_t line = 0;
+  uint32_t column = 0;
+
+  [[nodiscard]] bool valid() const { return line != 0; }
+  friend bool operator==(const SourceLoc&, const SourceLoc&) = default;
+  friend auto operator<=>(const SourceLoc&, const SourceLoc&) = default;
+};
+
+// Maps between byte offsets and SourceLocs of one text buffer. The buffer
+// must outlive the map.
+class LineMap {
+ public:
+  explicit LineMap(std::string_view text);
+
+  [[nodiscard]] SourceLoc LocOf(size_t offset) const;
+  // Byte offset of loc, clamped to the buffer.
+  [[nodiscard]] size_t OffsetOf(SourceLoc loc) const;
+  // The text of line `line` (1-based) without its line terminator; empty
+  // when out of range.
+  [[nodiscard]] std::string_view Line(uint32_t line) const;
+  [[nodiscard]] uint32_t line_count() const {
+    return static_cast<uint32_t>(starts_.size());
+  }
+
+ private:
+  std::string_view text_;
+  std::vector<size_t> starts_;  // byte offset of each line's first byte
+};
+
+}  // namespace biimaps
+
+#endif  // BIIMAPS_COMPILER_SOURCE_LOC_H_

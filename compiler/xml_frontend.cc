@@ -1,0 +1,518 @@
+#include "compiler/xml_frontend.h"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <xercesc/framework/MemBufInputSource.hpp>
+#include <xercesc/internal/XMLScanner.hpp>
+#include <xercesc/sax/InputSource.hpp>
+#include <xercesc/sax/Locator.hpp>
+#include <xercesc/sax/SAXParseException.hpp>
+#include <xercesc/sax2/Attributes.hpp>
+#include <xercesc/sax2/DefaultHandler.hpp>
+#include <xercesc/sax2/SAX2XMLReader.hpp>
+#include <xercesc/sax2/XMLReaderFactory.hpp>
+#include <xercesc/util/OutOfMemoryException.hpp>
+#include <xercesc/util/PlatformUtils.hpp>
+#include <xercesc/util/SecurityManager.hpp>
+#include <xercesc/util/XMLUni.hpp>
+#include <xercesc/validators/common/Grammar.hpp>
+
+#include "compiler/plan_builder.h"
+
+namespace biimaps {
+namespace {
+
+namespace xc = XERCES_CPP_NAMESPACE;
+
+// Thrown from SAX callbacks to end the parse; caught in ParsePlan.
+struct AbortParse {};
+
+// Longest xerces message we pass on: a 20 MB attribute value must not
+// become a 20 MB diagnostic.
+constexpr size_t kMaxMessageBytes = 300;
+
+void EnsureXercesInitialized() {
+  static std::once_flag once;
+  std::call_once(once, [] { xc::XMLPlatformUtils::Initialize(); });
+}
+
+// Appends the UTF-8 form of a UTF-16 string to `out`.
+void AppendUtf8(const XMLCh* s, size_t n, std::string& out) {
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t c = s[i];
+    if (c >= 0xD800 && c < 0xDC00 && i + 1 < n && s[i + 1] >= 0xDC00 &&
+        s[i + 1] < 0xE000) {
+      c = 0x10000 + ((c - 0xD800) << 10) + (s[i + 1] - 0xDC00);
+      ++i;
+    }
+    if (c < 0x80) {
+      out.push_back(static_cast<char>(c));
+    } else if (c < 0x800) {
+      out.push_back(static_cast<char>(0xC0 | (c >> 6)));
+      out.push_back(static_cast<char>(0x80 | (c & 0x3F)));
+    } else if (c < 0x10000) {
+      out.push_back(static_cast<char>(0xE0 | (c >> 12)));
+      out.push_back(static_cast<char>(0x80 | ((c >> 6) & 0x3F)));
+      out.push_back(static_cast<char>(0x80 | (c & 0x3F)));
+    } else {
+      out.push_back(static_cast<char>(0xF0 | (c >> 18)));
+      out.push_back(static_cast<char>(0x80 | ((c >> 12) & 0x3F)));
+      out.push_back(static_cast<char>(0x80 | ((c >> 6) & 0x3F)));
+      out.push_back(static_cast<char>(0x80 | (c & 0x3F)));
+    }
+  }
+}
+
+std::string Utf8(const XMLCh* s) {
+  std::string out;
+  if (s != nullptr) AppendUtf8(s, xc::XMLString::stringLen(s), out);
+  return out;
+}
+
+std::string XercesMessage(const XMLCh* message) {
+  std::string text = Utf8(message);
+  if (text.size() > kMaxMessageBytes) {
+    size_t cut = kMaxMessageBytes;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    text.resize(cut);
+    text += "...";
+  }
+  // Clang style: no trailing period.
+  while (!text.empty() && (text.back() == '.' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+// Maps xerces positions (line, UTF-16 column; they arrive in mostly
+// increasing order) to byte offsets and back, in time linear in the
+// document overall: it remembers where the last lookup ended on its line.
+class PositionMap {
+ public:
+  explicit PositionMap(std::string_view text) : text_(text), lines_(text) {
+    // Byte arithmetic only holds for UTF-8 (or ASCII) documents.
+    utf8_ = !(text.size() >= 2 &&
+              ((text[0] == '\xFE' && text[1] == '\xFF') ||
+               (text[0] == '\xFF' && text[1] == '\xFE') || text[0] == '\0' ||
+               text[1] == '\0'));
+  }
+
+  [[nodiscard]] bool usable() const { return utf8_; }
+  [[nodiscard]] std::string_view text() const { return text_; }
+
+  size_t OffsetOf(SourceLoc loc) {
+    if (loc.line != line_ || loc.column < column_) {
+      line_ = loc.line;
+      offset_ = lines_.OffsetOf(SourceLoc{loc.line, 1});
+      column_ = 1;
+    }
+    while (column_ < loc.column && offset_ < text_.size() &&
+           text_[offset_] != '\n' && text_[offset_] != '\r') {
+      Step();
+    }
+    return offset_;
+  }
+
+  SourceLoc LocOf(size_t offset) {
+    SourceLoc start = lines_.LocOf(offset);  // binary search + short walk
+    return start;
+  }
+
+  // Loc of `offset`, known to be on the same line as `anchor` at
+  // `anchor_offset` and before it.
+  SourceLoc LocBefore(size_t offset, SourceLoc anchor, size_t anchor_offset) {
+    uint32_t units = 0;
+    for (size_t i = offset; i < anchor_offset;) {
+      auto b = static_cast<unsigned char>(text_[i]);
+      size_t n = b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 1;
+      units += n == 4 ? 2 : 1;
+      i += n;
+    }
+    return SourceLoc{anchor.line, anchor.column > units ? anchor.column - units : 1};
+  }
+
+ private:
+  void Step() {
+    auto b = static_cast<unsigned char>(text_[offset_]);
+    size_t n = b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 1;
+    column_ += n == 4 ? 2 : 1;
+    offset_ = std::min(offset_ + n, text_.size());
+  }
+
+  std::string_view text_;
+  LineMap lines_;
+  bool utf8_ = true;
+  uint32_t line_ = 0;
+  uint32_t column_ = 1;
+  size_t offset_ = 0;
+};
+
+// Finds the start of attribute `name` in the start-tag text `tag`
+// ("<goal name='a' id='3'>"); npos when absent.
+size_t FindAttribute(std::string_view tag, std::string_view name) {
+  size_t i = 1;
+  while (i < tag.size() && !std::strchr(" \t\r\n/>", tag[i])) ++i;  // element name
+  while (i < tag.size()) {
+    while (i < tag.size() && std::strchr(" \t\r\n", tag[i])) ++i;
+    size_t begin = i;
+    while (i < tag.size() && !std::strchr(" \t\r\n=/>", tag[i])) ++i;
+    std::string_view attr = tag.substr(begin, i - begin);
+    if (attr.empty()) return std::string_view::npos;
+    while (i < tag.size() && std::strchr(" \t\r\n=", tag[i])) ++i;
+    if (i >= tag.size() || (tag[i] != '"' && tag[i] != '\'')) return std::string_view::npos;
+    size_t close = tag.find(tag[i], i + 1);
+    if (close == std::string_view::npos) return std::string_view::npos;
+    if (attr == name) return begin;
+    i = close + 1;
+  }
+  return std::string_view::npos;
+}
+
+// The element being started: xerces reports the position just past the
+// start tag; diagnostics point at its '<' and at attributes.
+class TagSite : public ElementSite {
+ public:
+  TagSite(PositionMap& positions, SourceLoc end) : positions_(positions) {
+    loc_ = end;
+    end_ = end;
+    if (!positions.usable()) return;
+    std::string_view text = positions.text();
+    end_offset_ = positions.OffsetOf(end);
+    if (end_offset_ == 0 || end_offset_ > text.size() || text[end_offset_ - 1] != '>') return;
+    // '<' cannot occur inside a start tag's attribute values.
+    size_t lt = text.rfind('<', end_offset_ - 1);
+    if (lt == std::string_view::npos) return;
+    tag_ = text.substr(lt, end_offset_ - lt);
+    tag_offset_ = lt;
+    loc_ = Locate(lt);
+  }
+
+  [[nodiscard]] SourceLoc loc() const override { return loc_; }
+
+  [[nodiscard]] SourceLoc AttributeLoc(std::string_view name) const override {
+    size_t at = FindAttribute(tag_, name);
+    if (at == std::string_view::npos) return loc_;
+    return Locate(tag_offset_ + at);
+  }
+
+ private:
+  [[nodiscard]] SourceLoc Locate(size_t offset) const {
+    std::string_view between = positions_.text().substr(offset, end_offset_ - offset);
+    if (between.find_first_of("\r\n") == std::string_view::npos) {
+      return positions_.LocBefore(offset, end_loc(), end_offset_);
+    }
+    return positions_.LocOf(offset);
+  }
+  [[nodiscard]] SourceLoc end_loc() const { return end_; }
+
+  PositionMap& positions_;
+  SourceLoc loc_;
+  SourceLoc end_;
+  size_t end_offset_ = 0;
+  size_t tag_offset_ = 0;
+  std::string_view tag_;
+};
+
+// SAX2 callbacks: content to the builder, errors to the sink, and every
+// DTD or entity refused.
+class Handler : public xc::DefaultHandler {
+ public:
+  Handler(std::string file, PositionMap& positions, PlanBuilder& builder,
+          DiagnosticSink& sink)
+      : file_(std::move(file)), positions_(positions), builder_(builder), sink_(sink) {}
+
+  void setDocumentLocator(const xc::Locator* locator) override { locator_ = locator; }
+
+  void startElement(const XMLCh* /*uri*/, const XMLCh* localname, const XMLCh* /*qname*/,
+                    const xc::Attributes& attrs) override {
+    SourceLoc end = Here();
+    TagSite site(positions_, end);
+    name_.clear();
+    AppendUtf8(localname, xc::XMLString::stringLen(localname), name_);
+    LoadAttributes(attrs);
+    std::vector<Diagnostic> before_root;
+    if (!root_seen_) before_root.swap(pending_);
+    auto status = builder_.StartElement(name_, attributes_, site);
+    if (!root_seen_) {
+      root_seen_ = true;
+      // Errors found in the root's start tag are moot when its format is
+      // one we do not read (BIM005 comes before any schema error).
+      if (!builder_.unsupported_format()) {
+        for (Diagnostic& d : before_root) Forward(std::move(d));
+      }
+      for (Diagnostic& d : pending_) Forward(std::move(d));
+      pending_.clear();
+    }
+    if (status == PlanBuilder::Status::kStop) throw AbortParse{};
+  }
+
+  void endElement(const XMLCh*, const XMLCh*, const XMLCh*) override {
+    builder_.EndElement();
+  }
+
+  void startDTD(const XMLCh*, const XMLCh*, const XMLCh*) override {
+    Refuse(Back(Here(), "<!DOCTYPE"), "a DOCTYPE declaration");
+  }
+  void startEntity(const XMLCh* name) override {
+    Refuse(Here(), fmt::format("entity '{}'", Utf8(name)));
+  }
+  xc::InputSource* resolveEntity(const XMLCh* const /*public_id*/,
+                                 const XMLCh* const system_id) override {
+    Refuse(Here(), fmt::format("the external resource '{}'", Utf8(system_id)));
+    return nullptr;
+  }
+
+  void warning(const xc::SAXParseException&) override {}
+  void error(const xc::SAXParseException& e) override {
+    // Validity errors are found at the end of a tag; point at its '<'.
+    SourceLoc at = LocOf(e);
+    if (at.valid()) at = TagSite(positions_, at).loc();
+    Report(MakeDiagnostic<Code::kSchemaViolation>(file_, at, XercesMessage(e.getMessage())));
+  }
+  void fatalError(const xc::SAXParseException& e) override {
+    Report(MakeDiagnostic<Code::kXmlNotWellFormed>(file_, LocOf(e), XercesMessage(e.getMessage())));
+    throw AbortParse{};
+  }
+
+  void Report(Diagnostic d) {
+    if (d.severity == Severity::kError) ++errors_;
+    if (root_seen_) {
+      Forward(std::move(d));
+    } else {
+      pending_.push_back(std::move(d));
+    }
+  }
+  // Flushes what was held back (a document that ended before its root).
+  void FlushPending() {
+    for (Diagnostic& d : pending_) Forward(std::move(d));
+    pending_.clear();
+  }
+  [[nodiscard]] size_t errors() const { return errors_; }
+  [[nodiscard]] const std::string& file() const { return file_; }
+
+ private:
+  SourceLoc Here() const {
+    if (locator_ == nullptr) return {};
+    return SourceLoc{static_cast<uint32_t>(locator_->getLineNumber()),
+                     static_cast<uint32_t>(locator_->getColumnNumber())};
+  }
+  // The position of the last `token` at or before `at` on its line.
+  SourceLoc Back(SourceLoc at, std::string_view token) {
+    if (!positions_.usable() || !at.valid()) return at;
+    size_t offset = positions_.OffsetOf(at);
+    size_t found = positions_.text().rfind(token, offset);
+    if (found == std::string_view::npos) return at;
+    std::string_view between = positions_.text().substr(found, offset - found);
+    if (between.find_first_of("\r\n") != std::string_view::npos) return at;
+    return positions_.LocBefore(found, at, offset);
+  }
+  static SourceLoc LocOf(const xc::SAXParseException& e) {
+    return SourceLoc{static_cast<uint32_t>(e.getLineNumber()),
+                     static_cast<uint32_t>(e.getColumnNumber())};
+  }
+  void Refuse(SourceLoc at, const std::string& what) {
+    Report(MakeDiagnostic<Code::kForbiddenConstruct>(file_, at, what));
+    FlushPending();
+    throw AbortParse{};
+  }
+  void Forward(Diagnostic d) { sink_.Report(std::move(d)); }
+
+  void LoadAttributes(const xc::Attributes& attrs) {
+    const XMLSize_t n = attrs.getLength();
+    attr_storage_.resize(n * 2);
+    attributes_.clear();
+    for (XMLSize_t i = 0; i < n; ++i) {
+      const XMLCh* uri = attrs.getURI(i);
+      if (uri != nullptr && *uri != 0) continue;  // xsi:* and other namespaces
+      std::string& name = attr_storage_[i * 2];
+      std::string& value = attr_storage_[i * 2 + 1];
+      name.clear();
+      value.clear();
+      const XMLCh* local = attrs.getLocalName(i);
+      const XMLCh* val = attrs.getValue(i);
+      AppendUtf8(local, xc::XMLString::stringLen(local), name);
+      AppendUtf8(val, xc::XMLString::stringLen(val), value);
+    }
+    for (XMLSize_t i = 0; i < n; ++i) {
+      const XMLCh* uri = attrs.getURI(i);
+      if (uri != nullptr && *uri != 0) continue;
+      attributes_.push_back(XmlAttribute{attr_storage_[i * 2], attr_storage_[i * 2 + 1]});
+    }
+  }
+
+  std::string file_;
+  PositionMap& positions_;
+  PlanBuilder& builder_;
+  DiagnosticSink& sink_;
+  const xc::Locator* locator_ = nullptr;
+  bool root_seen_ = false;
+  std::vector<Diagnostic> pending_;
+  size_t errors_ = 0;
+  std::string name_;
+  std::vector<std::string> attr_storage_;
+  std::vector<XmlAttribute> attributes_;
+};
+
+// Counts errors that the builder reports directly (limits, format).
+class CountingSink : public DiagnosticSink {
+ public:
+  explicit CountingSink(Handler*& handler) : handler_(handler) {}
+  void Report(Diagnostic d) override { handler_->Report(std::move(d)); }
+
+ private:
+  Handler*& handler_;
+};
+
+std::unique_ptr<xc::SAX2XMLReader> MakeReader(Handler& handler,
+                                              xc::SecurityManager& security,
+                                              bool validate) {
+  std::unique_ptr<xc::SAX2XMLReader> reader(xc::XMLReaderFactory::createXMLReader());
+  reader->setFeature(xc::XMLUni::fgSAX2CoreNameSpaces, true);
+  reader->setFeature(xc::XMLUni::fgSAX2CoreNameSpacePrefixes, false);
+  reader->setFeature(xc::XMLUni::fgSAX2CoreValidation, validate);
+  reader->setFeature(xc::XMLUni::fgXercesDynamic, false);
+  reader->setFeature(xc::XMLUni::fgXercesSchema, validate);
+  reader->setFeature(xc::XMLUni::fgXercesSchemaFullChecking, false);
+  reader->setFeature(xc::XMLUni::fgXercesIdentityConstraintChecking, true);
+  // Never follow schemaLocation hints, DTDs or entities: nothing is fetched.
+  reader->setFeature(xc::XMLUni::fgXercesLoadSchema, false);
+  reader->setFeature(xc::XMLUni::fgXercesLoadExternalDTD, false);
+  reader->setFeature(xc::XMLUni::fgXercesDisableDefaultEntityResolution, true);
+  reader->setFeature(xc::XMLUni::fgXercesUseCachedGrammarInParse, true);
+  reader->setFeature(xc::XMLUni::fgXercesCacheGrammarFromParse, false);
+  reader->setFeature(xc::XMLUni::fgXercesHandleMultipleImports, false);
+  security.setEntityExpansionLimit(16);
+  reader->setProperty(xc::XMLUni::fgXercesSecurityManager, &security);
+  reader->setContentHandler(&handler);
+  reader->setErrorHandler(&handler);
+  reader->setLexicalHandler(&handler);
+  reader->setEntityResolver(&handler);
+  reader->setDTDHandler(&handler);
+  reader->setDeclarationHandler(&handler);
+  return reader;
+}
+
+// Loads the XSD into the reader's grammar cache. Returns false (and
+// reports) if the schema itself does not load: a build defect.
+bool LoadSchema(xc::SAX2XMLReader& reader, std::string_view xsd, Handler& handler) {
+  xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xsd.data()), xsd.size(),
+                               "biimaps.xsd", false);
+  size_t before = handler.errors();
+  xc::Grammar* grammar = nullptr;
+  try {
+    grammar = reader.loadGrammar(source, xc::Grammar::SchemaGrammarType, true);
+  } catch (const AbortParse&) {
+  }
+  if (grammar == nullptr || handler.errors() != before) {
+    handler.Report(MakeDiagnostic<Code::kSchemaViolation>(
+        handler.file(), SourceLoc{}, "the embedded plan schema failed to load"));
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
+                              const FrontEndOptions& options, DiagnosticSink& sink) {
+  if (xml.size() > options.limits.max_file_bytes) {
+    sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
+        file, SourceLoc{}, fmt::format("file size {} bytes", xml.size()),
+        fmt::format("{} bytes", options.limits.max_file_bytes)));
+    return std::nullopt;
+  }
+  if (xml.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    sink.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
+        file, SourceLoc{1, 1}, "the document is empty: a plan starts with a <plan> element"));
+    return std::nullopt;
+  }
+  EnsureXercesInitialized();
+  PositionMap positions(xml);
+  Handler* handler_ptr = nullptr;
+  CountingSink builder_sink(handler_ptr);
+  PlanBuilder builder(file, options.limits, builder_sink);
+  Handler handler(file, positions, builder, sink);
+  handler_ptr = &handler;
+  xc::SecurityManager security;
+  bool ok = true;
+  try {
+    auto reader = MakeReader(handler, security, !options.schema_xsd.empty());
+    if (!options.schema_xsd.empty() && !LoadSchema(*reader, options.schema_xsd, handler)) {
+      ok = false;
+    } else {
+      xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()), xml.size(),
+                                   file.c_str(), false);
+      try {
+        reader->parse(source);
+      } catch (const AbortParse&) {
+      }
+    }
+  } catch (const xc::OutOfMemoryException&) {
+    handler.Report(MakeDiagnostic<Code::kLimitExceeded>(file, SourceLoc{},
+                                                        "memory needed to parse", "what is available"));
+  } catch (const xc::XMLException& e) {
+    handler.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
+        file, SourceLoc{static_cast<uint32_t>(e.getSrcLine()), 0}, XercesMessage(e.getMessage())));
+  } catch (const xc::SAXException& e) {
+    handler.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(file, SourceLoc{},
+                                                           XercesMessage(e.getMessage())));
+  }
+  handler.FlushPending();
+  if (!ok) return std::nullopt;
+  return builder.Finish(handler.errors() == 0);
+}
+
+std::optional<IoError> ReadFileBytes(const std::string& path, uint64_t max_bytes,
+                                     std::string& out, bool& too_large) {
+  too_large = false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return IoError{fmt::format("cannot open '{}': {}", path, std::strerror(errno))};
+  }
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) {
+      return IoError{fmt::format("cannot read '{}': Is a directory", path)};
+    }
+    // Refuse before reading a byte: a huge file costs nothing.
+    if (S_ISREG(st.st_mode) && static_cast<uint64_t>(st.st_size) > max_bytes) {
+      too_large = true;
+      out.clear();
+      return std::nullopt;
+    }
+  }
+  // Pipes and other unsized files: read in chunks up to the limit.
+  out.clear();
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    out.append(chunk, static_cast<size_t>(in.gcount()));
+    if (out.size() > max_bytes) {
+      too_large = true;
+      out.clear();
+      return std::nullopt;
+    }
+  }
+  if (in.bad()) return IoError{fmt::format("cannot read '{}': {}", path, std::strerror(errno))};
+  return std::nullopt;
+}
+
+LoadResult LoadPlanFile(const std::string& path, const FrontEndOptions& options,
+                        DiagnosticSink& sink) {
+  LoadResult result;
+  std::string bytes;
+  bool too_large = false;
+  result.io_error = ReadFileBytes(path, options.limits.max_file_bytes, bytes, too_large);
+  if (result.io_error) return result;
+  if (too_large) {
+    sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
+        path, SourceLoc{}, "file size",
+        fmt::format("{} bytes", options.limits.max_file_bytes)));
+    return result;
+  }
+  result.plan = ParsePlan(bytes, path, options, sink);
+  return result;
+}
+
+}  // namespace biimaps

@@ -1,0 +1,71 @@
+// The XML front end: one xerces-c SAX2 pass that validates a plan against
+// the schema and builds the IR, then resolves names and allocates ids.
+//
+// Phases, each reporting everything it finds:
+//   1. document (BIM001-BIM005): well-formedness, forbidden constructs,
+//      limits, format version, schema validity;
+//   2. names and ids (BIM101-BIM109), only when phase 1 found no error.
+// Hostile input is expected: no DTD, no entity is ever resolved, nothing
+// is fetched, depth and size are capped (BIM004).
+#ifndef BIIMAPS_COMPILER_XML_FRONTEND_H_
+#define BIIMAPS_COMPILER_XML_FRONTEND_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "compiler/diagnostic.h"
+#include "compiler/plan.h"
+
+namespace biimaps {
+
+// Default limits; every one is documented in docs/limits.md.
+struct FrontEndLimits {
+  uint64_t max_file_bytes = 512ull << 20;  // 512 MiB
+  uint32_t max_depth = 256;                // element nesting, all elements
+  uint32_t max_goals = 2'000'000;
+  uint32_t max_name_length = 1024;
+  uint32_t max_expr_nodes = 100'000;  // nodes in one goal's expressions
+};
+
+struct FrontEndOptions {
+  // The XSD to validate against, e.g. schema::PlanSchema(). Empty: no
+  // schema validation (only for tests of the builder itself).
+  std::string_view schema_xsd;
+  FrontEndLimits limits;
+};
+
+// Parses `xml`, reporting to `sink` with `file` as the path. Returns the
+// plan when phase 1 found no error (phase 2 errors are reported but the
+// plan is still returned; callers check the sink before going on).
+std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
+                              const FrontEndOptions& options,
+                              DiagnosticSink& sink);
+
+// Failure to read a file: the environment's problem, not the plan's.
+struct IoError {
+  std::string message;  // "cannot open 'x.xml': No such file or directory"
+};
+
+// Reads `path` (refusing files over the size limit with BIM004, no read)
+// and parses it. Returns an IoError when the file cannot be read;
+// otherwise what ParsePlan returns, in `plan`.
+struct LoadResult {
+  std::optional<IoError> io_error;
+  std::optional<Plan> plan;
+};
+[[nodiscard]] LoadResult LoadPlanFile(const std::string& path,
+                                      const FrontEndOptions& options,
+                                      DiagnosticSink& sink);
+
+// Reads a whole file into `out`, refusing more than max_bytes.
+// Returns an error message or nullopt. Used for plans and binaries.
+[[nodiscard]] std::optional<IoError> ReadFileBytes(const std::string& path,
+                                                   uint64_t max_bytes,
+                                                   std::string& out,
+                                                   bool& too_large);
+
+}  // namespace biimaps
+
+#endif  // BIIMAPS_COMPILER_XML_FRONTEND_H_

@@ -1,0 +1,1 @@
+# Owned by the executor work (issue 6).

@@ -1,0 +1,253 @@
+// BIM201/BIM202 (cycles of the wait graph) and BIM204 (a dependency on an
+// ancestor or a descendant, which the cycle search leaves to this rule).
+#include "lint/cycle_check.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <deque>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "lint/checks.h"
+#include "lint/expr_walk.h"
+#include "lint/finding.h"
+
+namespace biimaps::lint {
+namespace {
+
+using NodeKind = WaitGraph::NodeKind;
+
+// The edges cycle detection follows: a node's inputs, minus exempt ones.
+std::span<const NodeId> CycleInputs(const WaitGraph& graph, NodeId n) {
+  if (graph.CycleExempt(n)) return {};
+  return graph.Inputs(n);
+}
+
+// Tarjan's algorithm with an explicit call stack. Returns the components
+// of more than one node, each sorted.
+std::vector<std::vector<NodeId>> StrongComponents(const WaitGraph& graph) {
+  const uint32_t nodes = graph.node_count();
+  std::vector<uint32_t> index(nodes, kNever);
+  std::vector<uint32_t> low(nodes, 0);
+  std::vector<uint8_t> on_stack(nodes, 0);
+  std::vector<NodeId> stack;
+  struct Frame {
+    NodeId node;
+    uint32_t next;
+  };
+  std::vector<Frame> calls;
+  std::vector<std::vector<NodeId>> components;
+  uint32_t counter = 0;
+  auto enter = [&](NodeId n) {
+    index[n] = low[n] = counter++;
+    stack.push_back(n);
+    on_stack[n] = 1;
+    calls.push_back({n, 0});
+  };
+  for (NodeId root = 0; root < nodes; ++root) {
+    if (index[root] != kNever) continue;
+    enter(root);
+    while (!calls.empty()) {
+      NodeId v = calls.back().node;
+      std::span<const NodeId> inputs = CycleInputs(graph, v);
+      if (calls.back().next < inputs.size()) {
+        NodeId w = inputs[calls.back().next++];
+        if (index[w] == kNever) {
+          enter(w);
+        } else if (on_stack[w]) {
+          low[v] = std::min(low[v], index[w]);
+        }
+        continue;
+      }
+      calls.pop_back();
+      if (!calls.empty()) {
+        NodeId caller = calls.back().node;
+        low[caller] = std::min(low[caller], low[v]);
+      }
+      if (low[v] != index[v]) continue;
+      std::vector<NodeId> component;
+      NodeId w = kNever;
+      do {
+        w = stack.back();
+        stack.pop_back();
+        on_stack[w] = 0;
+        component.push_back(w);
+      } while (w != v);
+      if (component.size() > 1) {
+        std::sort(component.begin(), component.end());
+        components.push_back(std::move(component));
+      }
+    }
+  }
+  return components;
+}
+
+// Evaluates one component alone: its inputs from outside (and exempt
+// edges) are taken to hold. Sets holds[n] for the members that can hold.
+class ComponentEvaluator {
+ public:
+  explicit ComponentEvaluator(const WaitGraph& graph)
+      : graph_(graph),
+        mark_(graph.node_count(), 0),
+        remaining_(graph.node_count(), 0),
+        holds_(graph.node_count(), 0) {}
+
+  void Evaluate(const std::vector<NodeId>& members, uint32_t id) {
+    id_ = id + 1;
+    for (NodeId n : members) mark_[n] = id_;
+    std::vector<NodeId> work;
+    for (NodeId n : members) {
+      uint32_t rem = graph_.Needed(n);
+      for (NodeId input : graph_.Inputs(n)) {
+        bool outside = graph_.CycleExempt(n) || !Inside(input);
+        if (outside && rem != kNever && rem > 0) --rem;
+      }
+      remaining_[n] = rem;
+      if (rem == 0) {
+        holds_[n] = 1;
+        work.push_back(n);
+      }
+    }
+    while (!work.empty()) {
+      NodeId n = work.back();
+      work.pop_back();
+      for (NodeId w : graph_.Watchers(n)) {
+        if (!Inside(w) || graph_.CycleExempt(w) || holds_[w]) continue;
+        if (remaining_[w] == kNever) continue;
+        if (--remaining_[w] == 0) {
+          holds_[w] = 1;
+          work.push_back(w);
+        }
+      }
+    }
+  }
+
+  [[nodiscard]] bool Inside(NodeId n) const { return mark_[n] == id_; }
+  [[nodiscard]] bool Holds(NodeId n) const { return holds_[n] != 0; }
+
+ private:
+  const WaitGraph& graph_;
+  std::vector<uint32_t> mark_;
+  std::vector<uint32_t> remaining_;
+  std::vector<uint8_t> holds_;
+  uint32_t id_ = 0;
+};
+
+// The shortest cycle through `start` among nodes `allowed` accepts, as
+// start -> ... -> last (last waits on start). Empty if there is none.
+template <typename Allowed>
+std::vector<NodeId> ShortestCycle(const WaitGraph& graph, NodeId start,
+                                  Allowed&& allowed) {
+  std::unordered_map<NodeId, NodeId> previous;
+  std::deque<NodeId> queue{start};
+  previous.emplace(start, kNever);
+  while (!queue.empty()) {
+    NodeId n = queue.front();
+    queue.pop_front();
+    for (NodeId w : CycleInputs(graph, n)) {
+      if (w == start) {
+        std::vector<NodeId> path;
+        for (NodeId at = n; at != kNever; at = previous[at]) path.push_back(at);
+        std::reverse(path.begin(), path.end());
+        return path;
+      }
+      if (!allowed(w) || previous.count(w) != 0) continue;
+      previous.emplace(w, n);
+      queue.push_back(w);
+    }
+  }
+  return {};
+}
+
+// A member of a deadlocked component that lies on a cycle of members that
+// never hold: from any such member, some input never holds either.
+template <typename Allowed>
+NodeId NodeOnCycle(const WaitGraph& graph, NodeId start, Allowed&& allowed) {
+  std::unordered_set<NodeId> seen;
+  NodeId n = start;
+  while (seen.insert(n).second) {
+    NodeId next = kNever;
+    for (NodeId w : CycleInputs(graph, n)) {
+      if (allowed(w)) {
+        next = w;
+        break;
+      }
+    }
+    if (next == kNever) return kNever;
+    n = next;
+  }
+  return n;
+}
+
+NodeId FindBreaker(const Plan& plan, const WaitGraph& graph,
+                   const ComponentEvaluator& evaluator,
+                   const std::vector<NodeId>& members) {
+  for (NodeId n : members) {
+    ExprIndex e = graph.ExprOf(n);
+    if (e == kNone) continue;
+    ExprKind kind = plan.exprs[e].kind;
+    if (kind != ExprKind::kOr && kind != ExprKind::kAtLeast) continue;
+    for (NodeId input : graph.Inputs(n)) {
+      if (!evaluator.Inside(input)) return n;
+    }
+  }
+  return kNever;
+}
+
+void ClassifyCycle(const Plan& plan, const WaitGraph& graph,
+                   const ComponentEvaluator& evaluator, Cycle& cycle) {
+  auto inside = [&](NodeId n) { return evaluator.Inside(n); };
+  auto stuck = [&](NodeId n) {
+    return evaluator.Inside(n) && !evaluator.Holds(n);
+  };
+  NodeId first_stuck = kNever;
+  for (NodeId n : cycle.members) {
+    if (!evaluator.Holds(n)) {
+      first_stuck = n;
+      break;
+    }
+  }
+  cycle.deadlocks = first_stuck != kNever;
+  if (cycle.deadlocks) {
+    NodeId on_cycle = NodeOnCycle(graph, first_stuck, stuck);
+    if (on_cycle != kNever) cycle.path = ShortestCycle(graph, on_cycle, stuck);
+    if (cycle.path.empty()) {
+      cycle.path = ShortestCycle(graph, first_stuck, inside);
+    }
+    return;
+  }
+  cycle.breaker = FindBreaker(plan, graph, evaluator, cycle.members);
+  NodeId start = cycle.breaker != kNever ? cycle.breaker : cycle.members[0];
+  cycle.path = ShortestCycle(graph, start, inside);
+}
+
+}  // namespace
+
+CycleAnalysis AnalyzeCycles(const Plan& plan, const WaitGraph& graph) {
+  CycleAnalysis analysis;
+  analysis.in_deadlock.assign(plan.goals.size(), 0);
+  ComponentEvaluator evaluator(graph);
+  std::vector<std::vector<NodeId>> components = StrongComponents(graph);
+  // Deterministic order: by smallest member.
+  std::sort(components.begin(), components.end());
+  for (uint32_t id = 0; id < components.size(); ++id) {
+    evaluator.Evaluate(components[id], id);
+    Cycle cycle;
+    cycle.members = std::move(components[id]);
+    ClassifyCycle(plan, graph, evaluator, cycle);
+    if (cycle.deadlocks) {
+      for (NodeId n : cycle.members) {
+        if (graph.KindOf(n) != NodeKind::kExpr && !evaluator.Holds(n)) {
+          analysis.in_deadlock[graph.GoalOf(n)] = 1;
+        }
+      }
+    }
+    analysis.cycles.push_back(std::move(cycle));
+  }
+  return analysis;
+}
+
+}  // namespace biimaps::lint

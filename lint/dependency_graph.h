@@ -1,0 +1,99 @@
+// The wait graph: what must hold before a goal can be ready, and before
+// it can complete. One node per goal for "can be ready" (R), one per goal
+// for "can complete" (C), and one per goal-logic expression (E); each node
+// lists the nodes it waits on (its inputs) and how many of them it needs:
+//
+//   R(g) waits on R(parent) and on every dependency of g (all of them);
+//        a goal is ready only if its ancestors' dependencies hold too.
+//   C(g) waits on R(g) and on g's condition (both); a floating goal never
+//        completes (it has no condition and does not count).
+//   E(completed X) waits on C(X); E(completed this) on R(owner);
+//   E(and) on all children; E(or) on one; E(atleast n) on n;
+//   E(message) on nothing: a message may always arrive.
+//
+// Readiness also needs the goal's constraints (with its ancestors') to be
+// satisfiable; that is not an edge but a `blocked` input to Solve, so the
+// graph does not depend on the constraint analysis.
+#ifndef BIIMAPS_LINT_DEPENDENCY_GRAPH_H_
+#define BIIMAPS_LINT_DEPENDENCY_GRAPH_H_
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "compiler/plan.h"
+#include "lint/plan_facts.h"
+
+namespace biimaps::lint {
+
+using NodeId = uint32_t;
+
+// Needed() of a node that can never hold (a floating goal's completion, a
+// reference to an unknown goal, an atleast asking for more than it has).
+inline constexpr uint32_t kNever = UINT32_MAX;
+
+class WaitGraph {
+ public:
+  enum class NodeKind : uint8_t { kReady, kComplete, kExpr };
+
+  WaitGraph(const Plan& plan, const PlanFacts& facts);
+
+  [[nodiscard]] uint32_t node_count() const {
+    return static_cast<uint32_t>(needed_.size());
+  }
+  [[nodiscard]] NodeId ReadyNode(GoalIndex g) const { return g; }
+  [[nodiscard]] NodeId CompleteNode(GoalIndex g) const { return goals_ + g; }
+  [[nodiscard]] NodeId ExprNode(ExprIndex e) const { return 2 * goals_ + e; }
+  [[nodiscard]] NodeKind KindOf(NodeId n) const;
+  // The goal of an R or C node, or the owner goal of an E node.
+  [[nodiscard]] GoalIndex GoalOf(NodeId n) const;
+  // The expression of an E node; kNone otherwise.
+  [[nodiscard]] ExprIndex ExprOf(NodeId n) const;
+
+  [[nodiscard]] std::span<const NodeId> Inputs(NodeId n) const {
+    return {inputs_.data() + input_start_[n],
+            inputs_.data() + input_start_[n + 1]};
+  }
+  // The nodes that list n as an input (once per listing).
+  [[nodiscard]] std::span<const NodeId> Watchers(NodeId n) const {
+    return {watchers_.data() + watcher_start_[n],
+            watchers_.data() + watcher_start_[n + 1]};
+  }
+  // How many inputs must hold for n to hold; kNever.
+  [[nodiscard]] uint32_t Needed(NodeId n) const { return needed_[n]; }
+
+  // True for an E(completed X) node whose edge to C(X) is left out of
+  // cycle detection because another rule already reports it: a
+  // dependency on an ancestor or descendant (BIM204), a condition naming
+  // an ancestor (BIM206).
+  [[nodiscard]] bool CycleExempt(NodeId n) const {
+    return KindOf(n) == NodeKind::kExpr && cycle_exempt_[ExprOf(n)] != 0;
+  }
+
+ private:
+  void AddReadyNode(const Plan& plan, const PlanFacts& facts, GoalIndex g);
+  void AddCompleteNode(const Plan& plan, GoalIndex g);
+  void AddExprNode(const Plan& plan, const PlanFacts& facts, ExprIndex e);
+  void Seal(uint32_t needed);
+  void BuildWatchers();
+
+  uint32_t goals_ = 0;
+  uint32_t exprs_ = 0;
+  std::vector<uint32_t> needed_;
+  std::vector<uint32_t> input_start_;
+  std::vector<NodeId> inputs_;
+  std::vector<uint32_t> watcher_start_;
+  std::vector<NodeId> watchers_;
+  std::vector<uint8_t> cycle_exempt_;
+  std::vector<GoalIndex> expr_owner_;  // kNone when unknown
+};
+
+// The least fixed point: which nodes can ever hold, given that R(g) for
+// every g with blocked[g] != 0 never holds. Linear in the graph size
+// (counter-based, as in Horn satisfiability).
+std::vector<uint8_t> Solve(const WaitGraph& graph,
+                           const std::vector<uint8_t>& blocked);
+
+}  // namespace biimaps::lint
+
+#endif  // BIIMAPS_LINT_DEPENDENCY_GRAPH_H_

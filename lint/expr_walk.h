@@ -1,0 +1,45 @@
+// Iterative walks over expression trees (no recursion: a 100,000-deep
+// <and> must not overflow the stack).
+#ifndef BIIMAPS_LINT_EXPR_WALK_H_
+#define BIIMAPS_LINT_EXPR_WALK_H_
+
+#include <vector>
+
+#include "compiler/plan.h"
+
+namespace biimaps::lint {
+
+// Calls fn(e) for every expression of the tree rooted at `root`, parents
+// before children, children in document order.
+template <typename Fn>
+void ForEachExpr(const Plan& plan, ExprIndex root, Fn&& fn) {
+  if (root >= plan.exprs.size()) return;
+  std::vector<ExprIndex> stack{root};
+  while (!stack.empty()) {
+    ExprIndex e = stack.back();
+    stack.pop_back();
+    fn(e);
+    const std::vector<ExprIndex>& children = plan.exprs[e].children;
+    for (auto it = children.rbegin(); it != children.rend(); ++it) {
+      // Children have larger indices; anything else would loop.
+      if (*it > e && *it < plan.exprs.size()) stack.push_back(*it);
+    }
+  }
+}
+
+// Calls fn(e) for every <completed ref="X"/> (not ref="this") of the tree
+// at `root` that names a goal.
+template <typename Fn>
+void ForEachGoalRef(const Plan& plan, ExprIndex root, Fn&& fn) {
+  ForEachExpr(plan, root, [&](ExprIndex e) {
+    const Expr& expr = plan.exprs[e];
+    if (expr.kind == ExprKind::kCompleted && !expr.is_this &&
+        expr.goal < plan.goals.size()) {
+      fn(e);
+    }
+  });
+}
+
+}  // namespace biimaps::lint
+
+#endif  // BIIMAPS_LINT_EXPR_WALK_H_

@@ -1,0 +1,349 @@
+#include "render/dot_writer.h"
+
+#include <fmt/format.h>
+
+#include <map>
+#include <set>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/dot_style.h"
+#include "render/dot_text.h"
+#include "render/goal_label.h"
+#include "render/marks.h"
+#include "render/plan_text.h"
+#include "render/plan_view.h"
+#include "render/title_block.h"
+
+namespace biimaps::render {
+namespace {
+
+// Dependency arrows and the junction nodes of or / at-least dependencies.
+struct Dependencies {
+  std::vector<std::string> junctions;  // DOT node statements
+  std::vector<std::pair<std::string, std::string>> edges;
+  std::set<std::pair<std::string, std::string>> seen;
+
+  void Add(std::string from, std::string to) {
+    if (from.empty() || to.empty() || from == to) return;
+    if (seen.emplace(from, to).second) edges.emplace_back(from, to);
+  }
+};
+
+struct Context {
+  const Plan& plan;
+  const RenderOptions& options;
+  PlanView view;
+  std::map<GoalIndex, std::vector<GoalIndex>> folded_goals;  // by owner
+  std::map<GoalIndex, std::vector<Mark>> folded_marks;       // by owner
+  Dependencies dependencies;
+  Features features;
+};
+
+std::span<const Mark> GoalMarks(const Context& c, GoalIndex g) {
+  if (!c.options.marks) return {};
+  auto it = c.options.marks->goals.find(g);
+  if (it == c.options.marks->goals.end()) return {};
+  return it->second;
+}
+
+std::span<const Mark> FoldedMarks(const Context& c, GoalIndex owner) {
+  auto it = c.folded_marks.find(owner);
+  if (it == c.folded_marks.end()) return {};
+  return it->second;
+}
+
+bool IsDrawn(Role role) { return role == Role::kGoal || role == Role::kContext; }
+
+std::string JunctionLabel(const Expr& e) {
+  if (e.kind == ExprKind::kOr) return "or";
+  if (e.kind == ExprKind::kAnd) return "and";
+  return fmt::format("{} of {}", e.n, e.children.size());
+}
+
+// The arrows of one dependency expression of a drawn goal: "completed X"
+// is an arrow from X; and-ed operands arrow straight into the goal; an
+// or / at-least gets a junction node that its operands arrow into.
+void AddExpression(Context& c, ExprIndex root, const std::string& target) {
+  const Plan& plan = c.plan;
+  std::vector<std::pair<ExprIndex, std::string>> stack{{root, target}};
+  while (!stack.empty()) {
+    auto [index, to] = std::move(stack.back());
+    stack.pop_back();
+    if (index >= plan.exprs.size()) continue;
+    const Expr& e = plan.exprs[index];
+    if (e.kind == ExprKind::kCompleted) {
+      if (!e.is_this && e.goal < plan.goals.size()) {
+        c.dependencies.Add(NodeId(c.view, e.goal), to);
+      }
+      continue;
+    }
+    if (e.kind != ExprKind::kAnd && e.kind != ExprKind::kOr &&
+        e.kind != ExprKind::kAtLeast) {
+      continue;  // not goal logic; the front end reported it
+    }
+    std::string into = to;
+    if (e.kind != ExprKind::kAnd || to != target) {
+      into = fmt::format("d{}", index);
+      c.dependencies.junctions.push_back(fmt::format(
+          "    {} [label={}, tooltip={}];\n", into, QuotedString(JunctionLabel(e)),
+          QuotedString(ExprText(plan, index))));
+      c.dependencies.Add(into, to);
+    }
+    for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
+      if (*it > index) stack.emplace_back(*it, into);
+    }
+  }
+}
+
+void CollectDependencies(Context& c) {
+  for (GoalIndex g = 0; g < c.plan.goals.size(); ++g) {
+    const Role role = c.view.role[g];
+    if (role == Role::kHidden) continue;
+    const std::string target = NodeId(c.view, g);
+    if (role == Role::kCollapsed) {  // structure is folded away too
+      for (GoalIndex t : DependencyGoals(c.plan, g)) {
+        c.dependencies.Add(NodeId(c.view, t), target);
+      }
+      continue;
+    }
+    for (ExprIndex root : c.plan.goals[g].dependencies) {
+      AddExpression(c, root, target);
+    }
+  }
+}
+
+void CollectFolded(Context& c) {
+  for (GoalIndex g = 0; g < c.plan.goals.size(); ++g) {
+    if (c.view.role[g] != Role::kCollapsed) continue;
+    const GoalIndex owner = c.view.group[g];
+    c.folded_goals[owner].push_back(g);
+    for (const Mark& mark : GoalMarks(c, g)) c.folded_marks[owner].push_back(mark);
+  }
+}
+
+void NoteMarks(std::span<const Mark> marks, Features& f) {
+  for (const Mark& mark : marks) {
+    f.errors |= mark.severity == Severity::kError;
+    f.warnings |= mark.severity == Severity::kWarning;
+    f.notes |= mark.severity == Severity::kNote;
+  }
+}
+
+Features CollectFeatures(const Context& c) {
+  Features f;
+  for (GoalIndex g = 0; g < c.plan.goals.size(); ++g) {
+    const Role role = c.view.role[g];
+    if (role == Role::kHidden) continue;
+    NoteMarks(GoalMarks(c, g), f);
+    if (role == Role::kCollapsed) continue;
+    ++f.drawn_goals;
+    const Goal& goal = c.plan.goals[g];
+    f.template_cluster |= goal.in_template;
+    f.folded |= c.view.folded[g] > 0;
+    if (role == Role::kContext) {
+      f.context = true;
+      continue;
+    }
+    f.operations |= c.options.operations && goal.operation.has_value();
+    f.non_leaf |= !IsLeaf(goal);
+    f.floating |= goal.floating;
+    f.constraints |= !goal.floating && !goal.constraints.empty();
+    f.execution_lock |= goal.execution_lock;
+    f.completion_lock |= goal.completion_lock;
+  }
+  f.dependencies = !c.dependencies.edges.empty();
+  f.junctions = !c.dependencies.junctions.empty();
+  return f;
+}
+
+struct Look {
+  std::string_view fill;    // "" = the default
+  std::string_view border;  // "" = the default
+  std::string_view pen;     // "" = the default
+  bool dashed = false;
+};
+
+Look GoalLook(const Context& c, GoalIndex g) {
+  const Goal& goal = c.plan.goals[g];
+  Look look;
+  if (c.view.role[g] == Role::kContext) {
+    look = {style::kContextFill, style::kContextInk, "", false};
+  } else if (goal.floating) {
+    look = {style::kFloatingFill, style::kFloatingInk, "", true};
+  } else if (goal.in_template) {
+    look = {style::kTemplateFill, style::kTemplateInk, "", false};
+  } else if (g == 0) {
+    look.fill = style::kRootFill;
+  }
+  look.dashed = goal.floating;
+  const std::span<const Mark> marks = GoalMarks(c, g);
+  if (!marks.empty() && WorstSeverity(marks) != Severity::kNote) {
+    const bool error = WorstSeverity(marks) == Severity::kError;
+    look.fill = error ? style::kErrorFill : style::kWarningFill;
+    look.border = error ? style::kErrorInk : style::kWarningInk;
+    look.pen = style::kMarkPenWidth;
+  }
+  if (goal.execution_lock && c.view.role[g] == Role::kGoal) {
+    look.pen = style::kLockPenWidth;
+  }
+  return look;
+}
+
+std::string Attributes(const Look& look) {
+  std::string out;
+  if (!look.fill.empty()) out += fmt::format(", fillcolor=\"{}\"", look.fill);
+  if (!look.border.empty()) out += fmt::format(", color=\"{}\"", look.border);
+  if (!look.pen.empty()) out += fmt::format(", penwidth={}", look.pen);
+  if (look.dashed) out += ", style=\"rounded,filled,dashed\"";
+  return out;
+}
+
+void WriteGoalNode(const Context& c, GoalIndex g, std::string_view indent,
+                   std::ostream& out) {
+  const Goal& goal = c.plan.goals[g];
+  const bool context = c.view.role[g] == Role::kContext;
+  const std::span<const Mark> marks = GoalMarks(c, g);
+  const std::string label = GoalLabel(
+      c.plan, g, {.operations = c.options.operations, .context = context},
+      marks);
+  out << fmt::format("{}g{} [label=<{}>, tooltip={}{}{}];\n", indent, g, label,
+                     QuotedString(GoalTooltip(c.plan, g, marks)),
+                     Attributes(GoalLook(c, g)),
+                     goal.completion_lock && !context ? ", peripheries=2" : "");
+  if (c.view.folded[g] == 0) return;
+  const std::vector<GoalIndex>& folded = c.folded_goals.at(g);
+  uint32_t floating = 0;
+  for (GoalIndex f : folded) floating += c.plan.goals[f].floating ? 1 : 0;
+  const std::span<const Mark> folded_marks = FoldedMarks(c, g);
+  Look look{style::kFoldedFill, style::kMuted, "", true};
+  if (!folded_marks.empty() && WorstSeverity(folded_marks) != Severity::kNote) {
+    const bool error = WorstSeverity(folded_marks) == Severity::kError;
+    look.fill = error ? style::kErrorFill : style::kWarningFill;
+    look.border = error ? style::kErrorInk : style::kWarningInk;
+    look.pen = style::kMarkPenWidth;
+  }
+  out << fmt::format(
+      "{}c{} [label=<{}>, tooltip={}{}];\n", indent, g,
+      FoldedLabel(static_cast<uint32_t>(folded.size()), floating, folded_marks),
+      QuotedString(FoldedTooltip(c.plan, folded, folded_marks)),
+      Attributes(look));
+}
+
+void WriteTemplateCluster(const Context& c, std::ostream& out) {
+  const TargetTemplate& t = *c.plan.targets;
+  const std::string root_name =
+      c.plan.goals.empty() ? std::string("the root") : c.plan.goals[0].name;
+  const std::string note = fmt::format(
+      "one copy under {} per discovered target · priority {} · up to {} per "
+      "vehicle",
+      root_name, t.priority, t.max_per_vehicle);
+  out << "  subgraph cluster_targets {\n";
+  out << fmt::format(
+      "    graph [label=<{}<BR/>{}>, style=\"rounded,dashed\", "
+      "color=\"{}\", fontcolor=\"{}\", labeljust=l, margin=12];\n",
+      Font("<B>target template</B>", 11, style::kTemplateInk),
+      Font(WrappedHtml(note, 60), 9, style::kTemplateInk), style::kTemplateInk,
+      style::kTemplateInk);
+  for (GoalIndex g = 0; g < c.plan.goals.size(); ++g) {
+    if (IsDrawn(c.view.role[g]) && c.plan.goals[g].in_template) {
+      WriteGoalNode(c, g, "    ", out);
+    }
+  }
+  out << "  }\n";
+}
+
+// Parent to child, in child order so that `ordering=out` keeps the
+// document's left-to-right order; floating children dashed; each folded
+// group under its owner; the template hung under the root.
+void WriteHierarchy(const Context& c, std::ostream& out) {
+  const Plan& plan = c.plan;
+  for (GoalIndex g = 1; g < plan.goals.size(); ++g) {
+    const GoalIndex p = plan.goals[g].parent;
+    if (!IsDrawn(c.view.role[g]) || p >= g || !IsDrawn(c.view.role[p])) {
+      continue;
+    }
+    if (plan.goals[g].in_template != plan.goals[p].in_template) continue;
+    out << fmt::format("  g{} -> g{}{};\n", p, g,
+                       plan.goals[g].floating
+                           ? fmt::format(" [style=dashed, color=\"{}\"]",
+                                         style::kFloatingInk)
+                           : "");
+  }
+  for (GoalIndex g = 0; g < plan.goals.size(); ++g) {
+    if (c.view.folded[g] > 0 && IsDrawn(c.view.role[g])) {
+      out << fmt::format("  g{} -> c{} [style=dashed];\n", g, g);
+    }
+  }
+  if (plan.targets && plan.targets->root < plan.goals.size() &&
+      plan.targets->root != 0 && IsDrawn(c.view.role[0]) &&
+      IsDrawn(c.view.role[plan.targets->root])) {
+    out << fmt::format(
+        "  g0 -> g{} [style=dashed, color=\"{}\", fontcolor=\"{}\", "
+        "label=\" per target\"];\n",
+        plan.targets->root, style::kTemplateInk, style::kTemplateInk);
+  }
+}
+
+// Dotted arrows. They do not rank the goals (constraint=false), so the
+// tree keeps its levels; a junction sits one level above its goal.
+void WriteDependencies(const Context& c, std::ostream& out) {
+  const Dependencies& d = c.dependencies;
+  if (d.edges.empty()) return;
+  out << "  subgraph dependencies {\n";
+  out << fmt::format(
+      "    edge [style=dotted, color=\"{0}\", penwidth=1.5, arrowhead=vee, "
+      "arrowsize=0.8, constraint=false];\n"
+      "    node [shape=ellipse, style=\"dotted,filled\", fillcolor=white, "
+      "color=\"{0}\", fontcolor=\"{0}\", fontsize=9, width=0.3, "
+      "height=0.2, margin=\"0.04,0.02\"];\n",
+      style::kDependency);
+  for (const std::string& junction : d.junctions) out << junction;
+  for (const auto& [from, to] : d.edges) {
+    const bool ranked = from.starts_with('d');
+    out << fmt::format("    {} -> {}{};\n", from, to,
+                       ranked ? " [constraint=true]" : "");
+  }
+  out << "  }\n";
+}
+
+void WriteHeader(const Context& c, std::ostream& out) {
+  out << "digraph biimaps {\n";
+  out << fmt::format(
+      "  graph [rankdir={}, ordering=out, nodesep=0.3, ranksep=0.45, "
+      "fontname=\"{}\", labelloc=t, labeljust=l, label=<{}>];\n",
+      c.options.rankdir == RankDir::kLeftToRight ? "LR" : "TB", style::kFont,
+      TitleBlock(c.plan, c.options, c.features));
+  out << fmt::format(
+      "  node [shape=box, style=\"rounded,filled\", fontname=\"{}\", "
+      "fontsize=11, color=\"{}\", fillcolor=\"{}\", margin=\"0.1,0.05\"];\n",
+      style::kFont, style::kInk, style::kGoalFill);
+  out << fmt::format(
+      "  edge [color=\"{}\", arrowhead=none, fontname=\"{}\", "
+      "fontsize=9];\n",
+      style::kTreeEdge, style::kFont);
+}
+
+}  // namespace
+
+void WriteDot(const Plan& plan, const RenderOptions& options,
+              std::ostream& out) {
+  Context c{plan, options, BuildView(plan, options), {}, {}, {}, {}};
+  CollectFolded(c);
+  CollectDependencies(c);
+  c.features = CollectFeatures(c);
+  WriteHeader(c, out);
+  for (GoalIndex g = 0; g < plan.goals.size(); ++g) {
+    if (IsDrawn(c.view.role[g]) && !plan.goals[g].in_template) {
+      WriteGoalNode(c, g, "  ", out);
+    }
+  }
+  if (c.features.template_cluster && plan.targets) WriteTemplateCluster(c, out);
+  WriteHierarchy(c, out);
+  WriteDependencies(c, out);
+  out << "}\n";
+}
+
+}  // namespace biimaps::render

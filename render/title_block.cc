@@ -1,0 +1,122 @@
+#include "render/title_block.h"
+
+#include <fmt/format.h>
+
+#include <vector>
+
+#include "render/dot_style.h"
+#include "render/dot_text.h"
+#include "render/goal_label.h"
+#include "render/plan_text.h"
+
+namespace biimaps::render {
+namespace {
+
+constexpr size_t kInfoWidth = 70;
+constexpr size_t kMaxPlanMarks = 8;
+
+std::string LeftRow(std::string_view html) {
+  return fmt::format(R"(<TR><TD ALIGN="LEFT" BALIGN="LEFT">{}</TD></TR>)",
+                     html);
+}
+
+std::string FleetText(const Plan& plan) {
+  std::string text;
+  for (const Vehicle& v : plan.fleet) {
+    if (!text.empty()) text += "; ";
+    text += fmt::format("{} ({} m/s", v.name, NumberText(v.speed));
+    for (const std::string& capability : v.capabilities) text += ", " + capability;
+    text += ")";
+  }
+  return "fleet: " + (text.empty() ? "none declared" : text);
+}
+
+std::string WorldText(const Plan& plan) {
+  std::string text;
+  for (const WorldVariable& v : plan.variables) {
+    if (!text.empty()) text += "; ";
+    text += v.name + " (" + (v.source.empty() ? "no source" : v.source) + ")";
+  }
+  return "world: " + text;
+}
+
+std::string LintSummary(const Marks& marks) {
+  size_t counts[3] = {0, 0, 0};
+  const auto count = [&](const std::vector<Mark>& list) {
+    for (const Mark& m : list) ++counts[static_cast<int>(m.severity)];
+  };
+  count(marks.plan);
+  for (const auto& [goal, list] : marks.goals) count(list);
+  const size_t errors = counts[static_cast<int>(Severity::kError)];
+  const size_t warnings = counts[static_cast<int>(Severity::kWarning)];
+  const size_t notes = counts[static_cast<int>(Severity::kNote)];
+  if (errors + warnings + notes == 0) return "lint: no findings";
+  return fmt::format("lint: {} error{}, {} warning{}, {} note{}", errors,
+                     errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s",
+                     notes, notes == 1 ? "" : "s");
+}
+
+std::string LintRows(const Marks& marks) {
+  std::string rows = LeftRow(Font("<B>" + HtmlText(LintSummary(marks)) + "</B>",
+                                  10, style::kInk));
+  for (size_t i = 0; i < marks.plan.size() && i < kMaxPlanMarks; ++i) {
+    const Mark& m = marks.plan[i];
+    const std::string text =
+        fmt::format("{} {} {}", style::MarkGlyph(m.severity), CodeName(m.code),
+                    Truncate(CleanText(m.message), kMaxExprText));
+    rows += LeftRow(Font(WrappedHtml(text, kInfoWidth), 9,
+                         style::MarkInk(m.severity)));
+  }
+  if (marks.plan.size() > kMaxPlanMarks) {
+    rows += LeftRow(Font(fmt::format("… and {} more",
+                                     marks.plan.size() - kMaxPlanMarks),
+                         9, style::kMuted));
+  }
+  return rows;
+}
+
+std::string InfoTable(const Plan& plan, const RenderOptions& options,
+                      const Features& features) {
+  std::string rows = LeftRow(Font(
+      "<B>" + WrappedHtml(plan.name, kInfoWidth) + "</B>", 16, style::kInk));
+  std::string facts = fmt::format("{} goals drawn of {}", features.drawn_goals,
+                                  plan.goals.size());
+  if (!plan.file.empty()) facts = plan.file + " · " + facts;
+  rows += LeftRow(Font(WrappedHtml(facts, kInfoWidth), 9, style::kMuted));
+  if (plan.has_fleet) {
+    rows += LeftRow(Font(WrappedHtml(FleetText(plan), kInfoWidth), 9, style::kMuted));
+  }
+  if (!plan.variables.empty()) {
+    rows += LeftRow(Font(WrappedHtml(WorldText(plan), kInfoWidth), 9, style::kMuted));
+  }
+  if (options.focus < plan.goals.size()) {
+    rows += LeftRow(Font(
+        WrappedHtml("focus: " + plan.goals[options.focus].name, kInfoWidth), 9,
+        style::kMuted));
+  }
+  if (options.depth) {
+    rows += LeftRow(Font(fmt::format("depth: {} levels", *options.depth), 9,
+                         style::kMuted));
+  }
+  if (options.marks) rows += LintRows(*options.marks);
+  return fmt::format(
+      R"(<TABLE BORDER="0" CELLBORDER="0" CELLSPACING="0" CELLPADDING="1">{}</TABLE>)",
+      rows);
+}
+
+}  // namespace
+
+std::string TitleBlock(const Plan& plan, const RenderOptions& options,
+                       const Features& features) {
+  std::string cells = fmt::format(R"(<TD ALIGN="LEFT" VALIGN="TOP">{}</TD>)",
+                                  InfoTable(plan, options, features));
+  if (options.legend) {
+    cells += fmt::format(R"(<TD ALIGN="LEFT" VALIGN="TOP">{}</TD>)",
+                         LegendTable(features));
+  }
+  return fmt::format(
+      R"(<TABLE BORDER="0" CELLBORDER="0" CELLSPACING="12" CELLPADDING="0"><TR>{}</TR></TABLE>)",
+      cells);
+}
+
+}  // namespace biimaps::render

@@ -1,0 +1,24 @@
+include(GoogleTest)
+
+# biimaps_test(NAME SOURCES... LIBS libs...): a GoogleTest executable whose
+# tests CTest discovers. Tests run with the repository root as working
+# directory, so paths like plans/loch-earn.xml resolve.
+function(biimaps_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    BIIMAPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BIIMAPS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_subdirectory(compiler)
+add_subdirectory(schema)
+add_subdirectory(lint)
+add_subdirectory(render)
+add_subdirectory(executor)
+add_subdirectory(cli)

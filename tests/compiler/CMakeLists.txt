@@ -1,0 +1,5 @@
+# Tests for compiler/. One biimaps_test per concept; add yours below.
+biimaps_test(compiler_frontend_test
+  SOURCES xml_frontend_test.cc plan_builder_test.cc source_loc_test.cc
+          diagnostic_test.cc atomic_file_test.cc
+  LIBS biimaps_schema biimaps_compiler)

@@ -1,0 +1,70 @@
+#include "compiler/atomic_file.h"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace biimaps {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class AtomicFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("biimaps-atomic-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    fs::permissions(dir_, fs::perms::owner_all);
+    fs::remove_all(dir_);
+  }
+  fs::path dir_;
+};
+
+TEST_F(AtomicFileTest, WritesAndReplaces) {
+  fs::path out = dir_ / "out.bin";
+  ASSERT_FALSE(WriteFileAtomically(out.string(), "first"));
+  ASSERT_FALSE(WriteFileAtomically(out.string(), std::string("se\0cond", 7)));
+  EXPECT_EQ(Slurp(out), std::string("se\0cond", 7));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
+TEST_F(AtomicFileTest, FailureLeavesTheEarlierFileIntact) {
+  fs::path out = dir_ / "out.bin";
+  ASSERT_FALSE(WriteFileAtomically(out.string(), "earlier"));
+  // Root may write into a read-only directory, so make the rename fail by
+  // putting a directory where the temporary file's target is.
+  fs::path blocked = dir_ / "blocked";
+  fs::create_directories(blocked / "child");
+  auto error = WriteFileAtomically(blocked.string(), "new");
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->message.find("cannot write '" + blocked.string() + "'"), std::string::npos);
+  EXPECT_TRUE(fs::is_directory(blocked / "child"));
+  EXPECT_EQ(Slurp(out), "earlier");
+  // No temporary file is left behind.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2);
+}
+
+TEST_F(AtomicFileTest, MissingDirectoryIsAnError) {
+  auto error = WriteFileAtomically((dir_ / "no" / "such" / "file").string(), "x");
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->message.find("No such file or directory"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace biimaps
