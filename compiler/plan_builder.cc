@@ -155,6 +155,15 @@ class PlanBuilder::Impl {
                const ElementSite& site);
   void End();
   std::optional<Plan> Finish(bool phase1_clean);
+  // Typical plans spend ~200 bytes of XML per goal and ~70 per expression
+  // node; reserving for that avoids moving the big vectors as they grow.
+  void Reserve(size_t bytes) {
+    size_t goals = std::min<size_t>(bytes / 200, limits_.max_goals);
+    plan_.goals.reserve(goals);
+    goal_in_template_.reserve(goals);
+    expr_nodes_.reserve(goals);
+    plan_.exprs.reserve(bytes / 70);
+  }
   bool unsupported_format = false;
 
  private:
@@ -774,6 +783,12 @@ std::optional<Plan> PlanBuilder::Impl::Finish(bool phase1_clean) {
 // static tree in the IR (plan.h). Both groups keep their document order.
 void PlanBuilder::Impl::ReorderGoals() {
   const auto n = static_cast<uint32_t>(plan_.goals.size());
+  if (!plan_.targets || std::find(goal_in_template_.begin(), goal_in_template_.end(), true) ==
+                            goal_in_template_.end()) {
+    plan_.static_goal_count = n;  // nothing to move
+    if (plan_.targets) plan_.targets->root = kNone;
+    return;
+  }
   std::vector<uint32_t> new_index(n);
   uint32_t next = 0;
   for (uint32_t i = 0; i < n; ++i) {
@@ -1050,6 +1065,8 @@ void PlanBuilder::Impl::MaterializeDefaultConditions() {
 PlanBuilder::PlanBuilder(std::string file, const FrontEndLimits& limits,
                          DiagnosticSink& sink)
     : impl_(std::make_unique<Impl>(std::move(file), limits, sink)) {}
+
+void PlanBuilder::ReserveFor(size_t document_bytes) { impl_->Reserve(document_bytes); }
 PlanBuilder::~PlanBuilder() = default;
 
 PlanBuilder::Status PlanBuilder::StartElement(

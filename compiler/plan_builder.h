@@ -48,6 +48,9 @@ class PlanBuilder {
   PlanBuilder(const PlanBuilder&) = delete;
   PlanBuilder& operator=(const PlanBuilder&) = delete;
 
+  // Reserves storage for a document of this size (a hint only).
+  void ReserveFor(size_t document_bytes);
+
   Status StartElement(std::string_view name,
                       std::span<const XmlAttribute> attributes,
                       const ElementSite& site);

@@ -433,6 +433,7 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
   Handler* handler_ptr = nullptr;
   CountingSink builder_sink(handler_ptr);
   PlanBuilder builder(file, options.limits, builder_sink);
+  builder.ReserveFor(xml.size());
   Handler handler(file, positions, builder, sink);
   handler_ptr = &handler;
   xc::SecurityManager security;
