@@ -22,6 +22,14 @@ if(BIIMAPS_SANITIZE)
   add_link_options(-fsanitize=${BIIMAPS_SANITIZE})
 endif()
 
+if(BIIMAPS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BIIMAPS_FUZZ needs clang (libFuzzer)")
+  endif()
+  # Coverage instrumentation for our code; the targets link the fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(GNUInstallDirs)
 
 find_package(XercesC REQUIRED)
@@ -55,6 +63,7 @@ add_subdirectory(lint)
 add_subdirectory(render)
 add_subdirectory(executor)
 add_subdirectory(cli)
+add_subdirectory(tools)
 
 if(BIIMAPS_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,9 @@
+# libFuzzer targets (BIIMAPS_FUZZ=ON, clang). The libraries are built with
+# -fsanitize=fuzzer-no-link so coverage guides the search through our own
+# code; Debian's xerces-c is not instrumented. scripts/fuzz.sh runs them.
+foreach(target frontend_fuzz binary_plan_fuzz status_frame_fuzz)
+  add_executable(${target} ${target}.cc)
+  target_link_libraries(${target} PRIVATE biimaps_lint biimaps_schema biimaps_compiler)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

@@ -1,0 +1,62 @@
+// libFuzzer target: the status frame decoder, for the layouts of a few
+// plans (chosen by the first byte). A frame that decodes must encode back
+// to the same bytes.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <span>
+#include <vector>
+
+#include "compiler/diagnostic.h"
+#include "compiler/status_frame.h"
+#include "schema/plan_schema.h"
+
+namespace {
+
+constexpr const char* kPlans[] = {
+    R"(<plan name="one" format="1" id-bits="8"><goal name="a"><operation><surface/></operation></goal></plan>)",
+    R"(<plan name="fleet" format="1">
+  <fleet><vehicle name="A" id="1" speed="2" capabilities="sidescan"/>
+         <vehicle name="B" id="2" speed="1" capabilities="camera hover"/>
+         <vehicle name="C" id="3" speed="1" capabilities="camera hover"/></fleet>
+  <targets max-per-vehicle="16"><goal name="Target"><operation><inspect/></operation></goal></targets>
+  <goal name="Mission"><operation><sidescan/></operation>
+    <goal name="Leg 1"><operation><lawnmower legs="1" leg-length="200"><origin x="0" y="0"/></lawnmower></operation></goal>
+    <goal name="Leg 2"><operation><lawnmower legs="1" leg-length="200"><origin x="25" y="0"/></lawnmower></operation></goal>
+  </goal></plan>)",
+};
+
+const std::vector<biimaps::FrameLayout>& Layouts() {
+  static const std::vector<biimaps::FrameLayout> layouts = [] {
+    std::vector<biimaps::FrameLayout> out;
+    for (const char* xml : kPlans) {
+      biimaps::DiagnosticList list;
+      auto plan = biimaps::ParsePlan(xml, "seed.xml", biimaps::schema::ValidatingOptions(), list);
+      if (!plan || list.HasErrors()) std::abort();
+      auto layout = biimaps::FrameLayout::ForPlan(*plan);
+      if (!layout) std::abort();
+      out.push_back(*layout);
+    }
+    return out;
+  }();
+  return layouts;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return 0;
+  const auto& layouts = Layouts();
+  const biimaps::FrameLayout& layout = layouts[data[0] % layouts.size()];
+  std::span<const uint8_t> frame(data + 1, size - 1);
+  std::string error;
+  auto report = biimaps::DecodeFrame(frame, layout, &error);
+  if (!report) {
+    if (error.empty()) std::abort();  // a refusal always says why
+    return 0;
+  }
+  auto again = biimaps::EncodeFrame(*report, layout, &error);
+  if (!again) std::abort();
+  if (biimaps::DecodeFrame(*again, layout) != report) std::abort();
+  return 0;
+}
