@@ -1,5 +1,7 @@
 biimaps_library(biimaps_compiler
   atomic_file.cc
+  binary_reader.cc
+  binary_writer.cc
   bit_stream.cc
   diagnostic.cc
   fingerprint.cc
@@ -9,5 +11,6 @@ biimaps_library(biimaps_compiler
   source_loc.cc
   status_frame.cc
   xml_frontend.cc
+  xml_writer.cc
 )
-target_link_libraries(biimaps_compiler PUBLIC fmt::fmt PRIVATE XercesC::XercesC)
+target_link_libraries(biimaps_compiler PUBLIC fmt::fmt PRIVATE XercesC::XercesC tinyxml2::tinyxml2)

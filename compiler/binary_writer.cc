@@ -28,33 +28,6 @@ bool IsFloat32Exact(double d) {
          std::bit_cast<uint64_t>(d);
 }
 
-// True when goal `g`'s condition is the one the front end makes up for a
-// goal without <condition> (leaf: completed this; otherwise the and of the
-// non-floating sub-goals), and was made up (implicit).
-bool IsDefaultCondition(const Plan& plan, GoalIndex g) {
-  const Goal& goal = plan.goals[g];
-  const Expr& root = plan.exprs[goal.condition];
-  if (!root.implicit || goal.floating) return false;
-  if (IsLeaf(goal)) {
-    return root.kind == ExprKind::kCompleted && root.is_this &&
-           root.children.empty();
-  }
-  if (root.kind != ExprKind::kAnd) return false;
-  size_t next = 0;
-  for (GoalIndex child : goal.children) {
-    if (plan.goals[child].floating) continue;
-    if (next >= root.children.size()) return false;
-    ExprIndex c = root.children[next++];
-    if (c >= plan.exprs.size()) return false;
-    const Expr& e = plan.exprs[c];
-    if (e.kind != ExprKind::kCompleted || e.is_this || e.goal != child ||
-        !e.children.empty()) {
-      return false;
-    }
-  }
-  return next == root.children.size();
-}
-
 // Writes the sections twice: a first pass only collects the symbols,
 // numbers and largest count that the second pass then indexes with widths
 // sized to them. One code path for both, so the tables always match.
@@ -583,6 +556,30 @@ void Encoder::Num(BitWriter& w, const Number& n) {
 }
 
 }  // namespace
+
+bool IsDefaultCondition(const Plan& plan, GoalIndex g) {
+  const Goal& goal = plan.goals[g];
+  const Expr& root = plan.exprs[goal.condition];
+  if (!root.implicit || goal.floating) return false;
+  if (IsLeaf(goal)) {
+    return root.kind == ExprKind::kCompleted && root.is_this &&
+           root.children.empty();
+  }
+  if (root.kind != ExprKind::kAnd) return false;
+  size_t next = 0;
+  for (GoalIndex child : goal.children) {
+    if (plan.goals[child].floating) continue;
+    if (next >= root.children.size()) return false;
+    ExprIndex c = root.children[next++];
+    if (c >= plan.exprs.size()) return false;
+    const Expr& e = plan.exprs[c];
+    if (e.kind != ExprKind::kCompleted || e.is_this || e.goal != child ||
+        !e.children.empty()) {
+      return false;
+    }
+  }
+  return next == root.children.size();
+}
 
 BinaryWriteResult WriteBinaryPlan(const Plan& plan,
                                   const BinaryWriteOptions& options) {

@@ -160,8 +160,6 @@ class PlanBuilder::Impl {
   void Reserve(size_t bytes) {
     size_t goals = std::min<size_t>(bytes / 200, limits_.max_goals);
     plan_.goals.reserve(goals);
-    goal_in_template_.reserve(goals);
-    expr_nodes_.reserve(goals);
     plan_.exprs.reserve(bytes / 70);
   }
   bool unsupported_format = false;
@@ -185,7 +183,7 @@ class PlanBuilder::Impl {
   void StartParam(const Attributes& attrs);
 
   // Phase 2 helpers.
-  void ReorderGoals();
+  void AppendTemplateGoals();
   void CheckGoalNames();
   void ResolveGoalRefs();
   void CheckThisRefs();
@@ -203,7 +201,14 @@ class PlanBuilder::Impl {
     f.loc = site.loc();
     frames_.push_back(f);
   }
-  Goal& CurrentGoal() { return plan_.goals[frames_.back().goal]; }
+  // Template goals are built apart (they come before the root goal in the
+  // document but after the static tree in the IR); their refs carry this
+  // bit until AppendTemplateGoals.
+  static constexpr uint32_t kTemplateBit = 0x80000000u;
+  Goal& GoalAt(uint32_t ref) {
+    return (ref & kTemplateBit) != 0 ? template_goals_[ref & ~kTemplateBit] : plan_.goals[ref];
+  }
+  Goal& CurrentGoal() { return GoalAt(frames_.back().goal); }
   Operation& CurrentOp() { return *CurrentGoal().operation; }
   template <Code C, typename... Args>
   void Later(SourceLoc loc, Args&&... args) {
@@ -223,8 +228,8 @@ class PlanBuilder::Impl {
   DiagnosticList phase2_;
   Plan plan_;
   std::vector<Frame> frames_;
-  std::vector<bool> goal_in_template_;  // by document-order index
-  std::vector<uint32_t> expr_nodes_;    // per goal, for the expression limit
+  std::vector<Goal> template_goals_;
+  uint32_t expr_nodes_ = 0;  // in the current goal, for the expression limit
   std::unordered_map<std::string, uint32_t> definition_by_name_;
   std::unordered_map<std::string, uint32_t> variable_by_name_;
   std::vector<bool> definition_used_;
@@ -430,7 +435,7 @@ void PlanBuilder::Impl::StartTargets(const Attributes& attrs,
 PlanBuilder::Status PlanBuilder::Impl::StartGoal(const Attributes& attrs,
                                                  const ElementSite& site) {
   const Frame& parent = frames_.back();
-  if (plan_.goals.size() >= limits_.max_goals) {
+  if (plan_.goals.size() + template_goals_.size() >= limits_.max_goals) {
     sink_.Report(MakeDiagnostic<Code::kLimitExceeded>(
         plan_.file, site.loc(), "number of goals", limits_.max_goals));
     return Status::kStop;
@@ -439,16 +444,19 @@ PlanBuilder::Status PlanBuilder::Impl::StartGoal(const Attributes& attrs,
     if (seen_root_goal_) return Push(Ctx::kIgnore, site), Status::kContinue;
     seen_root_goal_ = true;
   }
-  auto index = static_cast<uint32_t>(plan_.goals.size());
   Goal goal;
   goal.name = attrs.String("name");
   goal.loc = site.loc();
   bool in_template = parent.ctx == Ctx::kTargets ||
-                     (parent.ctx == Ctx::kGoal && goal_in_template_[parent.goal]);
+                     (parent.ctx == Ctx::kGoal && (parent.goal & kTemplateBit) != 0);
+  uint32_t index = in_template
+                       ? kTemplateBit | static_cast<uint32_t>(template_goals_.size())
+                       : static_cast<uint32_t>(plan_.goals.size());
   if (parent.ctx == Ctx::kGoal) {
+    Goal& up = GoalAt(parent.goal);
     goal.parent = parent.goal;
-    goal.depth = plan_.goals[parent.goal].depth + 1;
-    plan_.goals[parent.goal].children.push_back(index);
+    goal.depth = up.depth + 1;
+    up.children.push_back(index);
   }
   if (auto id = attrs.Unsigned("id"); id && *id <= UINT32_MAX) {
     goal.explicit_id = true;
@@ -480,9 +488,8 @@ PlanBuilder::Status PlanBuilder::Impl::StartGoal(const Attributes& attrs,
       list.remove_prefix(end);
     }
   }
-  plan_.goals.push_back(std::move(goal));
-  goal_in_template_.push_back(in_template);
-  expr_nodes_.push_back(0);
+  (in_template ? template_goals_ : plan_.goals).push_back(std::move(goal));
+  expr_nodes_ = 0;
   Push(Ctx::kGoal, site);
   frames_.back().goal = index;
   return Status::kContinue;
@@ -568,8 +575,7 @@ PlanBuilder::Status PlanBuilder::Impl::StartExpr(std::string_view name,
     Push(Ctx::kIgnore, site);
     return Status::kContinue;
   }
-  uint32_t owner = frames_.back().goal;
-  if (++expr_nodes_[owner] > limits_.max_expr_nodes) {
+  if (++expr_nodes_ > limits_.max_expr_nodes) {
     sink_.Report(MakeDiagnostic<Code::kLimitExceeded>(
         plan_.file, site.loc(), "number of expression nodes in one goal",
         limits_.max_expr_nodes));
@@ -764,13 +770,12 @@ void PlanBuilder::Impl::StartParam(const Attributes& attrs) {
 
 std::optional<Plan> PlanBuilder::Impl::Finish(bool phase1_clean) {
   if (!phase1_clean || plan_.goals.empty()) return std::nullopt;
-  ReorderGoals();
+  AppendTemplateGoals();
   IndexPlan(plan_);
   CheckGoalNames();
   ResolveGoalRefs();
   CheckThisRefs();
   AllocateIds();
-  IndexPlan(plan_);
   CheckIdSpace();
   CheckVehicles();
   CheckUnusedDefinitions();
@@ -779,43 +784,27 @@ std::optional<Plan> PlanBuilder::Impl::Finish(bool phase1_clean) {
   return std::move(plan_);
 }
 
-// Template goals come before the root goal in the document, but after the
-// static tree in the IR (plan.h). Both groups keep their document order.
-void PlanBuilder::Impl::ReorderGoals() {
-  const auto n = static_cast<uint32_t>(plan_.goals.size());
-  if (!plan_.targets || std::find(goal_in_template_.begin(), goal_in_template_.end(), true) ==
-                            goal_in_template_.end()) {
-    plan_.static_goal_count = n;  // nothing to move
-    if (plan_.targets) plan_.targets->root = kNone;
-    return;
-  }
-  std::vector<uint32_t> new_index(n);
-  uint32_t next = 0;
-  for (uint32_t i = 0; i < n; ++i) {
-    if (!goal_in_template_[i]) new_index[i] = next++;
-  }
-  plan_.static_goal_count = next;
-  uint32_t template_root = kNone;
-  for (uint32_t i = 0; i < n; ++i) {
-    if (goal_in_template_[i]) {
-      if (template_root == kNone) template_root = next;
-      new_index[i] = next++;
-    }
-  }
-  std::vector<Goal> goals(n);
-  for (uint32_t i = 0; i < n; ++i) {
-    Goal& g = plan_.goals[i];
-    if (g.parent != kNone) g.parent = new_index[g.parent];
-    for (GoalIndex& c : g.children) c = new_index[c];
-    goals[new_index[i]] = std::move(g);
-  }
-  plan_.goals = std::move(goals);
-  for (Expr& e : plan_.exprs) {
-    if (e.owner != kNone) e.owner = new_index[e.owner];
-  }
+// The template's goals follow the static tree (plan.h), keeping their
+// document order.
+void PlanBuilder::Impl::AppendTemplateGoals() {
+  const auto base = static_cast<uint32_t>(plan_.goals.size());
+  plan_.static_goal_count = base;
+  auto remap = [base](uint32_t ref) {
+    return (ref & kTemplateBit) != 0 ? base + (ref & ~kTemplateBit) : ref;
+  };
   if (plan_.targets) {
-    plan_.targets->root = template_root;
-    plan_.targets->goal_count = n - plan_.static_goal_count;
+    plan_.targets->root = template_goals_.empty() ? kNone : base;
+    plan_.targets->goal_count = static_cast<uint32_t>(template_goals_.size());
+  }
+  if (template_goals_.empty()) return;
+  for (Goal& g : template_goals_) {
+    if (g.parent != kNone) g.parent = remap(g.parent);
+    for (GoalIndex& c : g.children) c = remap(c);
+    plan_.goals.push_back(std::move(g));
+  }
+  template_goals_.clear();
+  for (Expr& e : plan_.exprs) {
+    if (e.owner != kNone) e.owner = remap(e.owner);
   }
 }
 
@@ -956,6 +945,8 @@ void PlanBuilder::Impl::AllocateIds() {
     }
   }
   // Pre-order, skipping explicit ids (DESIGN §3).
+  plan_.goal_by_id.clear();
+  plan_.goal_by_id.reserve(plan_.static_goal_count);
   uint64_t next = 0;
   uint64_t end = 0;
   for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
@@ -966,6 +957,7 @@ void PlanBuilder::Impl::AllocateIds() {
       ++next;
     }
     end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
+    plan_.goal_by_id.emplace(g.id, i);
   }
   plan_.static_id_end = static_cast<uint32_t>(std::min<uint64_t>(end, UINT32_MAX));
   // Template goals: their offset in the block, in template pre-order.

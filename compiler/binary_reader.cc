@@ -1,0 +1,1056 @@
+#include "compiler/binary_reader.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "compiler/binary_format.h"
+#include "compiler/binary_writer.h"
+#include "compiler/bit_stream.h"
+#include "compiler/fingerprint.h"
+#include "compiler/xml_writer.h"
+
+namespace biimaps {
+namespace {
+
+using bpl::Tag;
+
+uint64_t LittleEndian(std::string_view bytes, size_t offset, size_t n) {
+  uint64_t v = 0;
+  for (size_t i = 0; i < n; ++i) {
+    v |= uint64_t{static_cast<uint8_t>(bytes[offset + i])} << (8 * i);
+  }
+  return v;
+}
+
+// Valid UTF-8 of XML 1.0 characters, without control characters (tab and
+// line breaks included: an XML attribute cannot carry them back).
+bool IsCleanText(std::string_view s, size_t* chars) {
+  size_t count = 0;
+  for (size_t i = 0; i < s.size(); ++count) {
+    auto c = static_cast<uint8_t>(s[i]);
+    uint32_t cp = 0;
+    size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    if (len == 0 || i + len > s.size()) return false;
+    cp = len == 1 ? c : c & (0x7F >> len);
+    for (size_t k = 1; k < len; ++k) {
+      auto cc = static_cast<uint8_t>(s[i + k]);
+      if ((cc & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (cc & 0x3F);
+    }
+    static constexpr uint32_t kMin[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF) ||
+        cp < 0x20 || cp == 0xFFFE || cp == 0xFFFF) {
+      return false;
+    }
+    i += len;
+  }
+  if (chars) *chars = count;
+  return true;
+}
+
+// The XSD's Name: 1 to 1024 characters, not all blank.
+bool IsName(std::string_view s) {
+  size_t chars = 0;
+  return IsCleanText(s, &chars) && chars >= 1 && chars <= 1024 &&
+         s.find_first_not_of(' ') != std::string_view::npos;
+}
+
+// Which expression kinds a tree may hold (XSD groups).
+enum class Logic : uint8_t { kDependency, kCondition, kConstraint };
+
+bool KindAllowed(Logic logic, ExprKind kind) {
+  switch (kind) {
+    case ExprKind::kCompleted:
+    case ExprKind::kAtLeast:
+      return logic != Logic::kConstraint;
+    case ExprKind::kMessage:
+      return logic == Logic::kCondition;
+    case ExprKind::kAnd:
+    case ExprKind::kOr:
+      return true;
+    case ExprKind::kNot:
+    case ExprKind::kVar:
+      return logic == Logic::kConstraint;
+  }
+  return false;
+}
+
+class Decoder {
+ public:
+  Decoder(std::string_view bytes, const std::string& file, DiagnosticSink& sink)
+      : bytes_(bytes), file_(file), sink_(sink) {}
+
+  std::optional<BinaryInfo> Info();
+  std::optional<Plan> Body(const BinaryInfo& info);
+
+ private:
+  // One section's bit stream; errors point at file offsets.
+  struct Cursor {
+    BitReader in;
+    uint32_t base = 0;  // file offset of the section body
+    [[nodiscard]] uint64_t offset() const { return base + in.byte_position(); }
+  };
+
+  bool Malformed(uint64_t offset, std::string message);
+  bool Malformed(const Cursor& c, std::string message) {
+    return Malformed(c.offset(), std::move(message));
+  }
+  bool TableEntries(BinaryInfo& info, size_t& pos);
+  bool Sections(const BinaryInfo& info);
+  Cursor Open(Tag tag) const;
+  bool Finish(Cursor& c, Tag tag);
+  bool Count(Cursor& c, uint64_t& n, std::string_view what, uint32_t width = 0);
+  bool Index(Cursor& c, uint32_t width, uint64_t size, uint32_t& out,
+             std::string_view what);
+  bool Number(Cursor& c, double& out);
+  bool String(Cursor& c, std::string& out, bool name);
+
+  bool PlanSection();
+  bool SymbolsSection();
+  bool NumbersSection();
+  bool DefinitionsSection();
+  bool WorldSection();
+  bool Variable(Cursor& c, WorldVariable& v);
+  bool FleetSection();
+  bool TargetsSection();
+  bool GoalsSection();
+  bool GoalRecord(Cursor& c, GoalIndex i, std::vector<uint32_t>& counts);
+  bool Shape(Cursor& c, const std::vector<uint32_t>& children);
+  bool ExpressionsSection();
+  bool Dependency(Cursor& c, GoalIndex owner, ExprIndex& root);
+  bool Tree(Cursor& c, GoalIndex owner, Logic logic, ExprIndex& root);
+  bool Node(Cursor& c, Expr& e, Logic logic, uint32_t& children);
+  bool OperationsSection();
+  bool Operation(Cursor& c, biimaps::Operation& op);
+  bool OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f);
+  bool Coord(Cursor& c, Coordinate& out);
+  bool Num(Cursor& c, biimaps::Number& out);
+  bool NamesSection();
+  void GenerateNames();
+  bool AllocateIds();
+  void DefaultConditions();
+  bool Canonical(const BinaryInfo& info);
+
+  std::string_view bytes_;
+  const std::string& file_;
+  DiagnosticSink& sink_;
+  bool failed_ = false;
+  const BinaryInfo* info_ = nullptr;
+  Plan plan_;
+  bpl::Widths widths_;
+  uint64_t goal_count_ = 0;
+  std::vector<std::string> symbols_;
+  std::vector<double> numbers_;
+  std::vector<uint8_t> condition_mode_;
+  std::vector<bool> has_op_;
+};
+
+bool Decoder::Malformed(uint64_t offset, std::string message) {
+  if (!failed_) {
+    sink_.Report(MakeDiagnostic<Code::kBinaryMalformed>(file_, SourceLoc{}, offset,
+                                                        message));
+  }
+  failed_ = true;
+  return false;
+}
+
+// ------------------------------------------------------------- header
+
+std::optional<BinaryInfo> Decoder::Info() {
+  const size_t n = bytes_.size();
+  const size_t magic = std::min(n, bpl::kMagic.size());
+  if (std::memcmp(bytes_.data(), bpl::kMagic.data(), magic) != 0 || n == 0) {
+    sink_.Report(MakeDiagnostic<Code::kNotABinaryPlan>(
+        file_, SourceLoc{}, "bad magic (a .bpl starts with 89 42 50 4c 0d 0a 1a 0a)", 0));
+    return std::nullopt;
+  }
+  if (n < bpl::kFixedHeaderSize + bpl::kChecksumSize) {
+    Malformed(n, fmt::format("truncated: {} bytes is shorter than the {}-byte header",
+                             n, bpl::kFixedHeaderSize + bpl::kChecksumSize));
+    return std::nullopt;
+  }
+  BinaryInfo info;
+  info.version = static_cast<uint16_t>(LittleEndian(bytes_, bpl::kVersionOffset, 2));
+  if (info.version != bpl::kVersion) {
+    sink_.Report(MakeDiagnostic<Code::kNotABinaryPlan>(
+        file_, SourceLoc{},
+        fmt::format("unsupported binary version {} (this biimaps reads version {})",
+                    info.version, bpl::kVersion),
+        bpl::kVersionOffset));
+    return std::nullopt;
+  }
+  info.length = static_cast<uint32_t>(LittleEndian(bytes_, bpl::kLengthOffset, 4));
+  if (info.length != n) {
+    Malformed(bpl::kLengthOffset,
+              fmt::format("{}: the header says {} bytes, the file has {}",
+                          info.length > n ? "truncated" : "wrong length", info.length, n));
+    return std::nullopt;
+  }
+  info.checksum = static_cast<uint32_t>(LittleEndian(bytes_, n - 4, 4));
+  uint32_t crc = bpl::Crc32(bytes_.substr(0, n - 4));
+  if (crc != info.checksum) {
+    sink_.Report(MakeDiagnostic<Code::kChecksumMismatch>(
+        file_, SourceLoc{}, fmt::format("0x{:08x}", info.checksum),
+        fmt::format("0x{:08x}", crc), n - 4));
+    return std::nullopt;
+  }
+  info.flags = static_cast<uint16_t>(LittleEndian(bytes_, bpl::kFlagsOffset, 2));
+  if ((info.flags & ~bpl::kKnownFlags) != 0) {
+    Malformed(bpl::kFlagsOffset, fmt::format("unknown flags 0x{:04x}", info.flags));
+    return std::nullopt;
+  }
+  info.has_names = (info.flags & bpl::kFlagNames) != 0;
+  info.fingerprint = LittleEndian(bytes_, bpl::kFingerprintOffset, 8);
+  size_t pos = bpl::kSectionCountOffset;
+  if (!TableEntries(info, pos)) return std::nullopt;
+  return info;
+}
+
+// The section table: tags strictly ascending, required ones present,
+// bodies exactly filling the file up to the checksum.
+bool Decoder::TableEntries(BinaryInfo& info, size_t& pos) {
+  const size_t end = bytes_.size() - bpl::kChecksumSize;
+  BitReader in(bytes_.substr(0, end));
+  for (size_t i = 0; i < pos; ++i) in.Read(8);
+  uint64_t count = in.Read(8);
+  uint64_t last_tag = 0;
+  std::vector<std::pair<uint8_t, uint64_t>> entries;
+  for (uint64_t i = 0; i < count; ++i) {
+    uint64_t at = in.byte_position();
+    auto tag = static_cast<uint8_t>(in.Read(8));
+    uint64_t size = in.ReadVarint(32);
+    if (in.failed()) return Malformed(at, "truncated section table");
+    if (tag < bpl::kFirstTag || tag > bpl::kLastTag || tag <= last_tag) {
+      return Malformed(at, fmt::format("section tag {} is unknown or out of order", tag));
+    }
+    last_tag = tag;
+    entries.emplace_back(tag, size);
+  }
+  if (in.failed()) return Malformed(pos, "truncated section table");
+  uint64_t offset = in.byte_position();
+  info.header_size = static_cast<uint32_t>(offset);
+  for (auto [tag, size] : entries) {
+    if (size > end - offset) {
+      return Malformed(offset, fmt::format("section '{}' of {} bytes runs past the end",
+                                           bpl::TagName(tag), size));
+    }
+    info.sections.push_back({tag, static_cast<uint32_t>(offset), static_cast<uint32_t>(size)});
+    offset += size;
+  }
+  if (offset != end) {
+    return Malformed(offset, fmt::format("{} bytes after the last section", end - offset));
+  }
+  for (Tag t : {Tag::kPlan, Tag::kSymbols, Tag::kNumbers, Tag::kDefinitions,
+                Tag::kGoals, Tag::kExpressions, Tag::kOperations}) {
+    bool found = std::any_of(info.sections.begin(), info.sections.end(),
+                             [&](const BinarySection& s) { return s.tag == uint8_t(t); });
+    if (!found) return Malformed(pos, fmt::format("no '{}' section", bpl::TagName(uint8_t(t))));
+  }
+  bool names = std::any_of(info.sections.begin(), info.sections.end(),
+                           [](const BinarySection& s) { return s.tag == uint8_t(Tag::kNames); });
+  if (names != info.has_names) {
+    return Malformed(bpl::kFlagsOffset, "the names flag and the names section disagree");
+  }
+  return true;
+}
+
+// ------------------------------------------------------------ helpers
+
+Decoder::Cursor Decoder::Open(Tag tag) const {
+  for (const BinarySection& s : info_->sections) {
+    if (s.tag == static_cast<uint8_t>(tag)) {
+      return Cursor{BitReader(bytes_.substr(s.offset, s.size)), s.offset};
+    }
+  }
+  return Cursor{BitReader(std::string_view()), 0};
+}
+
+bool Decoder::Finish(Cursor& c, Tag tag) {
+  if (c.in.failed()) return Malformed(c, fmt::format("section '{}' is truncated", bpl::TagName(uint8_t(tag))));
+  c.in.AlignZero();
+  if (c.in.failed()) return Malformed(c, "non-zero padding bits");
+  if (!c.in.at_end()) {
+    return Malformed(c, fmt::format("{} unread bytes at the end of section '{}'",
+                                    c.in.remaining_bits() / 8, bpl::TagName(uint8_t(tag))));
+  }
+  return true;
+}
+
+// A count of things that each take at least one bit of what is left: the
+// bound that keeps a hostile count from driving an allocation or a loop.
+bool Decoder::Count(Cursor& c, uint64_t& n, std::string_view what, uint32_t width) {
+  uint64_t at = c.offset();
+  n = width == 0 ? c.in.ReadVarint(32) : c.in.Read(width);
+  if (c.in.failed()) return Malformed(at, fmt::format("truncated {} count", what));
+  if (n > c.in.remaining_bits()) {
+    return Malformed(at, fmt::format("{} count {} exceeds the {} bits that remain",
+                                     what, n, c.in.remaining_bits()));
+  }
+  return true;
+}
+
+bool Decoder::Index(Cursor& c, uint32_t width, uint64_t size, uint32_t& out,
+                    std::string_view what) {
+  uint64_t at = c.offset();
+  uint64_t v = c.in.Read(width);
+  if (c.in.failed()) return Malformed(at, fmt::format("truncated {} reference", what));
+  if (v >= size) {
+    return Malformed(at, fmt::format("{} {} is out of range ({} of them)", what, v, size));
+  }
+  out = static_cast<uint32_t>(v);
+  return true;
+}
+
+bool Decoder::Number(Cursor& c, double& out) {
+  uint32_t i = 0;
+  if (!Index(c, widths_.number, numbers_.size(), i, "number")) return false;
+  out = numbers_[i];
+  return true;
+}
+
+bool Decoder::String(Cursor& c, std::string& out, bool name) {
+  uint64_t at = c.offset();
+  uint64_t length = c.in.ReadVarint(32);
+  if (c.in.failed() || length > c.in.remaining_bits() / 8) {
+    return Malformed(at, "string runs past the end of its section");
+  }
+  out = c.in.ReadBytes(length);
+  if (name ? !IsName(out) : !IsCleanText(out, nullptr)) {
+    return Malformed(at, name ? "a name is empty, blank, too long or not clean UTF-8"
+                              : "a string is not clean UTF-8 (or holds a control character)");
+  }
+  return true;
+}
+
+// ----------------------------------------------------------- sections
+
+bool Decoder::PlanSection() {
+  Cursor c = Open(Tag::kPlan);
+  uint64_t at = c.offset();
+  uint64_t format = c.in.ReadVarint(32);
+  if (c.in.ok() && format != 1) {
+    return Malformed(at, fmt::format("plan format {} is not supported (only 1)", format));
+  }
+  plan_.format = 1;
+  plan_.id_bits = static_cast<uint32_t>(c.in.Read(bpl::kIdBitsFieldBits)) + 1;
+  uint32_t* widths[bpl::kWidthCount] = {
+      &widths_.goal,     &widths_.symbol, &widths_.number,    &widths_.definition,
+      &widths_.variable, &widths_.count,  &widths_.vehicle_id};
+  for (uint32_t* w : widths) *w = static_cast<uint32_t>(c.in.Read(bpl::kWidthFieldBits)) + 1;
+  at = c.offset();
+  uint64_t statics = c.in.ReadVarint(32);
+  uint64_t templates = c.in.ReadVarint(32);
+  if (!Finish(c, Tag::kPlan)) return false;
+  if (statics == 0) return Malformed(at, "the plan has no root goal");
+  goal_count_ = statics + templates;
+  plan_.static_goal_count = static_cast<uint32_t>(statics);
+  if ((templates > 0) != (Open(Tag::kTargets).in.remaining_bits() > 0)) {
+    return Malformed(at, "template goals and the targets section disagree");
+  }
+  return true;
+}
+
+bool Decoder::SymbolsSection() {
+  Cursor c = Open(Tag::kSymbols);
+  uint64_t n = 0;
+  if (!Count(c, n, "symbol")) return false;
+  for (uint64_t i = 0; i < n; ++i) {
+    std::string s;
+    if (!String(c, s, false)) return false;
+    symbols_.push_back(std::move(s));
+  }
+  return Finish(c, Tag::kSymbols);
+}
+
+bool Decoder::NumbersSection() {
+  Cursor c = Open(Tag::kNumbers);
+  uint64_t at = c.offset();
+  uint64_t n32 = c.in.ReadVarint(32);
+  uint64_t n64 = c.in.ReadVarint(32);
+  if (c.in.failed() || n32 * 4 + n64 * 8 > c.in.remaining_bits() / 8) {
+    return Malformed(at, "number pool counts exceed the section");
+  }
+  for (uint64_t i = 0; i < n32; ++i) {
+    auto bits = static_cast<uint32_t>(c.in.ReadLittleEndian(4));
+    numbers_.push_back(static_cast<double>(std::bit_cast<float>(bits)));
+  }
+  for (uint64_t i = 0; i < n64; ++i) {
+    numbers_.push_back(std::bit_cast<double>(c.in.ReadLittleEndian(8)));
+  }
+  return Finish(c, Tag::kNumbers);
+}
+
+bool Decoder::DefinitionsSection() {
+  Cursor c = Open(Tag::kDefinitions);
+  uint64_t n = 0;
+  if (!Count(c, n, "definition")) return false;
+  for (uint64_t i = 0; i < n; ++i) {
+    Definition d;
+    bool coordinate = c.in.ReadBool();
+    d.kind = coordinate ? Definition::Kind::kCoordinate : Definition::Kind::kNumber;
+    bool ok = coordinate ? Number(c, d.coordinate.x) && Number(c, d.coordinate.y) &&
+                               Number(c, d.coordinate.z)
+                         : Number(c, d.number);
+    if (!ok) return false;
+    plan_.definitions.push_back(std::move(d));
+  }
+  return Finish(c, Tag::kDefinitions);
+}
+
+bool Decoder::Variable(Cursor& c, WorldVariable& v) {
+  uint32_t name = 0;
+  if (!Index(c, widths_.symbol, symbols_.size(), name, "symbol")) return false;
+  v.name = symbols_[name];
+  v.type = c.in.ReadBool() ? VarType::kBool : VarType::kNumber;
+  for (std::optional<double>* o : {&v.min, &v.max, &v.initial}) {
+    if (!c.in.ReadBool()) continue;
+    double value = 0;
+    if (!Number(c, value)) return false;
+    *o = value;
+  }
+  if (v.type == VarType::kBool && v.initial && *v.initial != 0 && *v.initial != 1) {
+    return Malformed(c, fmt::format("bool variable '{}' starts at {}", v.name, *v.initial));
+  }
+  if (c.in.ReadBool()) {
+    uint32_t source = 0;
+    if (!Index(c, widths_.symbol, symbols_.size(), source, "symbol")) return false;
+    v.source = symbols_[source];
+  }
+  return c.in.ok() || Malformed(c, "truncated world variable");
+}
+
+bool Decoder::WorldSection() {
+  Cursor c = Open(Tag::kWorld);
+  plan_.has_world = c.in.remaining_bits() > 0;
+  if (!plan_.has_world) return true;
+  uint64_t n = 0;
+  if (!Count(c, n, "world variable")) return false;
+  std::unordered_set<std::string> seen;
+  for (uint64_t i = 0; i < n; ++i) {
+    WorldVariable v;
+    uint64_t at = c.offset();
+    if (!Variable(c, v)) return false;
+    if (!seen.insert(v.name).second) {
+      return Malformed(at, fmt::format("world variable '{}' is declared twice", v.name));
+    }
+    plan_.variables.push_back(std::move(v));
+  }
+  return Finish(c, Tag::kWorld);
+}
+
+bool Decoder::FleetSection() {
+  Cursor c = Open(Tag::kFleet);
+  plan_.has_fleet = c.in.remaining_bits() > 0;
+  if (!plan_.has_fleet) return true;
+  uint64_t n = 0;
+  if (!Count(c, n, "vehicle")) return false;
+  std::unordered_set<uint32_t> ids;
+  for (uint64_t i = 0; i < n; ++i) {
+    Vehicle v;
+    uint64_t at = c.offset();
+    v.id = static_cast<uint32_t>(c.in.Read(widths_.vehicle_id));
+    if (!Number(c, v.speed) || !Number(c, v.start.x) || !Number(c, v.start.y) ||
+        !Number(c, v.start.z)) {
+      return false;
+    }
+    uint64_t caps = 0;
+    if (!Count(c, caps, "capability", widths_.count)) return false;
+    for (uint64_t k = 0; k < caps; ++k) {
+      uint32_t s = 0;
+      if (!Index(c, widths_.symbol, symbols_.size(), s, "symbol")) return false;
+      if (std::find(v.capabilities.begin(), v.capabilities.end(), symbols_[s]) !=
+          v.capabilities.end()) {
+        return Malformed(at, "a vehicle lists a capability twice");
+      }
+      v.capabilities.push_back(symbols_[s]);
+    }
+    if (!ids.insert(v.id).second) {
+      return Malformed(at, fmt::format("two vehicles have id {}", v.id));
+    }
+    plan_.fleet.push_back(std::move(v));
+  }
+  return Finish(c, Tag::kFleet);
+}
+
+bool Decoder::TargetsSection() {
+  Cursor c = Open(Tag::kTargets);
+  if (c.in.remaining_bits() == 0) return true;
+  TargetTemplate t;
+  uint64_t at = c.offset();
+  uint64_t m = c.in.ReadVarint(32);
+  uint64_t priority = c.in.Read(bpl::kPriorityBits);
+  if (!Finish(c, Tag::kTargets)) return false;
+  if (m < 1 || m > 1'000'000 || priority < 1 || priority > 10) {
+    return Malformed(at, "max-per-vehicle or priority of the targets is out of range");
+  }
+  t.max_per_vehicle = static_cast<uint32_t>(m);
+  t.priority = static_cast<int>(priority);
+  t.root = plan_.static_goal_count;
+  t.goal_count = static_cast<uint32_t>(goal_count_ - plan_.static_goal_count);
+  plan_.targets = t;
+  return true;
+}
+
+// -------------------------------------------------------------- goals
+
+bool IsCode(uint32_t number) {
+  for (const Rule& r : AllRules()) {
+    if (static_cast<uint32_t>(r.code) == number) return true;
+  }
+  return false;
+}
+
+// counts: per goal, its number of dependencies and constraints (read back
+// when the expressions section is parsed).
+bool Decoder::GoalRecord(Cursor& c, GoalIndex i, std::vector<uint32_t>& counts) {
+  Goal g;
+  uint64_t at = c.offset();
+  uint64_t children = c.in.Read(widths_.count);
+  uint64_t priority = c.in.Read(bpl::kPriorityBits);
+  g.floating = c.in.ReadBool();
+  g.execution_lock = c.in.ReadBool();
+  g.completion_lock = c.in.ReadBool();
+  g.explicit_id = c.in.ReadBool();
+  if (g.explicit_id) g.id = static_cast<uint32_t>(c.in.Read(plan_.id_bits));
+  uint64_t deps = c.in.Read(widths_.count);
+  uint64_t constraints = c.in.Read(widths_.count);
+  auto mode = static_cast<uint8_t>(c.in.Read(2));
+  bool has_op = c.in.ReadBool();
+  uint64_t suppressed = 0;
+  if (!Count(c, suppressed, "suppressed code", widths_.count)) return false;
+  for (uint64_t k = 0; k < suppressed; ++k) {
+    auto code = static_cast<uint32_t>(c.in.Read(bpl::kCodeBits));
+    if (c.in.ok() && !IsCode(code)) {
+      return Malformed(c, fmt::format("suppressed code {} is not a diagnostic code", code));
+    }
+    g.suppressed.push_back(static_cast<Code>(code));
+  }
+  if (c.in.failed()) return Malformed(at, "truncated goal record");
+  if (children >= goal_count_) return Malformed(at, "a goal has more sub-goals than the plan has goals");
+  if (priority < 1 || priority > 10) {
+    return Malformed(at, fmt::format("goal priority {} is outside 1..10", priority));
+  }
+  if (g.explicit_id && i >= plan_.static_goal_count) {
+    return Malformed(at, "a target template goal has an explicit id");
+  }
+  bool mode_ok = g.floating ? mode == uint8_t(bpl::ConditionMode::kNone) ||
+                                  mode == uint8_t(bpl::ConditionMode::kExplicit)
+                            : mode == uint8_t(bpl::ConditionMode::kDefault) ||
+                                  mode == uint8_t(bpl::ConditionMode::kExplicit);
+  if (!mode_ok) return Malformed(at, fmt::format("condition mode {} is not allowed here", mode));
+  g.priority = static_cast<int>(priority);
+  g.in_template = i >= plan_.static_goal_count;
+  g.children.resize(0);
+  counts.push_back(static_cast<uint32_t>(children));
+  counts.push_back(static_cast<uint32_t>(deps));
+  counts.push_back(static_cast<uint32_t>(constraints));
+  condition_mode_.push_back(mode);
+  has_op_.push_back(has_op);
+  plan_.goals.push_back(std::move(g));
+  return true;
+}
+
+// Rebuilds parents and children from the pre-order child counts: the
+// static tree, then the template tree, each exactly one tree.
+bool Decoder::Shape(Cursor& c, const std::vector<uint32_t>& counts) {
+  struct Open {
+    GoalIndex goal;
+    uint32_t left;
+  };
+  std::vector<Open> stack;
+  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+    bool tree_start = i == 0 || i == plan_.static_goal_count;
+    if (tree_start != stack.empty()) {
+      return Malformed(c, tree_start ? "a goal tree has fewer goals than its counts say"
+                                     : "the goal records hold more than one tree");
+    }
+    Goal& g = plan_.goals[i];
+    if (!stack.empty()) {
+      Goal& parent = plan_.goals[stack.back().goal];
+      g.parent = stack.back().goal;
+      g.depth = parent.depth + 1;
+      parent.children.push_back(i);
+      if (--stack.back().left == 0) stack.pop_back();
+    }
+    if (counts[3 * i] > 0) stack.push_back({i, counts[3 * i]});
+    while (!stack.empty() && stack.back().left == 0) stack.pop_back();
+  }
+  if (!stack.empty()) return Malformed(c, "a goal tree has fewer goals than its counts say");
+  return true;
+}
+
+bool Decoder::GoalsSection() {
+  Cursor c = Open(Tag::kGoals);
+  if (goal_count_ > c.in.remaining_bits()) {
+    return Malformed(c, fmt::format("{} goals cannot fit in {} bytes", goal_count_,
+                                    c.in.remaining_bits() / 8));
+  }
+  std::vector<uint32_t> counts;
+  for (GoalIndex i = 0; i < goal_count_; ++i) {
+    if (!GoalRecord(c, i, counts)) return false;
+  }
+  if (!Finish(c, Tag::kGoals) || !Shape(c, counts)) return false;
+  Cursor e = Open(Tag::kExpressions);
+  uint64_t roots = 0;  // each root takes at least one bit of the section
+  for (GoalIndex i = 0; i < goal_count_; ++i) {
+    roots += uint64_t{counts[3 * i + 1]} + counts[3 * i + 2];
+    if (roots > e.in.remaining_bits()) {
+      return Malformed(e, "dependency and constraint counts exceed the expressions section");
+    }
+    plan_.goals[i].dependencies.assign(counts[3 * i + 1], kNone);
+    plan_.goals[i].constraints.assign(counts[3 * i + 2], kNone);
+  }
+  return true;
+}
+
+// -------------------------------------------------------- expressions
+
+bool Decoder::ExpressionsSection() {
+  Cursor c = Open(Tag::kExpressions);
+  for (GoalIndex i = 0; i < goal_count_; ++i) {
+    Goal& g = plan_.goals[i];
+    for (ExprIndex& root : g.dependencies) {
+      if (!Dependency(c, i, root)) return false;
+    }
+    for (ExprIndex& root : g.constraints) {
+      if (!Tree(c, i, Logic::kConstraint, root)) return false;
+    }
+    if (condition_mode_[i] == uint8_t(bpl::ConditionMode::kExplicit) &&
+        !Tree(c, i, Logic::kCondition, g.condition)) {
+      return false;
+    }
+  }
+  return Finish(c, Tag::kExpressions);
+}
+
+// <dependency ref="X"/>: 1 and X's index; otherwise 0 and a tree.
+bool Decoder::Dependency(Cursor& c, GoalIndex owner, ExprIndex& root) {
+  if (!c.in.ReadBool()) return Tree(c, owner, Logic::kDependency, root);
+  Expr e;
+  e.kind = ExprKind::kCompleted;
+  e.owner = owner;
+  e.implicit = true;
+  if (!Index(c, widths_.goal, goal_count_, e.goal, "goal")) return false;
+  root = static_cast<ExprIndex>(plan_.exprs.size());
+  plan_.exprs.push_back(std::move(e));
+  return true;
+}
+
+// A tree in pre-order with child counts, rebuilt with an explicit stack:
+// no recursion, however deep the file says the tree is.
+bool Decoder::Tree(Cursor& c, GoalIndex owner, Logic logic, ExprIndex& root) {
+  struct Open {
+    ExprIndex expr;
+    uint32_t left;
+  };
+  std::vector<Open> stack;
+  root = static_cast<ExprIndex>(plan_.exprs.size());
+  do {
+    Expr e;
+    e.owner = owner;
+    uint32_t children = 0;
+    if (!Node(c, e, logic, children)) return false;
+    auto index = static_cast<ExprIndex>(plan_.exprs.size());
+    if (!stack.empty()) {
+      plan_.exprs[stack.back().expr].children.push_back(index);
+      if (--stack.back().left == 0) stack.pop_back();
+    }
+    plan_.exprs.push_back(std::move(e));
+    if (children > 0) stack.push_back({index, children});
+  } while (!stack.empty());
+  return true;
+}
+
+bool Decoder::Node(Cursor& c, Expr& e, Logic logic, uint32_t& children) {
+  uint64_t at = c.offset();
+  auto kind = c.in.Read(bpl::kExprKindBits);
+  if (c.in.failed()) return Malformed(at, "truncated expression");
+  e.kind = static_cast<ExprKind>(kind);
+  if (kind > static_cast<uint64_t>(ExprKind::kVar) || !KindAllowed(logic, e.kind)) {
+    return Malformed(at, fmt::format("expression kind {} is not allowed here", kind));
+  }
+  uint64_t n = 0;
+  switch (e.kind) {
+    case ExprKind::kCompleted:
+      e.is_this = c.in.ReadBool();
+      if (!e.is_this) return Index(c, widths_.goal, goal_count_, e.goal, "goal");
+      if (logic != Logic::kCondition || !IsLeaf(plan_.goals[e.owner])) {
+        return Malformed(at, "'completed this' outside a leaf goal's condition");
+      }
+      e.goal = e.owner;
+      return c.in.ok() || Malformed(at, "truncated expression");
+    case ExprKind::kMessage: {
+      uint32_t s = 0;
+      if (!Index(c, widths_.symbol, symbols_.size(), s, "symbol")) return false;
+      e.text = symbols_[s];
+      if (!c.in.ReadBool()) return c.in.ok() || Malformed(at, "truncated expression");
+      if (!Index(c, widths_.symbol, symbols_.size(), s, "symbol")) return false;
+      e.source = symbols_[s];
+      return true;
+    }
+    case ExprKind::kAtLeast:
+      e.n = static_cast<uint32_t>(c.in.Read(widths_.count));
+      [[fallthrough]];
+    case ExprKind::kAnd:
+    case ExprKind::kOr:
+      if (!Count(c, n, "child expression", widths_.count)) return false;
+      children = static_cast<uint32_t>(n);
+      return true;
+    case ExprKind::kNot:
+      children = 1;
+      return true;
+    case ExprKind::kVar: {
+      if (!Index(c, widths_.variable, plan_.variables.size(), e.variable, "world variable")) {
+        return false;
+      }
+      uint64_t op = c.in.Read(bpl::kCompareOpBits);
+      if (!Number(c, e.value)) return false;
+      if (op > static_cast<uint64_t>(CompareOp::kGe)) {
+        return Malformed(at, fmt::format("comparison {} is unknown", op));
+      }
+      e.op = static_cast<CompareOp>(op);
+      const WorldVariable& var = plan_.variables[e.variable];
+      e.ref = var.name;
+      if (var.type == VarType::kBool) {
+        if (e.value != 0 && e.value != 1) return Malformed(at, "a bool is compared with a number");
+        e.value_text = e.value != 0 ? "true" : "false";
+      } else {
+        e.value_text = XmlNumber(e.value);
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+// --------------------------------------------------------- operations
+
+bool Decoder::OperationsSection() {
+  Cursor c = Open(Tag::kOperations);
+  for (GoalIndex i = 0; i < goal_count_; ++i) {
+    if (!has_op_[i]) continue;
+    biimaps::Operation op;
+    if (!Operation(c, op)) return false;
+    plan_.goals[i].operation = std::move(op);
+  }
+  return Finish(c, Tag::kOperations);
+}
+
+bool Decoder::Operation(Cursor& c, biimaps::Operation& op) {
+  uint64_t at = c.offset();
+  uint64_t kind = c.in.Read(bpl::kOpKindBits);
+  if (c.in.failed() || kind >= bpl::kOpFieldsByKind.size()) {
+    return Malformed(at, fmt::format("operation kind {} is unknown", kind));
+  }
+  op.kind = static_cast<OpKind>(kind);
+  uint32_t allowed = bpl::kOpFieldsByKind[kind];
+  uint32_t present = 0;
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    uint32_t bit = 1u << f;
+    if ((allowed & bit) && c.in.ReadBool()) present |= bit;
+  }
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if ((present & (1u << f)) && !OpField(c, op, static_cast<bpl::OpField>(f))) {
+      return false;
+    }
+  }
+  return c.in.ok() || Malformed(at, "truncated operation");
+}
+
+bool Decoder::OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f) {
+  using F = bpl::OpField;
+  auto optional_number = [&](std::optional<double>& out) {
+    double v = 0;
+    if (!Number(c, v)) return false;
+    out = v;
+    return true;
+  };
+  auto number_operand = [&](std::optional<biimaps::Number>& out) {
+    out.emplace();
+    return Num(c, *out);
+  };
+  auto coordinate = [&](std::optional<Coordinate>& out) {
+    out.emplace();
+    return Coord(c, *out);
+  };
+  auto symbol = [&](std::string& out) {
+    uint32_t s = 0;
+    if (!Index(c, widths_.symbol, symbols_.size(), s, "symbol")) return false;
+    out = symbols_[s];
+    return true;
+  };
+  switch (f) {
+    case F::kPosition: return coordinate(op.position);
+    case F::kHeading: return number_operand(op.heading);
+    case F::kSpeed: return number_operand(op.speed);
+    case F::kPositionTolerance: return coordinate(op.position_tolerance);
+    case F::kHeadingTolerance: return number_operand(op.heading_tolerance);
+    case F::kEnable: {
+      uint64_t length = c.in.Read(bpl::kEnableLengthBits) + 1;
+      for (uint64_t i = 0; i < length; ++i) op.enable.push_back(c.in.ReadBool() ? '1' : '0');
+      return c.in.ok() || Malformed(c, "truncated enable bits");
+    }
+    case F::kAbsolute: op.absolute = c.in.ReadBool(); return true;
+    case F::kLocal: op.local = c.in.ReadBool(); return true;
+    case F::kMode: op.mode = static_cast<uint32_t>(c.in.ReadVarint(32)); return true;
+    case F::kLegs: op.legs = static_cast<uint32_t>(c.in.ReadVarint(32)); return true;
+    case F::kLegLength: return Number(c, op.leg_length);
+    case F::kSpacing: return Number(c, op.spacing);
+    case F::kDuration: return optional_number(op.duration);
+    case F::kRadius: return optional_number(op.radius);
+    case F::kRange: return optional_number(op.range);
+    case F::kActionType: return symbol(op.action_type);
+    case F::kCapability: return symbol(op.capability);
+    case F::kParams: {
+      uint64_t n = 0;
+      if (!Count(c, n, "param", widths_.count)) return false;
+      for (uint64_t i = 0; i < n; ++i) {
+        ActionParam p;
+        if (!symbol(p.name) || !symbol(p.value)) return false;
+        op.params.push_back(std::move(p));
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Decoder::Coord(Cursor& c, Coordinate& out) {
+  uint64_t at = c.offset();
+  auto mode = static_cast<bpl::CoordMode>(c.in.Read(2));
+  switch (mode) {
+    case bpl::CoordMode::kValue:
+      return Number(c, out.value.x) && Number(c, out.value.y) && Number(c, out.value.z);
+    case bpl::CoordMode::kDefinition:
+      if (!Index(c, widths_.definition, plan_.definitions.size(), out.definition,
+                 "definition")) {
+        return false;
+      }
+      if (plan_.definitions[out.definition].kind != Definition::Kind::kCoordinate) {
+        return Malformed(at, "a coordinate refers to a number definition");
+      }
+      out.value = plan_.definitions[out.definition].coordinate;
+      return true;
+    case bpl::CoordMode::kTarget:
+      out.target = true;
+      return true;
+  }
+  return Malformed(at, "coordinate mode 3 is unknown");
+}
+
+bool Decoder::Num(Cursor& c, biimaps::Number& out) {
+  uint64_t at = c.offset();
+  if (!c.in.ReadBool()) return Number(c, out.value);
+  if (!Index(c, widths_.definition, plan_.definitions.size(), out.definition,
+             "definition")) {
+    return false;
+  }
+  if (plan_.definitions[out.definition].kind != Definition::Kind::kNumber) {
+    return Malformed(at, "a number refers to a coordinate definition");
+  }
+  out.value = plan_.definitions[out.definition].number;
+  return true;
+}
+
+// ------------------------------------------------ names, ids, defaults
+
+bool Decoder::NamesSection() {
+  Cursor c = Open(Tag::kNames);
+  uint64_t n = 0;
+  if (!Count(c, n, "name")) return false;
+  uint64_t want = 1 + plan_.definitions.size() + plan_.fleet.size() + goal_count_;
+  if (n != want) return Malformed(c, fmt::format("{} names for {} named things", n, want));
+  if (!String(c, plan_.name, true)) return false;
+  for (Definition& d : plan_.definitions) {
+    if (!String(c, d.name, true)) return false;
+  }
+  for (Vehicle& v : plan_.fleet) {
+    if (!String(c, v.name, true)) return false;
+  }
+  std::unordered_set<std::string> goal_names;
+  for (Goal& g : plan_.goals) {
+    uint64_t at = c.offset();
+    if (!String(c, g.name, true)) return false;
+    if (!goal_names.insert(g.name).second) {
+      return Malformed(at, fmt::format("two goals are named '{}'", g.name));
+    }
+  }
+  std::unordered_set<std::string_view> seen;
+  for (const Definition& d : plan_.definitions) {
+    if (!seen.insert(d.name).second) {
+      return Malformed(c, fmt::format("two definitions are named '{}'", d.name));
+    }
+  }
+  seen.clear();
+  for (const Vehicle& v : plan_.fleet) {
+    if (!seen.insert(v.name).second) {
+      return Malformed(c, fmt::format("two vehicles are named '{}'", v.name));
+    }
+  }
+  return Finish(c, Tag::kNames);
+}
+
+// Stable names for a stripped binary (binary_reader.h).
+void Decoder::GenerateNames() {
+  plan_.name = fmt::format("plan-{:016x}", info_->fingerprint);
+  for (size_t i = 0; i < plan_.definitions.size(); ++i) {
+    plan_.definitions[i].name = fmt::format("def-{}", i);
+  }
+  for (Vehicle& v : plan_.fleet) v.name = fmt::format("vehicle-{}", v.id);
+  for (Goal& g : plan_.goals) {
+    g.name = g.in_template ? fmt::format("target-{}", g.id) : fmt::format("goal-{}", g.id);
+  }
+}
+
+// The front end's allocation (DESIGN §3): pre-order, skipping explicit ids.
+bool Decoder::AllocateIds() {
+  std::unordered_set<uint32_t> explicit_ids;
+  for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
+    const Goal& g = plan_.goals[i];
+    if (g.explicit_id && !explicit_ids.insert(g.id).second) {
+      return Malformed(info_->header_size, fmt::format("two goals have id {}", g.id));
+    }
+  }
+  uint64_t next = 0;
+  uint64_t end = 0;
+  for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
+    Goal& g = plan_.goals[i];
+    if (!g.explicit_id) {
+      while (explicit_ids.count(static_cast<uint32_t>(next)) != 0) ++next;
+      g.id = static_cast<uint32_t>(next++);
+    }
+    end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
+  }
+  for (GoalIndex i = plan_.static_goal_count; i < plan_.goals.size(); ++i) {
+    plan_.goals[i].id = i - plan_.static_goal_count;
+  }
+  plan_.static_id_end = static_cast<uint32_t>(std::min<uint64_t>(end, UINT32_MAX));
+  uint64_t needed = end + TargetIdCount(plan_);
+  if (needed > (uint64_t{1} << plan_.id_bits)) {
+    return Malformed(info_->header_size,
+                     fmt::format("the plan needs {} ids but id-bits={} allows {}", needed,
+                                 plan_.id_bits, uint64_t{1} << plan_.id_bits));
+  }
+  return true;
+}
+
+// What the front end materialises for a goal without <condition>.
+void Decoder::DefaultConditions() {
+  auto make = [&](GoalIndex owner, ExprKind kind, GoalIndex ref) {
+    Expr e;
+    e.kind = kind;
+    e.owner = owner;
+    e.implicit = true;
+    if (kind == ExprKind::kCompleted) {
+      e.goal = ref;
+      e.is_this = ref == owner;
+    }
+    plan_.exprs.push_back(std::move(e));
+    return static_cast<ExprIndex>(plan_.exprs.size() - 1);
+  };
+  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+    if (condition_mode_[i] != uint8_t(bpl::ConditionMode::kDefault)) continue;
+    const Goal& g = plan_.goals[i];
+    if (IsLeaf(g)) {
+      plan_.goals[i].condition = make(i, ExprKind::kCompleted, i);
+      continue;
+    }
+    ExprIndex all = make(i, ExprKind::kAnd, kNone);
+    plan_.goals[i].condition = all;
+    for (GoalIndex child : plan_.goals[i].children) {
+      if (plan_.goals[child].floating) continue;
+      ExprIndex e = make(i, ExprKind::kCompleted, child);
+      plan_.exprs[all].children.push_back(e);
+    }
+  }
+  for (Expr& e : plan_.exprs) {
+    if (e.kind == ExprKind::kCompleted) e.ref = e.is_this ? "this" : plan_.goals[e.goal].name;
+  }
+}
+
+// Every accepted binary is the writer's own output for the plan it holds,
+// so decompile and recompile give it back byte for byte.
+bool Decoder::Canonical(const BinaryInfo& info) {
+  uint64_t fingerprint = PlanFingerprint(plan_);
+  if (fingerprint != info.fingerprint) {
+    sink_.Report(MakeDiagnostic<Code::kFingerprintMismatch>(
+        file_, SourceLoc{}, FingerprintHex(info.fingerprint), FingerprintHex(fingerprint),
+        bpl::kFingerprintOffset));
+    failed_ = true;
+    return false;
+  }
+  BinaryWriteResult again = WriteBinaryPlan(plan_, {.strip_names = !info.has_names});
+  if (!again.ok()) return Malformed(info.header_size, again.error);
+  size_t at = 0;
+  while (at < bytes_.size() && at < again.bytes.size() && bytes_[at] == again.bytes[at]) ++at;
+  if (at == bytes_.size() && at == again.bytes.size()) return true;
+  return Malformed(at, "not in canonical form (the writer encodes this plan differently "
+                       "from here on)");
+}
+
+std::optional<Plan> Decoder::Body(const BinaryInfo& info) {
+  info_ = &info;
+  bool ok = PlanSection() && SymbolsSection() && NumbersSection() &&
+            DefinitionsSection() && WorldSection() && FleetSection() &&
+            TargetsSection() && GoalsSection() && ExpressionsSection() &&
+            OperationsSection() && AllocateIds() &&
+            (info.has_names ? NamesSection() : (GenerateNames(), true));
+  if (!ok) return std::nullopt;
+  DefaultConditions();
+  IndexPlan(plan_);
+  if (!Canonical(info)) return std::nullopt;
+  plan_.file = file_;
+  return std::move(plan_);
+}
+
+}  // namespace
+
+bool LooksLikeBinaryPlan(std::string_view bytes) {
+  return bytes.size() >= bpl::kMagic.size() &&
+         std::memcmp(bytes.data(), bpl::kMagic.data(), bpl::kMagic.size()) == 0;
+}
+
+std::optional<BinaryInfo> ReadBinaryInfo(std::string_view bytes, const std::string& file,
+                                         DiagnosticSink& sink) {
+  return Decoder(bytes, file, sink).Info();
+}
+
+std::optional<Plan> ReadBinaryPlan(std::string_view bytes, const std::string& file,
+                                   DiagnosticSink& sink, BinaryInfo* info) {
+  if (bytes.size() > kMaxBinaryPlanBytes) {
+    sink.Report(MakeDiagnostic<Code::kBinaryMalformed>(
+        file, SourceLoc{}, kMaxBinaryPlanBytes,
+        fmt::format("the file is {} bytes, over the limit of {}", bytes.size(),
+                    kMaxBinaryPlanBytes)));
+    return std::nullopt;
+  }
+  Decoder decoder(bytes, file, sink);
+  std::optional<BinaryInfo> header = decoder.Info();
+  if (!header) return std::nullopt;
+  std::optional<Plan> plan = decoder.Body(*header);
+  if (plan && info) *info = *std::move(header);
+  return plan;
+}
+
+LoadResult LoadBinaryPlanFile(const std::string& path, DiagnosticSink& sink) {
+  LoadResult result;
+  std::string bytes;
+  bool too_large = false;
+  result.io_error = ReadFileBytes(path, kMaxBinaryPlanBytes, bytes, too_large);
+  if (result.io_error) return result;
+  if (too_large) {
+    sink.Report(MakeDiagnostic<Code::kBinaryMalformed>(
+        path, SourceLoc{}, kMaxBinaryPlanBytes,
+        fmt::format("the file is over the limit of {} bytes", kMaxBinaryPlanBytes)));
+    return result;
+  }
+  result.plan = ReadBinaryPlan(bytes, path, sink);
+  return result;
+}
+
+}  // namespace biimaps

@@ -1,0 +1,376 @@
+#include "compiler/xml_writer.h"
+
+#include <fmt/format.h>
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <vector>
+
+#include "compiler/binary_writer.h"
+
+namespace biimaps {
+namespace {
+
+// XMLPrinter indents by four spaces; plans in this project use two.
+class Printer : public tinyxml2::XMLPrinter {
+ public:
+  Printer() : tinyxml2::XMLPrinter(nullptr, false, 0) {}
+
+ protected:
+  void PrintSpace(int depth) override {
+    for (int i = 0; i < depth; ++i) Write("  ", 2);
+  }
+};
+
+constexpr std::string_view kOpNames[] = {"eq", "ne", "lt", "le", "gt", "ge"};
+
+class XmlWriter {
+ public:
+  explicit XmlWriter(const Plan& plan) : plan_(plan) {}
+  std::string Run(std::string_view comment);
+
+ private:
+  void Attr(const char* name, std::string_view value) {
+    p_.PushAttribute(name, std::string(value).c_str());
+  }
+  void Attr(const char* name, double value) { Attr(name, XmlNumber(value)); }
+  void Xyz(const Vec3& v) {
+    Attr("x", v.x);
+    Attr("y", v.y);
+    Attr("z", v.z);
+  }
+  void Definitions();
+  void World();
+  void Fleet();
+  void Goals(GoalIndex root);
+  void OpenGoal(GoalIndex i);
+  void GoalBody(GoalIndex i);
+  void Tree(ExprIndex root);
+  void OpenNode(const Expr& e);
+  void Operation(const biimaps::Operation& op);
+  void OperationBody(const biimaps::Operation& op);
+  void Coord(const char* element, const Coordinate& c);
+  void Num(const char* element, const Number& n);
+  std::string GoalName(GoalIndex g) const {
+    return g < plan_.goals.size() ? plan_.goals[g].name : std::string();
+  }
+
+  const Plan& plan_;
+  Printer p_;
+};
+
+std::string XmlWriter::Run(std::string_view comment) {
+  p_.PushHeader(false, true);
+  if (!comment.empty()) p_.PushComment(fmt::format(" {} ", comment).c_str());
+  p_.OpenElement("plan");
+  Attr("name", plan_.name);
+  Attr("format", fmt::format("{}", plan_.format));
+  Attr("id-bits", fmt::format("{}", plan_.id_bits));
+  Definitions();
+  World();
+  Fleet();
+  if (plan_.targets && plan_.targets->root < plan_.goals.size()) {
+    p_.OpenElement("targets");
+    Attr("max-per-vehicle", fmt::format("{}", plan_.targets->max_per_vehicle));
+    Attr("priority", fmt::format("{}", plan_.targets->priority));
+    Goals(plan_.targets->root);
+    p_.CloseElement();
+  }
+  if (!plan_.goals.empty()) Goals(0);
+  p_.CloseElement();
+  return std::string(p_.CStr(), p_.CStrSize() - 1);
+}
+
+void XmlWriter::Definitions() {
+  if (plan_.definitions.empty()) return;
+  p_.OpenElement("definitions");
+  for (const Definition& d : plan_.definitions) {
+    bool number = d.kind == Definition::Kind::kNumber;
+    p_.OpenElement(number ? "number" : "coordinate");
+    Attr("name", d.name);
+    if (number) {
+      Attr("value", d.number);
+    } else {
+      Xyz(d.coordinate);
+    }
+    p_.CloseElement();
+  }
+  p_.CloseElement();
+}
+
+void XmlWriter::World() {
+  if (!plan_.has_world) return;
+  p_.OpenElement("world");
+  for (const WorldVariable& v : plan_.variables) {
+    bool boolean = v.type == VarType::kBool;
+    p_.OpenElement("variable");
+    Attr("name", v.name);
+    Attr("type", boolean ? "bool" : "number");
+    if (v.min) Attr("min", *v.min);
+    if (v.max) Attr("max", *v.max);
+    if (v.initial) {
+      Attr("initial", boolean ? (*v.initial != 0 ? "true" : "false") : XmlNumber(*v.initial));
+    }
+    if (!v.source.empty()) Attr("source", v.source);
+    p_.CloseElement();
+  }
+  p_.CloseElement();
+}
+
+void XmlWriter::Fleet() {
+  if (!plan_.has_fleet) return;
+  p_.OpenElement("fleet");
+  for (const Vehicle& v : plan_.fleet) {
+    p_.OpenElement("vehicle");
+    Attr("name", v.name);
+    Attr("id", fmt::format("{}", v.id));
+    Attr("speed", v.speed);
+    if (!v.capabilities.empty()) Attr("capabilities", fmt::format("{}", fmt::join(v.capabilities, " ")));
+    Xyz(v.start);
+    p_.CloseElement();
+  }
+  p_.CloseElement();
+}
+
+// The goal tree under `root`, iteratively: a goal's element stays open
+// while its sub-goals are written.
+void XmlWriter::Goals(GoalIndex root) {
+  struct Step {
+    GoalIndex goal;
+    size_t next_child;
+  };
+  std::vector<Step> stack;
+  OpenGoal(root);
+  stack.push_back({root, 0});
+  while (!stack.empty()) {
+    Step& top = stack.back();
+    const Goal& g = plan_.goals[top.goal];
+    if (top.next_child == g.children.size()) {
+      p_.CloseElement();
+      stack.pop_back();
+      continue;
+    }
+    GoalIndex child = g.children[top.next_child++];
+    if (child >= plan_.goals.size() || child <= top.goal) continue;
+    OpenGoal(child);
+    stack.push_back({child, 0});
+  }
+}
+
+void XmlWriter::OpenGoal(GoalIndex i) {
+  const Goal& g = plan_.goals[i];
+  p_.OpenElement("goal");
+  Attr("name", g.name);
+  if (g.explicit_id) Attr("id", fmt::format("{}", g.id));
+  if (g.priority != 5) Attr("priority", fmt::format("{}", g.priority));
+  if (g.floating) Attr("floating", "true");
+  if (g.execution_lock) Attr("execution-lock", "true");
+  if (g.completion_lock) Attr("completion-lock", "true");
+  if (!g.suppressed.empty()) {
+    std::vector<std::string> codes;
+    for (Code c : g.suppressed) codes.push_back(CodeName(c));
+    Attr("suppress", fmt::format("{}", fmt::join(codes, " ")));
+  }
+  GoalBody(i);
+}
+
+void XmlWriter::GoalBody(GoalIndex i) {
+  const Goal& g = plan_.goals[i];
+  for (ExprIndex d : g.dependencies) {
+    p_.OpenElement("dependency");
+    const Expr* e = d < plan_.exprs.size() ? &plan_.exprs[d] : nullptr;
+    if (e && e->implicit && e->kind == ExprKind::kCompleted && !e->is_this &&
+        e->children.empty()) {
+      Attr("ref", GoalName(e->goal));
+    } else {
+      Tree(d);
+    }
+    p_.CloseElement();
+  }
+  for (ExprIndex c : g.constraints) {
+    p_.OpenElement("constraint");
+    Tree(c);
+    p_.CloseElement();
+  }
+  if (g.condition < plan_.exprs.size() && !IsDefaultCondition(plan_, i)) {
+    p_.OpenElement("condition");
+    Tree(g.condition);
+    p_.CloseElement();
+  }
+  if (g.operation) Operation(*g.operation);
+}
+
+// Pre-order with explicit close steps: no recursion on expression depth.
+void XmlWriter::Tree(ExprIndex root) {
+  struct Step {
+    ExprIndex expr;
+    ExprIndex parent;
+    bool close;
+  };
+  std::vector<Step> stack = {{root, kNone, false}};
+  while (!stack.empty()) {
+    Step s = stack.back();
+    stack.pop_back();
+    if (s.close) {
+      p_.CloseElement();
+      continue;
+    }
+    if (s.expr >= plan_.exprs.size() || (s.parent != kNone && s.expr <= s.parent)) continue;
+    const Expr& e = plan_.exprs[s.expr];
+    OpenNode(e);
+    stack.push_back({s.expr, kNone, true});
+    for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
+      stack.push_back({*it, s.expr, false});
+    }
+  }
+}
+
+void XmlWriter::OpenNode(const Expr& e) {
+  switch (e.kind) {
+    case ExprKind::kCompleted:
+      p_.OpenElement("completed");
+      Attr("ref", e.is_this ? std::string("this") : GoalName(e.goal));
+      return;
+    case ExprKind::kMessage:
+      p_.OpenElement("message");
+      Attr("type", e.text);
+      if (!e.source.empty()) Attr("source", e.source);
+      return;
+    case ExprKind::kAnd:
+      return p_.OpenElement("and");
+    case ExprKind::kOr:
+      return p_.OpenElement("or");
+    case ExprKind::kAtLeast:
+      p_.OpenElement("atleast");
+      Attr("n", fmt::format("{}", e.n));
+      return;
+    case ExprKind::kNot:
+      return p_.OpenElement("not");
+    case ExprKind::kVar: {
+      p_.OpenElement("var");
+      bool known = e.variable < plan_.variables.size();
+      Attr("name", known ? plan_.variables[e.variable].name : e.ref);
+      Attr("op", kOpNames[static_cast<size_t>(e.op) % 6]);
+      bool boolean = known && plan_.variables[e.variable].type == VarType::kBool;
+      Attr("value", boolean ? (e.value != 0 ? "true" : "false") : XmlNumber(e.value));
+      return;
+    }
+  }
+}
+
+// ---------------------------------------------------------- operations
+
+void XmlWriter::Operation(const biimaps::Operation& op) {
+  p_.OpenElement("operation");
+  p_.OpenElement(std::string(OpKindName(op.kind)).c_str());
+  switch (op.kind) {
+    case OpKind::kWaypoint:
+      if (!op.enable.empty()) Attr("enable", op.enable);
+      if (op.absolute) Attr("absolute", *op.absolute ? "true" : "false");
+      if (op.local) Attr("local", *op.local ? "true" : "false");
+      if (op.mode) Attr("mode", fmt::format("{}", *op.mode));
+      break;
+    case OpKind::kLawnmower:
+      Attr("legs", fmt::format("{}", op.legs));
+      Attr("leg-length", op.leg_length);
+      Attr("spacing", op.spacing);
+      Attr("heading", op.heading ? op.heading->value : 0.0);
+      break;
+    case OpKind::kLoiter:
+    case OpKind::kInspect:
+    case OpKind::kAction:
+      if (op.kind == OpKind::kAction) {
+        Attr("type", op.action_type);
+        if (!op.capability.empty()) Attr("capability", op.capability);
+      }
+      if (op.duration) Attr("duration", *op.duration);
+      if (op.radius) Attr("radius", *op.radius);
+      break;
+    case OpKind::kSidescan:
+    case OpKind::kCamera:
+    case OpKind::kVideo:
+      if (op.range) Attr("range", *op.range);
+      break;
+    case OpKind::kSurface:
+    case OpKind::kAbort:
+      break;
+  }
+  OperationBody(op);
+  p_.CloseElement();
+  p_.CloseElement();
+}
+
+void XmlWriter::OperationBody(const biimaps::Operation& op) {
+  switch (op.kind) {
+    case OpKind::kWaypoint:
+      p_.OpenElement("request");
+      if (op.position) Coord("coordinate", *op.position);
+      if (op.heading) Num("heading", *op.heading);
+      if (op.speed) Num("speed", *op.speed);
+      p_.CloseElement();
+      if (op.position_tolerance || op.heading_tolerance) {
+        p_.OpenElement("tolerance");
+        if (op.position_tolerance) Coord("coordinate", *op.position_tolerance);
+        if (op.heading_tolerance) Num("heading", *op.heading_tolerance);
+        p_.CloseElement();
+      }
+      return;
+    case OpKind::kLawnmower:
+      if (op.position) Coord("origin", *op.position);
+      if (op.speed) Num("speed", *op.speed);
+      return;
+    case OpKind::kLoiter:
+    case OpKind::kInspect:
+      if (op.position) Coord("coordinate", *op.position);
+      return;
+    case OpKind::kAction:
+      for (const ActionParam& param : op.params) {
+        p_.OpenElement("param");
+        Attr("name", param.name);
+        Attr("value", param.value);
+        p_.CloseElement();
+      }
+      return;
+    default:
+      return;
+  }
+}
+
+void XmlWriter::Coord(const char* element, const Coordinate& c) {
+  p_.OpenElement(element);
+  if (c.target) {
+    Attr("ref", "target");
+  } else if (c.definition != kNone) {
+    Attr("ref", c.definition < plan_.definitions.size()
+                    ? plan_.definitions[c.definition].name
+                    : std::string());
+  } else {
+    Xyz(c.value);
+  }
+  p_.CloseElement();
+}
+
+void XmlWriter::Num(const char* element, const Number& n) {
+  p_.OpenElement(element);
+  if (n.definition != kNone) {
+    Attr("ref", n.definition < plan_.definitions.size() ? plan_.definitions[n.definition].name
+                                                        : std::string());
+  } else {
+    Attr("value", n.value);
+  }
+  p_.CloseElement();
+}
+
+}  // namespace
+
+std::string XmlNumber(double value) {
+  if (std::isnan(value)) return "NaN";
+  if (std::isinf(value)) return value > 0 ? "INF" : "-INF";
+  return fmt::format("{}", value);
+}
+
+std::string WritePlanXml(const Plan& plan, std::string_view comment) {
+  return XmlWriter(plan).Run(comment);
+}
+
+}  // namespace biimaps
