@@ -3,13 +3,18 @@
 # library to the target_link_libraries line.
 biimaps_library(biimaps_cli
   app.cc
+  binary_plan_io.cc
   commands.cc
+  compile_command.cc
+  decompile_command.cc
   diagnostic_printer.cc
   explain_command.cc
+  inspect_command.cc
   json_output.cc
   lint_command.cc
   lint_pipeline.cc
   lint_report.cc
+  render_command.cc
   rule_docs.cc
   rules_command.cc
   sarif_output.cc
@@ -22,6 +27,7 @@ target_link_libraries(biimaps_cli PUBLIC
   biimaps_compiler
   biimaps_schema
   biimaps_lint
+  biimaps_render
   nlohmann_json::nlohmann_json
 )
 target_compile_definitions(biimaps_cli PRIVATE

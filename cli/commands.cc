@@ -9,6 +9,10 @@ RunFn SetupLint(CLI::App& sub);
 RunFn SetupRules(CLI::App& sub);
 RunFn SetupExplain(CLI::App& sub);
 RunFn SetupSchema(CLI::App& sub);
+RunFn SetupRender(CLI::App& sub);
+RunFn SetupCompile(CLI::App& sub);
+RunFn SetupDecompile(CLI::App& sub);
+RunFn SetupInspect(CLI::App& sub);
 
 namespace {
 constexpr std::array kCommands = {
@@ -16,6 +20,14 @@ constexpr std::array kCommands = {
     Command{"rules", "list every diagnostic code", SetupRules},
     Command{"explain", "explain one diagnostic code with examples", SetupExplain},
     Command{"schema", "print the plan language's XSD", SetupSchema},
+    Command{"render", "draw a plan as a diagram (DOT, SVG or PNG)",
+            SetupRender},
+    Command{"compile", "compile a plan to a compact binary for vehicle upload",
+            SetupCompile},
+    Command{"decompile", "turn a binary plan back into canonical XML",
+            SetupDecompile},
+    Command{"inspect", "show a binary plan's header, sections and status frame",
+            SetupInspect},
 };
 }  // namespace
 

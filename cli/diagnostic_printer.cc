@@ -103,6 +103,7 @@ void AppendText(std::string_view s, size_t begin, size_t end,
 
 void Paint(std::ostream& out, bool color, std::string_view style,
            std::string_view text) {
+  if (text.empty()) return;
   if (color) {
     out << style << text << kReset;
   } else {

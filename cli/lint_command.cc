@@ -33,7 +33,7 @@ CLI::Validator CodeValidator() {
         return "unknown diagnostic code '" + text +
                "' (see `biimaps rules`)";
       },
-      "CODE");
+      "");
 }
 
 std::vector<Code> DisabledCodes(const LintCommandOptions& options) {

@@ -151,6 +151,16 @@ void Encoder::Check() {
                         plan_.targets->max_per_vehicle == 0)) {
     return Fail("the target template's priority or max-per-vehicle is out of range");
   }
+  // The id space in 64 bits: Plan::static_id_end saturates at 2^32-1.
+  uint64_t id_end = 0;
+  for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
+    id_end = std::max<uint64_t>(id_end, uint64_t{plan_.goals[i].id} + 1);
+  }
+  if (id_end + TargetIdCount(plan_) > (uint64_t{1} << plan_.id_bits)) {
+    return Fail(fmt::format("the plan needs {} ids but id-bits={} allows {}",
+                            id_end + TargetIdCount(plan_), plan_.id_bits,
+                            uint64_t{1} << plan_.id_bits));
+  }
   for (GoalIndex i = 0; i < n; ++i) {
     const Goal& g = plan_.goals[i];
     if (g.priority < 1 || g.priority > 10) {

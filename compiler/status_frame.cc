@@ -192,7 +192,7 @@ uint32_t FrameLayout::min_items_per_frame() const {
   return w;
 }
 
-size_t FrameLayout::WorstCaseBytes() const {
+uint32_t FrameLayout::WorstCaseBits() const {
   uint32_t budget = item_budget_bits();
   uint32_t best = 0;
   for (uint32_t t = 0; t <= max_targets_; ++t) {
@@ -201,7 +201,7 @@ size_t FrameLayout::WorstCaseBytes() const {
     uint32_t c = std::min((budget - used) / id_bits_, max_completed_);
     best = std::max(best, used + c * id_bits_);
   }
-  return (header_bits_max() + best + 7) / 8;
+  return header_bits_max() + best;
 }
 
 bool FrameLayout::IsGoalId(uint32_t id) const {

@@ -97,8 +97,10 @@ class FrameLayout {
   [[nodiscard]] uint32_t item_budget_bits() const;
   // Items (completions or targets, any mix) every frame has room for: w.
   [[nodiscard]] uint32_t min_items_per_frame() const;
-  // The largest frame this layout can produce, in bytes (<= 32).
-  [[nodiscard]] size_t WorstCaseBytes() const;
+  // The largest frame this layout can produce, in bits before padding and
+  // in bytes (<= 32).
+  [[nodiscard]] uint32_t WorstCaseBits() const;
+  [[nodiscard]] size_t WorstCaseBytes() const { return (WorstCaseBits() + 7) / 8; }
 
   [[nodiscard]] uint32_t vehicle_count() const { return vehicles_; }
   [[nodiscard]] uint32_t max_per_vehicle() const { return max_per_vehicle_; }

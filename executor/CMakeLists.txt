@@ -1,1 +1,14 @@
-# Owned by the executor work (issue 6).
+# The reference executor (issue 6): what a vehicle links. No simulation
+# here; the simulated world and vehicles are in sim/.
+biimaps_library(biimaps_executor
+  agent.cc
+  blackboard.cc
+  blackboard_remote.cc
+  cost_model.cc
+  goal_graph.cc
+  goal_state.cc
+  selection.cc
+)
+target_link_libraries(biimaps_executor PUBLIC biimaps_compiler)
+
+add_subdirectory(sim)

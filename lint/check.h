@@ -18,6 +18,11 @@
 
 namespace biimaps::lint {
 
+class ConstraintChains;
+class WaitGraph;
+struct Achievability;
+struct CycleAnalysis;
+
 class LintContext {
  public:
   explicit LintContext(const Plan& plan);
@@ -27,10 +32,23 @@ class LintContext {
 
   [[nodiscard]] const Plan& plan() const { return plan_; }
   [[nodiscard]] const PlanFacts& facts() const { return facts_; }
+  // Per goal, what its constraints and its ancestors' allow
+  // (constraint_domain.h).
+  [[nodiscard]] const ConstraintChains& constraints() const;
+  // The wait graph of readiness and completion (dependency_graph.h).
+  [[nodiscard]] const WaitGraph& wait_graph() const;
+  // Which goals can ever be ready and complete (achievability.h).
+  [[nodiscard]] const Achievability& achievability() const;
+  // The cycles of the wait graph (cycle_check.h).
+  [[nodiscard]] const CycleAnalysis& cycles() const;
 
  private:
   const Plan& plan_;
   PlanFacts facts_;
+  mutable std::unique_ptr<ConstraintChains> constraints_;
+  mutable std::unique_ptr<WaitGraph> wait_graph_;
+  mutable std::unique_ptr<Achievability> achievability_;
+  mutable std::unique_ptr<CycleAnalysis> cycles_;
 };
 
 struct Check {

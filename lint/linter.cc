@@ -1,20 +1,46 @@
+// lint::Lint: the table of checks, the shared analyses, and the filters
+// (--disable, suppress attributes) applied by the Reporter.
 #include "lint/linter.h"
 
 #include <algorithm>
 #include <array>
 
+#include "lint/achievability.h"
 #include "lint/check.h"
 #include "lint/checks.h"
+#include "lint/constraint_domain.h"
+#include "lint/cycle_check.h"
+#include "lint/dependency_graph.h"
 
 namespace biimaps::lint {
 namespace {
 
+constexpr std::array kCycleCodes = {Code::kDeadlockCycle, Code::kBreakableCycle,
+                                    Code::kDependsOnLineage};
+constexpr std::array kAchievabilityCodes = {Code::kNeverCompletes};
+constexpr std::array kGoalCodes = {Code::kNothingToDo,
+                                   Code::kConditionNotSubgoal,
+                                   Code::kUnneededSubgoal, Code::kBadLogicArity};
+constexpr std::array kConstraintCodes = {Code::kConstraintsNeverTrue,
+                                         Code::kFloatingNeverTrue};
+constexpr std::array kFloatingCodes = {
+    Code::kFloatingWithoutConstraint, Code::kFloatingUnpublished,
+    Code::kFloatingShadowed, Code::kFloatingHasCondition};
 constexpr std::array kLockCodes = {Code::kLockOnLeaf, Code::kLockedWaitsOutside,
                                    Code::kFloatingInExecutionLock,
                                    Code::kRepeatedLock};
+constexpr std::array kOperationCodes = {
+    Code::kMissingCapability, Code::kBadOperationParameter,
+    Code::kMotionOnNonLeaf, Code::kTargetTemplateProblem};
 
 constexpr std::array kChecks = {
-    Check{"lock-rules", kLockCodes, RunLockRules},
+    Check{"goal-structure", kGoalCodes, RunGoalRules},
+    Check{"cycles", kCycleCodes, RunCycleCheck},
+    Check{"achievability", kAchievabilityCodes, RunAchievabilityCheck},
+    Check{"constraint-domains", kConstraintCodes, RunConstraintCheck},
+    Check{"floating-goals", kFloatingCodes, RunFloatingRules},
+    Check{"locks", kLockCodes, RunLockRules},
+    Check{"operations", kOperationCodes, RunOperationRules},
 };
 
 bool AllDisabled(const Check& check, const Reporter& reporter) {
@@ -26,6 +52,34 @@ bool AllDisabled(const Check& check, const Reporter& reporter) {
 
 LintContext::LintContext(const Plan& plan) : plan_(plan), facts_(plan) {}
 LintContext::~LintContext() = default;
+
+const ConstraintChains& LintContext::constraints() const {
+  if (!constraints_) {
+    constraints_ = std::make_unique<ConstraintChains>(plan_, facts_);
+  }
+  return *constraints_;
+}
+
+const WaitGraph& LintContext::wait_graph() const {
+  if (!wait_graph_) wait_graph_ = std::make_unique<WaitGraph>(plan_, facts_);
+  return *wait_graph_;
+}
+
+const Achievability& LintContext::achievability() const {
+  if (!achievability_) {
+    achievability_ = std::make_unique<Achievability>(
+        ComputeAchievability(plan_, wait_graph(), constraints()));
+  }
+  return *achievability_;
+}
+
+const CycleAnalysis& LintContext::cycles() const {
+  if (!cycles_) {
+    cycles_ = std::make_unique<CycleAnalysis>(
+        AnalyzeCycles(plan_, wait_graph()));
+  }
+  return *cycles_;
+}
 
 std::span<const Check> AllChecks() { return kChecks; }
 

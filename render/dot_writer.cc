@@ -23,6 +23,9 @@ namespace {
 // Dependency arrows and the junction nodes of or / at-least dependencies.
 struct Dependencies {
   std::vector<std::string> junctions;  // DOT node statements
+  // Per goal with junctions: "g14; d5; d6" for a rank=same group, so the
+  // junctions sit beside the goal rather than floating to the top.
+  std::vector<std::string> ranks;
   std::vector<std::pair<std::string, std::string>> edges;
   std::set<std::pair<std::string, std::string>> seen;
 
@@ -87,6 +90,7 @@ void AddExpression(Context& c, ExprIndex root, const std::string& target) {
     std::string into = to;
     if (e.kind != ExprKind::kAnd || to != target) {
       into = fmt::format("d{}", index);
+      c.dependencies.ranks.back() += "; " + into;
       c.dependencies.junctions.push_back(fmt::format(
           "    {} [label={}, tooltip={}];\n", into, QuotedString(JunctionLabel(e)),
           QuotedString(ExprText(plan, index))));
@@ -109,9 +113,11 @@ void CollectDependencies(Context& c) {
       }
       continue;
     }
+    c.dependencies.ranks.push_back(target);
     for (ExprIndex root : c.plan.goals[g].dependencies) {
       AddExpression(c, root, target);
     }
+    if (c.dependencies.ranks.back() == target) c.dependencies.ranks.pop_back();
   }
 }
 
@@ -154,6 +160,7 @@ Features CollectFeatures(const Context& c) {
     f.execution_lock |= goal.execution_lock;
     f.completion_lock |= goal.completion_lock;
   }
+  if (c.options.marks) NoteMarks(c.options.marks->plan, f);
   f.dependencies = !c.dependencies.edges.empty();
   f.junctions = !c.dependencies.junctions.empty();
   return f;
@@ -245,7 +252,7 @@ void WriteTemplateCluster(const Context& c, std::ostream& out) {
       "    graph [label=<{}<BR/>{}>, style=\"rounded,dashed\", "
       "color=\"{}\", fontcolor=\"{}\", labeljust=l, margin=12];\n",
       Font("<B>target template</B>", 11, style::kTemplateInk),
-      Font(WrappedHtml(note, 60), 9, style::kTemplateInk), style::kTemplateInk,
+      Font(WrappedHtml(note, 44), 9, style::kTemplateInk), style::kTemplateInk,
       style::kTemplateInk);
   for (GoalIndex g = 0; g < c.plan.goals.size(); ++g) {
     if (IsDrawn(c.view.role[g]) && c.plan.goals[g].in_template) {
@@ -281,14 +288,14 @@ void WriteHierarchy(const Context& c, std::ostream& out) {
       plan.targets->root != 0 && IsDrawn(c.view.role[0]) &&
       IsDrawn(c.view.role[plan.targets->root])) {
     out << fmt::format(
-        "  g0 -> g{} [style=dashed, color=\"{}\", fontcolor=\"{}\", "
-        "label=\" per target\"];\n",
+        "  g0 -> g{} [lhead=cluster_targets, style=dashed, color=\"{}\", "
+        "fontcolor=\"{}\", label=\" per target\"];\n",
         plan.targets->root, style::kTemplateInk, style::kTemplateInk);
   }
 }
 
 // Dotted arrows. They do not rank the goals (constraint=false), so the
-// tree keeps its levels; a junction sits one level above its goal.
+// tree keeps its levels; junctions share their goal's level.
 void WriteDependencies(const Context& c, std::ostream& out) {
   const Dependencies& d = c.dependencies;
   if (d.edges.empty()) return;
@@ -302,17 +309,19 @@ void WriteDependencies(const Context& c, std::ostream& out) {
       style::kDependency);
   for (const std::string& junction : d.junctions) out << junction;
   for (const auto& [from, to] : d.edges) {
-    const bool ranked = from.starts_with('d');
-    out << fmt::format("    {} -> {}{};\n", from, to,
-                       ranked ? " [constraint=true]" : "");
+    out << fmt::format("    {} -> {};\n", from, to);
   }
   out << "  }\n";
+  for (const std::string& rank : d.ranks) {
+    out << "  {rank=same; " << rank << ";}\n";
+  }
 }
 
 void WriteHeader(const Context& c, std::ostream& out) {
   out << "digraph biimaps {\n";
   out << fmt::format(
-      "  graph [rankdir={}, ordering=out, nodesep=0.3, ranksep=0.45, "
+      "  graph [rankdir={}, ordering=out, compound=true, nodesep=0.3, "
+      "ranksep=0.45, "
       "fontname=\"{}\", labelloc=t, labeljust=l, label=<{}>];\n",
       c.options.rankdir == RankDir::kLeftToRight ? "LR" : "TB", style::kFont,
       TitleBlock(c.plan, c.options, c.features));

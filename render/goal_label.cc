@@ -61,9 +61,11 @@ std::string LockRow(const Goal& goal) {
       cells));
 }
 
-std::string OperationRow(const Plan& plan, const Operation& op) {
-  const OperationText text = DescribeOperation(plan, op);
-  std::string rows = Row(WrappedHtml(text.summary, style::kTextWidth));
+std::string OperationRow(const Plan& plan, const Goal& goal) {
+  const OperationText text =
+      DescribeOperation(plan, *goal.operation, goal.in_template);
+  std::string rows =
+      Row(Font(WrappedHtml(text.summary, style::kTextWidth), 10, style::kInk));
   if (!text.detail.empty()) {
     rows += Row(Font(WrappedHtml(text.detail, style::kTextWidth), 8,
                      style::kMuted));
@@ -140,7 +142,7 @@ std::string GoalLabel(const Plan& plan, GoalIndex g,
     rows += ConstraintRow(plan, goal);
     rows += LockRow(goal);
     if (options.operations && goal.operation) {
-      rows += OperationRow(plan, *goal.operation);
+      rows += OperationRow(plan, goal);
     }
   }
   rows += MarkRow(marks);
@@ -173,7 +175,8 @@ std::string GoalTooltip(const Plan& plan, GoalIndex g,
   const std::string constraint = ConstraintText(plan, goal);
   if (!constraint.empty()) text += "\nconstraint: " + constraint;
   if (goal.operation) {
-    const OperationText op = DescribeOperation(plan, *goal.operation);
+    const OperationText op =
+        DescribeOperation(plan, *goal.operation, goal.in_template);
     text += "\noperation: " + op.summary;
     if (!op.detail.empty()) text += ", " + op.detail;
   }

@@ -37,7 +37,7 @@ std::string Badge(std::string_view text) {
 
 std::string LegendRow(std::string_view sample, std::string_view text) {
   return fmt::format(
-      R"(<TR><TD ALIGN="CENTER">{}</TD><TD ALIGN="LEFT">{}</TD></TR>)", sample,
+      R"(<TR><TD ALIGN="CENTER">{}</TD><TD ALIGN="LEFT" BALIGN="LEFT">{}</TD></TR>)", sample,
       Font(text, 9, style::kMuted));
 }
 
@@ -47,7 +47,7 @@ void StructureRows(const Features& f, std::string& rows) {
   if (f.operations) {
     rows += LegendRow(SampleBox(Small("operation"),
                                 {.fill = "white", .border = style::kOperationBorder}),
-                      "its operation; on a goal with sub-goals, a payload<BR ALIGN=\"LEFT\"/>that runs while they do");
+                      "its operation; on a goal with sub-goals, a payload<BR/>that runs while they do");
   }
   rows += LegendRow(Font("──────", 10, style::kTreeEdge), "sub-goal");
   if (f.non_leaf) {
@@ -78,7 +78,7 @@ void BehaviourRows(const Features& f, std::string& rows) {
                   {.fill = style::kFloatingFill,
                    .border = style::kFloatingInk,
                    .dashed = true}),
-        "floating goal: an event handler that runs while its<BR ALIGN=\"LEFT\"/>constraint holds; its parent does not wait for it");
+        "floating goal: an event handler that runs while its<BR/>constraint holds; its parent does not wait for it");
   }
   if (f.execution_lock) {
     rows += LegendRow(SampleBox(Badge("EXECUTION LOCK"), {.width = 3}),
@@ -86,7 +86,7 @@ void BehaviourRows(const Features& f, std::string& rows) {
   }
   if (f.completion_lock) {
     rows += LegendRow(SampleBox(Badge("COMPLETION LOCK"), {.twice = true}),
-                      "completion lock: the vehicle that starts inside<BR ALIGN=\"LEFT\"/>finishes it before anything else");
+                      "completion lock: the vehicle that starts inside<BR/>finishes it before anything else");
   }
   if (f.template_cluster) {
     rows += LegendRow(SampleBox(Small("target template"),

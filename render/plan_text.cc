@@ -93,15 +93,20 @@ OperationText DescribeAction(const Operation& op) {
 
 }  // namespace
 
-OperationText DescribeOperation(const Plan& plan, const Operation& op) {
+OperationText DescribeOperation(const Plan& plan, const Operation& op,
+                                bool in_template) {
   switch (op.kind) {
     case OpKind::kWaypoint:
       return DescribeWaypoint(plan, op);
     case OpKind::kLawnmower:
       return DescribeLawnmower(plan, op);
     case OpKind::kLoiter:
-    case OpKind::kInspect:
       return DescribeHold(plan, op);
+    case OpKind::kInspect: {
+      OperationText text = DescribeHold(plan, op);
+      if (!op.position && in_template) text.summary += " target";
+      return text;
+    }
     case OpKind::kSidescan:
     case OpKind::kCamera:
     case OpKind::kVideo: {

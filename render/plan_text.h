@@ -25,7 +25,10 @@ struct OperationText {
   std::string summary;  // "waypoint (0, 20, 0)", "lawnmower 4×200 m"
   std::string detail;   // "from (0, 0, 3), 25 m apart, heading 0°"; may be empty
 };
-OperationText DescribeOperation(const Plan& plan, const Operation& op);
+// in_template: the goal is in the target template, where an inspect
+// without a coordinate looks at the target.
+OperationText DescribeOperation(const Plan& plan, const Operation& op,
+                                bool in_template);
 
 // An expression as text: world logic ("battery < 20 and not leak = true")
 // or goal logic ("at least 2 of (A, B, C) or D", "message mine from cad").

@@ -1,6 +1,7 @@
 #include "render/title_block.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <vector>
 
@@ -15,9 +16,10 @@ namespace {
 constexpr size_t kInfoWidth = 70;
 constexpr size_t kMaxPlanMarks = 8;
 
+// One line of the info column (a single cell, so Graphviz does not
+// spread the lines over the legend's height).
 std::string LeftRow(std::string_view html) {
-  return fmt::format(R"(<TR><TD ALIGN="LEFT" BALIGN="LEFT">{}</TD></TR>)",
-                     html);
+  return fmt::format(R"({}<BR ALIGN="LEFT"/>)", html);
 }
 
 std::string FleetText(const Plan& plan) {
@@ -51,9 +53,14 @@ std::string LintSummary(const Marks& marks) {
   const size_t warnings = counts[static_cast<int>(Severity::kWarning)];
   const size_t notes = counts[static_cast<int>(Severity::kNote)];
   if (errors + warnings + notes == 0) return "lint: no findings";
-  return fmt::format("lint: {} error{}, {} warning{}, {} note{}", errors,
-                     errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s",
-                     notes, notes == 1 ? "" : "s");
+  std::vector<std::string> parts;
+  const auto part = [&](size_t n, std::string_view what) {
+    if (n > 0) parts.push_back(fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"));
+  };
+  part(errors, "error");
+  part(warnings, "warning");
+  part(notes, "note");
+  return "lint: " + fmt::format("{}", fmt::join(parts, ", "));
 }
 
 std::string LintRows(const Marks& marks) {
@@ -95,21 +102,23 @@ std::string InfoTable(const Plan& plan, const RenderOptions& options,
         style::kMuted));
   }
   if (options.depth) {
-    rows += LeftRow(Font(fmt::format("depth: {} levels", *options.depth), 9,
-                         style::kMuted));
+    rows += LeftRow(Font(
+        fmt::format("folded below depth {} (--depth)", *options.depth), 9,
+        style::kMuted));
   }
   if (options.marks) rows += LintRows(*options.marks);
-  return fmt::format(
-      R"(<TABLE BORDER="0" CELLBORDER="0" CELLSPACING="0" CELLPADDING="1">{}</TABLE>)",
-      rows);
+  constexpr std::string_view kBreak = R"(<BR ALIGN="LEFT"/>)";
+  if (rows.ends_with(kBreak)) rows.resize(rows.size() - kBreak.size());
+  return rows;
 }
 
 }  // namespace
 
 std::string TitleBlock(const Plan& plan, const RenderOptions& options,
                        const Features& features) {
-  std::string cells = fmt::format(R"(<TD ALIGN="LEFT" VALIGN="TOP">{}</TD>)",
-                                  InfoTable(plan, options, features));
+  std::string cells =
+      fmt::format(R"(<TD ALIGN="LEFT" BALIGN="LEFT" VALIGN="TOP">{}</TD>)",
+                  InfoTable(plan, options, features));
   if (options.legend) {
     cells += fmt::format(R"(<TD ALIGN="LEFT" VALIGN="TOP">{}</TD>)",
                          LegendTable(features));

@@ -1,1 +1,14 @@
-# Tests for cli/.
+# Tests for cli/. Unit tests of the printers and the command line, then the
+# golden runner over tests/data and the checks that keep the diagnostics
+# table, its tests and its docs in step.
+biimaps_test(cli_unit_test
+  SOURCES diagnostic_printer_test.cc json_output_test.cc sarif_output_test.cc
+          app_test.cc
+  LIBS biimaps_cli)
+target_compile_definitions(cli_unit_test PRIVATE
+  BIIMAPS_VERSION="${PROJECT_VERSION}")
+
+biimaps_test(cli_golden_test
+  SOURCES golden_test.cc code_coverage_test.cc rule_help_examples_test.cc
+          docs_test.cc sarif_schema_test.cc
+  LIBS biimaps_cli)

@@ -3,3 +3,8 @@ biimaps_test(compiler_frontend_test
   SOURCES xml_frontend_test.cc plan_builder_test.cc source_loc_test.cc
           diagnostic_test.cc atomic_file_test.cc
   LIBS biimaps_schema biimaps_compiler)
+
+# The binary plan format, fingerprint and status frame (issue 5).
+biimaps_test(compiler_binary_test
+  SOURCES binary_roundtrip_test.cc
+  LIBS biimaps_lint biimaps_schema biimaps_compiler)

@@ -1,1 +1,14 @@
 # Tests for schema/.
+
+# A second, independent validator: libxml2's xmllint must agree with the
+# front end on the schema validity of every plan in plans/ and tests/data/.
+biimaps_test(xmllint_agreement_test
+  SOURCES xmllint_agreement_test.cc
+  LIBS biimaps_schema)
+
+find_package(Threads REQUIRED)
+
+# Hostile and edge-case documents, and the paper's Figure 2 plan.
+biimaps_test(frontend_hostile_test
+  SOURCES frontend_hostile_test.cc
+  LIBS biimaps_schema biimaps_lint Threads::Threads)

@@ -6,7 +6,7 @@
     <condition>
       <or>
         <completed ref="Sonar Clearance"/>
-        <completed ref="Diver Clearance"/>
+        <completed ref="Clearance by Divers"/>
       </or>
     </condition>
     <goal name="Sonar Clearance"><operation><surface/></operation></goal>

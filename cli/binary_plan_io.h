@@ -1,0 +1,37 @@
+// Shared by `compile`, `decompile` and `inspect`: reading a binary plan
+// file and printing what went wrong with a file.
+#ifndef BIIMAPS_CLI_BINARY_PLAN_IO_H_
+#define BIIMAPS_CLI_BINARY_PLAN_IO_H_
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+#include "compiler/binary_reader.h"
+#include "compiler/diagnostic.h"
+#include "compiler/plan.h"
+
+namespace biimaps::cli {
+
+// Prints `diagnostics` (sorted here) about `path` and the summary line to
+// io.err, as `biimaps lint` prints them.
+void PrintFileDiagnostics(const std::string& path,
+                          std::vector<Diagnostic> diagnostics, const Io& io);
+
+// A binary plan file, read and checked.
+struct BinaryFile {
+  std::string bytes;
+  std::optional<BinaryInfo> info;  // header and sections, when they check out
+  std::optional<Plan> plan;        // the whole plan, when it checks out
+  std::vector<Diagnostic> diagnostics;
+};
+
+// Reads `path`. nullopt after printing an I/O failure ("error: cannot
+// open ..."), for exit code 2; otherwise whatever could be read, with the
+// reader's diagnostic (BIM601-604) when something could not.
+std::optional<BinaryFile> ReadBinaryFile(const std::string& path, const Io& io);
+
+}  // namespace biimaps::cli
+
+#endif  // BIIMAPS_CLI_BINARY_PLAN_IO_H_

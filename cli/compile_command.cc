@@ -1,0 +1,103 @@
+// `biimaps compile PLAN [-o OUT.bpl] [--strip-names]` (installed also as
+// biimaps-compile): front end and linter first; a plan with errors is
+// refused (diagnostics on stderr, exit 1, nothing written). Otherwise the
+// binary plan (docs/binary-format.md) is written atomically and one line
+// on stdout gives its size, goal count and fingerprint.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fmt/format.h>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "cli/binary_plan_io.h"
+#include "cli/command.h"
+#include "compiler/atomic_file.h"
+#include "compiler/binary_writer.h"
+#include "compiler/fingerprint.h"
+#include "lint/linter.h"
+#include "schema/plan_schema.h"
+
+namespace biimaps::cli {
+namespace {
+
+struct CompileCommandOptions {
+  std::string file;
+  std::string output;  // default: the plan's path with extension .bpl
+  bool strip_names = false;
+};
+
+// PLAN.xml -> PLAN.bpl, beside it.
+std::string DefaultOutput(const std::string& plan) {
+  return std::filesystem::path(plan).replace_extension(".bpl").string();
+}
+
+// The summary line: "out.bpl: 312 bytes, 9 goals (1 in the target
+// template), names stripped, fingerprint 0x...".
+std::string Summary(const std::string& out, const Plan& plan,
+                    const BinaryWriteResult& written, bool stripped) {
+  size_t template_goals = plan.goals.size() - plan.static_goal_count;
+  std::string goals = fmt::format("{} goal{}", plan.goals.size(),
+                                  plan.goals.size() == 1 ? "" : "s");
+  if (template_goals > 0) {
+    goals += fmt::format(" ({} in the target template)", template_goals);
+  }
+  return fmt::format("{}: {} bytes, {}, {}fingerprint {}\n", out,
+                     written.bytes.size(), goals,
+                     stripped ? "names stripped, " : "",
+                     FingerprintHex(written.fingerprint));
+}
+
+int RunCompile(const CompileCommandOptions& options, const Io& io) {
+  DiagnosticList list;
+  ErrorCounter counter(list);
+  LoadResult loaded = schema::LoadPlan(options.file, counter);
+  if (loaded.io_error) {
+    io.err << "error: " << loaded.io_error->message << '\n';
+    return kExitUsage;
+  }
+  if (loaded.plan && counter.errors() == 0) {
+    (void)lint::Lint(*loaded.plan, lint::LintOptions{}, counter);
+  }
+  std::vector<Diagnostic> diagnostics = list.Take();
+  if (!diagnostics.empty()) PrintFileDiagnostics(options.file, diagnostics, io);
+  if (!loaded.plan || counter.errors() > 0) {
+    io.err << "error: '" << options.file << "' has errors; nothing written\n";
+    return kExitFindings;
+  }
+  BinaryWriteResult written =
+      WriteBinaryPlan(*loaded.plan, {.strip_names = options.strip_names});
+  if (!written.ok()) {
+    io.err << "error: cannot encode '" << options.file << "': " << written.error
+           << "; nothing written\n";
+    return kExitFindings;
+  }
+  std::string out = options.output.empty() ? DefaultOutput(options.file) : options.output;
+  if (auto error = WriteFileAtomically(out, written.bytes)) {
+    io.err << "error: " << error->message << '\n';
+    return kExitUsage;
+  }
+  io.out << Summary(out, *loaded.plan, written, options.strip_names);
+  return kExitOk;
+}
+
+}  // namespace
+
+RunFn SetupCompile(CLI::App& sub) {
+  auto options = std::make_shared<CompileCommandOptions>();
+  sub.add_option("plan", options->file, "plan file (XML) to compile")
+      ->required()
+      ->type_name("PLAN");
+  sub.add_option("-o,--output", options->output,
+                 "binary plan to write (replaced atomically); default: PLAN "
+                 "with extension .bpl")
+      ->type_name("OUT.bpl");
+  sub.add_flag("--strip-names", options->strip_names,
+               "leave out goal, definition, vehicle and plan names (the "
+               "fingerprint does not change)");
+  return [options](const Io& io) { return RunCompile(*options, io); };
+}
+
+}  // namespace biimaps::cli

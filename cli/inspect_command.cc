@@ -1,0 +1,125 @@
+// `biimaps inspect IN.bpl [--frames]`: what a binary plan holds -- its
+// header, its sections with offsets and sizes, its fingerprint -- and,
+// with --frames, the status-frame layout for its plan bit by bit, in the
+// manner of `dccl --analyze`. A binary whose body does not check out still
+// shows its header and sections, then its BIM6xx diagnostic (exit 1).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <memory>
+#include <ostream>
+#include <string>
+
+#include "cli/binary_plan_io.h"
+#include "cli/command.h"
+#include "compiler/binary_format.h"
+#include "compiler/fingerprint.h"
+#include "compiler/status_frame.h"
+
+namespace biimaps::cli {
+namespace {
+
+struct InspectCommandOptions {
+  std::string file;
+  bool frames = false;
+};
+
+// "name.......bits": dots fill the line to a fixed width, as dccl does.
+std::string Dotted(std::string_view name, uint64_t bits, size_t width = 44) {
+  std::string value = fmt::format("{}", bits);
+  size_t dots = width > name.size() + value.size() ? width - name.size() - value.size() : 1;
+  return fmt::format("{}{}{}", name, std::string(dots, '.'), value);
+}
+
+void PrintHeader(const BinaryFile& file, const std::string& path, std::ostream& out) {
+  const BinaryInfo& info = *file.info;
+  out << fmt::format("binary plan {}\n", path);
+  out << fmt::format("  version      {}\n", info.version);
+  out << fmt::format("  size         {} bytes\n", info.length);
+  out << fmt::format("  names        {}\n", info.has_names ? "present" : "stripped");
+  out << fmt::format("  fingerprint  {} (frames carry 0x{:04x})\n",
+                     FingerprintHex(info.fingerprint), ShortFingerprint(info.fingerprint));
+  out << fmt::format("  checksum     0x{:08x} (CRC-32, matches)\n", info.checksum);
+  out << "sections\n";
+  out << "    offset      size  section\n";
+  auto row = [&](uint64_t offset, uint64_t size, std::string_view name) {
+    out << fmt::format("  {:>8}  {:>8}  {}\n", offset, size, name);
+  };
+  row(0, bpl::kFixedHeaderSize, "header");
+  row(bpl::kFixedHeaderSize, info.header_size - bpl::kFixedHeaderSize, "section table");
+  for (const BinarySection& s : info.sections) row(s.offset, s.size, bpl::TagName(s.tag));
+  row(info.length - bpl::kChecksumSize, bpl::kChecksumSize, "checksum");
+}
+
+void PrintPlan(const Plan& plan, std::ostream& out) {
+  size_t template_goals = plan.goals.size() - plan.static_goal_count;
+  out << fmt::format("plan '{}', format {}, id-bits {}\n", plan.name, plan.format,
+                     plan.id_bits);
+  out << fmt::format("  goals        {} static (ids below {}), {} in the target template\n",
+                     plan.static_goal_count, plan.static_id_end, template_goals);
+  if (uint64_t ids = TargetIdCount(plan); ids > 0) {
+    out << fmt::format("  target ids   {}..{} ({} vehicles x {} targets x {} goals)\n",
+                       plan.static_id_end, plan.static_id_end + ids - 1, plan.fleet.size(),
+                       plan.targets->max_per_vehicle, plan.targets->goal_count);
+  }
+  out << fmt::format("  definitions  {}, world variables {}, vehicles {}\n",
+                     plan.definitions.size(), plan.variables.size(), plan.fleet.size());
+}
+
+void PrintFrames(const Plan& plan, const FrameLayout& layout, std::ostream& out) {
+  uint32_t worst = layout.WorstCaseBits();
+  uint32_t header = layout.header_bits_max();
+  out << fmt::format("\n= status frame for '{}' =\n", plan.name);
+  out << fmt::format("Actual maximum size of frame: {} bytes / {} bits\n",
+                     layout.WorstCaseBytes(), worst);
+  out << "        " << Dotted("header", header) << '\n';
+  out << "        " << Dotted("entries", worst - header) << '\n';
+  out << "        " << Dotted("padding to full byte", layout.WorstCaseBytes() * 8 - worst) << '\n';
+  out << fmt::format("Allowed maximum size of frame: {} bytes / {} bits\n", kMaxFrameBytes,
+                     kMaxFrameBits);
+  out << "------------------------------ Fields ------------------------------\n";
+  int n = 0;
+  for (const FrameField& f : layout.Fields()) {
+    out << fmt::format("{:>4}. {}  x {:<6} {}\n", ++n, Dotted(f.name, f.bits, 34), f.occurs,
+                       f.meaning);
+  }
+  out << fmt::format(
+      "one frame carries up to {} completions or {} targets (any mix within {} bits); "
+      "at least {} entries of either kind\n",
+      layout.max_completed(), layout.max_targets(), layout.item_budget_bits(),
+      layout.min_items_per_frame());
+}
+
+int RunInspect(const InspectCommandOptions& options, const Io& io) {
+  std::optional<BinaryFile> file = ReadBinaryFile(options.file, io);
+  if (!file) return kExitUsage;
+  if (file->info) PrintHeader(*file, options.file, io.out);
+  if (!file->plan) {
+    PrintFileDiagnostics(options.file, std::move(file->diagnostics), io);
+    return kExitFindings;
+  }
+  PrintPlan(*file->plan, io.out);
+  if (!options.frames) return kExitOk;
+  std::string error;
+  std::optional<FrameLayout> layout = FrameLayout::ForPlan(*file->plan, &error);
+  if (!layout) {
+    io.err << "error: no status frame layout for this plan: " << error << '\n';
+    return kExitFindings;
+  }
+  PrintFrames(*file->plan, *layout, io.out);
+  return kExitOk;
+}
+
+}  // namespace
+
+RunFn SetupInspect(CLI::App& sub) {
+  auto options = std::make_shared<InspectCommandOptions>();
+  sub.add_option("binary", options->file, "binary plan (.bpl) to describe")
+      ->required()
+      ->type_name("IN.bpl");
+  sub.add_flag("--frames", options->frames,
+               "also print the status-frame layout for this plan, bit by bit, "
+               "and the worst-case frame size");
+  return [options](const Io& io) { return RunInspect(*options, io); };
+}
+
+}  // namespace biimaps::cli

@@ -1,0 +1,179 @@
+// `biimaps render PLAN`: the plan as a diagram, DOT from render/'s writer,
+// SVG and PNG laid out in-process by Graphviz. A plan with errors (front
+// end or lint) is not drawn unless --lint asks for the diagram as a lint
+// report, with the findings marked on their goals.
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+#include "cli/diagnostic_printer.h"
+#include "cli/lint_report.h"
+#include "cli/source_cache.h"
+#include "compiler/atomic_file.h"
+#include "lint/linter.h"
+#include "render/dot_writer.h"
+#include "render/graphviz_renderer.h"
+#include "render/marks.h"
+#include "schema/plan_schema.h"
+
+namespace biimaps::cli {
+namespace {
+
+struct RenderCommandOptions {
+  std::string file;
+  std::string format = "dot";
+  std::string output;
+  std::string focus;
+  uint32_t depth = 0;
+  const CLI::Option* depth_option = nullptr;  // depth given?
+  bool no_operations = false;
+  std::string rankdir = "TB";
+  bool lint = false;
+};
+
+// A loaded plan and everything the front end and the linter said.
+struct Checked {
+  std::optional<Plan> plan;
+  std::vector<Diagnostic> diagnostics;  // sorted
+  bool errors = false;
+};
+
+// Front end, then (on a plan it accepted) the linter, as `biimaps lint`
+// does. Returns nullopt after printing an I/O failure.
+std::optional<Checked> LoadAndLint(const std::string& path, const Io& io) {
+  DiagnosticList list;
+  ErrorCounter counter(list);
+  LoadResult loaded = schema::LoadPlan(path, counter);
+  if (loaded.io_error) {
+    io.err << "error: " << loaded.io_error->message << '\n';
+    return std::nullopt;
+  }
+  if (loaded.plan && counter.errors() == 0) {
+    (void)lint::Lint(*loaded.plan, lint::LintOptions{}, counter);
+  }
+  Checked checked{std::move(loaded.plan), list.Take(), counter.errors() > 0};
+  SortDiagnostics(checked.diagnostics);
+  return checked;
+}
+
+void PrintDiagnostics(const std::string& path, std::vector<Diagnostic> d,
+                      const Io& io) {
+  LintReport report;
+  report.files.push_back({path, std::nullopt});
+  report.diagnostics = std::move(d);
+  SourceCache sources;
+  PrintTextReport(report, sources, /*color=*/false, io.err);
+}
+
+// The DOT, or nullopt after printing why the options do not fit the plan.
+std::optional<std::string> MakeDot(const RenderCommandOptions& options,
+                                   const Checked& checked, const Io& io) {
+  const Plan& plan = *checked.plan;
+  render::RenderOptions render;
+  if (!options.focus.empty()) {
+    render.focus = FindGoal(plan, options.focus);
+    if (render.focus == kNone) {
+      io.err << "error: --focus: no goal named '" << options.focus << "'\n";
+      return std::nullopt;
+    }
+  }
+  if (options.depth_option->count() > 0) render.depth = options.depth;
+  render.operations = !options.no_operations;
+  render.rankdir = options.rankdir == "LR" ? render::RankDir::kLeftToRight
+                                           : render::RankDir::kTopToBottom;
+  if (options.lint) {
+    render.marks = render::MarksFromDiagnostics(plan, checked.diagnostics);
+  }
+  std::ostringstream dot;
+  render::WriteDot(plan, render, dot);
+  return dot.str();
+}
+
+// Renders (for svg/png) and writes the output; returns the exit code.
+int Emit(const RenderCommandOptions& options, std::string dot, const Io& io) {
+  std::string bytes = std::move(dot);
+  if (options.format != "dot") {
+    const render::ImageFormat format = options.format == "png"
+                                           ? render::ImageFormat::kPng
+                                           : render::ImageFormat::kSvg;
+    std::string image;
+    if (auto error = render::RenderDot(bytes, format, image)) {
+      io.err << "error: " << error->message << '\n';
+      return kExitUsage;
+    }
+    bytes = std::move(image);
+  }
+  if (options.output.empty()) {
+    io.out << bytes;
+    io.out.flush();
+    return kExitOk;
+  }
+  if (auto error = WriteFileAtomically(options.output, bytes)) {
+    io.err << "error: " << error->message << '\n';
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
+int RunRender(const RenderCommandOptions& options, const Io& io) {
+  if (options.format == "png" && options.output.empty()) {
+    io.err << "error: PNG output needs -o FILE (it is binary)\n";
+    return kExitUsage;
+  }
+  std::optional<Checked> checked = LoadAndLint(options.file, io);
+  if (!checked) return kExitUsage;
+  if (!checked->plan || (checked->errors && !options.lint)) {
+    PrintDiagnostics(options.file, std::move(checked->diagnostics), io);
+    return kExitFindings;
+  }
+  std::optional<std::string> dot = MakeDot(options, *checked, io);
+  if (!dot) return kExitUsage;
+  if (options.lint) PrintDiagnostics(options.file, checked->diagnostics, io);
+  const int code = Emit(options, std::move(*dot), io);
+  if (code != kExitOk) return code;
+  return checked->errors ? kExitFindings : kExitOk;
+}
+
+}  // namespace
+
+RunFn SetupRender(CLI::App& sub) {
+  auto options = std::make_shared<RenderCommandOptions>();
+  sub.add_option("plan", options->file, "plan file (XML) to draw")
+      ->required()
+      ->type_name("PLAN");
+  sub.add_option("-T,--format", options->format,
+                 "output format: dot, svg or png (default dot)")
+      ->check(CLI::IsMember({"dot", "svg", "png"}))
+      ->type_name("FORMAT");
+  sub.add_option("-o,--output", options->output,
+                 "write to FILE (replaced atomically) instead of stdout; "
+                 "required for png")
+      ->type_name("FILE");
+  sub.add_option("--focus", options->focus,
+                 "draw only GOAL's subtree, its ancestors and the goals its "
+                 "dependencies touch")
+      ->type_name("GOAL");
+  options->depth_option =
+      sub.add_option("--depth", options->depth,
+                     "fold goals more than N levels below the root into one "
+                     "node per subtree")
+          ->check(CLI::Range(0u, 1000000u))
+          ->type_name("N");
+  sub.add_flag("--no-operations", options->no_operations,
+               "leave out the goals' operations");
+  sub.add_option("--rankdir", options->rankdir,
+                 "tree direction: TB (top to bottom, default) or LR")
+      ->check(CLI::IsMember({"TB", "LR"}))
+      ->type_name("DIR");
+  sub.add_flag("--lint", options->lint,
+               "run the linter and mark findings on the goals (errors red, "
+               "warnings amber); draws plans with errors; exit 1 if any");
+  return [options](const Io& io) { return RunRender(*options, io); };
+}
+
+}  // namespace biimaps::cli

@@ -1,0 +1,222 @@
+// The blackboard of one vehicle (DESIGN §3, the normative semantics): what
+// it believes about every goal and every vehicle, updated from its own
+// progress, from status reports it receives, and from its predictions of
+// silent vehicles, with rollback of predictions that a report contradicts.
+//
+// Every belief about another vehicle is a *post*: "j started X" or "j
+// completed X", confirmed (reported) or predicted. Each post records what
+// it relied on: the predicted completions that made its goal ready and the
+// post it continues (a predicted completion continues the predicted start
+// of the same goal; a predicted start continues the predicted completion
+// before it). Retracting a post retracts everything that relied on it,
+// transitively. Confirmed posts and own completions are never retracted.
+//
+// Typical loop of a vehicle (executor/agent.h does this):
+//   bb.Merge(report, now)                  for each frame received
+//   bb.PredictDue(now); bb.PredictIdle(now, self)
+//   goal = bb.SelectGoal(self, position)   when idle; bb.Start(goal, ...)
+//   bb.PredictIdle(now, vehicles)
+//   bb.Finish(now)                         when the operation is done
+//   frame = encoder.Next(bb.OwnStatus())   every broadcast
+#ifndef BIIMAPS_EXECUTOR_BLACKBOARD_H_
+#define BIIMAPS_EXECUTOR_BLACKBOARD_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/plan.h"
+#include "compiler/status_frame.h"
+#include "executor/goal_state.h"
+
+namespace biimaps::executor {
+
+struct BlackboardOptions {
+  uint32_t self = 0;      // fleet index of the vehicle holding this board
+  uint32_t vehicles = 0;  // vehicles [0, vehicles) take part; 0 = whole fleet
+  bool predict = true;    // predict silent vehicles (RMM)
+  // Others are predicted this many times faster than their plan speed: 1
+  // is honest, 2 is the paper's "2X" test of rollback.
+  double prediction_factor = 1.0;
+  // After a report contradicts a predicted completion, the next one is
+  // due after this share of the goal's estimated duration.
+  double repredict_fraction = 0.25;
+};
+
+// Something the blackboard did; Blackboard::Describe words it as the
+// paper's Figure 11 log does.
+struct Event {
+  enum class Kind : uint8_t {
+    kExecuting,           // self started `node`
+    kFinished,            // self completed `node`
+    kAbandoned,           // self stopped `node` unfinished
+    kDiscovered,          // self discovered target `node`
+    kStatusFrom,          // merged a report from `vehicle`
+    kPredictedComplete,   // predicted `vehicle` completed `node`
+    kPredictedNext,       // predicted `vehicle` started `node`
+    kRolledBackComplete,  // retracted a predicted completion
+    kRolledBackStart,     // retracted a start (predicted, or own on a
+                          // retracted prediction)
+    kMissionComplete,     // the root became complete
+  };
+  double time = 0;
+  Kind kind = Kind::kExecuting;
+  uint32_t vehicle = 0;
+  NodeIndex node = kNone;
+  friend bool operator==(const Event&, const Event&) = default;
+};
+
+class Blackboard {
+ public:
+  // REQUIRES: plan as GoalGraph requires, options.self < vehicles <=
+  // plan.fleet.size() (vehicles 0 means all). The plan must outlive it.
+  Blackboard(const Plan& plan, BlackboardOptions options);
+
+  [[nodiscard]] const GoalState& state() const { return state_; }
+  [[nodiscard]] const GoalGraph& graph() const { return state_.graph(); }
+  [[nodiscard]] const BlackboardOptions& options() const { return options_; }
+  [[nodiscard]] uint32_t vehicles() const { return options_.vehicles; }
+  [[nodiscard]] bool MissionComplete() const { return state_.Complete(0); }
+  // The goal vehicle v is believed to execute, if any.
+  [[nodiscard]] std::optional<NodeIndex> CurrentOf(uint32_t v) const;
+  // Whether that belief is a prediction.
+  [[nodiscard]] bool CurrentPredicted(uint32_t v) const;
+  // Changes whenever anything selection or prediction reads changes.
+  [[nodiscard]] uint64_t revision() const {
+    return revision_ + state_.version();
+  }
+
+  // ---- the local vehicle
+  void SetWorld(uint32_t variable, double value, double now);
+  void PostMessage(std::string_view type, std::string_view source, double now);
+  // Starts n (from `position`); stops the current goal first.
+  void Start(NodeIndex n, double now, const Vec3& position);
+  // The current goal's operation finished. True when the goal is now
+  // complete (reported in OwnStatus from then on); false when its
+  // condition still waits (e.g. a message) or it is floating.
+  bool Finish(double now);
+  // Stops the current goal unfinished.
+  void Stop(double now);
+  // Records an own discovery as this vehicle's next target (k = count so
+  // far) and returns its first node; nullopt when max-per-vehicle targets
+  // are already reported.
+  std::optional<NodeIndex> AddOwnTarget(const Vec3& position, double now);
+  // A known target within `radius` metres (horizontal) of `position`.
+  [[nodiscard]] bool KnowsTargetNear(const Vec3& position, double radius) const;
+  // What this vehicle must tell the others (the whole story so far).
+  [[nodiscard]] StatusReport OwnStatus() const;
+
+  // ---- other vehicles
+  // Merges a decoded status report received at `now`. Reports from self,
+  // from vehicles not taking part, and ids this plan does not know are
+  // ignored. Merging the same report twice changes nothing.
+  void Merge(const StatusReport& report, double now);
+  // Predicts the completion of every other vehicle's current goal whose
+  // estimated end is due, and what each does next (selection as it would
+  // run it), in order of due time.
+  void PredictDue(double now);
+  // Predicts the next goal of idle vehicles with index < below (not self).
+  // Simultaneous choices are serialised by fleet index: call it with
+  // below = self before selecting for self, and with below = vehicles()
+  // after, so every vehicle resolves ties the same way.
+  void PredictIdle(double now, uint32_t below);
+
+  // ---- selection (DESIGN §3): the best available leaf for vehicle v at
+  // `from`: a floating goal first (only for self), then highest priority,
+  // lowest travel time, lowest id; respecting capabilities, execution
+  // locks held by others, v's completion-lock commitments, and goals other
+  // vehicles are believed to execute.
+  [[nodiscard]] std::optional<NodeIndex> SelectGoal(uint32_t v,
+                                                    const Vec3& from) const;
+  // Whether self should keep executing n: still available and not lost to
+  // a lower-indexed vehicle whose report claims it (or its execution lock).
+  [[nodiscard]] bool ShouldKeep(NodeIndex n) const;
+
+  // ---- observation
+  // Events since the last call, in order.
+  std::vector<Event> TakeEvents();
+  // "Predicting that REMUS has completed Leg 3", "executing Leg 4", ...
+  [[nodiscard]] std::string Describe(const Event& event) const;
+  // Every belief, one per line, in a fixed order (tests compare states).
+  [[nodiscard]] std::string DebugString() const;
+  [[nodiscard]] uint32_t rollbacks() const { return rollbacks_; }
+  [[nodiscard]] uint32_t predictions() const { return predictions_; }
+
+ private:
+  struct Post {
+    bool complete;  // false: a start
+    bool retractable;
+    bool live;
+    uint32_t vehicle;
+    NodeIndex node;
+    double time;
+    // A start: where and when the goal began. A completion: the same for
+    // the goal it completes (restored if the completion is retracted).
+    double start;
+    Vec3 from;
+    std::vector<NodeIndex> support;   // completions it relied on
+    std::vector<uint32_t> dependents;  // posts that continue it
+  };
+  struct Commit {
+    NodeIndex node;
+    uint32_t post;
+  };
+  struct View {
+    NodeIndex current = kNone;
+    uint32_t post = kNone;
+    double start = 0;
+    double due = 0;  // others: predicted end of current
+    Vec3 from;       // where current started (estimated for others)
+    Vec3 position;   // where it is when idle (estimated for others)
+    uint32_t last_completion = kNone;  // latest predicted completion post
+    uint64_t idle_revision = UINT64_MAX;
+    uint32_t rollback_mark = UINT32_MAX;  // earliest post retracted now
+    std::vector<Commit> commits;  // completion locks, outermost first
+  };
+
+  uint32_t NewPost(bool complete, uint32_t v, NodeIndex n, double time,
+                   bool retractable, std::vector<NodeIndex> support,
+                   uint32_t after, double start, const Vec3& from);
+  void SetCurrent(uint32_t v, NodeIndex n, uint32_t post, double start,
+                  const Vec3& from);
+  void ClearCurrent(uint32_t v, bool to_end);
+  void EnsureNodeTables();
+  std::vector<NodeIndex> PredictedSupport(NodeIndex n) const;
+  void Settle(double now);
+  void OnFlip(NodeIndex n, bool complete);
+  // forced: retract whatever holds; else only if its goal is no longer
+  // ready (it was queued because a goal it relied on was un-completed).
+  void RetractOne(uint32_t p, bool forced, double now);
+  void AssertConfirmed(NodeIndex n);
+  void MergeCurrent(uint32_t j, std::optional<NodeIndex> c, double now);
+  void PredictCompletion(uint32_t j, double now);
+  void PredictNext(uint32_t j, double start, double now);
+  double EstimateFor(uint32_t v, NodeIndex n, const Vec3& from) const;
+  bool Eligible(uint32_t v, NodeIndex n, bool floating) const;
+  bool CurrentForOther(uint32_t v, NodeIndex n) const;
+  bool LockedForBy(uint32_t v, NodeIndex n, bool only_confirmed_lower) const;
+  std::optional<NodeIndex> Best(uint32_t v, const Vec3& from,
+                                const CandidateSet& set, bool floating) const;
+  void Emit(double time, Event::Kind kind, uint32_t vehicle, NodeIndex node);
+
+  GoalState state_;
+  BlackboardOptions options_;
+  std::vector<View> views_;
+  std::vector<Post> posts_;
+  std::vector<std::vector<uint32_t>> goal_dependents_;  // by node
+  std::vector<uint32_t> completion_post_;               // by node
+  std::vector<std::vector<uint32_t>> lock_holders_;     // by node
+  std::vector<std::pair<uint32_t, bool>> retract_queue_;  // post, forced
+  std::vector<uint32_t> own_completed_;
+  std::vector<ReportedTarget> own_targets_;
+  std::vector<Event> events_;
+  uint64_t revision_ = 0;
+  uint32_t rollbacks_ = 0;
+  uint32_t predictions_ = 0;
+  bool was_complete_ = false;
+};
+
+}  // namespace biimaps::executor
+
+#endif  // BIIMAPS_EXECUTOR_BLACKBOARD_H_

@@ -1,0 +1,163 @@
+// Other vehicles: merging their status reports and predicting them while
+// they are silent (the paper's use of RMM), with rollback when a report
+// contradicts a prediction.
+#include <algorithm>
+#include <limits>
+
+#include "executor/blackboard.h"
+
+namespace biimaps::executor {
+
+double Blackboard::EstimateFor(uint32_t v, NodeIndex n,
+                               const Vec3& from) const {
+  const double speed = graph().plan().fleet[v].speed;
+  if (!(speed > 0)) return std::numeric_limits<double>::infinity();
+  return EstimateDuration(graph().PathOfNode(n, from), from, speed);
+}
+
+void Blackboard::AssertConfirmed(NodeIndex n) {
+  if (state_.assertion(n) == Assertion::kConfirmed) return;
+  if (completion_post_[n] != kNone) {
+    posts_[completion_post_[n]].retractable = false;  // the prediction held
+    completion_post_[n] = kNone;
+  }
+  state_.SetAssertion(n, Assertion::kConfirmed);
+  ++revision_;
+}
+
+void Blackboard::Merge(const StatusReport& report, double now) {
+  const uint32_t j = report.sender_index;
+  if (j == options_.self || j >= options_.vehicles) return;
+  Emit(now, Event::Kind::kStatusFrom, j, kNone);
+  for (const ReportedTarget& t : report.targets) {
+    if (!graph().ValidBlock(j, t.k) || graph().FindInstance(j, t.k)) continue;
+    state_.Instantiate(j, t.k, t.position);
+    EnsureNodeTables();
+    ++revision_;
+  }
+  for (uint32_t id : report.completed_ids) {
+    if (auto n = graph().FindId(id)) AssertConfirmed(*n);
+  }
+  Settle(now);
+  std::optional<NodeIndex> current;
+  if (report.current_goal_id) {
+    current = graph().FindId(*report.current_goal_id);
+    if (!current) return;  // a goal we cannot know yet: keep what we have
+  }
+  MergeCurrent(j, current, now);
+  Settle(now);
+}
+
+// j says it executes c (or nothing). A predicted completion of c by j is
+// contradicted; a predicted start of anything else is too.
+void Blackboard::MergeCurrent(uint32_t j, std::optional<NodeIndex> c,
+                              double now) {
+  View& view = views_[j];
+  uint32_t contradicted = kNone;  // the predicted completion j refutes
+  if (c && completion_post_[*c] != kNone) {
+    const uint32_t cp = completion_post_[*c];
+    if (posts_[cp].live && posts_[cp].retractable && posts_[cp].vehicle == j) {
+      retract_queue_.push_back({cp, true});
+      Settle(now);
+      contradicted = cp;
+    }
+  }
+  if (c && view.current == *c) {
+    posts_[view.post].retractable = false;  // the start is a fact now
+    return;
+  }
+  if (view.current != kNone) {
+    if (posts_[view.post].retractable) {
+      retract_queue_.push_back({view.post, true});
+      Settle(now);
+    } else {
+      ClearCurrent(j, true);
+    }
+  }
+  if (!c) {
+    view.idle_revision = revision();  // do not re-predict until news
+    return;
+  }
+  const double f = options_.prediction_factor;
+  if (contradicted != kNone) {
+    // Still at it since it began: predict again after a share of the
+    // goal's estimated duration.
+    const double start = posts_[contradicted].start;
+    const Vec3 from = posts_[contradicted].from;
+    const uint32_t post = NewPost(false, j, *c, now, false, {}, kNone, start, from);
+    SetCurrent(j, *c, post, start, from);
+    view.due = now + options_.repredict_fraction * EstimateFor(j, *c, from) / f;
+    return;
+  }
+  const uint32_t post =
+      NewPost(false, j, *c, now, false, {}, kNone, now, view.position);
+  SetCurrent(j, *c, post, now, view.position);
+  view.due = now + EstimateFor(j, *c, view.position) / f;
+}
+
+void Blackboard::PredictDue(double now) {
+  if (!options_.predict) return;
+  const size_t limit = (graph().size() + 1) * views_.size() + 16;
+  for (size_t guard = 0; guard < limit; ++guard) {
+    uint32_t next = kNone;
+    for (uint32_t j = 0; j < options_.vehicles; ++j) {
+      const View& view = views_[j];
+      if (j == options_.self || view.current == kNone) continue;
+      if (graph().node(view.current).in_floating || view.due > now) continue;
+      if (next == kNone || view.due < views_[next].due) next = j;
+    }
+    if (next == kNone) return;
+    const double due = views_[next].due;
+    PredictCompletion(next, now);
+    Settle(now);
+    PredictNext(next, due, now);
+    Settle(now);
+  }
+}
+
+void Blackboard::PredictIdle(double now, uint32_t below) {
+  if (!options_.predict) return;
+  below = std::min(below, options_.vehicles);
+  for (uint32_t j = 0; j < below; ++j) {
+    if (j == options_.self || views_[j].current != kNone) continue;
+    const uint64_t rev = revision();
+    if (views_[j].idle_revision == rev) continue;
+    views_[j].idle_revision = rev;
+    PredictNext(j, now, now);
+    Settle(now);
+  }
+}
+
+void Blackboard::PredictCompletion(uint32_t j, double now) {
+  View& view = views_[j];
+  const NodeIndex n = view.current;
+  const uint32_t start = view.post;
+  const uint32_t after = posts_[start].retractable ? start : kNone;
+  const double began = view.start;
+  const Vec3 from = view.from;
+  ClearCurrent(j, true);
+  uint32_t cp = kNone;
+  if (!state_.Complete(n)) {
+    cp = NewPost(true, j, n, view.due, true, {}, after, began, from);
+    completion_post_[n] = cp;
+    state_.SetAssertion(n, Assertion::kPredicted);
+  }
+  view.last_completion = cp;
+  ++predictions_;
+  Emit(now, Event::Kind::kPredictedComplete, j, n);
+}
+
+void Blackboard::PredictNext(uint32_t j, double start, double now) {
+  View& view = views_[j];
+  const std::optional<NodeIndex> n = SelectGoal(j, view.position);
+  if (!n) return;
+  const uint32_t post = NewPost(false, j, *n, start, true, PredictedSupport(*n),
+                                view.last_completion, start, view.position);
+  SetCurrent(j, *n, post, start, view.position);
+  view.due = start + EstimateFor(j, *n, view.position) /
+                         options_.prediction_factor;
+  ++predictions_;
+  Emit(now, Event::Kind::kPredictedNext, j, *n);
+}
+
+}  // namespace biimaps::executor

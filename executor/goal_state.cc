@@ -1,0 +1,339 @@
+#include "executor/goal_state.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace biimaps::executor {
+namespace {
+
+bool Compare(double lhs, CompareOp op, double rhs) {
+  switch (op) {
+    case CompareOp::kEq:
+      return lhs == rhs;
+    case CompareOp::kNe:
+      return lhs != rhs;
+    case CompareOp::kLt:
+      return lhs < rhs;
+    case CompareOp::kLe:
+      return lhs <= rhs;
+    case CompareOp::kGt:
+      return lhs > rhs;
+    case CompareOp::kGe:
+      return lhs >= rhs;
+  }
+  return false;
+}
+
+double InitialValue(const WorldVariable& v) {
+  double value = v.initial.value_or(0.0);
+  if (v.min && value < *v.min) value = *v.min;
+  if (v.max && value > *v.max) value = *v.max;
+  return value;
+}
+
+uint64_t KeyOf(const Node& n) {
+  const int p = std::clamp(n.priority, 0, 20);
+  return (static_cast<uint64_t>(20 - p) << 32) | n.id;
+}
+
+
+}  // namespace
+
+GoalState::GoalState(const Plan& plan) : graph_(plan) {
+  world_.reserve(plan.variables.size());
+  for (const WorldVariable& v : plan.variables) world_.push_back(InitialValue(v));
+  var_watchers_.assign(plan.variables.size(), {});
+  slots_.assign(plan.exprs.size(), Slot{});
+  InitNodes(0, graph_.size());
+  std::vector<ExprIndex> statics;
+  for (ExprIndex e = 0; e < plan.exprs.size(); ++e) {
+    const GoalIndex owner = plan.exprs[e].owner;
+    if (owner == kNone || owner >= plan.goals.size() ||
+        !plan.goals[owner].in_template) {
+      statics.push_back(e);
+    }
+  }
+  InitContext(0, statics);
+  for (NodeIndex n = 0; n < graph_.size(); ++n) Refresh(n);
+}
+
+// Sizes the per-node tables for [first, end) and derives blocked_ and
+// done_above_ from the parents (parents come first).
+void GoalState::InitNodes(NodeIndex first, NodeIndex end) {
+  const Plan& plan = graph_.plan();
+  op_done_.resize(end, false);
+  asserted_.resize(end, Assertion::kNone);
+  for (auto& v : cond_) v.resize(end, false);
+  for (auto& v : complete_) v.resize(end, false);
+  unmet_.resize(end, 0);
+  blocked_.resize(end, 0);
+  done_above_.resize(end, 0);
+  in_set_.resize(end, 0);
+  completion_watchers_.resize(end);
+  this_watchers_.resize(end);
+  for (NodeIndex n = first; n < end; ++n) {
+    const Node& node = graph_.node(n);
+    const Goal& goal = plan.goals[node.goal];
+    unmet_[n] =
+        static_cast<uint32_t>(goal.dependencies.size() + goal.constraints.size());
+    const NodeIndex p = node.parent;
+    blocked_[n] = (p == kNone ? 0 : blocked_[p]) + (unmet_[n] > 0 ? 1 : 0);
+    done_above_[n] =
+        p == kNone ? 0 : done_above_[p] + (complete_[kBelieved][p] ? 1 : 0);
+  }
+}
+
+void GoalState::Watch(SlotIndex s) {
+  const Expr& e = graph_.plan().exprs[graph_.ExprOf(s)];
+  const uint32_t context = graph_.ContextOf(s);
+  if (e.kind == ExprKind::kCompleted) {
+    const NodeIndex n = e.is_this ? graph_.NodeOf(e.owner, context)
+                                  : graph_.NodeOf(e.goal, context);
+    if (n == kNone) return;
+    (e.is_this ? this_watchers_ : completion_watchers_)[n].push_back(s);
+  } else if (e.kind == ExprKind::kVar && e.variable < var_watchers_.size()) {
+    var_watchers_[e.variable].push_back(s);
+  } else if (e.kind == ExprKind::kMessage) {
+    message_slots_.push_back(s);
+  }
+}
+
+// Every slot starts false with zero counts, which is consistent; then each
+// slot is evaluated once, children first, and changes propagate.
+void GoalState::InitContext(uint32_t context,
+                            const std::vector<ExprIndex>& exprs) {
+  for (auto it = exprs.rbegin(); it != exprs.rend(); ++it) {
+    const SlotIndex s = graph_.SlotOf(*it, context);
+    Watch(s);
+    for (uint8_t layer = 0; layer < 2; ++layer) {
+      queue_.push_back(Work{false, layer, s});
+    }
+  }
+  Run();
+}
+
+void GoalState::Run() {
+  while (!queue_.empty()) {
+    const Work w = queue_.front();
+    queue_.pop_front();
+    if (w.goal) {
+      UpdateCompletion(w.index, w.layer);
+    } else {
+      UpdateSlot(w.index, w.layer);
+    }
+  }
+}
+
+// A message condition without a source accepts the type from any module.
+bool GoalState::Received(const std::string& type,
+                         const std::string& source) const {
+  if (!source.empty()) return messages_.count({type, source}) > 0;
+  auto it = messages_.lower_bound({type, std::string()});
+  return it != messages_.end() && it->first == type;
+}
+
+bool GoalState::Evaluate(SlotIndex s, uint8_t layer) const {
+  const Plan& plan = graph_.plan();
+  const Expr& e = plan.exprs[graph_.ExprOf(s)];
+  const uint32_t context = graph_.ContextOf(s);
+  const uint32_t count = slots_[s].count[layer];
+  switch (e.kind) {
+    case ExprKind::kCompleted: {
+      if (e.is_this) {
+        const NodeIndex n = graph_.NodeOf(e.owner, context);
+        return n != kNone && op_done_[n];
+      }
+      const NodeIndex n = graph_.NodeOf(e.goal, context);
+      return n != kNone && complete_[layer][n];
+    }
+    case ExprKind::kMessage:
+      return Received(e.text, e.source);
+    case ExprKind::kVar:
+      return e.variable < world_.size() &&
+             Compare(world_[e.variable], e.op, e.value);
+    case ExprKind::kAnd:
+      return count == e.children.size();
+    case ExprKind::kOr:
+      return count >= 1;
+    case ExprKind::kAtLeast:
+      return count >= e.n;
+    case ExprKind::kNot:
+      return count == 0;
+  }
+  return false;
+}
+
+void GoalState::UpdateSlot(SlotIndex s, uint8_t layer) {
+  const bool value = Evaluate(s, layer);
+  Slot& slot = slots_[s];
+  if (slot.value[layer] == value) return;
+  slot.value[layer] = value;
+  const ExprIndex e = graph_.ExprOf(s);
+  const ExprIndex parent = graph_.ExprParent(e);
+  if (parent == kNone) {
+    RootChanged(s, layer, value);
+    return;
+  }
+  const SlotIndex ps = graph_.SlotOf(parent, graph_.ContextOf(s));
+  if (value) {
+    ++slots_[ps].count[layer];
+  } else {
+    --slots_[ps].count[layer];
+  }
+  queue_.push_back(Work{false, layer, ps});
+}
+
+void GoalState::RootChanged(SlotIndex s, uint8_t layer, bool value) {
+  const ExprIndex e = graph_.ExprOf(s);
+  const NodeIndex n =
+      graph_.NodeOf(graph_.plan().exprs[e].owner, graph_.ContextOf(s));
+  if (n == kNone) return;
+  switch (graph_.RoleOf(e)) {
+    case ExprRole::kDependency:
+    case ExprRole::kConstraint:
+      if (layer != kBelieved) return;  // readiness uses what is believed
+      if (value) {
+        if (--unmet_[n] == 0) AdjustBlocked(n, -1);
+      } else {
+        if (unmet_[n]++ == 0) AdjustBlocked(n, +1);
+      }
+      return;
+    case ExprRole::kCondition:
+      cond_[layer][n] = value;
+      queue_.push_back(Work{true, layer, n});
+      return;
+    case ExprRole::kNone:
+      return;
+  }
+}
+
+bool GoalState::ComputeComplete(NodeIndex n, uint8_t layer) const {
+  const Node& node = graph_.node(n);
+  if (node.floating) return false;  // floating goals run, never complete
+  const Assertion a = asserted_[n];
+  bool complete = a == Assertion::kConfirmed ||
+                  (layer == kBelieved && a == Assertion::kPredicted) ||
+                  cond_[layer][n];
+  // Discovered targets join the mission: the root needs them all.
+  if (n == 0 && incomplete_targets_[layer] > 0) complete = false;
+  return complete;
+}
+
+void GoalState::UpdateCompletion(NodeIndex n, uint8_t layer) {
+  const bool value = ComputeComplete(n, layer);
+  if (complete_[layer][n] == value) return;
+  complete_[layer][n] = value;
+  PushAll(completion_watchers_[n], layer);
+  const Node& node = graph_.node(n);
+  if (node.instance != kNone && node.parent == 0) {
+    if (value) {
+      --incomplete_targets_[layer];
+    } else {
+      ++incomplete_targets_[layer];
+    }
+    queue_.push_back(Work{true, layer, 0});
+  }
+  if (layer != kBelieved) return;
+  ++version_;
+  flips_.emplace_back(n, value);
+  if (!node.leaf) AdjustDoneAbove(n, value ? +1 : -1);
+  Refresh(n);
+}
+
+void GoalState::PushAll(const std::vector<SlotIndex>& slots, uint8_t layer) {
+  for (SlotIndex s : slots) queue_.push_back(Work{false, layer, s});
+}
+
+void GoalState::AdjustBlocked(NodeIndex n, int delta) {
+  const NodeIndex end = graph_.SubtreeEnd(n);
+  for (NodeIndex m = n; m < end; ++m) {
+    blocked_[m] = static_cast<uint32_t>(static_cast<int64_t>(blocked_[m]) + delta);
+    Refresh(m);
+  }
+  ++version_;
+}
+
+void GoalState::AdjustDoneAbove(NodeIndex n, int delta) {
+  const NodeIndex end = graph_.SubtreeEnd(n);
+  for (NodeIndex m = n + 1; m < end; ++m) {
+    done_above_[m] =
+        static_cast<uint32_t>(static_cast<int64_t>(done_above_[m]) + delta);
+    Refresh(m);
+  }
+}
+
+bool GoalState::Available(NodeIndex n) const {
+  return graph_.node(n).leaf && blocked_[n] == 0 && done_above_[n] == 0 &&
+         !complete_[kBelieved][n];
+}
+
+void GoalState::Refresh(NodeIndex n) {
+  const Node& node = graph_.node(n);
+  const uint8_t want = Available(n) ? (node.in_floating ? 2 : 1) : 0;
+  if (want == in_set_[n]) return;
+  const CandidateKey key{KeyOf(node), n};
+  if (in_set_[n] == 1) candidates_.erase(key);
+  if (in_set_[n] == 2) floating_.erase(key);
+  if (want == 1) candidates_.insert(key);
+  if (want == 2) floating_.insert(key);
+  in_set_[n] = want;
+  ++version_;
+}
+
+void GoalState::SetWorld(uint32_t variable, double value) {
+  if (variable >= world_.size() || world_[variable] == value) return;
+  if (std::isnan(value) && std::isnan(world_[variable])) return;
+  world_[variable] = value;
+  for (uint8_t layer = 0; layer < 2; ++layer) {
+    PushAll(var_watchers_[variable], layer);
+  }
+  Run();
+}
+
+void GoalState::PostMessage(std::string_view type, std::string_view source) {
+  if (!messages_.emplace(std::string(type), std::string(source)).second) return;
+  for (uint8_t layer = 0; layer < 2; ++layer) PushAll(message_slots_, layer);
+  Run();
+}
+
+void GoalState::SetOpDone(NodeIndex n) {
+  if (op_done_[n]) return;
+  op_done_[n] = true;
+  for (uint8_t layer = 0; layer < 2; ++layer) {
+    PushAll(this_watchers_[n], layer);
+  }
+  Run();
+}
+
+void GoalState::SetAssertion(NodeIndex n, Assertion a) {
+  if (asserted_[n] == a) return;
+  asserted_[n] = a;
+  for (uint8_t layer = 0; layer < 2; ++layer) {
+    queue_.push_back(Work{true, layer, n});
+  }
+  Run();
+}
+
+uint32_t GoalState::Instantiate(uint32_t vehicle, uint32_t k,
+                                const Vec3& position) {
+  const NodeIndex first = graph_.size();
+  const uint32_t index = graph_.Instantiate(vehicle, k, position);
+  InitNodes(first, graph_.size());
+  slots_.resize(graph_.slot_count(), Slot{});
+  for (uint8_t layer = 0; layer < 2; ++layer) ++incomplete_targets_[layer];
+  for (NodeIndex n = first; n < graph_.size(); ++n) Refresh(n);
+  Refresh(0);  // the root may have been a leaf
+  for (uint8_t layer = 0; layer < 2; ++layer) {
+    queue_.push_back(Work{true, layer, 0});
+  }
+  InitContext(index + 1, graph_.template_exprs());
+  return index;
+}
+
+std::vector<std::pair<NodeIndex, bool>> GoalState::TakeFlips() {
+  std::vector<std::pair<NodeIndex, bool>> out;
+  out.swap(flips_);
+  return out;
+}
+
+}  // namespace biimaps::executor

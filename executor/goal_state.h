@@ -1,0 +1,136 @@
+// Incremental truth maintenance for one vehicle's view of a plan: goal
+// completion, readiness (dependencies, constraints) and which leaves are
+// available, kept up to date as inputs arrive. Nothing is recomputed over
+// the whole tree: each input flips a few expression leaves and the change
+// travels up through counters (an and/or/atleast node counts its true
+// children) and down through subtree ranges, using an explicit queue, so
+// deep plans cannot overflow the stack.
+//
+// Two layers are evaluated side by side: kBelieved counts predicted
+// completions as complete, kConfirmed only reported ones. A goal is
+// predicted when it is complete in the first and not in the second.
+#ifndef BIIMAPS_EXECUTOR_GOAL_STATE_H_
+#define BIIMAPS_EXECUTOR_GOAL_STATE_H_
+
+#include <cstdint>
+#include <deque>
+#include <set>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "executor/goal_graph.h"
+
+namespace biimaps::executor {
+
+enum Layer : uint8_t { kBelieved = 0, kConfirmed = 1 };
+
+// Whether a goal was asserted complete from outside its condition: by a
+// status report or an own completion (confirmed) or a prediction.
+enum class Assertion : uint8_t { kNone, kPredicted, kConfirmed };
+
+// Available leaves, best first: highest priority, then lowest id. Selection
+// scans this and breaks priority ties by cost.
+using CandidateKey = std::pair<uint64_t, NodeIndex>;
+using CandidateSet = std::set<CandidateKey>;
+
+class GoalState {
+ public:
+  // REQUIRES: as GoalGraph. World variables start at their `initial`
+  // value, else 0 clamped into [min, max].
+  explicit GoalState(const Plan& plan);
+
+  [[nodiscard]] const GoalGraph& graph() const { return graph_; }
+
+  // ---- inputs; each one propagates before it returns
+  void SetWorld(uint32_t variable, double value);
+  [[nodiscard]] double World(uint32_t variable) const {
+    return world_[variable];
+  }
+  // A message of `type` from module `source` (conditions' <message>).
+  void PostMessage(std::string_view type, std::string_view source);
+  // The local vehicle finished n's own operation (`completed ref="this"`).
+  void SetOpDone(NodeIndex n);
+  [[nodiscard]] bool OpDone(NodeIndex n) const { return op_done_[n]; }
+  void SetAssertion(NodeIndex n, Assertion a);
+  [[nodiscard]] Assertion assertion(NodeIndex n) const { return asserted_[n]; }
+  // Instantiates the target template for (vehicle, k) under the root.
+  // REQUIRES: graph().ValidBlock(vehicle, k), not yet instantiated.
+  uint32_t Instantiate(uint32_t vehicle, uint32_t k, const Vec3& position);
+
+  // ---- state
+  [[nodiscard]] bool Complete(NodeIndex n, Layer layer = kBelieved) const {
+    return complete_[layer][n];
+  }
+  [[nodiscard]] bool Predicted(NodeIndex n) const {
+    return complete_[kBelieved][n] && !complete_[kConfirmed][n];
+  }
+  // Dependencies and constraints hold for n and every ancestor.
+  [[nodiscard]] bool Enabled(NodeIndex n) const { return blocked_[n] == 0; }
+  // No ancestor is complete (an `or` satisfied by a sibling, ...).
+  [[nodiscard]] bool Needed(NodeIndex n) const { return done_above_[n] == 0; }
+  // A leaf that is enabled, needed and not complete.
+  [[nodiscard]] bool Available(NodeIndex n) const;
+  [[nodiscard]] const CandidateSet& candidates() const { return candidates_; }
+  [[nodiscard]] const CandidateSet& floating_candidates() const {
+    return floating_;
+  }
+  // Believed-layer completion changes since the last call, in order.
+  std::vector<std::pair<NodeIndex, bool>> TakeFlips();
+  // Increases whenever completion, availability or the world changes.
+  [[nodiscard]] uint64_t version() const { return version_; }
+
+ private:
+  struct Slot {
+    uint32_t count[2] = {0, 0};
+    bool value[2] = {false, false};
+  };
+  struct Work {
+    bool goal;  // false: re-evaluate slot `index`; true: goal `index`
+    uint8_t layer;
+    uint32_t index;
+  };
+
+  void InitContext(uint32_t context, const std::vector<ExprIndex>& exprs);
+  void InitNodes(NodeIndex first, NodeIndex end);
+  void Watch(SlotIndex s);
+  void Run();
+  void UpdateSlot(SlotIndex s, uint8_t layer);
+  bool Evaluate(SlotIndex s, uint8_t layer) const;
+  bool Received(const std::string& type, const std::string& source) const;
+  void RootChanged(SlotIndex s, uint8_t layer, bool value);
+  void UpdateCompletion(NodeIndex n, uint8_t layer);
+  bool ComputeComplete(NodeIndex n, uint8_t layer) const;
+  void AdjustBlocked(NodeIndex n, int delta);
+  void AdjustDoneAbove(NodeIndex n, int delta);
+  void Refresh(NodeIndex n);
+  void PushAll(const std::vector<SlotIndex>& slots, uint8_t layer);
+
+  GoalGraph graph_;
+  std::vector<double> world_;
+  std::set<std::pair<std::string, std::string>> messages_;
+  std::vector<Slot> slots_;
+  std::vector<std::vector<SlotIndex>> completion_watchers_;  // by node
+  std::vector<std::vector<SlotIndex>> this_watchers_;        // by node
+  std::vector<std::vector<SlotIndex>> var_watchers_;         // by variable
+  std::vector<SlotIndex> message_slots_;
+  std::vector<bool> op_done_;
+  std::vector<Assertion> asserted_;
+  std::vector<bool> cond_[2];
+  std::vector<bool> complete_[2];
+  std::vector<uint32_t> unmet_;       // false dependency/constraint roots
+  std::vector<uint32_t> blocked_;     // nodes on the path to the root with unmet
+  std::vector<uint32_t> done_above_;  // complete strict ancestors
+  std::vector<uint8_t> in_set_;       // 0 none, 1 candidates_, 2 floating_
+  uint32_t incomplete_targets_[2] = {0, 0};
+  CandidateSet candidates_;
+  CandidateSet floating_;
+  std::deque<Work> queue_;
+  std::vector<std::pair<NodeIndex, bool>> flips_;
+  uint64_t version_ = 0;
+};
+
+}  // namespace biimaps::executor
+
+#endif  // BIIMAPS_EXECUTOR_GOAL_STATE_H_

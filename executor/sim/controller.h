@@ -1,0 +1,55 @@
+// What drives one simulated vehicle: the BIIMAPS agent (executor/agent.h)
+// or the stoplight baseline (stoplight.h). Both keep their knowledge on a
+// Blackboard, so ids, target instances and status frames are the same.
+#ifndef BIIMAPS_EXECUTOR_SIM_CONTROLLER_H_
+#define BIIMAPS_EXECUTOR_SIM_CONTROLLER_H_
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compiler/status_frame.h"
+#include "executor/blackboard.h"
+
+namespace biimaps::executor::sim {
+
+// A vehicle does not report a contact closer than this (horizontally) to
+// a target it already knows: the same mine seen twice.
+inline constexpr double kSameContactMetres = 10.0;
+
+struct LogLine {
+  double time = 0;
+  uint32_t vehicle = 0;
+  std::string text;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  [[nodiscard]] virtual const Blackboard& board() const = 0;
+  virtual void SetWorld(uint32_t variable, double value, double now) = 0;
+  virtual void Receive(const StatusReport& report, double now) = 0;
+  // The operation of the current goal finished; true when it completed.
+  virtual bool OperationDone(double now) = 0;
+  // The goal to execute now (nullopt: wait where it is).
+  virtual std::optional<NodeIndex> Decide(double now, const Vec3& at) = 0;
+  // The sonar found a contact at `position` (already quantised).
+  virtual void Discover(const Vec3& position, double now) = 0;
+  [[nodiscard]] virtual StatusReport Status() const = 0;
+  // Nothing left to do as far as this vehicle knows.
+  [[nodiscard]] virtual bool Finished() const = 0;
+  // Moves what happened since the last call to `out` (worded), or drops it
+  // when out is null.
+  virtual void TakeLog(std::vector<LogLine>* out) = 0;
+};
+
+// The BIIMAPS executor with prediction at `prediction_factor`.
+std::unique_ptr<Controller> MakeBiimapsController(const Plan& plan,
+                                                  uint32_t self,
+                                                  uint32_t vehicles,
+                                                  double prediction_factor);
+
+}  // namespace biimaps::executor::sim
+
+#endif  // BIIMAPS_EXECUTOR_SIM_CONTROLLER_H_

@@ -1,0 +1,244 @@
+// Floating goals: BIM401 without a constraint, BIM403 unreachable (reads
+// a variable no module publishes, or its parent can never be current),
+// BIM404 shadowed by a higher-priority goal that can be ready at the same
+// time, BIM405 condition that is ignored.
+#include <fmt/format.h>
+
+#include <array>
+#include <set>
+#include <unordered_map>
+#include <vector>
+
+#include "lint/achievability.h"
+#include "lint/checks.h"
+#include "lint/constraint_domain.h"
+#include "lint/expr_walk.h"
+#include "lint/finding.h"
+
+namespace biimaps::lint {
+namespace {
+
+// Distinct constraint chains compared per priority level for BIM404.
+constexpr size_t kMaxShadowChains = 64;
+constexpr int kMaxPriority = 10;
+
+void CheckConstraintAndCondition(const Plan& plan, GoalIndex g,
+                                 Reporter& reporter) {
+  const Goal& goal = plan.goals[g];
+  if (goal.constraints.empty()) {
+    Diagnostic d = MakeDiagnostic<Code::kFloatingWithoutConstraint>(
+        plan.file, goal.loc, goal.name);
+    d.help = fmt::format(
+        "add a constraint that says when '{}' is needed, or remove "
+        "floating=\"true\"",
+        goal.name);
+    reporter.Report(g, std::move(d));
+  }
+  if (goal.condition < plan.exprs.size() &&
+      !plan.exprs[goal.condition].implicit) {
+    Diagnostic d = MakeDiagnostic<Code::kFloatingHasCondition>(
+        plan.file, ExprLoc(plan, goal.condition), goal.name);
+    d.help =
+        "remove the condition: a floating goal runs while its constraint "
+        "holds, and never completes";
+    reporter.Report(g, std::move(d));
+  }
+}
+
+void CheckPublished(const Plan& plan, GoalIndex g, Reporter& reporter) {
+  std::set<uint32_t> seen;
+  for (ExprIndex root : plan.goals[g].constraints) {
+    ForEachExpr(plan, root, [&](ExprIndex e) {
+      const Expr& expr = plan.exprs[e];
+      if (expr.kind != ExprKind::kVar || expr.variable >= plan.variables.size())
+        return;
+      const WorldVariable& var = plan.variables[expr.variable];
+      if (!var.source.empty() || !seen.insert(expr.variable).second) return;
+      Diagnostic d = MakeDiagnostic<Code::kFloatingUnpublished>(
+          plan.file, ExprLoc(plan, e),
+          fmt::format("floating goal '{}' reads '{}', which no module "
+                      "publishes",
+                      plan.goals[g].name, var.name));
+      d.notes.push_back(NoteAt(
+          var.loc, fmt::format("'{}' is declared without a source, so it "
+                               "never changes",
+                               var.name)));
+      d.help = fmt::format(
+          "name the module that publishes '{}' with source=\"...\" on its "
+          "declaration",
+          var.name);
+      reporter.Report(g, std::move(d));
+    });
+  }
+}
+
+// True when the condition of g holds before anything happens: no goal
+// complete, no message received. Such a goal completes as soon as it is
+// ready (an `and` over sub-goals that are all floating, atleast n="0").
+bool HoldsFromTheStart(const Plan& plan, GoalIndex g) {
+  const Goal& goal = plan.goals[g];
+  if (goal.floating || goal.condition >= plan.exprs.size()) return false;
+  std::vector<ExprIndex> order;
+  ForEachExpr(plan, goal.condition, [&](ExprIndex e) { order.push_back(e); });
+  std::unordered_map<ExprIndex, bool> value;
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const Expr& expr = plan.exprs[*it];
+    uint32_t count = 0;
+    for (ExprIndex c : expr.children) count += value[c] ? 1 : 0;
+    const auto k = static_cast<uint32_t>(expr.children.size());
+    bool v = false;
+    if (expr.kind == ExprKind::kAnd) v = count == k;
+    if (expr.kind == ExprKind::kOr) v = count > 0;
+    if (expr.kind == ExprKind::kAtLeast) v = count >= expr.n;
+    value[*it] = v;
+  }
+  return value[goal.condition];
+}
+
+class FloatingRules {
+ public:
+  FloatingRules(const LintContext& context, Reporter& reporter)
+      : context_(context),
+        plan_(context.plan()),
+        reach_(context.achievability()),
+        chains_(context.constraints()),
+        reporter_(reporter) {}
+
+  void Run() {
+    FindVacuousAncestors();
+    CollectShadowers();
+    for (GoalIndex g = 0; g < plan_.goals.size(); ++g) {
+      if (!plan_.goals[g].floating) continue;
+      CheckConstraintAndCondition(plan_, g, reporter_);
+      CheckPublished(plan_, g, reporter_);
+      // Impossible constraints are BIM402/BIM209, reported elsewhere.
+      if (!chains_.Satisfiable(g)) continue;
+      if (CheckParent(g)) continue;
+      CheckShadowed(g);
+    }
+  }
+
+ private:
+  void FindVacuousAncestors() {
+    const PlanFacts& facts = context_.facts();
+    vacuous_above_.assign(plan_.goals.size(), kNone);
+    std::vector<uint8_t> vacuous(plan_.goals.size(), 0);
+    for (GoalIndex g = 0; g < plan_.goals.size(); ++g) {
+      vacuous[g] = !IsLeaf(plan_.goals[g]) && HoldsFromTheStart(plan_, g);
+      GoalIndex p = facts.parent[g];
+      if (p == kNone || p >= g) continue;
+      vacuous_above_[g] = vacuous[p] ? p : vacuous_above_[p];
+    }
+  }
+
+  // Returns true when it reported g (its parent can never be current).
+  bool CheckParent(GoalIndex g) {
+    const Goal& goal = plan_.goals[g];
+    GoalIndex p = context_.facts().parent[g];
+    if (p == kNone) return false;
+    const Goal& parent = plan_.goals[p];
+    if (!reach_.CanBeReady(p) && chains_.Satisfiable(p)) {
+      Diagnostic d = MakeDiagnostic<Code::kFloatingUnpublished>(
+          plan_.file, goal.loc,
+          fmt::format("floating goal '{}' can never run: its parent '{}' can "
+                      "never be ready",
+                      goal.name, parent.name));
+      d.notes = ExplainNeverHolds(context_,
+                                  context_.wait_graph().ReadyNode(p));
+      d.help = fmt::format("move '{}' under a goal that can be ready",
+                           goal.name);
+      reporter_.Report(g, std::move(d));
+      return true;
+    }
+    GoalIndex done = vacuous_above_[g];
+    if (done == kNone) return false;
+    Diagnostic d = MakeDiagnostic<Code::kFloatingUnpublished>(
+        plan_.file, goal.loc,
+        fmt::format("floating goal '{}' can never run: '{}' completes as soon "
+                    "as it is ready",
+                    goal.name, plan_.goals[done].name));
+    d.notes.push_back(NoteAt(
+        ExprLoc(plan_, plan_.goals[done].condition),
+        plan_.exprs[plan_.goals[done].condition].implicit
+            ? fmt::format("no sub-goal of '{}' counts toward its completion: "
+                          "floating goals do not",
+                          plan_.goals[done].name)
+            : fmt::format("the condition of '{}' holds before anything "
+                          "completes",
+                          plan_.goals[done].name)));
+    d.help = fmt::format(
+        "give '{}' work that keeps it current, or move '{}' under a goal "
+        "that does",
+        plan_.goals[done].name, goal.name);
+    reporter_.Report(g, std::move(d));
+    return true;
+  }
+
+  int EffectivePriority(GoalIndex g) const {
+    if (plan_.targets && plan_.targets->root == g) return plan_.targets->priority;
+    return plan_.goals[g].priority;
+  }
+
+  // Non-floating leaves that can be ready, by priority, one per distinct
+  // constraint chain.
+  void CollectShadowers() {
+    std::array<std::set<uint32_t>, kMaxPriority + 1> seen;
+    for (GoalIndex g = 0; g < plan_.goals.size(); ++g) {
+      const Goal& goal = plan_.goals[g];
+      if (!IsLeaf(goal) || context_.facts().floating_scope[g] != kNone) continue;
+      if (!reach_.CanBeReady(g)) continue;
+      int priority = EffectivePriority(g);
+      if (priority < 1 || priority > kMaxPriority) continue;
+      auto& level = shadowers_[priority];
+      if (level.size() < kMaxShadowChains &&
+          seen[priority].insert(chains_.ChainId(g)).second) {
+        level.push_back(g);
+      }
+    }
+  }
+
+  void CheckShadowed(GoalIndex g) {
+    const Goal& goal = plan_.goals[g];
+    if (!IsLeaf(goal) || !reach_.CanBeReady(g)) return;
+    for (int q = kMaxPriority; q > goal.priority; --q) {
+      for (GoalIndex other : shadowers_[q]) {
+        if (!chains_.Compatible(g, other)) continue;
+        ReportShadowed(g, other, q);
+        return;
+      }
+    }
+  }
+
+  void ReportShadowed(GoalIndex g, GoalIndex other, int q) {
+    const Goal& goal = plan_.goals[g];
+    Diagnostic d = MakeDiagnostic<Code::kFloatingShadowed>(
+        plan_.file, goal.loc, goal.name, goal.priority,
+        plan_.goals[other].name, q);
+    d.notes.push_back(NoteAt(
+        plan_.goals[other].loc,
+        fmt::format("'{}' can be ready at the same time and is selected first",
+                    plan_.goals[other].name)));
+    d.help = q < kMaxPriority
+                 ? fmt::format("raise the priority of '{}' to {} or more",
+                               goal.name, q + 1)
+                 : fmt::format("give '{}' priority 10 and lower that of '{}'",
+                               goal.name, plan_.goals[other].name);
+    reporter_.Report(g, std::move(d));
+  }
+
+  const LintContext& context_;
+  const Plan& plan_;
+  const Achievability& reach_;
+  const ConstraintChains& chains_;
+  Reporter& reporter_;
+  std::vector<GoalIndex> vacuous_above_;
+  std::array<std::vector<GoalIndex>, kMaxPriority + 1> shadowers_;
+};
+
+}  // namespace
+
+void RunFloatingRules(const LintContext& context, Reporter& reporter) {
+  FloatingRules(context, reporter).Run();
+}
+
+}  // namespace biimaps::lint

@@ -1,0 +1,192 @@
+// RunCli end to end: option parsing, exit codes, --werror, --disable,
+// colour, and the small commands.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/terminal.h"
+#include "compiler/diagnostic.h"
+#include "schema/plan_schema.h"
+#include "tests/cli/cli_test_util.h"
+
+namespace biimaps::cli {
+namespace {
+
+using testing::CliRun;
+using testing::RunBiimaps;
+
+constexpr const char* kWarningOnly = "tests/data/cli/werror.xml";
+constexpr const char* kThreeCodes = "tests/data/cli/disable.xml";  // 101 103 107
+constexpr const char* kClean = "tests/data/cli/missing-file.xml";
+
+TEST(AppTest, VersionAndHelp) {
+  CliRun run = RunBiimaps({"--version"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out, std::string("biimaps ") + BIIMAPS_VERSION + "\n");
+  EXPECT_EQ(RunBiimaps({"lint", "--version"}).out, run.out);
+
+  run = RunBiimaps({"--help"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("Usage: biimaps [OPTIONS] SUBCOMMAND"), std::string::npos);
+  for (const Command& command : AllCommands()) {
+    EXPECT_NE(run.out.find(std::string(command.summary)), std::string::npos)
+        << command.name;
+  }
+  EXPECT_EQ(run.err, "");
+
+  run = RunBiimaps({"lint", "--help"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.out.find("Usage: biimaps lint [OPTIONS] files..."),
+            std::string::npos);
+}
+
+TEST(AppTest, UsageErrorsExitWith2) {
+  CliRun run = RunBiimaps({});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err,
+            "A subcommand is required\nRun with --help for more information.\n");
+
+  run = RunBiimaps({"frobnicate"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("frobnicate"), std::string::npos);
+
+  run = RunBiimaps({"lint", "--bogus", kClean});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--bogus"), std::string::npos);
+
+  run = RunBiimaps({"lint"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("files is required"), std::string::npos);
+
+  EXPECT_EQ(RunBiimaps({"lint", "--format", "xml", kClean}).exit_code, 2);
+  EXPECT_EQ(RunBiimaps({"lint", "--color", "sometimes", kClean}).exit_code, 2);
+  EXPECT_EQ(RunBiimaps({"rules", "--format", "html"}).exit_code, 2);
+}
+
+TEST(AppTest, UnknownDisabledCodeIsAUsageError) {
+  CliRun run = RunBiimaps({"lint", "--disable", "BIM999", kClean});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_NE(run.err.find("unknown diagnostic code 'BIM999'"), std::string::npos)
+      << run.err;
+  EXPECT_EQ(RunBiimaps({"lint", "--disable", "BIM101,nope", kClean}).exit_code, 2);
+}
+
+TEST(AppTest, ExitCodes) {
+  EXPECT_EQ(RunBiimaps({"lint", kClean}).exit_code, 0);
+  EXPECT_EQ(RunBiimaps({"lint", kWarningOnly}).exit_code, 0);
+  EXPECT_EQ(RunBiimaps({"lint", kThreeCodes}).exit_code, 1);
+  // An unreadable file wins over findings in the others.
+  CliRun run = RunBiimaps({"lint", kThreeCodes, "tests/data/cli/no-such-plan.xml"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "error: cannot open 'tests/data/cli/no-such-plan.xml': No such file "
+            "or directory\n");
+  EXPECT_NE(run.out.find("[BIM101]"), std::string::npos);
+}
+
+TEST(AppTest, WerrorFailsOnWarnings) {
+  CliRun plain = RunBiimaps({"lint", kWarningOnly});
+  CliRun strict = RunBiimaps({"lint", "--werror", kWarningOnly});
+  EXPECT_EQ(plain.exit_code, 0);
+  EXPECT_EQ(strict.exit_code, 1);
+  EXPECT_EQ(plain.out, strict.out);  // same report, stricter verdict
+  EXPECT_EQ(RunBiimaps({"lint", "--werror", kClean}).exit_code, 0);
+}
+
+TEST(AppTest, DisableByCodeOrSlugRepeatableAndCommaSeparated) {
+  CliRun all = RunBiimaps({"lint", kThreeCodes});
+  EXPECT_NE(all.out.find("[BIM103]"), std::string::npos);
+  EXPECT_NE(all.out.find("[BIM107]"), std::string::npos);
+  CliRun some = RunBiimaps(
+      {"lint", "--disable", "unknown-goal", "--disable", "bim107", kThreeCodes});
+  EXPECT_EQ(some.exit_code, 1);
+  EXPECT_EQ(some.out.find("[BIM103]"), std::string::npos);
+  EXPECT_EQ(some.out.find("[BIM107]"), std::string::npos);
+  EXPECT_NE(some.out.find("[BIM101]"), std::string::npos);
+  // Disabling the only error makes the run pass; disabled findings are not
+  // counted as suppressed.
+  CliRun none = RunBiimaps(
+      {"lint", "--disable=BIM101,BIM103,BIM107", kThreeCodes});
+  EXPECT_EQ(none.exit_code, 0);
+  EXPECT_EQ(none.out, "");
+}
+
+TEST(AppTest, DisableApplesToEveryOutputFormat) {
+  CliRun run = RunBiimaps(
+      {"lint", "--format", "json", "--disable", "BIM101", kThreeCodes});
+  auto doc = nlohmann::json::parse(run.out);
+  for (const auto& d : doc["diagnostics"]) EXPECT_NE(d["code"], "BIM101");
+  EXPECT_EQ(doc["diagnostics"].size(), 2u);
+}
+
+TEST(AppTest, ColorFollowsIoUnlessOverridden) {
+  const std::string kEsc = "\x1b[";
+  auto has_color = [&](const CliRun& run) {
+    return run.out.find(kEsc) != std::string::npos;
+  };
+  EXPECT_FALSE(has_color(RunBiimaps({"lint", kThreeCodes}, false)));
+  EXPECT_TRUE(has_color(RunBiimaps({"lint", kThreeCodes}, true)));
+  EXPECT_TRUE(has_color(RunBiimaps({"lint", "--color", "auto", kThreeCodes}, true)));
+  EXPECT_TRUE(has_color(RunBiimaps({"lint", "--color", "always", kThreeCodes}, false)));
+  EXPECT_FALSE(has_color(RunBiimaps({"lint", "--color", "never", kThreeCodes}, true)));
+  // Machine formats never carry colour.
+  EXPECT_FALSE(has_color(RunBiimaps({"lint", "--format", "json", kThreeCodes}, true)));
+}
+
+TEST(TerminalTest, NoColorAndDumbTerminals) {
+  EXPECT_TRUE(WantColor(true, nullptr, "xterm-256color"));
+  EXPECT_FALSE(WantColor(false, nullptr, "xterm"));
+  EXPECT_FALSE(WantColor(true, "1", "xterm"));
+  EXPECT_FALSE(WantColor(true, "0", nullptr));  // any non-empty value
+  EXPECT_TRUE(WantColor(true, "", nullptr));    // empty means unset
+  EXPECT_FALSE(WantColor(true, nullptr, "dumb"));
+  EXPECT_TRUE(ResolveColorChoice("always", false));
+  EXPECT_FALSE(ResolveColorChoice("never", true));
+  EXPECT_TRUE(ResolveColorChoice("auto", true));
+  EXPECT_FALSE(ResolveColorChoice("auto", false));
+}
+
+TEST(AppTest, RulesListsTheTable) {
+  CliRun run = RunBiimaps({"rules"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(static_cast<size_t>(std::count(run.out.begin(), run.out.end(), '\n')),
+            AllRules().size());
+  EXPECT_EQ(run.out.substr(0, run.out.find('\n')),
+            "BIM001  error    xml-not-well-formed         XML not well-formed");
+  auto doc = nlohmann::json::parse(RunBiimaps({"rules", "--format", "json"}).out);
+  ASSERT_EQ(doc["rules"].size(), AllRules().size());
+  EXPECT_EQ(doc["rules"][5],
+            nlohmann::json::parse(R"({"code": "BIM101", "severity": "error",
+              "slug": "duplicate-goal-name", "summary": "duplicate goal name",
+              "message": "duplicate goal name '{}'"})"));
+}
+
+TEST(AppTest, ExplainOneCode) {
+  CliRun run = RunBiimaps({"explain", "duplicate-goal-name"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out.substr(0, run.out.find("\n\n")),
+            "BIM101 duplicate-goal-name (error)\n  duplicate goal name");
+  EXPECT_NE(run.out.find("Message: duplicate goal name '<...>'\n"),
+            std::string::npos);
+  EXPECT_NE(run.out.find("Example that produces BIM101:\n\n    <plan "),
+            std::string::npos);
+  EXPECT_NE(run.out.find("\nFixed:\n\n    <plan "), std::string::npos);
+  EXPECT_EQ(RunBiimaps({"explain", "bim101"}).out, run.out);
+
+  CliRun bad = RunBiimaps({"explain", "BIM999"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err,
+            "error: unknown diagnostic code 'BIM999' (`biimaps rules` lists "
+            "them)\n");
+}
+
+TEST(AppTest, SchemaPrintsTheEmbeddedXsd) {
+  CliRun run = RunBiimaps({"schema"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out, schema::PlanSchema());
+}
+
+}  // namespace
+}  // namespace biimaps::cli

@@ -1,0 +1,47 @@
+// Helpers for the cli tests: run `biimaps ARGS...` in-process and capture
+// what it writes. Tests run from the repository root (tests/CMakeLists.txt
+// sets it; RepoRootEnvironment makes sure when the binary is run by hand),
+// so paths like tests/data/cli/text-output.xml resolve.
+#ifndef BIIMAPS_TESTS_CLI_CLI_TEST_UTIL_H_
+#define BIIMAPS_TESTS_CLI_CLI_TEST_UTIL_H_
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+
+namespace biimaps::cli::testing {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline CliRun RunBiimaps(const std::vector<std::string>& args,
+                         bool color = false) {
+  std::ostringstream out;
+  std::ostringstream err;
+  Io io{out, err, color, false};
+  CliRun run;
+  run.exit_code = RunCli(args, io);
+  run.out = out.str();
+  run.err = err.str();
+  return run;
+}
+
+class RepoRootEnvironment : public ::testing::Environment {
+ public:
+  void SetUp() override { std::filesystem::current_path(BIIMAPS_SOURCE_DIR); }
+};
+
+inline ::testing::Environment* const kRepoRoot =
+    ::testing::AddGlobalTestEnvironment(new RepoRootEnvironment);
+
+}  // namespace biimaps::cli::testing
+
+#endif  // BIIMAPS_TESTS_CLI_CLI_TEST_UTIL_H_

@@ -1,0 +1,107 @@
+// Every row of compiler/rule_help.def, through the real pipeline (front
+// end with the embedded schema, then the linter): the bad example must
+// produce its code and the good one must lint clean. Rows whose code is
+// pending (tests/data/pending-codes.txt) are skipped.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+
+#include "cli/diagnostic_printer.h"
+#include "cli/lint_pipeline.h"
+#include "compiler/rule_help.h"
+#include "tests/cli/pending_codes.h"
+
+namespace biimaps::cli {
+namespace {
+
+std::string Describe(const FileResult& result, const std::string& file,
+                     std::string_view xml) {
+  SourceCache sources;
+  sources.Add(file, std::string(xml));
+  std::ostringstream out;
+  for (const Diagnostic& d : result.diagnostics) {
+    PrintDiagnostic(d, sources, false, out);
+  }
+  return out.str();
+}
+
+bool Produces(const FileResult& result, Code code) {
+  return std::any_of(result.diagnostics.begin(), result.diagnostics.end(),
+                     [code](const Diagnostic& d) { return d.code == code; });
+}
+
+// BIM004's example can only sketch a plan nested 300 deep; this is the
+// real thing.
+std::string DeeplyNestedPlan(int depth) {
+  std::string xml = "<plan name=\"Deep\" format=\"1\">\n";
+  for (int i = 1; i <= depth; ++i) {
+    xml += "<goal name=\"Level " + std::to_string(i) + "\">";
+  }
+  xml += "<operation><surface/></operation>";
+  for (int i = 1; i <= depth; ++i) xml += "</goal>";
+  return xml + "\n</plan>\n";
+}
+
+class RuleHelpExampleTest : public ::testing::TestWithParam<RuleHelp> {
+ protected:
+  void SetUp() override {
+    if (LoadPendingCodes().codes.count(GetParam().code) > 0) {
+      GTEST_SKIP() << CodeName(GetParam().code)
+                   << " is pending (tests/data/pending-codes.txt)";
+    }
+  }
+};
+
+TEST_P(RuleHelpExampleTest, BadExampleProducesItsCode) {
+  const RuleHelp& help = GetParam();
+  std::string bad(help.bad_example);
+  if (help.code == Code::kLimitExceeded) bad = DeeplyNestedPlan(300);
+  FileResult result = LintXml(bad, "bad.xml", {});
+  EXPECT_TRUE(Produces(result, help.code))
+      << "the bad example of " << CodeName(help.code)
+      << " in compiler/rule_help.def does not produce it; it gives:\n"
+      << Describe(result, "bad.xml", bad);
+}
+
+TEST_P(RuleHelpExampleTest, GoodExampleLintsClean) {
+  const RuleHelp& help = GetParam();
+  FileResult result = LintXml(help.good_example, "good.xml", {});
+  EXPECT_TRUE(result.linted);
+  EXPECT_TRUE(result.diagnostics.empty())
+      << "the good example of " << CodeName(help.code)
+      << " in compiler/rule_help.def does not lint clean:\n"
+      << Describe(result, "good.xml", help.good_example);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, RuleHelpExampleTest, ::testing::ValuesIn(AllRuleHelp()),
+    [](const ::testing::TestParamInfo<RuleHelp>& info) {
+      return CodeName(info.param.code);
+    });
+
+TEST(RuleHelpTableTest, EveryCodeProducedHasHelp) {
+  PendingCodes pending = LoadPendingCodes();
+  for (const Rule& rule : AllRules()) {
+    if (pending.codes.count(rule.code) > 0) continue;
+    EXPECT_NE(FindRuleHelp(rule.code), nullptr)
+        << CodeName(rule.code) << " is produced (not pending) but has no row "
+        << "in compiler/rule_help.def, so `biimaps explain` and the SARIF "
+        << "rule help have nothing to say about it";
+  }
+}
+
+TEST(RuleHelpTableTest, RowsAreFilledIn) {
+  for (const RuleHelp& help : AllRuleHelp()) {
+    EXPECT_FALSE(help.explanation.empty()) << CodeName(help.code);
+    EXPECT_FALSE(help.fix.empty()) << CodeName(help.code);
+    EXPECT_EQ(help.bad_example.substr(0, 1), "<") << CodeName(help.code);
+    EXPECT_EQ(help.good_example.substr(0, 1), "<") << CodeName(help.code);
+    EXPECT_EQ(help.bad_example.back(), '>') << CodeName(help.code);
+    EXPECT_EQ(FindRuleHelp(help.code), &help);
+  }
+}
+
+}  // namespace
+}  // namespace biimaps::cli

@@ -1,0 +1,1 @@
+{"plan": {"name": "Survey", "format": 1}}

@@ -1,0 +1,42 @@
+// Plans for executor tests, written as XML and built by the real front end.
+#ifndef BIIMAPS_TESTS_EXECUTOR_TEST_PLAN_H_
+#define BIIMAPS_TESTS_EXECUTOR_TEST_PLAN_H_
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <string_view>
+
+#include "compiler/diagnostic.h"
+#include "compiler/plan.h"
+#include "compiler/xml_frontend.h"
+#include "schema/plan_schema.h"
+
+namespace biimaps::executor::testing {
+
+// Parses `xml` with schema validation; fails the test on any error.
+inline Plan ParseOrFail(std::string_view xml) {
+  DiagnosticList sink;
+  std::optional<Plan> plan =
+      ParsePlan(xml, "test.xml", schema::ValidatingOptions(), sink);
+  for (const Diagnostic& d : sink.items()) {
+    ADD_FAILURE() << d.loc.line << ":" << d.loc.column << ": " << d.message;
+  }
+  if (!plan) return Plan{};
+  return *plan;
+}
+
+// A waypoint goal at (x, y, 0), with extra attributes and children.
+inline std::string Waypoint(std::string_view name, double x, double y,
+                            std::string_view attributes = "",
+                            std::string_view before_operation = "") {
+  return "<goal name=\"" + std::string(name) + "\" " + std::string(attributes) +
+         ">" + std::string(before_operation) +
+         "<operation><waypoint><request><coordinate x=\"" + std::to_string(x) +
+         "\" y=\"" + std::to_string(y) +
+         "\"/></request></waypoint></operation></goal>";
+}
+
+}  // namespace biimaps::executor::testing
+
+#endif  // BIIMAPS_TESTS_EXECUTOR_TEST_PLAN_H_
