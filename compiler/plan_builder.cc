@@ -222,6 +222,12 @@ class PlanBuilder::Impl {
                              const ElementSite& site);
   uint32_t ResolveDefinition(std::string_view ref, Definition::Kind want,
                              SourceLoc loc);
+  // An operand that is wrong in another way still uses its definition: no
+  // second finding (BIM107) for the same slip.
+  void MarkUsed(std::string_view ref) {
+    auto it = definition_by_name_.find(std::string(Trim(ref)));
+    if (it != definition_by_name_.end()) definition_used_[it->second] = true;
+  }
 
   FrontEndLimits limits_;
   DiagnosticSink& sink_;
@@ -234,6 +240,7 @@ class PlanBuilder::Impl {
   std::unordered_map<std::string, uint32_t> variable_by_name_;
   std::vector<bool> definition_used_;
   bool seen_root_goal_ = false;
+  uint64_t static_end_ = 0;  // S of DESIGN §3, unclamped
 };
 
 // ------------------------------------------------------------- dispatch
@@ -324,8 +331,9 @@ PlanBuilder::Status PlanBuilder::Impl::StartPlan(const Attributes& attrs,
   plan_.name = attrs.String("name");
   std::string_view format = Trim(attrs.Get("format").value_or(""));
   // A plan of another format may use constructs this schema does not know,
-  // so its schema errors would only mislead: stop here.
-  if (attrs.Get("format") && format != "1") {
+  // so its schema errors would only mislead: stop here. The value is an
+  // xs:integer, so "01" and "+1" are format 1 too.
+  if (attrs.Get("format") && ParseUnsigned(format) != uint64_t{1}) {
     unsupported_format = true;
     sink_.Report(MakeDiagnostic<Code::kUnsupportedFormat>(
         plan_.file, site.AttributeLoc("format"), format));
@@ -698,9 +706,7 @@ std::optional<Number> PlanBuilder::Impl::ParseNumber(std::string_view element,
   if (ref && value) {
     Later<Code::kAmbiguousOperand>(
         n.loc, fmt::format("'{}' has both a value and a ref", element));
-    if (auto it = definition_by_name_.find(std::string(*ref)); it != definition_by_name_.end()) {
-      definition_used_[it->second] = true;  // no second finding for the same slip
-    }
+    MarkUsed(*ref);
   } else if (!ref && !value) {
     Later<Code::kAmbiguousOperand>(
         n.loc, fmt::format("'{}' needs a value or a ref", element));
@@ -723,6 +729,7 @@ Coordinate PlanBuilder::Impl::ParseCoordinate(std::string_view element,
   if (ref && has_xyz) {
     Later<Code::kAmbiguousOperand>(
         c.loc, fmt::format("'{}' has both x/y/z and a ref", element));
+    MarkUsed(*ref);
   } else if (ref && Trim(*ref) == "target") {
     c.target = true;
   } else if (ref) {
@@ -809,10 +816,17 @@ void PlanBuilder::Impl::AppendTemplateGoals() {
 }
 
 void PlanBuilder::Impl::CheckGoalNames() {
-  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+  // In document order: the target template precedes the root goal.
+  const auto n = static_cast<GoalIndex>(plan_.goals.size());
+  const GoalIndex s = plan_.static_goal_count;
+  std::unordered_map<std::string_view, GoalIndex> seen;
+  seen.reserve(n);
+  for (GoalIndex k = 0; k < n; ++k) {
+    const GoalIndex i = k < n - s ? s + k : k - (n - s);
     const Goal& g = plan_.goals[i];
-    GoalIndex first = FindGoal(plan_, g.name);
-    if (first == i) continue;
+    auto [it, fresh] = seen.emplace(g.name, i);
+    if (fresh) continue;
+    const GoalIndex first = it->second;
     Diagnostic d = MakeDiagnostic<Code::kDuplicateGoalName>(plan_.file, g.loc, g.name);
     d.notes.push_back(Note{"", plan_.goals[first].loc,
                            fmt::format("previous goal named '{}' is here", g.name)});
@@ -956,9 +970,12 @@ void PlanBuilder::Impl::AllocateIds() {
       g.id = static_cast<uint32_t>(std::min<uint64_t>(next, UINT32_MAX));
       ++next;
     }
-    end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
+    // An id outside id-bits is already a BIM102; it does not also count
+    // against the id space.
+    if (g.id < id_limit) end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
     plan_.goal_by_id.emplace(g.id, i);
   }
+  static_end_ = end;  // may be 2^32, one past the largest 32-bit id
   plan_.static_id_end = static_cast<uint32_t>(std::min<uint64_t>(end, UINT32_MAX));
   // Template goals: their offset in the block, in template pre-order.
   for (GoalIndex i = plan_.static_goal_count; i < plan_.goals.size(); ++i) {
@@ -968,12 +985,12 @@ void PlanBuilder::Impl::AllocateIds() {
 
 void PlanBuilder::Impl::CheckIdSpace() {
   const uint64_t id_limit = uint64_t{1} << plan_.id_bits;
-  const uint64_t needed = uint64_t{plan_.static_id_end} + TargetIdCount(plan_);
+  const uint64_t needed = static_end_ + TargetIdCount(plan_);
   if (needed <= id_limit) return;
   std::string detail;
   if (plan_.targets && !plan_.fleet.empty()) {
     detail = fmt::format(
-        "{} static ids + {} vehicles x {} targets x {} goals = {} ids", plan_.static_id_end,
+        "{} static ids + {} vehicles x {} targets x {} goals = {} ids", static_end_,
         plan_.fleet.size(), plan_.targets->max_per_vehicle, plan_.targets->goal_count, needed);
   } else {
     detail = fmt::format("{} static ids", needed);

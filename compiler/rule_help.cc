@@ -30,10 +30,11 @@ constexpr bool IsCode(int number) {
   }
 }
 
-#define BIIMAPS_RULE_HELP(number, explanation, fix, bad, good)            \
+#define BIIMAPS_RULE_HELP(number, explanation, fix, bad, good)               \
   static_assert(IsCode(number), "rule_help.def: " #number " is not a code"); \
-  constexpr RuleHelp kHelp##number{static_cast<Code>(number), explanation, \
-                                   fix, TrimNewlines(bad), TrimNewlines(good)};
+  constexpr RuleHelp kHelp##number{static_cast<Code>(number), explanation,   \
+                                   fix, TrimNewlines(bad),                   \
+                                   TrimNewlines(good)};
 #include "compiler/rule_help.def"
 #undef BIIMAPS_RULE_HELP
 

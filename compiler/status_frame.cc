@@ -104,13 +104,18 @@ std::optional<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
     l.max_per_vehicle_ = plan.targets->max_per_vehicle;
     l.template_goals_ = plan.targets->goal_count;
   }
-  l.static_id_end_ = plan.static_id_end;
-  l.id_space_ = uint64_t{plan.static_id_end} +
-                uint64_t{l.vehicles_} * l.max_per_vehicle_ * l.template_goals_;
-  if (l.id_space_ > (uint64_t{1} << 32)) {
+  // One past the highest static id, in 64 bits (Plan::static_id_end
+  // saturates at 2^32-1).
+  uint64_t id_end = 0;
+  for (GoalIndex i = 0; i < plan.static_goal_count && i < plan.goals.size(); ++i) {
+    id_end = std::max<uint64_t>(id_end, uint64_t{plan.goals[i].id} + 1);
+  }
+  l.id_space_ = id_end + uint64_t{l.vehicles_} * l.max_per_vehicle_ * l.template_goals_;
+  if (l.id_space_ > UINT32_MAX) {
     if (error) *error = fmt::format("id space of {} ids exceeds 32 bits", l.id_space_);
     return std::nullopt;
   }
+  l.static_id_end_ = static_cast<uint32_t>(id_end);
   auto ids = std::make_shared<std::vector<uint32_t>>();
   for (GoalIndex i = 0; i < plan.static_goal_count && i < plan.goals.size(); ++i) {
     ids->push_back(plan.goals[i].id);
@@ -302,7 +307,7 @@ std::vector<FrameField> FrameLayout::Fields() const {
                                axis_step(a), axis_[a].high - axis_[a].low)});
     }
   }
-  f.push_back({"padding", 0, "0..7", "zero bits to the byte boundary"});
+  f.push_back({"padding", 1, "0..7", "zero bits up to the byte boundary"});
   return f;
 }
 

@@ -86,6 +86,77 @@ std::string XercesMessage(const XMLCh* message) {
   return text;
 }
 
+// A UTF-16 document (by its BOM) as UTF-8, so that one byte-based
+// position map serves every document; nullopt for other documents, and
+// for UTF-16 that does not decode (xerces then reports it).
+std::optional<std::string> Utf16ToUtf8(std::string_view xml) {
+  if (xml.size() < 2) return std::nullopt;
+  bool big = xml[0] == '\xFE' && xml[1] == '\xFF';
+  bool little = xml[0] == '\xFF' && xml[1] == '\xFE';
+  if ((!big && !little) || xml.size() % 2 != 0) return std::nullopt;
+  std::u16string units((xml.size() - 2) / 2, u'\0');
+  for (size_t i = 0; i < units.size(); ++i) {
+    auto hi = static_cast<unsigned char>(xml[2 + 2 * i + (big ? 0 : 1)]);
+    auto lo = static_cast<unsigned char>(xml[2 + 2 * i + (big ? 1 : 0)]);
+    units[i] = static_cast<char16_t>(hi << 8 | lo);
+  }
+  for (size_t i = 0; i < units.size(); ++i) {
+    bool high = units[i] >= 0xD800 && units[i] < 0xDC00;
+    bool low = units[i] >= 0xDC00 && units[i] < 0xE000;
+    if (low || (high && (i + 1 >= units.size() || units[i + 1] < 0xDC00 || units[i + 1] >= 0xE000))) {
+      return std::nullopt;
+    }
+    if (high) ++i;
+  }
+  std::string out;
+  out.reserve(units.size() * 3 / 2);
+  AppendUtf8(units.data(), units.size(), out);
+  return out;
+}
+
+// xerces calls startDTD only for some DOCTYPEs (not for a bare
+// `<!DOCTYPE plan>`), so the prolog is also scanned before parsing. The
+// prolog is read as ASCII: UTF-16 documents by their low bytes. Returns
+// where a DOCTYPE starts, if there is one.
+std::optional<SourceLoc> FindDoctype(std::string_view xml) {
+  size_t start = 0;
+  size_t step = 1;
+  if (xml.size() >= 2 && xml[0] == '\xFE' && xml[1] == '\xFF') {
+    start = 3, step = 2;
+  } else if (xml.size() >= 2 && xml[0] == '\xFF' && xml[1] == '\xFE') {
+    start = 2, step = 2;
+  } else if (xml.size() >= 2 && xml[0] == '\0') {
+    start = 1, step = 2;
+  } else if (xml.size() >= 2 && xml[1] == '\0') {
+    step = 2;
+  }
+  std::string prolog;
+  constexpr size_t kMaxProlog = 1 << 20;
+  for (size_t i = start; i < xml.size() && prolog.size() < kMaxProlog; i += step) {
+    prolog.push_back(xml[i]);
+  }
+  std::string_view p = prolog;
+  size_t at = p.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  while (at < p.size()) {
+    at = p.find_first_not_of(" \t\r\n", at);
+    if (at == std::string_view::npos) return std::nullopt;
+    std::string_view rest = p.substr(at);
+    size_t end = std::string_view::npos;
+    if (rest.substr(0, 4) == "<!--") {
+      end = rest.find("-->", 4);
+      if (end != std::string_view::npos) end += 3;
+    } else if (rest.substr(0, 2) == "<?") {
+      end = rest.find("?>", 2);
+      if (end != std::string_view::npos) end += 2;
+    } else if (rest.substr(0, 9) == "<!DOCTYPE") {
+      return LineMap(p).LocOf(at);
+    }
+    if (end == std::string_view::npos) return std::nullopt;
+    at += end;
+  }
+  return std::nullopt;
+}
+
 // Maps xerces positions (line, UTF-16 column; they arrive in mostly
 // increasing order) to byte offsets and back, in time linear in the
 // document overall: it remembers where the last lookup ended on its line.
@@ -428,7 +499,16 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
         file, SourceLoc{1, 1}, "the document is empty: a plan starts with a <plan> element"));
     return std::nullopt;
   }
+  if (auto doctype = FindDoctype(xml)) {
+    sink.Report(MakeDiagnostic<Code::kForbiddenConstruct>(file, *doctype,
+                                                          "a DOCTYPE declaration"));
+    return std::nullopt;
+  }
   EnsureXercesInitialized();
+  // UTF-16 is parsed as its UTF-8 equivalent, the encoding forced so the
+  // declaration's "UTF-16" is not believed.
+  std::optional<std::string> utf8 = Utf16ToUtf8(xml);
+  if (utf8) xml = *utf8;
   PositionMap positions(xml);
   Handler* handler_ptr = nullptr;
   CountingSink builder_sink(handler_ptr);
@@ -445,6 +525,7 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
     } else {
       xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()), xml.size(),
                                    file.c_str(), false);
+      if (utf8) source.setEncoding(u"UTF-8");
       try {
         reader->parse(source);
       } catch (const AbortParse&) {

@@ -60,7 +60,7 @@ class XmlWriter {
 };
 
 std::string XmlWriter::Run(std::string_view comment) {
-  p_.PushHeader(false, true);
+  p_.PushDeclaration(R"(xml version="1.0" encoding="UTF-8")");
   if (!comment.empty()) p_.PushComment(fmt::format(" {} ", comment).c_str());
   p_.OpenElement("plan");
   Attr("name", plan_.name);

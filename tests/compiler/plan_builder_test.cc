@@ -137,8 +137,7 @@ TEST(PlanBuilderTest, IdProblems) {
                                      "\n</goal>",
                                  " id-bits=\"3\""));
   EXPECT_EQ(Summaries(parsed.diagnostics),
-            (Lines{"1:1 BIM105 the plan needs 10 static ids, but id-bits=3 allows 8",
-                   "3:16 BIM102 goal id 9 does not fit in id-bits=3 (ids go up to 7)",
+            (Lines{"3:16 BIM102 goal id 9 does not fit in id-bits=3 (ids go up to 7)",
                    "5:16 BIM102 duplicate goal id 5"}));
 }
 

@@ -1,0 +1,144 @@
+// `biimaps compile`, `decompile` and `inspect`, run in-process: what they
+// print, what they write, and what they refuse to write.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "cli/command.h"
+#include "compiler/binary_reader.h"
+#include "compiler/binary_writer.h"
+#include "tests/compiler/binary_test_util.h"
+
+namespace biimaps {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadText;
+
+struct Run {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+Run Biimaps(const std::vector<std::string>& args) {
+  std::ostringstream out;
+  std::ostringstream err;
+  cli::Io io{out, err, false, false};
+  int code = cli::RunCli(args, io);
+  return {code, out.str(), err.str()};
+}
+
+class BinaryCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("biimaps-binary-cli-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+TEST_F(BinaryCli, CompileWritesTheBinaryAndSaysWhat) {
+  Run run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("s.bpl")});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, Path("s.bpl") +
+                         ": 241 bytes, 5 goals (1 in the target template), fingerprint "
+                         "0x0eec1ea7b0c4e75a\n");
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(ReadText(Path("s.bpl")), ReadText("tests/data/binary/small-named.bpl"));
+
+  run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("t.bpl"), "--strip-names"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out, Path("t.bpl") +
+                         ": 182 bytes, 5 goals (1 in the target template), names stripped, "
+                         "fingerprint 0x0eec1ea7b0c4e75a\n");
+  EXPECT_EQ(ReadText(Path("t.bpl")), ReadText("tests/data/binary/small-stripped.bpl"));
+}
+
+TEST_F(BinaryCli, CompileDefaultsToThePlanPathWithBpl) {
+  fs::copy_file("tests/data/binary/small.xml", Path("mission.xml"));
+  Run run = Biimaps({"compile", Path("mission.xml")});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(fs::exists(Path("mission.bpl")));
+}
+
+TEST_F(BinaryCli, CompileRefusesAPlanWithErrorsAndKeepsTheOldFile) {
+  std::ofstream(Path("bad.xml")) << R"(<plan name="Bad" format="1">
+  <goal name="Mission">
+    <goal name="A"><dependency ref="Nowhere"/><operation><surface/></operation></goal>
+  </goal>
+</plan>
+)";
+  std::ofstream(Path("out.bpl")) << "earlier";
+  Run run = Biimaps({"compile", Path("bad.xml"), "-o", Path("out.bpl")});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out, "");
+  EXPECT_NE(run.err.find("reference to unknown goal 'Nowhere' [BIM103]"), std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("error: '" + Path("bad.xml") + "' has errors; nothing written\n"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(ReadText(Path("out.bpl")), "earlier");
+  EXPECT_FALSE(fs::exists(Path("bad.bpl")));
+}
+
+TEST_F(BinaryCli, CompileFailuresOfTheEnvironmentExitTwo) {
+  Run run = Biimaps({"compile", Path("missing.xml"), "-o", Path("x.bpl")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_FALSE(fs::exists(Path("x.bpl")));
+  run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("no-dir/x.bpl")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("error: "), std::string::npos);
+}
+
+TEST_F(BinaryCli, DecompileGivesXmlThatCompilesToTheSameBytes) {
+  for (const char* input : {"small-named.bpl", "small-stripped.bpl"}) {
+    std::string bpl = std::string("tests/data/binary/") + input;
+    Run to_stdout = Biimaps({"decompile", bpl});
+    ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
+    Run to_file = Biimaps({"decompile", bpl, "-o", Path("d.xml")});
+    ASSERT_EQ(to_file.exit_code, 0);
+    EXPECT_EQ(ReadText(Path("d.xml")), to_stdout.out);
+    Run lint = Biimaps({"lint", Path("d.xml")});
+    EXPECT_EQ(lint.exit_code, 0) << lint.out << lint.err;
+    std::vector<std::string> args = {"compile", Path("d.xml"), "-o", Path("d.bpl")};
+    if (std::string(input) == "small-stripped.bpl") args.push_back("--strip-names");
+    ASSERT_EQ(Biimaps(args).exit_code, 0);
+    EXPECT_EQ(ReadText(Path("d.bpl")), ReadText(bpl)) << input;
+  }
+}
+
+TEST_F(BinaryCli, DecompileAndInspectRefuseABrokenBinary) {
+  Run run = Biimaps({"decompile", "tests/data/binary/bad-checksum.bpl", "-o", Path("x.xml")});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out, "");
+  EXPECT_NE(run.err.find("[BIM602]"), std::string::npos);
+  EXPECT_FALSE(fs::exists(Path("x.xml")));
+  run = Biimaps({"inspect", "tests/data/binary/fingerprint-mismatch.bpl"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.out.find("sections\n"), std::string::npos) << "the header is still shown";
+  EXPECT_NE(run.err.find("[BIM604]"), std::string::npos);
+  run = Biimaps({"inspect", Path("missing.bpl")});
+  EXPECT_EQ(run.exit_code, 2);
+}
+
+TEST_F(BinaryCli, InspectFramesShowsTheWorstCase) {
+  Run run = Biimaps({"inspect", "--frames", "tests/data/binary/small-named.bpl"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("Actual maximum size of frame: 28 bytes / 217 bits\n"),
+            std::string::npos)
+      << run.out;
+}
+
+}  // namespace
+}  // namespace biimaps

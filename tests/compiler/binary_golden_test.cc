@@ -1,0 +1,99 @@
+// Golden bytes: tests/data/binary/small.xml compiles to exactly the bytes
+// of small.bpl.hex (named) and small-stripped.bpl.hex. The hex files are
+// annotated by section; BIIMAPS_UPDATE_GOLDEN=1 rewrites them (review the
+// diff: a changed byte is a format change, see docs/binary-format.md).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "compiler/binary_format.h"
+#include "compiler/binary_reader.h"
+#include "compiler/binary_writer.h"
+#include "compiler/fingerprint.h"
+#include "tests/compiler/binary_test_util.h"
+
+namespace biimaps {
+namespace {
+
+using testing::FromHex;
+using testing::ReadText;
+
+std::string HexLine(std::string_view bytes) {
+  std::string line;
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    line += fmt::format("{}{:02x}", i % 16 == 0 ? (i == 0 ? "" : "\n") : " ",
+                        static_cast<uint8_t>(bytes[i]));
+  }
+  return line + "\n";
+}
+
+// The file as hex, sixteen bytes a line, with a comment before each part.
+std::string AnnotatedHex(const std::string& bytes, const BinaryInfo& info) {
+  std::string out = "# " + std::to_string(bytes.size()) +
+                    " bytes; format: docs/binary-format.md\n";
+  auto part = [&](std::string_view title, size_t offset, size_t size) {
+    out += fmt::format("# {} (offset {}, {} bytes)\n", title, offset, size);
+    out += HexLine(std::string_view(bytes).substr(offset, size));
+  };
+  part("magic", 0, 8);
+  part("version, flags", 8, 4);
+  part("fingerprint", 12, 8);
+  part("length", 20, 4);
+  part("section count and table", 24, info.header_size - 24);
+  for (const BinarySection& s : info.sections) {
+    part(std::string("section ") + std::string(bpl::TagName(s.tag)), s.offset, s.size);
+  }
+  part("CRC-32", bytes.size() - 4, 4);
+  return out;
+}
+
+void CheckGolden(bool strip, const std::string& hex_path, const std::string& bpl_path) {
+  std::optional<Plan> plan = testing::LoadCleanPlan("tests/data/binary/small.xml");
+  ASSERT_TRUE(plan);
+  BinaryWriteResult written = WriteBinaryPlan(*plan, {.strip_names = strip});
+  ASSERT_TRUE(written.ok()) << written.error;
+  DiagnosticList list;
+  BinaryInfo info;
+  ASSERT_TRUE(ReadBinaryPlan(written.bytes, "small.bpl", list, &info));
+  if (std::getenv("BIIMAPS_UPDATE_GOLDEN") != nullptr) {
+    std::ofstream(hex_path, std::ios::binary) << AnnotatedHex(written.bytes, info);
+  }
+  EXPECT_EQ(written.bytes, FromHex(ReadText(hex_path)))
+      << "now:\n" << AnnotatedHex(written.bytes, info);
+  // The .bpl beside it (used by the CLI goldens) holds the same bytes.
+  EXPECT_EQ(written.bytes, ReadText(bpl_path));
+}
+
+TEST(BinaryGolden, NamedSmallPlan) {
+  CheckGolden(false, "tests/data/binary/small.bpl.hex", "tests/data/binary/small-named.bpl");
+}
+
+TEST(BinaryGolden, StrippedSmallPlan) {
+  CheckGolden(true, "tests/data/binary/small-stripped.bpl.hex",
+              "tests/data/binary/small-stripped.bpl");
+}
+
+TEST(BinaryGolden, HeaderFieldsOfTheSmallPlan) {
+  std::string bytes = ReadText("tests/data/binary/small-named.bpl");
+  DiagnosticList list;
+  std::optional<BinaryInfo> info = ReadBinaryInfo(bytes, "small.bpl", list);
+  ASSERT_TRUE(info);
+  EXPECT_EQ(info->version, 1);
+  EXPECT_TRUE(info->has_names);
+  EXPECT_EQ(info->length, bytes.size());
+  EXPECT_EQ(FingerprintHex(info->fingerprint), "0x0eec1ea7b0c4e75a");
+  std::string tags;
+  for (const BinarySection& s : info->sections) tags += std::string(bpl::TagName(s.tag)) + " ";
+  EXPECT_EQ(tags,
+            "plan names symbols numbers definitions world fleet targets goals "
+            "expressions operations ");
+}
+
+TEST(BinaryGolden, Crc32OfTheCheckString) {
+  EXPECT_EQ(bpl::Crc32("123456789"), 0xCBF43926u);
+  EXPECT_EQ(bpl::Crc32(""), 0u);
+}
+
+}  // namespace
+}  // namespace biimaps
