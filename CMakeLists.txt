@@ -13,6 +13,7 @@ endif()
 
 option(BIIMAPS_BUILD_TESTS "Build the test suite" ON)
 option(BIIMAPS_FUZZ "Build libFuzzer targets (clang only)" OFF)
+option(BIIMAPS_BUILD_BENCHMARKS "Build the Google Benchmark suite (bench/)" OFF)
 set(BIIMAPS_SANITIZE "" CACHE STRING
     "Sanitizers to build with, e.g. address,undefined")
 
@@ -64,6 +65,9 @@ add_subdirectory(render)
 add_subdirectory(executor)
 add_subdirectory(cli)
 add_subdirectory(tools)
+if(BIIMAPS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 if(BIIMAPS_BUILD_TESTS)
   enable_testing()

@@ -5,6 +5,14 @@ set -euo pipefail
 
 PACKAGES="build-essential cmake ninja-build pkg-config git clang clang-14 libclang-rt-14-dev clang-format clang-tidy libxerces-c-dev libtinyxml2-dev libcli11-dev libfmt-dev libgraphviz-dev graphviz nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils python3 python3-jsonschema"
 
+# Optional groups: --bench adds what scripts/bench.sh uses.
+for arg in "$@"; do
+  case "$arg" in
+    --bench) PACKAGES="$PACKAGES hyperfine time" ;;
+    *) echo "install-deps: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
+
 missing=()
 for pkg in $PACKAGES; do
   if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
@@ -13,7 +21,7 @@ for pkg in $PACKAGES; do
 done
 
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${PACKAGES// /, } present"
+  echo "install-deps: all $(echo $PACKAGES | wc -w) packages present"
   exit 0
 fi
 
