@@ -19,7 +19,10 @@ biimaps_library(biimaps_cli
   rules_command.cc
   sarif_output.cc
   schema_command.cc
+  sim_command.cc
+  sim_plan_io.cc
   source_cache.cc
+  sweep_command.cc
   terminal.cc
 )
 target_link_libraries(biimaps_cli PUBLIC
@@ -28,6 +31,8 @@ target_link_libraries(biimaps_cli PUBLIC
   biimaps_schema
   biimaps_lint
   biimaps_render
+  biimaps_executor
+  biimaps_sim
   nlohmann_json::nlohmann_json
 )
 target_compile_definitions(biimaps_cli PRIVATE

@@ -37,10 +37,28 @@ int ReportParseError(const CLI::App& app, const CLI::ParseError& error,
                                                            : kExitUsage;
 }
 
+// CLI11 reports a mistyped command as "A subcommand is required"; say
+// what is wrong instead. Only the first word that is not an option can be
+// the command.
+bool ReportUnknownCommand(std::span<const std::string> args, const Io& io) {
+  for (const std::string& arg : args) {
+    if (arg.empty() || arg[0] == '-') continue;
+    for (const Command& command : AllCommands()) {
+      if (command.name == arg) return false;
+    }
+    io.err << "unknown command '" << arg
+           << "'\nRun with --help for more information.\n";
+    return true;
+  }
+  return false;
+}
+
 int ParseAndRun(std::span<const std::string> args, const Io& io) {
-  CLI::App app{"biimaps: lint, compile, render and simulate BIIMAPS "
-               "multi-vehicle mission plans",
-               "biimaps"};
+  if (ReportUnknownCommand(args, io)) return kExitUsage;
+  CLI::App app{
+      "biimaps: lint, compile, render and simulate BIIMAPS "
+      "multi-vehicle mission plans",
+      "biimaps"};
   app.set_version_flag("--version", std::string("biimaps ") + BIIMAPS_VERSION);
   app.require_subcommand(1);
   // Lets `biimaps lint --version` (and so `biimaps-lint --version`) work.

@@ -13,6 +13,8 @@ RunFn SetupRender(CLI::App& sub);
 RunFn SetupCompile(CLI::App& sub);
 RunFn SetupDecompile(CLI::App& sub);
 RunFn SetupInspect(CLI::App& sub);
+RunFn SetupSim(CLI::App& sub);
+RunFn SetupSweep(CLI::App& sub);
 
 namespace {
 constexpr std::array kCommands = {
@@ -28,6 +30,10 @@ constexpr std::array kCommands = {
             SetupDecompile},
     Command{"inspect", "show a binary plan's header, sections and status frame",
             SetupInspect},
+    Command{"sim", "dry-run a plan against simulated vehicles and lossy comms",
+            SetupSim},
+    Command{"sweep", "run the paper's experiment: many seeded dry-runs, CSV "
+            "and chart", SetupSweep},
 };
 }  // namespace
 

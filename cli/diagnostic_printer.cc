@@ -44,8 +44,8 @@ bool IsControl(uint32_t cp) {
   return (cp < 0x20 && cp != '\t') || (cp >= 0x7F && cp <= 0x9F);
 }
 
-bool InRanges(uint32_t cp, std::initializer_list<std::pair<uint32_t, uint32_t>>
-                               ranges) {
+bool InRanges(uint32_t cp,
+              std::initializer_list<std::pair<uint32_t, uint32_t>> ranges) {
   for (auto [lo, hi] : ranges) {
     if (cp >= lo && cp <= hi) return true;
   }
@@ -80,8 +80,8 @@ int DisplayWidth(uint32_t cp) {
 
 // Appends s[begin, end) to `line`, sanitised, and, when `caret` is not
 // null, the matching padding to it.
-void AppendText(std::string_view s, size_t begin, size_t end,
-                std::string& line, std::string* caret) {
+void AppendText(std::string_view s, size_t begin, size_t end, std::string& line,
+                std::string* caret) {
   for (size_t i = begin; i < end;) {
     CodePoint cp = DecodeAt(s, i);
     if (cp.value == kInvalid || IsControl(cp.value)) {
@@ -172,7 +172,8 @@ SourceSnippet MakeSnippet(std::string_view line, size_t caret_byte) {
   size_t end = line.size();
   if (line.size() > kMaxLineBytes) {
     begin = caret_byte > kContextBefore ? caret_byte - kContextBefore : 0;
-    while (begin > 0 && IsContinuation(static_cast<unsigned char>(line[begin]))) {
+    while (begin > 0 &&
+           IsContinuation(static_cast<unsigned char>(line[begin]))) {
       --begin;
     }
     end = std::min(line.size(), begin + kMaxLineBytes);
@@ -209,22 +210,24 @@ void PrintDiagnostic(const Diagnostic& d, SourceCache& sources, bool color,
 std::string SummaryLine(const Tally& tally) {
   std::vector<std::string> parts;
   auto add = [&parts](size_t n, std::string_view noun) {
-    if (n > 0) parts.push_back(fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s"));
+    if (n > 0)
+      parts.push_back(fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s"));
   };
   add(tally.errors, "error");
   add(tally.warnings, "warning");
   add(tally.notes, "note");
   if (parts.empty() && tally.suppressed == 0) return "";
-  std::string line =
-      parts.empty() ? "no diagnostics" : fmt::format("{}", fmt::join(parts, ", "));
+  std::string line = parts.empty() ? "no diagnostics"
+                                   : fmt::format("{}", fmt::join(parts, ", "));
   line += " generated";
-  if (tally.suppressed > 0) line += fmt::format(" ({} suppressed)", tally.suppressed);
+  if (tally.suppressed > 0)
+    line += fmt::format(" ({} suppressed)", tally.suppressed);
   line += '.';
   return line;
 }
 
-void PrintTextReport(const LintReport& report, SourceCache& sources,
-                     bool color, std::ostream& out) {
+void PrintTextReport(const LintReport& report, SourceCache& sources, bool color,
+                     std::ostream& out) {
   for (const Diagnostic& d : report.diagnostics) {
     PrintDiagnostic(d, sources, color, out);
   }

@@ -30,8 +30,8 @@ void PrintDiagnostic(const Diagnostic& d, SourceCache& sources, bool color,
                      std::ostream& out);
 
 // Every diagnostic of the report, then the summary line (if any).
-void PrintTextReport(const LintReport& report, SourceCache& sources,
-                     bool color, std::ostream& out);
+void PrintTextReport(const LintReport& report, SourceCache& sources, bool color,
+                     std::ostream& out);
 
 // "2 errors, 1 warning generated (1 suppressed)." with each part only when
 // non-zero; "no diagnostics generated (3 suppressed)." when only

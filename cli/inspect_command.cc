@@ -57,9 +57,10 @@ void PrintPlan(const Plan& plan, std::ostream& out) {
   out << fmt::format("  goals        {} static (ids below {}), {} in the target template\n",
                      plan.static_goal_count, plan.static_id_end, template_goals);
   if (uint64_t ids = TargetIdCount(plan); ids > 0) {
-    out << fmt::format("  target ids   {}..{} ({} vehicles x {} targets x {} goals)\n",
+    out << fmt::format("  target ids   {}..{} ({} vehicles x {} targets x {} goal{})\n",
                        plan.static_id_end, plan.static_id_end + ids - 1, plan.fleet.size(),
-                       plan.targets->max_per_vehicle, plan.targets->goal_count);
+                       plan.targets->max_per_vehicle, plan.targets->goal_count,
+                       plan.targets->goal_count == 1 ? "" : "s");
   }
   out << fmt::format("  definitions  {}, world variables {}, vehicles {}\n",
                      plan.definitions.size(), plan.variables.size(), plan.fleet.size());

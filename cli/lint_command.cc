@@ -27,13 +27,12 @@ struct LintCommandOptions {
 };
 
 CLI::Validator CodeValidator() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        if (ParseCode(text)) return "";
-        return "unknown diagnostic code '" + text +
-               "' (see `biimaps rules`)";
-      },
-      "");
+  return {[](std::string& text) -> std::string {
+            if (ParseCode(text)) return "";
+            return "unknown diagnostic code '" + text +
+                   "' (see `biimaps rules`)";
+          },
+          ""};
 }
 
 std::vector<Code> DisabledCodes(const LintCommandOptions& options) {
@@ -82,8 +81,8 @@ int RunLint(const LintCommandOptions& options, const Io& io) {
   } else if (options.format == "sarif") {
     WriteSarifReport(report, sources, BIIMAPS_VERSION, io.out);
   } else {
-    PrintTextReport(report, sources, ResolveColorChoice(options.color, io.color),
-                    io.out);
+    PrintTextReport(report, sources,
+                    ResolveColorChoice(options.color, io.color), io.out);
   }
   io.out.flush();
   return ExitCode(report, options.werror);

@@ -17,7 +17,7 @@ namespace biimaps::cli {
 
 // What linting one file gave.
 struct FileResult {
-  std::optional<IoError> io_error;   // set: nothing else was done
+  std::optional<IoError> io_error;      // set: nothing else was done
   std::vector<Diagnostic> diagnostics;  // in report order, not sorted
   size_t suppressed = 0;  // silenced by goals' suppress attributes
   bool linted = false;    // the linter ran (the front end found no error)

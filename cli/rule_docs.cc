@@ -81,19 +81,38 @@ std::string Indent(std::string_view text, std::string_view indent) {
   return out;
 }
 
-std::string MarkdownCell(std::string_view text) {
+// Prose from the tables as markdown: characters markdown would take as
+// markup or HTML are escaped, except inside `code spans`, which the
+// tables use on purpose.
+std::string MarkdownText(std::string_view text) {
   std::string out;
+  bool in_code = false;
   for (char c : text) {
-    if (c == '|') out += '\\';
-    out += c;
+    if (c == '`') in_code = !in_code;
+    if (in_code || c == '`') {
+      out += c;
+    } else if (c == '<') {
+      out += "&lt;";
+    } else if (c == '>') {
+      out += "&gt;";
+    } else if (c == '&') {
+      out += "&amp;";
+    } else if (c == '*' || c == '_' || c == '|' || c == '[' || c == ']' ||
+               c == '\\') {
+      out += '\\';
+      out += c;
+    } else {
+      out += c;
+    }
   }
   return out;
 }
 
 std::string Anchor(const Rule& rule) {
   std::string anchor = CodeName(rule.code) + "-" + std::string(rule.slug);
-  std::transform(anchor.begin(), anchor.end(), anchor.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(
+      anchor.begin(), anchor.end(), anchor.begin(),
+      [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return anchor;
 }
 
@@ -109,21 +128,22 @@ void WriteMarkdownIntro(std::ostream& out) {
          "run\n"
          "     biimaps rules --format markdown > docs/diagnostics.md -->\n\n"
          "# biimaps diagnostics\n\n"
-      << Wrap("Every finding biimaps reports carries a stable code, BIMnnn. "
-              "A code never changes meaning; a retired code stays in this "
-              "list. The severity shown is the default: errors make "
-              "`biimaps lint` exit with 1, warnings only with `--werror`, "
-              "notes never. `biimaps lint --disable CODE` silences a code "
-              "for one run, and a goal's `suppress=\"BIMnnn ...\"` attribute "
-              "silences lint findings on that goal. `biimaps explain CODE` "
-              "prints one entry of this page in the terminal; "
-              "docs/cli.md describes the output formats.",
-              "")
+      << Wrap(
+             "Every finding biimaps reports carries a stable code, BIMnnn. "
+             "A code never changes meaning; a retired code stays in this "
+             "list. The severity shown is the default: errors make "
+             "`biimaps lint` exit with 1, warnings only with `--werror`, "
+             "notes never. `biimaps lint --disable CODE` silences a code "
+             "for one run, and a goal's `suppress=\"BIMnnn ...\"` attribute "
+             "silences lint findings on that goal. `biimaps explain CODE` "
+             "prints one entry of this page in the terminal; "
+             "docs/cli.md describes the output formats.",
+             "")
       << "\n\n| Code | Severity | Name | Summary |\n|---|---|---|---|\n";
   for (const Rule& rule : AllRules()) {
     out << fmt::format("| [{}](#{}) | {} | `{}` | {} |\n", CodeName(rule.code),
                        Anchor(rule), SeverityName(rule.severity), rule.slug,
-                       MarkdownCell(rule.summary));
+                       MarkdownText(rule.summary));
   }
 }
 
@@ -131,7 +151,7 @@ void WriteMarkdownEntry(const Rule& rule, std::ostream& out) {
   out << fmt::format("\n### {} {}\n\n", CodeName(rule.code), rule.slug);
   out << fmt::format("Severity: **{}**. Message: {}.\n\n",
                      SeverityName(rule.severity), MessageLine(rule));
-  out << Wrap(RuleDescription(rule), "") << "\n";
+  out << Wrap(MarkdownText(RuleDescription(rule)), "") << "\n";
   if (FindRuleHelp(rule.code) != nullptr) {
     out << "\n" << RuleHelpMarkdown(rule);
   }
@@ -174,11 +194,12 @@ std::string RuleHelpText(const Rule& rule) {
 
 std::string RuleHelpMarkdown(const Rule& rule) {
   const RuleHelp* help = FindRuleHelp(rule.code);
-  if (help == nullptr) return fmt::format("{}.\n", rule.summary);
+  if (help == nullptr) return fmt::format("{}.\n", MarkdownText(rule.summary));
   return fmt::format(
       "**Fix.** {}\n\nExample that produces {}:\n\n```xml\n{}\n```\n\n"
       "Fixed:\n\n```xml\n{}\n```\n",
-      help->fix, CodeName(rule.code), help->bad_example, help->good_example);
+      MarkdownText(help->fix), CodeName(rule.code), help->bad_example,
+      help->good_example);
 }
 
 void WriteRulesText(std::ostream& out) {

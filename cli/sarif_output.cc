@@ -81,8 +81,8 @@ Json RuleJson(const Rule& rule) {
   json["name"] = rule.slug;
   json["shortDescription"] = Json{{"text", rule.summary}};
   json["fullDescription"] = Json{{"text", RuleDescription(rule)}};
-  json["help"] = Json{{"text", RuleHelpText(rule)},
-                      {"markdown", RuleHelpMarkdown(rule)}};
+  json["help"] =
+      Json{{"text", RuleHelpText(rule)}, {"markdown", RuleHelpMarkdown(rule)}};
   json["defaultConfiguration"] = Json{{"level", SarifLevel(rule.severity)}};
   return json;
 }
@@ -116,7 +116,8 @@ class Fingerprints {
     std::string uri = ArtifactUri(d.file, relative);
     std::string_view line;
     if (d.loc.valid()) {
-      if (const LineMap* lines = sources_.Lines(d.file)) line = lines->Line(d.loc.line);
+      if (const LineMap* lines = sources_.Lines(d.file))
+        line = lines->Line(d.loc.line);
     }
     std::string hash = LineHash(CodeName(d.code), uri, Trim(line));
     return fmt::format("{}:{}", hash, ++seen_[hash]);
@@ -133,8 +134,8 @@ Json ResultJson(const Diagnostic& d, Fingerprints& fingerprints) {
   result["ruleIndex"] = RuleIndex(d.code);
   result["level"] = SarifLevel(d.severity);
   result["message"] = Json{{"text", d.message}};
-  result["locations"] =
-      Json::array({Json{{"physicalLocation", PhysicalLocation(d.file, d.loc)}}});
+  result["locations"] = Json::array(
+      {Json{{"physicalLocation", PhysicalLocation(d.file, d.loc)}}});
   if (!d.notes.empty()) {
     Json related = Json::array();
     int id = 0;
@@ -181,8 +182,9 @@ std::string ArtifactUri(std::string_view path, bool& relative) {
   for (char& c : p) {
     if (c == '\\') c = '/';
   }
-  bool drive = p.size() >= 3 && std::isalpha(static_cast<unsigned char>(p[0])) &&
-               p[1] == ':' && p[2] == '/';
+  bool drive = p.size() >= 3 &&
+               std::isalpha(static_cast<unsigned char>(p[0])) && p[1] == ':' &&
+               p[2] == '/';
   if (!p.empty() && p[0] == '/') {
     relative = false;
     return "file://" + PercentEncode(p, false);
@@ -219,10 +221,10 @@ void WriteSarifReport(const LintReport& report, SourceCache& sources,
   Json run;
   run["tool"] = Json{{"driver", DriverJson(tool_version)}};
   run["invocations"] = Json::array({InvocationJson(report)});
-  run["originalUriBaseIds"] = Json{
-      {"SRCROOT",
-       Json{{"description",
-             Json{{"text", "the directory biimaps was run from"}}}}}};
+  run["originalUriBaseIds"] =
+      Json{{"SRCROOT",
+            Json{{"description",
+                  Json{{"text", "the directory biimaps was run from"}}}}}};
   run["columnKind"] = "utf16CodeUnits";
   Json results = Json::array();
   Fingerprints fingerprints(sources);

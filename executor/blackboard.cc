@@ -191,10 +191,11 @@ void Blackboard::RetractOne(uint32_t p, bool forced, double now) {
                      : Event::Kind::kRolledBackStart,
        v, n);
   if (post.complete) {
-    if (completion_post_[n] == p) {
-      completion_post_[n] = kNone;
-      if (state_.assertion(n) == Assertion::kPredicted) {
-        state_.SetAssertion(n, Assertion::kNone);
+    for (NodeIndex m : {n, CanonicalNode(n)}) {
+      if (completion_post_[m] != p) continue;
+      completion_post_[m] = kNone;
+      if (state_.assertion(m) == Assertion::kPredicted) {
+        state_.SetAssertion(m, Assertion::kNone);
       }
     }
     if (views_[v].last_completion == p) views_[v].last_completion = kNone;
@@ -230,6 +231,7 @@ void Blackboard::PostMessage(std::string_view type, std::string_view source,
 }
 
 void Blackboard::Start(NodeIndex n, double now, const Vec3& position) {
+  Touch(now);
   const uint32_t self = options_.self;
   if (views_[self].current != kNone) {
     posts_[views_[self].post].live = false;
@@ -256,7 +258,7 @@ bool Blackboard::Finish(double now) {
     return false;
   }
   posts_[view.post].retractable = false;  // done is done
-  state_.SetAssertion(n, Assertion::kConfirmed);
+  AssertConfirmed(n);
   own_completed_.push_back(graph().node(n).id);
   ClearCurrent(self, true);
   Emit(now, Event::Kind::kFinished, self, n);
@@ -282,8 +284,11 @@ std::optional<NodeIndex> Blackboard::AddOwnTarget(const Vec3& position,
   if (!graph().ValidBlock(self, k) || graph().FindInstance(self, k)) {
     return std::nullopt;
   }
+  Touch(now);
   const uint32_t index = state_.Instantiate(self, k, position);
+  Learned(now);
   EnsureNodeTables();
+  Dedupe(index);
   own_targets_.push_back(ReportedTarget{k, position});
   const NodeIndex first = graph().instances()[index].first;
   Emit(now, Event::Kind::kDiscovered, self, first);
@@ -352,7 +357,10 @@ std::string Blackboard::DebugString() const {
   std::string out;
   for (NodeIndex n = 0; n < graph().size(); ++n) {
     const Node& node = graph().node(n);
-    const char* status = state_.Predicted(n)           ? "predicted"
+    const bool duplicate = node.instance != kNone &&
+                           state_.IsDuplicate(node.instance);
+    const char* status = duplicate                     ? "duplicate"
+                         : state_.Predicted(n)         ? "predicted"
                          : state_.Complete(n)          ? "complete"
                          : !state_.Needed(n)           ? "unneeded"
                          : !state_.Enabled(n)          ? "locked"

@@ -42,6 +42,17 @@ struct BlackboardOptions {
   // After a report contradicts a predicted completion, the next one is
   // due after this share of the goal's estimated duration.
   double repredict_fraction = 0.25;
+  // Each vehicle's broadcast period. Prediction assumes another vehicle
+  // knows a target it did not discover once the mean time for one frame
+  // to get through (this period over the share of frames this board
+  // receives) has passed since this board learned of it. 0: assume every
+  // vehicle knows every target at once.
+  double broadcast_period_s = 0;
+  // Targets reported within this many metres (horizontally) of each other
+  // are one target: the instance with the lowest id stands for the group,
+  // the others are duplicates (never selected, not needed by the root),
+  // and a completion of any of them completes it. 0: no merging.
+  double same_target_radius_m = 0;
 };
 
 // Something the blackboard did; Blackboard::Describe words it as the
@@ -189,11 +200,22 @@ class Blackboard {
   // ready (it was queued because a goal it relied on was un-completed).
   void RetractOne(uint32_t p, bool forced, double now);
   void AssertConfirmed(NodeIndex n);
+  // The node that stands for n: itself, or the same goal of the instance
+  // its duplicate group merged into.
+  NodeIndex CanonicalNode(NodeIndex n) const;
+  void Dedupe(uint32_t instance);
+  void MergeInto(uint32_t from, uint32_t into);
   void MergeCurrent(uint32_t j, std::optional<NodeIndex> c, double now);
   void PredictCompletion(uint32_t j, double now);
   void PredictNext(uint32_t j, double start, double now);
   double EstimateFor(uint32_t v, NodeIndex n, const Vec3& from) const;
   bool Eligible(uint32_t v, NodeIndex n, bool floating) const;
+  // Whether vehicle v can be assumed to know target node n (see
+  // BlackboardOptions::broadcast_period_s); static goals always.
+  bool Knows(uint32_t v, NodeIndex n) const;
+  double ReceptionRate() const;
+  void Touch(double now);
+  void Learned(double now) { learned_at_.resize(graph().instances().size(), now); }
   bool CurrentForOther(uint32_t v, NodeIndex n) const;
   bool LockedForBy(uint32_t v, NodeIndex n, bool only_confirmed_lower) const;
   std::optional<NodeIndex> Best(uint32_t v, const Vec3& from,
@@ -211,6 +233,12 @@ class Blackboard {
   std::vector<uint32_t> own_completed_;
   std::vector<ReportedTarget> own_targets_;
   std::vector<Event> events_;
+  std::vector<double> learned_at_;  // by instance: when this board learned it
+  std::vector<uint32_t> canonical_;  // by instance: the one standing for it
+  uint64_t merged_ = 0;             // reports merged
+  double clock_ = 0;                // the latest `now` seen
+  double clock_start_ = 0;
+  bool clock_started_ = false;
   uint64_t revision_ = 0;
   uint32_t rollbacks_ = 0;
   uint32_t predictions_ = 0;

@@ -16,6 +16,8 @@ double Blackboard::EstimateFor(uint32_t v, NodeIndex n,
 }
 
 void Blackboard::AssertConfirmed(NodeIndex n) {
+  const NodeIndex canonical = CanonicalNode(n);
+  if (canonical != n) AssertConfirmed(canonical);  // one level: canonical
   if (state_.assertion(n) == Assertion::kConfirmed) return;
   if (completion_post_[n] != kNone) {
     posts_[completion_post_[n]].retractable = false;  // the prediction held
@@ -25,14 +27,100 @@ void Blackboard::AssertConfirmed(NodeIndex n) {
   ++revision_;
 }
 
+NodeIndex Blackboard::CanonicalNode(NodeIndex n) const {
+  const uint32_t inst = graph().node(n).instance;
+  if (inst == kNone || inst >= canonical_.size() || canonical_[inst] == inst) {
+    return n;
+  }
+  const auto& instances = graph().instances();
+  return instances[canonical_[inst]].first + (n - instances[inst].first);
+}
+
+// A new instance joins the canonical instances within the radius; the
+// lowest id among them stands for all (every board agrees once it knows
+// the same targets, whatever order they arrived in).
+void Blackboard::Dedupe(uint32_t instance) {
+  canonical_.resize(graph().instances().size());
+  canonical_[instance] = instance;
+  if (options_.same_target_radius_m <= 0) return;
+  const auto& instances = graph().instances();
+  std::vector<uint32_t> group = {instance};
+  for (uint32_t z = 0; z < instances.size(); ++z) {
+    if (z == instance || canonical_[z] != z) continue;
+    if (HorizontalDistance(instances[z].position, instances[instance].position) <=
+        options_.same_target_radius_m) {
+      group.push_back(z);
+    }
+  }
+  uint32_t keep = group.front();
+  for (uint32_t z : group) {
+    if (graph().node(instances[z].first).id < graph().node(instances[keep].first).id) {
+      keep = z;
+    }
+  }
+  for (uint32_t z : group) {
+    if (z != keep) MergeInto(z, keep);
+  }
+}
+
+void Blackboard::MergeInto(uint32_t from, uint32_t into) {
+  for (uint32_t& c : canonical_) {
+    if (c == from) c = into;
+  }
+  state_.SetDuplicate(from);
+  const auto& instances = graph().instances();
+  const NodeIndex a = instances[from].first;
+  const NodeIndex b = instances[into].first;
+  for (NodeIndex o = 0; a + o < graph().SubtreeEnd(a); ++o) {
+    if (state_.OpDone(a + o)) state_.SetOpDone(b + o);
+    if (state_.assertion(a + o) == Assertion::kConfirmed) {
+      AssertConfirmed(b + o);
+    } else if (state_.assertion(a + o) == Assertion::kPredicted &&
+               state_.assertion(b + o) == Assertion::kNone) {
+      completion_post_[b + o] = completion_post_[a + o];
+      state_.SetAssertion(b + o, Assertion::kPredicted);
+    }
+  }
+  ++revision_;
+}
+
+void Blackboard::Touch(double now) {
+  if (!clock_started_) {
+    clock_started_ = true;
+    clock_start_ = now;
+  }
+  clock_ = std::max(clock_, now);
+}
+
+double Blackboard::ReceptionRate() const {
+  const double others = static_cast<double>(options_.vehicles) - 1;
+  if (others <= 0 || options_.broadcast_period_s <= 0) return 1;
+  const double expected =
+      (clock_ - clock_start_) / options_.broadcast_period_s * others;
+  if (expected < 1) return 1;  // no evidence yet
+  return std::clamp(static_cast<double>(merged_) / expected, 0.05, 1.0);
+}
+
+bool Blackboard::Knows(uint32_t v, NodeIndex n) const {
+  const uint32_t inst = graph().node(n).instance;
+  if (inst == kNone || options_.broadcast_period_s <= 0) return true;
+  if (graph().instances()[inst].vehicle == v) return true;
+  const double delay = options_.broadcast_period_s / ReceptionRate();
+  return clock_ - learned_at_[inst] >= delay;
+}
+
 void Blackboard::Merge(const StatusReport& report, double now) {
   const uint32_t j = report.sender_index;
   if (j == options_.self || j >= options_.vehicles) return;
+  Touch(now);
+  ++merged_;
   Emit(now, Event::Kind::kStatusFrom, j, kNone);
   for (const ReportedTarget& t : report.targets) {
     if (!graph().ValidBlock(j, t.k) || graph().FindInstance(j, t.k)) continue;
-    state_.Instantiate(j, t.k, t.position);
+    const uint32_t index = state_.Instantiate(j, t.k, t.position);
+    Learned(now);
     EnsureNodeTables();
+    Dedupe(index);
     ++revision_;
   }
   for (uint32_t id : report.completed_ids) {
@@ -97,6 +185,7 @@ void Blackboard::MergeCurrent(uint32_t j, std::optional<NodeIndex> c,
 
 void Blackboard::PredictDue(double now) {
   if (!options_.predict) return;
+  Touch(now);
   const size_t limit = (graph().size() + 1) * views_.size() + 16;
   for (size_t guard = 0; guard < limit; ++guard) {
     uint32_t next = kNone;
@@ -117,6 +206,7 @@ void Blackboard::PredictDue(double now) {
 
 void Blackboard::PredictIdle(double now, uint32_t below) {
   if (!options_.predict) return;
+  Touch(now);
   below = std::min(below, options_.vehicles);
   for (uint32_t j = 0; j < below; ++j) {
     if (j == options_.self || views_[j].current != kNone) continue;
@@ -139,8 +229,11 @@ void Blackboard::PredictCompletion(uint32_t j, double now) {
   uint32_t cp = kNone;
   if (!state_.Complete(n)) {
     cp = NewPost(true, j, n, view.due, true, {}, after, began, from);
-    completion_post_[n] = cp;
-    state_.SetAssertion(n, Assertion::kPredicted);
+    for (NodeIndex m : {n, CanonicalNode(n)}) {
+      if (state_.assertion(m) != Assertion::kNone) continue;
+      completion_post_[m] = cp;
+      state_.SetAssertion(m, Assertion::kPredicted);
+    }
   }
   view.last_completion = cp;
   ++predictions_;

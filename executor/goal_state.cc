@@ -225,7 +225,7 @@ void GoalState::UpdateCompletion(NodeIndex n, uint8_t layer) {
   complete_[layer][n] = value;
   PushAll(completion_watchers_[n], layer);
   const Node& node = graph_.node(n);
-  if (node.instance != kNone && node.parent == 0) {
+  if (node.instance != kNone && node.parent == 0 && !duplicate_[node.instance]) {
     if (value) {
       --incomplete_targets_[layer];
     } else {
@@ -263,8 +263,10 @@ void GoalState::AdjustDoneAbove(NodeIndex n, int delta) {
 }
 
 bool GoalState::Available(NodeIndex n) const {
-  return graph_.node(n).leaf && blocked_[n] == 0 && done_above_[n] == 0 &&
-         !complete_[kBelieved][n];
+  const Node& node = graph_.node(n);
+  return node.leaf && blocked_[n] == 0 && done_above_[n] == 0 &&
+         !complete_[kBelieved][n] &&
+         (node.instance == kNone || !duplicate_[node.instance]);
 }
 
 void GoalState::Refresh(NodeIndex n) {
@@ -318,6 +320,7 @@ uint32_t GoalState::Instantiate(uint32_t vehicle, uint32_t k,
                                 const Vec3& position) {
   const NodeIndex first = graph_.size();
   const uint32_t index = graph_.Instantiate(vehicle, k, position);
+  duplicate_.push_back(false);
   InitNodes(first, graph_.size());
   slots_.resize(graph_.slot_count(), Slot{});
   for (uint8_t layer = 0; layer < 2; ++layer) ++incomplete_targets_[layer];
@@ -328,6 +331,19 @@ uint32_t GoalState::Instantiate(uint32_t vehicle, uint32_t k,
   }
   InitContext(index + 1, graph_.template_exprs());
   return index;
+}
+
+void GoalState::SetDuplicate(uint32_t instance) {
+  if (duplicate_[instance]) return;
+  duplicate_[instance] = true;
+  const NodeIndex first = graph_.instances()[instance].first;
+  for (uint8_t layer = 0; layer < 2; ++layer) {
+    if (!complete_[layer][first]) --incomplete_targets_[layer];
+    queue_.push_back(Work{true, layer, 0});
+  }
+  for (NodeIndex n = first; n < graph_.SubtreeEnd(first); ++n) Refresh(n);
+  ++version_;
+  Run();
 }
 
 std::vector<std::pair<NodeIndex, bool>> GoalState::TakeFlips() {

@@ -58,6 +58,13 @@ class GoalState {
   // Instantiates the target template for (vehicle, k) under the root.
   // REQUIRES: graph().ValidBlock(vehicle, k), not yet instantiated.
   uint32_t Instantiate(uint32_t vehicle, uint32_t k, const Vec3& position);
+  // Marks an instance as a duplicate of another (the same target reported
+  // twice): its goals are never available and the root no longer needs
+  // them. Irreversible.
+  void SetDuplicate(uint32_t instance);
+  [[nodiscard]] bool IsDuplicate(uint32_t instance) const {
+    return duplicate_[instance];
+  }
 
   // ---- state
   [[nodiscard]] bool Complete(NodeIndex n, Layer layer = kBelieved) const {
@@ -123,7 +130,8 @@ class GoalState {
   std::vector<uint32_t> blocked_;     // nodes on the path to the root with unmet
   std::vector<uint32_t> done_above_;  // complete strict ancestors
   std::vector<uint8_t> in_set_;       // 0 none, 1 candidates_, 2 floating_
-  uint32_t incomplete_targets_[2] = {0, 0};
+  uint32_t incomplete_targets_[2] = {0, 0};  // not counting duplicates
+  std::vector<bool> duplicate_;               // by instance
   CandidateSet candidates_;
   CandidateSet floating_;
   std::deque<Work> queue_;

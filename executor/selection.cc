@@ -33,6 +33,7 @@ bool Blackboard::LockedForBy(uint32_t v, NodeIndex n,
 
 bool Blackboard::Eligible(uint32_t v, NodeIndex n, bool floating) const {
   if (!graph().CanDo(v, n)) return false;
+  if (v != options_.self && !Knows(v, n)) return false;
   if (LockedForBy(v, n, false)) return false;
   if (floating) return true;  // per-vehicle handlers, exempt from commits
   if (CurrentForOther(v, n)) return false;

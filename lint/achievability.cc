@@ -79,10 +79,7 @@ class ReasonWalk {
   NodeId FromComplete(GoalIndex x) {
     const Goal& goal = plan_.goals[x];
     if (!visited_.insert(x).second) {
-      return Stop(goal.loc,
-                  fmt::format("'{}' waits on itself through a dependency "
-                              "cycle",
-                              goal.name));
+      return Stop(goal.loc, fmt::format("'{}' waits on itself", goal.name));
     }
     if (goal.floating) {
       return Stop(goal.loc, fmt::format("'{}' is floating, and floating goals "
@@ -128,9 +125,9 @@ class ReasonWalk {
     const std::string& owner = plan_.goals[expr.owner].name;
     const Goal& target = plan_.goals[expr.goal];
     if (context_.facts().expr_role[e] == ExprRole::kDependency) {
-      notes_.push_back(NoteAt(ExprLoc(plan_, e),
-                              fmt::format("'{}' depends on '{}'", owner,
-                                          target.name)));
+      notes_.push_back(
+          NoteAt(ExprLoc(plan_, e),
+                 fmt::format("'{}' depends on '{}'", owner, target.name)));
     } else if (expr.implicit) {
       notes_.push_back(NoteAt(
           target.loc, fmt::format("'{}' completes only when its sub-goal '{}' "
@@ -183,8 +180,8 @@ class ReasonWalk {
     const size_t head = kMaxChainNotes - 4;
     const size_t tail = notes.size() - 3;
     std::vector<Note> trimmed(notes.begin(), notes.begin() + head);
-    trimmed.push_back(NoteAt(notes[head].loc,
-                             fmt::format("... {} more steps ...", tail - head)));
+    trimmed.push_back(NoteAt(
+        notes[head].loc, fmt::format("... {} more steps ...", tail - head)));
     trimmed.insert(trimmed.end(), notes.begin() + tail, notes.end());
     return trimmed;
   }

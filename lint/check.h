@@ -52,7 +52,7 @@ class LintContext {
 };
 
 struct Check {
-  std::string_view name;    // e.g. "cycles"
+  std::string_view name;        // e.g. "cycles"
   std::span<const Code> codes;  // every code it may report
   void (*run)(const LintContext& context, Reporter& reporter);
 };

@@ -188,7 +188,8 @@ Domain Meet(const Domain& a, const Domain& b) {
   Domain r;
   for (const Box& x : a.boxes) {
     for (const Box& y : b.boxes) {
-      if (std::optional<Box> m = MeetBoxes(x, y)) r.boxes.push_back(std::move(*m));
+      if (std::optional<Box> m = MeetBoxes(x, y))
+        r.boxes.push_back(std::move(*m));
     }
   }
   Compact(r);
@@ -218,8 +219,8 @@ Domain EvaluateConstraint(const Plan& plan, ExprIndex root, bool use_ranges) {
     auto position = static_cast<uint32_t>(order.size());
     order.push_back(item);
     const Expr& expr = plan.exprs[item.expr];
-    bool child_positive = expr.kind == ExprKind::kNot ? !item.positive
-                                                      : item.positive;
+    bool child_positive =
+        expr.kind == ExprKind::kNot ? !item.positive : item.positive;
     for (auto it = expr.children.rbegin(); it != expr.children.rend(); ++it) {
       if (*it > item.expr) stack.push_back({*it, position, child_positive});
     }

@@ -70,9 +70,7 @@ class ConstraintChains {
  public:
   ConstraintChains(const Plan& plan, const PlanFacts& facts);
 
-  [[nodiscard]] const Domain& Own(GoalIndex g) const {
-    return pool_[own_[g]];
-  }
+  [[nodiscard]] const Domain& Own(GoalIndex g) const { return pool_[own_[g]]; }
   [[nodiscard]] const Domain& Chain(GoalIndex g) const {
     return pool_[chain_[g]];
   }

@@ -55,7 +55,8 @@ std::string RangeText(const WorldVariable& var) {
     return fmt::format("'{}' is declared with min {} and max {}", var.name,
                        *var.min, *var.max);
   }
-  if (var.min) return fmt::format("'{}' is declared with min {}", var.name, *var.min);
+  if (var.min)
+    return fmt::format("'{}' is declared with min {}", var.name, *var.min);
   return fmt::format("'{}' is declared with max {}", var.name, *var.max);
 }
 
@@ -85,15 +86,14 @@ class ChainExplainer {
     for (GoalIndex a = nearest_[g]; a != kNone && budget-- > 0;
          a = nearest_[a]) {
       std::set<uint32_t> theirs = VariablesOf(chains_.Own(a));
-      bool shared = std::any_of(theirs.begin(), theirs.end(), [&](uint32_t v) {
-        return mine.count(v) != 0;
-      });
+      bool shared = std::any_of(theirs.begin(), theirs.end(),
+                                [&](uint32_t v) { return mine.count(v) != 0; });
       acc = Meet(acc, chains_.Own(a));
       if (!shared && !acc.Never()) continue;
-      d.notes.push_back(NoteAt(
-          ExprLoc(plan_, plan_.goals[a].constraints.front()),
-          fmt::format("conflicts with the constraints of '{}'",
-                      plan_.goals[a].name)));
+      d.notes.push_back(
+          NoteAt(ExprLoc(plan_, plan_.goals[a].constraints.front()),
+                 fmt::format("conflicts with the constraints of '{}'",
+                             plan_.goals[a].name)));
       if (acc.Never()) return a;
     }
     return kNone;
@@ -153,9 +153,10 @@ void ReportImpossible(const LintContext& context,
     std::string why =
         culprit == kNone
             ? std::string("its constraints contradict those of its ancestors")
-            : fmt::format("its constraints contradict those of its ancestor "
-                          "'{}'",
-                          plan.goals[culprit].name);
+            : fmt::format(
+                  "its constraints contradict those of its ancestor "
+                  "'{}'",
+                  plan.goals[culprit].name);
     d = MakeFinding(plan, g, ExprLoc(plan, goal.constraints.front()), why);
     d.notes = std::move(notes.notes);
     d.help = fmt::format(

@@ -24,7 +24,7 @@ struct Cycle {
 };
 
 struct CycleAnalysis {
-  std::vector<Cycle> cycles;  // components of more than one node
+  std::vector<Cycle> cycles;         // components of more than one node
   std::vector<uint8_t> in_deadlock;  // per goal: R or C in a deadlock
 };
 

@@ -40,8 +40,8 @@ bool MakeRefStep(const Plan& plan, const PlanFacts& facts, ExprIndex e,
     step.note = fmt::format("'{}' depends on '{}'", from, to);
   } else if (expr.implicit) {
     step.loc = plan.goals[step.to].loc;
-    step.note =
-        fmt::format("'{}' completes only when its sub-goal '{}' does", from, to);
+    step.note = fmt::format("'{}' completes only when its sub-goal '{}' does",
+                            from, to);
   } else {
     step.loc = ExprLoc(plan, e);
     step.note = fmt::format("'{}' completes only when '{}' does", from, to);
@@ -65,9 +65,9 @@ std::vector<Step> StepsOf(const LintContext& context,
       step.from = graph.GoalOf(a);
       step.to = graph.GoalOf(b);
       step.loc = plan.goals[step.from].loc;
-      step.note = fmt::format("'{}' can be ready only when its parent '{}' is",
-                              plan.goals[step.from].name,
-                              plan.goals[step.to].name);
+      step.note =
+          fmt::format("'{}' can be ready only when its parent '{}' is",
+                      plan.goals[step.from].name, plan.goals[step.to].name);
       steps.push_back(std::move(step));
     } else if (graph.KindOf(a) == NodeKind::kExpr &&
                graph.KindOf(b) == NodeKind::kComplete &&
@@ -99,7 +99,8 @@ std::string CycleText(const Plan& plan, const std::vector<Step>& steps) {
 
 void AddStepNotes(const std::vector<Step>& steps, Diagnostic& d) {
   if (steps.size() <= kMaxStepNotes) {
-    for (const Step& step : steps) d.notes.push_back(NoteAt(step.loc, step.note));
+    for (const Step& step : steps)
+      d.notes.push_back(NoteAt(step.loc, step.note));
     return;
   }
   const size_t head = kMaxStepNotes - 4;
@@ -123,7 +124,8 @@ std::string BreakerNote(const LintContext& context, const Cycle& cycle) {
     if (std::binary_search(cycle.members.begin(), cycle.members.end(), input))
       continue;
     const Expr& way_out = plan.exprs[graph.ExprOf(input)];
-    if (way_out.kind == ExprKind::kCompleted && way_out.goal < plan.goals.size()) {
+    if (way_out.kind == ExprKind::kCompleted &&
+        way_out.goal < plan.goals.size()) {
       return fmt::format("this '{}' can hold through '{}', outside the cycle",
                          what, plan.goals[way_out.goal].name);
     }
@@ -133,9 +135,10 @@ std::string BreakerNote(const LintContext& context, const Cycle& cycle) {
     }
     break;
   }
-  return fmt::format("this '{}' can hold through an alternative outside the "
-                     "cycle",
-                     what);
+  return fmt::format(
+      "this '{}' can hold through an alternative outside the "
+      "cycle",
+      what);
 }
 
 void ReportCycle(const LintContext& context, const Cycle& cycle,
@@ -144,18 +147,18 @@ void ReportCycle(const LintContext& context, const Cycle& cycle,
   if (steps.empty()) return;
   const Plan& plan = context.plan();
   std::string text = CycleText(plan, steps);
-  Diagnostic d =
-      cycle.deadlocks
-          ? MakeDiagnostic<Code::kDeadlockCycle>(plan.file, steps[0].loc, text)
-          : MakeDiagnostic<Code::kBreakableCycle>(plan.file, steps[0].loc, text);
+  Diagnostic d = cycle.deadlocks ? MakeDiagnostic<Code::kDeadlockCycle>(
+                                       plan.file, steps[0].loc, text)
+                                 : MakeDiagnostic<Code::kBreakableCycle>(
+                                       plan.file, steps[0].loc, text);
   AddStepNotes(steps, d);
   if (cycle.deadlocks) {
     d.help = "remove or change one of the dependencies on the cycle";
   } else {
     if (cycle.breaker != kNever) {
-      d.notes.push_back(NoteAt(
-          ExprLoc(plan, context.wait_graph().ExprOf(cycle.breaker)),
-          BreakerNote(context, cycle)));
+      d.notes.push_back(
+          NoteAt(ExprLoc(plan, context.wait_graph().ExprOf(cycle.breaker)),
+                 BreakerNote(context, cycle)));
     }
     d.help =
         "the cycle holds until the alternative completes; remove the "
@@ -182,10 +185,10 @@ void ReportLineage(const LintContext& context, GoalIndex g, ExprIndex e,
     d.help = fmt::format("remove the dependency, or move '{}' out of '{}'",
                          goal.name, target.name);
   } else {
-    d.notes.push_back(NoteAt(
-        target.loc, fmt::format("'{}' can be ready only when the "
-                                "dependencies of '{}' hold",
-                                target.name, goal.name)));
+    d.notes.push_back(
+        NoteAt(target.loc, fmt::format("'{}' can be ready only when the "
+                                       "dependencies of '{}' hold",
+                                       target.name, goal.name)));
     d.help = fmt::format(
         "name '{}' in the condition of '{}' instead of its dependencies",
         target.name, goal.name);

@@ -143,10 +143,9 @@ class FloatingRules {
           fmt::format("floating goal '{}' can never run: its parent '{}' can "
                       "never be ready",
                       goal.name, parent.name));
-      d.notes = ExplainNeverHolds(context_,
-                                  context_.wait_graph().ReadyNode(p));
-      d.help = fmt::format("move '{}' under a goal that can be ready",
-                           goal.name);
+      d.notes = ExplainNeverHolds(context_, context_.wait_graph().ReadyNode(p));
+      d.help =
+          fmt::format("move '{}' under a goal that can be ready", goal.name);
       reporter_.Report(g, std::move(d));
       return true;
     }
@@ -175,7 +174,8 @@ class FloatingRules {
   }
 
   int EffectivePriority(GoalIndex g) const {
-    if (plan_.targets && plan_.targets->root == g) return plan_.targets->priority;
+    if (plan_.targets && plan_.targets->root == g)
+      return plan_.targets->priority;
     return plan_.goals[g].priority;
   }
 
@@ -185,7 +185,8 @@ class FloatingRules {
     std::array<std::set<uint32_t>, kMaxPriority + 1> seen;
     for (GoalIndex g = 0; g < plan_.goals.size(); ++g) {
       const Goal& goal = plan_.goals[g];
-      if (!IsLeaf(goal) || context_.facts().floating_scope[g] != kNone) continue;
+      if (!IsLeaf(goal) || context_.facts().floating_scope[g] != kNone)
+        continue;
       if (!reach_.CanBeReady(g)) continue;
       int priority = EffectivePriority(g);
       if (priority < 1 || priority > kMaxPriority) continue;
@@ -212,8 +213,8 @@ class FloatingRules {
   void ReportShadowed(GoalIndex g, GoalIndex other, int q) {
     const Goal& goal = plan_.goals[g];
     Diagnostic d = MakeDiagnostic<Code::kFloatingShadowed>(
-        plan_.file, goal.loc, goal.name, goal.priority,
-        plan_.goals[other].name, q);
+        plan_.file, goal.loc, goal.name, goal.priority, plan_.goals[other].name,
+        q);
     d.notes.push_back(NoteAt(
         plan_.goals[other].loc,
         fmt::format("'{}' can be ready at the same time and is selected first",

@@ -40,7 +40,8 @@ std::string WhereGoalIs(const Plan& plan, GoalIndex x) {
   if (goal.in_template) {
     return fmt::format("'{}' is in the target template", goal.name);
   }
-  if (goal.parent == kNone) return fmt::format("'{}' is the root goal", goal.name);
+  if (goal.parent == kNone)
+    return fmt::format("'{}' is the root goal", goal.name);
   return fmt::format("'{}' is a sub-goal of '{}'", goal.name,
                      plan.goals[goal.parent].name);
 }
@@ -90,9 +91,8 @@ void CheckUnneededChildren(const Plan& plan, GoalIndex g,
 
 void ReportArity(const Plan& plan, ExprIndex e, std::string message,
                  std::string help, Reporter& reporter) {
-  Diagnostic d = MakeDiagnostic<Code::kBadLogicArity>(plan.file,
-                                                      ExprLoc(plan, e),
-                                                      std::move(message));
+  Diagnostic d = MakeDiagnostic<Code::kBadLogicArity>(
+      plan.file, ExprLoc(plan, e), std::move(message));
   d.help = std::move(help);
   reporter.Report(plan.exprs[e].owner, std::move(d));
 }
@@ -112,12 +112,12 @@ void CheckArity(const Plan& plan, ExprIndex e, Reporter& reporter) {
     ReportArity(plan, e, "'atleast' with n=\"0\" is always true",
                 fmt::format("set n between 1 and {}", k), reporter);
   } else if (expr.kind == ExprKind::kAtLeast && expr.n > k) {
-    ReportArity(plan, e,
-                fmt::format("'atleast' needs {} of only {} alternatives",
-                            expr.n, k),
-                k == 0 ? std::string("add the alternatives, or remove it")
-                       : fmt::format("set n between 1 and {}", k),
-                reporter);
+    ReportArity(
+        plan, e,
+        fmt::format("'atleast' needs {} of only {} alternatives", expr.n, k),
+        k == 0 ? std::string("add the alternatives, or remove it")
+               : fmt::format("set n between 1 and {}", k),
+        reporter);
   }
 }
 

@@ -18,9 +18,9 @@ namespace {
 constexpr std::array kCycleCodes = {Code::kDeadlockCycle, Code::kBreakableCycle,
                                     Code::kDependsOnLineage};
 constexpr std::array kAchievabilityCodes = {Code::kNeverCompletes};
-constexpr std::array kGoalCodes = {Code::kNothingToDo,
-                                   Code::kConditionNotSubgoal,
-                                   Code::kUnneededSubgoal, Code::kBadLogicArity};
+constexpr std::array kGoalCodes = {
+    Code::kNothingToDo, Code::kConditionNotSubgoal, Code::kUnneededSubgoal,
+    Code::kBadLogicArity};
 constexpr std::array kConstraintCodes = {Code::kConstraintsNeverTrue,
                                          Code::kFloatingNeverTrue};
 constexpr std::array kFloatingCodes = {
@@ -75,8 +75,8 @@ const Achievability& LintContext::achievability() const {
 
 const CycleAnalysis& LintContext::cycles() const {
   if (!cycles_) {
-    cycles_ = std::make_unique<CycleAnalysis>(
-        AnalyzeCycles(plan_, wait_graph()));
+    cycles_ =
+        std::make_unique<CycleAnalysis>(AnalyzeCycles(plan_, wait_graph()));
   }
   return *cycles_;
 }

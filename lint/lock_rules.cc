@@ -19,12 +19,12 @@ namespace {
 void CheckLeafLocks(const Plan& plan, GoalIndex g, Reporter& reporter) {
   const Goal& goal = plan.goals[g];
   if (!IsLeaf(goal)) return;
-  for (auto [locked, what] : {std::pair{goal.execution_lock, "execution-lock"},
-                              std::pair{goal.completion_lock,
-                                        "completion-lock"}}) {
+  for (auto [locked, what] :
+       {std::pair{goal.execution_lock, "execution-lock"},
+        std::pair{goal.completion_lock, "completion-lock"}}) {
     if (!locked) continue;
-    Diagnostic d = MakeDiagnostic<Code::kLockOnLeaf>(plan.file, goal.loc, what,
-                                                     goal.name);
+    Diagnostic d =
+        MakeDiagnostic<Code::kLockOnLeaf>(plan.file, goal.loc, what, goal.name);
     d.help = fmt::format(
         "remove {}, or put it on the goal whose sub-goals must be kept "
         "together",
@@ -86,9 +86,9 @@ class LockWalk {
     // Floating goals (and what runs inside them) are exempt from
     // completion locks: safety first.
     GoalIndex scope = facts_.floating_scope[g];
-    bool exempt = scope != kNone && (above.completion_lock == kNone ||
-                                     facts_.InSubtree(above.completion_lock,
-                                                      scope));
+    bool exempt =
+        scope != kNone && (above.completion_lock == kNone ||
+                           facts_.InSubtree(above.completion_lock, scope));
     if (above.completion_lock != kNone && !exempt) {
       CheckWaitsOutside(g, above.completion_lock);
     }
@@ -98,11 +98,11 @@ class LockWalk {
     const Goal& goal = plan_.goals[g];
     Diagnostic d = MakeDiagnostic<Code::kRepeatedLock>(
         plan_.file, goal.loc, goal.name, plan_.goals[outer].name);
-    d.notes.push_back(NoteAt(
-        plan_.goals[outer].loc,
-        fmt::format("'{}' is execution-locked here, which already locks "
-                    "everything inside it",
-                    plan_.goals[outer].name)));
+    d.notes.push_back(
+        NoteAt(plan_.goals[outer].loc,
+               fmt::format("'{}' is execution-locked here, which already locks "
+                           "everything inside it",
+                           plan_.goals[outer].name)));
     d.help = fmt::format("remove execution-lock from '{}'", goal.name);
     reporter_.Report(g, std::move(d));
   }
@@ -150,11 +150,12 @@ class LockWalk {
                                 "inside it until it is complete",
                                 locked.name)));
     d.notes.push_back(
-        NoteAt(target.loc, fmt::format("'{}' is outside '{}'", target.name,
-                                       locked.name)));
-    d.help = fmt::format("make '{}' depend on '{}' as well, or move '{}' "
-                         "inside '{}'",
-                         locked.name, target.name, target.name, locked.name);
+        NoteAt(target.loc,
+               fmt::format("'{}' is outside '{}'", target.name, locked.name)));
+    d.help = fmt::format(
+        "make '{}' depend on '{}' as well, or move '{}' "
+        "inside '{}'",
+        locked.name, target.name, target.name, locked.name);
     reporter_.Report(g, std::move(d));
   }
 

@@ -131,8 +131,9 @@ class CapabilityCheck {
           op.loc, fmt::format("'{}' runs '{}' during its sub-goals",
                               plan_.goals[a].name, OpKindName(op.kind))));
     }
-    d.help = "give one vehicle all of these capabilities, or split the work "
-             "so that each goal needs what one vehicle has";
+    d.help =
+        "give one vehicle all of these capabilities, or split the work "
+        "so that each goal needs what one vehicle has";
     reporter_.Report(g, std::move(d));
   }
 
@@ -178,14 +179,21 @@ class ParameterCheck {
     if (op->position_tolerance) {
       CheckCoordinate("position tolerance", *op->position_tolerance, true);
     }
-    if (op->heading) CheckFinite("heading", op->heading->value, Loc(*op->heading), op->heading->definition);
-    if (op->heading_tolerance) CheckPositive("heading tolerance", op->heading_tolerance->value, Loc(*op->heading_tolerance), op->heading_tolerance->definition);
+    if (op->heading)
+      CheckFinite("heading", op->heading->value, Loc(*op->heading),
+                  op->heading->definition);
+    if (op->heading_tolerance)
+      CheckPositive("heading tolerance", op->heading_tolerance->value,
+                    Loc(*op->heading_tolerance),
+                    op->heading_tolerance->definition);
     if (op->speed) CheckSpeed(*op->speed);
     CheckShape(*op);
   }
 
  private:
-  SourceLoc Loc(const Number& n) const { return n.loc.valid() ? n.loc : op_->loc; }
+  SourceLoc Loc(const Number& n) const {
+    return n.loc.valid() ? n.loc : op_->loc;
+  }
 
   void Report(SourceLoc loc, std::string message, std::string help,
               uint32_t definition) {
@@ -312,8 +320,9 @@ void CheckTemplateRefs(const Plan& plan, GoalIndex g, Reporter& reporter) {
         target.loc, fmt::format("'{}' exists only as the copies made for each "
                                 "discovered target",
                                 target.name)));
-    d.help = "refer to a static goal, such as the survey that discovers the "
-             "targets";
+    d.help =
+        "refer to a static goal, such as the survey that discovers the "
+        "targets";
     reporter.Report(g, std::move(d));
   };
   for (ExprIndex root : goal.dependencies) ForEachGoalRef(plan, root, check);
@@ -329,8 +338,8 @@ void CheckTargetPosition(const Plan& plan, GoalIndex g, Reporter& reporter) {
   bool inspects_nothing = op.kind == OpKind::kInspect && !op.position;
   bool uses_target = op.position && op.position->target;
   if (!inspects_nothing && !uses_target) return;
-  SourceLoc loc = uses_target && op.position->loc.valid() ? op.position->loc
-                                                          : op.loc;
+  SourceLoc loc =
+      uses_target && op.position->loc.valid() ? op.position->loc : op.loc;
   Diagnostic d = MakeDiagnostic<Code::kTargetTemplateProblem>(
       plan.file, loc,
       inspects_nothing

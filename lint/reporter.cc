@@ -10,8 +10,7 @@ Reporter::Reporter(const Plan& plan, std::span<const Code> disabled,
     : plan_(plan), disabled_(disabled), sink_(sink) {}
 
 bool Reporter::Disabled(Code code) const {
-  return std::find(disabled_.begin(), disabled_.end(), code) !=
-         disabled_.end();
+  return std::find(disabled_.begin(), disabled_.end(), code) != disabled_.end();
 }
 
 void Reporter::Report(GoalIndex owner, Diagnostic diagnostic) {

@@ -4,6 +4,7 @@
 #ifndef BIIMAPS_RENDER_DOT_STYLE_H_
 #define BIIMAPS_RENDER_DOT_STYLE_H_
 
+#include <cstddef>
 #include <string_view>
 
 #include "compiler/diagnostic.h"
@@ -12,9 +13,9 @@ namespace biimaps::render::style {
 
 inline constexpr std::string_view kFont = "Helvetica";
 
-inline constexpr std::string_view kInk = "#2c3e50";      // borders, text
-inline constexpr std::string_view kMuted = "#5d6d7e";    // secondary text
-inline constexpr std::string_view kTreeEdge = "#7b8a8b"; // hierarchy lines
+inline constexpr std::string_view kInk = "#2c3e50";       // borders, text
+inline constexpr std::string_view kMuted = "#5d6d7e";     // secondary text
+inline constexpr std::string_view kTreeEdge = "#7b8a8b";  // hierarchy lines
 inline constexpr std::string_view kGoalFill = "#eaf1fb";
 inline constexpr std::string_view kRootFill = "#d4e3f5";
 inline constexpr std::string_view kOperationBorder = "#95a5a6";
@@ -38,7 +39,7 @@ inline constexpr std::string_view kMarkPenWidth = "2";  // lint finding
 
 // Code points of wrapped label lines.
 inline constexpr size_t kNameWidth = 28;
-inline constexpr size_t kTextWidth = 36;
+inline constexpr size_t kTextWidth = 40;
 
 inline std::string_view MarkInk(Severity severity) {
   switch (severity) {

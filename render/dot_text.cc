@@ -10,9 +10,7 @@ constexpr std::string_view kReplacement = "\xEF\xBF\xBD";  // U+FFFD
 // Length of the valid UTF-8 sequence at text[i], or 0 if it is invalid
 // (truncated, overlong, a surrogate or beyond U+10FFFF).
 size_t SequenceLength(std::string_view text, size_t i) {
-  const auto byte = [&](size_t k) {
-    return static_cast<uint8_t>(text[i + k]);
-  };
+  const auto byte = [&](size_t k) { return static_cast<uint8_t>(text[i + k]); };
   const uint8_t lead = byte(0);
   if (lead < 0x80) return 1;
   size_t length = 0;
@@ -51,6 +49,11 @@ std::string CleanText(std::string_view text) {
   std::string out;
   out.reserve(text.size());
   for (size_t i = 0; i < text.size();) {
+    if (text[i] == '\t') {
+      out += ' ';
+      ++i;
+      continue;
+    }
     if (text[i] == '\r') {
       out += '\n';
       i += (i + 1 < text.size() && text[i + 1] == '\n') ? 2 : 1;
@@ -92,6 +95,9 @@ std::string HtmlText(std::string_view text) {
       case '\n':
         out += "<BR/>";
         break;
+      case '\\':
+        out += "\\\\";
+        break;
       default:
         out += c;
     }
@@ -99,17 +105,25 @@ std::string HtmlText(std::string_view text) {
   return out;
 }
 
-std::string QuotedString(std::string_view text) {
+std::string TooltipString(std::string_view text) {
   const std::string clean = CleanText(text);
   std::string out = "\"";
   for (char c : clean) {
-    if (c == '\\' || c == '"') {
-      out += '\\';
-      out += c;
-    } else if (c == '\n') {
-      out += "\\n";
-    } else {
-      out += c;
+    switch (c) {
+      case '\\':
+        out += "\\\\\\\\";
+        break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      default:
+        out += c;
     }
   }
   out += '"';
@@ -118,9 +132,7 @@ std::string QuotedString(std::string_view text) {
 
 namespace {
 
-bool IsContinuation(char c) {
-  return (static_cast<uint8_t>(c) & 0xC0) == 0x80;
-}
+bool IsContinuation(char c) { return (static_cast<uint8_t>(c) & 0xC0) == 0x80; }
 
 size_t CodePoints(std::string_view text) {
   size_t n = 0;

@@ -13,17 +13,21 @@
 
 namespace biimaps::render {
 
-// Valid UTF-8 without control characters: invalid bytes and control
-// characters other than '\n' become U+FFFD; "\r\n" and '\r' become '\n'.
+// Valid UTF-8 without control characters: tabs become spaces, "\r\n" and
+// '\r' become '\n', invalid bytes and other control characters U+FFFD.
 std::string CleanText(std::string_view text);
 
 // Text for an HTML-like label: & < > " ' as entities, line breaks as
-// <BR/>. Cleans the text first.
+// <BR/>, and a backslash doubled (Graphviz expands \N, \G, ... in label
+// text, after decoding entities). Cleans the text first.
 std::string HtmlText(std::string_view text);
 
-// A DOT double-quoted string, quotes included: \ and " escaped, line
-// breaks as \n. Cleans the text first.
-std::string QuotedString(std::string_view text);
+// A DOT double-quoted string for a tooltip, quotes included, that Graphviz
+// shows exactly as `text`: quotes as \", line breaks as \n, & as &amp;,
+// and a backslash as four, because Graphviz unescapes a tooltip twice
+// (once when it reads the string, once when it expands \N, \G, ...).
+// Cleans the text first.
+std::string TooltipString(std::string_view text);
 
 // Breaks clean text into lines of at most `width` code points, at spaces
 // where it can and inside words longer than a line. Existing line breaks

@@ -58,7 +58,9 @@ std::span<const Mark> FoldedMarks(const Context& c, GoalIndex owner) {
   return it->second;
 }
 
-bool IsDrawn(Role role) { return role == Role::kGoal || role == Role::kContext; }
+bool IsDrawn(Role role) {
+  return role == Role::kGoal || role == Role::kContext;
+}
 
 std::string JunctionLabel(const Expr& e) {
   if (e.kind == ExprKind::kOr) return "or";
@@ -91,9 +93,10 @@ void AddExpression(Context& c, ExprIndex root, const std::string& target) {
     if (e.kind != ExprKind::kAnd || to != target) {
       into = fmt::format("d{}", index);
       c.dependencies.ranks.back() += "; " + into;
-      c.dependencies.junctions.push_back(fmt::format(
-          "    {} [label={}, tooltip={}];\n", into, QuotedString(JunctionLabel(e)),
-          QuotedString(ExprText(plan, index))));
+      c.dependencies.junctions.push_back(
+          fmt::format("    {} [label={}, tooltip={}];\n", into,
+                      TooltipString(JunctionLabel(e)),
+                      TooltipString(ExprText(plan, index))));
       c.dependencies.Add(into, to);
     }
     for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
@@ -126,7 +129,8 @@ void CollectFolded(Context& c) {
     if (c.view.role[g] != Role::kCollapsed) continue;
     const GoalIndex owner = c.view.group[g];
     c.folded_goals[owner].push_back(g);
-    for (const Mark& mark : GoalMarks(c, g)) c.folded_marks[owner].push_back(mark);
+    for (const Mark& mark : GoalMarks(c, g))
+      c.folded_marks[owner].push_back(mark);
   }
 }
 
@@ -173,6 +177,15 @@ struct Look {
   bool dashed = false;
 };
 
+// Errors and warnings recolour the node; notes only add their code.
+void ApplyMarks(std::span<const Mark> marks, Look& look) {
+  if (marks.empty() || WorstSeverity(marks) == Severity::kNote) return;
+  const bool error = WorstSeverity(marks) == Severity::kError;
+  look.fill = error ? style::kErrorFill : style::kWarningFill;
+  look.border = error ? style::kErrorInk : style::kWarningInk;
+  look.pen = style::kMarkPenWidth;
+}
+
 Look GoalLook(const Context& c, GoalIndex g) {
   const Goal& goal = c.plan.goals[g];
   Look look;
@@ -185,14 +198,7 @@ Look GoalLook(const Context& c, GoalIndex g) {
   } else if (g == 0) {
     look.fill = style::kRootFill;
   }
-  look.dashed = goal.floating;
-  const std::span<const Mark> marks = GoalMarks(c, g);
-  if (!marks.empty() && WorstSeverity(marks) != Severity::kNote) {
-    const bool error = WorstSeverity(marks) == Severity::kError;
-    look.fill = error ? style::kErrorFill : style::kWarningFill;
-    look.border = error ? style::kErrorInk : style::kWarningInk;
-    look.pen = style::kMarkPenWidth;
-  }
+  ApplyMarks(GoalMarks(c, g), look);
   if (goal.execution_lock && c.view.role[g] == Role::kGoal) {
     look.pen = style::kLockPenWidth;
   }
@@ -217,7 +223,7 @@ void WriteGoalNode(const Context& c, GoalIndex g, std::string_view indent,
       c.plan, g, {.operations = c.options.operations, .context = context},
       marks);
   out << fmt::format("{}g{} [label=<{}>, tooltip={}{}{}];\n", indent, g, label,
-                     QuotedString(GoalTooltip(c.plan, g, marks)),
+                     TooltipString(GoalTooltip(c.plan, g, marks)),
                      Attributes(GoalLook(c, g)),
                      goal.completion_lock && !context ? ", peripheries=2" : "");
   if (c.view.folded[g] == 0) return;
@@ -226,17 +232,35 @@ void WriteGoalNode(const Context& c, GoalIndex g, std::string_view indent,
   for (GoalIndex f : folded) floating += c.plan.goals[f].floating ? 1 : 0;
   const std::span<const Mark> folded_marks = FoldedMarks(c, g);
   Look look{style::kFoldedFill, style::kMuted, "", true};
-  if (!folded_marks.empty() && WorstSeverity(folded_marks) != Severity::kNote) {
-    const bool error = WorstSeverity(folded_marks) == Severity::kError;
-    look.fill = error ? style::kErrorFill : style::kWarningFill;
-    look.border = error ? style::kErrorInk : style::kWarningInk;
-    look.pen = style::kMarkPenWidth;
-  }
+  ApplyMarks(folded_marks, look);
   out << fmt::format(
       "{}c{} [label=<{}>, tooltip={}{}];\n", indent, g,
       FoldedLabel(static_cast<uint32_t>(folded.size()), floating, folded_marks),
-      QuotedString(FoldedTooltip(c.plan, folded, folded_marks)),
+      TooltipString(FoldedTooltip(c.plan, folded, folded_marks)),
       Attributes(look));
+}
+
+// "{rank=same; g2 -> g3 -> g4 [style=invis];}" for each drawn goal with
+// several drawn children in `in_template`'s part of the plan: invisible
+// edges that keep siblings in document order, which `ordering=out` alone
+// does not guarantee once dependency arrows cross the tree.
+void WriteSiblingOrder(const Context& c, bool in_template,
+                       std::string_view indent, std::ostream& out) {
+  for (GoalIndex p = 0; p < c.plan.goals.size(); ++p) {
+    const Goal& parent = c.plan.goals[p];
+    if (!IsDrawn(c.view.role[p]) || parent.in_template != in_template) continue;
+    std::string chain;
+    size_t count = 0;
+    for (GoalIndex child : parent.children) {
+      if (child <= p || child >= c.plan.goals.size()) continue;
+      if (!IsDrawn(c.view.role[child])) continue;
+      if (c.plan.goals[child].in_template != in_template) continue;
+      chain += fmt::format("{}g{}", count++ == 0 ? "" : " -> ", child);
+    }
+    if (count > 1) {
+      out << fmt::format("{}{{rank=same; {} [style=invis];}}\n", indent, chain);
+    }
+  }
 }
 
 void WriteTemplateCluster(const Context& c, std::ostream& out) {
@@ -244,7 +268,7 @@ void WriteTemplateCluster(const Context& c, std::ostream& out) {
   const std::string root_name =
       c.plan.goals.empty() ? std::string("the root") : c.plan.goals[0].name;
   const std::string note = fmt::format(
-      "one copy under {} per discovered target · priority {} · up to {} per "
+      "one copy under {} per discovered target\npriority {} · up to {} per "
       "vehicle",
       root_name, t.priority, t.max_per_vehicle);
   out << "  subgraph cluster_targets {\n";
@@ -259,6 +283,7 @@ void WriteTemplateCluster(const Context& c, std::ostream& out) {
       WriteGoalNode(c, g, "    ", out);
     }
   }
+  WriteSiblingOrder(c, /*in_template=*/true, "    ", out);
   out << "  }\n";
 }
 
@@ -273,11 +298,11 @@ void WriteHierarchy(const Context& c, std::ostream& out) {
       continue;
     }
     if (plan.goals[g].in_template != plan.goals[p].in_template) continue;
-    out << fmt::format("  g{} -> g{}{};\n", p, g,
-                       plan.goals[g].floating
-                           ? fmt::format(" [style=dashed, color=\"{}\"]",
-                                         style::kFloatingInk)
-                           : "");
+    out << fmt::format(
+        "  g{} -> g{}{};\n", p, g,
+        plan.goals[g].floating
+            ? fmt::format(" [style=dashed, color=\"{}\"]", style::kFloatingInk)
+            : "");
   }
   for (GoalIndex g = 0; g < plan.goals.size(); ++g) {
     if (c.view.folded[g] > 0 && IsDrawn(c.view.role[g])) {
@@ -292,6 +317,7 @@ void WriteHierarchy(const Context& c, std::ostream& out) {
         "fontcolor=\"{}\", label=\" per target\"];\n",
         plan.targets->root, style::kTemplateInk, style::kTemplateInk);
   }
+  WriteSiblingOrder(c, /*in_template=*/false, "  ", out);
 }
 
 // Dotted arrows. They do not rank the goals (constraint=false), so the
@@ -309,7 +335,10 @@ void WriteDependencies(const Context& c, std::ostream& out) {
       style::kDependency);
   for (const std::string& junction : d.junctions) out << junction;
   for (const auto& [from, to] : d.edges) {
-    out << fmt::format("    {} -> {};\n", from, to);
+    // A junction's arrow into its goal is ranked: with the rank=same
+    // group below, that keeps the junction right beside the goal.
+    out << fmt::format("    {} -> {}{};\n", from, to,
+                       from.starts_with('d') ? " [constraint=true]" : "");
   }
   out << "  }\n";
   for (const std::string& rank : d.ranks) {

@@ -67,8 +67,8 @@ std::string OperationRow(const Plan& plan, const Goal& goal) {
   std::string rows =
       Row(Font(WrappedHtml(text.summary, style::kTextWidth), 10, style::kInk));
   if (!text.detail.empty()) {
-    rows += Row(Font(WrappedHtml(text.detail, style::kTextWidth), 8,
-                     style::kMuted));
+    rows += Row(
+        Font(WrappedHtml(text.detail, style::kTextWidth), 8, style::kMuted));
   }
   return fmt::format(
       R"(<TR><TD><TABLE BORDER="1" STYLE="rounded" COLOR="{}" BGCOLOR="white" CELLBORDER="0" CELLSPACING="0" CELLPADDING="1">{}</TABLE></TD></TR>)",
@@ -125,14 +125,16 @@ std::string MarkRow(std::span<const Mark> marks) {
   std::string text(style::MarkGlyph(WorstSeverity(marks)));
   for (const std::string& code : codes) text += " " + code;
   const std::string_view ink = style::MarkInk(WorstSeverity(marks));
-  return Row(Font("<B>" + WrappedHtml(text, style::kTextWidth) + "</B>", 9, ink));
+  return Row(
+      Font("<B>" + WrappedHtml(text, style::kTextWidth) + "</B>", 9, ink));
 }
 
 std::string GoalLabel(const Plan& plan, GoalIndex g,
                       const GoalLabelOptions& options,
                       std::span<const Mark> marks) {
   const Goal& goal = plan.goals[g];
-  const std::string_view ink = options.context ? style::kContextInk : style::kInk;
+  const std::string_view ink =
+      options.context ? style::kContextInk : style::kInk;
   std::string rows = Row(Font(
       "<B>" + WrappedHtml(goal.name, style::kNameWidth) + "</B>", 11, ink));
   rows += Row(Font(HtmlText(MetaText(plan, g)), 8,
@@ -186,9 +188,9 @@ std::string GoalTooltip(const Plan& plan, GoalIndex g,
 
 std::string FoldedLabel(uint32_t goals, uint32_t floating,
                         std::span<const Mark> marks) {
-  std::string rows = Row(Font(
-      fmt::format("<B>{} goal{}</B>", goals, goals == 1 ? "" : "s"), 11,
-      style::kInk));
+  std::string rows =
+      Row(Font(fmt::format("<B>{} goal{}</B>", goals, goals == 1 ? "" : "s"),
+               11, style::kInk));
   if (floating > 0) {
     rows += Row(Font(fmt::format("{} floating", floating), 8, style::kMuted));
   }

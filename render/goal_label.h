@@ -42,8 +42,7 @@ std::string FoldedTooltip(const Plan& plan, std::span<const GoalIndex> goals,
 std::string MarkRow(std::span<const Mark> marks);
 
 // Small text in a colour: <FONT POINT-SIZE=".." COLOR="..">html</FONT>.
-std::string Font(std::string_view html, int point_size,
-                 std::string_view color);
+std::string Font(std::string_view html, int point_size, std::string_view color);
 // Clean text wrapped at `width` and escaped, lines joined by <BR/>.
 std::string WrappedHtml(std::string_view text, size_t width);
 

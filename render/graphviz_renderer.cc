@@ -70,7 +70,8 @@ bool SplitMessages(const std::string& messages,
   return error;
 }
 
-RenderError Failure(std::string_view step, const std::vector<std::string>& lines) {
+RenderError Failure(std::string_view step,
+                    const std::vector<std::string>& lines) {
   std::string message = "graphviz could not " + std::string(step);
   for (const std::string& line : lines) message += "\n  " + line;
   return RenderError{std::move(message)};

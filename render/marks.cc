@@ -13,10 +13,9 @@ Marks MarksFromDiagnostics(const Plan& plan,
   for (GoalIndex i = 0; i < plan.goals.size(); ++i) {
     if (plan.goals[i].loc.valid()) by_loc.push_back(i);
   }
-  std::stable_sort(by_loc.begin(), by_loc.end(),
-                   [&](GoalIndex a, GoalIndex b) {
-                     return plan.goals[a].loc < plan.goals[b].loc;
-                   });
+  std::stable_sort(by_loc.begin(), by_loc.end(), [&](GoalIndex a, GoalIndex b) {
+    return plan.goals[a].loc < plan.goals[b].loc;
+  });
   Marks marks;
   for (const Diagnostic& d : diagnostics) {
     Mark mark{d.severity, d.code, d.message};
@@ -24,10 +23,9 @@ Marks MarksFromDiagnostics(const Plan& plan,
       marks.plan.push_back(std::move(mark));
       continue;
     }
-    auto it = std::upper_bound(by_loc.begin(), by_loc.end(), d.loc,
-                               [&](SourceLoc loc, GoalIndex g) {
-                                 return loc < plan.goals[g].loc;
-                               });
+    auto it = std::upper_bound(
+        by_loc.begin(), by_loc.end(), d.loc,
+        [&](SourceLoc loc, GoalIndex g) { return loc < plan.goals[g].loc; });
     if (it == by_loc.begin()) {
       marks.plan.push_back(std::move(mark));
     } else {

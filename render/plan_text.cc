@@ -56,10 +56,11 @@ OperationText DescribeWaypoint(const Plan& plan, const Operation& op) {
 
 OperationText DescribeLawnmower(const Plan& plan, const Operation& op) {
   OperationText text;
-  text.summary = fmt::format("lawnmower {}×{} m", op.legs,
-                             NumberText(op.leg_length));
+  text.summary =
+      fmt::format("lawnmower {}×{} m", op.legs, NumberText(op.leg_length));
   std::vector<std::string> detail;
-  if (op.position) detail.push_back("from " + CoordinateText(plan, *op.position));
+  if (op.position)
+    detail.push_back("from " + CoordinateText(plan, *op.position));
   if (op.legs > 1) detail.push_back(NumberText(op.spacing) + " m apart");
   if (op.heading) {
     detail.push_back("heading " + NumberText(op.heading->value) + "°");
@@ -151,7 +152,8 @@ std::string LeafText(const Plan& plan, const Expr& e) {
       if (e.goal < plan.goals.size()) return plan.goals[e.goal].name;
       return e.ref;
     case ExprKind::kMessage:
-      return "message " + e.text + (e.source.empty() ? "" : " from " + e.source);
+      return "message " + e.text +
+             (e.source.empty() ? "" : " from " + e.source);
     case ExprKind::kVar: {
       std::string name = e.variable < plan.variables.size()
                              ? plan.variables[e.variable].name
@@ -212,7 +214,8 @@ std::string ExprText(const Plan& plan, ExprIndex root) {
     if (!expanded && !e.children.empty()) {
       stack.back().second = true;
       for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
-        if (*it > index && *it < plan.exprs.size()) stack.push_back({*it, false});
+        if (*it > index && *it < plan.exprs.size())
+          stack.push_back({*it, false});
       }
       continue;
     }
@@ -224,9 +227,11 @@ std::string ExprText(const Plan& plan, ExprIndex root) {
         parts.emplace_back("?");
         continue;
       }
-      const bool wrap = IsCompound(plan.exprs[child]) &&
-                        (plan.exprs[child].kind != e.kind ||
-                         e.kind == ExprKind::kNot);
+      // "not (x)"; "(a or b) and c"; at-least operands are a list already.
+      const Expr& operand = plan.exprs[child];
+      const bool wrap = e.kind == ExprKind::kNot ||
+                        (IsCompound(operand) && operand.kind != e.kind &&
+                         e.kind != ExprKind::kAtLeast);
       parts.push_back(wrap ? "(" + it->second + ")" : it->second);
       done.erase(it);
     }
@@ -245,7 +250,8 @@ std::string ConstraintText(const Plan& plan, const Goal& goal) {
     parts.push_back(wrap ? "(" + text + ")" : text);
   }
   std::string out;
-  for (const std::string& part : parts) out += (out.empty() ? "" : " and ") + part;
+  for (const std::string& part : parts)
+    out += (out.empty() ? "" : " and ") + part;
   return Truncate(out, kMaxExprText);
 }
 

@@ -23,7 +23,7 @@ std::string CoordinateText(const Plan& plan, const Coordinate& coordinate);
 
 struct OperationText {
   std::string summary;  // "waypoint (0, 20, 0)", "lawnmower 4×200 m"
-  std::string detail;   // "from (0, 0, 3), 25 m apart, heading 0°"; may be empty
+  std::string detail;  // "from (0, 0, 3), 25 m apart, heading 0°"; may be empty
 };
 // in_template: the goal is in the target template, where an inspect
 // without a coordinate looks at the target.

@@ -20,10 +20,10 @@ enum class Role : uint8_t {
 };
 
 struct PlanView {
-  std::vector<Role> role;         // per goal
-  std::vector<GoalIndex> group;   // per kCollapsed goal: the group's owner
-  std::vector<uint32_t> folded;   // per goal: descendants folded under it
-  bool focused = false;           // options.focus was set
+  std::vector<Role> role;        // per goal
+  std::vector<GoalIndex> group;  // per kCollapsed goal: the group's owner
+  std::vector<uint32_t> folded;  // per goal: descendants folded under it
+  bool focused = false;          // options.focus was set
 };
 
 // REQUIRES: options.focus is kNone or a goal of `plan`. Iterative.

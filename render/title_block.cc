@@ -14,7 +14,7 @@ namespace biimaps::render {
 namespace {
 
 constexpr size_t kInfoWidth = 70;
-constexpr size_t kMaxPlanMarks = 8;
+constexpr size_t kMaxListedMarks = 12;
 
 // One line of the info column (a single cell, so Graphviz does not
 // spread the lines over the legend's height).
@@ -27,7 +27,8 @@ std::string FleetText(const Plan& plan) {
   for (const Vehicle& v : plan.fleet) {
     if (!text.empty()) text += "; ";
     text += fmt::format("{} ({} m/s", v.name, NumberText(v.speed));
-    for (const std::string& capability : v.capabilities) text += ", " + capability;
+    for (const std::string& capability : v.capabilities)
+      text += ", " + capability;
     text += ")";
   }
   return "fleet: " + (text.empty() ? "none declared" : text);
@@ -55,7 +56,8 @@ std::string LintSummary(const Marks& marks) {
   if (errors + warnings + notes == 0) return "lint: no findings";
   std::vector<std::string> parts;
   const auto part = [&](size_t n, std::string_view what) {
-    if (n > 0) parts.push_back(fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"));
+    if (n > 0)
+      parts.push_back(fmt::format("{} {}{}", n, what, n == 1 ? "" : "s"));
   };
   part(errors, "error");
   part(warnings, "warning");
@@ -63,26 +65,37 @@ std::string LintSummary(const Marks& marks) {
   return "lint: " + fmt::format("{}", fmt::join(parts, ", "));
 }
 
-std::string LintRows(const Marks& marks) {
-  std::string rows = LeftRow(Font("<B>" + HtmlText(LintSummary(marks)) + "</B>",
-                                  10, style::kInk));
-  for (size_t i = 0; i < marks.plan.size() && i < kMaxPlanMarks; ++i) {
-    const Mark& m = marks.plan[i];
-    const std::string text =
-        fmt::format("{} {} {}", style::MarkGlyph(m.severity), CodeName(m.code),
-                    Truncate(CleanText(m.message), kMaxExprText));
-    rows += LeftRow(Font(WrappedHtml(text, kInfoWidth), 9,
-                         style::MarkInk(m.severity)));
+// The summary, then the findings themselves (plan-wide ones first, then
+// by goal), so a PNG, which has no tooltips, still says what is wrong.
+std::string LintRows(const Plan& plan, const Marks& marks) {
+  std::string rows = LeftRow(
+      Font("<B>" + HtmlText(LintSummary(marks)) + "</B>", 10, style::kInk));
+  size_t shown = 0;
+  size_t total = 0;
+  const auto list = [&](const std::vector<Mark>& found, std::string_view goal) {
+    for (const Mark& m : found) {
+      if (++total > kMaxListedMarks) continue;
+      ++shown;
+      std::string text =
+          fmt::format("{} {} ", style::MarkGlyph(m.severity), CodeName(m.code));
+      if (!goal.empty()) text += std::string(goal) + ": ";
+      text += Truncate(CleanText(m.message), kMaxExprText);
+      rows += LeftRow(
+          Font(WrappedHtml(text, kInfoWidth), 9, style::MarkInk(m.severity)));
+    }
+  };
+  list(marks.plan, "");
+  for (const auto& [goal, found] : marks.goals) {
+    list(found, goal < plan.goals.size() ? plan.goals[goal].name : "?");
   }
-  if (marks.plan.size() > kMaxPlanMarks) {
-    rows += LeftRow(Font(fmt::format("… and {} more",
-                                     marks.plan.size() - kMaxPlanMarks),
-                         9, style::kMuted));
+  if (total > shown) {
+    rows += LeftRow(
+        Font(fmt::format("… and {} more", total - shown), 9, style::kMuted));
   }
   return rows;
 }
 
-std::string InfoTable(const Plan& plan, const RenderOptions& options,
+std::string InfoLines(const Plan& plan, const RenderOptions& options,
                       const Features& features) {
   std::string rows = LeftRow(Font(
       "<B>" + WrappedHtml(plan.name, kInfoWidth) + "</B>", 16, style::kInk));
@@ -91,10 +104,12 @@ std::string InfoTable(const Plan& plan, const RenderOptions& options,
   if (!plan.file.empty()) facts = plan.file + " · " + facts;
   rows += LeftRow(Font(WrappedHtml(facts, kInfoWidth), 9, style::kMuted));
   if (plan.has_fleet) {
-    rows += LeftRow(Font(WrappedHtml(FleetText(plan), kInfoWidth), 9, style::kMuted));
+    rows += LeftRow(
+        Font(WrappedHtml(FleetText(plan), kInfoWidth), 9, style::kMuted));
   }
   if (!plan.variables.empty()) {
-    rows += LeftRow(Font(WrappedHtml(WorldText(plan), kInfoWidth), 9, style::kMuted));
+    rows += LeftRow(
+        Font(WrappedHtml(WorldText(plan), kInfoWidth), 9, style::kMuted));
   }
   if (options.focus < plan.goals.size()) {
     rows += LeftRow(Font(
@@ -102,11 +117,11 @@ std::string InfoTable(const Plan& plan, const RenderOptions& options,
         style::kMuted));
   }
   if (options.depth) {
-    rows += LeftRow(Font(
-        fmt::format("folded below depth {} (--depth)", *options.depth), 9,
-        style::kMuted));
+    rows += LeftRow(
+        Font(fmt::format("folded below depth {} (--depth)", *options.depth), 9,
+             style::kMuted));
   }
-  if (options.marks) rows += LintRows(*options.marks);
+  if (options.marks) rows += LintRows(plan, *options.marks);
   constexpr std::string_view kBreak = R"(<BR ALIGN="LEFT"/>)";
   if (rows.ends_with(kBreak)) rows.resize(rows.size() - kBreak.size());
   return rows;
@@ -118,7 +133,7 @@ std::string TitleBlock(const Plan& plan, const RenderOptions& options,
                        const Features& features) {
   std::string cells =
       fmt::format(R"(<TD ALIGN="LEFT" BALIGN="LEFT" VALIGN="TOP">{}</TD>)",
-                  InfoTable(plan, options, features));
+                  InfoLines(plan, options, features));
   if (options.legend) {
     cells += fmt::format(R"(<TD ALIGN="LEFT" VALIGN="TOP">{}</TD>)",
                          LegendTable(features));

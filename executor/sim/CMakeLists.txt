@@ -1,1 +1,12 @@
-
+# The simulated world, vehicles and acoustic channel, the stoplight
+# baseline, and the sweep of the paper's experiment (issue 6).
+biimaps_library(biimaps_sim
+  acoustic_channel.cc
+  chart.cc
+  controller.cc
+  simulation.cc
+  stoplight.cc
+  survey.cc
+  sweep.cc
+)
+target_link_libraries(biimaps_sim PUBLIC biimaps_executor)

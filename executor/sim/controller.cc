@@ -44,8 +44,11 @@ class BiimapsController : public Controller {
 std::unique_ptr<Controller> MakeBiimapsController(const Plan& plan,
                                                   uint32_t self,
                                                   uint32_t vehicles,
-                                                  double prediction_factor) {
+                                                  double prediction_factor,
+                                                  double broadcast_period_s) {
   BlackboardOptions options;
+  options.broadcast_period_s = broadcast_period_s;
+  options.same_target_radius_m = kSameContactMetres;
   options.self = self;
   options.vehicles = vehicles;
   options.predict = true;

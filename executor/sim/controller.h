@@ -27,6 +27,12 @@ struct LogLine {
 class Controller {
  public:
   virtual ~Controller() = default;
+  // Called at the start of each step; `transmits`: the vehicle's broadcast
+  // slot ends this step, so what it decides now goes out at once.
+  virtual void BeginStep(double now, bool transmits) {
+    (void)now;
+    (void)transmits;
+  }
   [[nodiscard]] virtual const Blackboard& board() const = 0;
   virtual void SetWorld(uint32_t variable, double value, double now) = 0;
   virtual void Receive(const StatusReport& report, double now) = 0;
@@ -44,11 +50,13 @@ class Controller {
   virtual void TakeLog(std::vector<LogLine>* out) = 0;
 };
 
-// The BIIMAPS executor with prediction at `prediction_factor`.
+// The BIIMAPS executor with prediction at `prediction_factor`, knowing
+// that vehicles broadcast every `broadcast_period_s`.
 std::unique_ptr<Controller> MakeBiimapsController(const Plan& plan,
                                                   uint32_t self,
                                                   uint32_t vehicles,
-                                                  double prediction_factor);
+                                                  double prediction_factor,
+                                                  double broadcast_period_s);
 
 }  // namespace biimaps::executor::sim
 

@@ -10,19 +10,27 @@
 namespace biimaps::executor::sim {
 namespace {
 
+// Vehicles that can do every leaf of the target template; of those, the
+// ones that can do no static leaf (pure inspectors) when there are any.
 std::vector<bool> Inspectors(const Plan& plan, uint32_t vehicles) {
-  std::vector<bool> inspector(vehicles, false);
+  std::vector<bool> can(vehicles, false), pure(vehicles, false);
   GoalGraph graph(plan);
-  if (!graph.ValidBlock(0, 0)) return inspector;
+  if (!graph.ValidBlock(0, 0)) return can;
   const Instance& inst = graph.instances()[graph.Instantiate(0, 0, {})];
+  bool any_pure = false;
   for (uint32_t v = 0; v < vehicles; ++v) {
-    bool all = true;
+    can[v] = true;
     for (NodeIndex n = inst.first; n < graph.SubtreeEnd(inst.first); ++n) {
-      if (graph.node(n).leaf && !graph.CanDo(v, n)) all = false;
+      if (graph.node(n).leaf && !graph.CanDo(v, n)) can[v] = false;
     }
-    inspector[v] = all;
+    pure[v] = can[v];
+    for (NodeIndex n = 0; n < plan.static_goal_count && pure[v]; ++n) {
+      const Node& node = graph.node(n);
+      if (node.leaf && !node.in_floating && graph.CanDo(v, n)) pure[v] = false;
+    }
+    any_pure = any_pure || pure[v];
   }
-  return inspector;
+  return any_pure ? pure : can;
 }
 
 // Splits `run` among `who` in contiguous chunks proportional to speed
@@ -35,9 +43,10 @@ void Split(const Plan& plan, const std::vector<NodeIndex>& run,
   std::vector<std::pair<double, size_t>> rest;
   size_t given = 0;
   for (size_t i = 0; i < who.size(); ++i) {
+    const double size = static_cast<double>(run.size());
     const double exact =
-        total > 0 ? run.size() * std::max(plan.fleet[who[i]].speed, 0.0) / total
-                  : static_cast<double>(run.size()) / who.size();
+        total > 0 ? size * std::max(plan.fleet[who[i]].speed, 0.0) / total
+                  : size / static_cast<double>(who.size());
     share[i] = static_cast<size_t>(std::floor(exact));
     given += share[i];
     rest.emplace_back(-(exact - std::floor(exact)), i);
@@ -108,6 +117,9 @@ class StoplightController : public Controller {
     board_.Merge(report, now);
   }
   bool OperationDone(double now) override { return board_.Finish(now); }
+  void BeginStep(double /*now*/, bool transmits) override {
+    transmits_ = transmits;
+  }
   std::optional<NodeIndex> Decide(double now, const Vec3& at) override;
   void Discover(const Vec3& position, double now) override {
     if (board_.KnowsTargetNear(position, kSameContactMetres)) return;
@@ -125,6 +137,12 @@ class StoplightController : public Controller {
   bool Done(NodeIndex n) const {
     return board_.state().Complete(n) || !board_.state().Needed(n);
   }
+  bool TakenByOther(NodeIndex n) const {
+    for (uint32_t u = 0; u < heard_.size(); ++u) {
+      if (u != self_ && board_.CurrentOf(u) == n) return true;
+    }
+    return false;
+  }
   bool StepsDone(uint32_t v) const {
     return std::all_of(script_.steps[v].begin(), script_.steps[v].end(),
                        [&](NodeIndex n) { return Done(n); });
@@ -138,6 +156,7 @@ class StoplightController : public Controller {
   uint32_t self_;
   std::vector<bool> heard_;
   bool started_ = false;
+  bool transmits_ = false;
   bool said_waiting_ = false;
   NodeIndex waiting_on_ = kNone;
   std::vector<LogLine> lines_;
@@ -188,8 +207,9 @@ std::optional<NodeIndex> StoplightController::NextStep(double now) {
   return std::nullopt;
 }
 
-// Targets as they come: the nearest known one not known to be done,
-// whoever else may be on it.
+// Targets as they come: the nearest known one not known to be done or
+// taken. There is no reconciliation: two inspectors that pick the same
+// target before hearing of each other both see it through.
 std::optional<NodeIndex> StoplightController::NearestTarget(
     const Vec3& at) const {
   const GoalGraph& graph = board_.graph();
@@ -199,6 +219,7 @@ std::optional<NodeIndex> StoplightController::NearestTarget(
   for (const Instance& inst : graph.instances()) {
     for (NodeIndex n = inst.first; n < graph.SubtreeEnd(inst.first); ++n) {
       if (!board_.state().Available(n) || !graph.CanDo(self_, n)) continue;
+      if (TakenByOther(n)) continue;
       const double cost = TravelTime(graph.PathOfNode(n, at), at, speed);
       if (!best || cost < best_cost) {
         best = n;
@@ -216,7 +237,9 @@ std::optional<NodeIndex> StoplightController::Decide(double now,
                                                                 // second thoughts
   if (!Started(now)) return std::nullopt;
   std::optional<NodeIndex> next = NextStep(now);
-  if (!next && script_.inspector[self_]) next = NearestTarget(at);
+  // Scripts run on the link's cycle: an inspector takes a new target in
+  // its own transmit slot, so its claim goes out at once.
+  if (!next && script_.inspector[self_] && transmits_) next = NearestTarget(at);
   if (next) board_.Start(*next, now, at);
   return next;
 }

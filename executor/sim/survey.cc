@@ -71,13 +71,25 @@ std::vector<Vec3> PlaceMines(const std::vector<Segment>& segments,
                              uint32_t count, double separation, Rng& rng) {
   std::vector<Vec3> mines;
   if (segments.empty()) return mines;
+  // The box the tracks span (a survey's area, not the swath's overhang
+  // beyond its outer tracks), widened only along an axis it is thinner
+  // than a swath on, as for a single track.
   double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x;
-  double hi_x = -lo_x, hi_y = -lo_x;
+  double hi_x = -lo_x, hi_y = -lo_x, range = 0;
   for (const Segment& s : segments) {
-    lo_x = std::min({lo_x, s.a.x - s.range, s.b.x - s.range});
-    hi_x = std::max({hi_x, s.a.x + s.range, s.b.x + s.range});
-    lo_y = std::min({lo_y, s.a.y - s.range, s.b.y - s.range});
-    hi_y = std::max({hi_y, s.a.y + s.range, s.b.y + s.range});
+    lo_x = std::min({lo_x, s.a.x, s.b.x});
+    hi_x = std::max({hi_x, s.a.x, s.b.x});
+    lo_y = std::min({lo_y, s.a.y, s.b.y});
+    hi_y = std::max({hi_y, s.a.y, s.b.y});
+    range = std::max(range, s.range);
+  }
+  if (hi_x - lo_x < 2 * range) {
+    lo_x -= range;
+    hi_x += range;
+  }
+  if (hi_y - lo_y < 2 * range) {
+    lo_y -= range;
+    hi_y += range;
   }
   const uint64_t budget = uint64_t{count} * 1000;
   for (uint64_t draw = 0; draw < budget && mines.size() < count; ++draw) {

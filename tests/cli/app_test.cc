@@ -16,7 +16,8 @@ using testing::CliRun;
 using testing::RunBiimaps;
 
 constexpr const char* kWarningOnly = "tests/data/cli/werror.xml";
-constexpr const char* kThreeCodes = "tests/data/cli/disable.xml";  // 101 103 107
+constexpr const char* kThreeCodes =
+    "tests/data/cli/disable.xml";  // 101 103 107
 constexpr const char* kClean = "tests/data/cli/missing-file.xml";
 
 TEST(AppTest, VersionAndHelp) {
@@ -27,7 +28,8 @@ TEST(AppTest, VersionAndHelp) {
 
   run = RunBiimaps({"--help"});
   EXPECT_EQ(run.exit_code, 0);
-  EXPECT_NE(run.out.find("Usage: biimaps [OPTIONS] SUBCOMMAND"), std::string::npos);
+  EXPECT_NE(run.out.find("Usage: biimaps [OPTIONS] SUBCOMMAND"),
+            std::string::npos);
   for (const Command& command : AllCommands()) {
     EXPECT_NE(run.out.find(std::string(command.summary)), std::string::npos)
         << command.name;
@@ -44,12 +46,15 @@ TEST(AppTest, UsageErrorsExitWith2) {
   CliRun run = RunBiimaps({});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.out, "");
-  EXPECT_EQ(run.err,
-            "A subcommand is required\nRun with --help for more information.\n");
+  EXPECT_EQ(
+      run.err,
+      "A subcommand is required\nRun with --help for more information.\n");
 
-  run = RunBiimaps({"frobnicate"});
+  run = RunBiimaps({"frobnicate", "x.xml"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_NE(run.err.find("frobnicate"), std::string::npos);
+  EXPECT_EQ(run.err,
+            "unknown command 'frobnicate'\nRun with --help for more "
+            "information.\n");
 
   run = RunBiimaps({"lint", "--bogus", kClean});
   EXPECT_EQ(run.exit_code, 2);
@@ -70,7 +75,8 @@ TEST(AppTest, UnknownDisabledCodeIsAUsageError) {
   EXPECT_EQ(run.out, "");
   EXPECT_NE(run.err.find("unknown diagnostic code 'BIM999'"), std::string::npos)
       << run.err;
-  EXPECT_EQ(RunBiimaps({"lint", "--disable", "BIM101,nope", kClean}).exit_code, 2);
+  EXPECT_EQ(RunBiimaps({"lint", "--disable", "BIM101,nope", kClean}).exit_code,
+            2);
 }
 
 TEST(AppTest, ExitCodes) {
@@ -78,11 +84,13 @@ TEST(AppTest, ExitCodes) {
   EXPECT_EQ(RunBiimaps({"lint", kWarningOnly}).exit_code, 0);
   EXPECT_EQ(RunBiimaps({"lint", kThreeCodes}).exit_code, 1);
   // An unreadable file wins over findings in the others.
-  CliRun run = RunBiimaps({"lint", kThreeCodes, "tests/data/cli/no-such-plan.xml"});
+  CliRun run =
+      RunBiimaps({"lint", kThreeCodes, "tests/data/cli/no-such-plan.xml"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_EQ(run.err,
-            "error: cannot open 'tests/data/cli/no-such-plan.xml': No such file "
-            "or directory\n");
+  EXPECT_EQ(
+      run.err,
+      "error: cannot open 'tests/data/cli/no-such-plan.xml': No such file "
+      "or directory\n");
   EXPECT_NE(run.out.find("[BIM101]"), std::string::npos);
 }
 
@@ -99,16 +107,16 @@ TEST(AppTest, DisableByCodeOrSlugRepeatableAndCommaSeparated) {
   CliRun all = RunBiimaps({"lint", kThreeCodes});
   EXPECT_NE(all.out.find("[BIM103]"), std::string::npos);
   EXPECT_NE(all.out.find("[BIM107]"), std::string::npos);
-  CliRun some = RunBiimaps(
-      {"lint", "--disable", "unknown-goal", "--disable", "bim107", kThreeCodes});
+  CliRun some = RunBiimaps({"lint", "--disable", "unknown-goal", "--disable",
+                            "bim107", kThreeCodes});
   EXPECT_EQ(some.exit_code, 1);
   EXPECT_EQ(some.out.find("[BIM103]"), std::string::npos);
   EXPECT_EQ(some.out.find("[BIM107]"), std::string::npos);
   EXPECT_NE(some.out.find("[BIM101]"), std::string::npos);
   // Disabling the only error makes the run pass; disabled findings are not
   // counted as suppressed.
-  CliRun none = RunBiimaps(
-      {"lint", "--disable=BIM101,BIM103,BIM107", kThreeCodes});
+  CliRun none =
+      RunBiimaps({"lint", "--disable=BIM101,BIM103,BIM107", kThreeCodes});
   EXPECT_EQ(none.exit_code, 0);
   EXPECT_EQ(none.out, "");
 }
@@ -128,11 +136,15 @@ TEST(AppTest, ColorFollowsIoUnlessOverridden) {
   };
   EXPECT_FALSE(has_color(RunBiimaps({"lint", kThreeCodes}, false)));
   EXPECT_TRUE(has_color(RunBiimaps({"lint", kThreeCodes}, true)));
-  EXPECT_TRUE(has_color(RunBiimaps({"lint", "--color", "auto", kThreeCodes}, true)));
-  EXPECT_TRUE(has_color(RunBiimaps({"lint", "--color", "always", kThreeCodes}, false)));
-  EXPECT_FALSE(has_color(RunBiimaps({"lint", "--color", "never", kThreeCodes}, true)));
+  EXPECT_TRUE(
+      has_color(RunBiimaps({"lint", "--color", "auto", kThreeCodes}, true)));
+  EXPECT_TRUE(
+      has_color(RunBiimaps({"lint", "--color", "always", kThreeCodes}, false)));
+  EXPECT_FALSE(
+      has_color(RunBiimaps({"lint", "--color", "never", kThreeCodes}, true)));
   // Machine formats never carry colour.
-  EXPECT_FALSE(has_color(RunBiimaps({"lint", "--format", "json", kThreeCodes}, true)));
+  EXPECT_FALSE(
+      has_color(RunBiimaps({"lint", "--format", "json", kThreeCodes}, true)));
 }
 
 TEST(TerminalTest, NoColorAndDumbTerminals) {
@@ -151,11 +163,14 @@ TEST(TerminalTest, NoColorAndDumbTerminals) {
 TEST(AppTest, RulesListsTheTable) {
   CliRun run = RunBiimaps({"rules"});
   EXPECT_EQ(run.exit_code, 0);
-  EXPECT_EQ(static_cast<size_t>(std::count(run.out.begin(), run.out.end(), '\n')),
-            AllRules().size());
-  EXPECT_EQ(run.out.substr(0, run.out.find('\n')),
-            "BIM001  error    xml-not-well-formed         XML not well-formed");
-  auto doc = nlohmann::json::parse(RunBiimaps({"rules", "--format", "json"}).out);
+  EXPECT_EQ(
+      static_cast<size_t>(std::count(run.out.begin(), run.out.end(), '\n')),
+      AllRules().size());
+  EXPECT_EQ(
+      run.out.substr(0, run.out.find('\n')),
+      "BIM001  error    xml-not-well-formed          XML not well-formed");
+  auto doc =
+      nlohmann::json::parse(RunBiimaps({"rules", "--format", "json"}).out);
   ASSERT_EQ(doc["rules"].size(), AllRules().size());
   EXPECT_EQ(doc["rules"][5],
             nlohmann::json::parse(R"({"code": "BIM101", "severity": "error",

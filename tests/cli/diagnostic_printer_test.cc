@@ -8,8 +8,8 @@
 namespace biimaps::cli {
 namespace {
 
-Diagnostic Make(Code code, Severity severity, std::string file,
-                SourceLoc loc, std::string message) {
+Diagnostic Make(Code code, Severity severity, std::string file, SourceLoc loc,
+                std::string message) {
   Diagnostic d;
   d.code = code;
   d.severity = severity;
@@ -67,8 +67,8 @@ TEST_F(PrinterTest, AstralAndWideCharactersTakeTwoColumns) {
   // one unit; both are two columns wide on a terminal.
   sources.Add("w.xml", "<g n=\"\xF0\x9F\x90\x9F\xE6\xB0\xB4\" r=\"x\"/>");
   // < g sp n = " 1-6, fish 7-8, water 9, " 10, sp 11, r 12.
-  Diagnostic d = Make(Code::kSchemaViolation, Severity::kError, "w.xml",
-                      {1, 12}, "bad");
+  Diagnostic d =
+      Make(Code::kSchemaViolation, Severity::kError, "w.xml", {1, 12}, "bad");
   EXPECT_EQ(Print(d, sources),
             "w.xml:1:12: error: bad [BIM002]\n"
             "<g n=\"\xF0\x9F\x90\x9F\xE6\xB0\xB4\" r=\"x\"/>\n" +
@@ -94,8 +94,8 @@ TEST_F(PrinterTest, NotesHaveTheirOwnSourceLineThenHelp) {
 TEST_F(PrinterTest, NoteInAnotherFileAndWithoutLocation) {
   sources.Add("a.xml", "<a/>\n");
   sources.Add("b.xml", "<b/>\n");
-  Diagnostic d = Make(Code::kDuplicateGoalName, Severity::kError, "a.xml",
-                      {1, 2}, "m");
+  Diagnostic d =
+      Make(Code::kDuplicateGoalName, Severity::kError, "a.xml", {1, 2}, "m");
   d.notes.push_back({"b.xml", {1, 2}, "there"});
   d.notes.push_back({"", {}, "whole file"});
   EXPECT_EQ(Print(d, sources),
@@ -121,9 +121,10 @@ TEST_F(PrinterTest, LinePastTheEndOfTheFilePrintsNoSource) {
 
 TEST_F(PrinterTest, ColumnPastTheEndOfTheLinePutsTheCaretAfterIt) {
   sources.Add("c.xml", "<plan>\n");
-  Diagnostic d = Make(Code::kXmlNotWellFormed, Severity::kError, "c.xml",
-                      {1, 99}, "m");
-  EXPECT_EQ(Print(d, sources), "c.xml:1:99: error: m [BIM001]\n<plan>\n      ^\n");
+  Diagnostic d =
+      Make(Code::kXmlNotWellFormed, Severity::kError, "c.xml", {1, 99}, "m");
+  EXPECT_EQ(Print(d, sources),
+            "c.xml:1:99: error: m [BIM001]\n<plan>\n      ^\n");
 }
 
 TEST_F(PrinterTest, UnreadableFilePrintsNoSource) {
@@ -135,8 +136,8 @@ TEST_F(PrinterTest, UnreadableFilePrintsNoSource) {
 
 TEST_F(PrinterTest, ControlCharactersAreNotSentToTheTerminal) {
   sources.Add("x.xml", "<a \x1b[31m b=\"\xC2\x9B\xFF\"/>");
-  Diagnostic d = Make(Code::kXmlNotWellFormed, Severity::kError, "x.xml",
-                      {1, 11}, "m");
+  Diagnostic d =
+      Make(Code::kXmlNotWellFormed, Severity::kError, "x.xml", {1, 11}, "m");
   // ESC, CSI (U+009B, two bytes) and the invalid byte 0xFF each show as
   // one '?'.
   EXPECT_EQ(Print(d, sources),
@@ -147,13 +148,13 @@ TEST_F(PrinterTest, ControlCharactersAreNotSentToTheTerminal) {
 TEST_F(PrinterTest, LongLinesAreCutToAWindowAroundTheCaret) {
   std::string line = std::string(300, 'a') + "<goal/>" + std::string(300, 'b');
   sources.Add("l.xml", line);
-  Diagnostic d = Make(Code::kXmlNotWellFormed, Severity::kError, "l.xml",
-                      {1, 301}, "m");
+  Diagnostic d =
+      Make(Code::kXmlNotWellFormed, Severity::kError, "l.xml", {1, 301}, "m");
   std::string expected_line =
       "..." + std::string(60, 'a') + "<goal/>" + std::string(93, 'b') + "...";
   EXPECT_EQ(Print(d, sources), "l.xml:1:301: error: m [BIM001]\n" +
-                                   expected_line + "\n" +
-                                   std::string(63, ' ') + "^\n");
+                                   expected_line + "\n" + std::string(63, ' ') +
+                                   "^\n");
 }
 
 TEST_F(PrinterTest, WarningAndNoteSeverities) {
@@ -167,8 +168,8 @@ TEST_F(PrinterTest, WarningAndNoteSeverities) {
 
 TEST_F(PrinterTest, ColorOnlyWhenAsked) {
   sources.Add("k.xml", "<a/>\n");
-  Diagnostic d = Make(Code::kUnusedDefinition, Severity::kWarning, "k.xml",
-                      {1, 2}, "m");
+  Diagnostic d =
+      Make(Code::kUnusedDefinition, Severity::kWarning, "k.xml", {1, 2}, "m");
   d.notes.push_back({"", {1, 1}, "n"});
   EXPECT_EQ(Print(d, sources, true),
             "\x1b[1mk.xml:1:2: \x1b[0m\x1b[1;35mwarning:\x1b[0m "
@@ -191,7 +192,8 @@ TEST(SummaryLineTest, Formats) {
             "2 errors, 1 warning generated (1 suppressed).");
   EXPECT_EQ(SummaryLine({0, 3, 2, 0}), "3 warnings, 2 notes generated.");
   EXPECT_EQ(SummaryLine({0, 0, 1, 0}), "1 note generated.");
-  EXPECT_EQ(SummaryLine({0, 0, 0, 3}), "no diagnostics generated (3 suppressed).");
+  EXPECT_EQ(SummaryLine({0, 0, 0, 3}),
+            "no diagnostics generated (3 suppressed).");
 }
 
 TEST(TextReportTest, DiagnosticsThenSummary) {

@@ -25,7 +25,8 @@ std::string FirstDifference(const std::string& committed,
     return text.substr(begin, text.find('\n', begin) - begin);
   };
   size_t line = 1 + static_cast<size_t>(std::count(
-                        committed.begin(), committed.begin() + static_cast<long>(at), '\n'));
+                        committed.begin(),
+                        committed.begin() + static_cast<long>(at), '\n'));
   return "first difference at line " + std::to_string(line) +
          ":\n  committed: " + line_of(committed, at) +
          "\n  generated: " + line_of(generated, at);

@@ -6,7 +6,9 @@
 //   stdout, then "[exit N]", then, if stderr is not empty, "--- stderr"
 //   and stderr
 // with NAME.expected byte for byte. BIIMAPS_UPDATE_GOLDEN=1 rewrites the
-// .expected files instead.
+// .expected files instead: to add a case, write NAME.xml (and NAME.args),
+// create an empty NAME.expected, run this test with the variable set, and
+// review what it wrote.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -51,7 +53,8 @@ std::string TestName(const std::string& relative) {
 std::vector<GoldenCase> FindGoldenCases() {
   const fs::path root = BIIMAPS_SOURCE_DIR;
   std::vector<GoldenCase> cases;
-  for (const auto& entry : fs::recursive_directory_iterator(root / "tests/data")) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(root / "tests/data")) {
     const fs::path& path = entry.path();
     if (!entry.is_regular_file()) continue;
     if (path.extension() != ".xml" && path.extension() != ".bpl") continue;
@@ -62,11 +65,14 @@ std::vector<GoldenCase> FindGoldenCases() {
     c.input = fs::relative(path, root).generic_string();
     c.expected = fs::relative(expected, root).generic_string();
     if (fs::exists(args)) c.args = fs::relative(args, root).generic_string();
-    c.test_name = TestName(fs::relative(path, root / "tests/data").generic_string());
+    c.test_name =
+        TestName(fs::relative(path, root / "tests/data").generic_string());
     cases.push_back(std::move(c));
   }
   std::sort(cases.begin(), cases.end(),
-            [](const GoldenCase& a, const GoldenCase& b) { return a.input < b.input; });
+            [](const GoldenCase& a, const GoldenCase& b) {
+              return a.input < b.input;
+            });
   return cases;
 }
 
@@ -80,7 +86,10 @@ std::vector<std::string> SplitArgs(std::string_view line) {
   for (size_t i = 0; i < line.size(); ++i) {
     char c = line[i];
     if (quote == '\'') {
-      if (c == '\'') quote = 0; else word += c;
+      if (c == '\'')
+        quote = 0;
+      else
+        word += c;
     } else if (quote == '"') {
       if (c == '"') {
         quote = 0;
@@ -153,11 +162,11 @@ TEST_P(GoldenTest, OutputMatchesExpected) {
       << "`; if the new output is right, rerun with BIIMAPS_UPDATE_GOLDEN=1";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Corpus, GoldenTest, ::testing::ValuesIn(FindGoldenCases()),
-    [](const ::testing::TestParamInfo<GoldenCase>& info) {
-      return info.param.test_name;
-    });
+INSTANTIATE_TEST_SUITE_P(Corpus, GoldenTest,
+                         ::testing::ValuesIn(FindGoldenCases()),
+                         [](const ::testing::TestParamInfo<GoldenCase>& info) {
+                           return info.param.test_name;
+                         });
 
 TEST(GoldenRunnerTest, SplitsArgumentsLikeAShell) {
   EXPECT_EQ(SplitArgs("lint  --format json {}"),

@@ -19,7 +19,8 @@ struct PendingCodes {
 
 inline PendingCodes LoadPendingCodes() {
   PendingCodes pending;
-  std::ifstream in(std::string(BIIMAPS_SOURCE_DIR) + "/tests/data/pending-codes.txt");
+  std::ifstream in(std::string(BIIMAPS_SOURCE_DIR) +
+                   "/tests/data/pending-codes.txt");
   if (!in) {
     pending.errors = "cannot read tests/data/pending-codes.txt\n";
     return pending;

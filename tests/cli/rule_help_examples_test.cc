@@ -13,6 +13,13 @@
 #include "compiler/rule_help.h"
 #include "tests/cli/pending_codes.h"
 
+namespace biimaps {
+// For gtest's test names and messages.
+void PrintTo(const RuleHelp& help, std::ostream* out) {
+  *out << CodeName(help.code);
+}
+}  // namespace biimaps
+
 namespace biimaps::cli {
 namespace {
 
@@ -75,11 +82,11 @@ TEST_P(RuleHelpExampleTest, GoodExampleLintsClean) {
       << Describe(result, "good.xml", help.good_example);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Table, RuleHelpExampleTest, ::testing::ValuesIn(AllRuleHelp()),
-    [](const ::testing::TestParamInfo<RuleHelp>& info) {
-      return CodeName(info.param.code);
-    });
+INSTANTIATE_TEST_SUITE_P(Table, RuleHelpExampleTest,
+                         ::testing::ValuesIn(AllRuleHelp()),
+                         [](const ::testing::TestParamInfo<RuleHelp>& info) {
+                           return CodeName(info.param.code);
+                         });
 
 TEST(RuleHelpTableTest, EveryCodeProducedHasHelp) {
   PendingCodes pending = LoadPendingCodes();

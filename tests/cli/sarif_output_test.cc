@@ -48,21 +48,23 @@ TEST(SarifOutputTest, RunHeaderAndEveryRule) {
     EXPECT_EQ(json["id"], CodeName(rule.code));
     EXPECT_EQ(json["name"], rule.slug);
     EXPECT_EQ(json["shortDescription"]["text"], rule.summary);
-    EXPECT_EQ(json["defaultConfiguration"]["level"], SeverityName(rule.severity));
+    EXPECT_EQ(json["defaultConfiguration"]["level"],
+              SeverityName(rule.severity));
     EXPECT_FALSE(json["help"]["text"].get<std::string>().empty());
     EXPECT_FALSE(json["help"]["markdown"].get<std::string>().empty());
     if (const RuleHelp* help = FindRuleHelp(rule.code)) {
       EXPECT_EQ(json["fullDescription"]["text"], help->explanation);
-      EXPECT_NE(json["help"]["markdown"].get<std::string>().find(
-                    help->bad_example),
-                std::string::npos);
+      EXPECT_NE(
+          json["help"]["markdown"].get<std::string>().find(help->bad_example),
+          std::string::npos);
     }
   }
 }
 
 TEST(SarifOutputTest, ExactResult) {
   SourceCache sources;
-  sources.Add("plans/a.xml", "<plan>\n  <goal name=\"A\"/>\n  <goal name=\"A\"/>\n");
+  sources.Add("plans/a.xml",
+              "<plan>\n  <goal name=\"A\"/>\n  <goal name=\"A\"/>\n");
   LintReport report;
   report.files = {{"./plans/a.xml", std::nullopt}};
   Diagnostic d = Dup("plans/a.xml", {3, 3});
@@ -119,14 +121,16 @@ TEST(SarifOutputTest, LineHashIsFnv1aOfTheFields) {
 
 TEST(SarifOutputTest, ArtifactUris) {
   bool relative = false;
-  EXPECT_EQ(ArtifactUri("plans/loch earn.xml", relative), "plans/loch%20earn.xml");
+  EXPECT_EQ(ArtifactUri("plans/loch earn.xml", relative),
+            "plans/loch%20earn.xml");
   EXPECT_TRUE(relative);
   EXPECT_EQ(ArtifactUri("./././x.xml", relative), "x.xml");
   EXPECT_EQ(ArtifactUri("dir\\sub\\x.xml", relative), "dir/sub/x.xml");
   EXPECT_EQ(ArtifactUri("a:b#c.xml", relative), "a%3Ab%23c.xml");
   EXPECT_EQ(ArtifactUri("/tmp/x y.xml", relative), "file:///tmp/x%20y.xml");
   EXPECT_FALSE(relative);
-  EXPECT_EQ(ArtifactUri("C:\\plans\\x.xml", relative), "file:///C:/plans/x.xml");
+  EXPECT_EQ(ArtifactUri("C:\\plans\\x.xml", relative),
+            "file:///C:/plans/x.xml");
   EXPECT_FALSE(relative);
 }
 
@@ -134,8 +138,9 @@ TEST(SarifOutputTest, AbsolutePathsHaveNoUriBase) {
   SourceCache sources;
   LintReport report;
   report.diagnostics = {Dup("/abs/a.xml", {})};
-  Json location = Json::parse(Write(report, sources))["runs"][0]["results"][0]
-                      ["locations"][0]["physicalLocation"];
+  Json location = Json::parse(Write(
+      report,
+      sources))["runs"][0]["results"][0]["locations"][0]["physicalLocation"];
   EXPECT_EQ(location, Json::parse(R"({"artifactLocation":
                                         {"uri": "file:///abs/a.xml"}})"));
 }

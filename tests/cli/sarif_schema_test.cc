@@ -49,7 +49,8 @@ TEST(SarifSchemaTest, LintOutputValidates) {
        "tests/data/cli/disable.xml", "tests/data/cli/no-such-plan.xml"});
   ASSERT_EQ(run.exit_code, 2);  // the missing file
   ASSERT_NE(run.out.find("\"ruleId\": \"BIM101\""), std::string::npos);
-  const fs::path log = fs::path(BIIMAPS_BINARY_DIR) / "tests/cli/lint-output.sarif";
+  const fs::path log =
+      fs::path(BIIMAPS_BINARY_DIR) / "tests/cli/lint-output.sarif";
   fs::create_directories(log.parent_path());
   std::ofstream(log, std::ios::binary) << run.out;
   ShellResult check = RunCommand(

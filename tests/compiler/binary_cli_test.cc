@@ -19,13 +19,13 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ReadText;
 
-struct Run {
+struct CliRun {
   int exit_code;
   std::string out;
   std::string err;
 };
 
-Run Biimaps(const std::vector<std::string>& args) {
+CliRun Biimaps(const std::vector<std::string>& args) {
   std::ostringstream out;
   std::ostringstream err;
   cli::Io io{out, err, false, false};
@@ -49,7 +49,7 @@ class BinaryCli : public ::testing::Test {
 };
 
 TEST_F(BinaryCli, CompileWritesTheBinaryAndSaysWhat) {
-  Run run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("s.bpl")});
+  CliRun run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("s.bpl")});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.out, Path("s.bpl") +
                          ": 241 bytes, 5 goals (1 in the target template), fingerprint "
@@ -67,7 +67,7 @@ TEST_F(BinaryCli, CompileWritesTheBinaryAndSaysWhat) {
 
 TEST_F(BinaryCli, CompileDefaultsToThePlanPathWithBpl) {
   fs::copy_file("tests/data/binary/small.xml", Path("mission.xml"));
-  Run run = Biimaps({"compile", Path("mission.xml")});
+  CliRun run = Biimaps({"compile", Path("mission.xml")});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_TRUE(fs::exists(Path("mission.bpl")));
 }
@@ -80,7 +80,7 @@ TEST_F(BinaryCli, CompileRefusesAPlanWithErrorsAndKeepsTheOldFile) {
 </plan>
 )";
   std::ofstream(Path("out.bpl")) << "earlier";
-  Run run = Biimaps({"compile", Path("bad.xml"), "-o", Path("out.bpl")});
+  CliRun run = Biimaps({"compile", Path("bad.xml"), "-o", Path("out.bpl")});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out, "");
   EXPECT_NE(run.err.find("reference to unknown goal 'Nowhere' [BIM103]"), std::string::npos)
@@ -93,7 +93,7 @@ TEST_F(BinaryCli, CompileRefusesAPlanWithErrorsAndKeepsTheOldFile) {
 }
 
 TEST_F(BinaryCli, CompileFailuresOfTheEnvironmentExitTwo) {
-  Run run = Biimaps({"compile", Path("missing.xml"), "-o", Path("x.bpl")});
+  CliRun run = Biimaps({"compile", Path("missing.xml"), "-o", Path("x.bpl")});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_FALSE(fs::exists(Path("x.bpl")));
   run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("no-dir/x.bpl")});
@@ -104,12 +104,12 @@ TEST_F(BinaryCli, CompileFailuresOfTheEnvironmentExitTwo) {
 TEST_F(BinaryCli, DecompileGivesXmlThatCompilesToTheSameBytes) {
   for (const char* input : {"small-named.bpl", "small-stripped.bpl"}) {
     std::string bpl = std::string("tests/data/binary/") + input;
-    Run to_stdout = Biimaps({"decompile", bpl});
+    CliRun to_stdout = Biimaps({"decompile", bpl});
     ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
-    Run to_file = Biimaps({"decompile", bpl, "-o", Path("d.xml")});
+    CliRun to_file = Biimaps({"decompile", bpl, "-o", Path("d.xml")});
     ASSERT_EQ(to_file.exit_code, 0);
     EXPECT_EQ(ReadText(Path("d.xml")), to_stdout.out);
-    Run lint = Biimaps({"lint", Path("d.xml")});
+    CliRun lint = Biimaps({"lint", Path("d.xml")});
     EXPECT_EQ(lint.exit_code, 0) << lint.out << lint.err;
     std::vector<std::string> args = {"compile", Path("d.xml"), "-o", Path("d.bpl")};
     if (std::string(input) == "small-stripped.bpl") args.push_back("--strip-names");
@@ -119,7 +119,7 @@ TEST_F(BinaryCli, DecompileGivesXmlThatCompilesToTheSameBytes) {
 }
 
 TEST_F(BinaryCli, DecompileAndInspectRefuseABrokenBinary) {
-  Run run = Biimaps({"decompile", "tests/data/binary/bad-checksum.bpl", "-o", Path("x.xml")});
+  CliRun run = Biimaps({"decompile", "tests/data/binary/bad-checksum.bpl", "-o", Path("x.xml")});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out, "");
   EXPECT_NE(run.err.find("[BIM602]"), std::string::npos);
@@ -133,7 +133,7 @@ TEST_F(BinaryCli, DecompileAndInspectRefuseABrokenBinary) {
 }
 
 TEST_F(BinaryCli, InspectFramesShowsTheWorstCase) {
-  Run run = Biimaps({"inspect", "--frames", "tests/data/binary/small-named.bpl"});
+  CliRun run = Biimaps({"inspect", "--frames", "tests/data/binary/small-named.bpl"});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("Actual maximum size of frame: 28 bytes / 217 bits\n"),
             std::string::npos)

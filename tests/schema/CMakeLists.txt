@@ -12,3 +12,8 @@ find_package(Threads REQUIRED)
 biimaps_test(frontend_hostile_test
   SOURCES frontend_hostile_test.cc
   LIBS biimaps_schema biimaps_lint Threads::Threads)
+
+# The example plans: clean, and what their comments say they are.
+biimaps_test(example_plans_test
+  SOURCES example_plans_test.cc
+  LIBS biimaps_schema biimaps_lint)

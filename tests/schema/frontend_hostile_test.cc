@@ -12,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <random>
@@ -45,10 +46,11 @@ Parsed Parse(std::string_view xml) {
   DiagnosticList list;
   Parsed parsed;
   auto start = std::chrono::steady_clock::now();
-  parsed.plan = ParsePlan(xml, "hostile.xml", schema::ValidatingOptions(), list);
-  parsed.seconds = std::chrono::duration<double>(
-                       std::chrono::steady_clock::now() - start)
-                       .count();
+  parsed.plan =
+      ParsePlan(xml, "hostile.xml", schema::ValidatingOptions(), list);
+  parsed.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   parsed.diagnostics = list.Take();
   SortDiagnostics(parsed.diagnostics);
   return parsed;
@@ -206,9 +208,9 @@ TEST_P(HostileFileTest, RefusedWithItsCodeAtItsLocation) {
   DiagnosticList list;
   auto start = std::chrono::steady_clock::now();
   LoadResult loaded = schema::LoadPlan(SourcePath(file.path), list);
-  double seconds = std::chrono::duration<double>(
-                       std::chrono::steady_clock::now() - start)
-                       .count();
+  double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   ASSERT_FALSE(loaded.io_error.has_value()) << loaded.io_error->message;
   std::vector<Diagnostic> diagnostics = list.Take();
   SortDiagnostics(diagnostics);
@@ -336,8 +338,8 @@ TEST(GeneratedHostileTest, RandomBytesAreNotWellFormed) {
     std::string bytes(1 + rng() % 2048, '\0');
     for (char& c : bytes) c = static_cast<char>(rng() & 0xFF);
     Parsed parsed = Parse(bytes);
-    ASSERT_EQ(parsed.diagnostics.size(), 1u)
-        << "round " << round << "\n" << Summary(parsed.diagnostics);
+    ASSERT_EQ(parsed.diagnostics.size(), 1u) << "round " << round << "\n"
+                                             << Summary(parsed.diagnostics);
     EXPECT_EQ(parsed.diagnostics[0].code, Code::kXmlNotWellFormed)
         << "round " << round;
     EXPECT_FALSE(parsed.plan.has_value());
@@ -470,6 +472,11 @@ std::string WithPort(std::string_view xml, uint16_t port) {
 }
 
 TEST(NetworkTest, NothingIsFetched) {
+  // A fetch through a proxy would never reach the listener: go direct.
+  for (const char* proxy : {"http_proxy", "HTTP_PROXY", "https_proxy",
+                            "HTTPS_PROXY", "all_proxy", "ALL_PROXY"}) {
+    ::unsetenv(proxy);
+  }
   LoopbackListener listener;
   ASSERT_NE(listener.port(), 0) << "cannot listen on 127.0.0.1";
   for (const NetworkCase& c : kNetworkCases) {

@@ -106,9 +106,10 @@ struct XmllintResult {
 };
 
 XmllintResult RunXmllint(const fs::path& file) {
-  std::string command = "xmllint --noout --nonet --schema " +
-                        ShellQuote((SourceDir() / "schema/biimaps.xsd").string()) +
-                        " " + ShellQuote(file.string()) + " 2>&1";
+  std::string command =
+      "xmllint --noout --nonet --schema " +
+      ShellQuote((SourceDir() / "schema/biimaps.xsd").string()) + " " +
+      ShellQuote(file.string()) + " 2>&1";
   XmllintResult result;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
@@ -175,8 +176,7 @@ TEST_P(XmllintAgreementTest, SameVerdictOnSchemaValidity) {
   const bool xmllint_valid = xmllint.exit_code == 0;
   const bool biimaps_valid = biimaps.document.empty();
   EXPECT_EQ(xmllint_valid, biimaps_valid)
-      << relative << "\nxmllint (exit " << xmllint.exit_code
-      << "):\n"
+      << relative << "\nxmllint (exit " << xmllint.exit_code << "):\n"
       << xmllint.output << "biimaps:\n"
       << biimaps.summary;
 }
@@ -188,12 +188,11 @@ INSTANTIATE_TEST_SUITE_P(AllPlans, XmllintAgreementTest,
 // corpora are there, and every policy entry names a file that exists.
 TEST(XmllintAgreementCoverageTest, FindsThePlansAndTheCorpora) {
   std::vector<std::string> files = PlanFiles();
-  for (std::string_view must : {"plans/loch-earn.xml",
-                                "plans/figure2-waypoint.xml",
-                                "tests/data/frontend/bim101-duplicate-goal-name.xml",
-                                "tests/data/hostile/billion-laughs.xml"}) {
-    EXPECT_NE(std::find(files.begin(), files.end(), must), files.end())
-        << must;
+  for (std::string_view must :
+       {"plans/loch-earn.xml", "plans/figure2-waypoint.xml",
+        "tests/data/frontend/bim101-duplicate-goal-name.xml",
+        "tests/data/hostile/billion-laughs.xml"}) {
+    EXPECT_NE(std::find(files.begin(), files.end(), must), files.end()) << must;
   }
   for (const PolicyFile& p : kPolicyFiles) {
     EXPECT_TRUE(fs::is_regular_file(SourceDir() / p.path)) << p.path;

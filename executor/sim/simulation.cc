@@ -1,0 +1,444 @@
+#include "executor/sim/simulation.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <ostream>
+#include <vector>
+
+#include "executor/cost_model.h"
+#include "executor/goal_state.h"
+#include "executor/sim/controller.h"
+#include "executor/sim/random.h"
+#include "executor/sim/stoplight.h"
+#include "executor/sim/survey.h"
+
+namespace biimaps::executor::sim {
+
+std::string_view SystemName(System system) {
+  switch (system) {
+    case System::kBiimaps:
+      return "biimaps";
+    case System::kBiimaps2x:
+      return "biimaps-2x";
+    case System::kStoplight:
+      return "stoplight";
+  }
+  return "biimaps";
+}
+
+std::optional<System> ParseSystem(std::string_view name) {
+  for (System s : {System::kBiimaps, System::kBiimaps2x, System::kStoplight}) {
+    if (SystemName(s) == name) return s;
+  }
+  return std::nullopt;
+}
+
+double RunResult::r() const {
+  return achieved == 0 ? 1.0
+                       : static_cast<double>(achieved - redundant) / achieved;
+}
+double RunResult::m() const {
+  return goals == 0 ? 1.0 : static_cast<double>(achieved) / goals;
+}
+double RunResult::x() const {
+  return mines == 0 ? 1.0 : static_cast<double>(mines_found) / mines;
+}
+
+Scores Score(const RunResult& run, double expected_time_s) {
+  Scores s;
+  s.t = run.time_s > 0 ? expected_time_s / run.time_s : 1.0;
+  s.r = run.r();
+  s.m = run.m();
+  s.x = run.x();
+  s.efficiency = 100 * s.t * s.r * s.m * s.x;
+  return s;
+}
+
+namespace {
+
+// Goals whose completion takes no time complete at once; more than this
+// many in one step for one vehicle means nothing is moving.
+constexpr int kMaxGoalsPerStep = 16;
+
+// A mine's goals match an instance at most this far from it.
+constexpr double kSameMineMetres = 1.0;
+
+std::string Clock(double t) {
+  const auto s = static_cast<int64_t>(std::floor(t));
+  return fmt::format("{:02}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
+}
+
+struct Body {
+  Vec3 pos;
+  double speed = 0;  // fleet speed
+  double battery = 100;
+  bool leak = false;
+  NodeIndex goal = kNone;
+  OpPath path;
+  size_t next = 0;      // next track point to reach
+  double hold = 0;      // seconds left holding at the end
+  double factor = 1;    // this goal's speed noise
+  bool op_done = false;
+  double scan_range = 0;
+  std::vector<bool> tried;  // mines the sonar already saw on this goal
+};
+
+class Simulation {
+ public:
+  Simulation(const Plan& plan, const SimConfig& config, AcousticChannel channel,
+             std::ostream* log);
+  RunResult Run();
+
+ private:
+  bool Transmits(uint32_t v, uint64_t step) const;
+  void Broadcasts(uint64_t step, double t);
+  void UpdateWorld(uint32_t v, double t);
+  void Act(uint32_t v, double t);
+  void SetGoal(uint32_t v, std::optional<NodeIndex> goal);
+  double Move(uint32_t v, double dt);  // returns unused time
+  void Scan(uint32_t v, double t);
+  void Achieved(uint32_t v, NodeIndex n);
+  bool AllDone() const;
+  void Flush();
+  void Header();
+  RunResult Tally(double end, bool timed_out);
+
+  const Plan& plan_;
+  SimConfig config_;
+  AcousticChannel channel_;
+  std::ostream* log_;
+  uint32_t n_;
+  StoplightScript script_;
+  std::vector<std::unique_ptr<Controller>> ctl_;
+  std::vector<Body> bodies_;
+  std::vector<Vec3> mines_;
+  std::vector<bool> found_;
+  std::vector<uint32_t> power_vars_, leak_vars_;
+  uint64_t period_steps_ = 1;
+  Rng motion_;
+  Rng sonar_;
+  std::vector<uint32_t> static_count_;               // by static goal
+  std::vector<std::vector<uint32_t>> target_count_;  // by mine, template goal
+  std::vector<LogLine> pending_;
+  double last_done_ = 0;
+};
+
+Simulation::Simulation(const Plan& plan, const SimConfig& config,
+                       AcousticChannel channel, std::ostream* log)
+    : plan_(plan),
+      config_(config),
+      channel_(std::move(channel)),
+      log_(log),
+      n_(config.vehicles),
+      motion_(config.seed, Stream::kMotion),
+      sonar_(config.seed, Stream::kSonar) {
+  const double factor = config.system == System::kBiimaps2x ? 2.0 : 1.0;
+  if (config.system == System::kStoplight) {
+    script_ = BuildStoplightScript(plan, n_);
+  }
+  for (uint32_t v = 0; v < n_; ++v) {
+    ctl_.push_back(config.system == System::kStoplight
+                       ? MakeStoplightController(plan, v, n_, script_)
+                       : MakeBiimapsController(plan, v, n_, factor,
+                                               config.broadcast_period_s));
+    Body body;
+    body.pos = plan.fleet[v].start;
+    body.speed = plan.fleet[v].speed;
+    bodies_.push_back(std::move(body));
+  }
+  Rng mines_rng(config.seed, Stream::kMines);
+  mines_ = PlaceMines(SurveySegments(ctl_[0]->board().graph()), config.mines,
+                      config.mine_separation_m, mines_rng);
+  found_.assign(mines_.size(), false);
+  for (Body& body : bodies_) body.tried.assign(mines_.size(), false);
+  for (uint32_t i = 0; i < plan.variables.size(); ++i) {
+    if (plan.variables[i].source == "power") power_vars_.push_back(i);
+    if (plan.variables[i].source == "leak-detector") leak_vars_.push_back(i);
+  }
+  period_steps_ = std::max<uint64_t>(
+      1, static_cast<uint64_t>(std::llround(config.broadcast_period_s /
+                                            config.step_s)));
+  static_count_.assign(plan.static_goal_count, 0);
+  const uint32_t t = plan.targets ? plan.targets->goal_count : 0;
+  target_count_.assign(mines_.size(), std::vector<uint32_t>(t, 0));
+}
+
+void Simulation::Header() {
+  if (log_ == nullptr) return;
+  *log_ << fmt::format(
+      "# biimaps sim: plan '{}', system {}, {} vehicles, comm {:.2f}, "
+      "seed {}\n",
+      plan_.name, SystemName(config_.system), n_, config_.comm, config_.seed);
+  for (size_t i = 0; i < mines_.size(); ++i) {
+    *log_ << fmt::format("# mine {} at [{:.1f},{:.1f},{:.1f}]\n", i + 1,
+                         mines_[i].x, mines_[i].y, mines_[i].z);
+  }
+}
+
+void Simulation::Flush() {
+  if (log_ == nullptr) {
+    for (auto& c : ctl_) c->TakeLog(nullptr);
+    return;
+  }
+  for (auto& c : ctl_) c->TakeLog(&pending_);
+  std::stable_sort(pending_.begin(), pending_.end(),
+                   [](const LogLine& a, const LogLine& b) { return a.time < b.time; });
+  for (const LogLine& line : pending_) {
+    *log_ << '[' << Clock(line.time) << "] " << plan_.fleet[line.vehicle].name
+          << ": " << line.text << '\n';
+  }
+  pending_.clear();
+}
+
+// Vehicle v's slot comes every period_steps_, staggered across vehicles.
+bool Simulation::Transmits(uint32_t v, uint64_t step) const {
+  const uint64_t offset = v * period_steps_ / n_;
+  return step >= offset && (step - offset) % period_steps_ == 0;
+}
+
+void Simulation::Broadcasts(uint64_t step, double t) {
+  for (uint32_t v = 0; v < n_; ++v) {
+    if (!Transmits(v, step)) continue;
+    const AcousticChannel::Delivery d = channel_.Broadcast(ctl_[v]->Status());
+    for (uint32_t r : d.receivers) ctl_[r]->Receive(d.report, t);
+  }
+}
+
+void Simulation::UpdateWorld(uint32_t v, double t) {
+  Body& body = bodies_[v];
+  body.battery = std::max(
+      0.0, body.battery - 100.0 * config_.step_s / (config_.battery_hours * 3600));
+  if (config_.leak && config_.leak->vehicle == v &&
+      t >= config_.leak->time_s && !body.leak) {
+    body.leak = true;
+    pending_.push_back(LogLine{t, v, "leak detected"});
+  }
+  for (uint32_t var : power_vars_) ctl_[v]->SetWorld(var, body.battery, t);
+  for (uint32_t var : leak_vars_) ctl_[v]->SetWorld(var, body.leak ? 1 : 0, t);
+}
+
+void Simulation::SetGoal(uint32_t v, std::optional<NodeIndex> goal) {
+  Body& body = bodies_[v];
+  const NodeIndex n = goal.value_or(kNone);
+  if (n == body.goal) return;
+  body.goal = n;
+  body.op_done = false;
+  if (n == kNone) return;
+  const GoalGraph& graph = ctl_[v]->board().graph();
+  body.path = graph.PathOfNode(n, body.pos);
+  body.next = 0;
+  body.hold = body.path.hold_s;
+  body.factor = motion_.Uniform(1 - config_.speed_noise, 1 + config_.speed_noise);
+  const bool sonar = std::count(plan_.fleet[v].capabilities.begin(),
+                                plan_.fleet[v].capabilities.end(), "sidescan") > 0;
+  body.scan_range = sonar ? SidescanRange(graph, n) : 0;
+  std::fill(body.tried.begin(), body.tried.end(), false);
+}
+
+double Simulation::Move(uint32_t v, double dt) {
+  Body& body = bodies_[v];
+  double left = dt;
+  while (left > 0 && body.next < body.path.track.size()) {
+    const Vec3 to = body.path.track[body.next];
+    const double speed =
+        (body.next == 0 ? body.speed : TrackSpeed(body.path, body.speed)) *
+        body.factor;
+    const double d = Distance(body.pos, to);
+    if (d <= speed * left) {
+      body.pos = to;
+      left -= d / speed;
+      ++body.next;
+    } else {
+      const double k = speed * left / d;
+      body.pos = Vec3{body.pos.x + (to.x - body.pos.x) * k,
+                      body.pos.y + (to.y - body.pos.y) * k,
+                      body.pos.z + (to.z - body.pos.z) * k};
+      left = 0;
+    }
+  }
+  if (left > 0 && body.hold > 0) {
+    const double h = std::min(body.hold, left);
+    body.hold -= h;
+    left -= h;
+  }
+  if (body.next >= body.path.track.size() && body.hold <= 0) {
+    body.op_done = true;
+    return left;
+  }
+  return 0;
+}
+
+void Simulation::Scan(uint32_t v, double t) {
+  Body& body = bodies_[v];
+  if (body.scan_range <= 0) return;
+  for (size_t i = 0; i < mines_.size(); ++i) {
+    if (body.tried[i]) continue;
+    if (HorizontalDistance(body.pos, mines_[i]) > body.scan_range) continue;
+    body.tried[i] = true;
+    if (!sonar_.Chance(config_.detect_probability)) continue;
+    found_[i] = true;
+    ctl_[v]->Discover(channel_.Quantise(mines_[i]), t);
+  }
+}
+
+void Simulation::Achieved(uint32_t v, NodeIndex n) {
+  const GoalGraph& graph = ctl_[v]->board().graph();
+  const Node& node = graph.node(n);
+  if (node.in_floating) return;
+  if (node.instance == kNone) {
+    if (n < static_count_.size()) ++static_count_[n];
+    return;
+  }
+  const Vec3& at = graph.instances()[node.instance].position;
+  for (size_t i = 0; i < mines_.size(); ++i) {
+    if (HorizontalDistance(at, mines_[i]) <= kSameMineMetres) {
+      ++target_count_[i][node.goal - plan_.targets->root];
+      return;
+    }
+  }
+}
+
+// Decide, move, and on completion decide again with the time left.
+void Simulation::Act(uint32_t v, double t) {
+  Body& body = bodies_[v];
+  double now = t;
+  double left = config_.step_s;
+  for (int i = 0; i < kMaxGoalsPerStep && left > 0; ++i) {
+    SetGoal(v, ctl_[v]->Decide(now, body.pos));
+    if (body.goal == kNone || body.op_done) return;
+    const double rest = Move(v, left);
+    now = t + config_.step_s - rest;
+    Scan(v, now);
+    if (!body.op_done) return;
+    const NodeIndex n = body.goal;
+    if (!ctl_[v]->OperationDone(now)) return;  // holds (floating, waiting)
+    Achieved(v, n);
+    last_done_ = std::max(last_done_, now);
+    left = rest;
+  }
+}
+
+bool Simulation::AllDone() const {
+  for (uint32_t v = 0; v < n_; ++v) {
+    const Body& body = bodies_[v];
+    const bool out = body.goal != kNone && body.op_done &&
+                     ctl_[v]->board().graph().node(body.goal).in_floating;
+    if (!out && !ctl_[v]->Finished()) return false;
+  }
+  return true;
+}
+
+RunResult Simulation::Run() {
+  Header();
+  const uint64_t last =
+      static_cast<uint64_t>(std::ceil(config_.max_time_s / config_.step_s));
+  for (uint64_t step = 0; step <= last; ++step) {
+    const double t = static_cast<double>(step) * config_.step_s;
+    for (uint32_t v = 0; v < n_; ++v) {
+      ctl_[v]->BeginStep(t, Transmits(v, step));
+      UpdateWorld(v, t);
+      Act(v, t);
+    }
+    // Frames say what the senders just decided; receivers act on them at
+    // their next step.
+    Broadcasts(step, t);
+    Flush();
+    if (AllDone()) return Tally(std::max(t, last_done_), false);
+  }
+  return Tally(config_.max_time_s, true);
+}
+
+RunResult Simulation::Tally(double end, bool timed_out) {
+  RunResult result;
+  result.time_s = end;
+  result.timed_out = timed_out;
+  result.mines = static_cast<uint32_t>(mines_.size());
+  result.mines_found =
+      static_cast<uint32_t>(std::count(found_.begin(), found_.end(), true));
+  // Static goals: the leaves the mission still needs given what was done
+  // (an `or` met one way does not miss the other), per the ground truth.
+  GoalState truth(plan_);
+  for (NodeIndex n = 0; n < static_count_.size(); ++n) {
+    if (static_count_[n] > 0) truth.SetAssertion(n, Assertion::kConfirmed);
+  }
+  const GoalGraph& graph = truth.graph();
+  auto count = [&](uint32_t times) {
+    ++result.goals;
+    if (times > 0) ++result.achieved;
+    if (times > 1) ++result.redundant;
+  };
+  for (NodeIndex n = 0; n < static_count_.size(); ++n) {
+    const Node& node = graph.node(n);
+    if (!node.leaf || node.in_floating) continue;
+    if (static_count_[n] > 0 || truth.Needed(n)) count(static_count_[n]);
+  }
+  for (size_t i = 0; i < mines_.size(); ++i) {
+    if (!found_[i]) continue;
+    for (uint32_t o = 0; o < target_count_[i].size(); ++o) {
+      if (plan_.goals[plan_.targets->root + o].children.empty()) {
+        count(target_count_[i][o]);
+      }
+    }
+  }
+  for (const auto& c : ctl_) {
+    result.rollbacks += c->board().rollbacks();
+    result.predictions += c->board().predictions();
+  }
+  result.channel = channel_.stats();
+  if (log_ != nullptr) {
+    *log_ << fmt::format(
+        "# end {}{}: {} of {} goals achieved, {} more than once; {} of {} "
+        "mines found\n",
+        Clock(end), timed_out ? " (time limit)" : "", result.achieved,
+        result.goals, result.redundant, result.mines_found, result.mines);
+  }
+  return result;
+}
+
+std::string CheckConfig(const Plan& plan, const SimConfig& c) {
+  if (plan.fleet.empty()) return "the plan has no fleet to simulate";
+  if (c.vehicles == 0 || c.vehicles > plan.fleet.size()) {
+    return fmt::format("--vehicles must be 1..{} (the plan's fleet)",
+                       plan.fleet.size());
+  }
+  for (uint32_t v = 0; v < c.vehicles; ++v) {
+    if (!(plan.fleet[v].speed > 0) || !std::isfinite(plan.fleet[v].speed)) {
+      return fmt::format("vehicle '{}' has no positive speed",
+                         plan.fleet[v].name);
+    }
+  }
+  if (!(c.comm >= 0 && c.comm <= 1)) return "--comm must be in [0, 1]";
+  if (!(c.step_s > 0) || !(c.broadcast_period_s > 0) ||
+      !(c.max_time_s > 0) || !(c.battery_hours > 0)) {
+    return "step, broadcast period, time limit and battery must be positive";
+  }
+  if (c.max_time_s / c.step_s > 1e8) return "too many steps (time limit/step)";
+  if (c.leak && c.leak->vehicle >= c.vehicles) {
+    return "the leaking vehicle is not taking part";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
+                                  std::ostream* log, std::string* error) {
+  SimConfig c = config;
+  if (c.vehicles == 0) c.vehicles = static_cast<uint32_t>(plan.fleet.size());
+  std::string problem = CheckConfig(plan, c);
+  std::optional<AcousticChannel> channel;
+  if (problem.empty()) {
+    channel = AcousticChannel::Create(plan, c.vehicles, c.comm, c.seed, &problem);
+  }
+  if (!channel) {
+    if (error != nullptr) *error = problem;
+    return std::nullopt;
+  }
+  Simulation sim(plan, c, std::move(*channel), log);
+  return sim.Run();
+}
+
+}  // namespace biimaps::executor::sim

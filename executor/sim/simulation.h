@@ -1,0 +1,86 @@
+// One simulated mission (DESIGN §6): the plan's first N vehicles at their
+// fleet speeds and start positions, straight-line kinematics, a sidescan
+// that detects mines within its swath, inspections that hold position,
+// battery drain, an injectable leak, and the acoustic channel. Driven by
+// the BIIMAPS executor (with prediction at factor 1 or 2) or by the
+// stoplight baseline. Deterministic: the same plan and config give the
+// same result and the same log, byte for byte.
+#ifndef BIIMAPS_EXECUTOR_SIM_SIMULATION_H_
+#define BIIMAPS_EXECUTOR_SIM_SIMULATION_H_
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "compiler/plan.h"
+#include "executor/sim/acoustic_channel.h"
+
+namespace biimaps::executor::sim {
+
+enum class System : uint8_t { kBiimaps, kBiimaps2x, kStoplight };
+
+// "biimaps", "biimaps-2x", "stoplight".
+std::string_view SystemName(System system);
+std::optional<System> ParseSystem(std::string_view name);
+
+struct LeakEvent {
+  uint32_t vehicle = 0;  // fleet index
+  double time_s = 0;
+};
+
+struct SimConfig {
+  System system = System::kBiimaps;
+  uint32_t vehicles = 0;  // the first N of the fleet; 0 = all
+  double comm = 1.0;      // each receiver hears each frame with this chance
+  uint64_t seed = 0;
+  uint32_t mines = 6;
+  double mine_separation_m = 30;
+  double broadcast_period_s = 10;  // per vehicle, slots staggered
+  double step_s = 1;
+  double max_time_s = 6 * 3600;
+  double speed_noise = 0.05;  // each goal runs at plan speed * U(1 +- this)
+  double detect_probability = 1.0;
+  double battery_hours = 8;  // full to empty
+  std::optional<LeakEvent> leak;
+};
+
+// Ground truth of one run. Goals counted are the static leaves the mission
+// needs (not floating) and, for every discovered mine, the template's
+// leaves; a mine's goals count once however many instances name it.
+struct RunResult {
+  double time_s = 0;
+  bool timed_out = false;
+  uint32_t mines = 0;
+  uint32_t mines_found = 0;
+  uint32_t goals = 0;      // the universe above
+  uint32_t achieved = 0;   // achieved at least once
+  uint32_t redundant = 0;  // achieved more than once
+  uint32_t rollbacks = 0;
+  uint32_t predictions = 0;
+  ChannelStats channel;
+  double r() const;  // achieved exactly once / achieved (1 when none)
+  double m() const;  // achieved / goals (1 when none)
+  double x() const;  // found / mines (1 when none)
+};
+
+// nullopt, with *error, when the plan cannot be simulated: no fleet,
+// vehicles out of range, a vehicle without positive speed, a bad config
+// value, or no status-frame layout.
+std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
+                                  std::ostream* log, std::string* error);
+
+// The paper's efficiency: t = expected / actual time, e = 100 t r m x.
+struct Scores {
+  double t = 0;
+  double r = 0;
+  double m = 0;
+  double x = 0;
+  double efficiency = 0;
+};
+Scores Score(const RunResult& run, double expected_time_s);
+
+}  // namespace biimaps::executor::sim
+
+#endif  // BIIMAPS_EXECUTOR_SIM_SIMULATION_H_

@@ -1,0 +1,213 @@
+#include "executor/sim/sweep.h"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <charconv>
+#include <chrono>
+#include <map>
+#include <thread>
+
+#include "executor/sim/random.h"
+
+namespace biimaps::executor::sim {
+
+uint64_t TrialSeed(uint64_t sweep_seed, uint32_t trial) {
+  return Mix64(sweep_seed * 0x100000001B3ull + trial) >> 1;  // fits int64
+}
+
+size_t RowCount(const SweepSpec& spec) {
+  return spec.systems.size() * spec.vehicles.size() * spec.comms.size() *
+         spec.trials;
+}
+
+std::pair<size_t, size_t> ShardRange(const SweepSpec& spec, Shard shard) {
+  const size_t rows = RowCount(spec);
+  const size_t count = std::max<uint32_t>(shard.count, 1);
+  return {rows * shard.index / count, rows * (shard.index + 1) / count};
+}
+
+namespace {
+
+// Row i in the fixed order: system, vehicles, comm, trial (fastest).
+SweepRow RowKey(const SweepSpec& spec, size_t i) {
+  SweepRow row;
+  row.trial = static_cast<uint32_t>(i % spec.trials) + 1;
+  i /= spec.trials;
+  row.comm = spec.comms[i % spec.comms.size()];
+  i /= spec.comms.size();
+  row.vehicles = spec.vehicles[i % spec.vehicles.size()];
+  i /= spec.vehicles.size();
+  row.system = spec.systems[i];
+  row.seed = TrialSeed(spec.seed, row.trial);
+  return row;
+}
+
+SimConfig ConfigOf(const SweepSpec& spec, const SweepRow& row) {
+  SimConfig c = spec.base;
+  c.system = row.system;
+  c.vehicles = row.vehicles;
+  c.comm = row.comm;
+  c.seed = row.seed;
+  return c;
+}
+
+struct Task {
+  SweepRow row;
+  std::optional<RunResult> result;
+  std::string error;
+};
+
+// Runs every task on `jobs` threads; each task's result lands in its own
+// slot, so the order of completion does not matter.
+void RunTasks(const Plan& plan, const SweepSpec& spec, std::vector<Task>& tasks,
+              unsigned jobs, const SweepProgress& progress) {
+  std::atomic<size_t> next{0};
+  std::atomic<size_t> done{0};
+  auto work = [&] {
+    for (size_t i = next++; i < tasks.size(); i = next++) {
+      tasks[i].result =
+          Simulate(plan, ConfigOf(spec, tasks[i].row), nullptr, &tasks[i].error);
+      ++done;
+    }
+  };
+  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  jobs = static_cast<unsigned>(std::min<size_t>(jobs, std::max<size_t>(tasks.size(), 1)));
+  std::vector<std::thread> threads;
+  for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(work);
+  while (progress && done.load() < tasks.size()) {
+    progress(done.load(), tasks.size());
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  for (std::thread& t : threads) t.join();
+  if (progress) progress(tasks.size(), tasks.size());
+}
+
+}  // namespace
+
+std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
+                                              const SweepSpec& spec,
+                                              Shard shard, unsigned jobs,
+                                              const SweepProgress& progress,
+                                              std::string* error) {
+  const auto [first, last] = ShardRange(spec, shard);
+  // The reference runs (biimaps, 100 % comms) of every fleet size the
+  // shard needs, then the shard's rows; identical configs run once.
+  std::map<uint32_t, bool> sizes;
+  for (size_t i = first; i < last; ++i) sizes[RowKey(spec, i).vehicles] = true;
+  std::vector<Task> tasks;
+  std::map<std::tuple<int, uint32_t, double, uint32_t>, size_t> index;
+  auto add = [&](const SweepRow& row) {
+    auto key = std::make_tuple(static_cast<int>(row.system), row.vehicles,
+                               row.comm, row.trial);
+    auto [it, fresh] = index.emplace(key, tasks.size());
+    if (fresh) tasks.push_back(Task{row, std::nullopt, ""});
+    return it->second;
+  };
+  for (const auto& [n, unused] : sizes) {
+    for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
+      SweepRow ref;
+      ref.system = System::kBiimaps;
+      ref.vehicles = n;
+      ref.comm = 1.0;
+      ref.trial = trial;
+      ref.seed = TrialSeed(spec.seed, trial);
+      add(ref);
+    }
+  }
+  std::vector<size_t> row_tasks;
+  for (size_t i = first; i < last; ++i) row_tasks.push_back(add(RowKey(spec, i)));
+  RunTasks(plan, spec, tasks, jobs, progress);
+  for (const Task& task : tasks) {
+    if (!task.result) {
+      if (error != nullptr) *error = task.error;
+      return std::nullopt;
+    }
+  }
+  std::map<uint32_t, double> expected;
+  for (const auto& [n, unused] : sizes) {
+    double sum = 0;
+    for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
+      sum += tasks[index.at({static_cast<int>(System::kBiimaps), n, 1.0, trial})]
+                 .result->time_s;
+    }
+    expected[n] = sum / spec.trials;
+  }
+  std::vector<SweepRow> rows;
+  rows.reserve(row_tasks.size());
+  for (size_t t : row_tasks) {
+    SweepRow row = tasks[t].row;
+    row.run = *tasks[t].result;
+    row.scores = Score(row.run, expected[row.vehicles]);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string SweepCsvLine(const SweepRow& row) {
+  return fmt::format("{},{},{:.2f},{},{},{:.1f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f}\n",
+                     SystemName(row.system), row.vehicles, row.comm, row.trial,
+                     row.seed, row.run.time_s, row.scores.t, row.scores.r,
+                     row.scores.m, row.scores.x, row.scores.efficiency);
+}
+
+std::vector<EfficiencyPoint> PointsOf(const std::vector<SweepRow>& rows) {
+  std::vector<EfficiencyPoint> points;
+  points.reserve(rows.size());
+  for (const SweepRow& row : rows) {
+    points.push_back(EfficiencyPoint{std::string(SystemName(row.system)),
+                                     row.vehicles, row.comm,
+                                     row.scores.efficiency});
+  }
+  return points;
+}
+
+namespace {
+
+std::vector<std::string_view> SplitCommas(std::string_view line) {
+  std::vector<std::string_view> fields;
+  size_t start = 0;
+  for (size_t i = 0; i <= line.size(); ++i) {
+    if (i == line.size() || line[i] == ',') {
+      fields.push_back(line.substr(start, i - start));
+      start = i + 1;
+    }
+  }
+  return fields;
+}
+
+template <typename T>
+bool ParseNumber(std::string_view text, T& value) {
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
+
+}  // namespace
+
+std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
+                                                          std::string* error) {
+  std::vector<EfficiencyPoint> points;
+  size_t line_no = 0;
+  while (!csv.empty()) {
+    const size_t end = csv.find('\n');
+    std::string_view line = csv.substr(0, end);
+    csv = end == std::string_view::npos ? std::string_view() : csv.substr(end + 1);
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty() || line == kSweepCsvHeader) continue;
+    const std::vector<std::string_view> f = SplitCommas(line);
+    EfficiencyPoint p;
+    if (f.size() != 11 || !ParseSystem(f[0]) || !ParseNumber(f[1], p.vehicles) ||
+        !ParseNumber(f[2], p.comm) || !ParseNumber(f[10], p.efficiency)) {
+      if (error != nullptr) {
+        *error = fmt::format("line {}: not a row of '{}'", line_no, kSweepCsvHeader);
+      }
+      return std::nullopt;
+    }
+    p.system = std::string(f[0]);
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+}  // namespace biimaps::executor::sim

@@ -1,0 +1,87 @@
+// The paper's experiment as a batch: every system x fleet size x comm
+// level x trial, each a seeded Simulate run, scored against the expected
+// time (DESIGN §6: the mean biimaps time at 100 % comms for that fleet
+// size, over the same trials). Rows are numbered in one fixed order
+// (system, vehicles, comm, trial); results never depend on how many
+// threads ran them, and shard I of N is a contiguous slice of the rows,
+// so shard outputs concatenated in order are the whole sweep.
+#ifndef BIIMAPS_EXECUTOR_SIM_SWEEP_H_
+#define BIIMAPS_EXECUTOR_SIM_SWEEP_H_
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "executor/sim/simulation.h"
+
+namespace biimaps::executor::sim {
+
+struct SweepSpec {
+  std::vector<System> systems;
+  std::vector<uint32_t> vehicles;
+  std::vector<double> comms;
+  uint32_t trials = 10;
+  uint64_t seed = 1;
+  SimConfig base;  // everything else (mines, periods, ...)
+};
+
+struct Shard {
+  uint32_t index = 0;  // 0 <= index < count
+  uint32_t count = 1;
+};
+
+struct SweepRow {
+  System system = System::kBiimaps;
+  uint32_t vehicles = 0;
+  double comm = 1;
+  uint32_t trial = 1;  // from 1
+  uint64_t seed = 0;   // of this run
+  RunResult run;
+  Scores scores;
+};
+
+// The seed of trial `trial` (from 1): the same for every system, fleet
+// size and comm level, so they meet the same mines.
+uint64_t TrialSeed(uint64_t sweep_seed, uint32_t trial);
+
+size_t RowCount(const SweepSpec& spec);
+// Rows [first, last) of shard `shard`.
+std::pair<size_t, size_t> ShardRange(const SweepSpec& spec, Shard shard);
+
+// Called from the calling thread while the sweep runs.
+using SweepProgress = std::function<void(size_t done, size_t total)>;
+
+// Runs the shard's rows on `jobs` threads (0: one per core). nullopt, with
+// *error, when a run cannot be set up (vehicles out of range, ...).
+std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
+                                              const SweepSpec& spec,
+                                              Shard shard, unsigned jobs,
+                                              const SweepProgress& progress,
+                                              std::string* error);
+
+inline constexpr std::string_view kSweepCsvHeader =
+    "system,vehicles,comm,trial,seed,time_s,t,r,m,x,efficiency";
+// One CSV line (with '\n'); numbers in fixed precision.
+std::string SweepCsvLine(const SweepRow& row);
+
+// The parts of a CSV row the chart needs.
+struct EfficiencyPoint {
+  std::string system;
+  uint32_t vehicles = 0;
+  double comm = 0;
+  double efficiency = 0;
+};
+// Parses a sweep CSV (header optional, repeated headers from concatenated
+// shards skipped). nullopt, with *error naming the line, on a bad row.
+std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
+                                                          std::string* error);
+std::vector<EfficiencyPoint> PointsOf(const std::vector<SweepRow>& rows);
+
+}  // namespace biimaps::executor::sim
+
+#endif  // BIIMAPS_EXECUTOR_SIM_SWEEP_H_

@@ -1,0 +1,176 @@
+// `biimaps render`, run in-process.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+#include "tests/render/render_test_util.h"
+#include "tests/render/svg_check.h"
+
+namespace biimaps::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+CliRun Biimaps(const std::vector<std::string>& args) {
+  std::ostringstream out;
+  std::ostringstream err;
+  CliRun run;
+  run.exit_code = RunCli(args, Io{out, err, false, false});
+  run.out = out.str();
+  run.err = err.str();
+  return run;
+}
+
+class RenderCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("biimaps-render-cmd-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const char* name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+constexpr const char* kFeatures = "tests/render/plans/features.xml";
+
+TEST_F(RenderCommandTest, DotToStdoutIsTheWritersOutput) {
+  CliRun run = Biimaps({"render", kFeatures});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(run.out,
+            render::testing::ReadFile("tests/render/golden/features.dot"));
+}
+
+TEST_F(RenderCommandTest, SvgToStdout) {
+  CliRun run = Biimaps({"render", kFeatures, "-T", "svg"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  bool ok = false;
+  const std::string text = render::testing::SvgText(run.out, ok);
+  EXPECT_TRUE(ok);
+  EXPECT_NE(text.find("Feature tour"), std::string::npos);
+}
+
+TEST_F(RenderCommandTest, PngToAFile) {
+  CliRun run = Biimaps(
+      {"render", "plans/loch-earn.xml", "-T", "png", "-o", Path("l.png")});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_TRUE(render::testing::IsPng(render::testing::ReadFile(Path("l.png"))));
+}
+
+TEST_F(RenderCommandTest, PngNeedsAnOutputFile) {
+  CliRun run = Biimaps({"render", kFeatures, "-T", "png"});
+  EXPECT_EQ(run.exit_code, kExitUsage);
+  EXPECT_EQ(run.err, "error: PNG output needs -o FILE (it is binary)\n");
+  EXPECT_EQ(run.out, "");
+}
+
+TEST_F(RenderCommandTest, FrontEndErrorsRenderNothing) {
+  CliRun run = Biimaps({"render", "tests/render/plans/errors.xml", "-T", "svg",
+                        "-o", Path("e.svg")});
+  EXPECT_EQ(run.exit_code, kExitFindings);
+  EXPECT_NE(run.err.find("tests/render/plans/errors.xml:8:21: error: reference "
+                         "to unknown goal 'Launch' [BIM103]"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(run.out, "");
+  EXPECT_FALSE(fs::exists(Path("e.svg")));
+}
+
+TEST_F(RenderCommandTest, LintErrorsRenderNothing) {
+  CliRun run = Biimaps(
+      {"render", "tests/render/plans/lint-errors.xml", "-o", Path("d.dot")});
+  EXPECT_EQ(run.exit_code, kExitFindings);
+  EXPECT_NE(run.err.find("[BIM201]"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(Path("d.dot")));
+}
+
+TEST_F(RenderCommandTest, LintDrawsTheFrontEndErrors) {
+  CliRun run = Biimaps({"render", "tests/render/plans/errors.xml", "--lint",
+                        "-T", "svg", "-o", Path("e.svg")});
+  EXPECT_EQ(run.exit_code, kExitFindings);
+  EXPECT_NE(run.err.find("[BIM103]"), std::string::npos) << run.err;
+  bool ok = false;
+  const std::string text =
+      render::testing::SvgText(render::testing::ReadFile(Path("e.svg")), ok);
+  ASSERT_TRUE(ok);
+  EXPECT_NE(text.find("✖ BIM103"), std::string::npos);
+  EXPECT_NE(text.find("BIM103 error: reference to unknown goal 'Launch'"),
+            std::string::npos);
+  EXPECT_NE(text.find("lint: 1 error"), std::string::npos);
+}
+
+TEST_F(RenderCommandTest, LintDrawsTheLinterFindings) {
+  CliRun run =
+      Biimaps({"render", "tests/render/plans/lint-errors.xml", "--lint"});
+  EXPECT_EQ(run.exit_code, kExitFindings);
+  EXPECT_NE(run.out.find("BIM201"), std::string::npos);
+  EXPECT_NE(run.out.find("BIM301"), std::string::npos);
+  EXPECT_NE(run.out.find("fillcolor=\"#fadbd8\", color=\"#c0392b\""),
+            std::string::npos);
+}
+
+TEST_F(RenderCommandTest, LintOnACleanPlanSaysSo) {
+  CliRun run = Biimaps({"render", "plans/figure2-waypoint.xml", "--lint"});
+  EXPECT_EQ(run.exit_code, kExitOk) << run.err;
+  EXPECT_NE(run.out.find("lint: no findings"), std::string::npos);
+}
+
+TEST_F(RenderCommandTest, ViewOptions) {
+  CliRun run = Biimaps({"render", kFeatures, "--focus", "Return", "--depth",
+                        "1", "--rankdir", "LR", "--no-operations"});
+  EXPECT_EQ(run.exit_code, kExitOk) << run.err;
+  EXPECT_NE(run.out.find("rankdir=LR"), std::string::npos);
+  EXPECT_NE(run.out.find("focus: Return"), std::string::npos);
+  EXPECT_NE(run.out.find("folded below depth 1"), std::string::npos);
+  EXPECT_EQ(run.out.find("waypoint dock (-5, 0, 0)</FONT>"), std::string::npos);
+}
+
+TEST_F(RenderCommandTest, UnknownFocusGoal) {
+  CliRun run = Biimaps({"render", kFeatures, "--focus", "Nope"});
+  EXPECT_EQ(run.exit_code, kExitUsage);
+  EXPECT_EQ(run.err, "error: --focus: no goal named 'Nope'\n");
+  EXPECT_EQ(run.out, "");
+}
+
+TEST_F(RenderCommandTest, BadOptionValues) {
+  EXPECT_EQ(Biimaps({"render", kFeatures, "-T", "gif"}).exit_code, kExitUsage);
+  EXPECT_EQ(Biimaps({"render", kFeatures, "--rankdir", "BT"}).exit_code,
+            kExitUsage);
+  EXPECT_EQ(Biimaps({"render", kFeatures, "--depth", "-1"}).exit_code,
+            kExitUsage);
+}
+
+TEST_F(RenderCommandTest, IoFailures) {
+  CliRun missing = Biimaps({"render", Path("absent.xml")});
+  EXPECT_EQ(missing.exit_code, kExitUsage);
+  EXPECT_TRUE(missing.err.starts_with("error: cannot open")) << missing.err;
+  CliRun unwritable =
+      Biimaps({"render", kFeatures, "-o", Path("no/such/dir/x.dot")});
+  EXPECT_EQ(unwritable.exit_code, kExitUsage);
+  EXPECT_TRUE(unwritable.err.starts_with("error: cannot")) << unwritable.err;
+}
+
+TEST_F(RenderCommandTest, OutputFileIsReplaced) {
+  std::ofstream(Path("x.dot")) << "old";
+  CliRun run = Biimaps({"render", kFeatures, "-o", Path("x.dot")});
+  EXPECT_EQ(run.exit_code, kExitOk) << run.err;
+  EXPECT_EQ(render::testing::ReadFile(Path("x.dot")),
+            render::testing::ReadFile("tests/render/golden/features.dot"));
+}
+
+}  // namespace
+}  // namespace biimaps::cli

@@ -1,0 +1,103 @@
+// Helpers for the render tests: plans from XML strings or files, DOT text,
+// and golden files under tests/render/golden/ (regenerate them with
+// BIIMAPS_UPDATE_GOLDEN=1 after a deliberate change, then review the diff).
+#ifndef BIIMAPS_TESTS_RENDER_RENDER_TEST_UTIL_H_
+#define BIIMAPS_TESTS_RENDER_RENDER_TEST_UTIL_H_
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include "compiler/diagnostic.h"
+#include "compiler/plan.h"
+#include "compiler/xml_frontend.h"
+#include "render/dot_writer.h"
+#include "render/render_options.h"
+#include "schema/plan_schema.h"
+
+namespace biimaps::render::testing {
+
+class RepoRoot : public ::testing::Environment {
+ public:
+  void SetUp() override { std::filesystem::current_path(BIIMAPS_SOURCE_DIR); }
+};
+inline ::testing::Environment* const kRepoRoot =
+    ::testing::AddGlobalTestEnvironment(new RepoRoot);
+
+inline std::string Messages(const DiagnosticList& list) {
+  std::string text;
+  for (const Diagnostic& d : list.items()) {
+    text += d.file + ":" + std::to_string(d.loc.line) + ": " + d.message + "\n";
+  }
+  return text;
+}
+
+// The plan of `xml`, which must have no front-end errors.
+inline Plan ParseOk(std::string_view xml, std::string file = "test.xml") {
+  DiagnosticList list;
+  std::optional<Plan> plan =
+      ParsePlan(xml, std::move(file), schema::ValidatingOptions(), list);
+  EXPECT_TRUE(plan.has_value() && !list.HasErrors()) << Messages(list);
+  return plan ? std::move(*plan) : Plan{};
+}
+
+// The plan in `path` (relative to the repository root), error-free.
+inline Plan LoadOk(const std::string& path) {
+  DiagnosticList list;
+  LoadResult loaded = schema::LoadPlan(path, list);
+  EXPECT_FALSE(loaded.io_error.has_value()) << path;
+  EXPECT_TRUE(loaded.plan.has_value() && !list.HasErrors()) << Messages(list);
+  return loaded.plan ? std::move(*loaded.plan) : Plan{};
+}
+
+inline std::string Dot(const Plan& plan, const RenderOptions& options = {}) {
+  std::ostringstream out;
+  WriteDot(plan, options, out);
+  return out.str();
+}
+
+inline std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// The first line where the texts differ, for a readable failure.
+inline std::string FirstDifference(const std::string& expected,
+                                   const std::string& actual) {
+  std::istringstream a(expected);
+  std::istringstream b(actual);
+  std::string x;
+  std::string y;
+  for (int line = 1;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(a, x));
+    const bool more_b = static_cast<bool>(std::getline(b, y));
+    if (!more_a && !more_b) return "no difference";
+    if (!more_a || !more_b || x != y) {
+      return "line " + std::to_string(line) +
+             ":\n  expected: " + (more_a ? x : "<end>") +
+             "\n  actual:   " + (more_b ? y : "<end>");
+    }
+  }
+}
+
+inline void ExpectGolden(const std::string& name, const std::string& actual) {
+  const std::string path = "tests/render/golden/" + name;
+  if (std::getenv("BIIMAPS_UPDATE_GOLDEN") != nullptr) {
+    std::ofstream(path, std::ios::binary) << actual;
+    return;
+  }
+  const std::string expected = ReadFile(path);
+  EXPECT_TRUE(expected == actual)
+      << path << " differs (BIIMAPS_UPDATE_GOLDEN=1 rewrites it), "
+      << FirstDifference(expected, actual);
+}
+
+}  // namespace biimaps::render::testing
+
+#endif  // BIIMAPS_TESTS_RENDER_RENDER_TEST_UTIL_H_
