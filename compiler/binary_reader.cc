@@ -27,39 +27,6 @@ uint64_t LittleEndian(std::string_view bytes, size_t offset, size_t n) {
   return v;
 }
 
-// Valid UTF-8 of XML 1.0 characters, without control characters (tab and
-// line breaks included: an XML attribute cannot carry them back).
-bool IsCleanText(std::string_view s, size_t* chars) {
-  size_t count = 0;
-  for (size_t i = 0; i < s.size(); ++count) {
-    auto c = static_cast<uint8_t>(s[i]);
-    uint32_t cp = 0;
-    size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
-    if (len == 0 || i + len > s.size()) return false;
-    cp = len == 1 ? c : c & (0x7F >> len);
-    for (size_t k = 1; k < len; ++k) {
-      auto cc = static_cast<uint8_t>(s[i + k]);
-      if ((cc & 0xC0) != 0x80) return false;
-      cp = (cp << 6) | (cc & 0x3F);
-    }
-    static constexpr uint32_t kMin[5] = {0, 0, 0x80, 0x800, 0x10000};
-    if (cp < kMin[len] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF) ||
-        cp < 0x20 || cp == 0xFFFE || cp == 0xFFFF) {
-      return false;
-    }
-    i += len;
-  }
-  if (chars) *chars = count;
-  return true;
-}
-
-// The XSD's Name: 1 to 1024 characters, not all blank.
-bool IsName(std::string_view s) {
-  size_t chars = 0;
-  return IsCleanText(s, &chars) && chars >= 1 && chars <= 1024 &&
-         s.find_first_not_of(' ') != std::string_view::npos;
-}
-
 // Which expression kinds a tree may hold (XSD groups).
 enum class Logic : uint8_t { kDependency, kCondition, kConstraint };
 
@@ -320,7 +287,7 @@ bool Decoder::String(Cursor& c, std::string& out, bool name) {
     return Malformed(at, "string runs past the end of its section");
   }
   out = c.in.ReadBytes(length);
-  if (name ? !IsName(out) : !IsCleanText(out, nullptr)) {
+  if (name ? !bpl::IsName(out) : !bpl::IsCleanText(out, nullptr)) {
     return Malformed(at, name ? "a name is empty, blank, too long or not clean UTF-8"
                               : "a string is not clean UTF-8 (or holds a control character)");
   }

@@ -223,6 +223,9 @@ std::string Encoder::Section(bpl::Tag tag) {
 
 void Encoder::WSym(BitWriter& w, const std::string& s) {
   if (collecting_) {
+    if (!bpl::IsCleanText(s, nullptr)) {
+      Fail(fmt::format("'{}' holds a control character or invalid UTF-8", s));
+    }
     symbol_set_.insert(s);
     return;
   }
@@ -266,6 +269,9 @@ void Encoder::PlanSection(BitWriter& w) {
 
 void Encoder::NamesSection(BitWriter& w) {
   auto name = [&](const std::string& s) {
+    if (!bpl::IsName(s)) {
+      Fail(fmt::format("the name '{}' is blank, too long, or holds a control character", s));
+    }
     w.WriteVarint(s.size());
     w.WriteBytes(s);
   };

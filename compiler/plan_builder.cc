@@ -972,7 +972,7 @@ void PlanBuilder::Impl::AllocateIds() {
     }
     // An id outside id-bits is already a BIM102; it does not also count
     // against the id space.
-    if (g.id < id_limit) end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
+    if (!g.explicit_id || g.id < id_limit) end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
     plan_.goal_by_id.emplace(g.id, i);
   }
   static_end_ = end;  // may be 2^32, one past the largest 32-bit id

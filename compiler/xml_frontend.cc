@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -303,6 +304,7 @@ class Handler : public xc::DefaultHandler {
     name_.clear();
     AppendUtf8(localname, xc::XMLString::stringLen(localname), name_);
     LoadAttributes(attrs);
+    NoteChild(name_, site.loc());
     std::vector<Diagnostic> before_root;
     if (!root_seen_) before_root.swap(pending_);
     auto status = builder_.StartElement(name_, attributes_, site);
@@ -320,6 +322,7 @@ class Handler : public xc::DefaultHandler {
   }
 
   void endElement(const XMLCh*, const XMLCh*, const XMLCh*) override {
+    if (!open_.empty()) open_.pop_back();
     builder_.EndElement();
   }
 
@@ -340,7 +343,9 @@ class Handler : public xc::DefaultHandler {
     // Validity errors are found at the end of a tag; point at its '<'.
     SourceLoc at = LocOf(e);
     if (at.valid()) at = TagSite(positions_, at).loc();
-    Report(MakeDiagnostic<Code::kSchemaViolation>(file_, at, XercesMessage(e.getMessage())));
+    std::string message = XercesMessage(e.getMessage());
+    if (auto child = OffendingChild(message)) at = *child;
+    Report(MakeDiagnostic<Code::kSchemaViolation>(file_, at, std::move(message)));
   }
   void fatalError(const xc::SAXParseException& e) override {
     Report(MakeDiagnostic<Code::kXmlNotWellFormed>(file_, LocOf(e), XercesMessage(e.getMessage())));
@@ -390,6 +395,38 @@ class Handler : public xc::DefaultHandler {
   }
   void Forward(Diagnostic d) { sink_.Report(std::move(d)); }
 
+  // Content-model errors ("element 'X' is not allowed for content model")
+  // arrive at the parent's end tag; they are about its child X, most
+  // likely the last X it started. Each open element remembers where its
+  // last child of each name began.
+  void NoteChild(const std::string& name, SourceLoc loc) {
+    if (!open_.empty()) {
+      auto& kids = open_.back();
+      auto it = std::find_if(kids.begin(), kids.end(),
+                             [&](const auto& kid) { return kid.first == name; });
+      if (it == kids.end()) {
+        kids.emplace_back(name, loc);
+      } else {
+        it->second = loc;
+      }
+    }
+    open_.emplace_back();
+  }
+  std::optional<SourceLoc> OffendingChild(std::string_view message) const {
+    constexpr std::string_view kHead = "element '";
+    constexpr std::string_view kTail = "' is not allowed for content model";
+    size_t tail = message.find(kTail);
+    if (message.substr(0, kHead.size()) != kHead || tail == std::string_view::npos ||
+        open_.empty()) {
+      return std::nullopt;
+    }
+    std::string_view name = message.substr(kHead.size(), tail - kHead.size());
+    for (const auto& [kid, loc] : open_.back()) {
+      if (kid == name) return loc;
+    }
+    return std::nullopt;
+  }
+
   void LoadAttributes(const xc::Attributes& attrs) {
     const XMLSize_t n = attrs.getLength();
     attr_storage_.resize(n * 2);
@@ -421,6 +458,7 @@ class Handler : public xc::DefaultHandler {
   bool root_seen_ = false;
   std::vector<Diagnostic> pending_;
   size_t errors_ = 0;
+  std::vector<std::vector<std::pair<std::string, SourceLoc>>> open_;
   std::string name_;
   std::vector<std::string> attr_storage_;
   std::vector<XmlAttribute> attributes_;

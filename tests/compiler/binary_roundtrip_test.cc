@@ -96,5 +96,55 @@ TEST(BinaryRoundTrip, StrippedAndNamedCarryTheSameFingerprint) {
   }
 }
 
+// Values the format cannot hold are refused with a reason, never
+// written into a binary the reader would then refuse.
+TEST(BinaryWriter, RefusesWhatTheFormatCannotHold) {
+  std::optional<Plan> base = LoadCleanPlan("tests/data/binary/small.xml");
+  ASSERT_TRUE(base);
+  auto error_of = [&](auto edit) {
+    Plan plan = *base;
+    edit(plan);
+    BinaryWriteResult r = WriteBinaryPlan(plan);
+    EXPECT_TRUE(r.bytes.empty());
+    return r.error;
+  };
+  EXPECT_EQ(error_of([](Plan& p) { p.goals[1].name = "Sur\tvey"; }),
+            "the name 'Sur\tvey' is blank, too long, or holds a control character");
+  EXPECT_EQ(error_of([](Plan& p) { p.variables[0].source = "leak\ndetector"; }),
+            "'leak\ndetector' holds a control character or invalid UTF-8");
+  EXPECT_EQ(error_of([](Plan& p) { p.goals[2].priority = 11; }),
+            "goal 'Return' has priority 11 outside 1..10");
+  EXPECT_EQ(error_of([](Plan& p) {
+              p.goals[1].explicit_id = true;
+              p.goals[1].id = 300;
+            }),
+            "the plan needs 309 ids but id-bits=8 allows 256");
+  EXPECT_EQ(error_of([](Plan& p) { p.exprs[p.goals[2].dependencies[0]].goal = kNone; }),
+            "unresolved reference to a goal");
+  EXPECT_EQ(error_of([](Plan& p) { p.goals[1].operation->enable = "012"; }),
+            "a lawnmower operation cannot hold field 5");
+  EXPECT_EQ(error_of([](Plan& p) { p.goals[2].operation->enable = "012"; }),
+            "enable '012' is not 1 to 16 of '0' and '1'");
+}
+
+// DESIGN's size goal: the stripped binary of the Loch Earn plan is at most
+// half its XML under gzip -9 (docs/binary-format.md lists every plan).
+TEST(BinarySize, LochEarnStrippedIsAtMostHalfOfGzip9) {
+  FILE* pipe = popen("gzip -9 -c plans/loch-earn.xml 2>/dev/null | wc -c", "r");
+  ASSERT_NE(pipe, nullptr);
+  long gzip_bytes = 0;
+  if (std::fscanf(pipe, "%ld", &gzip_bytes) != 1) gzip_bytes = 0;
+  pclose(pipe);
+  if (gzip_bytes == 0) GTEST_SKIP() << "gzip is not available";
+  std::optional<Plan> plan = LoadCleanPlan("plans/loch-earn.xml");
+  ASSERT_TRUE(plan);
+  BinaryWriteResult stripped = WriteBinaryPlan(*plan, {.strip_names = true});
+  ASSERT_TRUE(stripped.ok());
+  std::printf("loch-earn: stripped %zu bytes, gzip -9 %ld bytes, ratio %.2f\n",
+              stripped.bytes.size(), gzip_bytes,
+              static_cast<double>(stripped.bytes.size()) / static_cast<double>(gzip_bytes));
+  EXPECT_LE(2 * static_cast<long>(stripped.bytes.size()), gzip_bytes);
+}
+
 }  // namespace
 }  // namespace biimaps

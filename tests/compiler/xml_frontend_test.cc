@@ -49,7 +49,7 @@ TEST(XmlFrontEndTest, SchemaErrorsAllReportedAtTheirTags) {
             (Lines{"2:1 BIM002 value '11' must be less than or equal to maxInclusive "
                    "facet value '10'",
                    "3:29 BIM002 no declaration found for element 'fly'",
-                   "3:35 BIM002 element 'fly' is not allowed for content model "
+                   "3:29 BIM002 element 'fly' is not allowed for content model "
                    "'(waypoint|lawnmower|loiter|inspect|sidescan|camera|video|surface|"
                    "abort|action)'"}));
   EXPECT_FALSE(parsed.plan);
