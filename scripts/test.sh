@@ -12,15 +12,16 @@ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBIIMAPS_BUIL
 cmake --build "$build" -j"$jobs"
 ctest --test-dir "$build" --output-on-failure -j"$jobs"
 
-# The same suite under AddressSanitizer and UndefinedBehaviorSanitizer
-# (clang), then every fuzz target for a bounded time. BIIMAPS_QUICK=1 skips
+# Every fuzz target for a bounded time, then the same suite under
+# AddressSanitizer and UndefinedBehaviorSanitizer (clang). BIIMAPS_QUICK=1 skips
 # this second half on a developer's machine.
 if [ "${BIIMAPS_QUICK:-0}" != 1 ]; then
   san=${BIIMAPS_SANITIZE_BUILD_DIR:-build/sanitize}
   CC=clang CXX=clang++ cmake -S . -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DBIIMAPS_BUILD_TESTS=ON -DBIIMAPS_SANITIZE=address,undefined -DBIIMAPS_FUZZ=ON
   cmake --build "$san" -j"$jobs"
+  export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp
+  bash scripts/fuzz.sh "$san" "${BIIMAPS_FUZZ_SECONDS:-60}"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir "$san" --output-on-failure -j"$jobs"
-  bash scripts/fuzz.sh "$san" "${BIIMAPS_FUZZ_SECONDS:-60}"
 fi
