@@ -21,10 +21,12 @@ void PrintFileDiagnostics(const std::string& path,
   PrintTextReport(report, sources, /*color=*/false, io.err);
 }
 
-std::optional<BinaryFile> ReadBinaryFile(const std::string& path, const Io& io) {
+std::optional<BinaryFile> ReadBinaryFile(const std::string& path,
+                                         const Io& io) {
   BinaryFile file;
   bool too_large = false;
-  if (auto error = ReadFileBytes(path, kMaxBinaryPlanBytes, file.bytes, too_large)) {
+  if (auto error =
+          ReadFileBytes(path, kMaxBinaryPlanBytes, file.bytes, too_large)) {
     io.err << "error: " << error->message << '\n';
     return std::nullopt;
   }
@@ -32,7 +34,8 @@ std::optional<BinaryFile> ReadBinaryFile(const std::string& path, const Io& io) 
   if (too_large) {
     list.Report(MakeDiagnostic<Code::kBinaryMalformed>(
         path, SourceLoc{}, kMaxBinaryPlanBytes,
-        fmt::format("the file is over the limit of {} bytes", kMaxBinaryPlanBytes)));
+        fmt::format("the file is over the limit of {} bytes",
+                    kMaxBinaryPlanBytes)));
   } else {
     // The header alone first, so `inspect` can show it even when the body
     // is malformed; ReadBinaryPlan then checks it again, quietly passing.

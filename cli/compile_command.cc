@@ -3,9 +3,10 @@
 // refused (diagnostics on stderr, exit 1, nothing written). Otherwise the
 // binary plan (docs/binary-format.md) is written atomically and one line
 // on stdout gives its size, goal count and fingerprint.
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <fmt/format.h>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -44,10 +45,9 @@ std::string Summary(const std::string& out, const Plan& plan,
   if (template_goals > 0) {
     goals += fmt::format(" ({} in the target template)", template_goals);
   }
-  return fmt::format("{}: {} bytes, {}, {}fingerprint {}\n", out,
-                     written.bytes.size(), goals,
-                     stripped ? "names stripped, " : "",
-                     FingerprintHex(written.fingerprint));
+  return fmt::format(
+      "{}: {} bytes, {}, {}fingerprint {}\n", out, written.bytes.size(), goals,
+      stripped ? "names stripped, " : "", FingerprintHex(written.fingerprint));
 }
 
 int RunCompile(const CompileCommandOptions& options, const Io& io) {
@@ -74,7 +74,8 @@ int RunCompile(const CompileCommandOptions& options, const Io& io) {
            << "; nothing written\n";
     return kExitFindings;
   }
-  std::string out = options.output.empty() ? DefaultOutput(options.file) : options.output;
+  std::string out =
+      options.output.empty() ? DefaultOutput(options.file) : options.output;
   if (auto error = WriteFileAtomically(out, written.bytes)) {
     io.err << "error: " << error->message << '\n';
     return kExitUsage;

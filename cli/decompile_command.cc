@@ -2,8 +2,9 @@
 // canonical XML (compiler/xml_writer.h) that lints clean and compiles
 // back to the same bytes. A binary that does not check out is refused
 // with its BIM6xx code (exit 1).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -30,8 +31,10 @@ int RunDecompile(const DecompileCommandOptions& options, const Io& io) {
     return kExitFindings;
   }
   std::string comment = fmt::format(
-      "decompiled by biimaps; plan fingerprint {}{}", FingerprintHex(file->info->fingerprint),
-      file->info->has_names ? "" : "; names were stripped, these are generated");
+      "decompiled by biimaps; plan fingerprint {}{}",
+      FingerprintHex(file->info->fingerprint),
+      file->info->has_names ? ""
+                            : "; names were stripped, these are generated");
   std::string xml = WritePlanXml(*file->plan, comment);
   if (options.output.empty()) {
     io.out << xml;
@@ -51,8 +54,9 @@ RunFn SetupDecompile(CLI::App& sub) {
   sub.add_option("binary", options->file, "binary plan (.bpl) to read")
       ->required()
       ->type_name("IN.bpl");
-  sub.add_option("-o,--output", options->output,
-                 "write the XML to FILE (replaced atomically) instead of stdout")
+  sub.add_option(
+         "-o,--output", options->output,
+         "write the XML to FILE (replaced atomically) instead of stdout")
       ->type_name("OUT.xml");
   return [options](const Io& io) { return RunDecompile(*options, io); };
 }

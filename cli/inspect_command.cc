@@ -3,8 +3,9 @@
 // with --frames, the status-frame layout for its plan bit by bit, in the
 // manner of `dccl --analyze`. A binary whose body does not check out still
 // shows its header and sections, then its BIM6xx diagnostic (exit 1).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -26,47 +27,59 @@ struct InspectCommandOptions {
 // "name.......bits": dots fill the line to a fixed width, as dccl does.
 std::string Dotted(std::string_view name, uint64_t bits, size_t width = 44) {
   std::string value = fmt::format("{}", bits);
-  size_t dots = width > name.size() + value.size() ? width - name.size() - value.size() : 1;
+  size_t dots = width > name.size() + value.size()
+                    ? width - name.size() - value.size()
+                    : 1;
   return fmt::format("{}{}{}", name, std::string(dots, '.'), value);
 }
 
-void PrintHeader(const BinaryFile& file, const std::string& path, std::ostream& out) {
+void PrintHeader(const BinaryFile& file, const std::string& path,
+                 std::ostream& out) {
   const BinaryInfo& info = *file.info;
   out << fmt::format("binary plan {}\n", path);
   out << fmt::format("  version      {}\n", info.version);
   out << fmt::format("  size         {} bytes\n", info.length);
-  out << fmt::format("  names        {}\n", info.has_names ? "present" : "stripped");
+  out << fmt::format("  names        {}\n",
+                     info.has_names ? "present" : "stripped");
   out << fmt::format("  fingerprint  {} (frames carry 0x{:04x})\n",
-                     FingerprintHex(info.fingerprint), ShortFingerprint(info.fingerprint));
-  out << fmt::format("  checksum     0x{:08x} (CRC-32, matches)\n", info.checksum);
+                     FingerprintHex(info.fingerprint),
+                     ShortFingerprint(info.fingerprint));
+  out << fmt::format("  checksum     0x{:08x} (CRC-32, matches)\n",
+                     info.checksum);
   out << "sections\n";
   out << "    offset      size  section\n";
   auto row = [&](uint64_t offset, uint64_t size, std::string_view name) {
     out << fmt::format("  {:>8}  {:>8}  {}\n", offset, size, name);
   };
   row(0, bpl::kFixedHeaderSize, "header");
-  row(bpl::kFixedHeaderSize, info.header_size - bpl::kFixedHeaderSize, "section table");
-  for (const BinarySection& s : info.sections) row(s.offset, s.size, bpl::TagName(s.tag));
+  row(bpl::kFixedHeaderSize, info.header_size - bpl::kFixedHeaderSize,
+      "section table");
+  for (const BinarySection& s : info.sections)
+    row(s.offset, s.size, bpl::TagName(s.tag));
   row(info.length - bpl::kChecksumSize, bpl::kChecksumSize, "checksum");
 }
 
 void PrintPlan(const Plan& plan, std::ostream& out) {
   size_t template_goals = plan.goals.size() - plan.static_goal_count;
-  out << fmt::format("plan '{}', format {}, id-bits {}\n", plan.name, plan.format,
-                     plan.id_bits);
-  out << fmt::format("  goals        {} static (ids below {}), {} in the target template\n",
-                     plan.static_goal_count, plan.static_id_end, template_goals);
+  out << fmt::format("plan '{}', format {}, id-bits {}\n", plan.name,
+                     plan.format, plan.id_bits);
+  out << fmt::format(
+      "  goals        {} static (ids below {}), {} in the target template\n",
+      plan.static_goal_count, plan.static_id_end, template_goals);
   if (uint64_t ids = TargetIdCount(plan); ids > 0) {
-    out << fmt::format("  target ids   {}..{} ({} vehicles x {} targets x {} goal{})\n",
-                       plan.static_id_end, plan.static_id_end + ids - 1, plan.fleet.size(),
-                       plan.targets->max_per_vehicle, plan.targets->goal_count,
-                       plan.targets->goal_count == 1 ? "" : "s");
+    out << fmt::format(
+        "  target ids   {}..{} ({} vehicles x {} targets x {} goal{})\n",
+        plan.static_id_end, plan.static_id_end + ids - 1, plan.fleet.size(),
+        plan.targets->max_per_vehicle, plan.targets->goal_count,
+        plan.targets->goal_count == 1 ? "" : "s");
   }
   out << fmt::format("  definitions  {}, world variables {}, vehicles {}\n",
-                     plan.definitions.size(), plan.variables.size(), plan.fleet.size());
+                     plan.definitions.size(), plan.variables.size(),
+                     plan.fleet.size());
 }
 
-void PrintFrames(const Plan& plan, const FrameLayout& layout, std::ostream& out) {
+void PrintFrames(const Plan& plan, const FrameLayout& layout,
+                 std::ostream& out) {
   uint32_t worst = layout.WorstCaseBits();
   uint32_t header = layout.header_bits_max();
   out << fmt::format("\n= status frame for '{}' =\n", plan.name);
@@ -74,17 +87,21 @@ void PrintFrames(const Plan& plan, const FrameLayout& layout, std::ostream& out)
                      layout.WorstCaseBytes(), worst);
   out << "        " << Dotted("header", header) << '\n';
   out << "        " << Dotted("entries", worst - header) << '\n';
-  out << "        " << Dotted("padding to full byte", layout.WorstCaseBytes() * 8 - worst) << '\n';
-  out << fmt::format("Allowed maximum size of frame: {} bytes / {} bits\n", kMaxFrameBytes,
-                     kMaxFrameBits);
-  out << "------------------------------ Fields ------------------------------\n";
+  out << "        "
+      << Dotted("padding to full byte", layout.WorstCaseBytes() * 8 - worst)
+      << '\n';
+  out << fmt::format("Allowed maximum size of frame: {} bytes / {} bits\n",
+                     kMaxFrameBytes, kMaxFrameBits);
+  out << "------------------------------ Fields "
+         "------------------------------\n";
   int n = 0;
   for (const FrameField& f : layout.Fields()) {
-    out << fmt::format("{:>4}. {}  x {:<6} {}\n", ++n, Dotted(f.name, f.bits, 34), f.occurs,
-                       f.meaning);
+    out << fmt::format("{:>4}. {}  x {:<6} {}\n", ++n,
+                       Dotted(f.name, f.bits, 34), f.occurs, f.meaning);
   }
   out << fmt::format(
-      "one frame carries up to {} completions or {} targets (any mix within {} bits); "
+      "one frame carries up to {} completions or {} targets (any mix within {} "
+      "bits); "
       "at least {} entries of either kind\n",
       layout.max_completed(), layout.max_targets(), layout.item_budget_bits(),
       layout.min_items_per_frame());

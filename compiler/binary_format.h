@@ -39,15 +39,15 @@ inline constexpr uint16_t kKnownFlags = kFlagNames;
 
 // Section tags, in the order sections appear (strictly ascending).
 enum class Tag : uint8_t {
-  kPlan = 1,         // required: format, id-bits, field widths, goal counts
-  kNames = 2,        // optional (absent with --strip-names)
-  kSymbols = 3,      // required: strings that mean something to a vehicle
-  kNumbers = 4,      // required: the number pool
-  kDefinitions = 5,  // required
-  kWorld = 6,        // present iff the plan has <world>
-  kFleet = 7,        // present iff the plan has <fleet>
-  kTargets = 8,      // present iff the plan has <targets>
-  kGoals = 9,        // required
+  kPlan = 1,          // required: format, id-bits, field widths, goal counts
+  kNames = 2,         // optional (absent with --strip-names)
+  kSymbols = 3,       // required: strings that mean something to a vehicle
+  kNumbers = 4,       // required: the number pool
+  kDefinitions = 5,   // required
+  kWorld = 6,         // present iff the plan has <world>
+  kFleet = 7,         // present iff the plan has <fleet>
+  kTargets = 8,       // present iff the plan has <targets>
+  kGoals = 9,         // required
   kExpressions = 10,  // required
   kOperations = 11,   // required
 };
@@ -57,8 +57,8 @@ inline constexpr uint8_t kLastTag = 11;
 // "plan", "names", ...; "?" for an unknown tag.
 constexpr std::string_view TagName(uint8_t tag) {
   constexpr std::array<std::string_view, 12> kNamesByTag = {
-      "?",        "plan",  "names", "symbols", "numbers",     "definitions",
-      "world",    "fleet", "targets", "goals", "expressions", "operations"};
+      "?",     "plan",  "names",   "symbols", "numbers",     "definitions",
+      "world", "fleet", "targets", "goals",   "expressions", "operations"};
   return tag < kNamesByTag.size() ? kNamesByTag[tag] : "?";
 }
 
@@ -106,20 +106,22 @@ inline constexpr std::array<uint32_t, 10> kOpFieldsByKind = {
     // waypoint
     Bit(OpField::kPosition) | Bit(OpField::kHeading) | Bit(OpField::kSpeed) |
         Bit(OpField::kPositionTolerance) | Bit(OpField::kHeadingTolerance) |
-        Bit(OpField::kEnable) | Bit(OpField::kAbsolute) |
-        Bit(OpField::kLocal) | Bit(OpField::kMode),
+        Bit(OpField::kEnable) | Bit(OpField::kAbsolute) | Bit(OpField::kLocal) |
+        Bit(OpField::kMode),
     // lawnmower
     Bit(OpField::kPosition) | Bit(OpField::kHeading) | Bit(OpField::kSpeed) |
-        Bit(OpField::kLegs) | Bit(OpField::kLegLength) |
-        Bit(OpField::kSpacing),
+        Bit(OpField::kLegs) | Bit(OpField::kLegLength) | Bit(OpField::kSpacing),
     // loiter
     Bit(OpField::kPosition) | Bit(OpField::kDuration) | Bit(OpField::kRadius),
     // inspect
     Bit(OpField::kPosition) | Bit(OpField::kDuration),
     // sidescan, camera, video
-    Bit(OpField::kRange), Bit(OpField::kRange), Bit(OpField::kRange),
+    Bit(OpField::kRange),
+    Bit(OpField::kRange),
+    Bit(OpField::kRange),
     // surface, abort
-    0, 0,
+    0,
+    0,
     // action
     Bit(OpField::kActionType) | Bit(OpField::kCapability) |
         Bit(OpField::kDuration) | Bit(OpField::kParams),
@@ -140,7 +142,7 @@ struct Widths {
 inline constexpr uint32_t kWidthCount = 7;
 
 // Widths fixed by the format.
-inline constexpr uint32_t kWidthFieldBits = 5;  // a width w is stored as w-1
+inline constexpr uint32_t kWidthFieldBits = 5;   // a width w is stored as w-1
 inline constexpr uint32_t kIdBitsFieldBits = 5;  // id-bits stored as n-1
 inline constexpr uint32_t kPriorityBits = 4;
 inline constexpr uint32_t kCodeBits = 10;  // suppressed codes, 0..999
@@ -176,7 +178,11 @@ inline bool IsCleanText(std::string_view s, size_t* chars) {
   for (size_t i = 0; i < s.size(); ++count) {
     auto c = static_cast<uint8_t>(s[i]);
     uint32_t cp = 0;
-    size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    size_t len = c < 0x80         ? 1
+                 : (c >> 5) == 6  ? 2
+                 : (c >> 4) == 14 ? 3
+                 : (c >> 3) == 30 ? 4
+                                  : 0;
     if (len == 0 || i + len > s.size()) return false;
     cp = len == 1 ? c : c & (0x7F >> len);
     for (size_t k = 1; k < len; ++k) {

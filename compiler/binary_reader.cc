@@ -67,6 +67,7 @@ class Decoder {
   bool Malformed(const Cursor& c, std::string message) {
     return Malformed(c.offset(), std::move(message));
   }
+  bool ChecksumAndFlags(BinaryInfo& info);
   bool TableEntries(BinaryInfo& info, size_t& pos);
   bool Sections(const BinaryInfo& info);
   Cursor Open(Tag tag) const;
@@ -92,6 +93,7 @@ class Decoder {
   bool Dependency(Cursor& c, GoalIndex owner, ExprIndex& root);
   bool Tree(Cursor& c, GoalIndex owner, Logic logic, ExprIndex& root);
   bool Node(Cursor& c, Expr& e, Logic logic, uint32_t& children);
+  bool VarNode(Cursor& c, Expr& e, uint64_t at);
   bool OperationsSection();
   bool Operation(Cursor& c, biimaps::Operation& op);
   bool OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f);
@@ -119,8 +121,8 @@ class Decoder {
 
 bool Decoder::Malformed(uint64_t offset, std::string message) {
   if (!failed_) {
-    sink_.Report(MakeDiagnostic<Code::kBinaryMalformed>(file_, SourceLoc{}, offset,
-                                                        message));
+    sink_.Report(MakeDiagnostic<Code::kBinaryMalformed>(file_, SourceLoc{},
+                                                        offset, message));
   }
   failed_ = true;
   return false;
@@ -133,49 +135,63 @@ std::optional<BinaryInfo> Decoder::Info() {
   const size_t magic = std::min(n, bpl::kMagic.size());
   if (std::memcmp(bytes_.data(), bpl::kMagic.data(), magic) != 0 || n == 0) {
     sink_.Report(MakeDiagnostic<Code::kNotABinaryPlan>(
-        file_, SourceLoc{}, "bad magic (a .bpl starts with 89 42 50 4c 0d 0a 1a 0a)", 0));
+        file_, SourceLoc{},
+        "bad magic (a .bpl starts with 89 42 50 4c 0d 0a 1a 0a)", 0));
     return std::nullopt;
   }
   if (n < bpl::kFixedHeaderSize + bpl::kChecksumSize) {
-    Malformed(n, fmt::format("truncated: {} bytes is shorter than the {}-byte header",
-                             n, bpl::kFixedHeaderSize + bpl::kChecksumSize));
+    Malformed(
+        n, fmt::format("truncated: {} bytes is shorter than the {}-byte header",
+                       n, bpl::kFixedHeaderSize + bpl::kChecksumSize));
     return std::nullopt;
   }
   BinaryInfo info;
-  info.version = static_cast<uint16_t>(LittleEndian(bytes_, bpl::kVersionOffset, 2));
+  info.version =
+      static_cast<uint16_t>(LittleEndian(bytes_, bpl::kVersionOffset, 2));
   if (info.version != bpl::kVersion) {
     sink_.Report(MakeDiagnostic<Code::kNotABinaryPlan>(
         file_, SourceLoc{},
-        fmt::format("unsupported binary version {} (this biimaps reads version {})",
-                    info.version, bpl::kVersion),
+        fmt::format(
+            "unsupported binary version {} (this biimaps reads version {})",
+            info.version, bpl::kVersion),
         bpl::kVersionOffset));
     return std::nullopt;
   }
-  info.length = static_cast<uint32_t>(LittleEndian(bytes_, bpl::kLengthOffset, 4));
+  info.length =
+      static_cast<uint32_t>(LittleEndian(bytes_, bpl::kLengthOffset, 4));
   if (info.length != n) {
     Malformed(bpl::kLengthOffset,
               fmt::format("{}: the header says {} bytes, the file has {}",
-                          info.length > n ? "truncated" : "wrong length", info.length, n));
+                          info.length > n ? "truncated" : "wrong length",
+                          info.length, n));
     return std::nullopt;
   }
+  if (!ChecksumAndFlags(info)) return std::nullopt;
+  size_t pos = bpl::kSectionCountOffset;
+  if (!TableEntries(info, pos)) return std::nullopt;
+  return info;
+}
+
+bool Decoder::ChecksumAndFlags(BinaryInfo& info) {
+  const size_t n = bytes_.size();
   info.checksum = static_cast<uint32_t>(LittleEndian(bytes_, n - 4, 4));
   uint32_t crc = bpl::Crc32(bytes_.substr(0, n - 4));
   if (crc != info.checksum) {
     sink_.Report(MakeDiagnostic<Code::kChecksumMismatch>(
         file_, SourceLoc{}, fmt::format("0x{:08x}", info.checksum),
         fmt::format("0x{:08x}", crc), n - 4));
-    return std::nullopt;
+    failed_ = true;
+    return false;
   }
-  info.flags = static_cast<uint16_t>(LittleEndian(bytes_, bpl::kFlagsOffset, 2));
+  info.flags =
+      static_cast<uint16_t>(LittleEndian(bytes_, bpl::kFlagsOffset, 2));
   if ((info.flags & ~bpl::kKnownFlags) != 0) {
-    Malformed(bpl::kFlagsOffset, fmt::format("unknown flags 0x{:04x}", info.flags));
-    return std::nullopt;
+    return Malformed(bpl::kFlagsOffset,
+                     fmt::format("unknown flags 0x{:04x}", info.flags));
   }
   info.has_names = (info.flags & bpl::kFlagNames) != 0;
   info.fingerprint = LittleEndian(bytes_, bpl::kFingerprintOffset, 8);
-  size_t pos = bpl::kSectionCountOffset;
-  if (!TableEntries(info, pos)) return std::nullopt;
-  return info;
+  return true;
 }
 
 // The section table: tags strictly ascending, required ones present,
@@ -193,7 +209,8 @@ bool Decoder::TableEntries(BinaryInfo& info, size_t& pos) {
     uint64_t size = in.ReadVarint(32);
     if (in.failed()) return Malformed(at, "truncated section table");
     if (tag < bpl::kFirstTag || tag > bpl::kLastTag || tag <= last_tag) {
-      return Malformed(at, fmt::format("section tag {} is unknown or out of order", tag));
+      return Malformed(
+          at, fmt::format("section tag {} is unknown or out of order", tag));
     }
     last_tag = tag;
     entries.emplace_back(tag, size);
@@ -203,25 +220,33 @@ bool Decoder::TableEntries(BinaryInfo& info, size_t& pos) {
   info.header_size = static_cast<uint32_t>(offset);
   for (auto [tag, size] : entries) {
     if (size > end - offset) {
-      return Malformed(offset, fmt::format("section '{}' of {} bytes runs past the end",
-                                           bpl::TagName(tag), size));
+      return Malformed(offset,
+                       fmt::format("section '{}' of {} bytes runs past the end",
+                                   bpl::TagName(tag), size));
     }
-    info.sections.push_back({tag, static_cast<uint32_t>(offset), static_cast<uint32_t>(size)});
+    info.sections.push_back(
+        {tag, static_cast<uint32_t>(offset), static_cast<uint32_t>(size)});
     offset += size;
   }
   if (offset != end) {
-    return Malformed(offset, fmt::format("{} bytes after the last section", end - offset));
+    return Malformed(
+        offset, fmt::format("{} bytes after the last section", end - offset));
   }
   for (Tag t : {Tag::kPlan, Tag::kSymbols, Tag::kNumbers, Tag::kDefinitions,
                 Tag::kGoals, Tag::kExpressions, Tag::kOperations}) {
-    bool found = std::any_of(info.sections.begin(), info.sections.end(),
-                             [&](const BinarySection& s) { return s.tag == uint8_t(t); });
-    if (!found) return Malformed(pos, fmt::format("no '{}' section", bpl::TagName(uint8_t(t))));
+    bool found = std::any_of(
+        info.sections.begin(), info.sections.end(),
+        [&](const BinarySection& s) { return s.tag == uint8_t(t); });
+    if (!found)
+      return Malformed(
+          pos, fmt::format("no '{}' section", bpl::TagName(uint8_t(t))));
   }
-  bool names = std::any_of(info.sections.begin(), info.sections.end(),
-                           [](const BinarySection& s) { return s.tag == uint8_t(Tag::kNames); });
+  bool names = std::any_of(
+      info.sections.begin(), info.sections.end(),
+      [](const BinarySection& s) { return s.tag == uint8_t(Tag::kNames); });
   if (names != info.has_names) {
-    return Malformed(bpl::kFlagsOffset, "the names flag and the names section disagree");
+    return Malformed(bpl::kFlagsOffset,
+                     "the names flag and the names section disagree");
   }
   return true;
 }
@@ -238,25 +263,31 @@ Decoder::Cursor Decoder::Open(Tag tag) const {
 }
 
 bool Decoder::Finish(Cursor& c, Tag tag) {
-  if (c.in.failed()) return Malformed(c, fmt::format("section '{}' is truncated", bpl::TagName(uint8_t(tag))));
+  if (c.in.failed())
+    return Malformed(c, fmt::format("section '{}' is truncated",
+                                    bpl::TagName(uint8_t(tag))));
   c.in.AlignZero();
   if (c.in.failed()) return Malformed(c, "non-zero padding bits");
   if (!c.in.at_end()) {
-    return Malformed(c, fmt::format("{} unread bytes at the end of section '{}'",
-                                    c.in.remaining_bits() / 8, bpl::TagName(uint8_t(tag))));
+    return Malformed(
+        c, fmt::format("{} unread bytes at the end of section '{}'",
+                       c.in.remaining_bits() / 8, bpl::TagName(uint8_t(tag))));
   }
   return true;
 }
 
 // A count of things that each take at least one bit of what is left: the
 // bound that keeps a hostile count from driving an allocation or a loop.
-bool Decoder::Count(Cursor& c, uint64_t& n, std::string_view what, uint32_t width) {
+bool Decoder::Count(Cursor& c, uint64_t& n, std::string_view what,
+                    uint32_t width) {
   uint64_t at = c.offset();
   n = width == 0 ? c.in.ReadVarint(32) : c.in.Read(width);
-  if (c.in.failed()) return Malformed(at, fmt::format("truncated {} count", what));
+  if (c.in.failed())
+    return Malformed(at, fmt::format("truncated {} count", what));
   if (n > c.in.remaining_bits()) {
-    return Malformed(at, fmt::format("{} count {} exceeds the {} bits that remain",
-                                     what, n, c.in.remaining_bits()));
+    return Malformed(
+        at, fmt::format("{} count {} exceeds the {} bits that remain", what, n,
+                        c.in.remaining_bits()));
   }
   return true;
 }
@@ -265,9 +296,11 @@ bool Decoder::Index(Cursor& c, uint32_t width, uint64_t size, uint32_t& out,
                     std::string_view what) {
   uint64_t at = c.offset();
   uint64_t v = c.in.Read(width);
-  if (c.in.failed()) return Malformed(at, fmt::format("truncated {} reference", what));
+  if (c.in.failed())
+    return Malformed(at, fmt::format("truncated {} reference", what));
   if (v >= size) {
-    return Malformed(at, fmt::format("{} {} is out of range ({} of them)", what, v, size));
+    return Malformed(
+        at, fmt::format("{} {} is out of range ({} of them)", what, v, size));
   }
   out = static_cast<uint32_t>(v);
   return true;
@@ -288,8 +321,10 @@ bool Decoder::String(Cursor& c, std::string& out, bool name) {
   }
   out = c.in.ReadBytes(length);
   if (name ? !bpl::IsName(out) : !bpl::IsCleanText(out, nullptr)) {
-    return Malformed(at, name ? "a name is empty, blank, too long or not clean UTF-8"
-                              : "a string is not clean UTF-8 (or holds a control character)");
+    return Malformed(
+        at, name
+                ? "a name is empty, blank, too long or not clean UTF-8"
+                : "a string is not clean UTF-8 (or holds a control character)");
   }
   return true;
 }
@@ -301,14 +336,17 @@ bool Decoder::PlanSection() {
   uint64_t at = c.offset();
   uint64_t format = c.in.ReadVarint(32);
   if (c.in.ok() && format != 1) {
-    return Malformed(at, fmt::format("plan format {} is not supported (only 1)", format));
+    return Malformed(
+        at, fmt::format("plan format {} is not supported (only 1)", format));
   }
   plan_.format = 1;
   plan_.id_bits = static_cast<uint32_t>(c.in.Read(bpl::kIdBitsFieldBits)) + 1;
-  uint32_t* widths[bpl::kWidthCount] = {
-      &widths_.goal,     &widths_.symbol, &widths_.number,    &widths_.definition,
-      &widths_.variable, &widths_.count,  &widths_.vehicle_id};
-  for (uint32_t* w : widths) *w = static_cast<uint32_t>(c.in.Read(bpl::kWidthFieldBits)) + 1;
+  uint32_t* widths[bpl::kWidthCount] = {&widths_.goal,      &widths_.symbol,
+                                        &widths_.number,    &widths_.definition,
+                                        &widths_.variable,  &widths_.count,
+                                        &widths_.vehicle_id};
+  for (uint32_t* w : widths)
+    *w = static_cast<uint32_t>(c.in.Read(bpl::kWidthFieldBits)) + 1;
   at = c.offset();
   uint64_t statics = c.in.ReadVarint(32);
   uint64_t templates = c.in.ReadVarint(32);
@@ -359,10 +397,12 @@ bool Decoder::DefinitionsSection() {
   for (uint64_t i = 0; i < n; ++i) {
     Definition d;
     bool coordinate = c.in.ReadBool();
-    d.kind = coordinate ? Definition::Kind::kCoordinate : Definition::Kind::kNumber;
-    bool ok = coordinate ? Number(c, d.coordinate.x) && Number(c, d.coordinate.y) &&
-                               Number(c, d.coordinate.z)
-                         : Number(c, d.number);
+    d.kind =
+        coordinate ? Definition::Kind::kCoordinate : Definition::Kind::kNumber;
+    bool ok = coordinate
+                  ? Number(c, d.coordinate.x) && Number(c, d.coordinate.y) &&
+                        Number(c, d.coordinate.z)
+                  : Number(c, d.number);
     if (!ok) return false;
     plan_.definitions.push_back(std::move(d));
   }
@@ -380,12 +420,15 @@ bool Decoder::Variable(Cursor& c, WorldVariable& v) {
     if (!Number(c, value)) return false;
     *o = value;
   }
-  if (v.type == VarType::kBool && v.initial && *v.initial != 0 && *v.initial != 1) {
-    return Malformed(c, fmt::format("bool variable '{}' starts at {}", v.name, *v.initial));
+  if (v.type == VarType::kBool && v.initial && *v.initial != 0 &&
+      *v.initial != 1) {
+    return Malformed(
+        c, fmt::format("bool variable '{}' starts at {}", v.name, *v.initial));
   }
   if (c.in.ReadBool()) {
     uint32_t source = 0;
-    if (!Index(c, widths_.symbol, symbols_.size(), source, "symbol")) return false;
+    if (!Index(c, widths_.symbol, symbols_.size(), source, "symbol"))
+      return false;
     v.source = symbols_[source];
   }
   return c.in.ok() || Malformed(c, "truncated world variable");
@@ -403,7 +446,8 @@ bool Decoder::WorldSection() {
     uint64_t at = c.offset();
     if (!Variable(c, v)) return false;
     if (!seen.insert(v.name).second) {
-      return Malformed(at, fmt::format("world variable '{}' is declared twice", v.name));
+      return Malformed(
+          at, fmt::format("world variable '{}' is declared twice", v.name));
     }
     plan_.variables.push_back(std::move(v));
   }
@@ -430,8 +474,8 @@ bool Decoder::FleetSection() {
     for (uint64_t k = 0; k < caps; ++k) {
       uint32_t s = 0;
       if (!Index(c, widths_.symbol, symbols_.size(), s, "symbol")) return false;
-      if (std::find(v.capabilities.begin(), v.capabilities.end(), symbols_[s]) !=
-          v.capabilities.end()) {
+      if (std::find(v.capabilities.begin(), v.capabilities.end(),
+                    symbols_[s]) != v.capabilities.end()) {
         return Malformed(at, "a vehicle lists a capability twice");
       }
       v.capabilities.push_back(symbols_[s]);
@@ -453,7 +497,8 @@ bool Decoder::TargetsSection() {
   uint64_t priority = c.in.Read(bpl::kPriorityBits);
   if (!Finish(c, Tag::kTargets)) return false;
   if (m < 1 || m > 1'000'000 || priority < 1 || priority > 10) {
-    return Malformed(at, "max-per-vehicle or priority of the targets is out of range");
+    return Malformed(
+        at, "max-per-vehicle or priority of the targets is out of range");
   }
   t.max_per_vehicle = static_cast<uint32_t>(m);
   t.priority = static_cast<int>(priority);
@@ -474,7 +519,8 @@ bool IsCode(uint32_t number) {
 
 // counts: per goal, its number of dependencies and constraints (read back
 // when the expressions section is parsed).
-bool Decoder::GoalRecord(Cursor& c, GoalIndex i, std::vector<uint32_t>& counts) {
+bool Decoder::GoalRecord(Cursor& c, GoalIndex i,
+                         std::vector<uint32_t>& counts) {
   Goal g;
   uint64_t at = c.offset();
   uint64_t children = c.in.Read(widths_.count);
@@ -493,23 +539,29 @@ bool Decoder::GoalRecord(Cursor& c, GoalIndex i, std::vector<uint32_t>& counts) 
   for (uint64_t k = 0; k < suppressed; ++k) {
     auto code = static_cast<uint32_t>(c.in.Read(bpl::kCodeBits));
     if (c.in.ok() && !IsCode(code)) {
-      return Malformed(c, fmt::format("suppressed code {} is not a diagnostic code", code));
+      return Malformed(
+          c, fmt::format("suppressed code {} is not a diagnostic code", code));
     }
     g.suppressed.push_back(static_cast<Code>(code));
   }
   if (c.in.failed()) return Malformed(at, "truncated goal record");
-  if (children >= goal_count_) return Malformed(at, "a goal has more sub-goals than the plan has goals");
+  if (children >= goal_count_)
+    return Malformed(at, "a goal has more sub-goals than the plan has goals");
   if (priority < 1 || priority > 10) {
-    return Malformed(at, fmt::format("goal priority {} is outside 1..10", priority));
+    return Malformed(
+        at, fmt::format("goal priority {} is outside 1..10", priority));
   }
   if (g.explicit_id && i >= plan_.static_goal_count) {
     return Malformed(at, "a target template goal has an explicit id");
   }
-  bool mode_ok = g.floating ? mode == uint8_t(bpl::ConditionMode::kNone) ||
-                                  mode == uint8_t(bpl::ConditionMode::kExplicit)
-                            : mode == uint8_t(bpl::ConditionMode::kDefault) ||
-                                  mode == uint8_t(bpl::ConditionMode::kExplicit);
-  if (!mode_ok) return Malformed(at, fmt::format("condition mode {} is not allowed here", mode));
+  bool mode_ok = g.floating
+                     ? mode == uint8_t(bpl::ConditionMode::kNone) ||
+                           mode == uint8_t(bpl::ConditionMode::kExplicit)
+                     : mode == uint8_t(bpl::ConditionMode::kDefault) ||
+                           mode == uint8_t(bpl::ConditionMode::kExplicit);
+  if (!mode_ok)
+    return Malformed(
+        at, fmt::format("condition mode {} is not allowed here", mode));
   g.priority = static_cast<int>(priority);
   g.in_template = i >= plan_.static_goal_count;
   g.children.resize(0);
@@ -533,8 +585,9 @@ bool Decoder::Shape(Cursor& c, const std::vector<uint32_t>& counts) {
   for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
     bool tree_start = i == 0 || i == plan_.static_goal_count;
     if (tree_start != stack.empty()) {
-      return Malformed(c, tree_start ? "a goal tree has fewer goals than its counts say"
-                                     : "the goal records hold more than one tree");
+      return Malformed(
+          c, tree_start ? "a goal tree has fewer goals than its counts say"
+                        : "the goal records hold more than one tree");
     }
     Goal& g = plan_.goals[i];
     if (!stack.empty()) {
@@ -547,15 +600,16 @@ bool Decoder::Shape(Cursor& c, const std::vector<uint32_t>& counts) {
     if (counts[3 * i] > 0) stack.push_back({i, counts[3 * i]});
     while (!stack.empty() && stack.back().left == 0) stack.pop_back();
   }
-  if (!stack.empty()) return Malformed(c, "a goal tree has fewer goals than its counts say");
+  if (!stack.empty())
+    return Malformed(c, "a goal tree has fewer goals than its counts say");
   return true;
 }
 
 bool Decoder::GoalsSection() {
   Cursor c = Open(Tag::kGoals);
   if (goal_count_ > c.in.remaining_bits()) {
-    return Malformed(c, fmt::format("{} goals cannot fit in {} bytes", goal_count_,
-                                    c.in.remaining_bits() / 8));
+    return Malformed(c, fmt::format("{} goals cannot fit in {} bytes",
+                                    goal_count_, c.in.remaining_bits() / 8));
   }
   std::vector<uint32_t> counts;
   for (GoalIndex i = 0; i < goal_count_; ++i) {
@@ -567,7 +621,8 @@ bool Decoder::GoalsSection() {
   for (GoalIndex i = 0; i < goal_count_; ++i) {
     roots += uint64_t{counts[3 * i + 1]} + counts[3 * i + 2];
     if (roots > e.in.remaining_bits()) {
-      return Malformed(e, "dependency and constraint counts exceed the expressions section");
+      return Malformed(
+          e, "dependency and constraint counts exceed the expressions section");
     }
     plan_.goals[i].dependencies.assign(counts[3 * i + 1], kNone);
     plan_.goals[i].constraints.assign(counts[3 * i + 2], kNone);
@@ -638,16 +693,20 @@ bool Decoder::Node(Cursor& c, Expr& e, Logic logic, uint32_t& children) {
   auto kind = c.in.Read(bpl::kExprKindBits);
   if (c.in.failed()) return Malformed(at, "truncated expression");
   e.kind = static_cast<ExprKind>(kind);
-  if (kind > static_cast<uint64_t>(ExprKind::kVar) || !KindAllowed(logic, e.kind)) {
-    return Malformed(at, fmt::format("expression kind {} is not allowed here", kind));
+  if (kind > static_cast<uint64_t>(ExprKind::kVar) ||
+      !KindAllowed(logic, e.kind)) {
+    return Malformed(
+        at, fmt::format("expression kind {} is not allowed here", kind));
   }
   uint64_t n = 0;
   switch (e.kind) {
     case ExprKind::kCompleted:
       e.is_this = c.in.ReadBool();
-      if (!e.is_this) return Index(c, widths_.goal, goal_count_, e.goal, "goal");
+      if (!e.is_this)
+        return Index(c, widths_.goal, goal_count_, e.goal, "goal");
       if (logic != Logic::kCondition || !IsLeaf(plan_.goals[e.owner])) {
-        return Malformed(at, "'completed this' outside a leaf goal's condition");
+        return Malformed(at,
+                         "'completed this' outside a leaf goal's condition");
       }
       e.goal = e.owner;
       return c.in.ok() || Malformed(at, "truncated expression");
@@ -655,7 +714,8 @@ bool Decoder::Node(Cursor& c, Expr& e, Logic logic, uint32_t& children) {
       uint32_t s = 0;
       if (!Index(c, widths_.symbol, symbols_.size(), s, "symbol")) return false;
       e.text = symbols_[s];
-      if (!c.in.ReadBool()) return c.in.ok() || Malformed(at, "truncated expression");
+      if (!c.in.ReadBool())
+        return c.in.ok() || Malformed(at, "truncated expression");
       if (!Index(c, widths_.symbol, symbols_.size(), s, "symbol")) return false;
       e.source = symbols_[s];
       return true;
@@ -671,28 +731,34 @@ bool Decoder::Node(Cursor& c, Expr& e, Logic logic, uint32_t& children) {
     case ExprKind::kNot:
       children = 1;
       return true;
-    case ExprKind::kVar: {
-      if (!Index(c, widths_.variable, plan_.variables.size(), e.variable, "world variable")) {
-        return false;
-      }
-      uint64_t op = c.in.Read(bpl::kCompareOpBits);
-      if (!Number(c, e.value)) return false;
-      if (op > static_cast<uint64_t>(CompareOp::kGe)) {
-        return Malformed(at, fmt::format("comparison {} is unknown", op));
-      }
-      e.op = static_cast<CompareOp>(op);
-      const WorldVariable& var = plan_.variables[e.variable];
-      e.ref = var.name;
-      if (var.type == VarType::kBool) {
-        if (e.value != 0 && e.value != 1) return Malformed(at, "a bool is compared with a number");
-        e.value_text = e.value != 0 ? "true" : "false";
-      } else {
-        e.value_text = XmlNumber(e.value);
-      }
-      return true;
-    }
+    case ExprKind::kVar:
+      return VarNode(c, e, at);
   }
   return false;
+}
+
+// var: variable, comparison, value (0 or 1 for a bool variable).
+bool Decoder::VarNode(Cursor& c, Expr& e, uint64_t at) {
+  if (!Index(c, widths_.variable, plan_.variables.size(), e.variable,
+             "world variable")) {
+    return false;
+  }
+  uint64_t op = c.in.Read(bpl::kCompareOpBits);
+  if (!Number(c, e.value)) return false;
+  if (op > static_cast<uint64_t>(CompareOp::kGe)) {
+    return Malformed(at, fmt::format("comparison {} is unknown", op));
+  }
+  e.op = static_cast<CompareOp>(op);
+  const WorldVariable& var = plan_.variables[e.variable];
+  e.ref = var.name;
+  if (var.type == VarType::kBool) {
+    if (e.value != 0 && e.value != 1)
+      return Malformed(at, "a bool is compared with a number");
+    e.value_text = e.value != 0 ? "true" : "false";
+  } else {
+    e.value_text = XmlNumber(e.value);
+  }
+  return true;
 }
 
 // --------------------------------------------------------- operations
@@ -722,7 +788,8 @@ bool Decoder::Operation(Cursor& c, biimaps::Operation& op) {
     if ((allowed & bit) && c.in.ReadBool()) present |= bit;
   }
   for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
-    if ((present & (1u << f)) && !OpField(c, op, static_cast<bpl::OpField>(f))) {
+    if ((present & (1u << f)) &&
+        !OpField(c, op, static_cast<bpl::OpField>(f))) {
       return false;
     }
   }
@@ -752,27 +819,48 @@ bool Decoder::OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f) {
     return true;
   };
   switch (f) {
-    case F::kPosition: return coordinate(op.position);
-    case F::kHeading: return number_operand(op.heading);
-    case F::kSpeed: return number_operand(op.speed);
-    case F::kPositionTolerance: return coordinate(op.position_tolerance);
-    case F::kHeadingTolerance: return number_operand(op.heading_tolerance);
+    case F::kPosition:
+      return coordinate(op.position);
+    case F::kHeading:
+      return number_operand(op.heading);
+    case F::kSpeed:
+      return number_operand(op.speed);
+    case F::kPositionTolerance:
+      return coordinate(op.position_tolerance);
+    case F::kHeadingTolerance:
+      return number_operand(op.heading_tolerance);
     case F::kEnable: {
       uint64_t length = c.in.Read(bpl::kEnableLengthBits) + 1;
-      for (uint64_t i = 0; i < length; ++i) op.enable.push_back(c.in.ReadBool() ? '1' : '0');
+      for (uint64_t i = 0; i < length; ++i)
+        op.enable.push_back(c.in.ReadBool() ? '1' : '0');
       return c.in.ok() || Malformed(c, "truncated enable bits");
     }
-    case F::kAbsolute: op.absolute = c.in.ReadBool(); return true;
-    case F::kLocal: op.local = c.in.ReadBool(); return true;
-    case F::kMode: op.mode = static_cast<uint32_t>(c.in.ReadVarint(32)); return true;
-    case F::kLegs: op.legs = static_cast<uint32_t>(c.in.ReadVarint(32)); return true;
-    case F::kLegLength: return Number(c, op.leg_length);
-    case F::kSpacing: return Number(c, op.spacing);
-    case F::kDuration: return optional_number(op.duration);
-    case F::kRadius: return optional_number(op.radius);
-    case F::kRange: return optional_number(op.range);
-    case F::kActionType: return symbol(op.action_type);
-    case F::kCapability: return symbol(op.capability);
+    case F::kAbsolute:
+      op.absolute = c.in.ReadBool();
+      return true;
+    case F::kLocal:
+      op.local = c.in.ReadBool();
+      return true;
+    case F::kMode:
+      op.mode = static_cast<uint32_t>(c.in.ReadVarint(32));
+      return true;
+    case F::kLegs:
+      op.legs = static_cast<uint32_t>(c.in.ReadVarint(32));
+      return true;
+    case F::kLegLength:
+      return Number(c, op.leg_length);
+    case F::kSpacing:
+      return Number(c, op.spacing);
+    case F::kDuration:
+      return optional_number(op.duration);
+    case F::kRadius:
+      return optional_number(op.radius);
+    case F::kRange:
+      return optional_number(op.range);
+    case F::kActionType:
+      return symbol(op.action_type);
+    case F::kCapability:
+      return symbol(op.capability);
     case F::kParams: {
       uint64_t n = 0;
       if (!Count(c, n, "param", widths_.count)) return false;
@@ -792,13 +880,15 @@ bool Decoder::Coord(Cursor& c, Coordinate& out) {
   auto mode = static_cast<bpl::CoordMode>(c.in.Read(2));
   switch (mode) {
     case bpl::CoordMode::kValue:
-      return Number(c, out.value.x) && Number(c, out.value.y) && Number(c, out.value.z);
+      return Number(c, out.value.x) && Number(c, out.value.y) &&
+             Number(c, out.value.z);
     case bpl::CoordMode::kDefinition:
-      if (!Index(c, widths_.definition, plan_.definitions.size(), out.definition,
-                 "definition")) {
+      if (!Index(c, widths_.definition, plan_.definitions.size(),
+                 out.definition, "definition")) {
         return false;
       }
-      if (plan_.definitions[out.definition].kind != Definition::Kind::kCoordinate) {
+      if (plan_.definitions[out.definition].kind !=
+          Definition::Kind::kCoordinate) {
         return Malformed(at, "a coordinate refers to a number definition");
       }
       out.value = plan_.definitions[out.definition].coordinate;
@@ -830,8 +920,10 @@ bool Decoder::NamesSection() {
   Cursor c = Open(Tag::kNames);
   uint64_t n = 0;
   if (!Count(c, n, "name")) return false;
-  uint64_t want = 1 + plan_.definitions.size() + plan_.fleet.size() + goal_count_;
-  if (n != want) return Malformed(c, fmt::format("{} names for {} named things", n, want));
+  uint64_t want =
+      1 + plan_.definitions.size() + plan_.fleet.size() + goal_count_;
+  if (n != want)
+    return Malformed(c, fmt::format("{} names for {} named things", n, want));
   if (!String(c, plan_.name, true)) return false;
   for (Definition& d : plan_.definitions) {
     if (!String(c, d.name, true)) return false;
@@ -850,7 +942,8 @@ bool Decoder::NamesSection() {
   std::unordered_set<std::string_view> seen;
   for (const Definition& d : plan_.definitions) {
     if (!seen.insert(d.name).second) {
-      return Malformed(c, fmt::format("two definitions are named '{}'", d.name));
+      return Malformed(c,
+                       fmt::format("two definitions are named '{}'", d.name));
     }
   }
   seen.clear();
@@ -870,7 +963,8 @@ void Decoder::GenerateNames() {
   }
   for (Vehicle& v : plan_.fleet) v.name = fmt::format("vehicle-{}", v.id);
   for (Goal& g : plan_.goals) {
-    g.name = g.in_template ? fmt::format("target-{}", g.id) : fmt::format("goal-{}", g.id);
+    g.name = g.in_template ? fmt::format("target-{}", g.id)
+                           : fmt::format("goal-{}", g.id);
   }
 }
 
@@ -880,7 +974,8 @@ bool Decoder::AllocateIds() {
   for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
     const Goal& g = plan_.goals[i];
     if (g.explicit_id && !explicit_ids.insert(g.id).second) {
-      return Malformed(info_->header_size, fmt::format("two goals have id {}", g.id));
+      return Malformed(info_->header_size,
+                       fmt::format("two goals have id {}", g.id));
     }
   }
   uint64_t next = 0;
@@ -896,12 +991,14 @@ bool Decoder::AllocateIds() {
   for (GoalIndex i = plan_.static_goal_count; i < plan_.goals.size(); ++i) {
     plan_.goals[i].id = i - plan_.static_goal_count;
   }
-  plan_.static_id_end = static_cast<uint32_t>(std::min<uint64_t>(end, UINT32_MAX));
+  plan_.static_id_end =
+      static_cast<uint32_t>(std::min<uint64_t>(end, UINT32_MAX));
   uint64_t needed = end + TargetIdCount(plan_);
   if (needed > (uint64_t{1} << plan_.id_bits)) {
-    return Malformed(info_->header_size,
-                     fmt::format("the plan needs {} ids but id-bits={} allows {}", needed,
-                                 plan_.id_bits, uint64_t{1} << plan_.id_bits));
+    return Malformed(
+        info_->header_size,
+        fmt::format("the plan needs {} ids but id-bits={} allows {}", needed,
+                    plan_.id_bits, uint64_t{1} << plan_.id_bits));
   }
   return true;
 }
@@ -936,7 +1033,8 @@ void Decoder::DefaultConditions() {
     }
   }
   for (Expr& e : plan_.exprs) {
-    if (e.kind == ExprKind::kCompleted) e.ref = e.is_this ? "this" : plan_.goals[e.goal].name;
+    if (e.kind == ExprKind::kCompleted)
+      e.ref = e.is_this ? "this" : plan_.goals[e.goal].name;
   }
 }
 
@@ -946,18 +1044,23 @@ bool Decoder::Canonical(const BinaryInfo& info) {
   uint64_t fingerprint = PlanFingerprint(plan_);
   if (fingerprint != info.fingerprint) {
     sink_.Report(MakeDiagnostic<Code::kFingerprintMismatch>(
-        file_, SourceLoc{}, FingerprintHex(info.fingerprint), FingerprintHex(fingerprint),
-        bpl::kFingerprintOffset));
+        file_, SourceLoc{}, FingerprintHex(info.fingerprint),
+        FingerprintHex(fingerprint), bpl::kFingerprintOffset));
     failed_ = true;
     return false;
   }
-  BinaryWriteResult again = WriteBinaryPlan(plan_, {.strip_names = !info.has_names});
+  BinaryWriteResult again =
+      WriteBinaryPlan(plan_, {.strip_names = !info.has_names});
   if (!again.ok()) return Malformed(info.header_size, again.error);
   size_t at = 0;
-  while (at < bytes_.size() && at < again.bytes.size() && bytes_[at] == again.bytes[at]) ++at;
+  while (at < bytes_.size() && at < again.bytes.size() &&
+         bytes_[at] == again.bytes[at])
+    ++at;
   if (at == bytes_.size() && at == again.bytes.size()) return true;
-  return Malformed(at, "not in canonical form (the writer encodes this plan differently "
-                       "from here on)");
+  return Malformed(
+      at,
+      "not in canonical form (the writer encodes this plan differently "
+      "from here on)");
 }
 
 std::optional<Plan> Decoder::Body(const BinaryInfo& info) {
@@ -982,12 +1085,14 @@ bool LooksLikeBinaryPlan(std::string_view bytes) {
          std::memcmp(bytes.data(), bpl::kMagic.data(), bpl::kMagic.size()) == 0;
 }
 
-std::optional<BinaryInfo> ReadBinaryInfo(std::string_view bytes, const std::string& file,
+std::optional<BinaryInfo> ReadBinaryInfo(std::string_view bytes,
+                                         const std::string& file,
                                          DiagnosticSink& sink) {
   return Decoder(bytes, file, sink).Info();
 }
 
-std::optional<Plan> ReadBinaryPlan(std::string_view bytes, const std::string& file,
+std::optional<Plan> ReadBinaryPlan(std::string_view bytes,
+                                   const std::string& file,
                                    DiagnosticSink& sink, BinaryInfo* info) {
   if (bytes.size() > kMaxBinaryPlanBytes) {
     sink.Report(MakeDiagnostic<Code::kBinaryMalformed>(
@@ -1013,7 +1118,8 @@ LoadResult LoadBinaryPlanFile(const std::string& path, DiagnosticSink& sink) {
   if (too_large) {
     sink.Report(MakeDiagnostic<Code::kBinaryMalformed>(
         path, SourceLoc{}, kMaxBinaryPlanBytes,
-        fmt::format("the file is over the limit of {} bytes", kMaxBinaryPlanBytes)));
+        fmt::format("the file is over the limit of {} bytes",
+                    kMaxBinaryPlanBytes)));
     return result;
   }
   result.plan = ReadBinaryPlan(bytes, path, sink);

@@ -117,10 +117,12 @@ BinaryWriteResult Encoder::Run() {
   fixed.WriteLittleEndian(bpl::kVersion, 2);
   fixed.WriteLittleEndian(options_.strip_names ? 0 : bpl::kFlagNames, 2);
   fixed.WriteLittleEndian(result.fingerprint, 8);
-  uint64_t length = file.size() + 16 + table.bytes().size() + bpl::kChecksumSize;
+  uint64_t length =
+      file.size() + 16 + table.bytes().size() + bpl::kChecksumSize;
   for (const auto& [tag, body] : sections) length += body.size();
   if (length > UINT32_MAX) {
-    result.error = fmt::format("the binary would be {} bytes, over 4 GiB", length);
+    result.error =
+        fmt::format("the binary would be {} bytes, over 4 GiB", length);
     return result;
   }
   fixed.WriteLittleEndian(length, 4);
@@ -142,14 +144,17 @@ void Encoder::Check() {
   if (plan_.targets.has_value() != (template_goals > 0) ||
       (plan_.targets && (plan_.targets->root != plan_.static_goal_count ||
                          plan_.targets->goal_count != template_goals))) {
-    return Fail("the target template does not match the goals after the static tree");
+    return Fail(
+        "the target template does not match the goals after the static tree");
   }
   if (plan_.id_bits < 1 || plan_.id_bits > 32 || plan_.format == 0) {
     return Fail(fmt::format("id-bits {} is outside 1..32", plan_.id_bits));
   }
-  if (plan_.targets && (plan_.targets->priority < 1 || plan_.targets->priority > 10 ||
-                        plan_.targets->max_per_vehicle == 0)) {
-    return Fail("the target template's priority or max-per-vehicle is out of range");
+  if (plan_.targets &&
+      (plan_.targets->priority < 1 || plan_.targets->priority > 10 ||
+       plan_.targets->max_per_vehicle == 0)) {
+    return Fail(
+        "the target template's priority or max-per-vehicle is out of range");
   }
   // The id space in 64 bits: Plan::static_id_end saturates at 2^32-1.
   uint64_t id_end = 0;
@@ -164,14 +169,18 @@ void Encoder::Check() {
   for (GoalIndex i = 0; i < n; ++i) {
     const Goal& g = plan_.goals[i];
     if (g.priority < 1 || g.priority > 10) {
-      return Fail(fmt::format("goal '{}' has priority {} outside 1..10", g.name, g.priority));
+      return Fail(fmt::format("goal '{}' has priority {} outside 1..10", g.name,
+                              g.priority));
     }
-    if (g.explicit_id && (i >= plan_.static_goal_count ||
-                          (plan_.id_bits < 32 && (g.id >> plan_.id_bits) != 0))) {
-      return Fail(fmt::format("goal '{}' has an explicit id the format cannot hold", g.name));
+    if (g.explicit_id &&
+        (i >= plan_.static_goal_count ||
+         (plan_.id_bits < 32 && (g.id >> plan_.id_bits) != 0))) {
+      return Fail(fmt::format(
+          "goal '{}' has an explicit id the format cannot hold", g.name));
     }
     if (g.condition != kNone && g.condition >= plan_.exprs.size()) {
-      return Fail(fmt::format("goal '{}' has a condition out of range", g.name));
+      return Fail(
+          fmt::format("goal '{}' has a condition out of range", g.name));
     }
     if (g.condition == kNone && !g.floating) {
       return Fail(fmt::format("goal '{}' has no condition", g.name));
@@ -184,7 +193,8 @@ void Encoder::Finalise() {
   uint32_t i = 0;
   for (const std::string& s : symbol_set_) symbols_.emplace(s, i++);
   for (uint64_t bits : number_set_) {
-    (IsFloat32Exact(std::bit_cast<double>(bits)) ? pool32_ : pool64_).push_back(bits);
+    (IsFloat32Exact(std::bit_cast<double>(bits)) ? pool32_ : pool64_)
+        .push_back(bits);
   }
   i = 0;
   for (uint64_t bits : pool32_) numbers_.emplace(bits, i++);
@@ -203,17 +213,39 @@ void Encoder::Finalise() {
 std::string Encoder::Section(bpl::Tag tag) {
   BitWriter w;
   switch (tag) {
-    case bpl::Tag::kPlan: PlanSection(w); break;
-    case bpl::Tag::kNames: NamesSection(w); break;
-    case bpl::Tag::kSymbols: SymbolsSection(w); break;
-    case bpl::Tag::kNumbers: NumbersSection(w); break;
-    case bpl::Tag::kDefinitions: DefinitionsSection(w); break;
-    case bpl::Tag::kWorld: WorldSection(w); break;
-    case bpl::Tag::kFleet: FleetSection(w); break;
-    case bpl::Tag::kTargets: TargetsSection(w); break;
-    case bpl::Tag::kGoals: GoalsSection(w); break;
-    case bpl::Tag::kExpressions: ExpressionsSection(w); break;
-    case bpl::Tag::kOperations: OperationsSection(w); break;
+    case bpl::Tag::kPlan:
+      PlanSection(w);
+      break;
+    case bpl::Tag::kNames:
+      NamesSection(w);
+      break;
+    case bpl::Tag::kSymbols:
+      SymbolsSection(w);
+      break;
+    case bpl::Tag::kNumbers:
+      NumbersSection(w);
+      break;
+    case bpl::Tag::kDefinitions:
+      DefinitionsSection(w);
+      break;
+    case bpl::Tag::kWorld:
+      WorldSection(w);
+      break;
+    case bpl::Tag::kFleet:
+      FleetSection(w);
+      break;
+    case bpl::Tag::kTargets:
+      TargetsSection(w);
+      break;
+    case bpl::Tag::kGoals:
+      GoalsSection(w);
+      break;
+    case bpl::Tag::kExpressions:
+      ExpressionsSection(w);
+      break;
+    case bpl::Tag::kOperations:
+      OperationsSection(w);
+      break;
   }
   w.Align();
   return w.str();
@@ -258,9 +290,9 @@ void Encoder::WIndex(BitWriter& w, uint64_t i, uint64_t size, uint32_t bits,
 void Encoder::PlanSection(BitWriter& w) {
   w.WriteVarint(plan_.format);
   w.Write(plan_.id_bits - 1, bpl::kIdBitsFieldBits);
-  for (uint32_t width : {widths_.goal, widths_.symbol, widths_.number,
-                         widths_.definition, widths_.variable, widths_.count,
-                         widths_.vehicle_id}) {
+  for (uint32_t width :
+       {widths_.goal, widths_.symbol, widths_.number, widths_.definition,
+        widths_.variable, widths_.count, widths_.vehicle_id}) {
     w.Write(width - 1, bpl::kWidthFieldBits);
   }
   w.WriteVarint(plan_.static_goal_count);
@@ -270,7 +302,8 @@ void Encoder::PlanSection(BitWriter& w) {
 void Encoder::NamesSection(BitWriter& w) {
   auto name = [&](const std::string& s) {
     if (!bpl::IsName(s)) {
-      Fail(fmt::format("the name '{}' is blank, too long, or holds a control character", s));
+      Fail(fmt::format(
+          "the name '{}' is blank, too long, or holds a control character", s));
     }
     w.WriteVarint(s.size());
     w.WriteBytes(s);
@@ -368,7 +401,8 @@ void Encoder::GoalsSection(BitWriter& w) {
     w.WriteBool(g.operation.has_value());
     WCount(w, g.suppressed.size());
     for (Code c : g.suppressed) {
-      if (static_cast<uint32_t>(c) > 999) Fail("a suppressed code is above 999");
+      if (static_cast<uint32_t>(c) > 999)
+        Fail("a suppressed code is above 999");
       w.Write(static_cast<uint32_t>(c), bpl::kCodeBits);
     }
   }
@@ -427,7 +461,8 @@ void Encoder::Node(BitWriter& w, const Expr& e) {
   switch (e.kind) {
     case ExprKind::kCompleted:
       w.WriteBool(e.is_this);
-      if (!e.is_this) WIndex(w, e.goal, plan_.goals.size(), widths_.goal, "goal");
+      if (!e.is_this)
+        WIndex(w, e.goal, plan_.goals.size(), widths_.goal, "goal");
       want_children = 0;
       break;
     case ExprKind::kMessage:
@@ -447,15 +482,16 @@ void Encoder::Node(BitWriter& w, const Expr& e) {
       want_children = 1;
       break;
     case ExprKind::kVar:
-      WIndex(w, e.variable, plan_.variables.size(), widths_.variable, "world variable");
+      WIndex(w, e.variable, plan_.variables.size(), widths_.variable,
+             "world variable");
       w.Write(static_cast<uint32_t>(e.op), bpl::kCompareOpBits);
       WNum(w, e.value);
       want_children = 0;
       break;
   }
   if (e.children.size() != want_children) {
-    Fail(fmt::format("a '{}' expression has {} children", static_cast<int>(e.kind),
-                     e.children.size()));
+    Fail(fmt::format("a '{}' expression has {} children",
+                     static_cast<int>(e.kind), e.children.size()));
   }
 }
 
@@ -464,31 +500,50 @@ void Encoder::Node(BitWriter& w, const Expr& e) {
 bool Encoder::HasField(const biimaps::Operation& op, bpl::OpField f) const {
   using F = bpl::OpField;
   switch (f) {
-    case F::kPosition: return op.position.has_value();
-    case F::kHeading: return op.heading.has_value();
-    case F::kSpeed: return op.speed.has_value();
-    case F::kPositionTolerance: return op.position_tolerance.has_value();
-    case F::kHeadingTolerance: return op.heading_tolerance.has_value();
-    case F::kEnable: return !op.enable.empty();
-    case F::kAbsolute: return op.absolute.has_value();
-    case F::kLocal: return op.local.has_value();
-    case F::kMode: return op.mode.has_value();
-    case F::kLegs: return op.legs != 0;
-    case F::kLegLength: return std::bit_cast<uint64_t>(op.leg_length) != 0;
-    case F::kSpacing: return std::bit_cast<uint64_t>(op.spacing) != 0;
-    case F::kDuration: return op.duration.has_value();
-    case F::kRadius: return op.radius.has_value();
-    case F::kRange: return op.range.has_value();
-    case F::kActionType: return !op.action_type.empty();
-    case F::kCapability: return !op.capability.empty();
-    case F::kParams: return !op.params.empty();
+    case F::kPosition:
+      return op.position.has_value();
+    case F::kHeading:
+      return op.heading.has_value();
+    case F::kSpeed:
+      return op.speed.has_value();
+    case F::kPositionTolerance:
+      return op.position_tolerance.has_value();
+    case F::kHeadingTolerance:
+      return op.heading_tolerance.has_value();
+    case F::kEnable:
+      return !op.enable.empty();
+    case F::kAbsolute:
+      return op.absolute.has_value();
+    case F::kLocal:
+      return op.local.has_value();
+    case F::kMode:
+      return op.mode.has_value();
+    case F::kLegs:
+      return op.legs != 0;
+    case F::kLegLength:
+      return std::bit_cast<uint64_t>(op.leg_length) != 0;
+    case F::kSpacing:
+      return std::bit_cast<uint64_t>(op.spacing) != 0;
+    case F::kDuration:
+      return op.duration.has_value();
+    case F::kRadius:
+      return op.radius.has_value();
+    case F::kRange:
+      return op.range.has_value();
+    case F::kActionType:
+      return !op.action_type.empty();
+    case F::kCapability:
+      return !op.capability.empty();
+    case F::kParams:
+      return !op.params.empty();
   }
   return false;
 }
 
 void Encoder::Operation(BitWriter& w, const biimaps::Operation& op) {
   auto kind = static_cast<uint32_t>(op.kind);
-  if (kind >= bpl::kOpFieldsByKind.size()) return Fail("unknown operation kind");
+  if (kind >= bpl::kOpFieldsByKind.size())
+    return Fail("unknown operation kind");
   w.Write(kind, bpl::kOpKindBits);
   uint32_t allowed = bpl::kOpFieldsByKind[kind];
   for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
@@ -496,42 +551,62 @@ void Encoder::Operation(BitWriter& w, const biimaps::Operation& op) {
     if (allowed & bpl::Bit(field)) {
       w.WriteBool(HasField(op, field));
     } else if (HasField(op, field)) {
-      Fail(fmt::format("a {} operation cannot hold field {}", OpKindName(op.kind), f));
+      Fail(fmt::format("a {} operation cannot hold field {}",
+                       OpKindName(op.kind), f));
     }
   }
   for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
     auto field = static_cast<bpl::OpField>(f);
-    if ((allowed & bpl::Bit(field)) && HasField(op, field)) OpField(w, op, field);
+    if ((allowed & bpl::Bit(field)) && HasField(op, field))
+      OpField(w, op, field);
   }
 }
 
-void Encoder::OpField(BitWriter& w, const biimaps::Operation& op, bpl::OpField f) {
+void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
+                      bpl::OpField f) {
   using F = bpl::OpField;
   switch (f) {
-    case F::kPosition: return Coord(w, *op.position);
-    case F::kHeading: return Num(w, *op.heading);
-    case F::kSpeed: return Num(w, *op.speed);
-    case F::kPositionTolerance: return Coord(w, *op.position_tolerance);
-    case F::kHeadingTolerance: return Num(w, *op.heading_tolerance);
+    case F::kPosition:
+      return Coord(w, *op.position);
+    case F::kHeading:
+      return Num(w, *op.heading);
+    case F::kSpeed:
+      return Num(w, *op.speed);
+    case F::kPositionTolerance:
+      return Coord(w, *op.position_tolerance);
+    case F::kHeadingTolerance:
+      return Num(w, *op.heading_tolerance);
     case F::kEnable:
       if (op.enable.size() > 16 ||
           op.enable.find_first_not_of("01") != std::string::npos) {
-        return Fail(fmt::format("enable '{}' is not 1 to 16 of '0' and '1'", op.enable));
+        return Fail(fmt::format("enable '{}' is not 1 to 16 of '0' and '1'",
+                                op.enable));
       }
       w.Write(op.enable.size() - 1, bpl::kEnableLengthBits);
       for (char c : op.enable) w.WriteBool(c == '1');
       return;
-    case F::kAbsolute: return w.WriteBool(*op.absolute);
-    case F::kLocal: return w.WriteBool(*op.local);
-    case F::kMode: return w.WriteVarint(*op.mode);
-    case F::kLegs: return w.WriteVarint(op.legs);
-    case F::kLegLength: return WNum(w, op.leg_length);
-    case F::kSpacing: return WNum(w, op.spacing);
-    case F::kDuration: return WNum(w, *op.duration);
-    case F::kRadius: return WNum(w, *op.radius);
-    case F::kRange: return WNum(w, *op.range);
-    case F::kActionType: return WSym(w, op.action_type);
-    case F::kCapability: return WSym(w, op.capability);
+    case F::kAbsolute:
+      return w.WriteBool(*op.absolute);
+    case F::kLocal:
+      return w.WriteBool(*op.local);
+    case F::kMode:
+      return w.WriteVarint(*op.mode);
+    case F::kLegs:
+      return w.WriteVarint(op.legs);
+    case F::kLegLength:
+      return WNum(w, op.leg_length);
+    case F::kSpacing:
+      return WNum(w, op.spacing);
+    case F::kDuration:
+      return WNum(w, *op.duration);
+    case F::kRadius:
+      return WNum(w, *op.radius);
+    case F::kRange:
+      return WNum(w, *op.range);
+    case F::kActionType:
+      return WSym(w, op.action_type);
+    case F::kCapability:
+      return WSym(w, op.capability);
     case F::kParams:
       WCount(w, op.params.size());
       for (const ActionParam& p : op.params) {
@@ -543,12 +618,13 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op, bpl::OpField f
 }
 
 void Encoder::Coord(BitWriter& w, const Coordinate& c) {
-  bpl::CoordMode mode = c.target                    ? bpl::CoordMode::kTarget
+  bpl::CoordMode mode = c.target                ? bpl::CoordMode::kTarget
                         : c.definition != kNone ? bpl::CoordMode::kDefinition
                                                 : bpl::CoordMode::kValue;
   w.Write(static_cast<uint32_t>(mode), 2);
   if (mode == bpl::CoordMode::kDefinition) {
-    WIndex(w, c.definition, plan_.definitions.size(), widths_.definition, "definition");
+    WIndex(w, c.definition, plan_.definitions.size(), widths_.definition,
+           "definition");
     if (c.definition < plan_.definitions.size() &&
         plan_.definitions[c.definition].kind != Definition::Kind::kCoordinate) {
       Fail("a coordinate refers to a number definition");
@@ -564,7 +640,8 @@ void Encoder::Num(BitWriter& w, const Number& n) {
   bool by_ref = n.definition != kNone;
   w.WriteBool(by_ref);
   if (!by_ref) return WNum(w, n.value);
-  WIndex(w, n.definition, plan_.definitions.size(), widths_.definition, "definition");
+  WIndex(w, n.definition, plan_.definitions.size(), widths_.definition,
+         "definition");
   if (n.definition < plan_.definitions.size() &&
       plan_.definitions[n.definition].kind != Definition::Kind::kNumber) {
     Fail("a number refers to a coordinate definition");

@@ -6,7 +6,6 @@
 #include <bit>
 #include <vector>
 
-
 namespace biimaps {
 
 void Fnv1a64::Bytes(std::string_view bytes) {

@@ -38,7 +38,7 @@ class Fnv1a64 {
   void U8(uint8_t v);
   void U32(uint32_t v);
   void U64(uint64_t v);
-  void F64(double v);  // its IEEE-754 bit pattern
+  void F64(double v);            // its IEEE-754 bit pattern
   void Str(std::string_view s);  // u32 length, then the bytes
   [[nodiscard]] uint64_t value() const { return hash_; }
 

@@ -107,17 +107,21 @@ std::optional<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
   // One past the highest static id, in 64 bits (Plan::static_id_end
   // saturates at 2^32-1).
   uint64_t id_end = 0;
-  for (GoalIndex i = 0; i < plan.static_goal_count && i < plan.goals.size(); ++i) {
+  for (GoalIndex i = 0; i < plan.static_goal_count && i < plan.goals.size();
+       ++i) {
     id_end = std::max<uint64_t>(id_end, uint64_t{plan.goals[i].id} + 1);
   }
-  l.id_space_ = id_end + uint64_t{l.vehicles_} * l.max_per_vehicle_ * l.template_goals_;
+  l.id_space_ =
+      id_end + uint64_t{l.vehicles_} * l.max_per_vehicle_ * l.template_goals_;
   if (l.id_space_ > UINT32_MAX) {
-    if (error) *error = fmt::format("id space of {} ids exceeds 32 bits", l.id_space_);
+    if (error)
+      *error = fmt::format("id space of {} ids exceeds 32 bits", l.id_space_);
     return std::nullopt;
   }
   l.static_id_end_ = static_cast<uint32_t>(id_end);
   auto ids = std::make_shared<std::vector<uint32_t>>();
-  for (GoalIndex i = 0; i < plan.static_goal_count && i < plan.goals.size(); ++i) {
+  for (GoalIndex i = 0; i < plan.static_goal_count && i < plan.goals.size();
+       ++i) {
     ids->push_back(plan.goals[i].id);
   }
   std::sort(ids->begin(), ids->end());
@@ -162,14 +166,14 @@ void FrameLayout::ComputeCounts() {
   uint32_t fixed = kFrameFingerprintBits + sender_bits_ + 1 + id_bits_;
   uint32_t avail = fixed < kMaxFrameBits ? kMaxFrameBits - fixed : 0;
   uint64_t c = std::min<uint64_t>(avail / id_bits_, id_space_);
-  uint64_t t = has_targets() ? std::min<uint64_t>(avail / target_bits(),
-                                                  max_per_vehicle_)
-                             : 0;
+  uint64_t t = has_targets()
+                   ? std::min<uint64_t>(avail / target_bits(), max_per_vehicle_)
+                   : 0;
   ccount_bits_ = ValueBits(c);
   tcount_bits_ = has_targets() ? ValueBits(t) : 0;
   uint32_t budget = item_budget_bits();
-  max_completed_ = static_cast<uint32_t>(
-      std::min<uint64_t>(budget / id_bits_, id_space_));
+  max_completed_ =
+      static_cast<uint32_t>(std::min<uint64_t>(budget / id_bits_, id_space_));
   max_targets_ = has_targets() ? static_cast<uint32_t>(std::min<uint64_t>(
                                      budget / target_bits(), max_per_vehicle_))
                                : 0;
@@ -190,7 +194,8 @@ uint32_t FrameLayout::item_budget_bits() const {
 }
 
 uint32_t FrameLayout::min_items_per_frame() const {
-  uint32_t widest = has_targets() ? std::max(id_bits_, target_bits()) : id_bits_;
+  uint32_t widest =
+      has_targets() ? std::max(id_bits_, target_bits()) : id_bits_;
   uint32_t w = item_budget_bits() / widest;
   w = std::min(w, max_completed_);
   if (has_targets()) w = std::min(w, max_targets_);
@@ -217,7 +222,8 @@ bool FrameLayout::IsGoalId(uint32_t id) const {
 }
 
 double FrameLayout::axis_step(int axis) const {
-  return kFramePositionStep * static_cast<double>(int64_t{1} << axis_[axis].shift);
+  return kFramePositionStep *
+         static_cast<double>(int64_t{1} << axis_[axis].shift);
 }
 
 uint64_t FrameLayout::ToGrid(int axis, double v) const {
@@ -240,8 +246,8 @@ Vec3 FrameLayout::Quantise(const Vec3& p) const {
 }
 
 uint32_t FrameLayout::BitsFor(const StatusReport& report) const {
-  uint64_t bits = kFrameFingerprintBits + sender_bits_ + 1 + ccount_bits_ +
-                  tcount_bits_;
+  uint64_t bits =
+      kFrameFingerprintBits + sender_bits_ + 1 + ccount_bits_ + tcount_bits_;
   if (report.current_goal_id) bits += id_bits_;
   bits += uint64_t{report.completed_ids.size()} * id_bits_;
   bits += uint64_t{report.targets.size()} * target_bits();
@@ -250,8 +256,10 @@ uint32_t FrameLayout::BitsFor(const StatusReport& report) const {
 
 std::string FrameLayout::Validate(const StatusReport& r) const {
   if (r.sender_index >= std::max<uint32_t>(vehicles_, 1)) {
-    return fmt::format("sender index {} is not a vehicle of this plan ({} "
-                       "vehicles)", r.sender_index, vehicles_);
+    return fmt::format(
+        "sender index {} is not a vehicle of this plan ({} "
+        "vehicles)",
+        r.sender_index, vehicles_);
   }
   if (r.current_goal_id && !IsGoalId(*r.current_goal_id)) {
     return fmt::format("current goal id {} is not a goal of this plan",
@@ -259,8 +267,10 @@ std::string FrameLayout::Validate(const StatusReport& r) const {
   }
   std::set<uint32_t> seen;
   for (uint32_t id : r.completed_ids) {
-    if (!IsGoalId(id)) return fmt::format("completed id {} is not a goal of this plan", id);
-    if (!seen.insert(id).second) return fmt::format("completed id {} appears twice", id);
+    if (!IsGoalId(id))
+      return fmt::format("completed id {} is not a goal of this plan", id);
+    if (!seen.insert(id).second)
+      return fmt::format("completed id {} appears twice", id);
   }
   seen.clear();
   for (const ReportedTarget& t : r.targets) {
@@ -268,13 +278,15 @@ std::string FrameLayout::Validate(const StatusReport& r) const {
       return fmt::format("target k={} is outside max-per-vehicle={}", t.k,
                          max_per_vehicle_);
     }
-    if (!seen.insert(t.k).second) return fmt::format("target k={} appears twice", t.k);
+    if (!seen.insert(t.k).second)
+      return fmt::format("target k={} appears twice", t.k);
   }
   if (r.completed_ids.size() > max_completed_ ||
       r.targets.size() > max_targets_ || BitsFor(r) > kMaxFrameBits) {
-    return fmt::format("{} completions and {} targets need {} bits; a frame "
-                       "has {}", r.completed_ids.size(), r.targets.size(),
-                       BitsFor(r), kMaxFrameBits);
+    return fmt::format(
+        "{} completions and {} targets need {} bits; a frame "
+        "has {}",
+        r.completed_ids.size(), r.targets.size(), BitsFor(r), kMaxFrameBits);
   }
   return {};
 }
@@ -283,15 +295,17 @@ std::vector<FrameField> FrameLayout::Fields() const {
   std::vector<FrameField> f;
   auto up_to = [](uint32_t n) { return fmt::format("0..{}", n); };
   f.push_back({"fingerprint", kFrameFingerprintBits, "1",
-               fmt::format("top 16 bits of the plan fingerprint (0x{:04x})", short_fp_)});
+               fmt::format("top 16 bits of the plan fingerprint (0x{:04x})",
+                           short_fp_)});
   f.push_back({"sender", sender_bits_, "1",
                fmt::format("sender's index in the fleet, 0..{}",
                            std::max<uint32_t>(vehicles_, 1) - 1)});
   f.push_back({"has_current", 1, "1", "1: a current goal follows"});
   f.push_back({"current", id_bits_, "0..1",
                fmt::format("current goal id, 0..{}", id_space_ - 1)});
-  f.push_back({"completed_count", ccount_bits_, "1",
-               fmt::format("completions in this frame, 0..{}", max_completed_)});
+  f.push_back(
+      {"completed_count", ccount_bits_, "1",
+       fmt::format("completions in this frame, 0..{}", max_completed_)});
   f.push_back({"completed[i]", id_bits_, up_to(max_completed_),
                "completed goal id, ascending"});
   if (has_targets()) {
@@ -319,7 +333,9 @@ std::optional<std::vector<uint8_t>> EncodeFrame(const StatusReport& report,
   StatusReport r = report;
   std::sort(r.completed_ids.begin(), r.completed_ids.end());
   std::sort(r.targets.begin(), r.targets.end(),
-            [](const ReportedTarget& a, const ReportedTarget& b) { return a.k < b.k; });
+            [](const ReportedTarget& a, const ReportedTarget& b) {
+              return a.k < b.k;
+            });
   if (std::string why = layout.Validate(r); !why.empty()) {
     if (error) *error = std::move(why);
     return std::nullopt;
@@ -359,7 +375,9 @@ bool DecodeEntries(BitReader& in, const FrameLayout& layout, StatusReport& r,
     auto id = static_cast<uint32_t>(in.Read(layout.id_bits()));
     if (in.failed()) return why = "frame ends inside a completed id", false;
     if (!layout.IsGoalId(id)) {
-      return why = fmt::format("completed id {} is not a goal of this plan", id), false;
+      return why =
+                 fmt::format("completed id {} is not a goal of this plan", id),
+             false;
     }
     if (!r.completed_ids.empty() && id <= r.completed_ids.back()) {
       return why = "completed ids are not strictly ascending", false;
@@ -381,14 +399,17 @@ bool DecodeEntries(BitReader& in, const FrameLayout& layout, StatusReport& r,
     if (in.failed()) return why = "frame ends inside a target", false;
     if (t.k >= layout.max_per_vehicle()) {
       return why = fmt::format("target k={} is outside max-per-vehicle={}", t.k,
-                               layout.max_per_vehicle()), false;
+                               layout.max_per_vehicle()),
+             false;
     }
     if (!r.targets.empty() && t.k <= r.targets.back().k) {
       return why = "targets are not in strictly ascending k", false;
     }
     for (int a = 0; a < 3; ++a) {
-      if (q[a] > static_cast<uint64_t>(layout.axis_high(a) - layout.axis_low(a))) {
-        return why = fmt::format("target position is outside the plan's box"), false;
+      if (q[a] >
+          static_cast<uint64_t>(layout.axis_high(a) - layout.axis_low(a))) {
+        return why = fmt::format("target position is outside the plan's box"),
+               false;
       }
     }
     t.position = {layout.FromGrid(0, q[0]), layout.FromGrid(1, q[1]),
@@ -409,10 +430,12 @@ bool DecodeHeader(BitReader& in, const FrameLayout& layout, StatusReport& r,
   }
   r.sender_index = static_cast<uint32_t>(in.Read(layout.sender_bits()));
   bool has_current = in.ReadBool();
-  if (has_current) r.current_goal_id = static_cast<uint32_t>(in.Read(layout.id_bits()));
+  if (has_current)
+    r.current_goal_id = static_cast<uint32_t>(in.Read(layout.id_bits()));
   if (in.failed()) return why = "frame ends inside its header", false;
   if (r.sender_index >= std::max<uint32_t>(layout.vehicle_count(), 1)) {
-    why = fmt::format("sender index {} is not a vehicle of this plan", r.sender_index);
+    why = fmt::format("sender index {} is not a vehicle of this plan",
+                      r.sender_index);
     return false;
   }
   if (r.current_goal_id && !layout.IsGoalId(*r.current_goal_id)) {
@@ -435,7 +458,8 @@ std::optional<StatusReport> DecodeFrame(std::span<const uint8_t> frame,
   if (frame.size() > kMaxFrameBytes) {
     why = fmt::format("frame of {} bytes is over the limit of {}", frame.size(),
                       kMaxFrameBytes);
-  } else if (DecodeHeader(in, layout, r, why) && DecodeEntries(in, layout, r, why)) {
+  } else if (DecodeHeader(in, layout, r, why) &&
+             DecodeEntries(in, layout, r, why)) {
     ok = true;
     while (ok && !in.at_end()) ok = in.Read(1) == 0;
     if (!ok) why = "non-zero bits after the frame's content";
@@ -473,7 +497,8 @@ void FrameEncoder::Sync(const StatusReport& full, std::vector<Key>& keys) {
 
 std::vector<uint8_t> FrameEncoder::Next(const StatusReport& full) {
   last_ = StatusReport{};
-  if (!layout_.Validate({full.sender_index, full.current_goal_id, {}, {}}).empty()) {
+  if (!layout_.Validate({full.sender_index, full.current_goal_id, {}, {}})
+           .empty()) {
     return {};
   }
   std::vector<Key> keys;
@@ -507,7 +532,9 @@ std::vector<uint8_t> FrameEncoder::Next(const StatusReport& full) {
   if (!bytes) return {};
   std::sort(frame.completed_ids.begin(), frame.completed_ids.end());
   std::sort(frame.targets.begin(), frame.targets.end(),
-            [](const ReportedTarget& a, const ReportedTarget& b) { return a.k < b.k; });
+            [](const ReportedTarget& a, const ReportedTarget& b) {
+              return a.k < b.k;
+            });
   last_ = std::move(frame);
   return *std::move(bytes);
 }

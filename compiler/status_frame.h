@@ -57,17 +57,17 @@ struct ReportedTarget {
 struct StatusReport {
   uint32_t sender_index = 0;  // fleet order, from 0
   std::optional<uint32_t> current_goal_id;
-  std::vector<uint32_t> completed_ids;   // decoded: ascending, no duplicates
-  std::vector<ReportedTarget> targets;   // decoded: ascending k, unique k
+  std::vector<uint32_t> completed_ids;  // decoded: ascending, no duplicates
+  std::vector<ReportedTarget> targets;  // decoded: ascending k, unique k
   friend bool operator==(const StatusReport&, const StatusReport&) = default;
 };
 
 // One row of the layout table (`biimaps inspect --frames`).
 struct FrameField {
-  std::string name;      // "fingerprint", "completed[i].id", ...
-  uint32_t bits = 0;     // width of one occurrence
-  std::string occurs;    // "1", "0..1", "0..13", ...
-  std::string meaning;   // one line
+  std::string name;     // "fingerprint", "completed[i].id", ...
+  uint32_t bits = 0;    // width of one occurrence
+  std::string occurs;   // "1", "0..1", "0..13", ...
+  std::string meaning;  // one line
 };
 
 // The bit widths of every field for one plan. Cheap to copy.
@@ -100,7 +100,9 @@ class FrameLayout {
   // The largest frame this layout can produce, in bits before padding and
   // in bytes (<= 32).
   [[nodiscard]] uint32_t WorstCaseBits() const;
-  [[nodiscard]] size_t WorstCaseBytes() const { return (WorstCaseBits() + 7) / 8; }
+  [[nodiscard]] size_t WorstCaseBytes() const {
+    return (WorstCaseBits() + 7) / 8;
+  }
 
   [[nodiscard]] uint32_t vehicle_count() const { return vehicles_; }
   [[nodiscard]] uint32_t max_per_vehicle() const { return max_per_vehicle_; }
@@ -135,8 +137,8 @@ class FrameLayout {
 
  private:
   struct Axis {
-    int64_t low = 0;   // in steps
-    int64_t high = 0;  // in steps, inclusive
+    int64_t low = 0;     // in steps
+    int64_t high = 0;    // in steps, inclusive
     uint32_t shift = 0;  // step = 0.1 m * 2^shift
     uint32_t bits = 0;
   };

@@ -109,7 +109,8 @@ void XmlWriter::World() {
     if (v.min) Attr("min", *v.min);
     if (v.max) Attr("max", *v.max);
     if (v.initial) {
-      Attr("initial", boolean ? (*v.initial != 0 ? "true" : "false") : XmlNumber(*v.initial));
+      Attr("initial", boolean ? (*v.initial != 0 ? "true" : "false")
+                              : XmlNumber(*v.initial));
     }
     if (!v.source.empty()) Attr("source", v.source);
     p_.CloseElement();
@@ -125,7 +126,8 @@ void XmlWriter::Fleet() {
     Attr("name", v.name);
     Attr("id", fmt::format("{}", v.id));
     Attr("speed", v.speed);
-    if (!v.capabilities.empty()) Attr("capabilities", fmt::format("{}", fmt::join(v.capabilities, " ")));
+    if (!v.capabilities.empty())
+      Attr("capabilities", fmt::format("{}", fmt::join(v.capabilities, " ")));
     Xyz(v.start);
     p_.CloseElement();
   }
@@ -215,7 +217,9 @@ void XmlWriter::Tree(ExprIndex root) {
       p_.CloseElement();
       continue;
     }
-    if (s.expr >= plan_.exprs.size() || (s.parent != kNone && s.expr <= s.parent)) continue;
+    if (s.expr >= plan_.exprs.size() ||
+        (s.parent != kNone && s.expr <= s.parent))
+      continue;
     const Expr& e = plan_.exprs[s.expr];
     OpenNode(e);
     stack.push_back({s.expr, kNone, true});
@@ -251,8 +255,10 @@ void XmlWriter::OpenNode(const Expr& e) {
       bool known = e.variable < plan_.variables.size();
       Attr("name", known ? plan_.variables[e.variable].name : e.ref);
       Attr("op", kOpNames[static_cast<size_t>(e.op) % 6]);
-      bool boolean = known && plan_.variables[e.variable].type == VarType::kBool;
-      Attr("value", boolean ? (e.value != 0 ? "true" : "false") : XmlNumber(e.value));
+      bool boolean =
+          known && plan_.variables[e.variable].type == VarType::kBool;
+      Attr("value",
+           boolean ? (e.value != 0 ? "true" : "false") : XmlNumber(e.value));
       return;
     }
   }
@@ -353,8 +359,9 @@ void XmlWriter::Coord(const char* element, const Coordinate& c) {
 void XmlWriter::Num(const char* element, const Number& n) {
   p_.OpenElement(element);
   if (n.definition != kNone) {
-    Attr("ref", n.definition < plan_.definitions.size() ? plan_.definitions[n.definition].name
-                                                        : std::string());
+    Attr("ref", n.definition < plan_.definitions.size()
+                    ? plan_.definitions[n.definition].name
+                    : std::string());
   } else {
     Attr("value", n.value);
   }

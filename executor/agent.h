@@ -23,8 +23,8 @@ class Agent {
   [[nodiscard]] const Blackboard& board() const { return board_; }
   [[nodiscard]] uint32_t self() const { return board_.options().self; }
 
-  void Receive(const StatusReport& report, double now) {
-    board_.Merge(report, now);
+  void Receive(const StatusReport& report, double now, bool whole = false) {
+    board_.Merge(report, now, whole);
   }
   // True when the current goal is complete now; false while it holds
   // (a floating goal, a condition still waiting).

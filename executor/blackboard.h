@@ -122,7 +122,10 @@ class Blackboard {
   // Merges a decoded status report received at `now`. Reports from self,
   // from vehicles not taking part, and ids this plan does not know are
   // ignored. Merging the same report twice changes nothing.
-  void Merge(const StatusReport& report, double now);
+  // whole: the report lists every completion its sender has (its frame had
+  // room to spare; see sim::AcousticChannel::CarriesWholeReport), so a
+  // predicted completion by the sender that it does not list is refuted.
+  void Merge(const StatusReport& report, double now, bool whole = false);
   // Predicts the completion of every other vehicle's current goal whose
   // estimated end is due, and what each does next (selection as it would
   // run it), in order of due time.
@@ -181,7 +184,9 @@ class Blackboard {
     Vec3 from;       // where current started (estimated for others)
     Vec3 position;   // where it is when idle (estimated for others)
     uint32_t last_completion = kNone;  // latest predicted completion post
-    uint64_t idle_revision = UINT64_MAX;
+    std::vector<uint32_t> predicted_completions;  // posts, maybe dead
+    uint64_t idle_revision = UINT64_MAX;  // last idle prediction tried at
+    size_t idle_known = 0;                // ... with this many known targets
     uint32_t rollback_mark = UINT32_MAX;  // earliest post retracted now
     std::vector<Commit> commits;  // completion locks, outermost first
   };
@@ -206,6 +211,7 @@ class Blackboard {
   void Dedupe(uint32_t instance);
   void MergeInto(uint32_t from, uint32_t into);
   void MergeCurrent(uint32_t j, std::optional<NodeIndex> c, double now);
+  void RefuteUnlisted(uint32_t j, const StatusReport& report, double now);
   void PredictCompletion(uint32_t j, double now);
   void PredictNext(uint32_t j, double start, double now);
   double EstimateFor(uint32_t v, NodeIndex n, const Vec3& from) const;
@@ -213,6 +219,7 @@ class Blackboard {
   // Whether vehicle v can be assumed to know target node n (see
   // BlackboardOptions::broadcast_period_s); static goals always.
   bool Knows(uint32_t v, NodeIndex n) const;
+  size_t KnownTargets(uint32_t v) const;
   double ReceptionRate() const;
   void Touch(double now);
   void Learned(double now) { learned_at_.resize(graph().instances().size(), now); }

@@ -109,7 +109,15 @@ bool Blackboard::Knows(uint32_t v, NodeIndex n) const {
   return clock_ - learned_at_[inst] >= delay;
 }
 
-void Blackboard::Merge(const StatusReport& report, double now) {
+size_t Blackboard::KnownTargets(uint32_t v) const {
+  size_t known = 0;
+  for (const Instance& inst : graph().instances()) {
+    if (Knows(v, inst.first)) ++known;
+  }
+  return known;
+}
+
+void Blackboard::Merge(const StatusReport& report, double now, bool whole) {
   const uint32_t j = report.sender_index;
   if (j == options_.self || j >= options_.vehicles) return;
   Touch(now);
@@ -127,6 +135,7 @@ void Blackboard::Merge(const StatusReport& report, double now) {
     if (auto n = graph().FindId(id)) AssertConfirmed(*n);
   }
   Settle(now);
+  if (whole) RefuteUnlisted(j, report, now);
   std::optional<NodeIndex> current;
   if (report.current_goal_id) {
     current = graph().FindId(*report.current_goal_id);
@@ -164,6 +173,7 @@ void Blackboard::MergeCurrent(uint32_t j, std::optional<NodeIndex> c,
   }
   if (!c) {
     view.idle_revision = revision();  // do not re-predict until news
+    view.idle_known = KnownTargets(j);
     return;
   }
   const double f = options_.prediction_factor;
@@ -181,6 +191,24 @@ void Blackboard::MergeCurrent(uint32_t j, std::optional<NodeIndex> c,
       NewPost(false, j, *c, now, false, {}, kNone, now, view.position);
   SetCurrent(j, *c, post, now, view.position);
   view.due = now + EstimateFor(j, *c, view.position) / f;
+}
+
+// j's whole report does not list a completion predicted for it: it never
+// completed that goal (it gave it up, or is late and says so below).
+void Blackboard::RefuteUnlisted(uint32_t j, const StatusReport& report,
+                                double now) {
+  auto& predicted = views_[j].predicted_completions;
+  std::erase_if(predicted, [&](uint32_t p) {
+    return !posts_[p].live || !posts_[p].retractable;
+  });
+  for (uint32_t p : predicted) {
+    const uint32_t id = graph().node(posts_[p].node).id;
+    if (std::find(report.completed_ids.begin(), report.completed_ids.end(),
+                  id) == report.completed_ids.end()) {
+      retract_queue_.push_back({p, true});
+    }
+  }
+  Settle(now);
 }
 
 void Blackboard::PredictDue(double now) {
@@ -210,9 +238,14 @@ void Blackboard::PredictIdle(double now, uint32_t below) {
   below = std::min(below, options_.vehicles);
   for (uint32_t j = 0; j < below; ++j) {
     if (j == options_.self || views_[j].current != kNone) continue;
+    // Nothing j could choose from has changed since the last try.
     const uint64_t rev = revision();
-    if (views_[j].idle_revision == rev) continue;
+    const size_t known = KnownTargets(j);
+    if (views_[j].idle_revision == rev && views_[j].idle_known == known) {
+      continue;
+    }
     views_[j].idle_revision = rev;
+    views_[j].idle_known = known;
     PredictNext(j, now, now);
     Settle(now);
   }
@@ -236,6 +269,7 @@ void Blackboard::PredictCompletion(uint32_t j, double now) {
     }
   }
   view.last_completion = cp;
+  if (cp != kNone) view.predicted_completions.push_back(cp);
   ++predictions_;
   Emit(now, Event::Kind::kPredictedComplete, j, n);
 }

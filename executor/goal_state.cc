@@ -57,8 +57,7 @@ GoalState::GoalState(const Plan& plan) : graph_(plan) {
   for (NodeIndex n = 0; n < graph_.size(); ++n) Refresh(n);
 }
 
-// Sizes the per-node tables for [first, end) and derives blocked_ and
-// done_above_ from the parents (parents come first).
+// Sizes the per-node tables for [first, end).
 void GoalState::InitNodes(NodeIndex first, NodeIndex end) {
   const Plan& plan = graph_.plan();
   op_done_.resize(end, false);
@@ -66,20 +65,13 @@ void GoalState::InitNodes(NodeIndex first, NodeIndex end) {
   for (auto& v : cond_) v.resize(end, false);
   for (auto& v : complete_) v.resize(end, false);
   unmet_.resize(end, 0);
-  blocked_.resize(end, 0);
-  done_above_.resize(end, 0);
   in_set_.resize(end, 0);
   completion_watchers_.resize(end);
   this_watchers_.resize(end);
   for (NodeIndex n = first; n < end; ++n) {
-    const Node& node = graph_.node(n);
-    const Goal& goal = plan.goals[node.goal];
+    const Goal& goal = plan.goals[graph_.node(n).goal];
     unmet_[n] =
         static_cast<uint32_t>(goal.dependencies.size() + goal.constraints.size());
-    const NodeIndex p = node.parent;
-    blocked_[n] = (p == kNone ? 0 : blocked_[p]) + (unmet_[n] > 0 ? 1 : 0);
-    done_above_[n] =
-        p == kNone ? 0 : done_above_[p] + (complete_[kBelieved][p] ? 1 : 0);
   }
 }
 
@@ -193,10 +185,11 @@ void GoalState::RootChanged(SlotIndex s, uint8_t layer, bool value) {
     case ExprRole::kConstraint:
       if (layer != kBelieved) return;  // readiness uses what is believed
       if (value) {
-        if (--unmet_[n] == 0) AdjustBlocked(n, -1);
+        if (--unmet_[n] == 0) Reconsider(n, graph_.SubtreeEnd(n));
       } else {
-        if (unmet_[n]++ == 0) AdjustBlocked(n, +1);
+        if (unmet_[n]++ == 0) Withdraw(n, graph_.SubtreeEnd(n));
       }
+      ++version_;
       return;
     case ExprRole::kCondition:
       cond_[layer][n] = value;
@@ -236,7 +229,13 @@ void GoalState::UpdateCompletion(NodeIndex n, uint8_t layer) {
   if (layer != kBelieved) return;
   ++version_;
   flips_.emplace_back(n, value);
-  if (!node.leaf) AdjustDoneAbove(n, value ? +1 : -1);
+  if (!node.leaf) {
+    if (value) {
+      Withdraw(n + 1, graph_.SubtreeEnd(n));
+    } else {
+      Reconsider(n + 1, graph_.SubtreeEnd(n));
+    }
+  }
   Refresh(n);
 }
 
@@ -244,29 +243,38 @@ void GoalState::PushAll(const std::vector<SlotIndex>& slots, uint8_t layer) {
   for (SlotIndex s : slots) queue_.push_back(Work{false, layer, s});
 }
 
-void GoalState::AdjustBlocked(NodeIndex n, int delta) {
-  const NodeIndex end = graph_.SubtreeEnd(n);
-  for (NodeIndex m = n; m < end; ++m) {
-    blocked_[m] = static_cast<uint32_t>(static_cast<int64_t>(blocked_[m]) + delta);
-    Refresh(m);
-  }
-  ++version_;
+void GoalState::Withdraw(NodeIndex first, NodeIndex end) {
+  std::vector<NodeIndex> hit(available_.lower_bound(first),
+                             available_.lower_bound(end));
+  for (NodeIndex m : hit) Refresh(m);
 }
 
-void GoalState::AdjustDoneAbove(NodeIndex n, int delta) {
-  const NodeIndex end = graph_.SubtreeEnd(n);
-  for (NodeIndex m = n + 1; m < end; ++m) {
-    done_above_[m] =
-        static_cast<uint32_t>(static_cast<int64_t>(done_above_[m]) + delta);
-    Refresh(m);
+void GoalState::Reconsider(NodeIndex first, NodeIndex end) {
+  for (NodeIndex m = first; m < end; ++m) {
+    if (graph_.node(m).leaf) Refresh(m);
   }
+}
+
+bool GoalState::Enabled(NodeIndex n) const {
+  for (NodeIndex a = n; a != kNone; a = graph_.node(a).parent) {
+    if (unmet_[a] > 0) return false;
+  }
+  return true;
+}
+
+bool GoalState::Needed(NodeIndex n) const {
+  for (NodeIndex a = graph_.node(n).parent; a != kNone;
+       a = graph_.node(a).parent) {
+    if (complete_[kBelieved][a]) return false;
+  }
+  return true;
 }
 
 bool GoalState::Available(NodeIndex n) const {
   const Node& node = graph_.node(n);
-  return node.leaf && blocked_[n] == 0 && done_above_[n] == 0 &&
-         !complete_[kBelieved][n] &&
-         (node.instance == kNone || !duplicate_[node.instance]);
+  return node.leaf && !complete_[kBelieved][n] &&
+         (node.instance == kNone || !duplicate_[node.instance]) &&
+         Needed(n) && Enabled(n);
 }
 
 void GoalState::Refresh(NodeIndex n) {
@@ -278,6 +286,11 @@ void GoalState::Refresh(NodeIndex n) {
   if (in_set_[n] == 2) floating_.erase(key);
   if (want == 1) candidates_.insert(key);
   if (want == 2) floating_.insert(key);
+  if (want == 0) {
+    available_.erase(n);
+  } else {
+    available_.insert(n);
+  }
   in_set_[n] = want;
   ++version_;
 }

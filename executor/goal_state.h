@@ -3,8 +3,11 @@
 // available, kept up to date as inputs arrive. Nothing is recomputed over
 // the whole tree: each input flips a few expression leaves and the change
 // travels up through counters (an and/or/atleast node counts its true
-// children) and down through subtree ranges, using an explicit queue, so
-// deep plans cannot overflow the stack.
+// children), using an explicit queue, so deep plans cannot overflow the
+// stack. When a goal completes or stops being ready, only the available
+// leaves under it are touched (found by node range); only the rarer
+// opposite changes (a rollback, a constraint becoming true again) walk
+// the goal's subtree.
 //
 // Two layers are evaluated side by side: kBelieved counts predicted
 // completions as complete, kConfirmed only reported ones. A goal is
@@ -73,10 +76,10 @@ class GoalState {
   [[nodiscard]] bool Predicted(NodeIndex n) const {
     return complete_[kBelieved][n] && !complete_[kConfirmed][n];
   }
-  // Dependencies and constraints hold for n and every ancestor.
-  [[nodiscard]] bool Enabled(NodeIndex n) const { return blocked_[n] == 0; }
-  // No ancestor is complete (an `or` satisfied by a sibling, ...).
-  [[nodiscard]] bool Needed(NodeIndex n) const { return done_above_[n] == 0; }
+  // Dependencies and constraints hold for n and every ancestor. O(depth).
+  [[nodiscard]] bool Enabled(NodeIndex n) const;
+  // No ancestor is complete (an `or` satisfied by a sibling, ...). O(depth).
+  [[nodiscard]] bool Needed(NodeIndex n) const;
   // A leaf that is enabled, needed and not complete.
   [[nodiscard]] bool Available(NodeIndex n) const;
   [[nodiscard]] const CandidateSet& candidates() const { return candidates_; }
@@ -109,8 +112,9 @@ class GoalState {
   void RootChanged(SlotIndex s, uint8_t layer, bool value);
   void UpdateCompletion(NodeIndex n, uint8_t layer);
   bool ComputeComplete(NodeIndex n, uint8_t layer) const;
-  void AdjustBlocked(NodeIndex n, int delta);
-  void AdjustDoneAbove(NodeIndex n, int delta);
+  // Leaves in [first, end) may have lost availability / may have gained it.
+  void Withdraw(NodeIndex first, NodeIndex end);
+  void Reconsider(NodeIndex first, NodeIndex end);
   void Refresh(NodeIndex n);
   void PushAll(const std::vector<SlotIndex>& slots, uint8_t layer);
 
@@ -127,9 +131,8 @@ class GoalState {
   std::vector<bool> cond_[2];
   std::vector<bool> complete_[2];
   std::vector<uint32_t> unmet_;       // false dependency/constraint roots
-  std::vector<uint32_t> blocked_;     // nodes on the path to the root with unmet
-  std::vector<uint32_t> done_above_;  // complete strict ancestors
   std::vector<uint8_t> in_set_;       // 0 none, 1 candidates_, 2 floating_
+  std::set<NodeIndex> available_;     // the leaves in either set, by node
   uint32_t incomplete_targets_[2] = {0, 0};  // not counting duplicates
   std::vector<bool> duplicate_;               // by instance
   CandidateSet candidates_;

@@ -7,7 +7,8 @@
 
 #include <fmt/format.h>
 
-#include <unordered_set>
+#include <memory>
+#include <utility>
 
 #include "lint/checks.h"
 #include "lint/cycle_check.h"
@@ -32,17 +33,29 @@ namespace {
 using NodeKind = WaitGraph::NodeKind;
 
 constexpr size_t kMaxChainNotes = 24;
+constexpr size_t kHeadNotes = kMaxChainNotes - 4;  // then "...", then 3
+constexpr size_t kTailNotes = 4;
 
+}  // namespace
+
+// Walks from a node that never holds to the cause, one failing
+// requirement per step. Long chains keep their first kHeadNotes notes and
+// their last ones; what a walk learns about a goal's completion (how many
+// notes follow, and the last of them) is remembered, so explaining many
+// goals that fail for the same reason costs linear time overall.
 class ReasonWalk {
  public:
   explicit ReasonWalk(const LintContext& context)
       : context_(context),
         plan_(context.plan()),
         graph_(context.wait_graph()),
-        reach_(context.achievability()) {}
+        reach_(context.achievability()),
+        visit_(plan_.goals.size(), 0),
+        memo_length_(plan_.goals.size(), kNever),
+        memo_tail_(plan_.goals.size(), 0) {}
 
-  // The notes explaining why node `start` never holds.
   std::vector<Note> Explain(NodeId start) {
+    Reset();
     NodeId n = start;
     for (uint32_t budget = graph_.node_count(); budget > 0 && n != kNever;
          --budget) {
@@ -58,13 +71,68 @@ class ReasonWalk {
           break;
       }
     }
-    return Trim(std::move(notes_));
+    Remember();
+    return Assemble();
   }
 
  private:
-  bool Holds(NodeId n) const { return reach_.holds[n] != 0; }
+  void Reset() {
+    ++walk_;
+    head_.clear();
+    tail_.clear();
+    count_ = 0;
+    path_.clear();
+  }
 
-  NodeId FirstFailing(NodeId n, NodeId skip) const {
+  void Emit(Note note) {
+    ++count_;
+    if (head_.size() < kHeadNotes) head_.push_back(note);
+    tail_.push_back(std::move(note));
+    if (tail_.size() > kTailNotes) tail_.erase(tail_.begin());
+  }
+
+  // Continues with what an earlier walk found after goal x's completion.
+  NodeId Join(GoalIndex x) {
+    count_ += memo_length_[x];
+    for (const Note& note : tails_[memo_tail_[x]]) {
+      tail_.push_back(note);
+      if (tail_.size() > kTailNotes) tail_.erase(tail_.begin());
+    }
+    return kNever;
+  }
+
+  void Remember() {
+    if (path_.empty()) return;
+    auto full = static_cast<uint32_t>(tails_.size());
+    tails_.push_back(tail_);
+    for (auto [x, at] : path_) {
+      uint32_t length = count_ - at;
+      memo_length_[x] = length;
+      memo_tail_[x] = full;
+      if (length < tail_.size()) {
+        memo_tail_[x] = static_cast<uint32_t>(tails_.size());
+        tails_.emplace_back(tail_.end() - length, tail_.end());
+      }
+    }
+  }
+
+  std::vector<Note> Assemble() const {
+    std::vector<Note> notes = head_;
+    if (count_ <= kMaxChainNotes) {
+      size_t missing = count_ - head_.size();
+      notes.insert(notes.end(), tail_.end() - missing, tail_.end());
+      return notes;
+    }
+    notes.push_back(NoteAt(
+        tail_[1].loc,
+        fmt::format("... {} more steps ...", count_ - kMaxChainNotes + 1)));
+    notes.insert(notes.end(), tail_.begin() + 1, tail_.end());
+    return notes;
+  }
+
+  [[nodiscard]] bool Holds(NodeId n) const { return reach_.holds[n] != 0; }
+
+  [[nodiscard]] NodeId FirstFailing(NodeId n, NodeId skip) const {
     for (NodeId input : graph_.Inputs(n)) {
       if (input != skip && !Holds(input)) return input;
     }
@@ -72,15 +140,19 @@ class ReasonWalk {
   }
 
   NodeId Stop(SourceLoc loc, std::string text) {
-    notes_.push_back(NoteAt(loc, std::move(text)));
+    Emit(NoteAt(loc, std::move(text)));
     return kNever;
   }
 
   NodeId FromComplete(GoalIndex x) {
     const Goal& goal = plan_.goals[x];
-    if (!visited_.insert(x).second) {
+    // Only past the head: the head must be written out in full.
+    if (memo_length_[x] != kNever && count_ >= kHeadNotes) return Join(x);
+    if (visit_[x] == walk_) {
       return Stop(goal.loc, fmt::format("'{}' waits on itself", goal.name));
     }
+    visit_[x] = walk_;
+    path_.emplace_back(x, count_);
     if (goal.floating) {
       return Stop(goal.loc, fmt::format("'{}' is floating, and floating goals "
                                         "never complete",
@@ -95,10 +167,10 @@ class ReasonWalk {
     const Goal& goal = plan_.goals[x];
     GoalIndex parent = context_.facts().parent[x];
     if (parent != kNone && !Holds(graph_.ReadyNode(parent))) {
-      notes_.push_back(NoteAt(
-          goal.loc, fmt::format("'{}' can be ready only when its parent '{}' "
-                                "is",
-                                goal.name, plan_.goals[parent].name)));
+      Emit(NoteAt(goal.loc,
+                  fmt::format("'{}' can be ready only when its parent '{}' "
+                              "is",
+                              goal.name, plan_.goals[parent].name)));
       return graph_.ReadyNode(parent);
     }
     if (reach_.blocked[x]) {
@@ -125,18 +197,17 @@ class ReasonWalk {
     const std::string& owner = plan_.goals[expr.owner].name;
     const Goal& target = plan_.goals[expr.goal];
     if (context_.facts().expr_role[e] == ExprRole::kDependency) {
-      notes_.push_back(
-          NoteAt(ExprLoc(plan_, e),
-                 fmt::format("'{}' depends on '{}'", owner, target.name)));
+      Emit(NoteAt(ExprLoc(plan_, e),
+                  fmt::format("'{}' depends on '{}'", owner, target.name)));
     } else if (expr.implicit) {
-      notes_.push_back(NoteAt(
-          target.loc, fmt::format("'{}' completes only when its sub-goal '{}' "
-                                  "does",
-                                  owner, target.name)));
+      Emit(NoteAt(target.loc,
+                  fmt::format("'{}' completes only when its sub-goal '{}' "
+                              "does",
+                              owner, target.name)));
     } else {
-      notes_.push_back(NoteAt(ExprLoc(plan_, e),
-                              fmt::format("'{}' completes only when '{}' does",
-                                          owner, target.name)));
+      Emit(NoteAt(ExprLoc(plan_, e),
+                  fmt::format("'{}' completes only when '{}' does", owner,
+                              target.name)));
     }
     return graph_.CompleteNode(expr.goal);
   }
@@ -152,18 +223,18 @@ class ReasonWalk {
         if (graph_.Needed(self) == kNever) {
           return Stop(ExprLoc(plan_, e), "an empty 'or' is never true");
         }
-        notes_.push_back(NoteAt(ExprLoc(plan_, e),
-                                "none of the alternatives of this 'or' can "
-                                "hold"));
+        Emit(NoteAt(ExprLoc(plan_, e),
+                    "none of the alternatives of this 'or' can "
+                    "hold"));
         break;
       case ExprKind::kAtLeast:
         if (graph_.Needed(self) == kNever) {
-          return Stop(ExprLoc(plan_, e),
-                      fmt::format("this 'atleast' needs {} of its {} "
-                                  "alternatives",
-                                  expr.n, expr.children.size()));
+          return Stop(
+              ExprLoc(plan_, e),
+              fmt::format("this 'atleast' needs {} but has only {}", expr.n,
+                          Counted(expr.children.size(), "alternative")));
         }
-        notes_.push_back(NoteAt(
+        Emit(NoteAt(
             ExprLoc(plan_, e),
             fmt::format("fewer than {} of the alternatives of this 'atleast' "
                         "can hold",
@@ -175,24 +246,23 @@ class ReasonWalk {
     return FirstFailing(self, kNever);
   }
 
-  static std::vector<Note> Trim(std::vector<Note> notes) {
-    if (notes.size() <= kMaxChainNotes) return notes;
-    const size_t head = kMaxChainNotes - 4;
-    const size_t tail = notes.size() - 3;
-    std::vector<Note> trimmed(notes.begin(), notes.begin() + head);
-    trimmed.push_back(NoteAt(
-        notes[head].loc, fmt::format("... {} more steps ...", tail - head)));
-    trimmed.insert(trimmed.end(), notes.begin() + tail, notes.end());
-    return trimmed;
-  }
-
   const LintContext& context_;
   const Plan& plan_;
   const WaitGraph& graph_;
   const Achievability& reach_;
-  std::vector<Note> notes_;
-  std::unordered_set<GoalIndex> visited_;
+  uint32_t walk_ = 0;
+  std::vector<uint32_t> visit_;  // walk_ when visited by this walk
+  std::vector<Note> head_;
+  std::vector<Note> tail_;  // the last kTailNotes notes
+  uint32_t count_ = 0;      // notes so far
+  // Goals whose completion this walk explained, with count_ at the time.
+  std::vector<std::pair<GoalIndex, uint32_t>> path_;
+  std::vector<uint32_t> memo_length_;  // notes from C(x) on; kNever
+  std::vector<uint32_t> memo_tail_;    // index in tails_
+  std::vector<std::vector<Note>> tails_;
 };
+
+namespace {
 
 // A goal worth its own BIM203: not needed by a parent that can complete
 // without it, and not already explained by a deadlock cycle (BIM201) or
@@ -209,17 +279,22 @@ bool ReportsOnItsOwn(const LintContext& context, GoalIndex g) {
 
 }  // namespace
 
-std::vector<Note> ExplainNeverHolds(const LintContext& context, NodeId node) {
-  return ReasonWalk(context).Explain(node);
+ReasonExplainer::ReasonExplainer(const LintContext& context)
+    : walk_(std::make_unique<ReasonWalk>(context)) {}
+ReasonExplainer::~ReasonExplainer() = default;
+
+std::vector<Note> ReasonExplainer::Explain(NodeId node) {
+  return walk_->Explain(node);
 }
 
 void RunAchievabilityCheck(const LintContext& context, Reporter& reporter) {
   const Plan& plan = context.plan();
   const WaitGraph& graph = context.wait_graph();
+  ReasonExplainer explainer(context);
   if (!context.achievability().CanComplete(0) && !plan.goals[0].floating) {
     Diagnostic d = MakeDiagnostic<Code::kNeverCompletes>(
         plan.file, plan.goals[0].loc, "the mission");
-    d.notes = ExplainNeverHolds(context, graph.CompleteNode(0));
+    d.notes = explainer.Explain(graph.CompleteNode(0));
     d.help =
         "give the last goal in the notes a way to complete, or make it one "
         "alternative of an 'or'";
@@ -230,7 +305,7 @@ void RunAchievabilityCheck(const LintContext& context, Reporter& reporter) {
     const Goal& goal = plan.goals[g];
     Diagnostic d = MakeDiagnostic<Code::kNeverCompletes>(
         plan.file, goal.loc, fmt::format("goal '{}'", goal.name));
-    d.notes = ExplainNeverHolds(context, graph.CompleteNode(g));
+    d.notes = explainer.Explain(graph.CompleteNode(g));
     d.help = fmt::format(
         "give '{}' a way to complete, or remove it if it is not needed",
         goal.name);

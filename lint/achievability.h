@@ -9,6 +9,7 @@
 #define BIIMAPS_LINT_ACHIEVABILITY_H_
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "compiler/diagnostic.h"
@@ -29,10 +30,24 @@ struct Achievability {
 };
 
 class LintContext;
+class ReasonWalk;
 
-// Notes that explain why `node` of the wait graph never holds: each
-// failing requirement in turn, down to its cause.
-std::vector<Note> ExplainNeverHolds(const LintContext& context, NodeId node);
+// Explains why nodes of the wait graph never hold: the notes give each
+// failing requirement in turn, down to its cause (at most 24 notes: the
+// first 20, a count of the steps left out, the last 3). One explainer
+// remembers what it walked, so explaining many goals stays linear.
+class ReasonExplainer {
+ public:
+  explicit ReasonExplainer(const LintContext& context);
+  ~ReasonExplainer();
+  ReasonExplainer(const ReasonExplainer&) = delete;
+  ReasonExplainer& operator=(const ReasonExplainer&) = delete;
+
+  std::vector<Note> Explain(NodeId node);
+
+ private:
+  std::unique_ptr<ReasonWalk> walk_;
+};
 
 Achievability ComputeAchievability(const Plan& plan, const WaitGraph& graph,
                                    const ConstraintChains& constraints);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <optional>
+#include <ranges>
 #include <utility>
 
 namespace biimaps::lint {
@@ -221,8 +222,8 @@ Domain EvaluateConstraint(const Plan& plan, ExprIndex root, bool use_ranges) {
     const Expr& expr = plan.exprs[item.expr];
     bool child_positive =
         expr.kind == ExprKind::kNot ? !item.positive : item.positive;
-    for (auto it = expr.children.rbegin(); it != expr.children.rend(); ++it) {
-      if (*it > item.expr) stack.push_back({*it, position, child_positive});
+    for (ExprIndex c : std::ranges::reverse_view(expr.children)) {
+      if (c > item.expr) stack.push_back({c, position, child_positive});
     }
   }
   if (order.empty()) return AlwaysDomain();

@@ -3,6 +3,7 @@
 #ifndef BIIMAPS_LINT_EXPR_WALK_H_
 #define BIIMAPS_LINT_EXPR_WALK_H_
 
+#include <ranges>
 #include <vector>
 
 #include "compiler/plan.h"
@@ -20,9 +21,9 @@ void ForEachExpr(const Plan& plan, ExprIndex root, Fn&& fn) {
     stack.pop_back();
     fn(e);
     const std::vector<ExprIndex>& children = plan.exprs[e].children;
-    for (auto it = children.rbegin(); it != children.rend(); ++it) {
+    for (ExprIndex c : std::ranges::reverse_view(children)) {
       // Children have larger indices; anything else would loop.
-      if (*it > e && *it < plan.exprs.size()) stack.push_back(*it);
+      if (c > e && c < plan.exprs.size()) stack.push_back(c);
     }
   }
 }

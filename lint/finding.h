@@ -2,13 +2,21 @@
 #ifndef BIIMAPS_LINT_FINDING_H_
 #define BIIMAPS_LINT_FINDING_H_
 
+#include <fmt/format.h>
+
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "compiler/diagnostic.h"
 #include "compiler/plan.h"
 
 namespace biimaps::lint {
+
+// "1 alternative", "2 alternatives".
+inline std::string Counted(size_t n, std::string_view noun) {
+  return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s");
+}
 
 // A note in the same file as its diagnostic.
 inline Note NoteAt(SourceLoc loc, std::string message) {

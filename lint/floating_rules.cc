@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <ranges>
 #include <set>
 #include <unordered_map>
 #include <vector>
@@ -81,8 +82,8 @@ bool HoldsFromTheStart(const Plan& plan, GoalIndex g) {
   std::vector<ExprIndex> order;
   ForEachExpr(plan, goal.condition, [&](ExprIndex e) { order.push_back(e); });
   std::unordered_map<ExprIndex, bool> value;
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const Expr& expr = plan.exprs[*it];
+  for (ExprIndex e : std::ranges::reverse_view(order)) {
+    const Expr& expr = plan.exprs[e];
     uint32_t count = 0;
     for (ExprIndex c : expr.children) count += value[c] ? 1 : 0;
     const auto k = static_cast<uint32_t>(expr.children.size());
@@ -90,7 +91,7 @@ bool HoldsFromTheStart(const Plan& plan, GoalIndex g) {
     if (expr.kind == ExprKind::kAnd) v = count == k;
     if (expr.kind == ExprKind::kOr) v = count > 0;
     if (expr.kind == ExprKind::kAtLeast) v = count >= expr.n;
-    value[*it] = v;
+    value[e] = v;
   }
   return value[goal.condition];
 }
@@ -102,7 +103,8 @@ class FloatingRules {
         plan_(context.plan()),
         reach_(context.achievability()),
         chains_(context.constraints()),
-        reporter_(reporter) {}
+        reporter_(reporter),
+        explainer_(context) {}
 
   void Run() {
     FindVacuousAncestors();
@@ -143,7 +145,7 @@ class FloatingRules {
           fmt::format("floating goal '{}' can never run: its parent '{}' can "
                       "never be ready",
                       goal.name, parent.name));
-      d.notes = ExplainNeverHolds(context_, context_.wait_graph().ReadyNode(p));
+      d.notes = explainer_.Explain(context_.wait_graph().ReadyNode(p));
       d.help =
           fmt::format("move '{}' under a goal that can be ready", goal.name);
       reporter_.Report(g, std::move(d));
@@ -173,7 +175,7 @@ class FloatingRules {
     return true;
   }
 
-  int EffectivePriority(GoalIndex g) const {
+  [[nodiscard]] int EffectivePriority(GoalIndex g) const {
     if (plan_.targets && plan_.targets->root == g)
       return plan_.targets->priority;
     return plan_.goals[g].priority;
@@ -232,6 +234,7 @@ class FloatingRules {
   const Achievability& reach_;
   const ConstraintChains& chains_;
   Reporter& reporter_;
+  ReasonExplainer explainer_;
   std::vector<GoalIndex> vacuous_above_;
   std::array<std::vector<GoalIndex>, kMaxPriority + 1> shadowers_;
 };

@@ -108,16 +108,17 @@ void CheckArity(const Plan& plan, ExprIndex e, Reporter& reporter) {
   } else if (expr.kind == ExprKind::kOr && k == 0) {
     ReportArity(plan, e, "empty 'or' is never true",
                 "add the alternatives, or remove it", reporter);
-  } else if (expr.kind == ExprKind::kAtLeast && expr.n == 0) {
-    ReportArity(plan, e, "'atleast' with n=\"0\" is always true",
-                fmt::format("set n between 1 and {}", k), reporter);
-  } else if (expr.kind == ExprKind::kAtLeast && expr.n > k) {
-    ReportArity(
-        plan, e,
-        fmt::format("'atleast' needs {} of only {} alternatives", expr.n, k),
-        k == 0 ? std::string("add the alternatives, or remove it")
-               : fmt::format("set n between 1 and {}", k),
-        reporter);
+  } else if (expr.kind == ExprKind::kAtLeast && (expr.n == 0 || expr.n > k)) {
+    std::string help =
+        k == 0   ? std::string("add the alternatives, or remove it")
+        : k == 1 ? std::string("set n to 1, or use the expression alone")
+                 : fmt::format("set n between 1 and {}", k);
+    ReportArity(plan, e,
+                expr.n == 0
+                    ? std::string("'atleast' with n=\"0\" is always true")
+                    : fmt::format("'atleast' needs {} but has only {}", expr.n,
+                                  Counted(k, "alternative")),
+                std::move(help), reporter);
   }
 }
 

@@ -191,7 +191,7 @@ class ParameterCheck {
   }
 
  private:
-  SourceLoc Loc(const Number& n) const {
+  [[nodiscard]] SourceLoc Loc(const Number& n) const {
     return n.loc.valid() ? n.loc : op_->loc;
   }
 

@@ -111,7 +111,7 @@ std::string TooltipString(std::string_view text) {
   for (char c : clean) {
     switch (c) {
       case '\\':
-        out += "\\\\\\\\";
+        out += R"(\\\\)";
         break;
       case '"':
         out += "\\\"";

@@ -20,16 +20,27 @@
 namespace biimaps::render {
 namespace {
 
-// Dependency arrows and the junction nodes of or / at-least dependencies.
-struct Dependencies {
-  std::vector<std::string> junctions;  // DOT node statements
+// The junction nodes of or / at-least dependencies.
+struct Junctions {
+  std::vector<std::string> nodes;  // "d6 [label=..., tooltip=...]"
   // Per goal with junctions: "g14; d5; d6" for a rank=same group, so the
   // junctions sit beside the goal rather than floating to the top.
   std::vector<std::string> ranks;
+};
+
+// Dependency arrows and their junctions. A template goal's junctions are
+// declared inside the template's cluster: a rank=same group that crosses
+// the cluster's border would pull the goal out of it.
+struct Dependencies {
+  Junctions junctions;
+  Junctions template_junctions;
+  // The junctions in front of each goal, innermost first (the order the
+  // arrows run): they join the goal's sibling chain, just left of it.
+  std::map<GoalIndex, std::vector<std::string>> chain;
   std::vector<std::pair<std::string, std::string>> edges;
   std::set<std::pair<std::string, std::string>> seen;
 
-  void Add(std::string from, std::string to) {
+  void Add(const std::string& from, const std::string& to) {
     if (from.empty() || to.empty() || from == to) return;
     if (seen.emplace(from, to).second) edges.emplace_back(from, to);
   }
@@ -71,7 +82,8 @@ std::string JunctionLabel(const Expr& e) {
 // The arrows of one dependency expression of a drawn goal: "completed X"
 // is an arrow from X; and-ed operands arrow straight into the goal; an
 // or / at-least gets a junction node that its operands arrow into.
-void AddExpression(Context& c, ExprIndex root, const std::string& target) {
+void AddExpression(Context& c, GoalIndex owner, ExprIndex root,
+                   const std::string& target, Junctions& junctions) {
   const Plan& plan = c.plan;
   std::vector<std::pair<ExprIndex, std::string>> stack{{root, target}};
   while (!stack.empty()) {
@@ -92,15 +104,17 @@ void AddExpression(Context& c, ExprIndex root, const std::string& target) {
     std::string into = to;
     if (e.kind != ExprKind::kAnd || to != target) {
       into = fmt::format("d{}", index);
-      c.dependencies.ranks.back() += "; " + into;
-      c.dependencies.junctions.push_back(
-          fmt::format("    {} [label={}, tooltip={}];\n", into,
-                      TooltipString(JunctionLabel(e)),
-                      TooltipString(ExprText(plan, index))));
+      junctions.ranks.back() += "; " + into;
+      std::vector<std::string>& chain = c.dependencies.chain[owner];
+      chain.insert(chain.begin(), into);
+      junctions.nodes.push_back(fmt::format(
+          "{} [label={}, tooltip={}]", into, TooltipString(JunctionLabel(e)),
+          TooltipString(ExprText(plan, index))));
       c.dependencies.Add(into, to);
     }
-    for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
-      if (*it > index) stack.emplace_back(*it, into);
+    for (size_t k = e.children.size(); k-- > 0;) {
+      const ExprIndex child = e.children[k];
+      if (child > index) stack.emplace_back(child, into);
     }
   }
 }
@@ -116,11 +130,14 @@ void CollectDependencies(Context& c) {
       }
       continue;
     }
-    c.dependencies.ranks.push_back(target);
+    Junctions& junctions = c.plan.goals[g].in_template
+                               ? c.dependencies.template_junctions
+                               : c.dependencies.junctions;
+    junctions.ranks.push_back(target);
     for (ExprIndex root : c.plan.goals[g].dependencies) {
-      AddExpression(c, root, target);
+      AddExpression(c, g, root, target, junctions);
     }
-    if (c.dependencies.ranks.back() == target) c.dependencies.ranks.pop_back();
+    if (junctions.ranks.back() == target) junctions.ranks.pop_back();
   }
 }
 
@@ -166,7 +183,8 @@ Features CollectFeatures(const Context& c) {
   }
   if (c.options.marks) NoteMarks(c.options.marks->plan, f);
   f.dependencies = !c.dependencies.edges.empty();
-  f.junctions = !c.dependencies.junctions.empty();
+  f.junctions = !c.dependencies.junctions.nodes.empty() ||
+                !c.dependencies.template_junctions.nodes.empty();
   return f;
 }
 
@@ -240,6 +258,23 @@ void WriteGoalNode(const Context& c, GoalIndex g, std::string_view indent,
       Attributes(look));
 }
 
+// Junction nodes with their style, and their rank=same groups.
+void WriteJunctions(const Junctions& junctions, std::string_view indent,
+                    std::ostream& out) {
+  if (junctions.nodes.empty()) return;
+  out << fmt::format(
+      "{0}node [shape=ellipse, style=\"dotted,filled\", fillcolor=white, "
+      "color=\"{1}\", fontcolor=\"{1}\", fontsize=9, width=0.3, "
+      "height=0.2, margin=\"0.04,0.02\"];\n",
+      indent, style::kDependency);
+  for (const std::string& node : junctions.nodes) {
+    out << indent << node << ";\n";
+  }
+  for (const std::string& rank : junctions.ranks) {
+    out << indent << "{rank=same; " << rank << ";}\n";
+  }
+}
+
 // "{rank=same; g2 -> g3 -> g4 [style=invis];}" for each drawn goal with
 // several drawn children in `in_template`'s part of the plan: invisible
 // edges that keep siblings in document order, which `ordering=out` alone
@@ -251,11 +286,18 @@ void WriteSiblingOrder(const Context& c, bool in_template,
     if (!IsDrawn(c.view.role[p]) || parent.in_template != in_template) continue;
     std::string chain;
     size_t count = 0;
+    const auto link = [&](std::string_view node) {
+      chain += fmt::format("{}{}", count++ == 0 ? "" : " -> ", node);
+    };
     for (GoalIndex child : parent.children) {
       if (child <= p || child >= c.plan.goals.size()) continue;
       if (!IsDrawn(c.view.role[child])) continue;
       if (c.plan.goals[child].in_template != in_template) continue;
-      chain += fmt::format("{}g{}", count++ == 0 ? "" : " -> ", child);
+      auto junctions = c.dependencies.chain.find(child);
+      if (junctions != c.dependencies.chain.end()) {
+        for (const std::string& junction : junctions->second) link(junction);
+      }
+      link(fmt::format("g{}", child));
     }
     if (count > 1) {
       out << fmt::format("{}{{rank=same; {} [style=invis];}}\n", indent, chain);
@@ -283,6 +325,7 @@ void WriteTemplateCluster(const Context& c, std::ostream& out) {
       WriteGoalNode(c, g, "    ", out);
     }
   }
+  WriteJunctions(c.dependencies.template_junctions, "    ", out);
   WriteSiblingOrder(c, /*in_template=*/true, "    ", out);
   out << "  }\n";
 }
@@ -327,23 +370,16 @@ void WriteDependencies(const Context& c, std::ostream& out) {
   if (d.edges.empty()) return;
   out << "  subgraph dependencies {\n";
   out << fmt::format(
-      "    edge [style=dotted, color=\"{0}\", penwidth=1.5, arrowhead=vee, "
-      "arrowsize=0.8, constraint=false];\n"
-      "    node [shape=ellipse, style=\"dotted,filled\", fillcolor=white, "
-      "color=\"{0}\", fontcolor=\"{0}\", fontsize=9, width=0.3, "
-      "height=0.2, margin=\"0.04,0.02\"];\n",
+      "    edge [style=dotted, color=\"{}\", penwidth=1.5, arrowhead=vee, "
+      "arrowsize=0.8, constraint=false];\n",
       style::kDependency);
-  for (const std::string& junction : d.junctions) out << junction;
   for (const auto& [from, to] : d.edges) {
     // A junction's arrow into its goal is ranked: with the rank=same
-    // group below, that keeps the junction right beside the goal.
+    // group, that keeps the junction right beside the goal.
     out << fmt::format("    {} -> {}{};\n", from, to,
                        from.starts_with('d') ? " [constraint=true]" : "");
   }
   out << "  }\n";
-  for (const std::string& rank : d.ranks) {
-    out << "  {rank=same; " << rank << ";}\n";
-  }
 }
 
 void WriteHeader(const Context& c, std::ostream& out) {
@@ -379,6 +415,11 @@ void WriteDot(const Plan& plan, const RenderOptions& options,
     }
   }
   if (c.features.template_cluster && plan.targets) WriteTemplateCluster(c, out);
+  if (!c.dependencies.junctions.nodes.empty()) {
+    out << "  subgraph junctions {\n";
+    WriteJunctions(c.dependencies.junctions, "    ", out);
+    out << "  }\n";
+  }
   WriteHierarchy(c, out);
   WriteDependencies(c, out);
   out << "}\n";

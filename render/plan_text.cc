@@ -213,9 +213,11 @@ std::string ExprText(const Plan& plan, ExprIndex root) {
     const Expr& e = plan.exprs[index];
     if (!expanded && !e.children.empty()) {
       stack.back().second = true;
-      for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
-        if (*it > index && *it < plan.exprs.size())
-          stack.push_back({*it, false});
+      for (size_t k = e.children.size(); k-- > 0;) {
+        const ExprIndex child = e.children[k];
+        if (child > index && child < plan.exprs.size()) {
+          stack.emplace_back(child, false);
+        }
       }
       continue;
     }

@@ -32,9 +32,10 @@ void ShowSubtree(const Plan& plan, GoalIndex root,
       if (limit && item.level >= *limit) owner = item.goal;
     }
     const std::vector<GoalIndex>& children = plan.goals[item.goal].children;
-    for (auto it = children.rbegin(); it != children.rend(); ++it) {
-      if (*it > item.goal && *it < plan.goals.size()) {
-        stack.push_back({*it, item.level + 1, owner});
+    for (size_t k = children.size(); k-- > 0;) {
+      const GoalIndex child = children[k];
+      if (child > item.goal && child < plan.goals.size()) {
+        stack.push_back({child, item.level + 1, owner});
       }
     }
   }
@@ -110,8 +111,9 @@ std::vector<GoalIndex> DependencyGoals(const Plan& plan, GoalIndex g) {
         e.goal < plan.goals.size()) {
       goals.push_back(e.goal);
     }
-    for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
-      if (*it > index) stack.push_back(*it);
+    for (size_t k = e.children.size(); k-- > 0;) {
+      const ExprIndex child = e.children[k];
+      if (child > index) stack.push_back(child);
     }
   }
   return goals;

@@ -1,5 +1,7 @@
 #include "executor/sim/acoustic_channel.h"
 
+#include <algorithm>
+
 namespace biimaps::executor::sim {
 
 std::optional<AcousticChannel> AcousticChannel::Create(const Plan& plan,
@@ -20,6 +22,17 @@ AcousticChannel::AcousticChannel(FrameLayout layout, uint32_t vehicles,
       rng_(seed, Stream::kChannel) {
   encoders_.reserve(vehicles);
   for (uint32_t v = 0; v < vehicles; ++v) encoders_.emplace_back(layout_);
+}
+
+bool AcousticChannel::CarriesWholeReport(const StatusReport& decoded,
+                                         const FrameLayout& layout) {
+  const uint64_t used =
+      uint64_t{layout.id_bits()} * decoded.completed_ids.size() +
+      uint64_t{layout.target_bits()} * decoded.targets.size();
+  const uint64_t largest = std::max(layout.id_bits(), layout.target_bits());
+  return used + largest <= layout.item_budget_bits() &&
+         decoded.completed_ids.size() < layout.max_completed() &&
+         decoded.targets.size() < layout.max_targets();
 }
 
 AcousticChannel::Delivery AcousticChannel::Broadcast(
@@ -45,6 +58,7 @@ AcousticChannel::Delivery AcousticChannel::Broadcast(
     delivery.receivers.clear();
     return delivery;
   }
+  delivery.whole = CarriesWholeReport(*decoded, layout_);
   delivery.report = std::move(*decoded);
   stats_.frames_received += delivery.receivers.size();
   return delivery;

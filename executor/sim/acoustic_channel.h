@@ -42,12 +42,19 @@ class AcousticChannel {
   struct Delivery {
     StatusReport report;             // as decoded by the receivers
     std::vector<uint32_t> receivers;  // ascending fleet index
+    bool whole = false;  // the frame carried the sender's whole report
   };
   // Encodes `status` (the sender's whole story) into its next frame and
   // draws, receiver by receiver in fleet order, who hears it.
   Delivery Broadcast(const StatusReport& status);
 
   [[nodiscard]] const ChannelStats& stats() const { return stats_; }
+
+  // Whether a decoded frame holds all its sender had to say: the encoder
+  // packs items until none fits, so a frame with room left for one more
+  // item of either kind (and below both count limits) left nothing out.
+  static bool CarriesWholeReport(const StatusReport& decoded,
+                                 const FrameLayout& layout);
 
  private:
   AcousticChannel(FrameLayout layout, uint32_t vehicles, double success,

@@ -14,8 +14,8 @@ class BiimapsController : public Controller {
   void SetWorld(uint32_t variable, double value, double now) override {
     agent_.board().SetWorld(variable, value, now);
   }
-  void Receive(const StatusReport& report, double now) override {
-    agent_.Receive(report, now);
+  void Receive(const StatusReport& report, bool whole, double now) override {
+    agent_.Receive(report, now, whole);
   }
   bool OperationDone(double now) override { return agent_.OperationDone(now); }
   std::optional<NodeIndex> Decide(double now, const Vec3& at) override {

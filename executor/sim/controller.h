@@ -35,7 +35,8 @@ class Controller {
   }
   [[nodiscard]] virtual const Blackboard& board() const = 0;
   virtual void SetWorld(uint32_t variable, double value, double now) = 0;
-  virtual void Receive(const StatusReport& report, double now) = 0;
+  // `whole`: the frame carried everything the sender had to report.
+  virtual void Receive(const StatusReport& report, bool whole, double now) = 0;
   // The operation of the current goal finished; true when it completed.
   virtual bool OperationDone(double now) = 0;
   // The goal to execute now (nullopt: wait where it is).

@@ -203,7 +203,7 @@ void Simulation::Broadcasts(uint64_t step, double t) {
   for (uint32_t v = 0; v < n_; ++v) {
     if (!Transmits(v, step)) continue;
     const AcousticChannel::Delivery d = channel_.Broadcast(ctl_[v]->Status());
-    for (uint32_t r : d.receivers) ctl_[r]->Receive(d.report, t);
+    for (uint32_t r : d.receivers) ctl_[r]->Receive(d.report, d.whole, t);
   }
 }
 

@@ -112,7 +112,8 @@ class StoplightController : public Controller {
   void SetWorld(uint32_t variable, double value, double now) override {
     board_.SetWorld(variable, value, now);
   }
-  void Receive(const StatusReport& report, double now) override {
+  void Receive(const StatusReport& report, bool /*whole*/,
+               double now) override {
     if (report.sender_index < heard_.size()) heard_[report.sender_index] = true;
     board_.Merge(report, now);
   }

@@ -1,9 +1,8 @@
 // The bit writer and reader under the binary format and the status frame.
-#include "compiler/bit_stream.h"
-
 #include <gtest/gtest.h>
 
 #include "compiler/binary_format.h"
+#include "compiler/bit_stream.h"
 
 namespace biimaps {
 namespace {
@@ -29,13 +28,16 @@ TEST(BitStream, Leb128IsMinimalAndBounded) {
   w.WriteVarint(128);
   w.WriteVarint(300);
   w.WriteVarint(0xFFFFFFFF);
-  EXPECT_EQ(w.str(), std::string("\x00\x7f\x80\x01\xac\x02\xff\xff\xff\xff\x0f", 11));
+  EXPECT_EQ(w.str(),
+            std::string("\x00\x7f\x80\x01\xac\x02\xff\xff\xff\xff\x0f", 11));
   BitReader r(w.bytes());
-  for (uint64_t v : {0ull, 127ull, 128ull, 300ull, 0xFFFFFFFFull}) EXPECT_EQ(r.ReadVarint(32), v);
+  for (uint64_t v : {0ull, 127ull, 128ull, 300ull, 0xFFFFFFFFull})
+    EXPECT_EQ(r.ReadVarint(32), v);
   EXPECT_TRUE(r.ok());
   // Non-minimal (a trailing zero group), over 32 bits, and cut short.
-  for (std::string bad : {std::string("\x80\x00", 2), std::string("\xff\xff\xff\xff\x1f"),
-                          std::string("\xff\xff\xff\xff\xff\x01"), std::string("\x80")}) {
+  for (std::string bad :
+       {std::string("\x80\x00", 2), std::string("\xff\xff\xff\xff\x1f"),
+        std::string("\xff\xff\xff\xff\xff\x01"), std::string("\x80")}) {
     BitReader b(bad);
     b.ReadVarint(32);
     EXPECT_TRUE(b.failed()) << bad.size();

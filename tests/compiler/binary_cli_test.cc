@@ -1,12 +1,11 @@
 // `biimaps compile`, `decompile` and `inspect`, run in-process: what they
 // print, what they write, and what they refuse to write.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "cli/command.h"
 #include "compiler/binary_reader.h"
@@ -43,26 +42,35 @@ class BinaryCli : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string Path(const std::string& name) const {
+    return (dir_ / name).string();
+  }
 
   fs::path dir_;
 };
 
 TEST_F(BinaryCli, CompileWritesTheBinaryAndSaysWhat) {
-  CliRun run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("s.bpl")});
+  CliRun run =
+      Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("s.bpl")});
   EXPECT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_EQ(run.out, Path("s.bpl") +
-                         ": 241 bytes, 5 goals (1 in the target template), fingerprint "
-                         "0x0eec1ea7b0c4e75a\n");
+  EXPECT_EQ(run.out,
+            Path("s.bpl") +
+                ": 241 bytes, 5 goals (1 in the target template), fingerprint "
+                "0x0eec1ea7b0c4e75a\n");
   EXPECT_EQ(run.err, "");
-  EXPECT_EQ(ReadText(Path("s.bpl")), ReadText("tests/data/binary/small-named.bpl"));
+  EXPECT_EQ(ReadText(Path("s.bpl")),
+            ReadText("tests/data/binary/small-named.bpl"));
 
-  run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("t.bpl"), "--strip-names"});
+  run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("t.bpl"),
+                 "--strip-names"});
   EXPECT_EQ(run.exit_code, 0);
-  EXPECT_EQ(run.out, Path("t.bpl") +
-                         ": 182 bytes, 5 goals (1 in the target template), names stripped, "
-                         "fingerprint 0x0eec1ea7b0c4e75a\n");
-  EXPECT_EQ(ReadText(Path("t.bpl")), ReadText("tests/data/binary/small-stripped.bpl"));
+  EXPECT_EQ(
+      run.out,
+      Path("t.bpl") +
+          ": 182 bytes, 5 goals (1 in the target template), names stripped, "
+          "fingerprint 0x0eec1ea7b0c4e75a\n");
+  EXPECT_EQ(ReadText(Path("t.bpl")),
+            ReadText("tests/data/binary/small-stripped.bpl"));
 }
 
 TEST_F(BinaryCli, CompileDefaultsToThePlanPathWithBpl) {
@@ -83,9 +91,11 @@ TEST_F(BinaryCli, CompileRefusesAPlanWithErrorsAndKeepsTheOldFile) {
   CliRun run = Biimaps({"compile", Path("bad.xml"), "-o", Path("out.bpl")});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out, "");
-  EXPECT_NE(run.err.find("reference to unknown goal 'Nowhere' [BIM103]"), std::string::npos)
+  EXPECT_NE(run.err.find("reference to unknown goal 'Nowhere' [BIM103]"),
+            std::string::npos)
       << run.err;
-  EXPECT_NE(run.err.find("error: '" + Path("bad.xml") + "' has errors; nothing written\n"),
+  EXPECT_NE(run.err.find("error: '" + Path("bad.xml") +
+                         "' has errors; nothing written\n"),
             std::string::npos)
       << run.err;
   EXPECT_EQ(ReadText(Path("out.bpl")), "earlier");
@@ -96,7 +106,8 @@ TEST_F(BinaryCli, CompileFailuresOfTheEnvironmentExitTwo) {
   CliRun run = Biimaps({"compile", Path("missing.xml"), "-o", Path("x.bpl")});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_FALSE(fs::exists(Path("x.bpl")));
-  run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("no-dir/x.bpl")});
+  run = Biimaps(
+      {"compile", "tests/data/binary/small.xml", "-o", Path("no-dir/x.bpl")});
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("error: "), std::string::npos);
 }
@@ -111,29 +122,34 @@ TEST_F(BinaryCli, DecompileGivesXmlThatCompilesToTheSameBytes) {
     EXPECT_EQ(ReadText(Path("d.xml")), to_stdout.out);
     CliRun lint = Biimaps({"lint", Path("d.xml")});
     EXPECT_EQ(lint.exit_code, 0) << lint.out << lint.err;
-    std::vector<std::string> args = {"compile", Path("d.xml"), "-o", Path("d.bpl")};
-    if (std::string(input) == "small-stripped.bpl") args.push_back("--strip-names");
+    std::vector<std::string> args = {"compile", Path("d.xml"), "-o",
+                                     Path("d.bpl")};
+    if (std::string(input) == "small-stripped.bpl")
+      args.push_back("--strip-names");
     ASSERT_EQ(Biimaps(args).exit_code, 0);
     EXPECT_EQ(ReadText(Path("d.bpl")), ReadText(bpl)) << input;
   }
 }
 
 TEST_F(BinaryCli, DecompileAndInspectRefuseABrokenBinary) {
-  CliRun run = Biimaps({"decompile", "tests/data/binary/bad-checksum.bpl", "-o", Path("x.xml")});
+  CliRun run = Biimaps(
+      {"decompile", "tests/data/binary/bad-checksum.bpl", "-o", Path("x.xml")});
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out, "");
   EXPECT_NE(run.err.find("[BIM602]"), std::string::npos);
   EXPECT_FALSE(fs::exists(Path("x.xml")));
   run = Biimaps({"inspect", "tests/data/binary/fingerprint-mismatch.bpl"});
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.out.find("sections\n"), std::string::npos) << "the header is still shown";
+  EXPECT_NE(run.out.find("sections\n"), std::string::npos)
+      << "the header is still shown";
   EXPECT_NE(run.err.find("[BIM604]"), std::string::npos);
   run = Biimaps({"inspect", Path("missing.bpl")});
   EXPECT_EQ(run.exit_code, 2);
 }
 
 TEST_F(BinaryCli, InspectFramesShowsTheWorstCase) {
-  CliRun run = Biimaps({"inspect", "--frames", "tests/data/binary/small-named.bpl"});
+  CliRun run =
+      Biimaps({"inspect", "--frames", "tests/data/binary/small-named.bpl"});
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("Actual maximum size of frame: 28 bytes / 217 bits\n"),
             std::string::npos)

@@ -42,14 +42,17 @@ std::string AnnotatedHex(const std::string& bytes, const BinaryInfo& info) {
   part("length", 20, 4);
   part("section count and table", 24, info.header_size - 24);
   for (const BinarySection& s : info.sections) {
-    part(std::string("section ") + std::string(bpl::TagName(s.tag)), s.offset, s.size);
+    part(std::string("section ") + std::string(bpl::TagName(s.tag)), s.offset,
+         s.size);
   }
   part("CRC-32", bytes.size() - 4, 4);
   return out;
 }
 
-void CheckGolden(bool strip, const std::string& hex_path, const std::string& bpl_path) {
-  std::optional<Plan> plan = testing::LoadCleanPlan("tests/data/binary/small.xml");
+void CheckGolden(bool strip, const std::string& hex_path,
+                 const std::string& bpl_path) {
+  std::optional<Plan> plan =
+      testing::LoadCleanPlan("tests/data/binary/small.xml");
   ASSERT_TRUE(plan);
   BinaryWriteResult written = WriteBinaryPlan(*plan, {.strip_names = strip});
   ASSERT_TRUE(written.ok()) << written.error;
@@ -57,16 +60,19 @@ void CheckGolden(bool strip, const std::string& hex_path, const std::string& bpl
   BinaryInfo info;
   ASSERT_TRUE(ReadBinaryPlan(written.bytes, "small.bpl", list, &info));
   if (std::getenv("BIIMAPS_UPDATE_GOLDEN") != nullptr) {
-    std::ofstream(hex_path, std::ios::binary) << AnnotatedHex(written.bytes, info);
+    std::ofstream(hex_path, std::ios::binary)
+        << AnnotatedHex(written.bytes, info);
   }
   EXPECT_EQ(written.bytes, FromHex(ReadText(hex_path)))
-      << "now:\n" << AnnotatedHex(written.bytes, info);
+      << "now:\n"
+      << AnnotatedHex(written.bytes, info);
   // The .bpl beside it (used by the CLI goldens) holds the same bytes.
   EXPECT_EQ(written.bytes, ReadText(bpl_path));
 }
 
 TEST(BinaryGolden, NamedSmallPlan) {
-  CheckGolden(false, "tests/data/binary/small.bpl.hex", "tests/data/binary/small-named.bpl");
+  CheckGolden(false, "tests/data/binary/small.bpl.hex",
+              "tests/data/binary/small-named.bpl");
 }
 
 TEST(BinaryGolden, StrippedSmallPlan) {
@@ -84,7 +90,8 @@ TEST(BinaryGolden, HeaderFieldsOfTheSmallPlan) {
   EXPECT_EQ(info->length, bytes.size());
   EXPECT_EQ(FingerprintHex(info->fingerprint), "0x0eec1ea7b0c4e75a");
   std::string tags;
-  for (const BinarySection& s : info->sections) tags += std::string(bpl::TagName(s.tag)) + " ";
+  for (const BinarySection& s : info->sections)
+    tags += std::string(bpl::TagName(s.tag)) + " ";
   EXPECT_EQ(tags,
             "plan names symbols numbers definitions world fleet targets goals "
             "expressions operations ");

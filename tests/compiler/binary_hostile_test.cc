@@ -18,8 +18,10 @@ namespace {
 using testing::ReadText;
 
 const std::string& Small(bool stripped) {
-  static const std::string named = ReadText("tests/data/binary/small-named.bpl");
-  static const std::string bare = ReadText("tests/data/binary/small-stripped.bpl");
+  static const std::string named =
+      ReadText("tests/data/binary/small-named.bpl");
+  static const std::string bare =
+      ReadText("tests/data/binary/small-stripped.bpl");
   return stripped ? bare : named;
 }
 
@@ -37,14 +39,17 @@ bool ReadChecked(const std::string& bytes, const std::string& what) {
   const Diagnostic& d = list.items()[0];
   auto code = static_cast<int>(d.code);
   EXPECT_TRUE(code >= 601 && code <= 604) << what << ": " << d.message;
-  EXPECT_NE(d.message.find("byte "), std::string::npos) << what << ": " << d.message;
+  EXPECT_NE(d.message.find("byte "), std::string::npos)
+      << what << ": " << d.message;
   EXPECT_EQ(d.severity, Severity::kError);
   return false;
 }
 
 std::string FixCrc(std::string bytes) {
-  uint32_t crc = bpl::Crc32(std::string_view(bytes).substr(0, bytes.size() - 4));
-  for (int i = 0; i < 4; ++i) bytes[bytes.size() - 4 + i] = static_cast<char>(crc >> (8 * i));
+  uint32_t crc =
+      bpl::Crc32(std::string_view(bytes).substr(0, bytes.size() - 4));
+  for (int i = 0; i < 4; ++i)
+    bytes[bytes.size() - 4 + i] = static_cast<char>(crc >> (8 * i));
   return bytes;
 }
 
@@ -57,7 +62,8 @@ TEST(BinaryHostile, EveryTruncationIsRefused) {
   for (bool stripped : {false, true}) {
     const std::string& bytes = Small(stripped);
     for (size_t n = 0; n < bytes.size(); ++n) {
-      EXPECT_FALSE(ReadChecked(bytes.substr(0, n), fmt::format("first {} bytes", n)));
+      EXPECT_FALSE(
+          ReadChecked(bytes.substr(0, n), fmt::format("first {} bytes", n)));
     }
   }
 }
@@ -70,7 +76,8 @@ TEST(BinaryHostile, EverySingleByteChangeIsRefused) {
       for (int v = 0; v < 256; ++v) {
         if (static_cast<char>(v) == original) continue;
         bytes[at] = static_cast<char>(v);
-        EXPECT_FALSE(ReadChecked(bytes, fmt::format("byte {} set to {:02x}", at, v)));
+        EXPECT_FALSE(
+            ReadChecked(bytes, fmt::format("byte {} set to {:02x}", at, v)));
       }
       bytes[at] = original;
     }
@@ -91,7 +98,8 @@ TEST(BinaryHostile, ChangesBehindAValidChecksum) {
         if (static_cast<char>(v) == bytes[at]) continue;
         bytes[at] = static_cast<char>(v);
         bytes = FixCrc(bytes);
-        std::string what = fmt::format("byte {} set to {:02x}, crc fixed", at, v);
+        std::string what =
+            fmt::format("byte {} set to {:02x}, crc fixed", at, v);
         DiagnosticList list;
         std::optional<Plan> plan = ReadBinaryPlan(bytes, "hostile.bpl", list);
         if (!plan) {
@@ -100,12 +108,15 @@ TEST(BinaryHostile, ChangesBehindAValidChecksum) {
           continue;
         }
         ++accepted;
-        EXPECT_EQ(WriteBinaryPlan(*plan, {.strip_names = stripped}).bytes, bytes) << what;
+        EXPECT_EQ(WriteBinaryPlan(*plan, {.strip_names = stripped}).bytes,
+                  bytes)
+            << what;
       }
     }
   }
-  std::printf("behind a valid CRC: %d changes refused, %d read as other valid plans\n",
-              refused, accepted);
+  std::printf(
+      "behind a valid CRC: %d changes refused, %d read as other valid plans\n",
+      refused, accepted);
   EXPECT_GT(refused, 0);
 }
 
@@ -120,7 +131,8 @@ TEST(BinaryHostile, RandomBytes) {
       std::copy(bpl::kMagic.begin(), bpl::kMagic.end(), bytes.begin());
       bytes[8] = 1;
       bytes[9] = 0;
-      for (int k = 0; k < 4; ++k) bytes[20 + k] = static_cast<char>(bytes.size() >> (8 * k));
+      for (int k = 0; k < 4; ++k)
+        bytes[20 + k] = static_cast<char>(bytes.size() >> (8 * k));
       bytes[24] = static_cast<char>(rng() % 12);
       bytes = FixCrc(bytes);
     }
@@ -158,15 +170,18 @@ TEST(BinaryHostile, ExactMessages) {
   EXPECT_FALSE(ReadBinaryPlan(bytes, "flip.bpl", list));
   ASSERT_EQ(list.items().size(), 4u);
   EXPECT_EQ(list.items()[0].message,
-            "not a binary plan: bad magic (a .bpl starts with 89 42 50 4c 0d 0a 1a 0a) at byte 0");
+            "not a binary plan: bad magic (a .bpl starts with 89 42 50 4c 0d "
+            "0a 1a 0a) at byte 0");
   EXPECT_EQ(list.items()[1].code, Code::kNotABinaryPlan);
   EXPECT_EQ(list.items()[2].message,
-            "malformed binary plan at byte 20: truncated: the header says 241 bytes, the "
+            "malformed binary plan at byte 20: truncated: the header says 241 "
+            "bytes, the "
             "file has 30");
-  EXPECT_EQ(list.items()[3].message,
-            fmt::format("checksum mismatch: the file says 0xfe85e78e, its bytes give "
-                        "0x{:08x} (checksum at byte 237)",
-                        bpl::Crc32(std::string_view(bytes).substr(0, 237))));
+  EXPECT_EQ(
+      list.items()[3].message,
+      fmt::format("checksum mismatch: the file says 0xfe85e78e, its bytes give "
+                  "0x{:08x} (checksum at byte 237)",
+                  bpl::Crc32(std::string_view(bytes).substr(0, 237))));
 }
 
 }  // namespace

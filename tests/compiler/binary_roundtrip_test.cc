@@ -27,7 +27,9 @@ void CheckRoundTrip(const Plan& plan, bool strip) {
 
   DiagnosticList read_diags;
   std::optional<Plan> read = ReadBinaryPlan(first.bytes, "x.bpl", read_diags);
-  ASSERT_TRUE(read) << (read_diags.items().empty() ? "" : read_diags.items()[0].message);
+  ASSERT_TRUE(read) << (read_diags.items().empty()
+                            ? ""
+                            : read_diags.items()[0].message);
   EXPECT_TRUE(read_diags.items().empty());
   EXPECT_EQ(PlanFingerprint(*read), first.fingerprint);
 
@@ -35,7 +37,9 @@ void CheckRoundTrip(const Plan& plan, bool strip) {
   DiagnosticList parse_diags;
   std::optional<Plan> reparsed = ParseCleanPlan(xml, parse_diags);
   ASSERT_TRUE(reparsed) << xml << "\n"
-                        << (parse_diags.items().empty() ? "" : parse_diags.items()[0].message);
+                        << (parse_diags.items().empty()
+                                ? ""
+                                : parse_diags.items()[0].message);
   BinaryWriteResult second = WriteBinaryPlan(*reparsed, {.strip_names = strip});
   ASSERT_TRUE(second.ok()) << second.error;
   EXPECT_EQ(second.bytes, first.bytes) << xml;
@@ -51,7 +55,8 @@ TEST(BinaryRoundTrip, EveryCleanPlanInTheCorpus) {
     // the front end's BIM105; the writer refuses it instead. Nothing else
     // that lints clean may fail to encode.
     if (BinaryWriteResult r = WriteBinaryPlan(*plan); !r.ok()) {
-      EXPECT_TRUE(r.error.starts_with("the plan needs")) << path << ": " << r.error;
+      EXPECT_TRUE(r.error.starts_with("the plan needs"))
+          << path << ": " << r.error;
       continue;
     }
     ++clean;
@@ -108,8 +113,9 @@ TEST(BinaryWriter, RefusesWhatTheFormatCannotHold) {
     EXPECT_TRUE(r.bytes.empty());
     return r.error;
   };
-  EXPECT_EQ(error_of([](Plan& p) { p.goals[1].name = "Sur\tvey"; }),
-            "the name 'Sur\tvey' is blank, too long, or holds a control character");
+  EXPECT_EQ(
+      error_of([](Plan& p) { p.goals[1].name = "Sur\tvey"; }),
+      "the name 'Sur\tvey' is blank, too long, or holds a control character");
   EXPECT_EQ(error_of([](Plan& p) { p.variables[0].source = "leak\ndetector"; }),
             "'leak\ndetector' holds a control character or invalid UTF-8");
   EXPECT_EQ(error_of([](Plan& p) { p.goals[2].priority = 11; }),
@@ -119,7 +125,9 @@ TEST(BinaryWriter, RefusesWhatTheFormatCannotHold) {
               p.goals[1].id = 300;
             }),
             "the plan needs 309 ids but id-bits=8 allows 256");
-  EXPECT_EQ(error_of([](Plan& p) { p.exprs[p.goals[2].dependencies[0]].goal = kNone; }),
+  EXPECT_EQ(error_of([](Plan& p) {
+              p.exprs[p.goals[2].dependencies[0]].goal = kNone;
+            }),
             "unresolved reference to a goal");
   EXPECT_EQ(error_of([](Plan& p) { p.goals[1].operation->enable = "012"; }),
             "a lawnmower operation cannot hold field 5");
@@ -142,7 +150,8 @@ TEST(BinarySize, LochEarnStrippedIsAtMostHalfOfGzip9) {
   ASSERT_TRUE(stripped.ok());
   std::printf("loch-earn: stripped %zu bytes, gzip -9 %ld bytes, ratio %.2f\n",
               stripped.bytes.size(), gzip_bytes,
-              static_cast<double>(stripped.bytes.size()) / static_cast<double>(gzip_bytes));
+              static_cast<double>(stripped.bytes.size()) /
+                  static_cast<double>(gzip_bytes));
   EXPECT_LE(2 * static_cast<long>(stripped.bytes.size()), gzip_bytes);
 }
 

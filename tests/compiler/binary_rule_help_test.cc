@@ -30,22 +30,26 @@ TEST(BinaryRuleHelp, BadExamplesGiveTheirCodeAndGoodOnesCompile) {
     ++rows;
     SCOPED_TRACE(CodeName(help.code));
     DiagnosticList list;
-    EXPECT_FALSE(ReadBinaryPlan(BinaryOfExample(help.bad_example), "bad.bpl", list));
+    EXPECT_FALSE(
+        ReadBinaryPlan(BinaryOfExample(help.bad_example), "bad.bpl", list));
     ASSERT_EQ(list.items().size(), 1u);
     EXPECT_EQ(list.items()[0].code, help.code) << list.items()[0].message;
 
     DiagnosticList good_list;
-    std::optional<Plan> good = testing::ParseCleanPlan(std::string(help.good_example), good_list);
+    std::optional<Plan> good =
+        testing::ParseCleanPlan(std::string(help.good_example), good_list);
     ASSERT_TRUE(good);
     EXPECT_TRUE(good_list.items().empty());
     BinaryWriteResult written = WriteBinaryPlan(*good, {.strip_names = true});
     ASSERT_TRUE(written.ok());
-    if (help.code == Code::kChecksumMismatch || help.code == Code::kFingerprintMismatch) {
+    if (help.code == Code::kChecksumMismatch ||
+        help.code == Code::kFingerprintMismatch) {
       // One byte apart from the real thing, besides a recomputed checksum.
       std::string bad = BinaryOfExample(help.bad_example);
       ASSERT_EQ(bad.size(), written.bytes.size());
       int differ = 0;
-      for (size_t i = 0; i + 4 < bad.size(); ++i) differ += bad[i] != written.bytes[i];
+      for (size_t i = 0; i + 4 < bad.size(); ++i)
+        differ += bad[i] != written.bytes[i];
       EXPECT_EQ(differ, 1);
     }
     if (help.code == Code::kBinaryMalformed) {

@@ -31,8 +31,10 @@ inline std::optional<Plan> LoadCleanPlan(const std::string& path) {
 
 // Parses XML text and lints it; nullopt unless error-free. Diagnostics
 // go to `list`.
-inline std::optional<Plan> ParseCleanPlan(const std::string& xml, DiagnosticList& list) {
-  std::optional<Plan> plan = ParsePlan(xml, "decompiled.xml", schema::ValidatingOptions(), list);
+inline std::optional<Plan> ParseCleanPlan(const std::string& xml,
+                                          DiagnosticList& list) {
+  std::optional<Plan> plan =
+      ParsePlan(xml, "decompiled.xml", schema::ValidatingOptions(), list);
   if (!plan || list.HasErrors()) return std::nullopt;
   lint::Lint(*plan, {}, list);
   if (list.HasErrors()) return std::nullopt;
@@ -43,7 +45,8 @@ inline std::optional<Plan> ParseCleanPlan(const std::string& xml, DiagnosticList
 inline std::vector<std::string> CorpusFiles() {
   std::vector<std::string> files;
   for (const char* root : {"plans", "tests/data"}) {
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+    for (const auto& entry :
+         std::filesystem::recursive_directory_iterator(root)) {
       if (entry.is_regular_file() && entry.path().extension() == ".xml") {
         files.push_back(entry.path().generic_string());
       }
@@ -73,8 +76,9 @@ inline std::string FromHex(const std::string& text) {
       comment = true;
       continue;
     }
-    int v = std::isdigit(static_cast<unsigned char>(c)) ? c - '0'
-                                                         : std::tolower(c) - 'a' + 10;
+    int v = std::isdigit(static_cast<unsigned char>(c))
+                ? c - '0'
+                : std::tolower(c) - 'a' + 10;
     if (nibble < 0) {
       nibble = v;
     } else {

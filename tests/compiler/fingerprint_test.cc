@@ -35,7 +35,8 @@ uint64_t FingerprintOf(std::string_view xml) {
   return parsed.plan ? PlanFingerprint(*parsed.plan) : 0;
 }
 
-std::string Replace(std::string_view text, std::string_view from, std::string_view to) {
+std::string Replace(std::string_view text, std::string_view from,
+                    std::string_view to) {
   std::string s(text);
   size_t at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
@@ -64,29 +65,38 @@ TEST(Fingerprint, PinnedValueOfTheReferencePlan) {
 
 TEST(Fingerprint, IgnoresHowThePlanIsWritten) {
   const uint64_t base = FingerprintOf(kBase);
-  std::string spaced = "<?xml version=\"1.0\"?>\n<!-- a comment -->\n" +
-                       Replace(kBase, R"(<goal name="Leg">)", "<goal\n   name = 'Leg' >");
+  std::string spaced =
+      "<?xml version=\"1.0\"?>\n<!-- a comment -->\n" +
+      Replace(kBase, R"(<goal name="Leg">)", "<goal\n   name = 'Leg' >");
   EXPECT_EQ(FingerprintOf(spaced), base) << "whitespace, comments, quotes";
-  EXPECT_EQ(FingerprintOf(Replace(kBase, R"(type="number" min="0" max="100" source="power")",
-                                  R"(source="power" max="100" type="number" min="0")")),
+  EXPECT_EQ(FingerprintOf(Replace(
+                kBase, R"(type="number" min="0" max="100" source="power")",
+                R"(source="power" max="100" type="number" min="0")")),
             base)
       << "attribute order";
-  EXPECT_EQ(FingerprintOf(Replace(kBase, R"(<speed ref="v"/>)", R"(<speed value="1.50"/>)")),
+  EXPECT_EQ(FingerprintOf(Replace(kBase, R"(<speed ref="v"/>)",
+                                  R"(<speed value="1.50"/>)")),
             base)
       << "a definition ref against its value, written differently";
-  EXPECT_EQ(FingerprintOf(Replace(kBase, R"(<dependency ref="Leg"/>)",
-                                  R"(<dependency><completed ref="Leg"/></dependency>)")),
+  EXPECT_EQ(FingerprintOf(
+                Replace(kBase, R"(<dependency ref="Leg"/>)",
+                        R"(<dependency><completed ref="Leg"/></dependency>)")),
             base)
       << "dependency shorthand";
-  EXPECT_EQ(FingerprintOf(Replace(kBase, R"(<goal name="Mission">)",
-                                  R"(<goal name="Mission"><condition><and><completed ref="Leg"/>)"
-                                  R"(<completed ref="Back"/></and></condition>)")),
+  EXPECT_EQ(FingerprintOf(Replace(
+                kBase, R"(<goal name="Mission">)",
+                R"(<goal name="Mission"><condition><and><completed ref="Leg"/>)"
+                R"(<completed ref="Back"/></and></condition>)")),
             base)
       << "the default condition written out";
-  EXPECT_EQ(FingerprintOf(Replace(kBase, "sidescan camera", "camera  sidescan")), base)
+  EXPECT_EQ(
+      FingerprintOf(Replace(kBase, "sidescan camera", "camera  sidescan")),
+      base)
       << "capability order";
-  EXPECT_EQ(FingerprintOf(Replace(kBase, R"(value="20")", R"(value="2e1")")), base);
-  EXPECT_EQ(FingerprintOf(Replace(kBase, R"(format="1">)", R"(format="1" id-bits="16">)")),
+  EXPECT_EQ(FingerprintOf(Replace(kBase, R"(value="20")", R"(value="2e1")")),
+            base);
+  EXPECT_EQ(FingerprintOf(Replace(kBase, R"(format="1">)",
+                                  R"(format="1" id-bits="16">)")),
             base)
       << "a default written out";
 }
@@ -94,10 +104,13 @@ TEST(Fingerprint, IgnoresHowThePlanIsWritten) {
 TEST(Fingerprint, IgnoresNames) {
   std::string renamed(kBase);
   renamed = Replace(renamed, R"(<plan name="P")", R"(<plan name="Other")");
-  renamed = Replace(renamed, R"(<goal name="Leg">)", R"(<goal name="First leg">)");
-  renamed = Replace(renamed, R"(<dependency ref="Leg"/>)", R"(<dependency ref="First leg"/>)");
+  renamed =
+      Replace(renamed, R"(<goal name="Leg">)", R"(<goal name="First leg">)");
+  renamed = Replace(renamed, R"(<dependency ref="Leg"/>)",
+                    R"(<dependency ref="First leg"/>)");
   renamed = Replace(renamed, R"(<goal name="Mission">)", R"(<goal name="M">)");
-  renamed = Replace(renamed, R"(<vehicle name="A")", R"(<vehicle name="REMUS")");
+  renamed =
+      Replace(renamed, R"(<vehicle name="A")", R"(<vehicle name="REMUS")");
   renamed = Replace(renamed, R"(<number name="v")", R"(<number name="speed")");
   renamed = Replace(renamed, R"(<speed ref="v"/>)", R"(<speed ref="speed"/>)");
   EXPECT_EQ(FingerprintOf(renamed), FingerprintOf(kBase));
@@ -110,18 +123,21 @@ TEST(Fingerprint, ChangesWithTheMeaning) {
       {R"(x="1")", R"(x="1.1")"},
       {R"(<goal name="Leg">)", R"(<goal name="Leg" priority="6">)"},
       {R"(<goal name="Leg">)", R"(<goal name="Leg" id="7">)"},
-      {R"(<goal name="Mission">)", R"(<goal name="Mission" execution-lock="true">)"},
+      {R"(<goal name="Mission">)",
+       R"(<goal name="Mission" execution-lock="true">)"},
       {R"(speed="2")", R"(speed="2.5")"},
       {R"(source="power")", R"(source="bms")"},
       {R"(op="gt")", R"(op="ge")"},
       {R"(format="1">)", R"(format="1" id-bits="12">)"},
       {"sidescan camera", "sidescan"},
-      {R"(<operation><surface/></operation>)", R"(<operation><abort/></operation>)"},
+      {R"(<operation><surface/></operation>)",
+       R"(<operation><abort/></operation>)"},
       {R"(name="battery")", R"(name="charge")"},
   };
   for (const auto& [from, to] : edits) {
     std::string edited = Replace(kBase, from, to);
-    if (from == R"(name="battery")") edited = Replace(edited, R"(name="battery")", R"(name="charge")");
+    if (from == R"(name="battery")")
+      edited = Replace(edited, R"(name="battery")", R"(name="charge")");
     EXPECT_NE(FingerprintOf(edited), base) << from << " -> " << to;
   }
 }
@@ -130,7 +146,8 @@ TEST(Fingerprint, BinaryReaderAgreesWithTheFrontEnd) {
   testing::Parsed parsed = testing::ParseText(kBase);
   ASSERT_TRUE(parsed.plan);
   for (bool strip : {false, true}) {
-    BinaryWriteResult written = WriteBinaryPlan(*parsed.plan, {.strip_names = strip});
+    BinaryWriteResult written =
+        WriteBinaryPlan(*parsed.plan, {.strip_names = strip});
     ASSERT_TRUE(written.ok());
     DiagnosticList list;
     std::optional<Plan> read = ReadBinaryPlan(written.bytes, "p.bpl", list);

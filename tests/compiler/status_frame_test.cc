@@ -26,7 +26,9 @@ FrameLayout LayoutOf(const Plan& plan) {
   return *layout;
 }
 
-Plan SmallPlan() { return *testing::LoadCleanPlan("tests/data/binary/small.xml"); }
+Plan SmallPlan() {
+  return *testing::LoadCleanPlan("tests/data/binary/small.xml");
+}
 
 // Expected bits written out field by field, independently of BitWriter.
 struct Bits {
@@ -62,7 +64,8 @@ TEST(FrameLayout, WidthsForTheSmallPlan) {
   EXPECT_EQ(l.max_completed(), 12u);
   EXPECT_EQ(l.max_targets(), 4u);
   EXPECT_LE(l.WorstCaseBytes(), kMaxFrameBytes);
-  EXPECT_EQ(l.short_fingerprint(), ShortFingerprint(PlanFingerprint(SmallPlan())));
+  EXPECT_EQ(l.short_fingerprint(),
+            ShortFingerprint(PlanFingerprint(SmallPlan())));
 }
 
 TEST(FrameCodec, GoldenBits) {
@@ -70,17 +73,17 @@ TEST(FrameCodec, GoldenBits) {
   StatusReport r{1, 2, {3, 1}, {{2, {12.34, -5, 2.06}}}};
   Bits want;
   want.Add(l.short_fingerprint(), 16);
-  want.Add(1, 1);              // sender
-  want.Add(1, 1);              // has current
-  want.Add(2, 4);              // current
-  want.Add(2, 4);              // two completions, ascending
+  want.Add(1, 1);  // sender
+  want.Add(1, 1);  // has current
+  want.Add(2, 4);  // current
+  want.Add(2, 4);  // two completions, ascending
   want.Add(1, 4);
   want.Add(3, 4);
-  want.Add(1, 3);              // one target
-  want.Add(2, 2);              // k
-  want.Add(123 + 700, 11);     // x = 12.3
-  want.Add(-50 + 600, 12);     // y = -5
-  want.Add(21 + 500, 10);      // z = 2.1
+  want.Add(1, 3);           // one target
+  want.Add(2, 2);           // k
+  want.Add(123 + 700, 11);  // x = 12.3
+  want.Add(-50 + 600, 12);  // y = -5
+  want.Add(21 + 500, 10);   // z = 2.1
   std::optional<std::vector<uint8_t>> frame = EncodeFrame(r, l);
   ASSERT_TRUE(frame);
   EXPECT_EQ(*frame, want.Bytes());
@@ -88,7 +91,8 @@ TEST(FrameCodec, GoldenBits) {
   ASSERT_TRUE(got);
   StatusReport expected{1, 2, {1, 3}, {{2, {12.3, -5, 2.1}}}};
   EXPECT_EQ(*got, expected);
-  EXPECT_EQ(TargetGoalName("Target", got->targets[0].position), "Target [12.3,-5,2.1]");
+  EXPECT_EQ(TargetGoalName("Target", got->targets[0].position),
+            "Target [12.3,-5,2.1]");
 }
 
 TEST(FrameCodec, QuantiseClampsIntoTheBox) {
@@ -101,7 +105,9 @@ TEST(FrameCodec, QuantiseClampsIntoTheBox) {
 std::string FourVehiclePlan() {
   std::string goals;
   for (int i = 0; i < 40; ++i) {
-    goals += fmt::format(R"(<goal name="G{}"><operation><loiter duration="10"/></operation></goal>)", i);
+    goals += fmt::format(
+        R"(<goal name="G{}"><operation><loiter duration="10"/></operation></goal>)",
+        i);
   }
   return testing::InPlan(R"(
   <fleet>
@@ -114,14 +120,17 @@ std::string FourVehiclePlan() {
     <goal name="T"><goal name="T look"><operation><inspect/></operation></goal>
       <goal name="T film"><operation><inspect duration="60"/></operation></goal></goal>
   </targets>
-  <goal name="Mission">)" + goals + "</goal>");
+  <goal name="Mission">)" +
+                         goals + "</goal>");
 }
 
 // A random report that fits one frame, with ids and ks valid for `l`.
-StatusReport RandomReport(const FrameLayout& l, const std::vector<uint32_t>& ids,
+StatusReport RandomReport(const FrameLayout& l,
+                          const std::vector<uint32_t>& ids,
                           std::mt19937_64& rng) {
   StatusReport r;
-  r.sender_index = static_cast<uint32_t>(rng() % std::max<uint32_t>(l.vehicle_count(), 1));
+  r.sender_index =
+      static_cast<uint32_t>(rng() % std::max<uint32_t>(l.vehicle_count(), 1));
   if (rng() % 2) r.current_goal_id = ids[rng() % ids.size()];
   std::set<uint32_t> completed;
   for (size_t n = rng() % (l.max_completed() + 1); n > 0; --n) {
@@ -130,13 +139,15 @@ StatusReport RandomReport(const FrameLayout& l, const std::vector<uint32_t>& ids
   r.completed_ids.assign(completed.begin(), completed.end());
   std::shuffle(r.completed_ids.begin(), r.completed_ids.end(), rng);
   std::set<uint32_t> ks;
-  for (size_t n = l.has_targets() ? rng() % (l.max_targets() + 1) : 0; n > 0; --n) {
+  for (size_t n = l.has_targets() ? rng() % (l.max_targets() + 1) : 0; n > 0;
+       --n) {
     uint32_t k = static_cast<uint32_t>(rng() % l.max_per_vehicle());
     if (!ks.insert(k).second) continue;
     std::uniform_real_distribution<double> d(-500, 500);
     r.targets.push_back({k, {d(rng), d(rng), d(rng) / 10}});
   }
-  while (!l.Validate(r).empty() && !(r.completed_ids.empty() && r.targets.empty())) {
+  while (!l.Validate(r).empty() &&
+         !(r.completed_ids.empty() && r.targets.empty())) {
     if (!r.completed_ids.empty()) {
       r.completed_ids.pop_back();
     } else {
@@ -149,7 +160,8 @@ StatusReport RandomReport(const FrameLayout& l, const std::vector<uint32_t>& ids
 
 std::vector<uint32_t> GoalIds(const Plan& plan, const FrameLayout& l) {
   std::vector<uint32_t> ids;
-  for (GoalIndex i = 0; i < plan.static_goal_count; ++i) ids.push_back(plan.goals[i].id);
+  for (GoalIndex i = 0; i < plan.static_goal_count; ++i)
+    ids.push_back(plan.goals[i].id);
   for (uint64_t id = plan.static_id_end; id < l.id_space(); ++id) {
     ids.push_back(static_cast<uint32_t>(id));
   }
@@ -175,7 +187,9 @@ TEST(FrameCodec, RandomStatesOfEveryPlanFitAndDecodeEqual) {
       EXPECT_LE(frame->size(), l.WorstCaseBytes());
       std::sort(r.completed_ids.begin(), r.completed_ids.end());
       std::sort(r.targets.begin(), r.targets.end(),
-                [](const ReportedTarget& a, const ReportedTarget& b) { return a.k < b.k; });
+                [](const ReportedTarget& a, const ReportedTarget& b) {
+                  return a.k < b.k;
+                });
       for (ReportedTarget& t : r.targets) t.position = l.Quantise(t.position);
       EXPECT_EQ(DecodeFrame(*frame, l), r);
     }
@@ -199,10 +213,13 @@ TEST(FrameCodec, RefusesWhatDoesNotFitOrIsNotOfThePlan) {
   ASSERT_TRUE(four.plan);
   FrameLayout big_layout = LayoutOf(*four.plan);
   StatusReport big{0, 1, {}, {}};
-  for (uint32_t id = 0; id <= big_layout.max_completed(); ++id) big.completed_ids.push_back(id);
+  for (uint32_t id = 0; id <= big_layout.max_completed(); ++id)
+    big.completed_ids.push_back(id);
   EXPECT_FALSE(EncodeFrame(big, big_layout, &error));
-  EXPECT_EQ(error, fmt::format("{} completions and 0 targets need {} bits; a frame has 256",
-                               big.completed_ids.size(), big_layout.BitsFor(big)));
+  EXPECT_EQ(
+      error,
+      fmt::format("{} completions and 0 targets need {} bits; a frame has 256",
+                  big.completed_ids.size(), big_layout.BitsFor(big)));
   big.completed_ids.pop_back();
   EXPECT_TRUE(EncodeFrame(big, big_layout, &error));
 }
@@ -211,13 +228,15 @@ TEST(FrameCodec, RefusesWhatDoesNotFitOrIsNotOfThePlan) {
 // is a valid report that encodes back to the same content.
 TEST(FrameDecoder, HostileInput) {
   FrameLayout l = LayoutOf(SmallPlan());
-  std::vector<uint8_t> frame = *EncodeFrame({1, 2, {1, 3}, {{2, {1, 2, 3}}}}, l);
+  std::vector<uint8_t> frame =
+      *EncodeFrame({1, 2, {1, 3}, {{2, {1, 2, 3}}}}, l);
   for (size_t n = 0; n < frame.size(); ++n) {
     EXPECT_FALSE(DecodeFrame(std::span(frame).first(n), l)) << n;
   }
   std::vector<uint8_t> padded = frame;
   padded.resize(kMaxFrameBytes, 0);
-  EXPECT_TRUE(DecodeFrame(padded, l)) << "zero bytes after the content are padding";
+  EXPECT_TRUE(DecodeFrame(padded, l))
+      << "zero bytes after the content are padding";
   padded.push_back(0);
   std::string error;
   EXPECT_FALSE(DecodeFrame(padded, l, &error));
@@ -240,7 +259,8 @@ TEST(FrameDecoder, HostileInput) {
     again.resize(bytes.size(), 0);
     EXPECT_EQ(again, bytes);
   }
-  std::printf("random frames: %d of 200000 decoded as valid reports\n", decoded);
+  std::printf("random frames: %d of 200000 decoded as valid reports\n",
+              decoded);
 }
 
 TEST(FrameDecoder, WrongPlan) {
@@ -249,8 +269,9 @@ TEST(FrameDecoder, WrongPlan) {
   frame[0] ^= 0x80;
   std::string error;
   EXPECT_FALSE(DecodeFrame(frame, l, &error));
-  EXPECT_EQ(error, fmt::format("frame is for plan 0x{:04x}, this plan is 0x{:04x}",
-                               l.short_fingerprint() ^ 0x8000, l.short_fingerprint()));
+  EXPECT_EQ(error,
+            fmt::format("frame is for plan 0x{:04x}, this plan is 0x{:04x}",
+                        l.short_fingerprint() ^ 0x8000, l.short_fingerprint()));
 }
 
 // With more than a frame to say, each ceil(L / w) consecutive frames carry
@@ -259,10 +280,13 @@ TEST(FrameEncoder, RotationCoversEverythingEachRound) {
   Plan plan = SmallPlan();
   FrameLayout l = LayoutOf(plan);
   StatusReport full{1, 0, {}, {}};
-  for (uint32_t id = 0; id < l.id_space(); ++id) full.completed_ids.push_back(id);
-  for (uint32_t k = 0; k < 4; ++k) full.targets.push_back({k, {double(k), 1, 2}});
+  for (uint32_t id = 0; id < l.id_space(); ++id)
+    full.completed_ids.push_back(id);
+  for (uint32_t k = 0; k < 4; ++k)
+    full.targets.push_back({k, {double(k), 1, 2}});
   const size_t items = full.completed_ids.size() + full.targets.size();
-  const size_t round = (items + l.min_items_per_frame() - 1) / l.min_items_per_frame();
+  const size_t round =
+      (items + l.min_items_per_frame() - 1) / l.min_items_per_frame();
   FrameEncoder encoder(l);
   std::vector<std::set<std::pair<int, uint32_t>>> carried;
   for (int f = 0; f < 40; ++f) {
@@ -278,8 +302,10 @@ TEST(FrameEncoder, RotationCoversEverythingEachRound) {
   }
   for (size_t start = 0; start + round <= carried.size(); ++start) {
     std::set<std::pair<int, uint32_t>> seen;
-    for (size_t f = start; f < start + round; ++f) seen.insert(carried[f].begin(), carried[f].end());
-    EXPECT_EQ(seen.size(), items) << "frames " << start << ".." << start + round - 1;
+    for (size_t f = start; f < start + round; ++f)
+      seen.insert(carried[f].begin(), carried[f].end());
+    EXPECT_EQ(seen.size(), items)
+        << "frames " << start << ".." << start + round - 1;
   }
 }
 
@@ -300,7 +326,8 @@ TEST(FrameEncoder, EverythingReachesEveryReceiverUnderHalfLoss) {
   const uint32_t all = kVehicles * per_vehicle;
   const uint32_t w = l.min_items_per_frame();
   const uint32_t round = (per_vehicle + w - 1) / w;
-  const auto rounds = static_cast<uint32_t>(std::ceil(std::log2(3.0 * all / 1e-6)));
+  const auto rounds =
+      static_cast<uint32_t>(std::ceil(std::log2(3.0 * all / 1e-6)));
   const uint32_t bound = rounds * round;
   uint32_t worst = 0;
   for (uint64_t seed = 1; seed <= 20; ++seed) {
@@ -316,17 +343,21 @@ TEST(FrameEncoder, EverythingReachesEveryReceiverUnderHalfLoss) {
         StatusReport& r = full[v];
         r.sender_index = v;
         // Something new every few broadcasts until the vehicle is done.
-        if (rng() % 3 == 0 && r.completed_ids.size() + r.targets.size() < per_vehicle) {
+        if (rng() % 3 == 0 &&
+            r.completed_ids.size() + r.targets.size() < per_vehicle) {
           size_t targets = r.targets.size();
           if (targets < 8 && rng() % 2) {
-            r.targets.push_back({static_cast<uint32_t>(targets), {double(v), double(targets), 0}});
+            r.targets.push_back({static_cast<uint32_t>(targets),
+                                 {double(v), double(targets), 0}});
             born[{1, static_cast<uint32_t>(targets), v}] = t;
           } else {
             uint32_t n = static_cast<uint32_t>(r.completed_ids.size());
             uint32_t id = n < 10 ? 1 + v * 10 + n
-                                 : static_cast<uint32_t>(TargetBlockStart(plan, v, (n - 10) / 3)) +
+                                 : static_cast<uint32_t>(TargetBlockStart(
+                                       plan, v, (n - 10) / 3)) +
                                        (n - 10) % 3;
-            if (n >= 10 && (n - 10) / 3 >= targets) continue;  // target not found yet
+            if (n >= 10 && (n - 10) / 3 >= targets)
+              continue;  // target not found yet
             r.completed_ids.push_back(id);
             born[{0, id, v}] = t;
           }
@@ -339,16 +370,19 @@ TEST(FrameEncoder, EverythingReachesEveryReceiverUnderHalfLoss) {
           ASSERT_TRUE(got);
           for (uint32_t id : got->completed_ids) {
             auto key = std::make_tuple(0, id, v);
-            if (known[key].insert(to).second) worst = std::max(worst, t - born[key]);
+            if (known[key].insert(to).second)
+              worst = std::max(worst, t - born[key]);
           }
           for (const ReportedTarget& target : got->targets) {
             auto key = std::make_tuple(1, target.k, v);
-            if (known[key].insert(to).second) worst = std::max(worst, t - born[key]);
+            if (known[key].insert(to).second)
+              worst = std::max(worst, t - born[key]);
           }
         }
       }
       bool done = born.size() == all;
-      for (const auto& [key, when] : born) done = done && known[key].size() == kVehicles - 1;
+      for (const auto& [key, when] : born)
+        done = done && known[key].size() == kVehicles - 1;
       if (done) break;
     }
     EXPECT_EQ(born.size(), all) << "seed " << seed;
@@ -356,8 +390,8 @@ TEST(FrameEncoder, EverythingReachesEveryReceiverUnderHalfLoss) {
       EXPECT_EQ(known[key].size(), kVehicles - 1) << "seed " << seed;
     }
   }
-  std::printf("w=%u, round=%u frames, bound=%u broadcasts, worst seen=%u\n", w, round, bound,
-              worst);
+  std::printf("w=%u, round=%u frames, bound=%u broadcasts, worst seen=%u\n", w,
+              round, bound, worst);
   EXPECT_LE(worst, bound);
 }
 

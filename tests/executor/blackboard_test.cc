@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "executor/agent.h"
+#include "executor/goal_state.h"
 #include "tests/executor/test_plan.h"
 
 namespace biimaps::executor {
@@ -310,6 +311,104 @@ TEST(BlackboardTest, MergingTheSameFrameTwiceChangesNothing) {
             "vehicle 0: current 'Approach [1,2,3]' confirmed due 13.742 at "
             "(0.000,0.000,0.000)\n"
             "vehicle 1: idle at (0.000,0.000,0.000)\n");
+}
+
+TEST(BlackboardTest, ATargetReportedTwiceIsOneTarget) {
+  Plan plan = ParseOrFail(TargetPlan());
+  Blackboard b(plan, {.self = 1, .predict = false, .same_target_radius_m = 10});
+  // B saw a contact; so did A, 4 m away, before either heard the other.
+  b.AddOwnTarget({104, 0, 0}, 0);
+  b.Merge(Report(0, std::nullopt, {}, {{0, {100, 0, 0}}}), 1);
+  // A's instance has the lower id (block 2..4 < 14..16): it stands for both.
+  EXPECT_EQ(NameOf(b, b.SelectGoal(1, {})), "Approach [100,0,0]");
+  EXPECT_FALSE(b.state().Available(Find(b, "Approach [104,0,0]")));
+  // B had already approached its own copy: that counts for the group.
+  Blackboard c(plan, {.self = 1, .predict = false, .same_target_radius_m = 10});
+  c.AddOwnTarget({104, 0, 0}, 0);
+  c.Start(Find(c, "Approach [104,0,0]"), 0, {});
+  ASSERT_TRUE(c.Finish(104));
+  c.Merge(Report(0, std::nullopt, {1}, {{0, {100, 0, 0}}}), 105);
+  EXPECT_TRUE(c.state().Complete(Find(c, "Approach [100,0,0]")));
+  EXPECT_EQ(NameOf(c, c.SelectGoal(1, {})), "Look [100,0,0]");
+  c.Start(Find(c, "Look [100,0,0]"), 105, {});
+  ASSERT_TRUE(c.Finish(110));
+  EXPECT_TRUE(c.MissionComplete());  // the duplicate is not needed
+}
+
+TEST(BlackboardTest, AWholeReportRefutesAnUnlistedPredictedCompletion) {
+  Plan plan = ParseOrFail(ChainPlan());
+  Blackboard a(plan, {.self = 0});
+  a.Merge(Report(1, 1), 0);
+  a.PredictDue(10);  // B predicted done with A, now on B
+  ASSERT_TRUE(a.state().Predicted(Find(a, "A")));
+  // B says it is on D and lists no completion, in a frame with room left:
+  // it never finished A (it gave it up).
+  a.Merge(Report(1, 4), 12, /*whole=*/true);
+  EXPECT_FALSE(a.state().Complete(Find(a, "A")));
+  EXPECT_EQ(NameOf(a, a.CurrentOf(1)), "D");
+  // The same report as a partial frame (rotation) refutes nothing.
+  Blackboard p(plan, {.self = 0});
+  p.Merge(Report(1, 1), 0);
+  p.PredictDue(10);
+  p.Merge(Report(1, 4), 12, /*whole=*/false);
+  EXPECT_TRUE(p.state().Predicted(Find(p, "A")));
+}
+
+TEST(BlackboardTest, SimultaneousChoicesAreSerialisedByFleetIndex) {
+  Plan plan = ParseOrFail(PlanXml(Waypoint("Near", 1, 0) + Waypoint("Far", 50, 0)));
+  // Both vehicles at the origin, idle, no news: each board lets vehicle 0
+  // choose first, so both agree that 0 takes Near and 1 takes Far.
+  Agent a(plan, {.self = 0});
+  Agent b(plan, {.self = 1});
+  EXPECT_EQ(NameOf(a.board(), a.Decide(0, {})), "Near");
+  EXPECT_EQ(NameOf(a.board(), a.board().CurrentOf(1)), "Far");
+  EXPECT_EQ(NameOf(b.board(), b.Decide(0, {})), "Far");
+  EXPECT_EQ(NameOf(b.board(), b.board().CurrentOf(0)), "Near");
+}
+
+TEST(BlackboardTest, OthersAreNotAssumedToKnowFreshTargets) {
+  Plan plan = ParseOrFail(TargetPlan());
+  Blackboard a(plan, {.self = 0, .broadcast_period_s = 10});
+  a.AddOwnTarget({10, 0, 0}, 0);
+  a.PredictIdle(0, 2);
+  EXPECT_EQ(NameOf(a, a.CurrentOf(1)), "W");  // not the target it cannot know
+  a.Merge(Report(1, std::nullopt), 10);  // a frame from B: rate 1 per period
+  a.PredictIdle(10, 2);
+  EXPECT_EQ(NameOf(a, a.CurrentOf(1)), "Approach [10,0,0]");
+}
+
+// 100,000 nested goals: completing the innermost leaf completes every
+// ancestor through the queue, with no recursion on depth.
+TEST(GoalStateTest, DeepPlansPropagateWithoutRecursion) {
+  Plan plan;
+  plan.name = "deep";
+  const uint32_t depth = 100000;
+  for (uint32_t g = 0; g < depth; ++g) {
+    Goal goal;
+    goal.name = "g" + std::to_string(g);
+    goal.id = g;
+    goal.depth = g;
+    goal.parent = g == 0 ? kNone : g - 1;
+    if (g + 1 < depth) goal.children.push_back(g + 1);
+    Expr cond;
+    cond.owner = g;
+    cond.kind = ExprKind::kCompleted;
+    cond.is_this = g + 1 == depth;
+    cond.goal = g + 1 == depth ? g : g + 1;
+    goal.condition = static_cast<ExprIndex>(plan.exprs.size());
+    plan.exprs.push_back(cond);
+    goal.operation = Operation{};
+    plan.goals.push_back(std::move(goal));
+  }
+  plan.static_goal_count = depth;
+  plan.static_id_end = depth;
+  IndexPlan(plan);
+  GoalState state(plan);
+  EXPECT_TRUE(state.Available(depth - 1));
+  EXPECT_EQ(state.candidates().size(), 1u);
+  state.SetOpDone(depth - 1);
+  EXPECT_TRUE(state.Complete(0));
+  EXPECT_TRUE(state.candidates().empty());
 }
 
 }  // namespace

@@ -97,7 +97,7 @@ TEST(AchievabilityTest, ChainThroughParentAndImpossibleAtLeast) {
       "2:3: error: the mission can never complete [BIM203]\n"
       "  3:5: note: 'Mission' completes only when its sub-goal 'Gate' "
       "does\n"
-      "  4:19: note: this 'atleast' needs 3 of its 2 alternatives\n"
+      "  4:19: note: this 'atleast' needs 3 but has only 2 alternatives\n"
       "  help: give the last goal in the notes a way to complete, or make "
       "it one alternative of an 'or'\n");
 }

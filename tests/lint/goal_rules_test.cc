@@ -115,9 +115,10 @@ TEST(GoalRulesTest, EmptyLogicAndAtLeastOutOfRange) {
             "9:19: error: empty 'or' is never true [BIM208]\n"
             "  help: add the alternatives, or remove it\n"
             "13:19: error: 'atleast' with n=\"0\" is always true [BIM208]\n"
-            "  help: set n between 1 and 1\n"
-            "17:19: error: 'atleast' needs 2 of only 1 alternatives [BIM208]\n"
-            "  help: set n between 1 and 1\n");
+            "  help: set n to 1, or use the expression alone\n"
+            "17:19: error: 'atleast' needs 2 but has only 1 alternative "
+            "[BIM208]\n"
+            "  help: set n to 1, or use the expression alone\n");
 }
 
 TEST(GoalRulesTest, DefaultConditionsAreNotFlagged) {

@@ -115,3 +115,54 @@ TEST(ScaleTest, DeepExpressions) {
 
 }  // namespace
 }  // namespace biimaps::lint
+
+namespace biimaps::lint {
+namespace {
+
+// 50,000 dead alternatives that all fail through the same 50,000-long
+// chain: explaining each must not walk the whole chain again.
+TEST(ScaleTest, ManyGoalsFailingThroughOneLongChain) {
+  constexpr int kHalf = kGoals / 2;
+  PlanMaker maker(kGoals + 3);
+  GoalIndex root = maker.Goal("Mission");
+  GoalIndex good = maker.Goal("Good", root);
+  std::vector<GoalIndex> chain;
+  for (int i = 0; i < kHalf; ++i) {
+    chain.push_back(maker.Goal(fmt::format("S{}", i), root));
+  }
+  GoalIndex f = maker.Goal("F", root);
+  maker[f].floating = true;
+  maker[f].suppressed = {Code::kFloatingWithoutConstraint};
+  for (int i = 0; i + 1 < kHalf; ++i) maker.Depend(chain[i], chain[i + 1]);
+  maker.Depend(chain.back(), f);
+  std::vector<GoalIndex> dead;
+  for (int i = 0; i < kHalf; ++i) {
+    dead.push_back(maker.Goal(fmt::format("W{}", i), root));
+    maker.Depend(dead.back(), chain[0]);
+  }
+  maker[root].condition = maker.Completed(root, good, false);
+  Plan plan = maker.Finish();
+  testing::LintRun run = RunLint(plan, {{Code::kUnneededSubgoal}});
+  // Every S and every W can never complete; each is its own finding.
+  ASSERT_EQ(run.diagnostics.size(), 2u * kHalf);
+  for (const Diagnostic& d : run.diagnostics) {
+    ASSERT_EQ(d.code, Code::kNeverCompletes);
+    ASSERT_EQ(d.notes.back().message,
+              "'F' is floating, and floating goals never complete");
+  }
+  const Diagnostic& s0 = run.diagnostics[0];
+  EXPECT_EQ(s0.message, "goal 'S0' can never complete");
+  ASSERT_EQ(s0.notes.size(), 24u);
+  EXPECT_EQ(s0.notes[20].message, "... 49978 more steps ...");
+  const Diagnostic& w0 = run.diagnostics[kHalf];
+  EXPECT_EQ(w0.message, "goal 'W0' can never complete");
+  ASSERT_EQ(w0.notes.size(), 24u);
+  EXPECT_EQ(w0.notes[0].message, "'W0' depends on 'S0'");
+  EXPECT_EQ(w0.notes[19].message, "'S18' depends on 'S19'");
+  EXPECT_EQ(w0.notes[20].message, "... 49979 more steps ...");
+  EXPECT_EQ(w0.notes[21].message, "'S49998' depends on 'S49999'");
+  EXPECT_EQ(w0.notes[22].message, "'S49999' depends on 'F'");
+}
+
+}  // namespace
+}  // namespace biimaps::lint
