@@ -3,14 +3,15 @@
 // mission (docs/experiment.md) and its scores. The expected time that t
 // compares against is the biimaps time at 100 % comms for the same seed
 // and fleet (one run more, unless this is that run).
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <charconv>
 #include <memory>
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
@@ -35,7 +36,45 @@ struct SimCommandOptions {
   uint32_t mines = 6;
   std::string leak;  // VEHICLE@SECONDS
   double max_time = 6 * 3600;
+  std::vector<std::string> world;     // NAME=VALUE
+  std::vector<std::string> messages;  // TYPE[/SOURCE]@SECONDS
 };
+
+// "visibility=12", "surface-traffic=false": a declared world variable.
+std::optional<executor::sim::WorldSetting> ParseWorld(const std::string& text,
+                                                      const Plan& plan) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos) return std::nullopt;
+  const uint32_t var = FindVariable(plan, text.substr(0, eq));
+  if (var == kNone) return std::nullopt;
+  const std::string value = text.substr(eq + 1);
+  if (value == "true") return executor::sim::WorldSetting{var, 1};
+  if (value == "false") return executor::sim::WorldSetting{var, 0};
+  double number = 0;
+  auto [ptr, ec] =
+      std::from_chars(value.data(), value.data() + value.size(), number);
+  if (ec != std::errc() || ptr != value.data() + value.size()) {
+    return std::nullopt;
+  }
+  return executor::sim::WorldSetting{var, number};
+}
+
+// "hull-clear/cad-cac@600": a message type, optionally its module.
+std::optional<executor::sim::MessageEvent> ParseMessage(const std::string& text) {
+  const size_t at = text.rfind('@');
+  if (at == std::string::npos || at == 0) return std::nullopt;
+  executor::sim::MessageEvent m;
+  const std::string what = text.substr(0, at);
+  const size_t slash = what.find('/');
+  m.type = what.substr(0, slash);
+  if (slash != std::string::npos) m.source = what.substr(slash + 1);
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data() + at + 1, end, m.time_s);
+  if (ec != std::errc() || ptr != end || !(m.time_s >= 0) || m.type.empty()) {
+    return std::nullopt;
+  }
+  return m;
+}
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
 std::optional<executor::sim::LeakEvent> ParseLeak(const std::string& text,
@@ -61,9 +100,10 @@ void PrintText(const Plan& plan, const SimConfig& c, const RunResult& run,
   out << fmt::format("plan '{}': {}, {} vehicles, comm {:.2f}, seed {}\n",
                      plan.name, executor::sim::SystemName(c.system), c.vehicles,
                      c.comm, c.seed);
-  out << fmt::format("time_s      {:.1f}{} (expected {:.1f}: biimaps at 100% "
-                     "comms, same seed)\n",
-                     run.time_s, run.timed_out ? " (time limit)" : "", expected);
+  out << fmt::format(
+      "time_s      {:.1f}{} (expected {:.1f}: biimaps at 100% "
+      "comms, same seed)\n",
+      run.time_s, run.timed_out ? " (time limit)" : "", expected);
   out << fmt::format("t           {:.4f}\n", s.t);
   out << fmt::format("r           {:.4f} ({} of {} achieved goals only once)\n",
                      s.r, run.achieved - run.redundant, run.achieved);
@@ -83,19 +123,22 @@ void PrintJson(const Plan& plan, const SimConfig& c, const RunResult& run,
                double expected, const Scores& s, std::ostream& out) {
   out << "{\n";
   out << fmt::format("  \"plan\": {},\n", JsonString(plan.name));
-  out << fmt::format("  \"system\": \"{}\",\n", executor::sim::SystemName(c.system));
-  out << fmt::format("  \"vehicles\": {},\n  \"comm\": {:.2f},\n  \"seed\": {},\n",
-                     c.vehicles, c.comm, c.seed);
+  out << fmt::format("  \"system\": \"{}\",\n",
+                     executor::sim::SystemName(c.system));
+  out << fmt::format(
+      "  \"vehicles\": {},\n  \"comm\": {:.2f},\n  \"seed\": {},\n", c.vehicles,
+      c.comm, c.seed);
   out << fmt::format("  \"time_s\": {:.1f},\n  \"expected_time_s\": {:.1f},\n",
                      run.time_s, expected);
   out << fmt::format("  \"timed_out\": {},\n", run.timed_out);
   out << fmt::format(
-      "  \"t\": {:.4f},\n  \"r\": {:.4f},\n  \"m\": {:.4f},\n  \"x\": {:.4f},\n",
+      "  \"t\": {:.4f},\n  \"r\": {:.4f},\n  \"m\": {:.4f},\n  \"x\": "
+      "{:.4f},\n",
       s.t, s.r, s.m, s.x);
   out << fmt::format("  \"efficiency\": {:.2f},\n", s.efficiency);
   out << fmt::format(
-      "  \"goals\": {},\n  \"achieved\": {},\n  \"redundant\": {},\n", run.goals,
-      run.achieved, run.redundant);
+      "  \"goals\": {},\n  \"achieved\": {},\n  \"redundant\": {},\n",
+      run.goals, run.achieved, run.redundant);
   out << fmt::format("  \"mines\": {},\n  \"mines_found\": {},\n", run.mines,
                      run.mines_found);
   out << fmt::format(
@@ -113,7 +156,8 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   const Plan& plan = *loaded.plan;
   SimConfig c;
   c.system = *executor::sim::ParseSystem(o.system);  // checked by CLI11
-  c.vehicles = o.vehicles == 0 ? static_cast<uint32_t>(plan.fleet.size()) : o.vehicles;
+  c.vehicles =
+      o.vehicles == 0 ? static_cast<uint32_t>(plan.fleet.size()) : o.vehicles;
   c.comm = o.comm;
   c.seed = o.seed;
   c.mines = o.mines;
@@ -122,9 +166,28 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
     c.leak = ParseLeak(o.leak, plan);
     if (!c.leak) {
       io.err << "error: --leak wants VEHICLE@SECONDS with a vehicle of the "
-                "plan's fleet (name or index), got '" << o.leak << "'\n";
+                "plan's fleet (name or index), got '"
+             << o.leak << "'\n";
       return kExitUsage;
     }
+  }
+  for (const std::string& w : o.world) {
+    auto setting = ParseWorld(w, plan);
+    if (!setting) {
+      io.err << "error: --world wants NAME=VALUE with a world variable of the "
+                "plan, got '" << w << "'\n";
+      return kExitUsage;
+    }
+    c.world.push_back(*setting);
+  }
+  for (const std::string& m : o.messages) {
+    auto message = ParseMessage(m);
+    if (!message) {
+      io.err << "error: --message wants TYPE[/SOURCE]@SECONDS, got '" << m
+             << "'\n";
+      return kExitUsage;
+    }
+    c.messages.push_back(*message);
   }
   std::ostringstream log;
   std::string error;
@@ -139,7 +202,8 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
     SimConfig reference = c;
     reference.system = executor::sim::System::kBiimaps;
     reference.comm = 1.0;
-    expected = executor::sim::Simulate(plan, reference, nullptr, &error)->time_s;
+    expected =
+        executor::sim::Simulate(plan, reference, nullptr, &error)->time_s;
   }
   if (!o.log.empty()) {
     if (o.log == "-") {
@@ -192,6 +256,14 @@ RunFn SetupSim(CLI::App& sub) {
   sub.add_option("--leak", o->leak,
                  "inject a leak on one vehicle (name or fleet index) at a time")
       ->type_name("VEHICLE@SECONDS");
+  sub.add_option("--world", o->world,
+                 "hold a world variable the simulator does not model at a "
+                 "value (repeatable)")
+      ->type_name("NAME=VALUE");
+  sub.add_option("--message", o->messages,
+                 "deliver a module's message to every vehicle at a time "
+                 "(repeatable)")
+      ->type_name("TYPE[/SOURCE]@SECONDS");
   sub.add_option("--max-time", o->max_time, "time limit of the mission")
       ->check(CLI::PositiveNumber)
       ->capture_default_str()

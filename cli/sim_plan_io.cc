@@ -17,7 +17,8 @@ namespace {
 
 SimPlan Refuse(const std::string& path, std::vector<Diagnostic> diagnostics,
                const Io& io) {
-  if (!diagnostics.empty()) PrintFileDiagnostics(path, std::move(diagnostics), io);
+  if (!diagnostics.empty())
+    PrintFileDiagnostics(path, std::move(diagnostics), io);
   io.err << "error: '" << path << "' has errors; not simulated\n";
   return SimPlan{std::nullopt, kExitFindings};
 }

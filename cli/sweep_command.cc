@@ -5,9 +5,9 @@
 // order are the CSV of the whole sweep (only shard 0 writes the header).
 // `--from results.csv --plot chart.svg` draws the chart of an existing
 // CSV (e.g. concatenated shards) without simulating.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <charconv>
 #include <memory>
 #include <ostream>
@@ -31,7 +31,8 @@ struct SweepCommandOptions {
   std::string plan;
   std::vector<std::string> systems = {"biimaps", "biimaps-2x", "stoplight"};
   std::vector<uint32_t> vehicles = {2, 3, 4};
-  std::vector<double> comms = {1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1};
+  std::vector<double> comms = {1.0, 0.9, 0.8, 0.7, 0.6,
+                               0.5, 0.4, 0.3, 0.2, 0.1};
   uint32_t trials = 10;
   uint64_t seed = 1;
   std::string output;  // empty: stdout
@@ -88,8 +89,8 @@ int PlotFromCsv(const SweepCommandOptions& o, const Io& io) {
     io.err << "error: " << o.from << ": " << problem << '\n';
     return kExitFindings;
   }
-  return WriteOut(o.plot, executor::sim::EfficiencyChartSvg(*points, "Efficiency"),
-                  io);
+  return WriteOut(o.plot,
+                  executor::sim::EfficiencyChartSvg(*points, "Efficiency"), io);
 }
 
 int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
@@ -106,7 +107,8 @@ int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
   }
   const std::optional<Shard> shard = ParseShard(o.shard);
   if (!shard) {
-    io.err << "error: --shard wants I/N with 0 <= I < N, got '" << o.shard << "'\n";
+    io.err << "error: --shard wants I/N with 0 <= I < N, got '" << o.shard
+           << "'\n";
     return kExitUsage;
   }
   SimPlan loaded = LoadSimPlan(o.plan, io);
@@ -122,7 +124,9 @@ int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
   spec.base.mines = o.mines;
   executor::sim::SweepProgress progress;
   if (io.tty) {
-    progress = [&io](size_t done, size_t total) { DrawProgress(done, total, io.err); };
+    progress = [&io](size_t done, size_t total) {
+      DrawProgress(done, total, io.err);
+    };
   }
   std::string error;
   auto rows = executor::sim::RunSweep(*loaded.plan, spec, *shard, o.jobs,
@@ -133,7 +137,8 @@ int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
     return kExitUsage;
   }
   std::string csv;
-  if (shard->index == 0) csv = std::string(executor::sim::kSweepCsvHeader) + '\n';
+  if (shard->index == 0)
+    csv = std::string(executor::sim::kSweepCsvHeader) + '\n';
   for (const auto& row : *rows) csv += executor::sim::SweepCsvLine(row);
   if (o.output.empty()) {
     io.out << csv;
@@ -141,8 +146,8 @@ int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
     return rc;
   }
   if (!o.plot.empty()) {
-    const std::string title = fmt::format("{} - efficiency ({} trials)",
-                                          loaded.plan->name, o.trials);
+    const std::string title =
+        fmt::format("{} - efficiency ({} trials)", loaded.plan->name, o.trials);
     if (int rc = WriteOut(o.plot,
                           executor::sim::EfficiencyChartSvg(
                               executor::sim::PointsOf(*rows), title),
@@ -176,7 +181,8 @@ RunFn SetupSweep(CLI::App& sub) {
   sub.add_option("--trials", o->trials, "trials per cell")
       ->check(CLI::Range(1u, 1000000u))
       ->capture_default_str();
-  sub.add_option("--seed", o->seed, "seed of the sweep (trial seeds derive from it)")
+  sub.add_option("--seed", o->seed,
+                 "seed of the sweep (trial seeds derive from it)")
       ->capture_default_str();
   sub.add_option("-o,--output", o->output,
                  "CSV to write (atomically); default: stdout")

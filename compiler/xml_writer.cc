@@ -22,6 +22,10 @@ class Printer : public tinyxml2::XMLPrinter {
   }
 };
 
+// Indexed by OpKind; the names of compiler/plan.h's OpKindName.
+constexpr const char* kOpElements[] = {
+    "waypoint", "lawnmower", "loiter",  "inspect", "sidescan",
+    "camera",   "video",     "surface", "abort",   "action"};
 constexpr std::string_view kOpNames[] = {"eq", "ne", "lt", "le", "gt", "ge"};
 
 class XmlWriter {
@@ -268,7 +272,9 @@ void XmlWriter::OpenNode(const Expr& e) {
 
 void XmlWriter::Operation(const biimaps::Operation& op) {
   p_.OpenElement("operation");
-  p_.OpenElement(std::string(OpKindName(op.kind)).c_str());
+  // XMLPrinter keeps the name pointer until CloseElement: a static string.
+  p_.OpenElement(
+      kOpElements[static_cast<size_t>(op.kind) % std::size(kOpElements)]);
   switch (op.kind) {
     case OpKind::kWaypoint:
       if (!op.enable.empty()) Attr("enable", op.enable);

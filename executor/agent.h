@@ -16,8 +16,7 @@ namespace biimaps::executor {
 
 class Agent {
  public:
-  Agent(const Plan& plan, BlackboardOptions options)
-      : board_(plan, options) {}
+  Agent(const Plan& plan, BlackboardOptions options) : board_(plan, options) {}
 
   [[nodiscard]] Blackboard& board() { return board_; }
   [[nodiscard]] const Blackboard& board() const { return board_; }

@@ -1,11 +1,11 @@
 // Blackboard core: posts, currents, locks, rollback and the local
 // vehicle's own progress. Merging and prediction are in
 // blackboard_remote.cc, selection in selection.cc.
+#include "executor/blackboard.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
-
-#include "executor/blackboard.h"
 
 namespace biimaps::executor {
 
@@ -48,8 +48,16 @@ uint32_t Blackboard::NewPost(bool complete, uint32_t v, NodeIndex n,
                              double start, const Vec3& from) {
   const uint32_t id = static_cast<uint32_t>(posts_.size());
   for (NodeIndex g : support) goal_dependents_[g].push_back(id);
-  posts_.push_back(Post{complete, retractable, true, v, n, time, start, from,
-                        std::move(support), {}});
+  posts_.push_back(Post{complete,
+                        retractable,
+                        true,
+                        v,
+                        n,
+                        time,
+                        start,
+                        from,
+                        std::move(support),
+                        {}});
   if (after != kNone) posts_[after].dependents.push_back(id);
   return id;
 }
@@ -76,8 +84,9 @@ void Blackboard::SetCurrent(uint32_t v, NodeIndex n, uint32_t post,
     }
   }
   for (auto it = locked.rbegin(); it != locked.rend(); ++it) {
-    const bool known = std::any_of(view.commits.begin(), view.commits.end(),
-                                   [&](const Commit& c) { return c.node == *it; });
+    const bool known =
+        std::any_of(view.commits.begin(), view.commits.end(),
+                    [&](const Commit& c) { return c.node == *it; });
     if (!known) view.commits.push_back(Commit{*it, post});
   }
   ++revision_;
@@ -159,6 +168,17 @@ void Blackboard::OnFlip(NodeIndex n, bool complete) {
   for (View& view : views_) {
     std::erase_if(view.commits, [n](const Commit& c) { return c.node == n; });
   }
+  const uint32_t self = options_.self;
+  if (views_[self].current == n && state_.Complete(n, kConfirmed) &&
+      state_.assertion(n) == Assertion::kNone) {
+    // Self's goal met its condition (a message, ...) before its operation
+    // ended: self completed it.
+    posts_[views_[self].post].retractable = false;
+    own_completed_.push_back(graph().node(n).id);
+    state_.SetAssertion(n, Assertion::kConfirmed);
+    ClearCurrent(self, true);
+    Emit(clock_, Event::Kind::kFinished, self, n);
+  }
   for (uint32_t u = 0; u < views_.size(); ++u) {
     if (u == options_.self || views_[u].current != n) continue;
     // Someone else completed what u was believed to be doing.
@@ -201,7 +221,8 @@ void Blackboard::RetractOne(uint32_t p, bool forced, double now) {
     if (views_[v].last_completion == p) views_[v].last_completion = kNone;
   } else {
     if (views_[v].post == p) ClearCurrent(v, false);
-    std::erase_if(views_[v].commits, [p](const Commit& c) { return c.post == p; });
+    std::erase_if(views_[v].commits,
+                  [p](const Commit& c) { return c.post == p; });
   }
   for (uint32_t d : posts_[p].dependents) retract_queue_.push_back({d, true});
 }
@@ -220,12 +241,14 @@ std::vector<Event> Blackboard::TakeEvents() {
 // ---------------------------------------------------------- local vehicle
 
 void Blackboard::SetWorld(uint32_t variable, double value, double now) {
+  Touch(now);
   state_.SetWorld(variable, value);
   Settle(now);
 }
 
 void Blackboard::PostMessage(std::string_view type, std::string_view source,
                              double now) {
+  Touch(now);
   state_.PostMessage(type, source);
   Settle(now);
 }
@@ -240,7 +263,7 @@ void Blackboard::Start(NodeIndex n, double now, const Vec3& position) {
   std::vector<NodeIndex> support = PredictedSupport(n);
   const bool tentative = !support.empty();
   const uint32_t post = NewPost(false, self, n, now, tentative,
-                               std::move(support), kNone, now, position);
+                                std::move(support), kNone, now, position);
   views_[self].position = position;
   SetCurrent(self, n, post, now, position);
   Emit(now, Event::Kind::kExecuting, self, n);
@@ -308,7 +331,8 @@ StatusReport Blackboard::OwnStatus() const {
   StatusReport report;
   report.sender_index = options_.self;
   const View& view = views_[options_.self];
-  if (view.current != kNone) report.current_goal_id = graph().node(view.current).id;
+  if (view.current != kNone)
+    report.current_goal_id = graph().node(view.current).id;
   report.completed_ids = own_completed_;
   report.targets = own_targets_;
   return report;
@@ -342,9 +366,10 @@ std::string Blackboard::Describe(const Event& event) const {
       return fmt::format("Rolling back: {} has not completed {}", who, what);
     case Event::Kind::kRolledBackStart:
       if (event.vehicle == options_.self) {
-        return fmt::format("Rolling back: stopped {} (it relied on a wrong "
-                           "prediction)",
-                           what);
+        return fmt::format(
+            "Rolling back: stopped {} (it relied on a wrong "
+            "prediction)",
+            what);
       }
       return fmt::format("Rolling back: {} is not doing {}", who, what);
     case Event::Kind::kMissionComplete:
@@ -357,15 +382,15 @@ std::string Blackboard::DebugString() const {
   std::string out;
   for (NodeIndex n = 0; n < graph().size(); ++n) {
     const Node& node = graph().node(n);
-    const bool duplicate = node.instance != kNone &&
-                           state_.IsDuplicate(node.instance);
-    const char* status = duplicate                     ? "duplicate"
-                         : state_.Predicted(n)         ? "predicted"
-                         : state_.Complete(n)          ? "complete"
-                         : !state_.Needed(n)           ? "unneeded"
-                         : !state_.Enabled(n)          ? "locked"
-                         : state_.Available(n)         ? "ready"
-                                                       : "pending";
+    const bool duplicate =
+        node.instance != kNone && state_.IsDuplicate(node.instance);
+    const char* status = duplicate             ? "duplicate"
+                         : state_.Predicted(n) ? "predicted"
+                         : state_.Complete(n)  ? "complete"
+                         : !state_.Needed(n)   ? "unneeded"
+                         : !state_.Enabled(n)  ? "locked"
+                         : state_.Available(n) ? "ready"
+                                               : "pending";
     out += fmt::format("goal {} '{}': {}{}\n", node.id, node.name, status,
                        state_.OpDone(n) ? " op-done" : "");
   }
@@ -375,10 +400,9 @@ std::string Blackboard::DebugString() const {
     if (view.current == kNone) {
       out += "idle";
     } else {
-      out += fmt::format("current '{}' {} due {:.3f}",
-                         graph().node(view.current).name,
-                         posts_[view.post].retractable ? "predicted" : "confirmed",
-                         view.due);
+      out += fmt::format(
+          "current '{}' {} due {:.3f}", graph().node(view.current).name,
+          posts_[view.post].retractable ? "predicted" : "confirmed", view.due);
     }
     for (const Commit& c : view.commits) {
       out += fmt::format(" committed '{}'", graph().node(c.node).name);

@@ -117,6 +117,10 @@ class Blackboard {
   [[nodiscard]] bool KnowsTargetNear(const Vec3& position, double radius) const;
   // What this vehicle must tell the others (the whole story so far).
   [[nodiscard]] StatusReport OwnStatus() const;
+  // The ids of the goals this vehicle completed, in order.
+  [[nodiscard]] const std::vector<uint32_t>& own_completed() const {
+    return own_completed_;
+  }
 
   // ---- other vehicles
   // Merges a decoded status report received at `now`. Reports from self,
@@ -169,7 +173,7 @@ class Blackboard {
     // the goal it completes (restored if the completion is retracted).
     double start;
     Vec3 from;
-    std::vector<NodeIndex> support;   // completions it relied on
+    std::vector<NodeIndex> support;    // completions it relied on
     std::vector<uint32_t> dependents;  // posts that continue it
   };
   struct Commit {
@@ -188,7 +192,7 @@ class Blackboard {
     uint64_t idle_revision = UINT64_MAX;  // last idle prediction tried at
     size_t idle_known = 0;                // ... with this many known targets
     uint32_t rollback_mark = UINT32_MAX;  // earliest post retracted now
-    std::vector<Commit> commits;  // completion locks, outermost first
+    std::vector<Commit> commits;          // completion locks, outermost first
   };
 
   uint32_t NewPost(bool complete, uint32_t v, NodeIndex n, double time,
@@ -222,7 +226,9 @@ class Blackboard {
   size_t KnownTargets(uint32_t v) const;
   double ReceptionRate() const;
   void Touch(double now);
-  void Learned(double now) { learned_at_.resize(graph().instances().size(), now); }
+  void Learned(double now) {
+    learned_at_.resize(graph().instances().size(), now);
+  }
   bool CurrentForOther(uint32_t v, NodeIndex n) const;
   bool LockedForBy(uint32_t v, NodeIndex n, bool only_confirmed_lower) const;
   std::optional<NodeIndex> Best(uint32_t v, const Vec3& from,
@@ -233,17 +239,17 @@ class Blackboard {
   BlackboardOptions options_;
   std::vector<View> views_;
   std::vector<Post> posts_;
-  std::vector<std::vector<uint32_t>> goal_dependents_;  // by node
-  std::vector<uint32_t> completion_post_;               // by node
-  std::vector<std::vector<uint32_t>> lock_holders_;     // by node
+  std::vector<std::vector<uint32_t>> goal_dependents_;    // by node
+  std::vector<uint32_t> completion_post_;                 // by node
+  std::vector<std::vector<uint32_t>> lock_holders_;       // by node
   std::vector<std::pair<uint32_t, bool>> retract_queue_;  // post, forced
   std::vector<uint32_t> own_completed_;
   std::vector<ReportedTarget> own_targets_;
   std::vector<Event> events_;
-  std::vector<double> learned_at_;  // by instance: when this board learned it
+  std::vector<double> learned_at_;   // by instance: when this board learned it
   std::vector<uint32_t> canonical_;  // by instance: the one standing for it
-  uint64_t merged_ = 0;             // reports merged
-  double clock_ = 0;                // the latest `now` seen
+  uint64_t merged_ = 0;              // reports merged
+  double clock_ = 0;                 // the latest `now` seen
   double clock_start_ = 0;
   bool clock_started_ = false;
   uint64_t revision_ = 0;

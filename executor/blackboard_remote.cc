@@ -47,14 +47,16 @@ void Blackboard::Dedupe(uint32_t instance) {
   std::vector<uint32_t> group = {instance};
   for (uint32_t z = 0; z < instances.size(); ++z) {
     if (z == instance || canonical_[z] != z) continue;
-    if (HorizontalDistance(instances[z].position, instances[instance].position) <=
+    if (HorizontalDistance(instances[z].position,
+                           instances[instance].position) <=
         options_.same_target_radius_m) {
       group.push_back(z);
     }
   }
   uint32_t keep = group.front();
   for (uint32_t z : group) {
-    if (graph().node(instances[z].first).id < graph().node(instances[keep].first).id) {
+    if (graph().node(instances[z].first).id <
+        graph().node(instances[keep].first).id) {
       keep = z;
     }
   }
@@ -182,7 +184,8 @@ void Blackboard::MergeCurrent(uint32_t j, std::optional<NodeIndex> c,
     // goal's estimated duration.
     const double start = posts_[contradicted].start;
     const Vec3 from = posts_[contradicted].from;
-    const uint32_t post = NewPost(false, j, *c, now, false, {}, kNone, start, from);
+    const uint32_t post =
+        NewPost(false, j, *c, now, false, {}, kNone, start, from);
     SetCurrent(j, *c, post, start, from);
     view.due = now + options_.repredict_fraction * EstimateFor(j, *c, from) / f;
     return;
@@ -281,8 +284,8 @@ void Blackboard::PredictNext(uint32_t j, double start, double now) {
   const uint32_t post = NewPost(false, j, *n, start, true, PredictedSupport(*n),
                                 view.last_completion, start, view.position);
   SetCurrent(j, *n, post, start, view.position);
-  view.due = start + EstimateFor(j, *n, view.position) /
-                         options_.prediction_factor;
+  view.due =
+      start + EstimateFor(j, *n, view.position) / options_.prediction_factor;
   ++predictions_;
   Emit(now, Event::Kind::kPredictedNext, j, *n);
 }

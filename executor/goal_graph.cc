@@ -80,8 +80,8 @@ void GoalGraph::BuildStatic() {
   }
   for (GoalIndex g = count; g-- > 0;) {
     Node& n = nodes_[g];
-    n.subtree_end = n.children.empty() ? g + 1 : nodes_[n.children.back()]
-                                                     .subtree_end;
+    n.subtree_end =
+        n.children.empty() ? g + 1 : nodes_[n.children.back()].subtree_end;
   }
   if (!plan.targets || plan.targets->goal_count == 0) return;
   const GoalIndex root = plan.targets->root;
@@ -114,7 +114,8 @@ void GoalGraph::BuildExprTables() {
   for (const Goal& goal : plan.goals) {
     for (ExprIndex e : goal.dependencies) expr_role_[e] = ExprRole::kDependency;
     for (ExprIndex e : goal.constraints) expr_role_[e] = ExprRole::kConstraint;
-    if (goal.condition != kNone) expr_role_[goal.condition] = ExprRole::kCondition;
+    if (goal.condition != kNone)
+      expr_role_[goal.condition] = ExprRole::kCondition;
   }
 }
 
@@ -141,8 +142,7 @@ std::optional<NodeIndex> GoalGraph::FindId(uint32_t id) const {
 std::optional<uint32_t> GoalGraph::FindInstance(uint32_t vehicle,
                                                 uint32_t k) const {
   if (!plan_->targets) return std::nullopt;
-  const uint64_t key =
-      uint64_t{vehicle} * plan_->targets->max_per_vehicle + k;
+  const uint64_t key = uint64_t{vehicle} * plan_->targets->max_per_vehicle + k;
   auto it = instance_by_block_.find(key);
   if (it == instance_by_block_.end()) return std::nullopt;
   return it->second;
@@ -171,7 +171,8 @@ uint32_t GoalGraph::Instantiate(uint32_t vehicle, uint32_t k,
     n.goal = g;
     n.id = static_cast<uint32_t>(block + goal.id);
     n.parent = o == 0 ? 0 : first + (goal.parent - tt.root);
-    for (GoalIndex c : goal.children) n.children.push_back(first + (c - tt.root));
+    for (GoalIndex c : goal.children)
+      n.children.push_back(first + (c - tt.root));
     n.subtree_end = first + o + template_subtree_size_[o];
     n.instance = index;
     n.priority = tt.priority;

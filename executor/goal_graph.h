@@ -24,7 +24,7 @@ using NodeIndex = uint32_t;
 using SlotIndex = uint32_t;
 
 struct Node {
-  std::string name;  // static: the goal's; instance: "Target [x,y,z]"
+  std::string name;        // static: the goal's; instance: "Target [x,y,z]"
   GoalIndex goal = kNone;  // the IR goal (the template goal for instances)
   uint32_t id = 0;
   NodeIndex parent = kNone;
@@ -33,8 +33,8 @@ struct Node {
   uint32_t instance = kNone;  // kNone for static goals
   int priority = 5;
   bool leaf = true;
-  bool floating = false;     // the goal itself is floating
-  bool in_floating = false;  // it or an ancestor is floating
+  bool floating = false;               // the goal itself is floating
+  bool in_floating = false;            // it or an ancestor is floating
   std::vector<uint32_t> capabilities;  // needed: sorted capability indices
 };
 

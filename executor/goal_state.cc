@@ -36,12 +36,12 @@ uint64_t KeyOf(const Node& n) {
   return (static_cast<uint64_t>(20 - p) << 32) | n.id;
 }
 
-
 }  // namespace
 
 GoalState::GoalState(const Plan& plan) : graph_(plan) {
   world_.reserve(plan.variables.size());
-  for (const WorldVariable& v : plan.variables) world_.push_back(InitialValue(v));
+  for (const WorldVariable& v : plan.variables)
+    world_.push_back(InitialValue(v));
   var_watchers_.assign(plan.variables.size(), {});
   slots_.assign(plan.exprs.size(), Slot{});
   InitNodes(0, graph_.size());
@@ -70,8 +70,8 @@ void GoalState::InitNodes(NodeIndex first, NodeIndex end) {
   this_watchers_.resize(end);
   for (NodeIndex n = first; n < end; ++n) {
     const Goal& goal = plan.goals[graph_.node(n).goal];
-    unmet_[n] =
-        static_cast<uint32_t>(goal.dependencies.size() + goal.constraints.size());
+    unmet_[n] = static_cast<uint32_t>(goal.dependencies.size() +
+                                      goal.constraints.size());
   }
 }
 
@@ -218,7 +218,8 @@ void GoalState::UpdateCompletion(NodeIndex n, uint8_t layer) {
   complete_[layer][n] = value;
   PushAll(completion_watchers_[n], layer);
   const Node& node = graph_.node(n);
-  if (node.instance != kNone && node.parent == 0 && !duplicate_[node.instance]) {
+  if (node.instance != kNone && node.parent == 0 &&
+      !duplicate_[node.instance]) {
     if (value) {
       --incomplete_targets_[layer];
     } else {
@@ -273,8 +274,8 @@ bool GoalState::Needed(NodeIndex n) const {
 bool GoalState::Available(NodeIndex n) const {
   const Node& node = graph_.node(n);
   return node.leaf && !complete_[kBelieved][n] &&
-         (node.instance == kNone || !duplicate_[node.instance]) &&
-         Needed(n) && Enabled(n);
+         (node.instance == kNone || !duplicate_[node.instance]) && Needed(n) &&
+         Enabled(n);
 }
 
 void GoalState::Refresh(NodeIndex n) {

@@ -130,11 +130,11 @@ class GoalState {
   std::vector<Assertion> asserted_;
   std::vector<bool> cond_[2];
   std::vector<bool> complete_[2];
-  std::vector<uint32_t> unmet_;       // false dependency/constraint roots
-  std::vector<uint8_t> in_set_;       // 0 none, 1 candidates_, 2 floating_
-  std::set<NodeIndex> available_;     // the leaves in either set, by node
+  std::vector<uint32_t> unmet_;    // false dependency/constraint roots
+  std::vector<uint8_t> in_set_;    // 0 none, 1 candidates_, 2 floating_
+  std::set<NodeIndex> available_;  // the leaves in either set, by node
   uint32_t incomplete_targets_[2] = {0, 0};  // not counting duplicates
-  std::vector<bool> duplicate_;               // by instance
+  std::vector<bool> duplicate_;              // by instance
   CandidateSet candidates_;
   CandidateSet floating_;
   std::deque<Work> queue_;

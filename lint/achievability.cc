@@ -116,7 +116,7 @@ class ReasonWalk {
     }
   }
 
-  std::vector<Note> Assemble() const {
+  [[nodiscard]] std::vector<Note> Assemble() const {
     std::vector<Note> notes = head_;
     if (count_ <= kMaxChainNotes) {
       size_t missing = count_ - head_.size();

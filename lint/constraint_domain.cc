@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <optional>
-#include <ranges>
 #include <utility>
 
 namespace biimaps::lint {
@@ -222,7 +221,9 @@ Domain EvaluateConstraint(const Plan& plan, ExprIndex root, bool use_ranges) {
     const Expr& expr = plan.exprs[item.expr];
     bool child_positive =
         expr.kind == ExprKind::kNot ? !item.positive : item.positive;
-    for (ExprIndex c : std::ranges::reverse_view(expr.children)) {
+    // Pushed last to first, so the first child is visited first.
+    for (size_t i = expr.children.size(); i-- > 0;) {
+      ExprIndex c = expr.children[i];
       if (c > item.expr) stack.push_back({c, position, child_positive});
     }
   }
@@ -271,7 +272,7 @@ ConstraintChains::ConstraintChains(const Plan& plan, const PlanFacts& facts) {
     GoalIndex parent = facts.parent[g];
     uint32_t above = parent != kNone && parent < g ? chain_[parent] : 0;
     if (own_[g] == 0 || pool_[above].Never()) {
-      chain_[g] = own_[g] == 0 ? above : (above == 0 ? own_[g] : above);
+      chain_[g] = above;  // nothing added, or impossible already
       continue;
     }
     if (above == 0) {

@@ -26,64 +26,82 @@ std::span<const NodeId> CycleInputs(const WaitGraph& graph, NodeId n) {
   return graph.Inputs(n);
 }
 
-// Tarjan's algorithm with an explicit call stack. Returns the components
-// of more than one node, each sorted.
-std::vector<std::vector<NodeId>> StrongComponents(const WaitGraph& graph) {
-  const uint32_t nodes = graph.node_count();
-  std::vector<uint32_t> index(nodes, kNever);
-  std::vector<uint32_t> low(nodes, 0);
-  std::vector<uint8_t> on_stack(nodes, 0);
-  std::vector<NodeId> stack;
+// Tarjan's algorithm with an explicit call stack instead of recursion.
+class Tarjan {
+ public:
+  explicit Tarjan(const WaitGraph& graph)
+      : graph_(graph),
+        index_(graph.node_count(), kNever),
+        low_(graph.node_count(), 0),
+        on_stack_(graph.node_count(), 0) {}
+
+  // The components of more than one node, each sorted.
+  std::vector<std::vector<NodeId>> Run() {
+    for (NodeId root = 0; root < graph_.node_count(); ++root) {
+      if (index_[root] != kNever) continue;
+      Enter(root);
+      while (!calls_.empty()) Step();
+    }
+    return std::move(components_);
+  }
+
+ private:
   struct Frame {
     NodeId node;
-    uint32_t next;
+    uint32_t next;  // the next input to follow
   };
-  std::vector<Frame> calls;
-  std::vector<std::vector<NodeId>> components;
-  uint32_t counter = 0;
-  auto enter = [&](NodeId n) {
-    index[n] = low[n] = counter++;
-    stack.push_back(n);
-    on_stack[n] = 1;
-    calls.push_back({n, 0});
-  };
-  for (NodeId root = 0; root < nodes; ++root) {
-    if (index[root] != kNever) continue;
-    enter(root);
-    while (!calls.empty()) {
-      NodeId v = calls.back().node;
-      std::span<const NodeId> inputs = CycleInputs(graph, v);
-      if (calls.back().next < inputs.size()) {
-        NodeId w = inputs[calls.back().next++];
-        if (index[w] == kNever) {
-          enter(w);
-        } else if (on_stack[w]) {
-          low[v] = std::min(low[v], index[w]);
-        }
-        continue;
+
+  void Enter(NodeId n) {
+    index_[n] = low_[n] = counter_++;
+    stack_.push_back(n);
+    on_stack_[n] = 1;
+    calls_.push_back({n, 0});
+  }
+
+  void Step() {
+    NodeId v = calls_.back().node;
+    std::span<const NodeId> inputs = CycleInputs(graph_, v);
+    if (calls_.back().next < inputs.size()) {
+      NodeId w = inputs[calls_.back().next++];
+      if (index_[w] == kNever) {
+        Enter(w);
+      } else if (on_stack_[w]) {
+        low_[v] = std::min(low_[v], index_[w]);
       }
-      calls.pop_back();
-      if (!calls.empty()) {
-        NodeId caller = calls.back().node;
-        low[caller] = std::min(low[caller], low[v]);
-      }
-      if (low[v] != index[v]) continue;
-      std::vector<NodeId> component;
-      NodeId w = kNever;
-      do {
-        w = stack.back();
-        stack.pop_back();
-        on_stack[w] = 0;
-        component.push_back(w);
-      } while (w != v);
-      if (component.size() > 1) {
-        std::sort(component.begin(), component.end());
-        components.push_back(std::move(component));
-      }
+      return;
+    }
+    calls_.pop_back();
+    if (!calls_.empty()) {
+      NodeId caller = calls_.back().node;
+      low_[caller] = std::min(low_[caller], low_[v]);
+    }
+    if (low_[v] == index_[v]) PopComponent(v);
+  }
+
+  void PopComponent(NodeId v) {
+    std::vector<NodeId> component;
+    NodeId w = kNever;
+    do {
+      w = stack_.back();
+      stack_.pop_back();
+      on_stack_[w] = 0;
+      component.push_back(w);
+    } while (w != v);
+    if (component.size() > 1) {
+      std::sort(component.begin(), component.end());
+      components_.push_back(std::move(component));
     }
   }
-  return components;
-}
+
+  const WaitGraph& graph_;
+  std::vector<uint32_t> index_;
+  std::vector<uint32_t> low_;
+  std::vector<uint8_t> on_stack_;
+  std::vector<NodeId> stack_;
+  std::vector<Frame> calls_;
+  std::vector<std::vector<NodeId>> components_;
+  uint32_t counter_ = 0;
+};
 
 // Evaluates one component alone: its inputs from outside (and exempt
 // edges) are taken to hold. Sets holds[n] for the members that can hold.
@@ -230,7 +248,7 @@ CycleAnalysis AnalyzeCycles(const Plan& plan, const WaitGraph& graph) {
   CycleAnalysis analysis;
   analysis.in_deadlock.assign(plan.goals.size(), 0);
   ComponentEvaluator evaluator(graph);
-  std::vector<std::vector<NodeId>> components = StrongComponents(graph);
+  std::vector<std::vector<NodeId>> components = Tarjan(graph).Run();
   // Deterministic order: by smallest member.
   std::sort(components.begin(), components.end());
   for (uint32_t id = 0; id < components.size(); ++id) {

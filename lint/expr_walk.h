@@ -3,7 +3,6 @@
 #ifndef BIIMAPS_LINT_EXPR_WALK_H_
 #define BIIMAPS_LINT_EXPR_WALK_H_
 
-#include <ranges>
 #include <vector>
 
 #include "compiler/plan.h"
@@ -21,8 +20,9 @@ void ForEachExpr(const Plan& plan, ExprIndex root, Fn&& fn) {
     stack.pop_back();
     fn(e);
     const std::vector<ExprIndex>& children = plan.exprs[e].children;
-    for (ExprIndex c : std::ranges::reverse_view(children)) {
+    for (size_t i = children.size(); i-- > 0;) {
       // Children have larger indices; anything else would loop.
+      ExprIndex c = children[i];
       if (c > e && c < plan.exprs.size()) stack.push_back(c);
     }
   }

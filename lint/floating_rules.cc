@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include <array>
-#include <ranges>
 #include <set>
 #include <unordered_map>
 #include <vector>
@@ -82,7 +81,8 @@ bool HoldsFromTheStart(const Plan& plan, GoalIndex g) {
   std::vector<ExprIndex> order;
   ForEachExpr(plan, goal.condition, [&](ExprIndex e) { order.push_back(e); });
   std::unordered_map<ExprIndex, bool> value;
-  for (ExprIndex e : std::ranges::reverse_view(order)) {
+  for (size_t i = order.size(); i-- > 0;) {
+    ExprIndex e = order[i];
     const Expr& expr = plan.exprs[e];
     uint32_t count = 0;
     for (ExprIndex c : expr.children) count += value[c] ? 1 : 0;

@@ -15,6 +15,11 @@ void MarkRoots(const std::vector<ExprIndex>& roots, ExprRole role,
 }  // namespace
 
 PlanFacts::PlanFacts(const Plan& plan) {
+  ComputeGoalFacts(plan);
+  ComputeExprFacts(plan);
+}
+
+void PlanFacts::ComputeGoalFacts(const Plan& plan) {
   const auto goal_count = static_cast<GoalIndex>(plan.goals.size());
   parent.resize(goal_count);
   subtree_end.resize(goal_count);
@@ -43,7 +48,9 @@ PlanFacts::PlanFacts(const Plan& plan) {
       floating_scope[g] = floating_scope[p];
     }
   }
+}
 
+void PlanFacts::ComputeExprFacts(const Plan& plan) {
   const auto expr_count = static_cast<ExprIndex>(plan.exprs.size());
   expr_parent.assign(expr_count, kNone);
   expr_role.assign(expr_count, ExprRole::kNone);

@@ -38,6 +38,10 @@ struct PlanFacts {
   [[nodiscard]] bool IsAncestor(GoalIndex ancestor, GoalIndex goal) const {
     return goal != ancestor && InSubtree(ancestor, goal);
   }
+
+ private:
+  void ComputeGoalFacts(const Plan& plan);
+  void ComputeExprFacts(const Plan& plan);
 };
 
 }  // namespace biimaps::lint

@@ -40,7 +40,7 @@ class AcousticChannel {
   }
 
   struct Delivery {
-    StatusReport report;             // as decoded by the receivers
+    StatusReport report;              // as decoded by the receivers
     std::vector<uint32_t> receivers;  // ascending fleet index
     bool whole = false;  // the frame carried the sender's whole report
   };

@@ -47,7 +47,8 @@ std::vector<EfficiencyCell> Aggregate(
     for (double v : values) ss += (v - cell.mean) * (v - cell.mean);
     if (cell.n > 1) {
       const double sd = std::sqrt(ss / (cell.n - 1));
-      cell.half_width = StudentT975(cell.n - 1) * sd / std::sqrt(double(cell.n));
+      cell.half_width =
+          StudentT975(cell.n - 1) * sd / std::sqrt(double(cell.n));
     }
     out.push_back(cell);
   }
@@ -69,18 +70,23 @@ std::string_view ColorOf(std::string_view system) {
 std::string Escape(std::string_view text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
 
 struct Frame {
-  double x0, y0;       // panel origin (top left of the plot area)
-  double lo_c, hi_c;   // comm range shown (hi on the left)
+  double x0, y0;      // panel origin (top left of the plot area)
+  double lo_c, hi_c;  // comm range shown (hi on the left)
   double y_max;
   double X(double comm) const {
     if (hi_c == lo_c) return x0 + kPanelW / 2;
@@ -142,34 +148,36 @@ void Series(const Frame& f, const std::vector<const EfficiencyCell*>& cells,
       band, color, line, color, dots);
 }
 
-}  // namespace
-
-std::string EfficiencyChartSvg(const std::vector<EfficiencyPoint>& points,
-                               std::string_view title) {
-  const std::vector<EfficiencyCell> cells = Aggregate(points);
+// What the cells span: panels, lines, x ticks and the y range.
+struct Extent {
   std::vector<uint32_t> sizes;
   std::vector<std::string> systems;
-  std::vector<double> comms;
+  std::vector<double> comms;  // ascending
+  double y_max = 100;
+};
+
+template <typename T>
+void AddUnique(std::vector<T>& v, const T& x) {
+  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+}
+
+Extent ExtentOf(const std::vector<EfficiencyCell>& cells) {
+  Extent e;
   double top = 100;
   for (const EfficiencyCell& c : cells) {
-    if (std::find(sizes.begin(), sizes.end(), c.vehicles) == sizes.end()) {
-      sizes.push_back(c.vehicles);
-    }
-    if (std::find(systems.begin(), systems.end(), c.system) == systems.end()) {
-      systems.push_back(c.system);
-    }
-    if (std::find(comms.begin(), comms.end(), c.comm) == comms.end()) {
-      comms.push_back(c.comm);
-    }
+    AddUnique(e.sizes, c.vehicles);
+    AddUnique(e.systems, c.system);
+    AddUnique(e.comms, c.comm);
     top = std::max(top, c.mean + c.half_width);
   }
-  std::sort(sizes.begin(), sizes.end());
-  std::sort(comms.begin(), comms.end());
-  const double y_max = std::ceil(top / 20) * 20;
-  const double width =
-      kLeft + static_cast<double>(std::max<size_t>(sizes.size(), 1)) * (kPanelW + kGap);
-  const double height = kTop + kPanelH + kBottom;
-  std::string svg = fmt::format(
+  std::sort(e.sizes.begin(), e.sizes.end());
+  std::sort(e.comms.begin(), e.comms.end());
+  e.y_max = std::ceil(top / 20) * 20;
+  return e;
+}
+
+std::string Header(double width, double height, std::string_view title) {
+  return fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" "
       "height=\"{:.0f}\" viewBox=\"0 0 {:.0f} {:.0f}\" "
@@ -184,34 +192,50 @@ std::string EfficiencyChartSvg(const std::vector<EfficiencyPoint>& points,
       "text-anchor=\"middle\">efficiency e = 100 t r m x</text>\n",
       width, height, width, height, kLeft, Escape(title), kTop + kPanelH / 2,
       kTop + kPanelH / 2);
-  const double lo = comms.empty() ? 0 : comms.front();
-  const double hi = comms.empty() ? 1 : comms.back();
-  for (size_t p = 0; p < sizes.size(); ++p) {
-    const Frame f{kLeft + static_cast<double>(p) * (kPanelW + kGap), kTop, lo, hi, y_max};
-    Axes(f, sizes[p], comms, svg);
-    for (const std::string& system : systems) {
-      std::vector<const EfficiencyCell*> series;
-      for (const EfficiencyCell& c : cells) {
-        if (c.system == system && c.vehicles == sizes[p]) series.push_back(&c);
-      }
-      if (!series.empty()) Series(f, series, svg);
-    }
-  }
+}
+
+void Legend(const std::vector<std::string>& systems, double y, std::string& svg) {
   double x = kLeft;
-  const double y = height - 22;
   for (const std::string& system : systems) {
     svg += fmt::format(
-        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"24\" height=\"10\" fill=\"{}\" "
-        "fill-opacity=\"0.35\" stroke=\"{}\"/>\n<text x=\"{:.1f}\" "
-        "y=\"{:.1f}\">{}</text>\n",
+        "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"24\" height=\"10\" "
+        "fill=\"{}\" fill-opacity=\"0.35\" stroke=\"{}\"/>\n"
+        "<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n",
         x, y - 9, ColorOf(system), ColorOf(system), x + 30, y, Escape(system));
     x += 140;
   }
   svg += fmt::format(
       "<text x=\"{:.1f}\" y=\"{:.1f}\">lines: mean over trials; bands: 95% "
-      "confidence interval of the mean</text>\n</svg>\n",
+      "confidence interval of the mean</text>\n",
       x, y);
-  return svg;
+}
+
+}  // namespace
+
+std::string EfficiencyChartSvg(const std::vector<EfficiencyPoint>& points,
+                               std::string_view title) {
+  const std::vector<EfficiencyCell> cells = Aggregate(points);
+  const Extent e = ExtentOf(cells);
+  const double panels = static_cast<double>(std::max<size_t>(e.sizes.size(), 1));
+  const double width = kLeft + panels * (kPanelW + kGap);
+  const double height = kTop + kPanelH + kBottom;
+  std::string svg = Header(width, height, title);
+  const double lo = e.comms.empty() ? 0 : e.comms.front();
+  const double hi = e.comms.empty() ? 1 : e.comms.back();
+  for (size_t p = 0; p < e.sizes.size(); ++p) {
+    const Frame f{kLeft + static_cast<double>(p) * (kPanelW + kGap), kTop, lo,
+                  hi, e.y_max};
+    Axes(f, e.sizes[p], e.comms, svg);
+    for (const std::string& system : e.systems) {
+      std::vector<const EfficiencyCell*> series;
+      for (const EfficiencyCell& c : cells) {
+        if (c.system == system && c.vehicles == e.sizes[p]) series.push_back(&c);
+      }
+      if (!series.empty()) Series(f, series, svg);
+    }
+  }
+  Legend(e.systems, height - 22, svg);
+  return svg + "</svg>\n";
 }
 
 }  // namespace biimaps::executor::sim

@@ -25,7 +25,8 @@ struct EfficiencyCell {
 };
 
 // Cells ordered by system (first appearance), vehicles, comm descending.
-std::vector<EfficiencyCell> Aggregate(const std::vector<EfficiencyPoint>& points);
+std::vector<EfficiencyCell> Aggregate(
+    const std::vector<EfficiencyPoint>& points);
 
 // t(0.975, df): exact table up to 30, a Cornish-Fisher expansion above.
 double StudentT975(uint32_t df);

@@ -11,6 +11,7 @@ class BiimapsController : public Controller {
       : agent_(plan, options) {}
 
   const Blackboard& board() const override { return agent_.board(); }
+  Blackboard& mutable_board() override { return agent_.board(); }
   void SetWorld(uint32_t variable, double value, double now) override {
     agent_.board().SetWorld(variable, value, now);
   }
@@ -31,7 +32,8 @@ class BiimapsController : public Controller {
     std::vector<Event> events = agent_.board().TakeEvents();
     if (out == nullptr) return;
     for (const Event& e : events) {
-      out->push_back(LogLine{e.time, agent_.self(), agent_.board().Describe(e)});
+      out->push_back(
+          LogLine{e.time, agent_.self(), agent_.board().Describe(e)});
     }
   }
 

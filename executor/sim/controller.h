@@ -34,7 +34,12 @@ class Controller {
     (void)transmits;
   }
   [[nodiscard]] virtual const Blackboard& board() const = 0;
+  [[nodiscard]] virtual Blackboard& mutable_board() = 0;
   virtual void SetWorld(uint32_t variable, double value, double now) = 0;
+  void PostMessage(const std::string& type, const std::string& source,
+                   double now) {
+    mutable_board().PostMessage(type, source, now);
+  }
   // `whole`: the frame carried everything the sender had to report.
   virtual void Receive(const StatusReport& report, bool whole, double now) = 0;
   // The operation of the current goal finished; true when it completed.

@@ -21,7 +21,12 @@ constexpr uint64_t Mix64(uint64_t x) {
 }
 
 // Independent streams of one run: mines, channel, motion noise, sonar.
-enum class Stream : uint64_t { kMines = 1, kChannel = 2, kMotion = 3, kSonar = 4 };
+enum class Stream : uint64_t {
+  kMines = 1,
+  kChannel = 2,
+  kMotion = 3,
+  kSonar = 4
+};
 
 class Rng {
  public:
@@ -29,9 +34,7 @@ class Rng {
       : engine_(Mix64(seed ^ Mix64(static_cast<uint64_t>(stream)))) {}
 
   // Uniform in [0, 1): the top 53 bits of one draw.
-  double Uniform() {
-    return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-  }
+  double Uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   // Uniform in [lo, hi).
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
   // True with probability p (p >= 1: always; p <= 0: never).

@@ -78,9 +78,9 @@ struct Body {
   bool leak = false;
   NodeIndex goal = kNone;
   OpPath path;
-  size_t next = 0;      // next track point to reach
-  double hold = 0;      // seconds left holding at the end
-  double factor = 1;    // this goal's speed noise
+  size_t next = 0;    // next track point to reach
+  double hold = 0;    // seconds left holding at the end
+  double factor = 1;  // this goal's speed noise
   bool op_done = false;
   double scan_range = 0;
   std::vector<bool> tried;  // mines the sonar already saw on this goal
@@ -100,6 +100,7 @@ class Simulation {
   void SetGoal(uint32_t v, std::optional<NodeIndex> goal);
   double Move(uint32_t v, double dt);  // returns unused time
   void Scan(uint32_t v, double t);
+  void CountAchievements(uint32_t v);
   void Achieved(uint32_t v, NodeIndex n);
   bool AllDone() const;
   void Flush();
@@ -122,6 +123,7 @@ class Simulation {
   Rng sonar_;
   std::vector<uint32_t> static_count_;               // by static goal
   std::vector<std::vector<uint32_t>> target_count_;  // by mine, template goal
+  std::vector<size_t> counted_;  // own completions counted, by vehicle
   std::vector<LogLine> pending_;
   double last_done_ = 0;
 };
@@ -153,14 +155,15 @@ Simulation::Simulation(const Plan& plan, const SimConfig& config,
   mines_ = PlaceMines(SurveySegments(ctl_[0]->board().graph()), config.mines,
                       config.mine_separation_m, mines_rng);
   found_.assign(mines_.size(), false);
+  counted_.assign(n_, 0);
   for (Body& body : bodies_) body.tried.assign(mines_.size(), false);
   for (uint32_t i = 0; i < plan.variables.size(); ++i) {
     if (plan.variables[i].source == "power") power_vars_.push_back(i);
     if (plan.variables[i].source == "leak-detector") leak_vars_.push_back(i);
   }
   period_steps_ = std::max<uint64_t>(
-      1, static_cast<uint64_t>(std::llround(config.broadcast_period_s /
-                                            config.step_s)));
+      1, static_cast<uint64_t>(
+             std::llround(config.broadcast_period_s / config.step_s)));
   static_count_.assign(plan.static_goal_count, 0);
   const uint32_t t = plan.targets ? plan.targets->goal_count : 0;
   target_count_.assign(mines_.size(), std::vector<uint32_t>(t, 0));
@@ -184,8 +187,9 @@ void Simulation::Flush() {
     return;
   }
   for (auto& c : ctl_) c->TakeLog(&pending_);
-  std::stable_sort(pending_.begin(), pending_.end(),
-                   [](const LogLine& a, const LogLine& b) { return a.time < b.time; });
+  std::stable_sort(
+      pending_.begin(), pending_.end(),
+      [](const LogLine& a, const LogLine& b) { return a.time < b.time; });
   for (const LogLine& line : pending_) {
     *log_ << '[' << Clock(line.time) << "] " << plan_.fleet[line.vehicle].name
           << ": " << line.text << '\n';
@@ -209,15 +213,26 @@ void Simulation::Broadcasts(uint64_t step, double t) {
 
 void Simulation::UpdateWorld(uint32_t v, double t) {
   Body& body = bodies_[v];
-  body.battery = std::max(
-      0.0, body.battery - 100.0 * config_.step_s / (config_.battery_hours * 3600));
-  if (config_.leak && config_.leak->vehicle == v &&
-      t >= config_.leak->time_s && !body.leak) {
+  body.battery =
+      std::max(0.0, body.battery - 100.0 * config_.step_s /
+                                       (config_.battery_hours * 3600));
+  if (config_.leak && config_.leak->vehicle == v && t >= config_.leak->time_s &&
+      !body.leak) {
     body.leak = true;
     pending_.push_back(LogLine{t, v, "leak detected"});
   }
   for (uint32_t var : power_vars_) ctl_[v]->SetWorld(var, body.battery, t);
   for (uint32_t var : leak_vars_) ctl_[v]->SetWorld(var, body.leak ? 1 : 0, t);
+  for (const WorldSetting& w : config_.world) {
+    ctl_[v]->SetWorld(w.variable, w.value, t);
+  }
+  for (const MessageEvent& m : config_.messages) {
+    if (m.time_s <= t && m.time_s > t - config_.step_s) {
+      ctl_[v]->PostMessage(m.type, m.source, t);
+      pending_.push_back(
+          LogLine{t, v, fmt::format("message '{}' from '{}'", m.type, m.source)});
+    }
+  }
 }
 
 void Simulation::SetGoal(uint32_t v, std::optional<NodeIndex> goal) {
@@ -231,9 +246,11 @@ void Simulation::SetGoal(uint32_t v, std::optional<NodeIndex> goal) {
   body.path = graph.PathOfNode(n, body.pos);
   body.next = 0;
   body.hold = body.path.hold_s;
-  body.factor = motion_.Uniform(1 - config_.speed_noise, 1 + config_.speed_noise);
-  const bool sonar = std::count(plan_.fleet[v].capabilities.begin(),
-                                plan_.fleet[v].capabilities.end(), "sidescan") > 0;
+  body.factor =
+      motion_.Uniform(1 - config_.speed_noise, 1 + config_.speed_noise);
+  const bool sonar =
+      std::count(plan_.fleet[v].capabilities.begin(),
+                 plan_.fleet[v].capabilities.end(), "sidescan") > 0;
   body.scan_range = sonar ? SidescanRange(graph, n) : 0;
   std::fill(body.tried.begin(), body.tried.end(), false);
 }
@@ -284,6 +301,16 @@ void Simulation::Scan(uint32_t v, double t) {
   }
 }
 
+// Every goal a vehicle completed itself, once each time it did.
+void Simulation::CountAchievements(uint32_t v) {
+  const Blackboard& board = ctl_[v]->board();
+  const std::vector<uint32_t>& done = board.own_completed();
+  for (size_t i = counted_[v]; i < done.size(); ++i) {
+    if (auto n = board.graph().FindId(done[i])) Achieved(v, *n);
+  }
+  counted_[v] = done.size();
+}
+
 void Simulation::Achieved(uint32_t v, NodeIndex n) {
   const GoalGraph& graph = ctl_[v]->board().graph();
   const Node& node = graph.node(n);
@@ -313,9 +340,7 @@ void Simulation::Act(uint32_t v, double t) {
     now = t + config_.step_s - rest;
     Scan(v, now);
     if (!body.op_done) return;
-    const NodeIndex n = body.goal;
     if (!ctl_[v]->OperationDone(now)) return;  // holds (floating, waiting)
-    Achieved(v, n);
     last_done_ = std::max(last_done_, now);
     left = rest;
   }
@@ -341,6 +366,7 @@ RunResult Simulation::Run() {
       ctl_[v]->BeginStep(t, Transmits(v, step));
       UpdateWorld(v, t);
       Act(v, t);
+      CountAchievements(v);
     }
     // Frames say what the senders just decided; receivers act on them at
     // their next step.
@@ -411,13 +437,16 @@ std::string CheckConfig(const Plan& plan, const SimConfig& c) {
     }
   }
   if (!(c.comm >= 0 && c.comm <= 1)) return "--comm must be in [0, 1]";
-  if (!(c.step_s > 0) || !(c.broadcast_period_s > 0) ||
-      !(c.max_time_s > 0) || !(c.battery_hours > 0)) {
+  if (!(c.step_s > 0) || !(c.broadcast_period_s > 0) || !(c.max_time_s > 0) ||
+      !(c.battery_hours > 0)) {
     return "step, broadcast period, time limit and battery must be positive";
   }
   if (c.max_time_s / c.step_s > 1e8) return "too many steps (time limit/step)";
   if (c.leak && c.leak->vehicle >= c.vehicles) {
     return "the leaking vehicle is not taking part";
+  }
+  for (const WorldSetting& w : c.world) {
+    if (w.variable >= plan.variables.size()) return "no such world variable";
   }
   return "";
 }
@@ -431,7 +460,8 @@ std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
   std::string problem = CheckConfig(plan, c);
   std::optional<AcousticChannel> channel;
   if (problem.empty()) {
-    channel = AcousticChannel::Create(plan, c.vehicles, c.comm, c.seed, &problem);
+    channel =
+        AcousticChannel::Create(plan, c.vehicles, c.comm, c.seed, &problem);
   }
   if (!channel) {
     if (error != nullptr) *error = problem;

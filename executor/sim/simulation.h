@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "compiler/plan.h"
 #include "executor/sim/acoustic_channel.h"
@@ -30,6 +31,21 @@ struct LeakEvent {
   double time_s = 0;
 };
 
+// A world variable held at a value for the whole run (for modules the
+// simulator does not model; "power" and "leak-detector" it does).
+struct WorldSetting {
+  uint32_t variable = 0;  // index in Plan::variables
+  double value = 0;
+};
+
+// A message from a vehicle module (a CAD/CAC classification, ...) that
+// every vehicle receives at a time.
+struct MessageEvent {
+  std::string type;
+  std::string source;
+  double time_s = 0;
+};
+
 struct SimConfig {
   System system = System::kBiimaps;
   uint32_t vehicles = 0;  // the first N of the fleet; 0 = all
@@ -44,6 +60,8 @@ struct SimConfig {
   double detect_probability = 1.0;
   double battery_hours = 8;  // full to empty
   std::optional<LeakEvent> leak;
+  std::vector<WorldSetting> world;
+  std::vector<MessageEvent> messages;
 };
 
 // Ground truth of one run. Goals counted are the static leaves the mission

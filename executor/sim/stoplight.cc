@@ -65,7 +65,8 @@ void Split(const Plan& plan, const std::vector<NodeIndex>& run,
 
 StoplightScript BuildStoplightScript(const Plan& plan, uint32_t vehicles) {
   StoplightScript script;
-  vehicles = std::min<uint32_t>(vehicles, static_cast<uint32_t>(plan.fleet.size()));
+  vehicles =
+      std::min<uint32_t>(vehicles, static_cast<uint32_t>(plan.fleet.size()));
   script.inspector = Inspectors(plan, vehicles);
   script.steps.assign(vehicles, {});
   GoalGraph graph(plan);
@@ -99,9 +100,9 @@ class StoplightController : public Controller {
  public:
   StoplightController(const Plan& plan, uint32_t self, uint32_t vehicles,
                       const StoplightScript& script)
-      : board_(plan, BlackboardOptions{.self = self,
-                                       .vehicles = vehicles,
-                                       .predict = false}),
+      : board_(plan,
+               BlackboardOptions{
+                   .self = self, .vehicles = vehicles, .predict = false}),
         script_(script),
         self_(self),
         heard_(vehicles, false) {
@@ -109,6 +110,7 @@ class StoplightController : public Controller {
   }
 
   const Blackboard& board() const override { return board_; }
+  Blackboard& mutable_board() override { return board_; }
   void SetWorld(uint32_t variable, double value, double now) override {
     board_.SetWorld(variable, value, now);
   }
@@ -234,8 +236,9 @@ std::optional<NodeIndex> StoplightController::NearestTarget(
 std::optional<NodeIndex> StoplightController::Decide(double now,
                                                      const Vec3& at) {
   if (auto handler = Handler(now, at)) return handler;
-  if (auto current = board_.CurrentOf(self_)) return current;  // scripted: no
-                                                                // second thoughts
+  if (auto current = board_.CurrentOf(self_))
+    return current;  // scripted: no
+                     // second thoughts
   if (!Started(now)) return std::nullopt;
   std::optional<NodeIndex> next = NextStep(now);
   // Scripts run on the link's cycle: an inspector takes a new target in

@@ -30,7 +30,8 @@ std::vector<Segment> SurveySegments(const GoalGraph& graph) {
     if (range <= 0) continue;
     const OpPath path = graph.PathOfNode(n, have_last ? last : Vec3{});
     for (const Vec3& p : path.track) {
-      if (have_last && !(p == last)) segments.push_back(Segment{last, p, range});
+      if (have_last && !(p == last))
+        segments.push_back(Segment{last, p, range});
       last = p;
       have_last = true;
     }
@@ -99,9 +100,9 @@ std::vector<Vec3> PlaceMines(const std::vector<Segment>& segments,
     p.y = std::round(p.y * 10) / 10;
     const Segment* s = Covering(segments, p);
     if (s == nullptr) continue;
-    const bool crowded = std::any_of(mines.begin(), mines.end(), [&](const Vec3& m) {
-      return HorizontalDistance(m, p) < separation;
-    });
+    const bool crowded = std::any_of(
+        mines.begin(), mines.end(),
+        [&](const Vec3& m) { return HorizontalDistance(m, p) < separation; });
     if (crowded) continue;
     p.z = s->a.z;
     mines.push_back(p);

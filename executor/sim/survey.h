@@ -35,8 +35,8 @@ double DistanceToSegment(const Vec3& p, const Segment& s);
 
 // `count` mines uniformly in the surveyed area (the box the tracks span,
 // and within a swath of some segment), at least `separation` metres
-// apart, at the depth of the nearest track. Fewer when the area cannot hold them (rejection sampling
-// with a fixed budget of draws).
+// apart, at the depth of the nearest track. Fewer when the area cannot hold
+// them (rejection sampling with a fixed budget of draws).
 std::vector<Vec3> PlaceMines(const std::vector<Segment>& segments,
                              uint32_t count, double separation, Rng& rng);
 

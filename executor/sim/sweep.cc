@@ -66,13 +66,14 @@ void RunTasks(const Plan& plan, const SweepSpec& spec, std::vector<Task>& tasks,
   std::atomic<size_t> done{0};
   auto work = [&] {
     for (size_t i = next++; i < tasks.size(); i = next++) {
-      tasks[i].result =
-          Simulate(plan, ConfigOf(spec, tasks[i].row), nullptr, &tasks[i].error);
+      tasks[i].result = Simulate(plan, ConfigOf(spec, tasks[i].row), nullptr,
+                                 &tasks[i].error);
       ++done;
     }
   };
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
-  jobs = static_cast<unsigned>(std::min<size_t>(jobs, std::max<size_t>(tasks.size(), 1)));
+  jobs = static_cast<unsigned>(
+      std::min<size_t>(jobs, std::max<size_t>(tasks.size(), 1)));
   std::vector<std::thread> threads;
   for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(work);
   while (progress && done.load() < tasks.size()) {
@@ -116,7 +117,8 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
     }
   }
   std::vector<size_t> row_tasks;
-  for (size_t i = first; i < last; ++i) row_tasks.push_back(add(RowKey(spec, i)));
+  for (size_t i = first; i < last; ++i)
+    row_tasks.push_back(add(RowKey(spec, i)));
   RunTasks(plan, spec, tasks, jobs, progress);
   for (const Task& task : tasks) {
     if (!task.result) {
@@ -128,8 +130,9 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
   for (const auto& [n, unused] : sizes) {
     double sum = 0;
     for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
-      sum += tasks[index.at({static_cast<int>(System::kBiimaps), n, 1.0, trial})]
-                 .result->time_s;
+      sum +=
+          tasks[index.at({static_cast<int>(System::kBiimaps), n, 1.0, trial})]
+              .result->time_s;
     }
     expected[n] = sum / spec.trials;
   }
@@ -145,19 +148,24 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
 }
 
 std::string SweepCsvLine(const SweepRow& row) {
-  return fmt::format("{},{},{:.2f},{},{},{:.1f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f}\n",
-                     SystemName(row.system), row.vehicles, row.comm, row.trial,
-                     row.seed, row.run.time_s, row.scores.t, row.scores.r,
-                     row.scores.m, row.scores.x, row.scores.efficiency);
+  return fmt::format(
+      "{},{},{:.2f},{},{},{:.1f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f}\n",
+      SystemName(row.system), row.vehicles, row.comm, row.trial, row.seed,
+      row.run.time_s, row.scores.t, row.scores.r, row.scores.m, row.scores.x,
+      row.scores.efficiency);
 }
 
 std::vector<EfficiencyPoint> PointsOf(const std::vector<SweepRow>& rows) {
   std::vector<EfficiencyPoint> points;
   points.reserve(rows.size());
   for (const SweepRow& row : rows) {
+    // As the CSV has it, so a chart drawn from the CSV (--from) is the
+    // same bytes as one drawn from the sweep.
+    const std::string e = fmt::format("{:.2f}", row.scores.efficiency);
+    double efficiency = 0;
+    std::from_chars(e.data(), e.data() + e.size(), efficiency);
     points.push_back(EfficiencyPoint{std::string(SystemName(row.system)),
-                                     row.vehicles, row.comm,
-                                     row.scores.efficiency});
+                                     row.vehicles, row.comm, efficiency});
   }
   return points;
 }
@@ -178,7 +186,8 @@ std::vector<std::string_view> SplitCommas(std::string_view line) {
 
 template <typename T>
 bool ParseNumber(std::string_view text, T& value) {
-  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  auto [ptr, ec] =
+      std::from_chars(text.data(), text.data() + text.size(), value);
   return ec == std::errc() && ptr == text.data() + text.size();
 }
 
@@ -191,16 +200,19 @@ std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
   while (!csv.empty()) {
     const size_t end = csv.find('\n');
     std::string_view line = csv.substr(0, end);
-    csv = end == std::string_view::npos ? std::string_view() : csv.substr(end + 1);
+    csv = end == std::string_view::npos ? std::string_view()
+                                        : csv.substr(end + 1);
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty() || line == kSweepCsvHeader) continue;
     const std::vector<std::string_view> f = SplitCommas(line);
     EfficiencyPoint p;
-    if (f.size() != 11 || !ParseSystem(f[0]) || !ParseNumber(f[1], p.vehicles) ||
-        !ParseNumber(f[2], p.comm) || !ParseNumber(f[10], p.efficiency)) {
+    if (f.size() != 11 || !ParseSystem(f[0]) ||
+        !ParseNumber(f[1], p.vehicles) || !ParseNumber(f[2], p.comm) ||
+        !ParseNumber(f[10], p.efficiency)) {
       if (error != nullptr) {
-        *error = fmt::format("line {}: not a row of '{}'", line_no, kSweepCsvHeader);
+        *error =
+            fmt::format("line {}: not a row of '{}'", line_no, kSweepCsvHeader);
       }
       return std::nullopt;
     }

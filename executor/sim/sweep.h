@@ -80,6 +80,7 @@ struct EfficiencyPoint {
 // shards skipped). nullopt, with *error naming the line, on a bad row.
 std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
                                                           std::string* error);
+// The rows' points, efficiency rounded as the CSV prints it.
 std::vector<EfficiencyPoint> PointsOf(const std::vector<SweepRow>& rows);
 
 }  // namespace biimaps::executor::sim

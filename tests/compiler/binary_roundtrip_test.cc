@@ -51,14 +51,6 @@ TEST(BinaryRoundTrip, EveryCleanPlanInTheCorpus) {
   for (const std::string& path : CorpusFiles()) {
     std::optional<Plan> plan = LoadCleanPlan(path);
     if (!plan) continue;
-    // A plan whose explicit id saturates Plan::static_id_end can slip past
-    // the front end's BIM105; the writer refuses it instead. Nothing else
-    // that lints clean may fail to encode.
-    if (BinaryWriteResult r = WriteBinaryPlan(*plan); !r.ok()) {
-      EXPECT_TRUE(r.error.starts_with("the plan needs"))
-          << path << ": " << r.error;
-      continue;
-    }
     ++clean;
     SCOPED_TRACE(path);
     CheckRoundTrip(*plan, false);
@@ -84,7 +76,7 @@ TEST(BinaryRoundTrip, CompilingTwiceGivesIdenticalBytes) {
 TEST(BinaryRoundTrip, StrippedAndNamedCarryTheSameFingerprint) {
   for (const std::string& path : CorpusFiles()) {
     std::optional<Plan> plan = LoadCleanPlan(path);
-    if (!plan || !WriteBinaryPlan(*plan).ok()) continue;
+    if (!plan) continue;
     SCOPED_TRACE(path);
     BinaryWriteResult named = WriteBinaryPlan(*plan);
     BinaryWriteResult stripped = WriteBinaryPlan(*plan, {.strip_names = true});
@@ -98,6 +90,48 @@ TEST(BinaryRoundTrip, StrippedAndNamedCarryTheSameFingerprint) {
     EXPECT_EQ(a.fingerprint, b.fingerprint);
     EXPECT_TRUE(a.has_names);
     EXPECT_FALSE(b.has_names);
+  }
+}
+
+// Names and strings with XML's special characters and non-ASCII text come
+// back through decompile unchanged.
+TEST(BinaryRoundTrip, MarkupCharactersAndUnicodeInStrings) {
+  const std::string xml = R"(<plan name="A &amp; B &lt;test&gt;" format="1">
+  <world><variable name="d&quot;epth" type="number" source="m&apos;s"/></world>
+  <goal name="Mission &#233;t&#233;">
+    <goal name="Leg &lt;1&gt;"><operation><action type="sample &amp; store" duration="5">
+      <param name="n" value="  spaced  &amp; &#x263a;"/></action></operation></goal>
+    <goal name="Back">
+      <dependency ref="Leg &lt;1&gt;"/>
+      <constraint><var name="d&quot;epth" op="lt" value="-1e-7"/></constraint>
+      <condition><message type="ok &amp; done" source="cad"/></condition>
+      <operation><surface/></operation>
+    </goal>
+  </goal>
+</plan>
+)";
+  DiagnosticList list;
+  std::optional<Plan> plan = ParseCleanPlan(xml, list);
+  ASSERT_TRUE(plan) << (list.items().empty() ? "" : list.items()[0].message);
+  EXPECT_EQ(plan->goals[0].name, "Mission \u00e9t\u00e9");
+  CheckRoundTrip(*plan, false);
+  CheckRoundTrip(*plan, true);
+}
+
+// The XML writer names operation elements from its own table; it must
+// agree with the IR's names for every kind.
+TEST(XmlWriter, OperationElementsMatchOpKindName) {
+  std::optional<Plan> plan = LoadCleanPlan("tests/data/binary/small.xml");
+  ASSERT_TRUE(plan);
+  for (int kind = 0; kind <= static_cast<int>(OpKind::kAction); ++kind) {
+    Plan p = *plan;
+    Operation op;
+    op.kind = static_cast<OpKind>(kind);
+    p.goals[3].operation = op;
+    std::string xml = WritePlanXml(p);
+    EXPECT_NE(xml.find("<" + std::string(OpKindName(op.kind))),
+              std::string::npos)
+        << kind;
   }
 }
 

@@ -11,7 +11,6 @@
 #include <random>
 #include <set>
 
-#include "compiler/binary_writer.h"
 #include "compiler/fingerprint.h"
 #include "tests/compiler/binary_test_util.h"
 #include "tests/compiler/test_plans.h"
@@ -172,8 +171,7 @@ TEST(FrameCodec, RandomStatesOfEveryPlanFitAndDecodeEqual) {
   int plans = 0;
   for (const std::string& path : testing::CorpusFiles()) {
     std::optional<Plan> plan = testing::LoadCleanPlan(path);
-    // Plans the writer refuses (an id space beyond id-bits) have no frames.
-    if (!plan || !WriteBinaryPlan(*plan).ok()) continue;
+    if (!plan) continue;
     SCOPED_TRACE(path);
     ++plans;
     FrameLayout l = LayoutOf(*plan);

@@ -14,3 +14,13 @@ biimaps_test(sweep_test
 biimaps_test(sim_command_test
   SOURCES sim_command_test.cc
   LIBS biimaps_cli)
+
+# The simulator's speed: a benchmark, not a test.
+if(BIIMAPS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(sweep_benchmark sweep_benchmark.cc)
+  target_link_libraries(sweep_benchmark PRIVATE biimaps_sim biimaps_schema
+                        benchmark::benchmark)
+  target_compile_definitions(sweep_benchmark PRIVATE
+    BIIMAPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

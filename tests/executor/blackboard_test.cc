@@ -60,10 +60,10 @@ std::vector<std::string> Described(Blackboard& bb) {
 
 // Mission 0, S 1, L1 2, L2 3, G 4.
 std::string LockPlan(std::string_view lock_attributes, int g_priority) {
-  return PlanXml("<goal name=\"S\" " + std::string(lock_attributes) + ">" +
-                 Waypoint("L1", 10, 0) + Waypoint("L2", 20, 0) + "</goal>" +
-                 Waypoint("G", 100, 0,
-                          "priority=\"" + std::to_string(g_priority) + "\""));
+  return PlanXml(
+      "<goal name=\"S\" " + std::string(lock_attributes) + ">" +
+      Waypoint("L1", 10, 0) + Waypoint("L2", 20, 0) + "</goal>" +
+      Waypoint("G", 100, 0, "priority=\"" + std::to_string(g_priority) + "\""));
 }
 
 TEST(BlackboardTest, ExecutionLockExcludesOthersWhileHeld) {
@@ -105,14 +105,13 @@ TEST(BlackboardTest, CommittedVehicleWaitsRatherThanLeaving) {
 }
 
 std::string LeakPlan() {
-  return PlanXml(
-      "<goal name=\"S\" completion-lock=\"true\">" + Waypoint("L1", 10, 0) +
-          Waypoint("L2", 20, 0) + "</goal>" +
-          "<goal name=\"Leak\" floating=\"true\" priority=\"10\">"
-          "<constraint><var name=\"leak\" op=\"eq\" value=\"true\"/>"
-          "</constraint><operation><surface/></operation></goal>",
-      "<world><variable name=\"leak\" type=\"bool\" "
-      "source=\"leak-detector\"/></world>");
+  return PlanXml("<goal name=\"S\" completion-lock=\"true\">" +
+                     Waypoint("L1", 10, 0) + Waypoint("L2", 20, 0) + "</goal>" +
+                     "<goal name=\"Leak\" floating=\"true\" priority=\"10\">"
+                     "<constraint><var name=\"leak\" op=\"eq\" value=\"true\"/>"
+                     "</constraint><operation><surface/></operation></goal>",
+                 "<world><variable name=\"leak\" type=\"bool\" "
+                 "source=\"leak-detector\"/></world>");
 }
 
 TEST(BlackboardTest, FloatingGoalPreemptsAndReleases) {
@@ -126,10 +125,9 @@ TEST(BlackboardTest, FloatingGoalPreemptsAndReleases) {
   EXPECT_EQ(NameOf(b, agent.Decide(6, {3, 0, 0})), "Leak");
   b.SetWorld(0, 0, 7);  // fixed: released, back inside S
   EXPECT_EQ(NameOf(b, agent.Decide(7, {3, 0, 0})), "L1");
-  EXPECT_EQ(Described(b),
-            (std::vector<std::string>{"executing L1", "abandoned L1",
-                                      "executing Leak", "abandoned Leak",
-                                      "executing L1"}));
+  EXPECT_EQ(Described(b), (std::vector<std::string>{
+                              "executing L1", "abandoned L1", "executing Leak",
+                              "abandoned Leak", "executing L1"}));
   EXPECT_FALSE(b.state().Complete(Find(b, "Leak")));
 }
 
@@ -154,14 +152,13 @@ TEST(BlackboardTest, RollbackCascadesThroughTwoLevelsOfDependents) {
   EXPECT_EQ(NameOf(a, a.SelectGoal(0, {})), "D");
   Described(a);
   a.Merge(Report(1, 1), 21);  // B is still on A
-  EXPECT_EQ(Described(a),
-            (std::vector<std::string>{
-                "Got a status update from: B",
-                "Rolling back: B has not completed A",
-                "Rolling back: B is not doing B",
-                "Rolling back: B has not completed B",
-                "Rolling back: B is not doing C",
-            }));
+  EXPECT_EQ(Described(a), (std::vector<std::string>{
+                              "Got a status update from: B",
+                              "Rolling back: B has not completed A",
+                              "Rolling back: B is not doing B",
+                              "Rolling back: B has not completed B",
+                              "Rolling back: B is not doing C",
+                          }));
   for (const char* g : {"A", "B", "C"}) {
     EXPECT_FALSE(a.state().Complete(Find(a, g))) << g;
   }
@@ -174,7 +171,7 @@ TEST(BlackboardTest, OwnStartOnAWrongPredictionIsRolledBack) {
   Plan plan = ParseOrFail(ChainPlan());
   Blackboard a(plan, {.self = 0});
   a.Merge(Report(1, 1), 0);
-  a.PredictDue(10);  // B done with A, predicted on B
+  a.PredictDue(10);                           // B done with A, predicted on B
   a.Merge(Report(1, std::nullopt, {1}), 11);  // actually: A done, idle
   EXPECT_TRUE(a.state().Complete(Find(a, "A"), kConfirmed));
   // A starts B itself, relying on nothing predicted: it stands.
@@ -186,10 +183,10 @@ TEST(BlackboardTest, OwnStartOnAWrongPredictionIsRolledBack) {
 
 TEST(BlackboardTest, OwnStartRelyingOnAPredictionRollsBack) {
   // Mission 0, A 1, B 2 (depends on A), C 3 (priority 6, next to A).
-  Plan plan = ParseOrFail(
-      PlanXml(Waypoint("A", 10, 0) +
-              Waypoint("B", 20, 0, "", "<dependency ref=\"A\"/>") +
-              Waypoint("C", 12, 0, "priority=\"6\"")));
+  Plan plan =
+      ParseOrFail(PlanXml(Waypoint("A", 10, 0) +
+                          Waypoint("B", 20, 0, "", "<dependency ref=\"A\"/>") +
+                          Waypoint("C", 12, 0, "priority=\"6\"")));
   Blackboard a(plan, {.self = 0});
   a.Merge(Report(1, 1), 0);  // B executes A, due at 10
   a.PredictDue(10);          // A done; B's next: C (priority 6)
@@ -355,7 +352,8 @@ TEST(BlackboardTest, AWholeReportRefutesAnUnlistedPredictedCompletion) {
 }
 
 TEST(BlackboardTest, SimultaneousChoicesAreSerialisedByFleetIndex) {
-  Plan plan = ParseOrFail(PlanXml(Waypoint("Near", 1, 0) + Waypoint("Far", 50, 0)));
+  Plan plan =
+      ParseOrFail(PlanXml(Waypoint("Near", 1, 0) + Waypoint("Far", 50, 0)));
   // Both vehicles at the origin, idle, no news: each board lets vehicle 0
   // choose first, so both agree that 0 takes Near and 1 takes Far.
   Agent a(plan, {.self = 0});
@@ -370,11 +368,21 @@ TEST(BlackboardTest, OthersAreNotAssumedToKnowFreshTargets) {
   Plan plan = ParseOrFail(TargetPlan());
   Blackboard a(plan, {.self = 0, .broadcast_period_s = 10});
   a.AddOwnTarget({10, 0, 0}, 0);
-  a.PredictIdle(0, 2);
-  EXPECT_EQ(NameOf(a, a.CurrentOf(1)), "W");  // not the target it cannot know
-  a.Merge(Report(1, std::nullopt), 10);  // a frame from B: rate 1 per period
-  a.PredictIdle(10, 2);
-  EXPECT_EQ(NameOf(a, a.CurrentOf(1)), "Approach [10,0,0]");
+  EXPECT_EQ(NameOf(a, a.SelectGoal(1, {})), "W");  // B cannot know it yet
+  // Nothing heard from B in 30 s: frames are taken to get through 5 % of
+  // the time at worst, so B learns of it after 10 / 0.05 = 200 s.
+  a.PredictDue(30);
+  EXPECT_EQ(NameOf(a, a.SelectGoal(1, {})), "W");
+  a.PredictDue(200);
+  EXPECT_EQ(NameOf(a, a.SelectGoal(1, {})), "Approach [10,0,0]");
+  // Hearing B every period: one period is enough.
+  Blackboard c(plan, {.self = 0, .broadcast_period_s = 10});
+  c.Merge(Report(1, 1), 0);
+  c.AddOwnTarget({10, 0, 0}, 1);
+  c.Merge(Report(1, 1), 10);
+  EXPECT_EQ(NameOf(c, c.SelectGoal(1, {})), "W");
+  c.Merge(Report(1, 1), 20);
+  EXPECT_EQ(NameOf(c, c.SelectGoal(1, {})), "Approach [10,0,0]");
 }
 
 // 100,000 nested goals: completing the innermost leaf completes every

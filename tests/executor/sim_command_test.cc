@@ -12,7 +12,8 @@
 namespace biimaps::cli {
 namespace {
 
-const std::string kPlan = std::string(BIIMAPS_SOURCE_DIR) + "/plans/mcm-4auv.xml";
+const std::string kPlan =
+    std::string(BIIMAPS_SOURCE_DIR) + "/plans/mcm-4auv.xml";
 
 struct Result {
   int code;
@@ -41,11 +42,13 @@ std::string Temp(const std::string& name) {
 }
 
 TEST(SimCommandTest, TextReportsTheScores) {
-  Result r = Cli({"sim", kPlan, "--vehicles", "2", "--seed", "7", "--comm", "0.5"});
+  Result r =
+      Cli({"sim", kPlan, "--vehicles", "2", "--seed", "7", "--comm", "0.5"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.out.rfind("plan 'MCM four AUVs': biimaps, 2 vehicles, comm 0.50, seed 7\n"
-                        "time_s      ",
-                        0),
+  EXPECT_EQ(r.out.rfind(
+                "plan 'MCM four AUVs': biimaps, 2 vehicles, comm 0.50, seed 7\n"
+                "time_s      ",
+                0),
             0u);
   for (const char* line : {"\nt           ", "\nr           ", "\nm           ",
                            "\nx           ", "\nefficiency  "}) {
@@ -55,11 +58,13 @@ TEST(SimCommandTest, TextReportsTheScores) {
 
 TEST(SimCommandTest, JsonHasTheMetricsAndTheLogIsWritten) {
   const std::string log = Temp("timeline.log");
-  Result r = Cli({"sim", kPlan, "--system", "stoplight", "--vehicles", "3",
-                  "--comm", "0.8", "--seed", "3", "--format", "json", "--log", log});
+  Result r =
+      Cli({"sim", kPlan, "--system", "stoplight", "--vehicles", "3", "--comm",
+           "0.8", "--seed", "3", "--format", "json", "--log", log});
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* key : {"\"time_s\": ", "\"t\": ", "\"r\": ", "\"m\": ",
-                          "\"x\": ", "\"efficiency\": ", "\"system\": \"stoplight\""}) {
+  for (const char* key :
+       {"\"time_s\": ", "\"t\": ", "\"r\": ", "\"m\": ", "\"x\": ",
+        "\"efficiency\": ", "\"system\": \"stoplight\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
   EXPECT_EQ(r.out.front(), '{');
@@ -71,8 +76,10 @@ TEST(SimCommandTest, JsonHasTheMetricsAndTheLogIsWritten) {
 TEST(SimCommandTest, RunsACompiledPlanToTheSameResult) {
   const std::string bpl = Temp("mcm.bpl");
   ASSERT_EQ(Cli({"compile", kPlan, "-o", bpl}).code, 0);
-  Result xml = Cli({"sim", kPlan, "--vehicles", "3", "--comm", "0.4", "--format", "json"});
-  Result bin = Cli({"sim", bpl, "--vehicles", "3", "--comm", "0.4", "--format", "json"});
+  Result xml = Cli(
+      {"sim", kPlan, "--vehicles", "3", "--comm", "0.4", "--format", "json"});
+  Result bin =
+      Cli({"sim", bpl, "--vehicles", "3", "--comm", "0.4", "--format", "json"});
   ASSERT_EQ(bin.code, 0) << bin.err;
   EXPECT_EQ(bin.out, xml.out);
   std::filesystem::remove(bpl);
@@ -99,8 +106,9 @@ TEST(SimCommandTest, BadInputsAreRefusedWithAReason) {
 
 TEST(SweepCommandTest, ShardFilesConcatenateToTheWholeCsv) {
   const std::vector<std::string> common = {
-      "sweep", kPlan, "--systems", "biimaps,stoplight", "--vehicles", "2,3",
-      "--comm", "1.0,0.3", "--trials", "2", "--seed", "5"};
+      "sweep",      kPlan, "--systems", "biimaps,stoplight",
+      "--vehicles", "2,3", "--comm",    "1.0,0.3",
+      "--trials",   "2",   "--seed",    "5"};
   auto run = [&](std::vector<std::string> extra, const std::string& out) {
     std::vector<std::string> args = common;
     args.insert(args.end(), extra.begin(), extra.end());
@@ -111,8 +119,10 @@ TEST(SweepCommandTest, ShardFilesConcatenateToTheWholeCsv) {
     return Slurp(out);
   };
   const std::string whole = run({"--jobs", "1"}, Temp("whole.csv"));
-  EXPECT_EQ(whole.rfind("system,vehicles,comm,trial,seed,time_s,t,r,m,x,efficiency\n", 0),
-            0u);
+  EXPECT_EQ(
+      whole.rfind("system,vehicles,comm,trial,seed,time_s,t,r,m,x,efficiency\n",
+                  0),
+      0u);
   EXPECT_EQ(run({"--jobs", "3"}, Temp("jobs.csv")), whole);
   std::string joined;
   for (int i = 0; i < 3; ++i) {

@@ -1,6 +1,4 @@
 // The simulator and the paper's properties, over many seeds.
-#include "executor/sim/simulation.h"
-
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -11,6 +9,7 @@
 #include "compiler/binary_writer.h"
 #include "executor/goal_graph.h"
 #include "executor/sim/random.h"
+#include "executor/sim/simulation.h"
 #include "executor/sim/stoplight.h"
 #include "executor/sim/survey.h"
 #include "schema/plan_schema.h"
@@ -33,7 +32,8 @@ const Plan& Mcm() {
   return plan;
 }
 
-RunResult RunSim(const Plan& plan, const SimConfig& c, std::string* log = nullptr) {
+RunResult RunSim(const Plan& plan, const SimConfig& c,
+                 std::string* log = nullptr) {
   std::ostringstream out;
   std::string error;
   std::optional<RunResult> r = Simulate(plan, c, log ? &out : nullptr, &error);
@@ -63,8 +63,8 @@ TEST(SimTest, AtFullCommsNoGoalIsAchievedTwiceAndNoneIsMissed) {
     for (uint32_t n = 2; n <= 4; ++n) {
       for (uint64_t seed = 1; seed <= 25; ++seed) {
         const RunResult r = RunSim(Mcm(), Config(system, n, 1.0, seed));
-        SCOPED_TRACE(::testing::Message() << SystemName(system) << " n=" << n
-                                          << " seed=" << seed);
+        SCOPED_TRACE(::testing::Message()
+                     << SystemName(system) << " n=" << n << " seed=" << seed);
         EXPECT_FALSE(r.timed_out);
         EXPECT_EQ(r.redundant, 0u);
         EXPECT_EQ(r.achieved, r.goals);
@@ -76,14 +76,48 @@ TEST(SimTest, AtFullCommsNoGoalIsAchievedTwiceAndNoneIsMissed) {
 }
 
 TEST(SimTest, TheMissionEndsWheneverThePlanCanComplete) {
-  for (System system : {System::kBiimaps, System::kBiimaps2x, System::kStoplight}) {
+  for (System system :
+       {System::kBiimaps, System::kBiimaps2x, System::kStoplight}) {
     for (double comm : {0.9, 0.5, 0.2, 0.1}) {
       for (uint64_t seed = 1; seed <= 8; ++seed) {
         const RunResult r = RunSim(Mcm(), Config(system, 3, comm, seed));
-        EXPECT_FALSE(r.timed_out) << SystemName(system) << " comm " << comm
-                                  << " seed " << seed;
+        EXPECT_FALSE(r.timed_out)
+            << SystemName(system) << " comm " << comm << " seed " << seed;
         EXPECT_EQ(r.channel.decode_failures, 0u);
         EXPECT_LE(r.channel.max_frame_bytes, kMaxFrameBytes);
+      }
+    }
+  }
+}
+
+// Every example plan with a fleet, under every system: the mission ends,
+// and at full comms BIIMAPS achieves every goal exactly once.
+TEST(SimTest, EveryExamplePlanRunsToItsEnd) {
+  for (const char* name : {"loch-earn", "minefield-crossing",
+                           "harbour-inspection", "mcm-4auv"}) {
+    DiagnosticList sink;
+    LoadResult loaded =
+        schema::LoadPlan(Repo(std::string("plans/") + name + ".xml"), sink);
+    ASSERT_TRUE(loaded.plan) << name;
+    const Plan& plan = *loaded.plan;
+    for (System system : {System::kBiimaps, System::kBiimaps2x, System::kStoplight}) {
+      for (double comm : {1.0, 0.3}) {
+        SimConfig c = Config(system, 0, comm, 4);
+        c.mines = 2;
+        if (std::string(name) == "harbour-inspection") {
+          // Modules the simulator does not model: water clear, the CAD/CAC
+          // classifies the hull after ten minutes.
+          c.world.push_back({FindVariable(plan, "visibility"), 12});
+          c.messages.push_back({"hull-clear", "cad-cac", 600});
+        }
+        const RunResult r = RunSim(plan, c);
+        SCOPED_TRACE(::testing::Message() << name << " " << SystemName(system)
+                                          << " comm " << comm);
+        EXPECT_FALSE(r.timed_out);
+        if (system == System::kBiimaps && comm == 1.0) {
+          EXPECT_EQ(r.achieved, r.goals);
+          EXPECT_EQ(r.redundant, 0u);
+        }
       }
     }
   }
@@ -111,16 +145,17 @@ TEST(SimTest, APlanThatCannotCompleteRunsToTheTimeLimit) {
 TEST(SimTest, GoldenTimeline) {
   std::string log;
   const RunResult r = RunSim(Mcm(), Config(System::kBiimaps, 2, 0.5, 7), &log);
-  const std::string path = Repo("tests/data/executor/mcm-2auv-comm50-seed7.log");
+  const std::string path =
+      Repo("tests/data/executor/mcm-2auv-comm50-seed7.log");
   if (std::getenv("BIIMAPS_UPDATE_GOLDEN") != nullptr) {
     std::ofstream(path, std::ios::binary) << log;
   }
   EXPECT_EQ(log, ReadFile(path));
   // The paper's Figure 11 vocabulary is all there.
   for (const char* words :
-       {": executing Leg", ": finished Leg", "Got a status update from: ",
-        "Predicting that REMUS 1 has completed", "will next do goal",
-        "Rolling back: ", "discovered Target ["}) {
+       {": executing Leg", ": finished Leg",
+        "Got a status update from: ", "Predicting that REMUS 1 has completed",
+        "will next do goal", "Rolling back: ", "discovered Target ["}) {
     EXPECT_NE(log.find(words), std::string::npos) << words;
   }
   EXPECT_FALSE(r.timed_out);
@@ -182,9 +217,9 @@ TEST(SimTest, ConfigurationErrorsAreReportedNotCrashed) {
   c.comm = 1.5;
   EXPECT_FALSE(Simulate(Mcm(), c, nullptr, &error));
   EXPECT_EQ(error, "--comm must be in [0, 1]");
-  Plan no_fleet = testing::ParseOrFail(
-      "<plan name=\"n\" format=\"1\"><goal name=\"M\">" +
-      testing::Waypoint("W", 1, 1) + "</goal></plan>");
+  Plan no_fleet =
+      testing::ParseOrFail("<plan name=\"n\" format=\"1\"><goal name=\"M\">" +
+                           testing::Waypoint("W", 1, 1) + "</goal></plan>");
   EXPECT_FALSE(Simulate(no_fleet, SimConfig{}, nullptr, &error));
   EXPECT_EQ(error, "the plan has no fleet to simulate");
 }

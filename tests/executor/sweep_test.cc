@@ -15,8 +15,8 @@ namespace {
 const Plan& Mcm() {
   static const Plan plan = [] {
     DiagnosticList sink;
-    return schema::LoadPlan(std::string(BIIMAPS_SOURCE_DIR) + "/plans/mcm-4auv.xml",
-                            sink)
+    return schema::LoadPlan(
+               std::string(BIIMAPS_SOURCE_DIR) + "/plans/mcm-4auv.xml", sink)
         .plan.value_or(Plan{});
   }();
   return plan;
@@ -93,7 +93,9 @@ TEST(SweepTest, CsvLinesAreFixedPrecisionAndParseBack) {
   row.run.time_s = 1234.56;
   row.scores = Scores{0.98765, 1, 0.9375, 1, 92.5921};
   const std::string line = SweepCsvLine(row);
-  EXPECT_EQ(line, "biimaps-2x,3,0.30,7,123,1234.6,0.9877,1.0000,0.9375,1.0000,92.59\n");
+  EXPECT_EQ(
+      line,
+      "biimaps-2x,3,0.30,7,123,1234.6,0.9877,1.0000,0.9375,1.0000,92.59\n");
   std::string error;
   auto points = ParseSweepCsv(std::string(kSweepCsvHeader) + "\n" + line +
                                   std::string(kSweepCsvHeader) + "\n" + line,
@@ -153,7 +155,8 @@ TEST(ChartTest, OnePanelPerFleetSizeOneLinePerSystem) {
     }
   }
   const std::string svg = EfficiencyChartSvg(points, "MCM <test>");
-  EXPECT_EQ(svg.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg ", 0), 0u);
+  EXPECT_EQ(svg.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg ", 0),
+            0u);
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
   auto count = [&](const std::string& what) {
     size_t n = 0;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- --disable applies to lint codes as to any other: the deadlock is still
+<!-- The disable option applies to lint codes as to any other: the deadlock is still
      reported (BIM201), the mission-level finding it causes (BIM203) and the
      lock warning (BIM301, given by its name) are dropped and not counted. -->
 <plan name="Disable lint codes" format="1">
