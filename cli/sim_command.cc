@@ -60,7 +60,8 @@ std::optional<executor::sim::WorldSetting> ParseWorld(const std::string& text,
 }
 
 // "hull-clear/cad-cac@600": a message type, optionally its module.
-std::optional<executor::sim::MessageEvent> ParseMessage(const std::string& text) {
+std::optional<executor::sim::MessageEvent> ParseMessage(
+    const std::string& text) {
   const size_t at = text.rfind('@');
   if (at == std::string::npos || at == 0) return std::nullopt;
   executor::sim::MessageEvent m;
@@ -150,10 +151,10 @@ void PrintJson(const Plan& plan, const SimConfig& c, const RunResult& run,
                      run.predictions, run.rollbacks);
 }
 
-int RunSim(const SimCommandOptions& o, const Io& io) {
-  SimPlan loaded = LoadSimPlan(o.plan, io);
-  if (!loaded.plan) return loaded.exit_code;
-  const Plan& plan = *loaded.plan;
+// The run's configuration from the options; nullopt after printing why
+// an option is wrong.
+std::optional<SimConfig> ConfigFor(const SimCommandOptions& o, const Plan& plan,
+                                   const Io& io) {
   SimConfig c;
   c.system = *executor::sim::ParseSystem(o.system);  // checked by CLI11
   c.vehicles =
@@ -162,21 +163,19 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   c.seed = o.seed;
   c.mines = o.mines;
   c.max_time_s = o.max_time;
-  if (!o.leak.empty()) {
-    c.leak = ParseLeak(o.leak, plan);
-    if (!c.leak) {
-      io.err << "error: --leak wants VEHICLE@SECONDS with a vehicle of the "
-                "plan's fleet (name or index), got '"
-             << o.leak << "'\n";
-      return kExitUsage;
-    }
+  if (!o.leak.empty() && !(c.leak = ParseLeak(o.leak, plan))) {
+    io.err << "error: --leak wants VEHICLE@SECONDS with a vehicle of the "
+              "plan's fleet (name or index), got '"
+           << o.leak << "'\n";
+    return std::nullopt;
   }
   for (const std::string& w : o.world) {
     auto setting = ParseWorld(w, plan);
     if (!setting) {
       io.err << "error: --world wants NAME=VALUE with a world variable of the "
-                "plan, got '" << w << "'\n";
-      return kExitUsage;
+                "plan, got '"
+             << w << "'\n";
+      return std::nullopt;
     }
     c.world.push_back(*setting);
   }
@@ -185,39 +184,49 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
     if (!message) {
       io.err << "error: --message wants TYPE[/SOURCE]@SECONDS, got '" << m
              << "'\n";
-      return kExitUsage;
+      return std::nullopt;
     }
     c.messages.push_back(*message);
   }
+  return c;
+}
+
+int RunSim(const SimCommandOptions& o, const Io& io) {
+  SimPlan loaded = LoadSimPlan(o.plan, io);
+  if (!loaded.plan) return loaded.exit_code;
+  const Plan& plan = *loaded.plan;
+  const std::optional<SimConfig> c = ConfigFor(o, plan, io);
+  if (!c) return kExitUsage;
   std::ostringstream log;
   std::string error;
   std::optional<RunResult> run =
-      executor::sim::Simulate(plan, c, o.log.empty() ? nullptr : &log, &error);
+      executor::sim::Simulate(plan, *c, o.log.empty() ? nullptr : &log, &error);
   if (!run) {
     io.err << "error: cannot simulate '" << o.plan << "': " << error << '\n';
     return kExitUsage;
   }
   double expected = run->time_s;
-  if (c.system != executor::sim::System::kBiimaps || c.comm != 1.0) {
-    SimConfig reference = c;
+  if (c->system != executor::sim::System::kBiimaps || c->comm != 1.0) {
+    SimConfig reference = *c;  // the same run, as biimaps at 100 % comms
     reference.system = executor::sim::System::kBiimaps;
     reference.comm = 1.0;
-    expected =
-        executor::sim::Simulate(plan, reference, nullptr, &error)->time_s;
+    expected = executor::sim::Simulate(plan, reference, nullptr, &error)
+                   .value_or(*run)
+                   .time_s;
   }
-  if (!o.log.empty()) {
-    if (o.log == "-") {
-      io.out << log.str();
-    } else if (auto failure = WriteFileAtomically(o.log, log.str())) {
+  if (o.log == "-") {
+    io.out << log.str();
+  } else if (!o.log.empty()) {
+    if (auto failure = WriteFileAtomically(o.log, log.str())) {
       io.err << "error: " << failure->message << '\n';
       return kExitUsage;
     }
   }
   const Scores scores = executor::sim::Score(*run, expected);
   if (o.format == "json") {
-    PrintJson(plan, c, *run, expected, scores, io.out);
+    PrintJson(plan, *c, *run, expected, scores, io.out);
   } else {
-    PrintText(plan, c, *run, expected, scores, io.out);
+    PrintText(plan, *c, *run, expected, scores, io.out);
   }
   return kExitOk;
 }

@@ -93,6 +93,41 @@ int PlotFromCsv(const SweepCommandOptions& o, const Io& io) {
                   executor::sim::EfficiencyChartSvg(*points, "Efficiency"), io);
 }
 
+SweepSpec SpecFor(const SweepCommandOptions& o) {
+  SweepSpec spec;
+  for (const std::string& s : o.systems) {
+    spec.systems.push_back(*executor::sim::ParseSystem(s));  // checked by CLI11
+  }
+  spec.vehicles = o.vehicles;
+  spec.comms = o.comms;
+  spec.trials = o.trials;
+  spec.seed = o.seed;
+  spec.base.mines = o.mines;
+  return spec;
+}
+
+// The CSV (header only in shard 0) to -o or stdout, the chart to --plot.
+int WriteResults(const SweepCommandOptions& o, const Plan& plan, Shard shard,
+                 const std::vector<executor::sim::SweepRow>& rows,
+                 const Io& io) {
+  std::string csv;
+  if (shard.index == 0)
+    csv = std::string(executor::sim::kSweepCsvHeader) + '\n';
+  for (const auto& row : rows) csv += executor::sim::SweepCsvLine(row);
+  if (o.output.empty()) {
+    io.out << csv;
+  } else if (int rc = WriteOut(o.output, csv, io); rc != kExitOk) {
+    return rc;
+  }
+  if (o.plot.empty()) return kExitOk;
+  const std::string title =
+      fmt::format("{} - efficiency ({} trials)", plan.name, o.trials);
+  return WriteOut(
+      o.plot,
+      executor::sim::EfficiencyChartSvg(executor::sim::PointsOf(rows), title),
+      io);
+}
+
 int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
   if (!o.from.empty()) {
     if (o.plot.empty()) {
@@ -113,15 +148,6 @@ int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
   }
   SimPlan loaded = LoadSimPlan(o.plan, io);
   if (!loaded.plan) return loaded.exit_code;
-  SweepSpec spec;
-  for (const std::string& s : o.systems) {
-    spec.systems.push_back(*executor::sim::ParseSystem(s));  // checked by CLI11
-  }
-  spec.vehicles = o.vehicles;
-  spec.comms = o.comms;
-  spec.trials = o.trials;
-  spec.seed = o.seed;
-  spec.base.mines = o.mines;
   executor::sim::SweepProgress progress;
   if (io.tty) {
     progress = [&io](size_t done, size_t total) {
@@ -129,34 +155,14 @@ int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
     };
   }
   std::string error;
-  auto rows = executor::sim::RunSweep(*loaded.plan, spec, *shard, o.jobs,
+  auto rows = executor::sim::RunSweep(*loaded.plan, SpecFor(o), *shard, o.jobs,
                                       progress, &error);
   if (io.tty) io.err << '\n';
   if (!rows) {
     io.err << "error: cannot simulate '" << o.plan << "': " << error << '\n';
     return kExitUsage;
   }
-  std::string csv;
-  if (shard->index == 0)
-    csv = std::string(executor::sim::kSweepCsvHeader) + '\n';
-  for (const auto& row : *rows) csv += executor::sim::SweepCsvLine(row);
-  if (o.output.empty()) {
-    io.out << csv;
-  } else if (int rc = WriteOut(o.output, csv, io); rc != kExitOk) {
-    return rc;
-  }
-  if (!o.plot.empty()) {
-    const std::string title =
-        fmt::format("{} - efficiency ({} trials)", loaded.plan->name, o.trials);
-    if (int rc = WriteOut(o.plot,
-                          executor::sim::EfficiencyChartSvg(
-                              executor::sim::PointsOf(*rows), title),
-                          io);
-        rc != kExitOk) {
-      return rc;
-    }
-  }
-  return kExitOk;
+  return WriteResults(o, *loaded.plan, *shard, *rows, io);
 }
 
 }  // namespace

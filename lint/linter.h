@@ -21,7 +21,14 @@ struct LintSummary {
 
 // Runs every check on `plan` and reports findings to `sink`, in one pass
 // each. Findings on a goal whose suppress attribute lists their code are
-// counted in the summary instead of reported.
+// counted in the summary instead of reported. A finding is on the goal
+// whose element holds its primary location: the goal itself or one of its
+// dependencies, constraints, condition or operation (for a cycle, the goal
+// whose dependency starts it); findings outside any goal (a vehicle of the
+// fleet) cannot be suppressed. The checks and their codes are listed in
+// lint/check.h; every analysis is iterative (no recursion on plan depth).
+// Meant for plans the front end accepted; a reference left unresolved
+// (kNone) is skipped, never dereferenced.
 LintSummary Lint(const Plan& plan, const LintOptions& options,
                  DiagnosticSink& sink);
 

@@ -194,7 +194,8 @@ std::string Header(double width, double height, std::string_view title) {
       kTop + kPanelH / 2);
 }
 
-void Legend(const std::vector<std::string>& systems, double y, std::string& svg) {
+void Legend(const std::vector<std::string>& systems, double y,
+            std::string& svg) {
   double x = kLeft;
   for (const std::string& system : systems) {
     svg += fmt::format(
@@ -216,7 +217,8 @@ std::string EfficiencyChartSvg(const std::vector<EfficiencyPoint>& points,
                                std::string_view title) {
   const std::vector<EfficiencyCell> cells = Aggregate(points);
   const Extent e = ExtentOf(cells);
-  const double panels = static_cast<double>(std::max<size_t>(e.sizes.size(), 1));
+  const double panels =
+      static_cast<double>(std::max<size_t>(e.sizes.size(), 1));
   const double width = kLeft + panels * (kPanelW + kGap);
   const double height = kTop + kPanelH + kBottom;
   std::string svg = Header(width, height, title);
@@ -229,7 +231,8 @@ std::string EfficiencyChartSvg(const std::vector<EfficiencyPoint>& points,
     for (const std::string& system : e.systems) {
       std::vector<const EfficiencyCell*> series;
       for (const EfficiencyCell& c : cells) {
-        if (c.system == system && c.vehicles == e.sizes[p]) series.push_back(&c);
+        if (c.system == system && c.vehicles == e.sizes[p])
+          series.push_back(&c);
       }
       if (!series.empty()) Series(f, series, svg);
     }

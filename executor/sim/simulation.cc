@@ -229,8 +229,8 @@ void Simulation::UpdateWorld(uint32_t v, double t) {
   for (const MessageEvent& m : config_.messages) {
     if (m.time_s <= t && m.time_s > t - config_.step_s) {
       ctl_[v]->PostMessage(m.type, m.source, t);
-      pending_.push_back(
-          LogLine{t, v, fmt::format("message '{}' from '{}'", m.type, m.source)});
+      pending_.push_back(LogLine{
+          t, v, fmt::format("message '{}' from '{}'", m.type, m.source)});
     }
   }
 }

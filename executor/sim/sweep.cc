@@ -6,6 +6,7 @@
 #include <charconv>
 #include <chrono>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "executor/sim/random.h"
@@ -86,61 +87,80 @@ void RunTasks(const Plan& plan, const SweepSpec& spec, std::vector<Task>& tasks,
 
 }  // namespace
 
+namespace {
+
+// The runs a shard needs, each configuration once.
+class TaskList {
+ public:
+  size_t Add(const SweepRow& row) {
+    auto [it, fresh] = index_.emplace(KeyOf(row), tasks.size());
+    if (fresh) tasks.push_back(Task{row, std::nullopt, ""});
+    return it->second;
+  }
+  [[nodiscard]] const Task& Find(const SweepRow& row) const {
+    return tasks[index_.at(KeyOf(row))];
+  }
+  std::vector<Task> tasks;
+
+ private:
+  using Key = std::tuple<int, uint32_t, double, uint32_t>;
+  static Key KeyOf(const SweepRow& row) {
+    return {static_cast<int>(row.system), row.vehicles, row.comm, row.trial};
+  }
+  std::map<Key, size_t> index_;
+};
+
+// The run whose time sets t: biimaps at 100 % comms, same fleet and trial.
+SweepRow Reference(const SweepSpec& spec, uint32_t vehicles, uint32_t trial) {
+  SweepRow row;
+  row.system = System::kBiimaps;
+  row.vehicles = vehicles;
+  row.comm = 1.0;
+  row.trial = trial;
+  row.seed = TrialSeed(spec.seed, trial);
+  return row;
+}
+
+}  // namespace
+
 std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
                                               const SweepSpec& spec,
                                               Shard shard, unsigned jobs,
                                               const SweepProgress& progress,
                                               std::string* error) {
   const auto [first, last] = ShardRange(spec, shard);
-  // The reference runs (biimaps, 100 % comms) of every fleet size the
-  // shard needs, then the shard's rows; identical configs run once.
-  std::map<uint32_t, bool> sizes;
-  for (size_t i = first; i < last; ++i) sizes[RowKey(spec, i).vehicles] = true;
-  std::vector<Task> tasks;
-  std::map<std::tuple<int, uint32_t, double, uint32_t>, size_t> index;
-  auto add = [&](const SweepRow& row) {
-    auto key = std::make_tuple(static_cast<int>(row.system), row.vehicles,
-                               row.comm, row.trial);
-    auto [it, fresh] = index.emplace(key, tasks.size());
-    if (fresh) tasks.push_back(Task{row, std::nullopt, ""});
-    return it->second;
-  };
-  for (const auto& [n, unused] : sizes) {
+  std::set<uint32_t> sizes;
+  for (size_t i = first; i < last; ++i) sizes.insert(RowKey(spec, i).vehicles);
+  TaskList list;
+  for (uint32_t n : sizes) {
     for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
-      SweepRow ref;
-      ref.system = System::kBiimaps;
-      ref.vehicles = n;
-      ref.comm = 1.0;
-      ref.trial = trial;
-      ref.seed = TrialSeed(spec.seed, trial);
-      add(ref);
+      list.Add(Reference(spec, n, trial));
     }
   }
   std::vector<size_t> row_tasks;
-  for (size_t i = first; i < last; ++i)
-    row_tasks.push_back(add(RowKey(spec, i)));
-  RunTasks(plan, spec, tasks, jobs, progress);
-  for (const Task& task : tasks) {
+  for (size_t i = first; i < last; ++i) {
+    row_tasks.push_back(list.Add(RowKey(spec, i)));
+  }
+  RunTasks(plan, spec, list.tasks, jobs, progress);
+  for (const Task& task : list.tasks) {
     if (!task.result) {
       if (error != nullptr) *error = task.error;
       return std::nullopt;
     }
   }
-  std::map<uint32_t, double> expected;
-  for (const auto& [n, unused] : sizes) {
+  std::map<uint32_t, double> expected;  // DESIGN §6
+  for (uint32_t n : sizes) {
     double sum = 0;
     for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
-      sum +=
-          tasks[index.at({static_cast<int>(System::kBiimaps), n, 1.0, trial})]
-              .result->time_s;
+      sum += list.Find(Reference(spec, n, trial)).result->time_s;
     }
     expected[n] = sum / spec.trials;
   }
   std::vector<SweepRow> rows;
   rows.reserve(row_tasks.size());
   for (size_t t : row_tasks) {
-    SweepRow row = tasks[t].row;
-    row.run = *tasks[t].result;
+    SweepRow row = list.tasks[t].row;
+    row.run = *list.tasks[t].result;
     row.scores = Score(row.run, expected[row.vehicles]);
     rows.push_back(std::move(row));
   }

@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "cli/diagnostic_printer.h"
 #include "cli/lint_pipeline.h"
+#include "compiler/binary_reader.h"
 #include "compiler/rule_help.h"
 #include "tests/cli/pending_codes.h"
 
@@ -51,6 +54,31 @@ std::string DeeplyNestedPlan(int depth) {
   return xml + "\n</plan>\n";
 }
 
+// Binary rules (BIM6xx) give their bad example as the broken file in hex,
+// `<!-- bpl: 42 50 ... -->`; nullopt for XML examples.
+std::optional<std::string> BinaryExample(std::string_view example) {
+  constexpr std::string_view kHead = "<!-- bpl:";
+  size_t head = example.find(kHead);
+  size_t tail = example.find("-->");
+  if (head == std::string_view::npos || tail == std::string_view::npos) return std::nullopt;
+  std::string bytes;
+  int nibble = -1;
+  for (char c : example.substr(head + kHead.size(), tail - head - kHead.size())) {
+    int v = std::isdigit(static_cast<unsigned char>(c)) ? c - '0'
+            : (c >= 'a' && c <= 'f')                    ? c - 'a' + 10
+            : (c >= 'A' && c <= 'F')                    ? c - 'A' + 10
+                                                        : -1;
+    if (v < 0) continue;
+    if (nibble < 0) {
+      nibble = v;
+    } else {
+      bytes.push_back(static_cast<char>(nibble << 4 | v));
+      nibble = -1;
+    }
+  }
+  return bytes;
+}
+
 class RuleHelpExampleTest : public ::testing::TestWithParam<RuleHelp> {
  protected:
   void SetUp() override {
@@ -65,6 +93,14 @@ TEST_P(RuleHelpExampleTest, BadExampleProducesItsCode) {
   const RuleHelp& help = GetParam();
   std::string bad(help.bad_example);
   if (help.code == Code::kLimitExceeded) bad = DeeplyNestedPlan(300);
+  if (auto binary = BinaryExample(bad)) {
+    DiagnosticList list;
+    EXPECT_FALSE(ReadBinaryPlan(*binary, "bad.bpl", list));
+    EXPECT_TRUE(std::any_of(list.items().begin(), list.items().end(),
+                            [&](const Diagnostic& d) { return d.code == help.code; }))
+        << "the bad example of " << CodeName(help.code) << " does not produce it";
+    return;
+  }
   FileResult result = LintXml(bad, "bad.xml", {});
   EXPECT_TRUE(Produces(result, help.code))
       << "the bad example of " << CodeName(help.code)

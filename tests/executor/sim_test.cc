@@ -93,14 +93,15 @@ TEST(SimTest, TheMissionEndsWheneverThePlanCanComplete) {
 // Every example plan with a fleet, under every system: the mission ends,
 // and at full comms BIIMAPS achieves every goal exactly once.
 TEST(SimTest, EveryExamplePlanRunsToItsEnd) {
-  for (const char* name : {"loch-earn", "minefield-crossing",
-                           "harbour-inspection", "mcm-4auv"}) {
+  for (const char* name :
+       {"loch-earn", "minefield-crossing", "harbour-inspection", "mcm-4auv"}) {
     DiagnosticList sink;
     LoadResult loaded =
         schema::LoadPlan(Repo(std::string("plans/") + name + ".xml"), sink);
     ASSERT_TRUE(loaded.plan) << name;
     const Plan& plan = *loaded.plan;
-    for (System system : {System::kBiimaps, System::kBiimaps2x, System::kStoplight}) {
+    for (System system :
+         {System::kBiimaps, System::kBiimaps2x, System::kStoplight}) {
       for (double comm : {1.0, 0.3}) {
         SimConfig c = Config(system, 0, comm, 4);
         c.mines = 2;
@@ -111,8 +112,8 @@ TEST(SimTest, EveryExamplePlanRunsToItsEnd) {
           c.messages.push_back({"hull-clear", "cad-cac", 600});
         }
         const RunResult r = RunSim(plan, c);
-        SCOPED_TRACE(::testing::Message() << name << " " << SystemName(system)
-                                          << " comm " << comm);
+        SCOPED_TRACE(::testing::Message()
+                     << name << " " << SystemName(system) << " comm " << comm);
         EXPECT_FALSE(r.timed_out);
         if (system == System::kBiimaps && comm == 1.0) {
           EXPECT_EQ(r.achieved, r.goals);

@@ -15,8 +15,8 @@ namespace {
 const Plan& Mcm() {
   static const Plan plan = [] {
     DiagnosticList sink;
-    return schema::LoadPlan(std::string(BIIMAPS_SOURCE_DIR) + "/plans/mcm-4auv.xml",
-                            sink)
+    return schema::LoadPlan(
+               std::string(BIIMAPS_SOURCE_DIR) + "/plans/mcm-4auv.xml", sink)
         .plan.value_or(Plan{});
   }();
   return plan;
@@ -51,7 +51,11 @@ void BM_PaperSweep(benchmark::State& state) {
     benchmark::DoNotOptimize(rows);
   }
 }
-BENCHMARK(BM_PaperSweep)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_PaperSweep)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace biimaps::executor::sim
