@@ -6,12 +6,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <ranges>
 
 namespace biimaps::executor {
 
 Blackboard::Blackboard(const Plan& plan, BlackboardOptions options)
     : state_(plan), options_(options) {
-  const uint32_t fleet = static_cast<uint32_t>(plan.fleet.size());
+  const auto fleet = static_cast<uint32_t>(plan.fleet.size());
   if (options_.vehicles == 0 || options_.vehicles > fleet) {
     options_.vehicles = fleet;
   }
@@ -46,7 +47,7 @@ uint32_t Blackboard::NewPost(bool complete, uint32_t v, NodeIndex n,
                              double time, bool retractable,
                              std::vector<NodeIndex> support, uint32_t after,
                              double start, const Vec3& from) {
-  const uint32_t id = static_cast<uint32_t>(posts_.size());
+  const auto id = static_cast<uint32_t>(posts_.size());
   for (NodeIndex g : support) goal_dependents_[g].push_back(id);
   posts_.push_back(Post{complete,
                         retractable,
@@ -83,11 +84,11 @@ void Blackboard::SetCurrent(uint32_t v, NodeIndex n, uint32_t post,
       locked.push_back(a);
     }
   }
-  for (auto it = locked.rbegin(); it != locked.rend(); ++it) {
+  for (NodeIndex a : std::views::reverse(locked)) {
     const bool known =
         std::any_of(view.commits.begin(), view.commits.end(),
-                    [&](const Commit& c) { return c.node == *it; });
-    if (!known) view.commits.push_back(Commit{*it, post});
+                    [&](const Commit& c) { return c.node == a; });
+    if (!known) view.commits.push_back(Commit{a, post});
   }
   ++revision_;
 }
@@ -160,7 +161,7 @@ void Blackboard::OnFlip(NodeIndex n, bool complete) {
   if (!complete) {
     for (uint32_t q : goal_dependents_[n]) {
       if (posts_[q].live && posts_[q].retractable) {
-        retract_queue_.push_back({q, false});
+        retract_queue_.emplace_back(q, false);
       }
     }
     return;
@@ -183,7 +184,7 @@ void Blackboard::OnFlip(NodeIndex n, bool complete) {
     if (u == options_.self || views_[u].current != n) continue;
     // Someone else completed what u was believed to be doing.
     if (posts_[views_[u].post].retractable) {
-      retract_queue_.push_back({views_[u].post, true});
+      retract_queue_.emplace_back(views_[u].post, true);
     } else {
       ClearCurrent(u, true);
     }
@@ -224,7 +225,7 @@ void Blackboard::RetractOne(uint32_t p, bool forced, double now) {
     std::erase_if(views_[v].commits,
                   [p](const Commit& c) { return c.post == p; });
   }
-  for (uint32_t d : posts_[p].dependents) retract_queue_.push_back({d, true});
+  for (uint32_t d : posts_[p].dependents) retract_queue_.emplace_back(d, true);
 }
 
 void Blackboard::Emit(double time, Event::Kind kind, uint32_t vehicle,
@@ -303,7 +304,7 @@ void Blackboard::Stop(double now) {
 std::optional<NodeIndex> Blackboard::AddOwnTarget(const Vec3& position,
                                                   double now) {
   const uint32_t self = options_.self;
-  const uint32_t k = static_cast<uint32_t>(own_targets_.size());
+  const auto k = static_cast<uint32_t>(own_targets_.size());
   if (!graph().ValidBlock(self, k) || graph().FindInstance(self, k)) {
     return std::nullopt;
   }

@@ -33,7 +33,7 @@ std::vector<Vec3> LawnmowerTrack(const Operation& op, const Vec3& origin) {
   const Vec3 right{std::cos(heading), -std::sin(heading), 0};
   std::vector<Vec3> track;
   const uint32_t legs = std::max<uint32_t>(op.legs, 1);
-  track.reserve(2 * legs);
+  track.reserve(size_t{2} * legs);
   for (uint32_t i = 0; i < legs; ++i) {
     const double side = op.spacing * i;
     Vec3 near{origin.x + right.x * side, origin.y + right.y * side, origin.z};

@@ -130,7 +130,7 @@ std::optional<NodeIndex> GoalGraph::FindId(uint32_t id) const {
   }
   const uint64_t rel = id - plan.static_id_end;
   const uint64_t block = rel / plan.targets->goal_count;
-  const uint32_t offset = static_cast<uint32_t>(rel % plan.targets->goal_count);
+  const auto offset = static_cast<uint32_t>(rel % plan.targets->goal_count);
   const uint64_t m = plan.targets->max_per_vehicle;
   if (m == 0) return std::nullopt;
   auto inst = FindInstance(static_cast<uint32_t>(block / m),
@@ -158,7 +158,7 @@ uint32_t GoalGraph::Instantiate(uint32_t vehicle, uint32_t k,
                                 const Vec3& position) {
   const Plan& plan = *plan_;
   const TargetTemplate& tt = *plan.targets;
-  const uint32_t index = static_cast<uint32_t>(instances_.size());
+  const auto index = static_cast<uint32_t>(instances_.size());
   const NodeIndex first = size();
   const uint64_t block = TargetBlockStart(plan, vehicle, k);
   instances_.push_back(Instance{vehicle, k, position, first});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ranges>
 
 namespace biimaps::executor {
 namespace {
@@ -94,8 +95,8 @@ void GoalState::Watch(SlotIndex s) {
 // slot is evaluated once, children first, and changes propagate.
 void GoalState::InitContext(uint32_t context,
                             const std::vector<ExprIndex>& exprs) {
-  for (auto it = exprs.rbegin(); it != exprs.rend(); ++it) {
-    const SlotIndex s = graph_.SlotOf(*it, context);
+  for (ExprIndex expr : std::views::reverse(exprs)) {
+    const SlotIndex s = graph_.SlotOf(expr, context);
     Watch(s);
     for (uint8_t layer = 0; layer < 2; ++layer) {
       queue_.push_back(Work{false, layer, s});
@@ -337,7 +338,7 @@ uint32_t GoalState::Instantiate(uint32_t vehicle, uint32_t k,
   duplicate_.push_back(false);
   InitNodes(first, graph_.size());
   slots_.resize(graph_.slot_count(), Slot{});
-  for (uint8_t layer = 0; layer < 2; ++layer) ++incomplete_targets_[layer];
+  for (uint32_t& count : incomplete_targets_) ++count;
   for (NodeIndex n = first; n < graph_.size(); ++n) Refresh(n);
   Refresh(0);  // the root may have been a leaf
   for (uint8_t layer = 0; layer < 2; ++layer) {

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <ranges>
 #include <tuple>
 
 namespace biimaps::executor::sim {
@@ -88,11 +89,13 @@ struct Frame {
   double x0, y0;      // panel origin (top left of the plot area)
   double lo_c, hi_c;  // comm range shown (hi on the left)
   double y_max;
-  double X(double comm) const {
+  [[nodiscard]] double X(double comm) const {
     if (hi_c == lo_c) return x0 + kPanelW / 2;
     return x0 + (hi_c - comm) / (hi_c - lo_c) * kPanelW;
   }
-  double Y(double e) const { return y0 + kPanelH - e / y_max * kPanelH; }
+  [[nodiscard]] double Y(double e) const {
+    return y0 + kPanelH - e / y_max * kPanelH;
+  }
 };
 
 void Axes(const Frame& f, uint32_t vehicles, const std::vector<double>& comms,
@@ -100,7 +103,8 @@ void Axes(const Frame& f, uint32_t vehicles, const std::vector<double>& comms,
   svg += fmt::format(
       "<text x=\"{:.1f}\" y=\"{:.1f}\" class=\"panel\">{} AUVs</text>\n",
       f.x0 + kPanelW / 2, f.y0 - 12, vehicles);
-  for (double e = 0; e <= f.y_max + 1e-9; e += 20) {
+  for (int tick = 0; tick * 20 <= f.y_max + 1e-9; ++tick) {
+    const double e = tick * 20;
     svg += fmt::format(
         "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" "
         "class=\"grid\"/>\n<text x=\"{:.1f}\" y=\"{:.1f}\" "
@@ -127,9 +131,9 @@ void Series(const Frame& f, const std::vector<const EfficiencyCell*>& cells,
     band += fmt::format("{:.1f},{:.1f} ", f.X(c->comm),
                         f.Y(std::min(c->mean + c->half_width, f.y_max)));
   }
-  for (auto it = cells.rbegin(); it != cells.rend(); ++it) {
-    band += fmt::format("{:.1f},{:.1f} ", f.X((*it)->comm),
-                        f.Y(std::max((*it)->mean - (*it)->half_width, 0.0)));
+  for (const EfficiencyCell* cell : std::views::reverse(cells)) {
+    band += fmt::format("{:.1f},{:.1f} ", f.X(cell->comm),
+                        f.Y(std::max(cell->mean - cell->half_width, 0.0)));
   }
   for (const EfficiencyCell* c : cells) {
     line += fmt::format("{:.1f},{:.1f} ", f.X(c->comm), f.Y(c->mean));

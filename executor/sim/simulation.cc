@@ -93,7 +93,7 @@ class Simulation {
   RunResult Run();
 
  private:
-  bool Transmits(uint32_t v, uint64_t step) const;
+  [[nodiscard]] bool Transmits(uint32_t v, uint64_t step) const;
   void Broadcasts(uint64_t step, double t);
   void UpdateWorld(uint32_t v, double t);
   void Act(uint32_t v, double t);
@@ -102,7 +102,7 @@ class Simulation {
   void Scan(uint32_t v, double t);
   void CountAchievements(uint32_t v);
   void Achieved(uint32_t v, NodeIndex n);
-  bool AllDone() const;
+  [[nodiscard]] bool AllDone() const;
   void Flush();
   void Header();
   RunResult Tally(double end, bool timed_out);
@@ -358,7 +358,7 @@ bool Simulation::AllDone() const {
 
 RunResult Simulation::Run() {
   Header();
-  const uint64_t last =
+  const auto last =
       static_cast<uint64_t>(std::ceil(config_.max_time_s / config_.step_s));
   for (uint64_t step = 0; step <= last; ++step) {
     const double t = static_cast<double>(step) * config_.step_s;

@@ -43,7 +43,7 @@ void Split(const Plan& plan, const std::vector<NodeIndex>& run,
   std::vector<std::pair<double, size_t>> rest;
   size_t given = 0;
   for (size_t i = 0; i < who.size(); ++i) {
-    const double size = static_cast<double>(run.size());
+    const auto size = static_cast<double>(run.size());
     const double exact =
         total > 0 ? size * std::max(plan.fleet[who[i]].speed, 0.0) / total
                   : size / static_cast<double>(who.size());

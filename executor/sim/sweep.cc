@@ -162,7 +162,7 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
     SweepRow row = list.tasks[t].row;
     row.run = *list.tasks[t].result;
     row.scores = Score(row.run, expected[row.vehicles]);
-    rows.push_back(std::move(row));
+    rows.push_back(row);
   }
   return rows;
 }

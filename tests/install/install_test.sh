@@ -16,7 +16,9 @@ cmp "$src/schema/biimaps.xsd" "$scratch/prefix/share/biimaps/biimaps.xsd"
 cmake -S "$src/tests/install/consumer" -B "$scratch/consumer" -G Ninja \
   -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
 cmake --build "$scratch/consumer" >/dev/null
-out=$("$scratch/consumer/consumer" "$src/plans/figure2-waypoint.xml")
-[ "$out" = "3 goals" ] || { echo "consumer printed: $out"; exit 1; }
+plan=$src/plans/figure2-waypoint.xml
+out=$("$scratch/consumer/consumer" "$plan")
+want="$(grep -o '<goal ' "$plan" | wc -l) goals"
+[ "$out" = "$want" ] || { echo "consumer printed '$out', expected '$want'"; exit 1; }
 "$scratch/prefix/bin/biimaps-lint" "$src/plans/figure2-waypoint.xml"
 echo "install test: ok"
