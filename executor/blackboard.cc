@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <ranges>
 
 namespace biimaps::executor {
 
@@ -84,7 +83,8 @@ void Blackboard::SetCurrent(uint32_t v, NodeIndex n, uint32_t post,
       locked.push_back(a);
     }
   }
-  for (NodeIndex a : std::views::reverse(locked)) {
+  for (auto it = locked.rbegin(); it != locked.rend(); ++it) {
+    const NodeIndex a = *it;
     const bool known =
         std::any_of(view.commits.begin(), view.commits.end(),
                     [&](const Commit& c) { return c.node == a; });

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ranges>
 
 namespace biimaps::executor {
 namespace {
@@ -95,7 +94,8 @@ void GoalState::Watch(SlotIndex s) {
 // slot is evaluated once, children first, and changes propagate.
 void GoalState::InitContext(uint32_t context,
                             const std::vector<ExprIndex>& exprs) {
-  for (ExprIndex expr : std::views::reverse(exprs)) {
+  for (auto it = exprs.rbegin(); it != exprs.rend(); ++it) {
+    const ExprIndex expr = *it;
     const SlotIndex s = graph_.SlotOf(expr, context);
     Watch(s);
     for (uint8_t layer = 0; layer < 2; ++layer) {

@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <ranges>
 #include <tuple>
 
 namespace biimaps::executor::sim {
@@ -131,7 +130,8 @@ void Series(const Frame& f, const std::vector<const EfficiencyCell*>& cells,
     band += fmt::format("{:.1f},{:.1f} ", f.X(c->comm),
                         f.Y(std::min(c->mean + c->half_width, f.y_max)));
   }
-  for (const EfficiencyCell* cell : std::views::reverse(cells)) {
+  for (auto it = cells.rbegin(); it != cells.rend(); ++it) {
+    const EfficiencyCell* cell = *it;
     band += fmt::format("{:.1f},{:.1f} ", f.X(cell->comm),
                         f.Y(std::max(cell->mean - cell->half_width, 0.0)));
   }
