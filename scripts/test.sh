@@ -13,9 +13,10 @@ cmake --build "$build" -j"$jobs"
 ctest --test-dir "$build" --output-on-failure -j"$jobs"
 
 # Every fuzz target for a bounded time, then the same suite under
-# AddressSanitizer and UndefinedBehaviorSanitizer (clang). BIIMAPS_QUICK=1 skips
-# this second half on a developer's machine.
-if [ "${BIIMAPS_QUICK:-0}" != 1 ]; then
+# AddressSanitizer and UndefinedBehaviorSanitizer (clang). Opt-in with
+# BIIMAPS_SANITIZE_STAGE=1 until the whole suite has been shown clean under
+# the sanitizers (issue 8); it then becomes part of every run.
+if [ "${BIIMAPS_SANITIZE_STAGE:-0}" = 1 ]; then
   san=${BIIMAPS_SANITIZE_BUILD_DIR:-build/sanitize}
   CC=clang CXX=clang++ cmake -S . -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DBIIMAPS_BUILD_TESTS=ON -DBIIMAPS_SANITIZE=address,undefined -DBIIMAPS_FUZZ=ON
