@@ -978,21 +978,7 @@ bool Decoder::AllocateIds() {
                        fmt::format("two goals have id {}", g.id));
     }
   }
-  uint64_t next = 0;
-  uint64_t end = 0;
-  for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
-    Goal& g = plan_.goals[i];
-    if (!g.explicit_id) {
-      while (explicit_ids.count(static_cast<uint32_t>(next)) != 0) ++next;
-      g.id = static_cast<uint32_t>(next++);
-    }
-    end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
-  }
-  for (GoalIndex i = plan_.static_goal_count; i < plan_.goals.size(); ++i) {
-    plan_.goals[i].id = i - plan_.static_goal_count;
-  }
-  plan_.static_id_end =
-      static_cast<uint32_t>(std::min<uint64_t>(end, UINT32_MAX));
+  const uint64_t end = AllocateGoalIds(plan_, explicit_ids, UINT64_MAX);
   uint64_t needed = end + TargetIdCount(plan_);
   if (needed > (uint64_t{1} << plan_.id_bits)) {
     return Malformed(

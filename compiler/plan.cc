@@ -98,6 +98,30 @@ bool IsAncestor(const Plan& plan, GoalIndex ancestor, GoalIndex goal) {
   return false;
 }
 
+uint64_t AllocateGoalIds(Plan& plan,
+                         const std::unordered_set<uint32_t>& explicit_ids,
+                         uint64_t counted_below) {
+  uint64_t next = 0;
+  uint64_t end = 0;
+  for (GoalIndex i = 0; i < plan.static_goal_count; ++i) {
+    Goal& g = plan.goals[i];
+    if (!g.explicit_id) {
+      while (explicit_ids.count(static_cast<uint32_t>(next)) != 0) ++next;
+      g.id = static_cast<uint32_t>(std::min<uint64_t>(next, UINT32_MAX));
+      ++next;
+    }
+    if (!g.explicit_id || g.id < counted_below) {
+      end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
+    }
+  }
+  for (GoalIndex i = plan.static_goal_count; i < plan.goals.size(); ++i) {
+    plan.goals[i].id = i - plan.static_goal_count;
+  }
+  plan.static_id_end =
+      static_cast<uint32_t>(std::min<uint64_t>(end, UINT32_MAX));
+  return end;
+}
+
 uint64_t TargetIdCount(const Plan& plan) {
   if (!plan.targets) return 0;
   return static_cast<uint64_t>(plan.fleet.size()) *

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "compiler/diagnostic.h"
@@ -219,7 +220,7 @@ struct Goal {
 struct TargetTemplate {
   uint32_t max_per_vehicle = 16;
   int priority = 10;
-  GoalIndex root = kNone;  // first template goal in Plan::goals
+  GoalIndex root = kNone;   // first template goal in Plan::goals
   uint32_t goal_count = 0;  // T: goals in the template
   SourceLoc loc;
 };
@@ -265,12 +266,23 @@ inline bool IsLeaf(const Goal& goal) { return goal.children.empty(); }
 // True when `ancestor` is a strict ancestor of `goal`. O(depth).
 bool IsAncestor(const Plan& plan, GoalIndex ancestor, GoalIndex goal);
 
+// The id allocation of DESIGN §3, shared by the front end and the binary
+// reader: each static goal without an explicit id takes the lowest id not
+// in `explicit_ids` (which holds the plan's explicit ids), in pre-order;
+// each template goal takes its offset in the template. Sets
+// plan.static_id_end and returns S, one past the highest static id, as a
+// 64-bit value (it may be 2^32). Explicit ids at or above `counted_below`
+// are left out of S: the front end has already reported them (BIM102) and
+// passes 2^id-bits; the reader, which must refuse them, passes UINT64_MAX.
+uint64_t AllocateGoalIds(Plan& plan,
+                         const std::unordered_set<uint32_t>& explicit_ids,
+                         uint64_t counted_below);
+
 // Number of ids the target blocks need: fleet size * M * T (0 without
 // targets or fleet). 64-bit: it can exceed any id-bits.
 uint64_t TargetIdCount(const Plan& plan);
 // First id of vehicle i's k-th target block: S + (i*M + k)*T.
-uint64_t TargetBlockStart(const Plan& plan, uint32_t vehicle_index,
-                          uint32_t k);
+uint64_t TargetBlockStart(const Plan& plan, uint32_t vehicle_index, uint32_t k);
 
 // The instantiated name of a target goal: "Target [x,y,z]", numbers in
 // shortest round-trip form.

@@ -51,6 +51,42 @@ std::string_view Trim(std::string_view s) {
   return s;
 }
 
+// A decimal literal that std::from_chars found out of range: ±infinity
+// when its magnitude is at least 1, else ±0 (XML Schema 1.1 rounds a
+// lexical double to the nearest value, infinities included).
+double OutOfRangeDouble(std::string_view text) {
+  const bool negative = text.front() == '-';
+  if (negative) text.remove_prefix(1);
+  size_t e = text.find_first_of("eE");
+  std::string_view mantissa = text.substr(0, e);
+  int64_t exponent = 0;
+  if (e != std::string_view::npos) {
+    std::string_view digits = text.substr(e + 1);
+    bool minus = !digits.empty() && digits.front() == '-';
+    if (!digits.empty() && (digits.front() == '-' || digits.front() == '+'))
+      digits.remove_prefix(1);
+    uint64_t magnitude = 0;
+    auto [ptr, ec] = std::from_chars(digits.data(),
+                                     digits.data() + digits.size(), magnitude);
+    (void)ptr;
+    if (ec != std::errc() || magnitude > (uint64_t{1} << 40))
+      magnitude = uint64_t{1} << 40;
+    exponent = minus ? -static_cast<int64_t>(magnitude)
+                     : static_cast<int64_t>(magnitude);
+  }
+  // The power of ten of the first non-zero digit.
+  size_t point = mantissa.find('.');
+  if (point == std::string_view::npos) point = mantissa.size();
+  size_t first = mantissa.find_first_of("123456789");
+  int64_t order =
+      first < point ? static_cast<int64_t>(point - first) - 1
+                    : static_cast<int64_t>(point) - static_cast<int64_t>(first);
+  const bool overflow =
+      first != std::string_view::npos && order + exponent >= 0;
+  const double magnitude = overflow ? HUGE_VAL : 0.0;
+  return negative ? -magnitude : magnitude;
+}
+
 // xs:double: decimal or scientific notation, INF, -INF, NaN.
 std::optional<double> ParseDouble(std::string_view text) {
   text = Trim(text);
@@ -61,11 +97,15 @@ std::optional<double> ParseDouble(std::string_view text) {
   double value = 0;
   auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(),
                                    value, std::chars_format::general);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty()) {
-    return std::nullopt;
-  }
+  if (end != text.data() + text.size() || text.empty()) return std::nullopt;
+  // A literal beyond the range of doubles (1e400, 1e-400) is a valid
+  // xs:double; it means the nearest one, not "absent" (which would
+  // silently give the attribute its default).
+  if (ec == std::errc::result_out_of_range) return OutOfRangeDouble(text);
+  if (ec != std::errc()) return std::nullopt;
   // from_chars also takes "inf"/"nan" spelled otherwise; xs:double does not.
-  if (!std::isfinite(value) && text.find_first_of("iInN") != std::string_view::npos) {
+  if (!std::isfinite(value) &&
+      text.find_first_of("iInN") != std::string_view::npos) {
     return std::nullopt;
   }
   return value;
@@ -115,7 +155,8 @@ std::optional<OpKind> ParseOpKind(std::string_view name) {
 class Attributes {
  public:
   explicit Attributes(std::span<const XmlAttribute> attrs) : attrs_(attrs) {}
-  [[nodiscard]] std::optional<std::string_view> Get(std::string_view name) const {
+  [[nodiscard]] std::optional<std::string_view> Get(
+      std::string_view name) const {
     for (const XmlAttribute& a : attrs_) {
       if (a.name == name) return a.value;
     }
@@ -206,7 +247,8 @@ class PlanBuilder::Impl {
   // bit until AppendTemplateGoals.
   static constexpr uint32_t kTemplateBit = 0x80000000u;
   Goal& GoalAt(uint32_t ref) {
-    return (ref & kTemplateBit) != 0 ? template_goals_[ref & ~kTemplateBit] : plan_.goals[ref];
+    return (ref & kTemplateBit) != 0 ? template_goals_[ref & ~kTemplateBit]
+                                     : plan_.goals[ref];
   }
   Goal& CurrentGoal() { return GoalAt(frames_.back().goal); }
   Operation& CurrentOp() { return *CurrentGoal().operation; }
@@ -259,7 +301,8 @@ PlanBuilder::Status PlanBuilder::Impl::Start(std::string_view name,
       if (name == "plan") return StartPlan(attrs, site);
       break;
     case Ctx::kPlan:
-      if (name == "definitions") return Push(Ctx::kDefinitions, site), Status::kContinue;
+      if (name == "definitions")
+        return Push(Ctx::kDefinitions, site), Status::kContinue;
       if (name == "world") {
         plan_.has_world = true;
         return Push(Ctx::kWorld, site), Status::kContinue;
@@ -268,25 +311,32 @@ PlanBuilder::Status PlanBuilder::Impl::Start(std::string_view name,
         plan_.has_fleet = true;
         return Push(Ctx::kFleet, site), Status::kContinue;
       }
-      if (name == "targets") return StartTargets(attrs, site), Status::kContinue;
+      if (name == "targets")
+        return StartTargets(attrs, site), Status::kContinue;
       if (name == "goal") return StartGoal(attrs, site);
       break;
     case Ctx::kDefinitions:
       return StartDefinition(name, attrs, site), Status::kContinue;
     case Ctx::kWorld:
-      if (name == "variable") return StartVariable(attrs, site), Status::kContinue;
+      if (name == "variable")
+        return StartVariable(attrs, site), Status::kContinue;
       break;
     case Ctx::kFleet:
-      if (name == "vehicle") return StartVehicle(attrs, site), Status::kContinue;
+      if (name == "vehicle")
+        return StartVehicle(attrs, site), Status::kContinue;
       break;
     case Ctx::kTargets:
     case Ctx::kGoal:
       if (name == "goal") return StartGoal(attrs, site);
       if (ctx == Ctx::kTargets) break;
-      if (name == "dependency") return StartDependency(attrs, site), Status::kContinue;
-      if (name == "constraint") return Push(Ctx::kConstraint, site), Status::kContinue;
-      if (name == "condition") return Push(Ctx::kCondition, site), Status::kContinue;
-      if (name == "operation") return Push(Ctx::kOperation, site), Status::kContinue;
+      if (name == "dependency")
+        return StartDependency(attrs, site), Status::kContinue;
+      if (name == "constraint")
+        return Push(Ctx::kConstraint, site), Status::kContinue;
+      if (name == "condition")
+        return Push(Ctx::kCondition, site), Status::kContinue;
+      if (name == "operation")
+        return Push(Ctx::kOperation, site), Status::kContinue;
       break;
     case Ctx::kDependency:
     case Ctx::kConstraint:
@@ -298,8 +348,10 @@ PlanBuilder::Status PlanBuilder::Impl::Start(std::string_view name,
     case Ctx::kOpBody:
     case Ctx::kRequest:
     case Ctx::kTolerance:
-      if (name == "request") return Push(Ctx::kRequest, site), Status::kContinue;
-      if (name == "tolerance") return Push(Ctx::kTolerance, site), Status::kContinue;
+      if (name == "request")
+        return Push(Ctx::kRequest, site), Status::kContinue;
+      if (name == "tolerance")
+        return Push(Ctx::kTolerance, site), Status::kContinue;
       if (name == "param") {
         StartParam(attrs);
         return Push(Ctx::kIgnore, site), Status::kContinue;
@@ -316,8 +368,7 @@ PlanBuilder::Status PlanBuilder::Impl::Start(std::string_view name,
 void PlanBuilder::Impl::End() {
   Frame frame = frames_.back();
   frames_.pop_back();
-  if (frame.ctx == Ctx::kDependency && !frame.has_expr &&
-      frame.expr == kNone) {
+  if (frame.ctx == Ctx::kDependency && !frame.has_expr && frame.expr == kNone) {
     Later<Code::kAmbiguousOperand>(
         frame.loc, "dependency needs either a ref or an expression");
   }
@@ -339,7 +390,8 @@ PlanBuilder::Status PlanBuilder::Impl::StartPlan(const Attributes& attrs,
         plan_.file, site.AttributeLoc("format"), format));
     return Status::kStop;
   }
-  if (auto bits = attrs.Unsigned("id-bits"); bits && *bits >= 1 && *bits <= 32) {
+  if (auto bits = attrs.Unsigned("id-bits");
+      bits && *bits >= 1 && *bits <= 32) {
     plan_.id_bits = static_cast<uint32_t>(*bits);
   }
   Push(Ctx::kPlan, site);
@@ -356,7 +408,8 @@ void PlanBuilder::Impl::StartDefinition(std::string_view name,
     def.number = attrs.Double("value").value_or(0);
   } else if (name == "coordinate") {
     def.kind = Definition::Kind::kCoordinate;
-    def.coordinate = {attrs.Double("x").value_or(0), attrs.Double("y").value_or(0),
+    def.coordinate = {attrs.Double("x").value_or(0),
+                      attrs.Double("y").value_or(0),
                       attrs.Double("z").value_or(0)};
   } else {
     return;
@@ -392,9 +445,27 @@ void PlanBuilder::Impl::StartVariable(const Attributes& attrs,
           fmt::format("initial value '{}' is not a {} for world variable '{}'",
                       *initial, var.type == VarType::kBool ? "bool" : "number",
                       var.name));
+    } else if (!std::isfinite(*var.initial)) {
+      // NaN compares false with everything, and a vehicle's state starts
+      // from real numbers.
+      Later<Code::kBadWorldVariable>(
+          site.AttributeLoc("initial"),
+          fmt::format("initial value '{}' of world variable '{}' is not a "
+                      "finite number",
+                      *initial, var.name));
+      var.initial.reset();
     }
   }
-  variable_by_name_.emplace(var.name, static_cast<uint32_t>(plan_.variables.size()));
+  for (auto [bound, value] : {std::pair{"min", var.min}, {"max", var.max}}) {
+    if (value && std::isnan(*value)) {
+      Later<Code::kBadWorldVariable>(
+          site.AttributeLoc(bound),
+          fmt::format("{} 'NaN' of world variable '{}' is not a number", bound,
+                      var.name));
+    }
+  }
+  variable_by_name_.emplace(var.name,
+                            static_cast<uint32_t>(plan_.variables.size()));
   plan_.variables.push_back(std::move(var));
 }
 
@@ -427,7 +498,8 @@ void PlanBuilder::Impl::StartVehicle(const Attributes& attrs,
 void PlanBuilder::Impl::StartTargets(const Attributes& attrs,
                                      const ElementSite& site) {
   TargetTemplate t;
-  if (auto m = attrs.Unsigned("max-per-vehicle"); m && *m >= 1 && *m <= 1'000'000) {
+  if (auto m = attrs.Unsigned("max-per-vehicle");
+      m && *m >= 1 && *m <= 1'000'000) {
     t.max_per_vehicle = static_cast<uint32_t>(*m);
   }
   if (auto p = attrs.Unsigned("priority"); p && *p >= 1 && *p <= 10) {
@@ -455,11 +527,12 @@ PlanBuilder::Status PlanBuilder::Impl::StartGoal(const Attributes& attrs,
   Goal goal;
   goal.name = attrs.String("name");
   goal.loc = site.loc();
-  bool in_template = parent.ctx == Ctx::kTargets ||
-                     (parent.ctx == Ctx::kGoal && (parent.goal & kTemplateBit) != 0);
-  uint32_t index = in_template
-                       ? kTemplateBit | static_cast<uint32_t>(template_goals_.size())
-                       : static_cast<uint32_t>(plan_.goals.size());
+  bool in_template =
+      parent.ctx == Ctx::kTargets ||
+      (parent.ctx == Ctx::kGoal && (parent.goal & kTemplateBit) != 0);
+  uint32_t index =
+      in_template ? kTemplateBit | static_cast<uint32_t>(template_goals_.size())
+                  : static_cast<uint32_t>(plan_.goals.size());
   if (parent.ctx == Ctx::kGoal) {
     Goal& up = GoalAt(parent.goal);
     goal.parent = parent.goal;
@@ -491,7 +564,8 @@ PlanBuilder::Status PlanBuilder::Impl::StartGoal(const Attributes& attrs,
       } else {
         Later<Code::kSchemaViolation>(
             goal.suppress_loc,
-            fmt::format("unknown diagnostic code '{}' in suppress", list.substr(0, end)));
+            fmt::format("unknown diagnostic code '{}' in suppress",
+                        list.substr(0, end)));
       }
       list.remove_prefix(end);
     }
@@ -539,7 +613,8 @@ PlanBuilder::Status PlanBuilder::Impl::StartExpr(std::string_view name,
     e.kind = name == "and" ? ExprKind::kAnd : ExprKind::kOr;
   } else if (name == "atleast") {
     e.kind = ExprKind::kAtLeast;
-    e.n = static_cast<uint32_t>(std::min<uint64_t>(attrs.Unsigned("n").value_or(0), UINT32_MAX));
+    e.n = static_cast<uint32_t>(
+        std::min<uint64_t>(attrs.Unsigned("n").value_or(0), UINT32_MAX));
   } else if (name == "not") {
     e.kind = ExprKind::kNot;
   } else if (name == "var") {
@@ -551,7 +626,8 @@ PlanBuilder::Status PlanBuilder::Impl::StartExpr(std::string_view name,
     auto it = variable_by_name_.find(var_name);
     if (it == variable_by_name_.end()) {
       Later<Code::kBadWorldVariable>(
-          e.loc, fmt::format("constraint reads undeclared world variable '{}'", var_name));
+          e.loc, fmt::format("constraint reads undeclared world variable '{}'",
+                             var_name));
     } else {
       e.variable = it->second;
       const WorldVariable& var = plan_.variables[it->second];
@@ -559,12 +635,15 @@ PlanBuilder::Status PlanBuilder::Impl::StartExpr(std::string_view name,
         auto b = ParseBool(e.value_text);
         if (e.op != CompareOp::kEq && e.op != CompareOp::kNe) {
           Later<Code::kBadWorldVariable>(
-              e.loc, fmt::format("bool world variable '{}' can only be compared with eq or ne",
-                                 var_name));
+              e.loc,
+              fmt::format(
+                  "bool world variable '{}' can only be compared with eq or ne",
+                  var_name));
         } else if (!b) {
           Later<Code::kBadWorldVariable>(
               site.AttributeLoc("value"),
-              fmt::format("value '{}' is not true or false, as bool world variable '{}' needs",
+              fmt::format("value '{}' is not true or false, as bool world "
+                          "variable '{}' needs",
                           e.value_text, var_name));
         }
         e.value = b.value_or(false) ? 1 : 0;
@@ -573,8 +652,9 @@ PlanBuilder::Status PlanBuilder::Impl::StartExpr(std::string_view name,
         if (!d) {
           Later<Code::kBadWorldVariable>(
               site.AttributeLoc("value"),
-              fmt::format("value '{}' is not a number, as world variable '{}' needs",
-                          e.value_text, var_name));
+              fmt::format(
+                  "value '{}' is not a number, as world variable '{}' needs",
+                  e.value_text, var_name));
         }
         e.value = d.value_or(0);
       }
@@ -640,7 +720,8 @@ void PlanBuilder::Impl::StartOperation(std::string_view name,
       }
       break;
     case OpKind::kLawnmower:
-      op.legs = static_cast<uint32_t>(std::min<uint64_t>(attrs.Unsigned("legs").value_or(0), UINT32_MAX));
+      op.legs = static_cast<uint32_t>(
+          std::min<uint64_t>(attrs.Unsigned("legs").value_or(0), UINT32_MAX));
       op.leg_length = attrs.Double("leg-length").value_or(0);
       op.spacing = attrs.Double("spacing").value_or(0);
       op.heading = Number{attrs.Double("heading").value_or(0), kNone,
@@ -675,10 +756,12 @@ uint32_t PlanBuilder::Impl::ResolveDefinition(std::string_view ref,
                                               Definition::Kind want,
                                               SourceLoc loc) {
   auto it = definition_by_name_.find(std::string(ref));
-  std::string_view wanted = want == Definition::Kind::kNumber ? "number" : "coordinate";
+  std::string_view wanted =
+      want == Definition::Kind::kNumber ? "number" : "coordinate";
   if (it == definition_by_name_.end()) {
     Later<Code::kBadDefinitionRef>(
-        loc, fmt::format("reference to unknown {} definition '{}'", wanted, ref));
+        loc,
+        fmt::format("reference to unknown {} definition '{}'", wanted, ref));
     return kNone;
   }
   const Definition& def = plan_.definitions[it->second];
@@ -686,10 +769,12 @@ uint32_t PlanBuilder::Impl::ResolveDefinition(std::string_view ref,
   if (def.kind != want) {
     Diagnostic d = MakeDiagnostic<Code::kBadDefinitionRef>(
         plan_.file, loc,
-        fmt::format("'{}' is a {} definition, but a {} is needed here", ref,
-                    def.kind == Definition::Kind::kNumber ? "number" : "coordinate",
-                    wanted));
-    d.notes.push_back(Note{"", def.loc, fmt::format("'{}' is defined here", ref)});
+        fmt::format(
+            "'{}' is a {} definition, but a {} is needed here", ref,
+            def.kind == Definition::Kind::kNumber ? "number" : "coordinate",
+            wanted));
+    d.notes.push_back(
+        Note{"", def.loc, fmt::format("'{}' is defined here", ref)});
     phase2_.Report(std::move(d));
     return kNone;
   }
@@ -711,7 +796,8 @@ std::optional<Number> PlanBuilder::Impl::ParseNumber(std::string_view element,
     Later<Code::kAmbiguousOperand>(
         n.loc, fmt::format("'{}' needs a value or a ref", element));
   } else if (ref) {
-    n.definition = ResolveDefinition(*ref, Definition::Kind::kNumber, site.AttributeLoc("ref"));
+    n.definition = ResolveDefinition(*ref, Definition::Kind::kNumber,
+                                     site.AttributeLoc("ref"));
     if (n.definition != kNone) n.value = plan_.definitions[n.definition].number;
   } else {
     n.value = ParseDouble(*value).value_or(0);
@@ -733,9 +819,10 @@ Coordinate PlanBuilder::Impl::ParseCoordinate(std::string_view element,
   } else if (ref && Trim(*ref) == "target") {
     c.target = true;
   } else if (ref) {
-    c.definition =
-        ResolveDefinition(*ref, Definition::Kind::kCoordinate, site.AttributeLoc("ref"));
-    if (c.definition != kNone) c.value = plan_.definitions[c.definition].coordinate;
+    c.definition = ResolveDefinition(*ref, Definition::Kind::kCoordinate,
+                                     site.AttributeLoc("ref"));
+    if (c.definition != kNone)
+      c.value = plan_.definitions[c.definition].coordinate;
   } else {
     c.value = {attrs.Double("x").value_or(0), attrs.Double("y").value_or(0),
                attrs.Double("z").value_or(0)};
@@ -827,9 +914,11 @@ void PlanBuilder::Impl::CheckGoalNames() {
     auto [it, fresh] = seen.emplace(g.name, i);
     if (fresh) continue;
     const GoalIndex first = it->second;
-    Diagnostic d = MakeDiagnostic<Code::kDuplicateGoalName>(plan_.file, g.loc, g.name);
-    d.notes.push_back(Note{"", plan_.goals[first].loc,
-                           fmt::format("previous goal named '{}' is here", g.name)});
+    Diagnostic d =
+        MakeDiagnostic<Code::kDuplicateGoalName>(plan_.file, g.loc, g.name);
+    d.notes.push_back(
+        Note{"", plan_.goals[first].loc,
+             fmt::format("previous goal named '{}' is here", g.name)});
     d.help = "give every goal its own name: references use names";
     phase2_.Report(std::move(d));
   }
@@ -945,8 +1034,9 @@ void PlanBuilder::Impl::AllocateIds() {
       Diagnostic d = MakeDiagnostic<Code::kBadGoalId>(
           plan_.file, g.id_loc, fmt::format("duplicate goal id {}", g.id));
       const Goal& first = plan_.goals[it->second];
-      d.notes.push_back(Note{"", first.id_loc,
-                             fmt::format("id {} is also given to '{}' here", g.id, first.name)});
+      d.notes.push_back(Note{
+          "", first.id_loc,
+          fmt::format("id {} is also given to '{}' here", g.id, first.name)});
       phase2_.Report(std::move(d));
     }
   }
@@ -958,28 +1048,15 @@ void PlanBuilder::Impl::AllocateIds() {
           "from the target's id block"));
     }
   }
-  // Pre-order, skipping explicit ids (DESIGN §3).
+  std::unordered_set<uint32_t> taken;
+  taken.reserve(explicit_ids.size());
+  for (const auto& [id, goal] : explicit_ids) taken.insert(id);
+  // S may be 2^32, one past the largest 32-bit id.
+  static_end_ = AllocateGoalIds(plan_, taken, id_limit);
   plan_.goal_by_id.clear();
   plan_.goal_by_id.reserve(plan_.static_goal_count);
-  uint64_t next = 0;
-  uint64_t end = 0;
   for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
-    Goal& g = plan_.goals[i];
-    if (!g.explicit_id) {
-      while (explicit_ids.count(static_cast<uint32_t>(next)) != 0) ++next;
-      g.id = static_cast<uint32_t>(std::min<uint64_t>(next, UINT32_MAX));
-      ++next;
-    }
-    // An id outside id-bits is already a BIM102; it does not also count
-    // against the id space.
-    if (!g.explicit_id || g.id < id_limit) end = std::max<uint64_t>(end, uint64_t{g.id} + 1);
-    plan_.goal_by_id.emplace(g.id, i);
-  }
-  static_end_ = end;  // may be 2^32, one past the largest 32-bit id
-  plan_.static_id_end = static_cast<uint32_t>(std::min<uint64_t>(end, UINT32_MAX));
-  // Template goals: their offset in the block, in template pre-order.
-  for (GoalIndex i = plan_.static_goal_count; i < plan_.goals.size(); ++i) {
-    plan_.goals[i].id = i - plan_.static_goal_count;
+    plan_.goal_by_id.emplace(plan_.goals[i].id, i);
   }
 }
 
@@ -990,16 +1067,18 @@ void PlanBuilder::Impl::CheckIdSpace() {
   std::string detail;
   if (plan_.targets && !plan_.fleet.empty()) {
     detail = fmt::format(
-        "{} static ids + {} vehicles x {} targets x {} goals = {} ids", static_end_,
-        plan_.fleet.size(), plan_.targets->max_per_vehicle, plan_.targets->goal_count, needed);
+        "{} static ids + {} vehicles x {} targets x {} goals = {} ids",
+        static_end_, plan_.fleet.size(), plan_.targets->max_per_vehicle,
+        plan_.targets->goal_count, needed);
   } else {
     detail = fmt::format("{} static ids", needed);
   }
   Diagnostic d = MakeDiagnostic<Code::kIdSpaceExhausted>(
       plan_.file, plan_.loc,
-      fmt::format("the plan needs {}, but id-bits={} allows {}", detail, plan_.id_bits,
-                  id_limit));
-  d.help = plan_.targets ? "raise id-bits or lower max-per-vehicle" : "raise id-bits";
+      fmt::format("the plan needs {}, but id-bits={} allows {}", detail,
+                  plan_.id_bits, id_limit));
+  d.help = plan_.targets ? "raise id-bits or lower max-per-vehicle"
+                         : "raise id-bits";
   phase2_.Report(std::move(d));
 }
 
@@ -1009,14 +1088,16 @@ void PlanBuilder::Impl::CheckVehicles() {
   for (size_t i = 0; i < plan_.fleet.size(); ++i) {
     const Vehicle& v = plan_.fleet[i];
     if (auto [it, fresh] = by_name.emplace(v.name, i); !fresh) {
-      Diagnostic d = MakeDiagnostic<Code::kDuplicateVehicle>(plan_.file, v.loc, "name", v.name);
-      d.notes.push_back(Note{"", plan_.fleet[it->second].loc,
-                             fmt::format("previous vehicle named '{}' is here", v.name)});
+      Diagnostic d = MakeDiagnostic<Code::kDuplicateVehicle>(plan_.file, v.loc,
+                                                             "name", v.name);
+      d.notes.push_back(
+          Note{"", plan_.fleet[it->second].loc,
+               fmt::format("previous vehicle named '{}' is here", v.name)});
       phase2_.Report(std::move(d));
     }
     if (auto [it, fresh] = by_id.emplace(v.id, i); !fresh) {
-      Diagnostic d = MakeDiagnostic<Code::kDuplicateVehicle>(plan_.file, v.loc, "id",
-                                                              fmt::format("{}", v.id));
+      Diagnostic d = MakeDiagnostic<Code::kDuplicateVehicle>(
+          plan_.file, v.loc, "id", fmt::format("{}", v.id));
       d.notes.push_back(Note{"", plan_.fleet[it->second].loc,
                              fmt::format("vehicle '{}' already has id {}",
                                          plan_.fleet[it->second].name, v.id)});
@@ -1029,7 +1110,8 @@ void PlanBuilder::Impl::CheckUnusedDefinitions() {
   for (size_t i = 0; i < plan_.definitions.size(); ++i) {
     if (definition_used_[i]) continue;
     const Definition& def = plan_.definitions[i];
-    Diagnostic d = MakeDiagnostic<Code::kUnusedDefinition>(plan_.file, def.loc, def.name);
+    Diagnostic d =
+        MakeDiagnostic<Code::kUnusedDefinition>(plan_.file, def.loc, def.name);
     d.help = "remove it, or refer to it with ref=\"" + def.name + "\"";
     phase2_.Report(std::move(d));
   }
@@ -1075,7 +1157,9 @@ PlanBuilder::PlanBuilder(std::string file, const FrontEndLimits& limits,
                          DiagnosticSink& sink)
     : impl_(std::make_unique<Impl>(std::move(file), limits, sink)) {}
 
-void PlanBuilder::ReserveFor(size_t document_bytes) { impl_->Reserve(document_bytes); }
+void PlanBuilder::ReserveFor(size_t document_bytes) {
+  impl_->Reserve(document_bytes);
+}
 PlanBuilder::~PlanBuilder() = default;
 
 PlanBuilder::Status PlanBuilder::StartElement(
@@ -1086,7 +1170,9 @@ PlanBuilder::Status PlanBuilder::StartElement(
 
 void PlanBuilder::EndElement() { impl_->End(); }
 
-bool PlanBuilder::unsupported_format() const { return impl_->unsupported_format; }
+bool PlanBuilder::unsupported_format() const {
+  return impl_->unsupported_format;
+}
 
 std::optional<Plan> PlanBuilder::Finish(bool phase1_clean) {
   return impl_->Finish(phase1_clean);
