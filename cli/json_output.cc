@@ -45,6 +45,29 @@ void WriteJsonReport(const LintReport& report, std::ostream& out) {
     Json f;
     f["path"] = file.path;
     if (file.io_error) f["io_error"] = *file.io_error;
+    if (file.deep) {
+      const DeepCheckSummary& deep = *file.deep;
+      Json d;
+      d["status"] = DeepCheckStatusName(deep.status);
+      if (deep.status == DeepCheckSummary::Status::kSkipped) {
+        d["reason"] = deep.too_large ? "too-large" : "errors";
+      } else {
+        d["states"] = deep.states;
+        d["budget"] = deep.budget;
+        if (deep.status == DeepCheckSummary::Status::kBudgetExhausted) {
+          d["limit"] = deep.work_limited ? "work" : "states";
+        }
+        d["deadlocks"] = deep.deadlocks;
+        d["suppressed"] = deep.suppressed;
+        if (deep.seconds) {
+          d["transitions"] = deep.transitions;
+          d["depth"] = deep.depth;
+          d["seconds"] = *deep.seconds;
+        }
+      }
+      d["message"] = DeepCheckLine(file);
+      f["deep"] = std::move(d);
+    }
     files.push_back(std::move(f));
   }
   doc["files"] = std::move(files);

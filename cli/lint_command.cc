@@ -14,6 +14,7 @@
 #include "cli/sarif_output.h"
 #include "cli/source_cache.h"
 #include "cli/terminal.h"
+#include "executor/explorer.h"
 
 namespace biimaps::cli {
 namespace {
@@ -24,6 +25,9 @@ struct LintCommandOptions {
   bool werror = false;
   std::vector<std::string> disable;  // codes or slugs, validated
   std::string color = "auto";
+  uint64_t deep_budget = executor::kDefaultDeepBudget;
+  bool no_deep = false;
+  bool deep_stats = false;
 };
 
 CLI::Validator CodeValidator() {
@@ -46,10 +50,14 @@ std::vector<Code> DisabledCodes(const LintCommandOptions& options) {
 // Lints every file; I/O failures are reported on `err` as they happen.
 LintReport LintAll(const LintCommandOptions& options, std::ostream& err) {
   std::vector<Code> disabled = DisabledCodes(options);
+  DeepCheckOptions deep;
+  deep.enabled = !options.no_deep;
+  deep.budget = options.deep_budget;
+  deep.timing = options.deep_stats;
   LintReport report;
   for (const std::string& path : options.files) {
-    FileResult result = LintFile(path, disabled);
-    FileEntry entry{path, std::nullopt};
+    FileResult result = LintFile(path, disabled, deep);
+    FileEntry entry{path, std::nullopt, result.deep};
     if (result.io_error) {
       err << "error: " << result.io_error->message << '\n';
       entry.io_error = result.io_error->message;
@@ -83,6 +91,11 @@ int RunLint(const LintCommandOptions& options, const Io& io) {
   } else {
     PrintTextReport(report, sources,
                     ResolveColorChoice(options.color, io.color), io.out);
+    for (const FileEntry& file : report.files) {
+      if (file.deep && DeepCheckWorthSaying(*file.deep)) {
+        io.out << DeepCheckLine(file) << '\n';
+      }
+    }
   }
   io.out.flush();
   return ExitCode(report, options.werror);
@@ -108,6 +121,17 @@ RunFn SetupLint(CLI::App& sub) {
       ->allow_extra_args(false)
       ->check(CodeValidator())
       ->type_name("CODE,...");
+  sub.add_option("--deep-budget", options->deep_budget,
+                 "the deep check (BIM305, plans with a fleet) stops after "
+                 "this many distinct states and says so (default " +
+                     std::to_string(executor::kDefaultDeepBudget) + ")")
+      ->check(CLI::Range(uint64_t{1}, uint64_t{1} << 32))
+      ->type_name("N");
+  sub.add_flag("--no-deep", options->no_deep,
+               "do not run the deep check (BIM305)");
+  sub.add_flag("--deep-stats", options->deep_stats,
+               "add the deep check's moves, trace length and wall-clock "
+               "time to its summary");
   sub.add_option("--color", options->color,
                  "colour the text output: auto (on a terminal, unless "
                  "NO_COLOR is set), always or never")

@@ -1,5 +1,8 @@
 // The lint pipeline of `biimaps lint`: front end (with the embedded
-// schema), then, when the front end found no error, the linter.
+// schema), then, when the front end found no error, the linter, then,
+// when the plan has a fleet and the linter found no error, the deep check
+// (BIM305, executor/explorer.h). lint/ does not know the executor: this is
+// where the two are chained.
 #ifndef BIIMAPS_CLI_LINT_PIPELINE_H_
 #define BIIMAPS_CLI_LINT_PIPELINE_H_
 
@@ -10,28 +13,44 @@
 #include <string_view>
 #include <vector>
 
+#include "cli/lint_report.h"
 #include "compiler/diagnostic.h"
 #include "compiler/xml_frontend.h"
+#include "executor/explorer.h"
 
 namespace biimaps::cli {
 
 // What linting one file gave.
+struct DeepCheckOptions {
+  bool enabled = true;                             // --no-deep turns it off
+  uint64_t budget = executor::kDefaultDeepBudget;  // distinct states
+  bool timing = false;  // --deep-stats: measure the wall-clock time
+};
+
 struct FileResult {
   std::optional<IoError> io_error;      // set: nothing else was done
   std::vector<Diagnostic> diagnostics;  // in report order, not sorted
   size_t suppressed = 0;  // silenced by goals' suppress attributes
   bool linted = false;    // the linter ran (the front end found no error)
+  // The deep check ran (or was skipped because of errors); unset when it
+  // does not apply: no fleet, not linted, disabled.
+  std::optional<DeepCheckSummary> deep;
 };
 
 // Codes in `disabled` are dropped wherever they come from (front end or
 // linter) and not counted. The linter runs only when the front end
 // reported no error, disabled or not: it relies on a plan the front end
-// accepted.
+// accepted. The deep check runs only on a plan with a fleet, when BIM305 is
+// not disabled and the linter reported no error that is not disabled (with
+// errors it is skipped, and the result says so). A BIM305 whose goal
+// suppresses BIM305 is counted as suppressed.
 [[nodiscard]] FileResult LintFile(const std::string& path,
-                                  std::span<const Code> disabled);
+                                  std::span<const Code> disabled,
+                                  const DeepCheckOptions& deep = {});
 // The same for a plan held in memory; `path` is the name diagnostics use.
 [[nodiscard]] FileResult LintXml(std::string_view xml, const std::string& path,
-                                 std::span<const Code> disabled);
+                                 std::span<const Code> disabled,
+                                 const DeepCheckOptions& deep = {});
 
 }  // namespace biimaps::cli
 

@@ -167,8 +167,31 @@ Json InvocationJson(const LintReport& report) {
                Json{{"artifactLocation", ArtifactLocation(file.path)}}}}});
     notifications.push_back(std::move(n));
   }
+  const bool successful = notifications.empty();
+  // What the deep check did, never silent: a note when it explored
+  // everything or was skipped, a warning when the state budget ran out.
+  for (const FileEntry& file : report.files) {
+    if (!file.deep) continue;
+    Json n;
+    n["level"] = file.deep->status == DeepCheckSummary::Status::kBudgetExhausted
+                     ? "warning"
+                     : "note";
+    n["message"] = Json{{"text", DeepCheckLine(file)}};
+    n["locations"] = Json::array(
+        {Json{{"physicalLocation",
+               Json{{"artifactLocation", ArtifactLocation(file.path)}}}}});
+    n["descriptor"] = Json{{"id", "deep-check"}};
+    n["properties"] =
+        Json{{"deepCheck", DeepCheckStatusName(file.deep->status)},
+             {"states", file.deep->states},
+             {"budget", file.deep->budget},
+             {"workLimited", file.deep->work_limited},
+             {"deadlocks", file.deep->deadlocks},
+             {"suppressed", file.deep->suppressed}};
+    notifications.push_back(std::move(n));
+  }
   Json invocation;
-  invocation["executionSuccessful"] = notifications.empty();
+  invocation["executionSuccessful"] = successful;
   if (!notifications.empty()) {
     invocation["toolExecutionNotifications"] = std::move(notifications);
   }

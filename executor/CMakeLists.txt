@@ -5,6 +5,7 @@ biimaps_library(biimaps_executor
   blackboard.cc
   blackboard_remote.cc
   cost_model.cc
+  explorer.cc
   goal_graph.cc
   goal_state.cc
   selection.cc

@@ -147,6 +147,15 @@ class Blackboard {
   // vehicles are believed to execute.
   [[nodiscard]] std::optional<NodeIndex> SelectGoal(uint32_t v,
                                                     const Vec3& from) const;
+  // Whether the rules let vehicle v select n at all, whatever its priority
+  // and cost: n is an available leaf and eligible for v by the same test
+  // SelectGoal applies (capabilities, execution locks held by others, v's
+  // completion-lock commitments unless n is floating, goals others are
+  // believed to execute). The deep check (executor/explorer.h) explores
+  // every such choice.
+  [[nodiscard]] bool Selectable(uint32_t v, NodeIndex n) const;
+  // The completion-locked goals vehicle v is committed to, outermost first.
+  [[nodiscard]] std::vector<NodeIndex> Commitments(uint32_t v) const;
   // Whether self should keep executing n: still available and not lost to
   // a lower-indexed vehicle whose report claims it (or its execution lock).
   [[nodiscard]] bool ShouldKeep(NodeIndex n) const;

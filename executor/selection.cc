@@ -76,6 +76,21 @@ std::optional<NodeIndex> Blackboard::SelectGoal(uint32_t v,
   return Best(v, from, state_.candidates(), false);
 }
 
+bool Blackboard::Selectable(uint32_t v, NodeIndex n) const {
+  if (v >= views_.size() || v >= graph().plan().fleet.size() ||
+      n >= graph().size() || !state_.Available(n)) {
+    return false;
+  }
+  return Eligible(v, n, graph().node(n).in_floating);
+}
+
+std::vector<NodeIndex> Blackboard::Commitments(uint32_t v) const {
+  std::vector<NodeIndex> out;
+  if (v >= views_.size()) return out;
+  for (const Commit& c : views_[v].commits) out.push_back(c.node);
+  return out;
+}
+
 bool Blackboard::ShouldKeep(NodeIndex n) const {
   const uint32_t self = options_.self;
   if (!state_.Available(n) || !graph().CanDo(self, n)) return false;

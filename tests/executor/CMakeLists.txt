@@ -3,6 +3,10 @@ biimaps_test(executor_test
   SOURCES blackboard_test.cc
   LIBS biimaps_executor biimaps_schema)
 
+biimaps_test(explorer_test
+  SOURCES explorer_test.cc
+  LIBS biimaps_executor biimaps_sim biimaps_schema)
+
 biimaps_test(sim_test
   SOURCES sim_test.cc
   LIBS biimaps_sim biimaps_schema)
