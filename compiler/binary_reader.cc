@@ -12,6 +12,7 @@
 #include "compiler/binary_writer.h"
 #include "compiler/bit_stream.h"
 #include "compiler/fingerprint.h"
+#include "compiler/memory_hint.h"
 #include "compiler/xml_writer.h"
 
 namespace biimaps {
@@ -611,12 +612,33 @@ bool Decoder::GoalsSection() {
     return Malformed(c, fmt::format("{} goals cannot fit in {} bytes",
                                     goal_count_, c.in.remaining_bits() / 8));
   }
+  // Room for the goals the section can hold (a record takes at least
+  // min_bits), so that a count the bytes cannot back reserves nothing
+  // large, and a real plan's goals are never moved as the vector grows.
+  const uint64_t min_bits =
+      4 * uint64_t{widths_.count} + bpl::kPriorityBits + 7;
+  const auto room = static_cast<size_t>(
+      std::min<uint64_t>(goal_count_, c.in.remaining_bits() / min_bits));
+  plan_.goals.reserve(room);
+  AdviseHugePages(plan_.goals.data(), plan_.goals.capacity() * sizeof(Goal));
+  condition_mode_.reserve(room);
+  has_op_.reserve(room);
   std::vector<uint32_t> counts;
+  counts.reserve(3 * room);
   for (GoalIndex i = 0; i < goal_count_; ++i) {
     if (!GoalRecord(c, i, counts)) return false;
   }
   if (!Finish(c, Tag::kGoals) || !Shape(c, counts)) return false;
   Cursor e = Open(Tag::kExpressions);
+  // The expressions: each takes at least kExprKindBits of their section
+  // (room for up to four per goal is reserved; more grow the vector); the
+  // default conditions (DefaultConditions) add at most one per goal and
+  // one per sub-goal.
+  const uint64_t goals = goal_count_;
+  plan_.exprs.reserve(static_cast<size_t>(
+      std::min(e.in.remaining_bits() / bpl::kExprKindBits, 4 * goals) +
+      2 * goals));
+  AdviseHugePages(plan_.exprs.data(), plan_.exprs.capacity() * sizeof(Expr));
   uint64_t roots = 0;  // each root takes at least one bit of the section
   for (GoalIndex i = 0; i < goal_count_; ++i) {
     roots += uint64_t{counts[3 * i + 1]} + counts[3 * i + 2];

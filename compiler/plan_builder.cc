@@ -8,6 +8,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "compiler/memory_hint.h"
+
 namespace biimaps {
 namespace {
 
@@ -198,10 +200,14 @@ class PlanBuilder::Impl {
   std::optional<Plan> Finish(bool phase1_clean);
   // Typical plans spend ~200 bytes of XML per goal and ~70 per expression
   // node; reserving for that avoids moving the big vectors as they grow.
+  // The reserved storage is filled front to back; huge pages make that
+  // one page fault per 2 MiB (compiler/memory_hint.h).
   void Reserve(size_t bytes) {
     size_t goals = std::min<size_t>(bytes / 200, limits_.max_goals);
     plan_.goals.reserve(goals);
     plan_.exprs.reserve(bytes / 70);
+    AdviseHugePages(plan_.goals.data(), plan_.goals.capacity() * sizeof(Goal));
+    AdviseHugePages(plan_.exprs.data(), plan_.exprs.capacity() * sizeof(Expr));
   }
   bool unsupported_format = false;
 
@@ -524,15 +530,17 @@ PlanBuilder::Status PlanBuilder::Impl::StartGoal(const Attributes& attrs,
     if (seen_root_goal_) return Push(Ctx::kIgnore, site), Status::kContinue;
     seen_root_goal_ = true;
   }
-  Goal goal;
-  goal.name = attrs.String("name");
-  goal.loc = site.loc();
   bool in_template =
       parent.ctx == Ctx::kTargets ||
       (parent.ctx == Ctx::kGoal && (parent.goal & kTemplateBit) != 0);
   uint32_t index =
       in_template ? kTemplateBit | static_cast<uint32_t>(template_goals_.size())
                   : static_cast<uint32_t>(plan_.goals.size());
+  // Built in place: a Goal is wide, and moving one into the vector would
+  // cost about as much as building it.
+  Goal& goal = (in_template ? template_goals_ : plan_.goals).emplace_back();
+  goal.name = attrs.String("name");
+  goal.loc = site.loc();
   if (parent.ctx == Ctx::kGoal) {
     Goal& up = GoalAt(parent.goal);
     goal.parent = parent.goal;
@@ -570,7 +578,6 @@ PlanBuilder::Status PlanBuilder::Impl::StartGoal(const Attributes& attrs,
       list.remove_prefix(end);
     }
   }
-  (in_template ? template_goals_ : plan_.goals).push_back(std::move(goal));
   expr_nodes_ = 0;
   Push(Ctx::kGoal, site);
   frames_.back().goal = index;
@@ -906,11 +913,22 @@ void PlanBuilder::Impl::CheckGoalNames() {
   // In document order: the target template precedes the root goal.
   const auto n = static_cast<GoalIndex>(plan_.goals.size());
   const GoalIndex s = plan_.static_goal_count;
+  // goal_by_name (IndexPlan) holds the first goal of each name in index
+  // order: a goal it does not hold shares its name. Only such names are
+  // looked at again, so a plan without duplicates builds no second table.
+  std::unordered_set<std::string_view> shared;
+  for (GoalIndex i = 0; i < n; ++i) {
+    auto it = plan_.goal_by_name.find(plan_.goals[i].name);
+    if (it == plan_.goal_by_name.end() || it->second != i) {
+      shared.insert(plan_.goals[i].name);
+    }
+  }
+  if (shared.empty()) return;
   std::unordered_map<std::string_view, GoalIndex> seen;
-  seen.reserve(n);
   for (GoalIndex k = 0; k < n; ++k) {
     const GoalIndex i = k < n - s ? s + k : k - (n - s);
     const Goal& g = plan_.goals[i];
+    if (shared.count(g.name) == 0) continue;
     auto [it, fresh] = seen.emplace(g.name, i);
     if (fresh) continue;
     const GoalIndex first = it->second;

@@ -7,7 +7,9 @@
 #include <cstring>
 #include <fstream>
 #include <mutex>
+#include <vector>
 #include <xercesc/framework/MemBufInputSource.hpp>
+#include <xercesc/framework/XMLGrammarPoolImpl.hpp>
 #include <xercesc/internal/XMLScanner.hpp>
 #include <xercesc/sax/InputSource.hpp>
 #include <xercesc/sax/Locator.hpp>
@@ -22,6 +24,7 @@
 #include <xercesc/util/XMLUni.hpp>
 #include <xercesc/validators/common/Grammar.hpp>
 
+#include "compiler/memory_hint.h"
 #include "compiler/plan_builder.h"
 
 namespace biimaps {
@@ -43,7 +46,14 @@ void EnsureXercesInitialized() {
 
 // Appends the UTF-8 form of a UTF-16 string to `out`.
 void AppendUtf8(const XMLCh* s, size_t n, std::string& out) {
-  for (size_t i = 0; i < n; ++i) {
+  // Names and values are nearly always ASCII: copy that prefix at once.
+  size_t ascii = 0;
+  while (ascii < n && s[ascii] < 0x80) ++ascii;
+  const size_t old_size = out.size();
+  out.resize(old_size + ascii);
+  for (size_t i = 0; i < ascii; ++i)
+    out[old_size + i] = static_cast<char>(s[i]);
+  for (size_t i = ascii; i < n; ++i) {
     uint32_t c = s[i];
     if (c >= 0xD800 && c < 0xDC00 && i + 1 < n && s[i + 1] >= 0xDC00 &&
         s[i + 1] < 0xE000) {
@@ -78,12 +88,14 @@ std::string XercesMessage(const XMLCh* message) {
   std::string text = Utf8(message);
   if (text.size() > kMaxMessageBytes) {
     size_t cut = kMaxMessageBytes;
-    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+      --cut;
     text.resize(cut);
     text += "...";
   }
   // Clang style: no trailing period.
-  while (!text.empty() && (text.back() == '.' || text.back() == ' ')) text.pop_back();
+  while (!text.empty() && (text.back() == '.' || text.back() == ' '))
+    text.pop_back();
   return text;
 }
 
@@ -104,7 +116,8 @@ std::optional<std::string> Utf16ToUtf8(std::string_view xml) {
   for (size_t i = 0; i < units.size(); ++i) {
     bool high = units[i] >= 0xD800 && units[i] < 0xDC00;
     bool low = units[i] >= 0xDC00 && units[i] < 0xE000;
-    if (low || (high && (i + 1 >= units.size() || units[i + 1] < 0xDC00 || units[i + 1] >= 0xE000))) {
+    if (low || (high && (i + 1 >= units.size() || units[i + 1] < 0xDC00 ||
+                         units[i + 1] >= 0xE000))) {
       return std::nullopt;
     }
     if (high) ++i;
@@ -133,7 +146,8 @@ std::optional<SourceLoc> FindDoctype(std::string_view xml) {
   }
   std::string prolog;
   constexpr size_t kMaxProlog = 1 << 20;
-  for (size_t i = start; i < xml.size() && prolog.size() < kMaxProlog; i += step) {
+  for (size_t i = start; i < xml.size() && prolog.size() < kMaxProlog;
+       i += step) {
     prolog.push_back(xml[i]);
   }
   std::string_view p = prolog;
@@ -158,26 +172,69 @@ std::optional<SourceLoc> FindDoctype(std::string_view xml) {
   return std::nullopt;
 }
 
-// Maps xerces positions (line, UTF-16 column; they arrive in mostly
-// increasing order) to byte offsets and back, in time linear in the
-// document overall: it remembers where the last lookup ended on its line.
+// True when every byte of [p, p + n) is ASCII; eight bytes at a time.
+bool IsAscii(const char* p, size_t n) {
+  uint64_t acc = 0;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t word;
+    std::memcpy(&word, p + i, 8);
+    acc |= word;
+  }
+  for (; i < n; ++i) acc |= static_cast<unsigned char>(p[i]);
+  return (acc & 0x8080808080808080ull) == 0;
+}
+
+// Maps xerces positions (line, UTF-16 column) to byte offsets and back.
+// Lines are numbered as LineMap numbers them (LF, CRLF and lone CR end a
+// line). A line of ASCII only, which is nearly every line of a plan, maps
+// by arithmetic; other lines are walked, remembering where the last
+// lookup ended on its line (lookups arrive in mostly increasing order), so
+// the whole document costs linear time.
 class PositionMap {
  public:
-  explicit PositionMap(std::string_view text) : text_(text), lines_(text) {
+  explicit PositionMap(std::string_view text) : text_(text) {
     // Byte arithmetic only holds for UTF-8 (or ASCII) documents.
-    utf8_ = !(text.size() >= 2 &&
-              ((text[0] == '\xFE' && text[1] == '\xFF') ||
-               (text[0] == '\xFF' && text[1] == '\xFE') || text[0] == '\0' ||
-               text[1] == '\0'));
+    utf8_ = !(text.size() >= 2 && ((text[0] == '\xFE' && text[1] == '\xFF') ||
+                                   (text[0] == '\xFF' && text[1] == '\xFE') ||
+                                   text[0] == '\0' || text[1] == '\0'));
+    const char* data = text.data();
+    const size_t size = text.size();
+    const bool has_cr = size > 0 && std::memchr(data, '\r', size) != nullptr;
+    starts_.reserve(size / 40 + 1);
+    size_t pos = 0;
+    while (true) {
+      size_t eol = size;
+      if (!has_cr) {
+        const void* nl = std::memchr(data + pos, '\n', size - pos);
+        if (nl != nullptr)
+          eol = static_cast<size_t>(static_cast<const char*>(nl) - data);
+      } else {
+        for (eol = pos; eol < size && data[eol] != '\n' && data[eol] != '\r';)
+          ++eol;
+      }
+      starts_.push_back(pos | (IsAscii(data + pos, eol - pos) ? 0 : kNonAscii));
+      if (eol >= size) break;
+      pos = eol + 1;
+      if (data[eol] == '\r' && pos < size && data[pos] == '\n') ++pos;
+    }
   }
 
   [[nodiscard]] bool usable() const { return utf8_; }
   [[nodiscard]] std::string_view text() const { return text_; }
 
+  // Byte offset of loc, clamped to its line (and to the text).
   size_t OffsetOf(SourceLoc loc) {
+    if (loc.line == 0) return 0;
+    if (loc.line > starts_.size()) return text_.size();
+    const size_t start = Start(loc.line);
+    if (Ascii(loc.line)) {
+      const size_t column = loc.column == 0 ? 1 : loc.column;
+      return std::min(start + column - 1, ContentEnd(loc.line));
+    }
     if (loc.line != line_ || loc.column < column_) {
       line_ = loc.line;
-      offset_ = lines_.OffsetOf(SourceLoc{loc.line, 1});
+      offset_ = start;
       column_ = 1;
     }
     while (column_ < loc.column && offset_ < text_.size() &&
@@ -187,25 +244,92 @@ class PositionMap {
     return offset_;
   }
 
-  SourceLoc LocOf(size_t offset) {
-    SourceLoc start = lines_.LocOf(offset);  // binary search + short walk
-    return start;
+  SourceLoc LocOf(size_t offset) const {
+    offset = std::min(offset, text_.size());
+    // The last line starting at or before offset.
+    size_t lo = 0;
+    size_t hi = starts_.size();
+    while (hi - lo > 1) {
+      size_t mid = lo + (hi - lo) / 2;
+      if ((starts_[mid] & ~kNonAscii) <= offset) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    const auto line = static_cast<uint32_t>(lo + 1);
+    const size_t start = Start(line);
+    if (Ascii(line))
+      return SourceLoc{line, static_cast<uint32_t>(offset - start + 1)};
+    uint32_t column = 1;
+    for (size_t i = start; i < offset;) {
+      auto b = static_cast<unsigned char>(text_[i]);
+      size_t n = 1;
+      uint32_t units = 1;
+      if (b >= 0xF0 && b < 0xF8) {
+        n = 4;
+        units = 2;
+      } else if (b >= 0xE0) {
+        n = 3;
+      } else if (b >= 0xC0) {
+        n = 2;
+      }
+      if (i + n > text_.size()) n = 1, units = 1;
+      column += units;
+      i += n;
+    }
+    return SourceLoc{line, column};
+  }
+
+  // Loc of `offset`, which is at or before `anchor` (at `anchor_offset`).
+  SourceLoc LocAtOrBefore(size_t offset, SourceLoc anchor,
+                          size_t anchor_offset) const {
+    if (anchor.line == 0 || anchor.line > starts_.size() ||
+        offset < Start(anchor.line)) {
+      return LocOf(offset);  // on an earlier line
+    }
+    return LocBefore(offset, anchor, anchor_offset);
   }
 
   // Loc of `offset`, known to be on the same line as `anchor` at
   // `anchor_offset` and before it.
-  SourceLoc LocBefore(size_t offset, SourceLoc anchor, size_t anchor_offset) {
+  SourceLoc LocBefore(size_t offset, SourceLoc anchor,
+                      size_t anchor_offset) const {
     uint32_t units = 0;
-    for (size_t i = offset; i < anchor_offset;) {
-      auto b = static_cast<unsigned char>(text_[i]);
-      size_t n = b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 1;
-      units += n == 4 ? 2 : 1;
-      i += n;
+    if (anchor.line != 0 && anchor.line <= starts_.size() &&
+        Ascii(anchor.line)) {
+      units = static_cast<uint32_t>(anchor_offset - offset);
+    } else {
+      for (size_t i = offset; i < anchor_offset;) {
+        auto b = static_cast<unsigned char>(text_[i]);
+        size_t n = b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 1;
+        units += n == 4 ? 2 : 1;
+        i += n;
+      }
     }
-    return SourceLoc{anchor.line, anchor.column > units ? anchor.column - units : 1};
+    return SourceLoc{anchor.line,
+                     anchor.column > units ? anchor.column - units : 1};
   }
 
  private:
+  static constexpr uint64_t kNonAscii = uint64_t{1} << 63;
+
+  [[nodiscard]] size_t Start(uint32_t line) const {
+    return static_cast<size_t>(starts_[line - 1] & ~kNonAscii);
+  }
+  [[nodiscard]] bool Ascii(uint32_t line) const {
+    return (starts_[line - 1] & kNonAscii) == 0;
+  }
+  // Where line `line`'s text ends (its terminator, or the end of text).
+  [[nodiscard]] size_t ContentEnd(uint32_t line) const {
+    if (line >= starts_.size()) return text_.size();
+    size_t next = Start(line + 1);
+    size_t end = next - 1;  // the terminator's last byte
+    if (text_[end] == '\n' && end > Start(line) && text_[end - 1] == '\r')
+      --end;
+    return end;
+  }
+
   void Step() {
     auto b = static_cast<unsigned char>(text_[offset_]);
     size_t n = b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 1;
@@ -214,7 +338,9 @@ class PositionMap {
   }
 
   std::string_view text_;
-  LineMap lines_;
+  // Byte offset of each line's first byte; the top bit marks lines that
+  // are not all ASCII.
+  std::vector<uint64_t> starts_;
   bool utf8_ = true;
   uint32_t line_ = 0;
   uint32_t column_ = 1;
@@ -225,7 +351,8 @@ class PositionMap {
 // ("<goal name='a' id='3'>"); npos when absent.
 size_t FindAttribute(std::string_view tag, std::string_view name) {
   size_t i = 1;
-  while (i < tag.size() && !std::strchr(" \t\r\n/>", tag[i])) ++i;  // element name
+  while (i < tag.size() && !std::strchr(" \t\r\n/>", tag[i]))
+    ++i;  // element name
   while (i < tag.size()) {
     while (i < tag.size() && std::strchr(" \t\r\n", tag[i])) ++i;
     size_t begin = i;
@@ -233,7 +360,8 @@ size_t FindAttribute(std::string_view tag, std::string_view name) {
     std::string_view attr = tag.substr(begin, i - begin);
     if (attr.empty()) return std::string_view::npos;
     while (i < tag.size() && std::strchr(" \t\r\n=", tag[i])) ++i;
-    if (i >= tag.size() || (tag[i] != '"' && tag[i] != '\'')) return std::string_view::npos;
+    if (i >= tag.size() || (tag[i] != '"' && tag[i] != '\''))
+      return std::string_view::npos;
     size_t close = tag.find(tag[i], i + 1);
     if (close == std::string_view::npos) return std::string_view::npos;
     if (attr == name) return begin;
@@ -252,7 +380,9 @@ class TagSite : public ElementSite {
     if (!positions.usable()) return;
     std::string_view text = positions.text();
     end_offset_ = positions.OffsetOf(end);
-    if (end_offset_ == 0 || end_offset_ > text.size() || text[end_offset_ - 1] != '>') return;
+    if (end_offset_ == 0 || end_offset_ > text.size() ||
+        text[end_offset_ - 1] != '>')
+      return;
     // '<' cannot occur inside a start tag's attribute values.
     size_t lt = text.rfind('<', end_offset_ - 1);
     if (lt == std::string_view::npos) return;
@@ -271,13 +401,8 @@ class TagSite : public ElementSite {
 
  private:
   [[nodiscard]] SourceLoc Locate(size_t offset) const {
-    std::string_view between = positions_.text().substr(offset, end_offset_ - offset);
-    if (between.find_first_of("\r\n") == std::string_view::npos) {
-      return positions_.LocBefore(offset, end_loc(), end_offset_);
-    }
-    return positions_.LocOf(offset);
+    return positions_.LocAtOrBefore(offset, end_, end_offset_);
   }
-  [[nodiscard]] SourceLoc end_loc() const { return end_; }
 
   PositionMap& positions_;
   SourceLoc loc_;
@@ -293,11 +418,17 @@ class Handler : public xc::DefaultHandler {
  public:
   Handler(std::string file, PositionMap& positions, PlanBuilder& builder,
           DiagnosticSink& sink)
-      : file_(std::move(file)), positions_(positions), builder_(builder), sink_(sink) {}
+      : file_(std::move(file)),
+        positions_(positions),
+        builder_(builder),
+        sink_(sink) {}
 
-  void setDocumentLocator(const xc::Locator* locator) override { locator_ = locator; }
+  void setDocumentLocator(const xc::Locator* locator) override {
+    locator_ = locator;
+  }
 
-  void startElement(const XMLCh* /*uri*/, const XMLCh* localname, const XMLCh* /*qname*/,
+  void startElement(const XMLCh* /*uri*/, const XMLCh* localname,
+                    const XMLCh* /*qname*/,
                     const xc::Attributes& attrs) override {
     SourceLoc end = Here();
     TagSite site(positions_, end);
@@ -322,7 +453,7 @@ class Handler : public xc::DefaultHandler {
   }
 
   void endElement(const XMLCh*, const XMLCh*, const XMLCh*) override {
-    if (!open_.empty()) open_.pop_back();
+    if (open_depth_ > 0) --open_depth_;
     builder_.EndElement();
   }
 
@@ -345,10 +476,12 @@ class Handler : public xc::DefaultHandler {
     if (at.valid()) at = TagSite(positions_, at).loc();
     std::string message = XercesMessage(e.getMessage());
     if (auto child = OffendingChild(message)) at = *child;
-    Report(MakeDiagnostic<Code::kSchemaViolation>(file_, at, std::move(message)));
+    Report(
+        MakeDiagnostic<Code::kSchemaViolation>(file_, at, std::move(message)));
   }
   void fatalError(const xc::SAXParseException& e) override {
-    Report(MakeDiagnostic<Code::kXmlNotWellFormed>(file_, LocOf(e), XercesMessage(e.getMessage())));
+    Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
+        file_, LocOf(e), XercesMessage(e.getMessage())));
     throw AbortParse{};
   }
 
@@ -400,28 +533,35 @@ class Handler : public xc::DefaultHandler {
   // likely the last X it started. Each open element remembers where its
   // last child of each name began.
   void NoteChild(const std::string& name, SourceLoc loc) {
-    if (!open_.empty()) {
-      auto& kids = open_.back();
-      auto it = std::find_if(kids.begin(), kids.end(),
-                             [&](const auto& kid) { return kid.first == name; });
+    if (open_depth_ > 0) {
+      auto& kids = open_[open_depth_ - 1];
+      auto it = std::find_if(kids.begin(), kids.end(), [&](const auto& kid) {
+        return kid.first == name;
+      });
       if (it == kids.end()) {
         kids.emplace_back(name, loc);
       } else {
         it->second = loc;
       }
     }
-    open_.emplace_back();
+    // The lists of closed elements are reused, not freed.
+    if (open_.size() <= open_depth_) {
+      open_.emplace_back();
+    } else {
+      open_[open_depth_].clear();
+    }
+    ++open_depth_;
   }
   std::optional<SourceLoc> OffendingChild(std::string_view message) const {
     constexpr std::string_view kHead = "element '";
     constexpr std::string_view kTail = "' is not allowed for content model";
     size_t tail = message.find(kTail);
-    if (message.substr(0, kHead.size()) != kHead || tail == std::string_view::npos ||
-        open_.empty()) {
+    if (message.substr(0, kHead.size()) != kHead ||
+        tail == std::string_view::npos || open_depth_ == 0) {
       return std::nullopt;
     }
     std::string_view name = message.substr(kHead.size(), tail - kHead.size());
-    for (const auto& [kid, loc] : open_.back()) {
+    for (const auto& [kid, loc] : open_[open_depth_ - 1]) {
       if (kid == name) return loc;
     }
     return std::nullopt;
@@ -446,7 +586,8 @@ class Handler : public xc::DefaultHandler {
     for (XMLSize_t i = 0; i < n; ++i) {
       const XMLCh* uri = attrs.getURI(i);
       if (uri != nullptr && *uri != 0) continue;
-      attributes_.push_back(XmlAttribute{attr_storage_[i * 2], attr_storage_[i * 2 + 1]});
+      attributes_.push_back(
+          XmlAttribute{attr_storage_[i * 2], attr_storage_[i * 2 + 1]});
     }
   }
 
@@ -458,7 +599,10 @@ class Handler : public xc::DefaultHandler {
   bool root_seen_ = false;
   std::vector<Diagnostic> pending_;
   size_t errors_ = 0;
+  // Per open element, where its last child of each name began;
+  // open_[0, open_depth_) are the open elements.
   std::vector<std::vector<std::pair<std::string, SourceLoc>>> open_;
+  size_t open_depth_ = 0;
   std::string name_;
   std::vector<std::string> attr_storage_;
   std::vector<XmlAttribute> attributes_;
@@ -474,10 +618,9 @@ class CountingSink : public DiagnosticSink {
   Handler*& handler_;
 };
 
-std::unique_ptr<xc::SAX2XMLReader> MakeReader(Handler& handler,
-                                              xc::SecurityManager& security,
-                                              bool validate) {
-  std::unique_ptr<xc::SAX2XMLReader> reader(xc::XMLReaderFactory::createXMLReader());
+// The parser settings every plan parse and the schema load use.
+void Configure(xc::SAX2XMLReader* reader, xc::SecurityManager& security,
+               bool validate) {
   reader->setFeature(xc::XMLUni::fgSAX2CoreNameSpaces, true);
   reader->setFeature(xc::XMLUni::fgSAX2CoreNameSpacePrefixes, false);
   reader->setFeature(xc::XMLUni::fgSAX2CoreValidation, validate);
@@ -494,6 +637,18 @@ std::unique_ptr<xc::SAX2XMLReader> MakeReader(Handler& handler,
   reader->setFeature(xc::XMLUni::fgXercesHandleMultipleImports, false);
   security.setEntityExpansionLimit(16);
   reader->setProperty(xc::XMLUni::fgXercesSecurityManager, &security);
+}
+
+// A reader for one plan parse. With a grammar pool, the reader validates
+// against the pool's (already loaded) grammar.
+std::unique_ptr<xc::SAX2XMLReader> MakeReader(
+    Handler& handler, xc::SecurityManager& security, bool validate,
+    xc::XMLGrammarPool* pool = nullptr) {
+  std::unique_ptr<xc::SAX2XMLReader> reader(
+      pool == nullptr ? xc::XMLReaderFactory::createXMLReader()
+                      : xc::XMLReaderFactory::createXMLReader(
+                            xc::XMLPlatformUtils::fgMemoryManager, pool));
+  Configure(reader.get(), security, validate);
   reader->setContentHandler(&handler);
   reader->setErrorHandler(&handler);
   reader->setLexicalHandler(&handler);
@@ -505,9 +660,10 @@ std::unique_ptr<xc::SAX2XMLReader> MakeReader(Handler& handler,
 
 // Loads the XSD into the reader's grammar cache. Returns false (and
 // reports) if the schema itself does not load: a build defect.
-bool LoadSchema(xc::SAX2XMLReader& reader, std::string_view xsd, Handler& handler) {
-  xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xsd.data()), xsd.size(),
-                               "biimaps.xsd", false);
+bool LoadSchema(xc::SAX2XMLReader& reader, std::string_view xsd,
+                Handler& handler) {
+  xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xsd.data()),
+                               xsd.size(), "biimaps.xsd", false);
   size_t before = handler.errors();
   xc::Grammar* grammar = nullptr;
   try {
@@ -516,16 +672,84 @@ bool LoadSchema(xc::SAX2XMLReader& reader, std::string_view xsd, Handler& handle
   }
   if (grammar == nullptr || handler.errors() != before) {
     handler.Report(MakeDiagnostic<Code::kSchemaViolation>(
-        handler.file(), SourceLoc{}, "the embedded plan schema failed to load"));
+        handler.file(), SourceLoc{},
+        "the embedded plan schema failed to load"));
     return false;
   }
   return true;
 }
 
+// Counts the errors of a schema load.
+class SchemaLoadErrors : public xc::DefaultHandler {
+ public:
+  void error(const xc::SAXParseException&) override { ++count; }
+  void fatalError(const xc::SAXParseException&) override { ++count; }
+  xc::InputSource* resolveEntity(const XMLCh* const,
+                                 const XMLCh* const) override {
+    ++count;  // the embedded schema imports nothing
+    return nullptr;
+  }
+  size_t count = 0;
+};
+
+// Loads `xsd` into a new grammar pool and locks the pool. nullptr when
+// the schema does not load cleanly.
+std::unique_ptr<xc::XMLGrammarPool> LoadGrammarPool(std::string_view xsd) {
+  auto pool = std::make_unique<xc::XMLGrammarPoolImpl>(
+      xc::XMLPlatformUtils::fgMemoryManager);
+  try {
+    SchemaLoadErrors errors;
+    xc::SecurityManager security;
+    std::unique_ptr<xc::SAX2XMLReader> reader(
+        xc::XMLReaderFactory::createXMLReader(
+            xc::XMLPlatformUtils::fgMemoryManager, pool.get()));
+    Configure(reader.get(), security, true);
+    reader->setErrorHandler(&errors);
+    reader->setEntityResolver(&errors);
+    xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xsd.data()),
+                                 xsd.size(), "biimaps.xsd", false);
+    source.setCopyBufToStream(false);
+    xc::Grammar* grammar =
+        reader->loadGrammar(source, xc::Grammar::SchemaGrammarType, true);
+    if (grammar == nullptr || errors.count != 0) return nullptr;
+  } catch (...) {  // an XMLException, SAXException or OutOfMemoryException
+    return nullptr;
+  }
+  pool->lockPool();
+  return pool;
+}
+
+// The XSD's grammar, loaded once per schema text and shared by every parse
+// after it: loading it costs more than parsing a small plan does. A locked
+// pool is read-only, and xerces lets parsers on any number of threads use
+// one (the sweep and the tests parse in threads). nullptr when the schema
+// does not load: the parse then loads it itself, which reports why.
+xc::XMLGrammarPool* CachedGrammar(std::string_view xsd) {
+  struct Entry {
+    std::string xsd;
+    std::unique_ptr<xc::XMLGrammarPool> pool;  // nullptr: does not load
+  };
+  // A handful of schema texts at most (the embedded one, tests' variants);
+  // beyond that, parses load their schema themselves.
+  constexpr size_t kMaxEntries = 8;
+  static std::mutex mutex;
+  // Never destroyed: a parse on another thread may outlive static
+  // destruction at exit.
+  static auto* entries = new std::vector<Entry>();
+  std::lock_guard<std::mutex> lock(mutex);
+  for (const Entry& e : *entries) {
+    if (e.xsd == xsd) return e.pool.get();
+  }
+  if (entries->size() >= kMaxEntries) return nullptr;
+  entries->push_back(Entry{std::string(xsd), LoadGrammarPool(xsd)});
+  return entries->back().pool.get();
+}
+
 }  // namespace
 
 std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
-                              const FrontEndOptions& options, DiagnosticSink& sink) {
+                              const FrontEndOptions& options,
+                              DiagnosticSink& sink) {
   if (xml.size() > options.limits.max_file_bytes) {
     sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
         file, SourceLoc{}, fmt::format("file size {} bytes", xml.size()),
@@ -534,12 +758,13 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
   }
   if (xml.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     sink.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
-        file, SourceLoc{1, 1}, "the document is empty: a plan starts with a <plan> element"));
+        file, SourceLoc{1, 1},
+        "the document is empty: a plan starts with a <plan> element"));
     return std::nullopt;
   }
   if (auto doctype = FindDoctype(xml)) {
-    sink.Report(MakeDiagnostic<Code::kForbiddenConstruct>(file, *doctype,
-                                                          "a DOCTYPE declaration"));
+    sink.Report(MakeDiagnostic<Code::kForbiddenConstruct>(
+        file, *doctype, "a DOCTYPE declaration"));
     return std::nullopt;
   }
   EnsureXercesInitialized();
@@ -557,12 +782,18 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
   xc::SecurityManager security;
   bool ok = true;
   try {
-    auto reader = MakeReader(handler, security, !options.schema_xsd.empty());
-    if (!options.schema_xsd.empty() && !LoadSchema(*reader, options.schema_xsd, handler)) {
+    const bool validate = !options.schema_xsd.empty();
+    xc::XMLGrammarPool* pool =
+        validate ? CachedGrammar(options.schema_xsd) : nullptr;
+    auto reader = MakeReader(handler, security, validate, pool);
+    if (validate && pool == nullptr &&
+        !LoadSchema(*reader, options.schema_xsd, handler)) {
       ok = false;
     } else {
-      xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()), xml.size(),
-                                   file.c_str(), false);
+      xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
+                                   xml.size(), file.c_str(), false);
+      // xerces reads the caller's buffer in place instead of copying it.
+      source.setCopyBufToStream(false);
       if (utf8) source.setEncoding(u"UTF-8");
       try {
         reader->parse(source);
@@ -570,28 +801,32 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
       }
     }
   } catch (const xc::OutOfMemoryException&) {
-    handler.Report(MakeDiagnostic<Code::kLimitExceeded>(file, SourceLoc{},
-                                                        "memory needed to parse", "what is available"));
+    handler.Report(MakeDiagnostic<Code::kLimitExceeded>(
+        file, SourceLoc{}, "memory needed to parse", "what is available"));
   } catch (const xc::XMLException& e) {
     handler.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
-        file, SourceLoc{static_cast<uint32_t>(e.getSrcLine()), 0}, XercesMessage(e.getMessage())));
+        file, SourceLoc{static_cast<uint32_t>(e.getSrcLine()), 0},
+        XercesMessage(e.getMessage())));
   } catch (const xc::SAXException& e) {
-    handler.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(file, SourceLoc{},
-                                                           XercesMessage(e.getMessage())));
+    handler.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
+        file, SourceLoc{}, XercesMessage(e.getMessage())));
   }
   handler.FlushPending();
   if (!ok) return std::nullopt;
   return builder.Finish(handler.errors() == 0);
 }
 
-std::optional<IoError> ReadFileBytes(const std::string& path, uint64_t max_bytes,
-                                     std::string& out, bool& too_large) {
+std::optional<IoError> ReadFileBytes(const std::string& path,
+                                     uint64_t max_bytes, std::string& out,
+                                     bool& too_large) {
   too_large = false;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    return IoError{fmt::format("cannot open '{}': {}", path, std::strerror(errno))};
+    return IoError{
+        fmt::format("cannot open '{}': {}", path, std::strerror(errno))};
   }
   struct stat st {};
+  uint64_t expected = 0;
   if (::stat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) {
       return IoError{fmt::format("cannot read '{}': Is a directory", path)};
@@ -602,9 +837,25 @@ std::optional<IoError> ReadFileBytes(const std::string& path, uint64_t max_bytes
       out.clear();
       return std::nullopt;
     }
+    if (S_ISREG(st.st_mode)) expected = static_cast<uint64_t>(st.st_size);
   }
-  // Pipes and other unsized files: read in chunks up to the limit.
   out.clear();
+  // A regular file in one read, into a buffer of its size: no copies as
+  // the buffer grows (plans may be hundreds of megabytes).
+  if (expected > 0) {
+    out.reserve(expected);
+    AdviseHugePages(out.data(), expected);
+    out.resize(expected);
+    in.read(out.data(), static_cast<std::streamsize>(expected));
+    out.resize(static_cast<size_t>(in.gcount()));
+    if (in.bad())
+      return IoError{
+          fmt::format("cannot read '{}': {}", path, std::strerror(errno))};
+    if (out.size() < expected)
+      return std::nullopt;  // it shrank: what was there
+  }
+  // Pipes and other unsized files, or a file that grew since stat: read
+  // in chunks up to the limit.
   char chunk[1 << 16];
   while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
     out.append(chunk, static_cast<size_t>(in.gcount()));
@@ -614,7 +865,9 @@ std::optional<IoError> ReadFileBytes(const std::string& path, uint64_t max_bytes
       return std::nullopt;
     }
   }
-  if (in.bad()) return IoError{fmt::format("cannot read '{}': {}", path, std::strerror(errno))};
+  if (in.bad())
+    return IoError{
+        fmt::format("cannot read '{}': {}", path, std::strerror(errno))};
   return std::nullopt;
 }
 
@@ -623,7 +876,8 @@ LoadResult LoadPlanFile(const std::string& path, const FrontEndOptions& options,
   LoadResult result;
   std::string bytes;
   bool too_large = false;
-  result.io_error = ReadFileBytes(path, options.limits.max_file_bytes, bytes, too_large);
+  result.io_error =
+      ReadFileBytes(path, options.limits.max_file_bytes, bytes, too_large);
   if (result.io_error) return result;
   if (too_large) {
     sink.Report(MakeDiagnostic<Code::kLimitExceeded>(

@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <vector>
 
 #include "compiler/binary_writer.h"
@@ -11,15 +14,47 @@
 namespace biimaps {
 namespace {
 
-// XMLPrinter indents by four spaces; plans in this project use two.
+// XMLPrinter indents by four spaces; plans in this project use two. The
+// output goes straight into a std::string: XMLPrinter's own buffer grows
+// by copying itself, which for a large plan costs more than the printing.
 class Printer : public tinyxml2::XMLPrinter {
  public:
   Printer() : tinyxml2::XMLPrinter(nullptr, false, 0) {}
+  void Reserve(size_t bytes) { out_.reserve(bytes); }
+  std::string Take() { return std::move(out_); }
 
  protected:
+  // Indentation stops growing at kMaxIndent levels: a binary plan may be
+  // nested far deeper than XML plans are (docs/limits.md), and indenting
+  // 100,000 levels would make the output quadratic (10 GB).
+  static constexpr int kMaxIndent = 64;
   void PrintSpace(int depth) override {
-    for (int i = 0; i < depth; ++i) Write("  ", 2);
+    if (depth > 0)
+      out_.append(2 * static_cast<size_t>(std::min(depth, kMaxIndent)), ' ');
   }
+  void Write(const char* data, size_t size) override {
+    out_.append(data, size);
+  }
+  void Putc(char ch) override { out_.push_back(ch); }
+  void Print(const char* format, ...) override {
+    va_list args;
+    va_start(args, format);
+    va_list again;
+    va_copy(again, args);
+    int n = std::vsnprintf(nullptr, 0, format, args);
+    va_end(args);
+    if (n > 0) {
+      size_t at = out_.size();
+      out_.resize(at + static_cast<size_t>(n) + 1);
+      std::vsnprintf(out_.data() + at, static_cast<size_t>(n) + 1, format,
+                     again);
+      out_.resize(at + static_cast<size_t>(n));
+    }
+    va_end(again);
+  }
+
+ private:
+  std::string out_;
 };
 
 // Indexed by OpKind; the names of compiler/plan.h's OpKindName.
@@ -64,6 +99,8 @@ class XmlWriter {
 };
 
 std::string XmlWriter::Run(std::string_view comment) {
+  // Plans take about 300 bytes of XML per goal.
+  p_.Reserve(4096 + 320 * plan_.goals.size());
   p_.PushDeclaration(R"(xml version="1.0" encoding="UTF-8")");
   if (!comment.empty()) p_.PushComment(fmt::format(" {} ", comment).c_str());
   p_.OpenElement("plan");
@@ -82,7 +119,7 @@ std::string XmlWriter::Run(std::string_view comment) {
   }
   if (!plan_.goals.empty()) Goals(0);
   p_.CloseElement();
-  return std::string(p_.CStr(), p_.CStrSize() - 1);
+  return p_.Take();
 }
 
 void XmlWriter::Definitions() {

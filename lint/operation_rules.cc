@@ -159,6 +159,18 @@ class ParameterCheck {
 
   void CheckVehicles() {
     for (const Vehicle& vehicle : plan_.fleet) {
+      for (auto [axis, value] :
+           {std::pair{"x", vehicle.start.x}, std::pair{"y", vehicle.start.y},
+            std::pair{"z", vehicle.start.z}}) {
+        if (std::isfinite(value)) continue;
+        Diagnostic d = MakeDiagnostic<Code::kBadOperationParameter>(
+            plan_.file, vehicle.loc,
+            fmt::format("start position {} of vehicle '{}' must be a finite "
+                        "number, not {}",
+                        axis, vehicle.name, value));
+        d.help = "give where the vehicle starts, in metres";
+        reporter_.Report(kNone, std::move(d));
+      }
       if (std::isfinite(vehicle.speed) && vehicle.speed > 0) continue;
       Diagnostic d = MakeDiagnostic<Code::kBadOperationParameter>(
           plan_.file, vehicle.loc,

@@ -2,22 +2,41 @@
 # Runs every libFuzzer target for a bounded time, seeded from plans/ and
 # tests/data/, and saves what it finds under out/fuzz/<target>/.
 #   scripts/fuzz.sh BUILD_DIR [SECONDS_PER_TARGET]
-# BUILD_DIR must be configured with -DBIIMAPS_FUZZ=ON (clang).
+# BUILD_DIR must be configured with -DBIIMAPS_FUZZ=ON (clang). Every target
+# runs even when an earlier one fails; the script then exits 1 and names
+# each crash, timeout or leak input (out/fuzz/<target>/crash-*, timeout-*,
+# leak-*, oom-*). Reproduce one with: BUILD_DIR/tests/fuzz/TARGET FILE
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:?usage: scripts/fuzz.sh BUILD_DIR [SECONDS]}
 seconds=${2:-60}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizer/lsan.supp}
+failed=()
 
 run() {
   local target=$1; shift
-  local corpus=out/fuzz/$target/corpus artifacts=out/fuzz/$target/
+  local dir=out/fuzz/$target
+  local corpus=$dir/corpus log=$dir/log.txt
   mkdir -p "$corpus"
   # Seeds: copied afresh so the repository's files are never modified.
   for f in "$@"; do cp -f "$f" "$corpus/seed-$(echo "$f" | tr '/' '_')"; done
   echo "fuzz: $target for ${seconds}s"
+  local status=0
   "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts" \
-    ${FUZZ_DICT:+-dict=$FUZZ_DICT} "$corpus" 2>&1 | tail -n 12
+    -max_len=65536 -print_final_stats=1 -artifact_prefix="$dir/" \
+    ${FUZZ_DICT:+-dict=$FUZZ_DICT} "$corpus" >"$log" 2>&1 || status=$?
+  # The summary (execs, coverage) -- or, on a finding, the report.
+  if [ "$status" -eq 0 ]; then
+    grep -E '^(Done|stat::number_of_executed_units|stat::peak_rss_mb|#[0-9]+ +DONE)' "$log" || tail -n 5 "$log"
+  else
+    echo "fuzz: $target FAILED (exit $status); report from $log:"
+    grep -n -m1 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error|deadly signal|timeout after' "$log" || true
+    tail -n 40 "$log"
+    failed+=("$target")
+  fi
+  # Every artifact ever found for this target stays listed until removed.
+  find "$dir" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'timeout-*' \
+    -o -name 'leak-*' -o -name 'oom-*' -o -name 'slow-unit-*' \) -printf 'fuzz: artifact %p\n'
 }
 
 mapfile -t xml_seeds < <(find plans tests/data -name '*.xml' -size -64k | sort)
@@ -25,3 +44,9 @@ mapfile -t bpl_seeds < <(find tests/data -name '*.bpl' -size -64k | sort)
 FUZZ_DICT=tests/fuzz/plan.dict run frontend_fuzz "${xml_seeds[@]}"
 run binary_plan_fuzz "${bpl_seeds[@]}"
 run status_frame_fuzz
+
+if [ "${#failed[@]}" -gt 0 ]; then
+  echo "fuzz: findings in ${failed[*]}" >&2
+  exit 1
+fi
+echo "fuzz: all targets clean"

@@ -1,28 +1,47 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything and runs every test.
 # This is the README's test command and what CI runs (.ci/run).
+#
+# Three stages, each timed:
+#   1. the normal build (gcc, RelWithDebInfo) and the whole suite;
+#   2. a clang build with AddressSanitizer, UndefinedBehaviorSanitizer and
+#      libFuzzer coverage; every fuzz target for a bounded time
+#      (BIIMAPS_FUZZ_SECONDS, default 60);
+#   3. the whole suite again in the sanitizer build.
+# BIIMAPS_SANITIZE_STAGE=0 skips stages 2 and 3 (for a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+stage() { echo; echo "== $1 ($(date -u +%H:%M:%S))"; }
+SECONDS=0
+
+stage "install"
 bash scripts/install-deps.sh
 
 jobs=$(nproc)
 build=${BIIMAPS_BUILD_DIR:-build/test}
+stage "normal build: $build"
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBIIMAPS_BUILD_TESTS=ON
 cmake --build "$build" -j"$jobs"
+stage "normal suite"
 ctest --test-dir "$build" --output-on-failure -j"$jobs"
+echo "normal build and suite: ${SECONDS}s"
 
-# Every fuzz target for a bounded time, then the same suite under
-# AddressSanitizer and UndefinedBehaviorSanitizer (clang). Opt-in with
-# BIIMAPS_SANITIZE_STAGE=1 until the whole suite has been shown clean under
-# the sanitizers (issue 8); it then becomes part of every run.
-if [ "${BIIMAPS_SANITIZE_STAGE:-0}" = 1 ]; then
+if [ "${BIIMAPS_SANITIZE_STAGE:-1}" = 1 ]; then
   san=${BIIMAPS_SANITIZE_BUILD_DIR:-build/sanitize}
-  CC=clang CXX=clang++ cmake -S . -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  stage "sanitizer build: $san (clang, address+undefined, fuzzer-no-link)"
+  # -O1 and line tables only: what the sanitizers need for useful reports,
+  # at a fraction of the compile time of -O2 -g. Debug keeps assertions on.
+  CC=clang CXX=clang++ cmake -S . -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
+    -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" \
     -DBIIMAPS_BUILD_TESTS=ON -DBIIMAPS_SANITIZE=address,undefined -DBIIMAPS_FUZZ=ON
   cmake --build "$san" -j"$jobs"
   export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  stage "fuzzing"
   bash scripts/fuzz.sh "$san" "${BIIMAPS_FUZZ_SECONDS:-60}"
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --test-dir "$san" --output-on-failure -j"$jobs"
+  stage "sanitizer suite"
+  ctest --test-dir "$san" --output-on-failure -j"$jobs"
 fi
+echo "all stages: ${SECONDS}s"

@@ -12,3 +12,16 @@ biimaps_test(cli_golden_test
   SOURCES golden_test.cc code_coverage_test.cc rule_help_examples_test.cc
           docs_test.cc sarif_schema_test.cc
   LIBS biimaps_cli)
+
+# Every command that writes a file leaves an earlier file intact when it
+# fails, when the write fails and when it is killed (runs the executable).
+biimaps_test(cli_atomic_output_test
+  SOURCES atomic_output_test.cc
+  LIBS biimaps_cli)
+add_dependencies(cli_atomic_output_test biimaps)
+
+# A 100,000-deep plan through lint, DOT, the binary format, decompile and
+# sim: no stage recurses on depth.
+biimaps_test(cli_deep_plan_test
+  SOURCES deep_plan_test.cc
+  LIBS biimaps_cli)

@@ -1,8 +1,9 @@
 # Tests for compiler/. One biimaps_test per concept; add yours below.
+find_package(Threads REQUIRED)
 biimaps_test(compiler_frontend_test
   SOURCES xml_frontend_test.cc plan_builder_test.cc source_loc_test.cc
-          diagnostic_test.cc atomic_file_test.cc
-  LIBS biimaps_schema biimaps_compiler)
+          diagnostic_test.cc atomic_file_test.cc frontend_cache_test.cc
+  LIBS biimaps_schema biimaps_compiler Threads::Threads)
 
 # The binary plan format, fingerprint and status frame (issue 5).
 biimaps_test(compiler_binary_test

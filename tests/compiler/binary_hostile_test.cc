@@ -11,6 +11,7 @@
 #include "compiler/binary_reader.h"
 #include "compiler/binary_writer.h"
 #include "tests/compiler/binary_test_util.h"
+#include "tests/sanitizer/sanitized.h"
 
 namespace biimaps {
 namespace {
@@ -90,12 +91,18 @@ TEST(BinaryHostile, EverySingleByteChangeIsRefused) {
 TEST(BinaryHostile, ChangesBehindAValidChecksum) {
   int accepted = 0;
   int refused = 0;
+  // Under the sanitizers (53 s in full) every position still gets 0x00,
+  // 0xFF and each single-bit flip, plus every 16th value.
+  const int stride = biimaps::testing::SanitizedStride(16);
   for (bool stripped : {false, true}) {
     const std::string& small = Small(stripped);
     for (size_t at = bpl::kFixedHeaderSize; at + 4 < small.size(); ++at) {
       for (int v = 0; v < 256; ++v) {
         std::string bytes = small;
         if (static_cast<char>(v) == bytes[at]) continue;
+        const auto flip = static_cast<unsigned>(
+            static_cast<unsigned char>(bytes[at]) ^ static_cast<unsigned>(v));
+        if (v % stride != 0 && v != 0xFF && (flip & (flip - 1)) != 0) continue;
         bytes[at] = static_cast<char>(v);
         bytes = FixCrc(bytes);
         std::string what =

@@ -7,3 +7,5 @@ foreach(target frontend_fuzz binary_plan_fuzz status_frame_fuzz)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# Plans the front end and linter accept go on through render's DOT writer.
+target_link_libraries(frontend_fuzz PRIVATE biimaps_render)

@@ -1,19 +1,45 @@
 // libFuzzer target: the XML front end and, for documents it accepts, the
-// whole lint pipeline. Any crash, hang, sanitizer report or leak is a bug.
+// whole lint pipeline. A plan that lints without errors then goes on
+// through every later stage, which must accept it: the binary encoder
+// (compile), the decoder (its output must re-encode to the same bytes and
+// keep the fingerprint), the XML writer (decompile) and the DOT writer
+// (render). Any crash, hang, sanitizer report, leak or abort is a bug.
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <sstream>
 #include <string_view>
 
+#include "compiler/binary_reader.h"
+#include "compiler/binary_writer.h"
 #include "compiler/diagnostic.h"
+#include "compiler/fingerprint.h"
+#include "compiler/xml_writer.h"
 #include "lint/linter.h"
+#include "render/dot_writer.h"
 #include "schema/plan_schema.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string_view xml(reinterpret_cast<const char*>(data), size);
   biimaps::DiagnosticList list;
-  auto plan = biimaps::ParsePlan(xml, "fuzz.xml", biimaps::schema::ValidatingOptions(), list);
-  if (plan && !list.HasErrors()) {
-    biimaps::lint::Lint(*plan, biimaps::lint::LintOptions{}, list);
-  }
+  auto plan = biimaps::ParsePlan(xml, "fuzz.xml",
+                                 biimaps::schema::ValidatingOptions(), list);
+  if (!plan && !list.HasErrors()) std::abort();  // a refusal always says why
+  if (!plan || list.HasErrors()) return 0;
+  biimaps::lint::Lint(*plan, biimaps::lint::LintOptions{}, list);
+  if (list.HasErrors()) return 0;
+
+  // What `compile` writes for a clean plan, `decompile` and `render` read.
+  biimaps::BinaryWriteResult written = biimaps::WriteBinaryPlan(*plan, {});
+  if (!written.ok()) std::abort();
+  if (written.fingerprint != biimaps::PlanFingerprint(*plan)) std::abort();
+  biimaps::DiagnosticList again;
+  auto read = biimaps::ReadBinaryPlan(written.bytes, "fuzz.bpl", again);
+  if (!read || again.HasErrors()) std::abort();
+  if (biimaps::WriteBinaryPlan(*read, {}).bytes != written.bytes) std::abort();
+  if (biimaps::WritePlanXml(*read).empty()) std::abort();
+  std::ostringstream dot;
+  biimaps::render::WriteDot(*plan, biimaps::render::RenderOptions{}, dot);
+  if (dot.str().empty()) std::abort();
   return 0;
 }

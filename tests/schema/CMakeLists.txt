@@ -17,3 +17,10 @@ biimaps_test(frontend_hostile_test
 biimaps_test(example_plans_test
   SOURCES example_plans_test.cc
   LIBS biimaps_schema biimaps_lint)
+
+# The rest of the hostile corpus: numbers, invalid UTF-8, huge inputs, and
+# the corpus through the executable (so it links the CLI and needs it).
+biimaps_test(hostile_corpus_test
+  SOURCES hostile_corpus_test.cc
+  LIBS biimaps_cli)
+add_dependencies(hostile_corpus_test biimaps)

@@ -1,0 +1,4 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<plan name="Survey" format="1">
+  <goal name="aÀ¯b"><operation><surface/></operation></goal>
+</plan>

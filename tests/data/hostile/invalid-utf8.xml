@@ -1,0 +1,6 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<plan name="Survey" format="1">
+  <goal name="CafÃ(">
+    <operation><surface/></operation>
+  </goal>
+</plan>
