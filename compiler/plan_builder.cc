@@ -277,6 +277,9 @@ class PlanBuilder::Impl {
     if (it != definition_by_name_.end()) definition_used_[it->second] = true;
   }
 
+  void CheckNameLengths(std::string_view element, const Attributes& attrs,
+                        const ElementSite& site);
+
   FrontEndLimits limits_;
   DiagnosticSink& sink_;
   DiagnosticList phase2_;
@@ -293,6 +296,29 @@ class PlanBuilder::Impl {
 
 // ------------------------------------------------------------- dispatch
 
+// The attributes that hold a name (the XSD's Name type). Their length is a
+// front-end limit (BIM004, docs/limits.md), counted in characters.
+void PlanBuilder::Impl::CheckNameLengths(std::string_view element,
+                                         const Attributes& attrs,
+                                         const ElementSite& site) {
+  for (std::string_view attribute : {"name", "ref", "source", "type"}) {
+    // <variable type="..."> is an enumeration, not a name.
+    if (attribute == "type" && element == "variable") continue;
+    std::optional<std::string_view> value = attrs.Get(attribute);
+    if (!value || value->size() <= limits_.max_name_length) continue;
+    size_t characters = 0;
+    for (char c : *value) {
+      if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++characters;
+    }
+    if (characters <= limits_.max_name_length) continue;
+    sink_.Report(MakeDiagnostic<Code::kLimitExceeded>(
+        plan_.file, site.AttributeLoc(attribute),
+        fmt::format("the length of '{}' ({} characters)", attribute,
+                    characters),
+        fmt::format("{} characters", limits_.max_name_length)));
+  }
+}
+
 PlanBuilder::Status PlanBuilder::Impl::Start(std::string_view name,
                                              const Attributes& attrs,
                                              const ElementSite& site) {
@@ -301,6 +327,7 @@ PlanBuilder::Status PlanBuilder::Impl::Start(std::string_view name,
         plan_.file, site.loc(), "element nesting depth", limits_.max_depth));
     return Status::kStop;
   }
+  CheckNameLengths(name, attrs, site);
   const Ctx ctx = frames_.back().ctx;
   switch (ctx) {
     case Ctx::kDocument:

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -745,6 +746,78 @@ xc::XMLGrammarPool* CachedGrammar(std::string_view xsd) {
   return entries->back().pool.get();
 }
 
+// Where a document that is UTF-8 by its declaration (or for want of one)
+// first breaks UTF-8, with the bytes; xerces reports these at the end of
+// the buffer it was decoding, often lines away. Overlong forms,
+// surrogates, code points beyond U+10FFFF, stray continuation bytes and
+// sequences cut short are all invalid (RFC 3629).
+struct BadUtf8 {
+  size_t offset = 0;
+  std::string bytes;  // "0xC3 0x28"
+};
+
+bool DeclaresUtf8(std::string_view xml) {
+  if (xml.substr(0, 3) == "\xEF\xBB\xBF") xml.remove_prefix(3);
+  if (xml.substr(0, 5) != "<?xml") return true;
+  std::string_view decl = xml.substr(0, xml.find("?>"));
+  size_t at = decl.find("encoding");
+  if (at == std::string_view::npos) return true;
+  size_t quote = decl.find_first_of("\"'", at);
+  if (quote == std::string_view::npos) return true;
+  size_t end = decl.find(decl[quote], quote + 1);
+  std::string name(decl.substr(quote + 1, end == std::string_view::npos
+                                              ? std::string_view::npos
+                                              : end - quote - 1));
+  for (char& c : name)
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return name == "UTF-8" || name == "UTF8";
+}
+
+std::optional<BadUtf8> FindBadUtf8(std::string_view xml) {
+  const auto* p = reinterpret_cast<const unsigned char*>(xml.data());
+  const size_t size = xml.size();
+  for (size_t i = 0; i < size;) {
+    const unsigned char b = p[i];
+    if (b < 0x80) {
+      ++i;
+      continue;
+    }
+    size_t n = 0;
+    unsigned char lo = 0x80;
+    unsigned char hi = 0xBF;
+    if (b >= 0xC2 && b <= 0xDF) {
+      n = 2;
+    } else if (b >= 0xE0 && b <= 0xEF) {
+      n = 3;
+      if (b == 0xE0) lo = 0xA0;  // overlong
+      if (b == 0xED) hi = 0x9F;  // surrogates
+    } else if (b >= 0xF0 && b <= 0xF4) {
+      n = 4;
+      if (b == 0xF0) lo = 0x90;  // overlong
+      if (b == 0xF4) hi = 0x8F;  // beyond U+10FFFF
+    }
+    size_t good = n == 0 ? 0 : 1;
+    while (good > 0 && good < n && i + good < size) {
+      const unsigned char c = p[i + good];
+      if (c < (good == 1 ? lo : 0x80) || c > (good == 1 ? hi : 0xBF)) break;
+      ++good;
+    }
+    if (n != 0 && good == n) {
+      i += n;
+      continue;
+    }
+    BadUtf8 bad;
+    bad.offset = i;
+    for (size_t k = i; k < std::min(size, i + std::max<size_t>(good + 1, 1));
+         ++k) {
+      if (!bad.bytes.empty()) bad.bytes += ' ';
+      bad.bytes += fmt::format("0x{:02X}", p[k]);
+    }
+    return bad;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
@@ -773,6 +846,17 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
   std::optional<std::string> utf8 = Utf16ToUtf8(xml);
   if (utf8) xml = *utf8;
   PositionMap positions(xml);
+  // xerces reports broken UTF-8 where its decode buffer ends, often lines
+  // away; find it first and report it where it is.
+  if (!utf8 && DeclaresUtf8(xml)) {
+    if (std::optional<BadUtf8> bad = FindBadUtf8(xml)) {
+      sink.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
+          file, positions.LocOf(bad->offset),
+          fmt::format("invalid UTF-8: {} does not encode a character",
+                      bad->bytes)));
+      return std::nullopt;
+    }
+  }
   Handler* handler_ptr = nullptr;
   CountingSink builder_sink(handler_ptr);
   PlanBuilder builder(file, options.limits, builder_sink);

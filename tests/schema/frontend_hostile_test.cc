@@ -185,8 +185,10 @@ const HostileFile kHostileFiles[] = {
     {"tests/data/hostile/schema-location-hint.xml", "", true},
     {"tests/data/hostile/processing-instruction-stylesheet.xml", "", true},
     {"tests/data/hostile/random-bytes.xml",
-     "1:1: BIM001: invalid byte '\xEF\xBF\xBD' at position 1 of a 1-byte "
-     "sequence\n"},
+     "1:5: BIM001: invalid UTF-8: 0xC0 does not encode a character\n"},
+    {"tests/data/hostile/long-name.xml",
+     "3:9: BIM004: the length of 'name' (2000 characters) exceeds the limit "
+     "of 1024 characters\n"},
     {"tests/data/hostile/not-xml.xml",
      "1:1: BIM001: invalid document structure\n"},
     {"tests/data/hostile/nul-byte.xml",
@@ -294,6 +296,33 @@ TEST(GeneratedHostileTest, HundredThousandNestedAnds) {
             "2:1292: BIM004: element nesting depth exceeds the limit of 256\n");
   EXPECT_FALSE(parsed.plan.has_value());
   EXPECT_LT(parsed.seconds, kQuickSeconds);
+}
+
+// Name length counts characters, not bytes: 1024 two-byte characters are
+// within the limit, 1025 are not, and a reference is a name too.
+TEST(GeneratedHostileTest, NameLengthIsCountedInCharacters) {
+  auto plan = [](size_t characters) {
+    std::string name;
+    for (size_t i = 0; i < characters; ++i) name += "\xC3\xA9";  // é
+    return "<plan name=\"P\" format=\"1\">\n<goal name=\"M\">\n"
+           "<goal name=\"" +
+           name +
+           "\"><operation><surface/></operation></goal>\n"
+           "<goal name=\"B\"><dependency ref=\"" +
+           name +
+           "\"/><operation><surface/></operation></goal>\n"
+           "</goal>\n</plan>\n";
+  };
+  Parsed within = Parse(plan(1024));
+  EXPECT_EQ(Summary(within.diagnostics), "");
+  EXPECT_TRUE(within.plan.has_value());
+  Parsed beyond = Parse(plan(1025));
+  EXPECT_EQ(Summary(beyond.diagnostics),
+            "3:7: BIM004: the length of 'name' (1025 characters) exceeds the "
+            "limit of 1024 characters\n"
+            "4:28: BIM004: the length of 'ref' (1025 characters) exceeds the "
+            "limit of 1024 characters\n");
+  EXPECT_FALSE(beyond.plan.has_value());
 }
 
 TEST(GeneratedHostileTest, TwoRootElements) {

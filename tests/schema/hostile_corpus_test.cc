@@ -362,16 +362,22 @@ INSTANTIATE_TEST_SUITE_P(DataFiles, HostileCorpusFileTest,
 
 // ------------------------------------------------------ invalid UTF-8
 
-TEST(InvalidUtf8Test, EveryKindIsNotWellFormed) {
-  for (std::string_view path :
-       {"tests/data/hostile/invalid-utf8.xml",
-        "tests/data/hostile/invalid-utf8-overlong.xml",
-        "tests/data/hostile/invalid-utf8-surrogate.xml",
-        "tests/data/hostile/invalid-utf8-truncated.xml"}) {
+// Each is reported where the bad bytes are (xerces alone reports them where
+// its decode buffer ends), with the bytes.
+TEST(InvalidUtf8Test, EveryKindIsNotWellFormedWhereItIs) {
+  const std::pair<std::string_view, std::string_view> kCases[] = {
+      {"tests/data/hostile/invalid-utf8.xml",
+       "3:18: BIM001: invalid UTF-8: 0xC3 0x28 does not encode a character\n"},
+      {"tests/data/hostile/invalid-utf8-overlong.xml",
+       "3:16: BIM001: invalid UTF-8: 0xC0 does not encode a character\n"},
+      {"tests/data/hostile/invalid-utf8-surrogate.xml",
+       "3:16: BIM001: invalid UTF-8: 0xED 0xA0 does not encode a character\n"},
+      {"tests/data/hostile/invalid-utf8-truncated.xml",
+       "5:6: BIM001: invalid UTF-8: 0xE2 0x82 does not encode a character\n"},
+  };
+  for (const auto& [path, expected] : kCases) {
     Checked checked = Check(ReadSource(path));
-    ASSERT_EQ(checked.diagnostics.size(), 1u) << path << "\n"
-                                              << Summary(checked.diagnostics);
-    EXPECT_EQ(checked.diagnostics[0].code, Code::kXmlNotWellFormed) << path;
+    EXPECT_EQ(Summary(checked.diagnostics), expected) << path;
     EXPECT_FALSE(checked.plan.has_value()) << path;
     ExpectLocated(checked.diagnostics, std::string(path));
   }
@@ -381,15 +387,14 @@ TEST(InvalidUtf8Test, EveryKindIsNotWellFormed) {
 
 TEST(LargeInputTest, TwentyMegabyteAttribute) {
   const std::string huge(20u << 20, 'a');
-  // As a name: longer than a name may be (BIM002), and the message quoting
-  // it is cut short.
+  // As a name: longer than a name may be (BIM004 at the attribute), and
+  // the message does not quote it.
   Checked named = Check("<plan name=\"" + huge +
                         "\" format=\"1\"><goal name=\"M\"><operation>"
                         "<surface/></operation></goal></plan>");
-  ASSERT_EQ(named.diagnostics.size(), 1u);
-  EXPECT_EQ(named.diagnostics[0].code, Code::kSchemaViolation);
-  EXPECT_EQ(named.diagnostics[0].loc, (SourceLoc{1, 1}));
-  EXPECT_LE(named.diagnostics[0].message.size(), 400u);
+  EXPECT_EQ(Summary(named.diagnostics),
+            "1:7: BIM004: the length of 'name' (20971520 characters) exceeds "
+            "the limit of 1024 characters\n");
   EXPECT_LT(named.seconds, kQuickSeconds);
 
   // As an action parameter, a string of any length: a valid plan.

@@ -55,6 +55,11 @@ constexpr std::array kPolicyFiles = {
                Code::kForbiddenConstruct, kDoctypeReason},
     PolicyFile{"tests/data/hostile/xxe-parameter-entity.xml",
                Code::kForbiddenConstruct, kDoctypeReason},
+    PolicyFile{"tests/data/hostile/quadratic-blowup.xml",
+               Code::kForbiddenConstruct, kDoctypeReason},
+    PolicyFile{"tests/data/hostile/long-name.xml", Code::kLimitExceeded,
+               "name length is a front-end limit (docs/limits.md), not part "
+               "of the XSD's Name type"},
 };
 
 const PolicyFile* FindPolicy(std::string_view relative) {
