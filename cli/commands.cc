@@ -20,7 +20,8 @@ namespace {
 constexpr std::array kCommands = {
     Command{"lint", "check plans for errors and report diagnostics", SetupLint},
     Command{"rules", "list every diagnostic code", SetupRules},
-    Command{"explain", "explain one diagnostic code with examples", SetupExplain},
+    Command{"explain", "explain one diagnostic code with examples",
+            SetupExplain},
     Command{"schema", "print the plan language's XSD", SetupSchema},
     Command{"render", "draw a plan as a diagram (DOT, SVG or PNG)",
             SetupRender},
@@ -32,8 +33,10 @@ constexpr std::array kCommands = {
             SetupInspect},
     Command{"sim", "dry-run a plan against simulated vehicles and lossy comms",
             SetupSim},
-    Command{"sweep", "run the paper's experiment: many seeded dry-runs, CSV "
-            "and chart", SetupSweep},
+    Command{"sweep",
+            "run the paper's experiment: many seeded dry-runs, CSV "
+            "and chart",
+            SetupSweep},
 };
 }  // namespace
 

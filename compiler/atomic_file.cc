@@ -1,19 +1,20 @@
 #include "compiler/atomic_file.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fmt/format.h>
 
 namespace biimaps {
 namespace {
 
 IoError ErrnoError(std::string_view what, const std::string& path, int err) {
-  return IoError{fmt::format("cannot {} '{}': {}", what, path, std::strerror(err))};
+  return IoError{
+      fmt::format("cannot {} '{}': {}", what, path, std::strerror(err))};
 }
 
 // Writes all of `bytes` to fd, retrying short writes and EINTR.

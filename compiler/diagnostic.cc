@@ -39,15 +39,16 @@ std::string_view SeverityName(Severity severity) {
 std::span<const Rule> AllRules() { return kRules; }
 
 const Rule& RuleOf(Code code) {
-  auto it = std::lower_bound(
-      kRules.begin(), kRules.end(), code,
-      [](const Rule& rule, Code c) { return rule.code < c; });
+  auto it =
+      std::lower_bound(kRules.begin(), kRules.end(), code,
+                       [](const Rule& rule, Code c) { return rule.code < c; });
   return *it;
 }
 
 std::optional<Code> ParseCode(std::string_view text) {
   std::string upper(text);
-  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  for (char& c : upper)
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   for (const Rule& rule : kRules) {
     if (CodeName(rule.code) == upper || rule.slug == text) return rule.code;
   }
@@ -63,10 +64,9 @@ void DiagnosticList::Report(Diagnostic diagnostic) {
 }
 
 size_t DiagnosticList::Count(Severity severity) const {
-  return static_cast<size_t>(
-      std::count_if(items_.begin(), items_.end(), [severity](const Diagnostic& d) {
-        return d.severity == severity;
-      }));
+  return static_cast<size_t>(std::count_if(
+      items_.begin(), items_.end(),
+      [severity](const Diagnostic& d) { return d.severity == severity; }));
 }
 
 void ErrorCounter::Report(Diagnostic diagnostic) {

@@ -24,7 +24,8 @@ enum class Severity : uint8_t { kNote, kWarning, kError };
 std::string_view SeverityName(Severity severity);
 
 enum class Code : uint16_t {
-#define BIIMAPS_DIAG(number, name, severity, slug, summary, format) name = number,
+#define BIIMAPS_DIAG(number, name, severity, slug, summary, format) \
+  name = number,
 #include "compiler/diagnostics.def"
 #undef BIIMAPS_DIAG
 };
@@ -32,7 +33,7 @@ enum class Code : uint16_t {
 // One row of the table.
 struct Rule {
   Code code;
-  Severity severity;     // default severity
+  Severity severity;      // default severity
   std::string_view slug;  // e.g. "duplicate-goal-name"
   std::string_view summary;
   std::string_view format;  // fmt format string of the message

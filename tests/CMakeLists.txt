@@ -26,3 +26,8 @@ add_subdirectory(install)
 if(BIIMAPS_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Style: every C++ source is clang-format clean.
+add_test(NAME clang_format_clean
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh
+                 ${PROJECT_SOURCE_DIR})

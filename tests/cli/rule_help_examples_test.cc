@@ -60,10 +60,12 @@ std::optional<std::string> BinaryExample(std::string_view example) {
   constexpr std::string_view kHead = "<!-- bpl:";
   size_t head = example.find(kHead);
   size_t tail = example.find("-->");
-  if (head == std::string_view::npos || tail == std::string_view::npos) return std::nullopt;
+  if (head == std::string_view::npos || tail == std::string_view::npos)
+    return std::nullopt;
   std::string bytes;
   int nibble = -1;
-  for (char c : example.substr(head + kHead.size(), tail - head - kHead.size())) {
+  for (char c :
+       example.substr(head + kHead.size(), tail - head - kHead.size())) {
     int v = std::isdigit(static_cast<unsigned char>(c)) ? c - '0'
             : (c >= 'a' && c <= 'f')                    ? c - 'a' + 10
             : (c >= 'A' && c <= 'F')                    ? c - 'A' + 10
@@ -96,9 +98,11 @@ TEST_P(RuleHelpExampleTest, BadExampleProducesItsCode) {
   if (auto binary = BinaryExample(bad)) {
     DiagnosticList list;
     EXPECT_FALSE(ReadBinaryPlan(*binary, "bad.bpl", list));
-    EXPECT_TRUE(std::any_of(list.items().begin(), list.items().end(),
-                            [&](const Diagnostic& d) { return d.code == help.code; }))
-        << "the bad example of " << CodeName(help.code) << " does not produce it";
+    EXPECT_TRUE(
+        std::any_of(list.items().begin(), list.items().end(),
+                    [&](const Diagnostic& d) { return d.code == help.code; }))
+        << "the bad example of " << CodeName(help.code)
+        << " does not produce it";
     return;
   }
   FileResult result = LintXml(bad, "bad.xml", {});

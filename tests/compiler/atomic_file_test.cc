@@ -41,7 +41,8 @@ TEST_F(AtomicFileTest, WritesAndReplaces) {
   ASSERT_FALSE(WriteFileAtomically(out.string(), "first"));
   ASSERT_FALSE(WriteFileAtomically(out.string(), std::string("se\0cond", 7)));
   EXPECT_EQ(Slurp(out), std::string("se\0cond", 7));
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
 
 TEST_F(AtomicFileTest, FailureLeavesTheEarlierFileIntact) {
@@ -53,17 +54,21 @@ TEST_F(AtomicFileTest, FailureLeavesTheEarlierFileIntact) {
   fs::create_directories(blocked / "child");
   auto error = WriteFileAtomically(blocked.string(), "new");
   ASSERT_TRUE(error);
-  EXPECT_NE(error->message.find("cannot write '" + blocked.string() + "'"), std::string::npos);
+  EXPECT_NE(error->message.find("cannot write '" + blocked.string() + "'"),
+            std::string::npos);
   EXPECT_TRUE(fs::is_directory(blocked / "child"));
   EXPECT_EQ(Slurp(out), "earlier");
   // No temporary file is left behind.
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2);
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2);
 }
 
 TEST_F(AtomicFileTest, MissingDirectoryIsAnError) {
-  auto error = WriteFileAtomically((dir_ / "no" / "such" / "file").string(), "x");
+  auto error =
+      WriteFileAtomically((dir_ / "no" / "such" / "file").string(), "x");
   ASSERT_TRUE(error);
-  EXPECT_NE(error->message.find("No such file or directory"), std::string::npos);
+  EXPECT_NE(error->message.find("No such file or directory"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -21,10 +21,12 @@ TEST(DiagnosticTableTest, CodesAreUniqueAndNamed) {
 }
 
 TEST(DiagnosticTableTest, MakeDiagnosticUsesTheTable) {
-  Diagnostic d = MakeDiagnostic<Code::kDuplicateGoalName>("p.xml", SourceLoc{3, 4}, "Leg 1");
+  Diagnostic d = MakeDiagnostic<Code::kDuplicateGoalName>(
+      "p.xml", SourceLoc{3, 4}, "Leg 1");
   EXPECT_EQ(d.message, "duplicate goal name 'Leg 1'");
   EXPECT_EQ(d.severity, Severity::kError);
-  Diagnostic w = MakeDiagnostic<Code::kUnusedDefinition>("p.xml", SourceLoc{}, "x");
+  Diagnostic w =
+      MakeDiagnostic<Code::kUnusedDefinition>("p.xml", SourceLoc{}, "x");
   EXPECT_EQ(w.severity, Severity::kWarning);
 }
 
@@ -45,7 +47,8 @@ TEST(DiagnosticTableTest, SortIsByFileLocationCode) {
 TEST(DiagnosticTableTest, ErrorCounterPassesThrough) {
   DiagnosticList list;
   ErrorCounter counter(list);
-  counter.Report(MakeDiagnostic<Code::kUnusedDefinition>("p", SourceLoc{}, "x"));
+  counter.Report(
+      MakeDiagnostic<Code::kUnusedDefinition>("p", SourceLoc{}, "x"));
   counter.Report(MakeDiagnostic<Code::kUnknownGoal>("p", SourceLoc{}, "x"));
   EXPECT_EQ(counter.errors(), 1u);
   EXPECT_EQ(list.items().size(), 2u);

@@ -18,27 +18,31 @@ std::string Leaf(std::string_view name, std::string_view attrs = "") {
 }
 
 TEST(PlanBuilderTest, IdsInPreOrderSkippingExplicitOnes) {
-  auto parsed = ParseText(InPlan("<goal name=\"r\">" + Leaf("a", " id=\"1\"") +
-                                 "<goal name=\"b\">" + Leaf("c") + Leaf("d", " id=\"7\"") +
-                                 "</goal>" + Leaf("e") + "</goal>"));
+  auto parsed = ParseText(InPlan(
+      "<goal name=\"r\">" + Leaf("a", " id=\"1\"") + "<goal name=\"b\">" +
+      Leaf("c") + Leaf("d", " id=\"7\"") + "</goal>" + Leaf("e") + "</goal>"));
   ASSERT_EQ(Summaries(parsed.diagnostics), Lines{});
   const Plan& p = *parsed.plan;
   std::vector<std::pair<std::string, uint32_t>> ids;
   for (const Goal& g : p.goals) ids.emplace_back(g.name, g.id);
-  EXPECT_EQ(ids, (std::vector<std::pair<std::string, uint32_t>>{
-                     {"r", 0}, {"a", 1}, {"b", 2}, {"c", 3}, {"d", 7}, {"e", 4}}));
+  EXPECT_EQ(ids,
+            (std::vector<std::pair<std::string, uint32_t>>{
+                {"r", 0}, {"a", 1}, {"b", 2}, {"c", 3}, {"d", 7}, {"e", 4}}));
   EXPECT_EQ(p.static_id_end, 8u);
   EXPECT_EQ(p.goals[p.goal_by_id.at(7)].name, "d");
 }
 
 TEST(PlanBuilderTest, TemplateGoalsFollowTheStaticTree) {
   auto parsed = ParseText(InPlan(
-      "<fleet><vehicle name=\"A\" id=\"1\" speed=\"1\" capabilities=\"camera hover\"/>"
+      "<fleet><vehicle name=\"A\" id=\"1\" speed=\"1\" capabilities=\"camera "
+      "hover\"/>"
       "<vehicle name=\"B\" id=\"2\" speed=\"1\"/></fleet>"
       "<targets max-per-vehicle=\"4\"><goal name=\"Target\">"
       "<goal name=\"Look\"><operation><inspect/></operation></goal>"
-      "<goal name=\"Film\"><operation><camera/></operation></goal></goal></targets>"
-      "<goal name=\"r\">" + Leaf("a") + "</goal>"));
+      "<goal "
+      "name=\"Film\"><operation><camera/></operation></goal></goal></targets>"
+      "<goal name=\"r\">" +
+      Leaf("a") + "</goal>"));
   ASSERT_EQ(Summaries(parsed.diagnostics), Lines{});
   const Plan& p = *parsed.plan;
   ASSERT_EQ(p.goals.size(), 5u);
@@ -54,7 +58,8 @@ TEST(PlanBuilderTest, TemplateGoalsFollowTheStaticTree) {
   EXPECT_EQ(p.targets->priority, 10);
   EXPECT_EQ(TargetIdCount(p), 2u * 4u * 3u);
   EXPECT_EQ(TargetBlockStart(p, 1, 2), 2u + (1u * 4u + 2u) * 3u);
-  EXPECT_EQ(p.fleet[0].capabilities, (std::vector<std::string>{"camera", "hover"}));
+  EXPECT_EQ(p.fleet[0].capabilities,
+            (std::vector<std::string>{"camera", "hover"}));
 }
 
 TEST(PlanBuilderTest, DefaultConditionsAreMaterialized) {
@@ -74,11 +79,14 @@ TEST(PlanBuilderTest, DefaultConditionsAreMaterialized) {
 
 TEST(PlanBuilderTest, ExpressionsKeepTheirShape) {
   auto parsed = ParseText(InPlan(
-      "<world><variable name=\"battery\" type=\"number\" min=\"0\" max=\"100\"/></world>"
-      "<goal name=\"r\">" + Leaf("a") + Leaf("b") +
+      "<world><variable name=\"battery\" type=\"number\" min=\"0\" "
+      "max=\"100\"/></world>"
+      "<goal name=\"r\">" +
+      Leaf("a") + Leaf("b") +
       "<goal name=\"c\"><dependency><atleast n=\"1\"><completed ref=\"a\"/>"
       "<completed ref=\"b\"/></atleast></dependency>"
-      "<constraint><not><var name=\"battery\" op=\"lt\" value=\"20.5\"/></not></constraint>"
+      "<constraint><not><var name=\"battery\" op=\"lt\" "
+      "value=\"20.5\"/></not></constraint>"
       "<operation><surface/></operation></goal></goal>"));
   ASSERT_EQ(Summaries(parsed.diagnostics), Lines{});
   const Plan& p = *parsed.plan;
@@ -98,12 +106,14 @@ TEST(PlanBuilderTest, ExpressionsKeepTheirShape) {
 }
 
 TEST(PlanBuilderTest, DefinitionsResolveIntoOperands) {
-  auto parsed = ParseText(InPlan(
-      "<definitions><number name=\"v\" value=\"1.5\"/>"
-      "<coordinate name=\"tol\" x=\"2\" y=\"2\" z=\"1\"/></definitions>"
-      "<goal name=\"w\"><operation><waypoint><request><coordinate x=\"0\" y=\"20\"/>"
-      "<speed ref=\"v\"/></request><tolerance><coordinate ref=\"tol\"/></tolerance>"
-      "</waypoint></operation></goal>"));
+  auto parsed = ParseText(
+      InPlan("<definitions><number name=\"v\" value=\"1.5\"/>"
+             "<coordinate name=\"tol\" x=\"2\" y=\"2\" z=\"1\"/></definitions>"
+             "<goal name=\"w\"><operation><waypoint><request><coordinate "
+             "x=\"0\" y=\"20\"/>"
+             "<speed ref=\"v\"/></request><tolerance><coordinate "
+             "ref=\"tol\"/></tolerance>"
+             "</waypoint></operation></goal>"));
   ASSERT_EQ(Summaries(parsed.diagnostics), Lines{});
   const Operation& op = *parsed.plan->goals[0].operation;
   EXPECT_EQ(op.kind, OpKind::kWaypoint);
@@ -115,52 +125,61 @@ TEST(PlanBuilderTest, DefinitionsResolveIntoOperands) {
 
 TEST(PlanBuilderTest, NameAndReferenceErrorsAllInOnePass) {
   auto parsed = ParseText(InPlan(
-      "<definitions><number name=\"n\" value=\"1\"/><number name=\"spare\" value=\"2\"/>"
+      "<definitions><number name=\"n\" value=\"1\"/><number name=\"spare\" "
+      "value=\"2\"/>"
       "</definitions>\n"
       "<goal name=\"r\">\n" +
       Leaf("a") + "\n" + Leaf("a") + "\n" +
       "<goal name=\"b\"><dependency ref=\"aa\"/><operation><waypoint><request>"
-      "<coordinate ref=\"n\"/></request></waypoint></operation></goal>\n</goal>"));
+      "<coordinate "
+      "ref=\"n\"/></request></waypoint></operation></goal>\n</goal>"));
   EXPECT_EQ(Summaries(parsed.diagnostics),
             (Lines{"2:42 BIM107 definition 'spare' is never used",
                    "5:1 BIM101 duplicate goal name 'a'",
                    "6:28 BIM103 reference to unknown goal 'aa'",
-                   "6:80 BIM104 'n' is a number definition, but a coordinate is needed here"}));
+                   "6:80 BIM104 'n' is a number definition, but a coordinate "
+                   "is needed here"}));
   EXPECT_EQ(parsed.diagnostics[2].help, "did you mean 'a'?");
   ASSERT_EQ(parsed.diagnostics[1].notes.size(), 1u);
   EXPECT_EQ(parsed.diagnostics[1].notes[0].loc, (SourceLoc{4, 1}));
 }
 
 TEST(PlanBuilderTest, IdProblems) {
-  auto parsed = ParseText(InPlan("<goal name=\"r\">\n" + Leaf("a", " id=\"9\"") + "\n" +
-                                     Leaf("b", " id=\"5\"") + "\n" + Leaf("c", " id=\"5\"") +
-                                     "\n</goal>",
-                                 " id-bits=\"3\""));
-  EXPECT_EQ(Summaries(parsed.diagnostics),
-            (Lines{"3:16 BIM102 goal id 9 does not fit in id-bits=3 (ids go up to 7)",
-                   "5:16 BIM102 duplicate goal id 5"}));
+  auto parsed = ParseText(InPlan(
+      "<goal name=\"r\">\n" + Leaf("a", " id=\"9\"") + "\n" +
+          Leaf("b", " id=\"5\"") + "\n" + Leaf("c", " id=\"5\"") + "\n</goal>",
+      " id-bits=\"3\""));
+  EXPECT_EQ(
+      Summaries(parsed.diagnostics),
+      (Lines{"3:16 BIM102 goal id 9 does not fit in id-bits=3 (ids go up to 7)",
+             "5:16 BIM102 duplicate goal id 5"}));
 }
 
 TEST(PlanBuilderTest, TargetBlocksMustFitIdBits) {
-  auto parsed = ParseText(InPlan(
-      "<fleet><vehicle name=\"A\" id=\"1\" speed=\"1\"/><vehicle name=\"B\" id=\"2\" "
-      "speed=\"1\"/></fleet>\n"
-      "<targets max-per-vehicle=\"8\"><goal name=\"T\"><operation><surface/></operation>"
-      "</goal></targets>\n" +
-          Leaf("r"),
-      " id-bits=\"4\""));
+  auto parsed =
+      ParseText(InPlan("<fleet><vehicle name=\"A\" id=\"1\" "
+                       "speed=\"1\"/><vehicle name=\"B\" id=\"2\" "
+                       "speed=\"1\"/></fleet>\n"
+                       "<targets max-per-vehicle=\"8\"><goal "
+                       "name=\"T\"><operation><surface/></operation>"
+                       "</goal></targets>\n" +
+                           Leaf("r"),
+                       " id-bits=\"4\""));
   EXPECT_EQ(Summaries(parsed.diagnostics),
-            Lines{"1:1 BIM105 the plan needs 1 static ids + 2 vehicles x 8 targets x 1 goals "
+            Lines{"1:1 BIM105 the plan needs 1 static ids + 2 vehicles x 8 "
+                  "targets x 1 goals "
                   "= 17 ids, but id-bits=4 allows 16"});
 }
 
 TEST(PlanBuilderTest, VehiclesMustBeDistinct) {
-  auto parsed = ParseText(InPlan(
-      "<fleet>\n<vehicle name=\"A\" id=\"1\" speed=\"1\"/>\n<vehicle name=\"A\" id=\"1\" "
-      "speed=\"1\"/>\n</fleet>\n" +
-      Leaf("r")));
+  auto parsed =
+      ParseText(InPlan("<fleet>\n<vehicle name=\"A\" id=\"1\" "
+                       "speed=\"1\"/>\n<vehicle name=\"A\" id=\"1\" "
+                       "speed=\"1\"/>\n</fleet>\n" +
+                       Leaf("r")));
   EXPECT_EQ(Summaries(parsed.diagnostics),
-            (Lines{"4:1 BIM106 duplicate vehicle name 'A'", "4:1 BIM106 duplicate vehicle id '1'"}));
+            (Lines{"4:1 BIM106 duplicate vehicle name 'A'",
+                   "4:1 BIM106 duplicate vehicle id '1'"}));
 }
 
 TEST(PlanBuilderTest, WorldVariableChecks) {
@@ -173,33 +192,41 @@ TEST(PlanBuilderTest, WorldVariableChecks) {
       "<var name=\"leak\" op=\"eq\" value=\"yes\"/>\n"
       "<var name=\"depth\" op=\"gt\" value=\"deep\"/>\n"
       "</and></constraint><operation><surface/></operation></goal>"));
-  EXPECT_EQ(Summaries(parsed.diagnostics),
-            (Lines{"4:1 BIM108 constraint reads undeclared world variable 'leek'",
-                   "5:1 BIM108 bool world variable 'leak' can only be compared with eq or ne",
-                   "6:26 BIM108 value 'yes' is not true or false, as bool world variable "
-                   "'leak' needs",
-                   "7:27 BIM108 value 'deep' is not a number, as world variable 'depth' "
-                   "needs"}));
+  EXPECT_EQ(
+      Summaries(parsed.diagnostics),
+      (Lines{
+          "4:1 BIM108 constraint reads undeclared world variable 'leek'",
+          "5:1 BIM108 bool world variable 'leak' can only be compared with eq "
+          "or ne",
+          "6:26 BIM108 value 'yes' is not true or false, as bool world "
+          "variable "
+          "'leak' needs",
+          "7:27 BIM108 value 'deep' is not a number, as world variable 'depth' "
+          "needs"}));
 }
 
 TEST(PlanBuilderTest, ThisOnlyInALeafCondition) {
-  auto parsed = ParseText(InPlan(
-      "<goal name=\"r\">\n<dependency ref=\"this\"/>\n<condition><completed ref=\"this\"/>"
-      "</condition>\n" +
-      Leaf("a") + "\n</goal>"));
+  auto parsed =
+      ParseText(InPlan("<goal name=\"r\">\n<dependency "
+                       "ref=\"this\"/>\n<condition><completed ref=\"this\"/>"
+                       "</condition>\n" +
+                       Leaf("a") + "\n</goal>"));
   EXPECT_EQ(Summaries(parsed.diagnostics),
-            (Lines{"3:13 BIM109 ref=\"this\" in a dependency; only a leaf goal's condition can "
+            (Lines{"3:13 BIM109 ref=\"this\" in a dependency; only a leaf "
+                   "goal's condition can "
                    "refer to its own operation",
-                   "4:12 BIM109 ref=\"this\" in the condition of a goal with sub-goals; only a "
+                   "4:12 BIM109 ref=\"this\" in the condition of a goal with "
+                   "sub-goals; only a "
                    "leaf goal's condition can refer to its own operation"}));
 }
 
 TEST(PlanBuilderTest, OperandsNeedExactlyOneOfRefAndValue) {
-  auto parsed = ParseText(InPlan(
-      "<definitions><number name=\"h\" value=\"1\"/></definitions>\n"
-      "<goal name=\"r\"><dependency/>\n"
-      "<operation><waypoint><request><coordinate ref=\"c\" x=\"1\"/>\n"
-      "<heading ref=\"h\" value=\"2\"/><speed/></request></waypoint></operation></goal>"));
+  auto parsed = ParseText(
+      InPlan("<definitions><number name=\"h\" value=\"1\"/></definitions>\n"
+             "<goal name=\"r\"><dependency/>\n"
+             "<operation><waypoint><request><coordinate ref=\"c\" x=\"1\"/>\n"
+             "<heading ref=\"h\" "
+             "value=\"2\"/><speed/></request></waypoint></operation></goal>"));
   EXPECT_EQ(Summaries(parsed.diagnostics),
             (Lines{"3:16 BIM110 dependency needs either a ref or an expression",
                    "4:31 BIM110 'coordinate' has both x/y/z and a ref",
@@ -208,8 +235,8 @@ TEST(PlanBuilderTest, OperandsNeedExactlyOneOfRefAndValue) {
 }
 
 TEST(PlanBuilderTest, NoPhaseTwoFindingsWhenTheDocumentIsInvalid) {
-  auto parsed = ParseText(InPlan("<goal name=\"r\" priority=\"0\">" + Leaf("a") + Leaf("a") +
-                                 "</goal>"));
+  auto parsed = ParseText(InPlan("<goal name=\"r\" priority=\"0\">" +
+                                 Leaf("a") + Leaf("a") + "</goal>"));
   ASSERT_EQ(parsed.diagnostics.size(), 1u);
   EXPECT_EQ(parsed.diagnostics[0].code, Code::kSchemaViolation);
   EXPECT_FALSE(parsed.plan);

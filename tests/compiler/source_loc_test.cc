@@ -11,7 +11,7 @@ TEST(LineMapTest, MapsOffsetsToLinesAndUtf16Columns) {
   LineMap map(text);
   EXPECT_EQ(map.line_count(), 4u);
   EXPECT_EQ(map.LocOf(0), (SourceLoc{1, 1}));
-  EXPECT_EQ(map.LocOf(5), (SourceLoc{2, 2}));  // 'x'
+  EXPECT_EQ(map.LocOf(5), (SourceLoc{2, 2}));   // 'x'
   EXPECT_EQ(map.LocOf(12), (SourceLoc{3, 3}));  // 'y'
   EXPECT_EQ(map.LocOf(14), (SourceLoc{4, 1}));  // 'z'
   EXPECT_EQ(map.OffsetOf(SourceLoc{3, 3}), 12u);

@@ -31,8 +31,9 @@ inline Parsed ParseText(std::string_view xml) {
 inline std::vector<std::string> Summaries(const std::vector<Diagnostic>& ds) {
   std::vector<std::string> out;
   for (const Diagnostic& d : ds) {
-    out.push_back(std::to_string(d.loc.line) + ":" + std::to_string(d.loc.column) +
-                  " " + CodeName(d.code) + " " + d.message);
+    out.push_back(std::to_string(d.loc.line) + ":" +
+                  std::to_string(d.loc.column) + " " + CodeName(d.code) + " " +
+                  d.message);
   }
   return out;
 }

@@ -28,7 +28,8 @@ TEST(XmlFrontEndTest, MinimalPlanParsesClean) {
 }
 
 TEST(XmlFrontEndTest, NotWellFormedIsBim001WithLocation) {
-  auto parsed = ParseText("<plan name=\"t\" format=\"1\">\n  <goal name=\"a\">\n</plan>\n");
+  auto parsed = ParseText(
+      "<plan name=\"t\" format=\"1\">\n  <goal name=\"a\">\n</plan>\n");
   EXPECT_EQ(Summaries(parsed.diagnostics),
             Lines{"3:3 BIM001 expected end of tag 'goal'"});
   EXPECT_FALSE(parsed.plan);
@@ -37,21 +38,24 @@ TEST(XmlFrontEndTest, NotWellFormedIsBim001WithLocation) {
 TEST(XmlFrontEndTest, EmptyDocumentIsBim001) {
   auto parsed = ParseText("  \n");
   EXPECT_EQ(Summaries(parsed.diagnostics),
-            Lines{"1:1 BIM001 the document is empty: a plan starts with a <plan> element"});
+            Lines{"1:1 BIM001 the document is empty: a plan starts with a "
+                  "<plan> element"});
 }
 
 TEST(XmlFrontEndTest, SchemaErrorsAllReportedAtTheirTags) {
-  auto parsed = ParseText(InPlan(
-      "<goal name=\"a\" priority=\"11\">\n"
-      "  <goal name=\"b\"><operation><fly/></operation></goal>\n"
-      "</goal>"));
-  EXPECT_EQ(Summaries(parsed.diagnostics),
-            (Lines{"2:1 BIM002 value '11' must be less than or equal to maxInclusive "
-                   "facet value '10'",
-                   "3:29 BIM002 no declaration found for element 'fly'",
-                   "3:29 BIM002 element 'fly' is not allowed for content model "
-                   "'(waypoint|lawnmower|loiter|inspect|sidescan|camera|video|surface|"
-                   "abort|action)'"}));
+  auto parsed = ParseText(
+      InPlan("<goal name=\"a\" priority=\"11\">\n"
+             "  <goal name=\"b\"><operation><fly/></operation></goal>\n"
+             "</goal>"));
+  EXPECT_EQ(
+      Summaries(parsed.diagnostics),
+      (Lines{
+          "2:1 BIM002 value '11' must be less than or equal to maxInclusive "
+          "facet value '10'",
+          "3:29 BIM002 no declaration found for element 'fly'",
+          "3:29 BIM002 element 'fly' is not allowed for content model "
+          "'(waypoint|lawnmower|loiter|inspect|sidescan|camera|video|surface|"
+          "abort|action)'"}));
   EXPECT_FALSE(parsed.plan);
 }
 
@@ -76,14 +80,17 @@ TEST(XmlFrontEndTest, UndeclaredEntityIsNotWellFormed) {
 }
 
 TEST(XmlFrontEndTest, UnsupportedFormatComesAloneAndFirst) {
-  auto parsed = ParseText("<plan name=\"t\" format=\"2\" colour=\"red\"><goal/></plan>");
+  auto parsed =
+      ParseText("<plan name=\"t\" format=\"2\" colour=\"red\"><goal/></plan>");
   EXPECT_EQ(Summaries(parsed.diagnostics),
-            Lines{"1:16 BIM005 unsupported plan format '2' (this biimaps reads format 1)"});
+            Lines{"1:16 BIM005 unsupported plan format '2' (this biimaps reads "
+                  "format 1)"});
 }
 
 TEST(XmlFrontEndTest, DepthLimitStopsDeepNesting) {
   std::string xml = "<plan name=\"t\" format=\"1\">";
-  for (int i = 0; i < 100000; ++i) xml += "<goal name=\"g" + std::to_string(i) + "\">";
+  for (int i = 0; i < 100000; ++i)
+    xml += "<goal name=\"g" + std::to_string(i) + "\">";
   auto parsed = ParseText(xml);
   ASSERT_EQ(parsed.diagnostics.size(), 1u);
   EXPECT_EQ(parsed.diagnostics[0].code, Code::kLimitExceeded);
@@ -107,8 +114,9 @@ TEST(XmlFrontEndTest, GoalCountLimit) {
   options.limits.max_goals = 2;
   DiagnosticList list;
   auto plan = ParsePlan(
-      InPlan("<goal name=\"r\">" + std::string(kLeaf) +
-             "<goal name=\"b\"><operation><surface/></operation></goal></goal>"),
+      InPlan(
+          "<goal name=\"r\">" + std::string(kLeaf) +
+          "<goal name=\"b\"><operation><surface/></operation></goal></goal>"),
       "t.xml", options, list);
   EXPECT_FALSE(plan);
   ASSERT_EQ(list.items().size(), 1u);
@@ -118,7 +126,8 @@ TEST(XmlFrontEndTest, GoalCountLimit) {
 TEST(XmlFrontEndTest, SchemaLocationHintsAreIgnored) {
   auto parsed = ParseText(
       "<plan xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
-      "xsi:noNamespaceSchemaLocation=\"http://127.0.0.1:9/evil.xsd\" name=\"t\" "
+      "xsi:noNamespaceSchemaLocation=\"http://127.0.0.1:9/evil.xsd\" "
+      "name=\"t\" "
       "format=\"1\">" +
       std::string(kLeaf) + "</plan>");
   EXPECT_EQ(Summaries(parsed.diagnostics), Lines{});
@@ -136,9 +145,11 @@ TEST(XmlFrontEndTest, MissingFileIsAnIoError) {
 
 TEST(XmlFrontEndTest, LongMessagesAreCut) {
   std::string huge(5000, 'x');
-  auto parsed = ParseText(InPlan("<goal name=\"a\" priority=\"" + huge + "\"/>"));
+  auto parsed =
+      ParseText(InPlan("<goal name=\"a\" priority=\"" + huge + "\"/>"));
   ASSERT_FALSE(parsed.diagnostics.empty());
-  for (const Diagnostic& d : parsed.diagnostics) EXPECT_LE(d.message.size(), 310u);
+  for (const Diagnostic& d : parsed.diagnostics)
+    EXPECT_LE(d.message.size(), 310u);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string_view bytes(reinterpret_cast<const char*>(data), size);
   biimaps::DiagnosticList list;
   auto plan = biimaps::ReadBinaryPlan(bytes, "fuzz.bpl", list);
-  if (plan && list.HasErrors()) std::abort();   // a plan comes with no error
+  if (plan && list.HasErrors()) std::abort();    // a plan comes with no error
   if (!plan && !list.HasErrors()) std::abort();  // a refusal always says why
   if (plan) {
     biimaps::BinaryInfo info;

@@ -31,7 +31,8 @@ const std::vector<biimaps::FrameLayout>& Layouts() {
     std::vector<biimaps::FrameLayout> out;
     for (const char* xml : kPlans) {
       biimaps::DiagnosticList list;
-      auto plan = biimaps::ParsePlan(xml, "seed.xml", biimaps::schema::ValidatingOptions(), list);
+      auto plan = biimaps::ParsePlan(
+          xml, "seed.xml", biimaps::schema::ValidatingOptions(), list);
       if (!plan || list.HasErrors()) std::abort();
       auto layout = biimaps::FrameLayout::ForPlan(*plan);
       if (!layout) std::abort();
