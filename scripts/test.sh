@@ -31,7 +31,7 @@ if [ "${BIIMAPS_SANITIZE_STAGE:-1}" = 1 ]; then
   san=${BIIMAPS_SANITIZE_BUILD_DIR:-build/sanitize}
   stage "sanitizer build: $san (clang, address+undefined, fuzzer-no-link)"
   # -O1 and line tables only: what the sanitizers need for useful reports,
-  # at a fraction of the compile time of -O2 -g. Debug keeps assertions on.
+  # and cheaper to compile and link than -O2 -g. Debug keeps assertions on.
   CC=clang CXX=clang++ cmake -S . -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" \
     -DBIIMAPS_BUILD_TESTS=ON -DBIIMAPS_SANITIZE=address,undefined -DBIIMAPS_FUZZ=ON
