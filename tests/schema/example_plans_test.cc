@@ -14,6 +14,7 @@
 #include "compiler/plan.h"
 #include "lint/linter.h"
 #include "schema/plan_schema.h"
+#include "tests/schema/schema_test_util.h"
 
 namespace biimaps {
 namespace {
@@ -24,14 +25,7 @@ std::string SourcePath(std::string_view relative) {
   return std::string(BIIMAPS_SOURCE_DIR) + "/" + std::string(relative);
 }
 
-std::string Summary(const std::vector<Diagnostic>& diagnostics) {
-  std::string out;
-  for (const Diagnostic& d : diagnostics) {
-    out += std::to_string(d.loc.line) + ":" + std::to_string(d.loc.column) +
-           ": " + CodeName(d.code) + ": " + d.message + "\n";
-  }
-  return out;
-}
+using testing::Summary;
 
 // Loads a plan that must be clean; fails the test otherwise.
 Plan LoadClean(std::string_view relative) {

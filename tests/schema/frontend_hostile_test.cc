@@ -27,6 +27,7 @@
 #include "compiler/xml_frontend.h"
 #include "lint/linter.h"
 #include "schema/plan_schema.h"
+#include "tests/schema/schema_test_util.h"
 
 namespace biimaps {
 namespace {
@@ -222,12 +223,7 @@ TEST_P(HostileFileTest, RefusedWithItsCodeAtItsLocation) {
 }
 
 std::string HostileName(const ::testing::TestParamInfo<HostileFile>& info) {
-  std::string_view path = info.param.path;
-  path.remove_prefix(path.rfind('/') + 1);
-  path.remove_suffix(4);  // ".xml"
-  std::string name;
-  for (char c : path) name += c == '-' ? '_' : c;
-  return name;
+  return testing::TestNameFromPath(info.param.path);
 }
 
 INSTANTIATE_TEST_SUITE_P(DataFiles, HostileFileTest,

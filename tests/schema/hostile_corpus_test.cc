@@ -29,6 +29,7 @@
 #include "schema/plan_schema.h"
 #include "tests/cli/cli_test_util.h"
 #include "tests/cli/subprocess.h"
+#include "tests/schema/schema_test_util.h"
 
 namespace biimaps {
 namespace {
@@ -71,14 +72,7 @@ Checked Check(std::string_view xml) {
   return checked;
 }
 
-std::string Summary(const std::vector<Diagnostic>& diagnostics) {
-  std::string out;
-  for (const Diagnostic& d : diagnostics) {
-    out += std::to_string(d.loc.line) + ":" + std::to_string(d.loc.column) +
-           ": " + CodeName(d.code) + ": " + d.message + "\n";
-  }
-  return out;
-}
+using testing::Summary;
 
 // Every diagnostic carries its code and a real position.
 void ExpectLocated(const std::vector<Diagnostic>& diagnostics,
@@ -349,12 +343,7 @@ TEST_P(HostileCorpusFileTest, RefusedWithItsCodeAtItsLocation) {
 }
 
 std::string FileName(const ::testing::TestParamInfo<HostileFile>& info) {
-  std::string_view path = info.param.path;
-  path.remove_prefix(path.rfind('/') + 1);
-  path.remove_suffix(4);
-  std::string name;
-  for (char c : path) name += c == '-' ? '_' : c;
-  return name;
+  return testing::TestNameFromPath(info.param.path);
 }
 
 INSTANTIATE_TEST_SUITE_P(DataFiles, HostileCorpusFileTest,
@@ -481,12 +470,7 @@ TEST_P(LintExecutableTest, ExitsWithItsCode) {
 }
 
 std::string RunName(const ::testing::TestParamInfo<LintRun>& info) {
-  std::string_view path = info.param.path;
-  path.remove_prefix(path.rfind('/') + 1);
-  path.remove_suffix(4);
-  std::string name;
-  for (char c : path) name += c == '-' ? '_' : c;
-  return name;
+  return testing::TestNameFromPath(info.param.path);
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, LintExecutableTest,
