@@ -18,6 +18,7 @@
 #include "compiler/atomic_file.h"
 #include "compiler/binary_writer.h"
 #include "compiler/fingerprint.h"
+#include "compiler/xml_frontend.h"
 #include "lint/linter.h"
 #include "schema/plan_schema.h"
 
@@ -53,22 +54,31 @@ std::string Summary(const std::string& out, const Plan& plan,
 int RunCompile(const CompileCommandOptions& options, const Io& io) {
   DiagnosticList list;
   ErrorCounter counter(list);
-  LoadResult loaded = schema::LoadPlan(options.file, counter);
+  // Lint, then encode a plan the linter accepts; on a big plan this runs
+  // while the schema validation is still going (LoadPlanFileThen).
+  std::optional<BinaryWriteResult> encoded;
+  LoadResult loaded = LoadPlanFileThen(
+      options.file, schema::ValidatingOptions(), counter,
+      [&](const Plan& plan, DiagnosticSink& sink) {
+        ErrorCounter lint_errors(sink);
+        (void)lint::Lint(plan, lint::LintOptions{}, lint_errors);
+        encoded.reset();
+        if (lint_errors.errors() == 0) {
+          encoded = WriteBinaryPlan(plan, {.strip_names = options.strip_names});
+        }
+      });
   if (loaded.io_error) {
     io.err << "error: " << loaded.io_error->message << '\n';
     return kExitUsage;
   }
-  if (loaded.plan && counter.errors() == 0) {
-    (void)lint::Lint(*loaded.plan, lint::LintOptions{}, counter);
-  }
   std::vector<Diagnostic> diagnostics = list.Take();
   if (!diagnostics.empty()) PrintFileDiagnostics(options.file, diagnostics, io);
-  if (!loaded.plan || counter.errors() > 0) {
+  if (!loaded.then_ran) encoded.reset();
+  if (!loaded.plan || counter.errors() > 0 || !encoded) {
     io.err << "error: '" << options.file << "' has errors; nothing written\n";
     return kExitFindings;
   }
-  BinaryWriteResult written =
-      WriteBinaryPlan(*loaded.plan, {.strip_names = options.strip_names});
+  const BinaryWriteResult& written = *encoded;
   if (!written.ok()) {
     io.err << "error: cannot encode '" << options.file << "': " << written.error
            << "; nothing written\n";

@@ -34,21 +34,46 @@ bool Disabled(std::span<const Code> disabled, Code code) {
   return std::find(disabled.begin(), disabled.end(), code) != disabled.end();
 }
 
+// What the linter and the deep check add for one plan.
+struct LintPart {
+  size_t suppressed = 0;
+  std::vector<Diagnostic> deep_diagnostics;
+  std::optional<DeepCheckSummary> deep;
+};
+
+// Counts the errors that pass through and are not disabled.
+class EnabledErrors : public DiagnosticSink {
+ public:
+  EnabledErrors(std::span<const Code> disabled, DiagnosticSink& next)
+      : disabled_(disabled), next_(next) {}
+  void Report(Diagnostic diagnostic) override {
+    if (diagnostic.severity == Severity::kError &&
+        !Disabled(disabled_, diagnostic.code)) {
+      ++errors_;
+    }
+    next_.Report(std::move(diagnostic));
+  }
+  [[nodiscard]] size_t errors() const { return errors_; }
+
+ private:
+  std::span<const Code> disabled_;
+  DiagnosticSink& next_;
+  size_t errors_ = 0;
+};
+
 // The deep check on a plan the linter accepted (see LintFile).
 void RunDeepCheck(const Plan& plan, std::span<const Code> disabled,
-                  const DeepCheckOptions& deep, FileResult& result) {
+                  const DeepCheckOptions& deep, bool lint_errors,
+                  LintPart& part) {
   if (!deep.enabled || plan.fleet.empty() ||
       Disabled(disabled, Code::kLockDeadlock)) {
     return;
   }
   DeepCheckSummary summary;
   summary.budget = deep.budget;
-  const bool errors = std::any_of(
-      result.diagnostics.begin(), result.diagnostics.end(),
-      [](const Diagnostic& d) { return d.severity == Severity::kError; });
-  if (errors) {
+  if (lint_errors) {
     summary.status = DeepCheckSummary::Status::kSkipped;
-    result.deep = summary;
+    part.deep = summary;
     return;
   }
   executor::ExploreOptions options;
@@ -64,7 +89,7 @@ void RunDeepCheck(const Plan& plan, std::span<const Code> disabled,
     summary.status = DeepCheckSummary::Status::kSkipped;
     summary.too_large = true;
     summary.size = static_cast<uint64_t>(plan.goals.size()) * plan.fleet.size();
-    result.deep = summary;
+    part.deep = summary;
     return;
   }
   summary.status = explored.complete
@@ -79,24 +104,36 @@ void RunDeepCheck(const Plan& plan, std::span<const Code> disabled,
     const std::vector<Code>& quiet = plan.goals[d.blame].suppressed;
     if (std::find(quiet.begin(), quiet.end(), Code::kLockDeadlock) !=
         quiet.end()) {
-      ++result.suppressed;
+      ++part.suppressed;
       ++summary.suppressed;
       continue;
     }
-    result.diagnostics.push_back(executor::DeadlockDiagnostic(plan, d));
+    part.deep_diagnostics.push_back(executor::DeadlockDiagnostic(plan, d));
   }
-  result.deep = summary;
+  part.deep = summary;
 }
 
-void RunLinter(const std::optional<Plan>& plan, const ErrorCounter& counter,
-               std::span<const Code> disabled, const DeepCheckOptions& deep,
-               DisabledFilter& filter, FileResult& result) {
-  if (!plan || counter.errors() > 0) return;
+// The linter, then the deep check, on a plan the front end accepted.
+LintPart LintPlan(const Plan& plan, std::span<const Code> disabled,
+                  const DeepCheckOptions& deep, DiagnosticSink& sink) {
+  LintPart part;
   lint::LintOptions options;
   options.disabled.assign(disabled.begin(), disabled.end());
-  result.suppressed = lint::Lint(*plan, options, filter).suppressed;
+  EnabledErrors errors(disabled, sink);
+  part.suppressed = lint::Lint(plan, options, errors).suppressed;
+  RunDeepCheck(plan, disabled, deep, errors.errors() > 0, part);
+  return part;
+}
+
+// Folds the linter's part into the file's result.
+void Add(std::optional<LintPart> part, FileResult& result) {
+  if (!part) return;
   result.linted = true;
-  RunDeepCheck(*plan, disabled, deep, result);
+  result.suppressed += part->suppressed;
+  for (Diagnostic& d : part->deep_diagnostics) {
+    result.diagnostics.push_back(std::move(d));
+  }
+  result.deep = part->deep;
 }
 
 }  // namespace
@@ -106,13 +143,20 @@ FileResult LintFile(const std::string& path, std::span<const Code> disabled,
   FileResult result;
   DisabledFilter filter(disabled, result.diagnostics);
   ErrorCounter counter(filter);  // counts before filtering
-  LoadResult loaded = schema::LoadPlan(path, counter);
+  // On a big plan the linter runs while the schema validation is still
+  // going (LoadPlanFileThen).
+  std::optional<LintPart> part;
+  LoadResult loaded =
+      LoadPlanFileThen(path, schema::ValidatingOptions(), counter,
+                       [&](const Plan& plan, DiagnosticSink& sink) {
+                         part = LintPlan(plan, disabled, deep, sink);
+                       });
   if (loaded.io_error) {
     result.io_error = std::move(loaded.io_error);
     result.diagnostics.clear();
     return result;
   }
-  RunLinter(loaded.plan, counter, disabled, deep, filter, result);
+  if (loaded.then_ran) Add(std::move(part), result);
   return result;
 }
 
@@ -124,7 +168,9 @@ FileResult LintXml(std::string_view xml, const std::string& path,
   ErrorCounter counter(filter);
   std::optional<Plan> plan =
       ParsePlan(xml, path, schema::ValidatingOptions(), counter);
-  RunLinter(plan, counter, disabled, deep, filter, result);
+  if (plan && counter.errors() == 0) {
+    Add(LintPlan(*plan, disabled, deep, counter), result);
+  }
   return result;
 }
 

@@ -775,7 +775,8 @@ void PlanBuilder::Impl::StartOperation(std::string_view name,
       break;
     case OpKind::kAction:
       op.action_type = attrs.String("type");
-      op.capability = attrs.String("capability");
+      // An xs:token, which the schema trims (its pattern has no spaces).
+      op.capability = std::string(Trim(attrs.Get("capability").value_or("")));
       op.duration = attrs.Double("duration");
       break;
     case OpKind::kSurface:

@@ -3,11 +3,13 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <mutex>
+#include <thread>
 #include <vector>
 #include <xercesc/framework/MemBufInputSource.hpp>
 #include <xercesc/framework/XMLGrammarPoolImpl.hpp>
@@ -417,12 +419,15 @@ class TagSite : public ElementSite {
 // DTD or entity refused.
 class Handler : public xc::DefaultHandler {
  public:
+  // `validating`: schema errors can arrive, so where children began is
+  // remembered for them (see NoteChild).
   Handler(std::string file, PositionMap& positions, PlanBuilder& builder,
-          DiagnosticSink& sink)
+          DiagnosticSink& sink, bool validating)
       : file_(std::move(file)),
         positions_(positions),
         builder_(builder),
-        sink_(sink) {}
+        sink_(sink),
+        validating_(validating) {}
 
   void setDocumentLocator(const xc::Locator* locator) override {
     locator_ = locator;
@@ -436,7 +441,7 @@ class Handler : public xc::DefaultHandler {
     name_.clear();
     AppendUtf8(localname, xc::XMLString::stringLen(localname), name_);
     LoadAttributes(attrs);
-    NoteChild(name_, site.loc());
+    if (validating_) NoteChild(name_, site.loc());
     std::vector<Diagnostic> before_root;
     if (!root_seen_) before_root.swap(pending_);
     auto status = builder_.StartElement(name_, attributes_, site);
@@ -454,7 +459,7 @@ class Handler : public xc::DefaultHandler {
   }
 
   void endElement(const XMLCh*, const XMLCh*, const XMLCh*) override {
-    if (open_depth_ > 0) --open_depth_;
+    if (validating_ && open_depth_ > 0) --open_depth_;
     builder_.EndElement();
   }
 
@@ -596,6 +601,7 @@ class Handler : public xc::DefaultHandler {
   PositionMap& positions_;
   PlanBuilder& builder_;
   DiagnosticSink& sink_;
+  const bool validating_;
   const xc::Locator* locator_ = nullptr;
   bool root_seen_ = false;
   std::vector<Diagnostic> pending_;
@@ -617,6 +623,29 @@ class CountingSink : public DiagnosticSink {
 
  private:
   Handler*& handler_;
+};
+
+// The handler of a parse that only validates: the first error of any
+// kind, or any DTD or entity, ends it with a "no".
+class ValidityHandler : public xc::DefaultHandler {
+ public:
+  void error(const xc::SAXParseException&) override { Fail(); }
+  void fatalError(const xc::SAXParseException&) override { Fail(); }
+  void startDTD(const XMLCh*, const XMLCh*, const XMLCh*) override { Fail(); }
+  void startEntity(const XMLCh*) override { Fail(); }
+  xc::InputSource* resolveEntity(const XMLCh* const,
+                                 const XMLCh* const) override {
+    Fail();
+    return nullptr;
+  }
+  [[nodiscard]] bool failed() const { return failed_; }
+
+ private:
+  [[noreturn]] void Fail() {
+    failed_ = true;
+    throw AbortParse{};
+  }
+  bool failed_ = false;
 };
 
 // The parser settings every plan parse and the schema load use.
@@ -643,7 +672,7 @@ void Configure(xc::SAX2XMLReader* reader, xc::SecurityManager& security,
 // A reader for one plan parse. With a grammar pool, the reader validates
 // against the pool's (already loaded) grammar.
 std::unique_ptr<xc::SAX2XMLReader> MakeReader(
-    Handler& handler, xc::SecurityManager& security, bool validate,
+    xc::DefaultHandler& handler, xc::SecurityManager& security, bool validate,
     xc::XMLGrammarPool* pool = nullptr) {
   std::unique_ptr<xc::SAX2XMLReader> reader(
       pool == nullptr ? xc::XMLReaderFactory::createXMLReader()
@@ -861,12 +890,12 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
   CountingSink builder_sink(handler_ptr);
   PlanBuilder builder(file, options.limits, builder_sink);
   builder.ReserveFor(xml.size());
-  Handler handler(file, positions, builder, sink);
+  const bool validate = !options.schema_xsd.empty();
+  Handler handler(file, positions, builder, sink, validate);
   handler_ptr = &handler;
   xc::SecurityManager security;
   bool ok = true;
   try {
-    const bool validate = !options.schema_xsd.empty();
     xc::XMLGrammarPool* pool =
         validate ? CachedGrammar(options.schema_xsd) : nullptr;
     auto reader = MakeReader(handler, security, validate, pool);
@@ -898,6 +927,34 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
   handler.FlushPending();
   if (!ok) return std::nullopt;
   return builder.Finish(handler.errors() == 0);
+}
+
+bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
+  // What the reference parse would report before xerces, or treats
+  // specially (UTF-16), is left to it: "no".
+  if (options.schema_xsd.empty() ||
+      xml.size() > options.limits.max_file_bytes ||
+      xml.find_first_not_of(" \t\r\n") == std::string_view::npos ||
+      FindDoctype(xml) || Utf16ToUtf8(xml)) {
+    return false;
+  }
+  EnsureXercesInitialized();
+  ValidityHandler handler;
+  xc::SecurityManager security;
+  try {
+    xc::XMLGrammarPool* pool = CachedGrammar(options.schema_xsd);
+    if (pool == nullptr) return false;
+    auto reader = MakeReader(handler, security, /*validate=*/true, pool);
+    xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
+                                 xml.size(), "plan", false);
+    source.setCopyBufToStream(false);
+    reader->parse(source);
+  } catch (const AbortParse&) {
+    return false;
+  } catch (...) {  // an XMLException, SAXException or OutOfMemoryException
+    return false;
+  }
+  return !handler.failed();
 }
 
 std::optional<IoError> ReadFileBytes(const std::string& path,
@@ -955,10 +1012,15 @@ std::optional<IoError> ReadFileBytes(const std::string& path,
   return std::nullopt;
 }
 
-LoadResult LoadPlanFile(const std::string& path, const FrontEndOptions& options,
-                        DiagnosticSink& sink) {
+namespace {
+
+// Reads `path` for LoadPlanFile and LoadPlanFileThen: the bytes, or the
+// result to return (an IoError, or nothing after a size BIM004).
+std::optional<LoadResult> ReadPlanBytes(const std::string& path,
+                                        const FrontEndOptions& options,
+                                        DiagnosticSink& sink,
+                                        std::string& bytes) {
   LoadResult result;
-  std::string bytes;
   bool too_large = false;
   result.io_error =
       ReadFileBytes(path, options.limits.max_file_bytes, bytes, too_large);
@@ -969,6 +1031,75 @@ LoadResult LoadPlanFile(const std::string& path, const FrontEndOptions& options,
         fmt::format("{} bytes", options.limits.max_file_bytes)));
     return result;
   }
+  return std::nullopt;
+}
+
+// Forwards what a sink held once it is known to stand.
+void Replay(DiagnosticList& held, DiagnosticSink& sink) {
+  for (Diagnostic& d : held.Take()) sink.Report(std::move(d));
+}
+
+}  // namespace
+
+LoadResult LoadPlanFileThen(
+    const std::string& path, const FrontEndOptions& options,
+    DiagnosticSink& sink,
+    const std::function<void(const Plan&, DiagnosticSink&)>& then) {
+  std::string bytes;
+  if (auto early = ReadPlanBytes(path, options, sink, bytes))
+    return std::move(*early);
+  // The reference: one validating parse, then `then` on a clean plan.
+  auto reference = [&] {
+    LoadResult result;
+    ErrorCounter counter(sink);
+    result.plan = ParsePlan(bytes, path, options, counter);
+    if (result.plan && counter.errors() == 0) {
+      then(*result.plan, sink);
+      result.then_ran = true;
+    }
+    return result;
+  };
+  if (options.schema_xsd.empty() || bytes.size() < options.overlap_min_bytes) {
+    return reference();
+  }
+  // Validate on a second thread while this one builds the plan without
+  // the schema and runs `then` on it. When the document is valid and the
+  // build reported nothing, that plan is the validating parse's plan
+  // (the builder applies the schema's defaults and reads values as the
+  // schema normalizes them; tests/compiler/overlapped_load_test.cc and
+  // the front-end fuzzer hold the two to it) and the front end has
+  // nothing to report, so what `then` reported is the whole answer.
+  // Anything else, and the reference path runs from the start.
+  std::atomic<bool> invalid{false};
+  std::thread validator([&] {
+    if (!SchemaAccepts(bytes, options)) invalid = true;
+  });
+  FrontEndOptions build_options = options;
+  build_options.schema_xsd = {};
+  DiagnosticList built_report;
+  DiagnosticList then_report;
+  std::optional<Plan> plan =
+      ParsePlan(bytes, path, build_options, built_report);
+  const bool built_clean = plan && built_report.items().empty();
+  if (built_clean && !invalid) then(*plan, then_report);
+  validator.join();
+  if (built_clean && !invalid) {
+    Replay(then_report, sink);
+    LoadResult result;
+    result.plan = std::move(plan);
+    result.then_ran = true;
+    return result;
+  }
+  plan.reset();
+  return reference();
+}
+
+LoadResult LoadPlanFile(const std::string& path, const FrontEndOptions& options,
+                        DiagnosticSink& sink) {
+  std::string bytes;
+  if (auto early = ReadPlanBytes(path, options, sink, bytes))
+    return std::move(*early);
+  LoadResult result;
   result.plan = ParsePlan(bytes, path, options, sink);
   return result;
 }

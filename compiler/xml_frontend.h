@@ -11,6 +11,7 @@
 #define BIIMAPS_COMPILER_XML_FRONTEND_H_
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,6 +35,9 @@ struct FrontEndOptions {
   // schema validation (only for tests of the builder itself).
   std::string_view schema_xsd;
   FrontEndLimits limits;
+  // LoadPlanFileThen validates files of at least this many bytes on a
+  // second thread (0: every file; UINT64_MAX: none).
+  uint64_t overlap_min_bytes = 1 << 20;
 };
 
 // Parses `xml`, reporting to `sink` with `file` as the path. Returns the
@@ -54,10 +58,39 @@ struct IoError {
 struct LoadResult {
   std::optional<IoError> io_error;
   std::optional<Plan> plan;
+  // LoadPlanFileThen: `then` ran on `plan` and that run stands. When
+  // false, whatever `then` left behind is from a run that was thrown away.
+  bool then_ran = false;
 };
 [[nodiscard]] LoadResult LoadPlanFile(const std::string& path,
                                       const FrontEndOptions& options,
                                       DiagnosticSink& sink);
+
+// LoadPlanFile, then `then` on the plan when the front end reported no
+// error: the same diagnostics, in the same order, as
+//
+//   result = LoadPlanFile(path, options, sink);
+//   if (result.plan && no error was reported) then(*result.plan, sink);
+//
+// but on files of options.overlap_min_bytes or more, faster when the
+// plan is valid: a second thread validates against the schema while this
+// one builds the plan without it and runs `then` on that. When the
+// document turns out invalid, or the build reported anything, the work is
+// thrown away and the sequence above runs from the start, so `then` may
+// run twice, or once and be thrown away: it must report only to the sink
+// it is given, and its caller keeps what else it did only when the result
+// says then_ran.
+[[nodiscard]] LoadResult LoadPlanFileThen(
+    const std::string& path, const FrontEndOptions& options,
+    DiagnosticSink& sink,
+    const std::function<void(const Plan&, DiagnosticSink&)>& then);
+
+// Whether `xml` is valid against options.schema_xsd, by a parse that
+// builds nothing and ends at the first error. False also for what
+// ParsePlan refuses before it parses (size, empty, DOCTYPE) and for
+// UTF-16 documents, which only ParsePlan reads. Thread-safe.
+[[nodiscard]] bool SchemaAccepts(std::string_view xml,
+                                 const FrontEndOptions& options);
 
 // Reads a whole file into `out`, refusing more than max_bytes.
 // Returns an error message or nullopt. Used for plans and binaries.

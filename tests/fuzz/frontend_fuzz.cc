@@ -3,11 +3,15 @@
 // through every later stage, which must accept it: the binary encoder
 // (compile), the decoder (its output must re-encode to the same bytes and
 // keep the fingerprint), the XML writer (decompile) and the DOT writer
-// (render). Any crash, hang, sanitizer report, leak or abort is a bug.
+// (render). The front end's no-schema build (LoadPlanFileThen's fast
+// path) runs on every document too and must agree with the validating
+// parse whenever it would be used. Any crash, hang, sanitizer report,
+// leak or abort is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
+#include <string>
 #include <string_view>
 
 #include "compiler/binary_reader.h"
@@ -19,12 +23,34 @@
 #include "render/dot_writer.h"
 #include "schema/plan_schema.h"
 
+namespace {
+
+// What a plan holds, for comparing two builds of it.
+std::string Content(const biimaps::Plan& plan) {
+  return biimaps::WritePlanXml(plan) + biimaps::WriteBinaryPlan(plan).bytes;
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string_view xml(reinterpret_cast<const char*>(data), size);
   biimaps::DiagnosticList list;
   auto plan = biimaps::ParsePlan(xml, "fuzz.xml",
                                  biimaps::schema::ValidatingOptions(), list);
   if (!plan && !list.HasErrors()) std::abort();  // a refusal always says why
+
+  // LoadPlanFileThen's fast path (big files): the plan built without the
+  // schema, kept when the document is valid and that build reported
+  // nothing. It sees every document first, so it must survive them all,
+  // and when it is kept it must be the validating parse's plan.
+  biimaps::DiagnosticList built_report;
+  auto built = biimaps::ParsePlan(xml, "fuzz.xml", biimaps::FrontEndOptions{},
+                                  built_report);
+  if (built && built_report.items().empty() &&
+      biimaps::SchemaAccepts(xml, biimaps::schema::ValidatingOptions())) {
+    if (!plan || !list.items().empty()) std::abort();
+    if (Content(*built) != Content(*plan)) std::abort();
+  }
   if (!plan || list.HasErrors()) return 0;
   biimaps::lint::Lint(*plan, biimaps::lint::LintOptions{}, list);
   if (list.HasErrors()) return 0;

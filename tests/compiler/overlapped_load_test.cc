@@ -1,0 +1,303 @@
+// LoadPlanFileThen's fast path builds the plan without the schema while
+// another thread validates, and keeps that plan when the document is
+// valid and the build reported nothing. That is only right if, for every
+// such document, the plan built without the schema is the plan the
+// validating parse builds, and the validating parse reports nothing.
+// These tests hold the builder to it on every plan in the repository and
+// on each of them with every attribute respelled the ways the schema
+// normalizes (padding, character references, doubled spaces) or left to
+// its default; the front-end fuzzer does the same on what it generates.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "compiler/binary_writer.h"
+#include "compiler/xml_frontend.h"
+#include "compiler/xml_writer.h"
+#include "schema/plan_schema.h"
+#include "tests/sanitizer/sanitized.h"
+#include "tests/schema/schema_test_util.h"
+
+namespace biimaps {
+namespace {
+
+namespace fs = std::filesystem;
+using ::biimaps::testing::SanitizedStride;
+using ::biimaps::testing::Summary;
+
+std::string SourcePath(const std::string& relative) {
+  return std::string(BIIMAPS_SOURCE_DIR) + "/" + relative;
+}
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every .xml under plans/ and tests/data/, relative, sorted.
+std::vector<std::string> PlanFiles() {
+  std::vector<std::string> files;
+  for (const char* top : {"plans", "tests/data"}) {
+    const fs::path root = SourcePath(top);
+    for (const auto& entry : fs::recursive_directory_iterator(root)) {
+      if (entry.is_regular_file() && entry.path().extension() == ".xml") {
+        files.push_back(
+            fs::relative(entry.path(), SourcePath("")).generic_string());
+      }
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string Loc(SourceLoc loc) {
+  return std::to_string(loc.line) + ":" + std::to_string(loc.column) + " ";
+}
+
+// Everything a plan holds: its canonical XML (every name and value), its
+// binary encoding and fingerprint, and every source location.
+std::string Dump(const Plan& plan) {
+  std::string out = WritePlanXml(plan);
+  const BinaryWriteResult binary = WriteBinaryPlan(plan);
+  out += binary.bytes + binary.error + "\n" + Loc(plan.loc);
+  for (const Definition& d : plan.definitions) out += Loc(d.loc);
+  for (const WorldVariable& v : plan.variables) out += Loc(v.loc);
+  for (const Vehicle& v : plan.fleet) out += Loc(v.loc);
+  for (const Goal& g : plan.goals) {
+    out += Loc(g.loc) + Loc(g.id_loc) + Loc(g.suppress_loc);
+    if (g.operation) out += Loc(g.operation->loc);
+  }
+  for (const Expr& e : plan.exprs) out += Loc(e.loc);
+  if (plan.targets) out += Loc(plan.targets->loc);
+  return out;
+}
+
+struct Parsed {
+  std::optional<Plan> plan;
+  std::vector<Diagnostic> diagnostics;
+};
+
+Parsed Parse(const std::string& xml, const FrontEndOptions& options) {
+  Parsed parsed;
+  DiagnosticList list;
+  parsed.plan = ParsePlan(xml, "plan.xml", options, list);
+  parsed.diagnostics = list.Take();
+  return parsed;
+}
+
+FrontEndOptions NoSchema() { return FrontEndOptions{}; }
+
+// The fast path's condition, and what must follow from it. Returns
+// whether the fast path would have been taken.
+bool ExpectFastPathAgrees(const std::string& xml, const std::string& what) {
+  const Parsed built = Parse(xml, NoSchema());
+  if (!SchemaAccepts(xml, schema::ValidatingOptions()) || !built.plan ||
+      !built.diagnostics.empty()) {
+    return false;
+  }
+  const Parsed reference = Parse(xml, schema::ValidatingOptions());
+  EXPECT_EQ(Summary(reference.diagnostics), "") << what;
+  EXPECT_TRUE(reference.plan.has_value()) << what;
+  if (reference.plan) {
+    EXPECT_TRUE(Dump(*reference.plan) == Dump(*built.plan))
+        << what << ": the plan built without the schema differs";
+  }
+  return true;
+}
+
+class OverlappedLoadFileTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OverlappedLoadFileTest, PlanBuiltWithoutTheSchemaIsTheValidatedPlan) {
+  const std::string xml = Slurp(SourcePath(GetParam()));
+  const bool fast = ExpectFastPathAgrees(xml, GetParam());
+  // A file the validating parse accepts without a word must take the
+  // fast path, or the fast path is never taken.
+  const Parsed reference = Parse(xml, schema::ValidatingOptions());
+  if (reference.plan && reference.diagnostics.empty()) {
+    EXPECT_TRUE(fast) << GetParam() << " is clean but would not go fast";
+  }
+}
+
+// The attribute values of a document: where each value starts and ends.
+struct AttributeSpan {
+  size_t name_begin;  // the attribute's first byte
+  size_t value_begin;
+  size_t value_end;  // the closing quote
+};
+
+std::vector<AttributeSpan> Attributes(const std::string& xml) {
+  std::vector<AttributeSpan> spans;
+  size_t at = 0;
+  while ((at = xml.find("=\"", at)) != std::string::npos) {
+    size_t name = at;
+    while (name > 0 &&
+           (std::isalnum(static_cast<unsigned char>(xml[name - 1])) != 0 ||
+            xml[name - 1] == '-')) {
+      --name;
+    }
+    const size_t end = xml.find('"', at + 2);
+    if (end == std::string::npos) break;
+    // Inside the XML declaration or a comment is not an attribute.
+    const size_t open = xml.rfind('<', at);
+    if (open != std::string::npos && xml[open + 1] != '?' &&
+        xml[open + 1] != '!') {
+      spans.push_back({name, at + 2, end});
+    }
+    at = end + 1;
+  }
+  return spans;
+}
+
+// Spellings of one value that the schema may read as the same value.
+std::vector<std::string> Respellings(const std::string& value) {
+  std::string doubled;
+  for (char c : value)
+    doubled += c == ' ' ? std::string("  ") : std::string(1, c);
+  std::string tabbed = value;
+  std::replace(tabbed.begin(), tabbed.end(), ' ', '\t');
+  return {" " + value + " ",
+          "&#9;" + value + "&#10;&#13;",
+          "\n" + value + "\n",
+          doubled,
+          tabbed,
+          "&#32;" + value,
+          "+" + value};
+}
+
+// The files whose attribute values are worth respelling: all but the
+// hostile corpus, which is about the parser, not about values.
+std::vector<std::string> ValueFiles() {
+  std::vector<std::string> files = PlanFiles();
+  std::erase_if(files, [](const std::string& f) {
+    return f.starts_with("tests/data/hostile/");
+  });
+  return files;
+}
+
+class RespelledAttributesTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RespelledAttributesTest, BuildTheValidatedPlan) {
+  const std::string xml = Slurp(SourcePath(GetParam()));
+  const bool clean = ExpectFastPathAgrees(xml, GetParam());
+  size_t documents = 0;
+  size_t fast = 0;
+  const std::vector<AttributeSpan> spans = Attributes(xml);
+  for (size_t i = 0; i < spans.size();
+       i += static_cast<size_t>(SanitizedStride(7))) {
+    const AttributeSpan& a = spans[i];
+    const std::string value =
+        xml.substr(a.value_begin, a.value_end - a.value_begin);
+    const std::string what =
+        GetParam() + " with '" +
+        xml.substr(a.name_begin, a.value_end + 1 - a.name_begin) + "' changed";
+    std::vector<std::string> variants;
+    for (const std::string& spelling : Respellings(value)) {
+      variants.push_back(xml.substr(0, a.value_begin) + spelling +
+                         xml.substr(a.value_end));
+    }
+    // Left out: the schema's default, if it has one, or an error.
+    variants.push_back(xml.substr(0, a.name_begin) +
+                       xml.substr(a.value_end + 1));
+    for (const std::string& doc : variants) {
+      ++documents;
+      if (ExpectFastPathAgrees(doc, what)) ++fast;
+    }
+  }
+  // Of a clean plan, most respellings are valid too: the test means
+  // nothing if none went fast.
+  if (clean && documents > 0) EXPECT_GT(fast, documents / 4) << GetParam();
+}
+
+std::string ParamName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name;
+  for (char c : info.param) {
+    name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  }
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Repository, OverlappedLoadFileTest,
+                         ::testing::ValuesIn(PlanFiles()), ParamName);
+INSTANTIATE_TEST_SUITE_P(Repository, RespelledAttributesTest,
+                         ::testing::ValuesIn(ValueFiles()), ParamName);
+
+// LoadPlanFileThen itself: the fast path and the reference path give the
+// same diagnostics, in the same order, and the same `then` results, on
+// clean plans, plans with lint-style findings, and broken ones.
+struct ThenRun {
+  std::string report;     // diagnostics, in the order they arrived
+  std::string plan;       // Dump of the plan, if any
+  int calls = 0;          // how often `then` ran
+  std::string then_seen;  // what the last `then` saw
+  bool then_ran = false;
+};
+
+ThenRun LoadThen(const std::string& path, uint64_t overlap_min_bytes) {
+  FrontEndOptions options = schema::ValidatingOptions();
+  options.overlap_min_bytes = overlap_min_bytes;
+  DiagnosticList list;
+  ThenRun run;
+  LoadResult loaded = LoadPlanFileThen(
+      path, options, list, [&](const Plan& plan, DiagnosticSink& sink) {
+        ++run.calls;
+        run.then_seen = std::to_string(plan.goals.size()) + " goals";
+        // A finding of `then`'s own, so its routing is checked too.
+        sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
+            plan.file, plan.loc, "then", run.then_seen));
+      });
+  run.report = Summary(list.Take());
+  if (loaded.plan) run.plan = Dump(*loaded.plan);
+  run.then_ran = loaded.then_ran;
+  if (loaded.io_error) run.report += "io: " + loaded.io_error->message;
+  return run;
+}
+
+TEST(OverlappedLoadTest, FastAndReferencePathsReportTheSame) {
+  int fast_calls = 0;
+  for (const std::string& file : PlanFiles()) {
+    const std::string path = SourcePath(file);
+    const ThenRun reference = LoadThen(path, UINT64_MAX);
+    const ThenRun overlapped = LoadThen(path, 0);
+    EXPECT_EQ(overlapped.report, reference.report) << file;
+    EXPECT_TRUE(overlapped.plan == reference.plan) << file;
+    EXPECT_EQ(overlapped.then_ran, reference.then_ran) << file;
+    EXPECT_EQ(reference.calls, reference.then_ran ? 1 : 0) << file;
+    if (overlapped.then_ran)
+      EXPECT_EQ(overlapped.then_seen, reference.then_seen);
+    fast_calls += overlapped.calls;
+  }
+  EXPECT_GT(fast_calls, 20);
+}
+
+TEST(OverlappedLoadTest, UnreadableFileIsAnIoErrorOnBothPaths) {
+  const std::string missing = SourcePath("tests/data/no-such-plan.xml");
+  EXPECT_EQ(LoadThen(missing, 0).report, LoadThen(missing, UINT64_MAX).report);
+  EXPECT_NE(LoadThen(missing, 0).report.find("io: cannot open"),
+            std::string::npos);
+}
+
+TEST(OverlappedLoadTest, SchemaAcceptsOnlyWhatValidates) {
+  const std::string clean = Slurp(SourcePath("plans/loch-earn.xml"));
+  EXPECT_TRUE(SchemaAccepts(clean, schema::ValidatingOptions()));
+  EXPECT_FALSE(SchemaAccepts(clean, NoSchema()));
+  std::string bad = clean;
+  bad.insert(bad.find("<goal"), "<bogus/>");
+  EXPECT_FALSE(SchemaAccepts(bad, schema::ValidatingOptions()));
+  EXPECT_FALSE(SchemaAccepts("", schema::ValidatingOptions()));
+  EXPECT_FALSE(
+      SchemaAccepts("<!DOCTYPE plan>" + clean.substr(clean.find("<plan")),
+                    schema::ValidatingOptions()));
+  EXPECT_FALSE(SchemaAccepts(clean.substr(0, clean.size() / 2),
+                             schema::ValidatingOptions()));
+}
+
+}  // namespace
+}  // namespace biimaps
