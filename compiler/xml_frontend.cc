@@ -421,13 +421,16 @@ class Handler : public xc::DefaultHandler {
  public:
   // `validating`: schema errors can arrive, so where children began is
   // remembered for them (see NoteChild).
+  // `cancel`, if set, ends the parse at the next element once it is true.
   Handler(std::string file, PositionMap& positions, PlanBuilder& builder,
-          DiagnosticSink& sink, bool validating)
+          DiagnosticSink& sink, bool validating,
+          const std::atomic<bool>* cancel)
       : file_(std::move(file)),
         positions_(positions),
         builder_(builder),
         sink_(sink),
-        validating_(validating) {}
+        validating_(validating),
+        cancel_(cancel) {}
 
   void setDocumentLocator(const xc::Locator* locator) override {
     locator_ = locator;
@@ -436,6 +439,9 @@ class Handler : public xc::DefaultHandler {
   void startElement(const XMLCh* /*uri*/, const XMLCh* localname,
                     const XMLCh* /*qname*/,
                     const xc::Attributes& attrs) override {
+    if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) {
+      throw AbortParse{};
+    }
     SourceLoc end = Here();
     TagSite site(positions_, end);
     name_.clear();
@@ -602,6 +608,7 @@ class Handler : public xc::DefaultHandler {
   PlanBuilder& builder_;
   DiagnosticSink& sink_;
   const bool validating_;
+  const std::atomic<bool>* cancel_;
   const xc::Locator* locator_ = nullptr;
   bool root_seen_ = false;
   std::vector<Diagnostic> pending_;
@@ -849,9 +856,13 @@ std::optional<BadUtf8> FindBadUtf8(std::string_view xml) {
 
 }  // namespace
 
-std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
-                              const FrontEndOptions& options,
-                              DiagnosticSink& sink) {
+namespace {
+
+// ParsePlan, ended early (with a meaningless result) once *cancel is set.
+std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
+                                     const FrontEndOptions& options,
+                                     DiagnosticSink& sink,
+                                     const std::atomic<bool>* cancel) {
   if (xml.size() > options.limits.max_file_bytes) {
     sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
         file, SourceLoc{}, fmt::format("file size {} bytes", xml.size()),
@@ -891,7 +902,7 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
   PlanBuilder builder(file, options.limits, builder_sink);
   builder.ReserveFor(xml.size());
   const bool validate = !options.schema_xsd.empty();
-  Handler handler(file, positions, builder, sink, validate);
+  Handler handler(file, positions, builder, sink, validate, cancel);
   handler_ptr = &handler;
   xc::SecurityManager security;
   bool ok = true;
@@ -927,6 +938,14 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
   handler.FlushPending();
   if (!ok) return std::nullopt;
   return builder.Finish(handler.errors() == 0);
+}
+
+}  // namespace
+
+std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
+                              const FrontEndOptions& options,
+                              DiagnosticSink& sink) {
+  return ParseCancellable(xml, std::move(file), options, sink, nullptr);
 }
 
 bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
@@ -1063,15 +1082,16 @@ LoadResult LoadPlanFileThen(
     return reference();
   }
   // Validate on a second thread while this one builds the plan without
-  // the schema and runs `then` on it. When the document is valid and the
-  // build reported nothing, that plan is the validating parse's plan
-  // (the builder applies the schema's defaults and reads values as the
-  // schema normalizes them; tests/compiler/overlapped_load_test.cc and
-  // the front-end fuzzer hold the two to it) and the front end has
-  // nothing to report, so what `then` reported is the whole answer.
-  // Anything else, and the reference path runs from the start.
+  // the schema and runs `then` on it. When the document is valid, that
+  // build reports what the validating parse reports and builds its plan:
+  // the builder applies the schema's defaults and reads values as the
+  // schema normalizes them (tests/compiler/overlapped_load_test.cc and the
+  // front-end fuzzer hold the two to it), and the schema has nothing to
+  // add. When it is not, the work is thrown away (the build stops as soon
+  // as the validator knows) and the reference runs from the start.
   std::atomic<bool> invalid{false};
-  std::thread validator([&] {
+  // A jthread: joined even if the build or `then` throws.
+  std::jthread validator([&] {
     if (!SchemaAccepts(bytes, options)) invalid = true;
   });
   FrontEndOptions build_options = options;
@@ -1079,19 +1099,20 @@ LoadResult LoadPlanFileThen(
   DiagnosticList built_report;
   DiagnosticList then_report;
   std::optional<Plan> plan =
-      ParsePlan(bytes, path, build_options, built_report);
-  const bool built_clean = plan && built_report.items().empty();
-  if (built_clean && !invalid) then(*plan, then_report);
+      ParseCancellable(bytes, path, build_options, built_report, &invalid);
+  const bool clean = plan && !built_report.HasErrors();
+  if (clean && !invalid) then(*plan, then_report);
   validator.join();
-  if (built_clean && !invalid) {
-    Replay(then_report, sink);
-    LoadResult result;
-    result.plan = std::move(plan);
-    result.then_ran = true;
-    return result;
+  if (invalid) {
+    plan.reset();
+    return reference();
   }
-  plan.reset();
-  return reference();
+  Replay(built_report, sink);
+  Replay(then_report, sink);
+  LoadResult result;
+  result.plan = std::move(plan);
+  result.then_ran = clean;
+  return result;
 }
 
 LoadResult LoadPlanFile(const std::string& path, const FrontEndOptions& options,

@@ -7,6 +7,11 @@
 //   2. names and ids (BIM101-BIM109), only when phase 1 found no error.
 // Hostile input is expected: no DTD, no entity is ever resolved, nothing
 // is fetched, depth and size are capped (BIM004).
+//
+// Big plans may instead be validated by a second parse on another thread
+// while the first builds without the schema (LoadPlanFileThen): a
+// document the schema accepts builds the same plan and the same
+// diagnostics either way.
 #ifndef BIIMAPS_COMPILER_XML_FRONTEND_H_
 #define BIIMAPS_COMPILER_XML_FRONTEND_H_
 
@@ -32,7 +37,8 @@ struct FrontEndLimits {
 
 struct FrontEndOptions {
   // The XSD to validate against, e.g. schema::PlanSchema(). Empty: no
-  // schema validation (only for tests of the builder itself).
+  // schema validation (the builder's tests, and the build that
+  // LoadPlanFileThen overlaps with validation).
   std::string_view schema_xsd;
   FrontEndLimits limits;
   // LoadPlanFileThen validates files of at least this many bytes on a
@@ -75,11 +81,10 @@ struct LoadResult {
 // but on files of options.overlap_min_bytes or more, faster when the
 // plan is valid: a second thread validates against the schema while this
 // one builds the plan without it and runs `then` on that. When the
-// document turns out invalid, or the build reported anything, the work is
-// thrown away and the sequence above runs from the start, so `then` may
-// run twice, or once and be thrown away: it must report only to the sink
-// it is given, and its caller keeps what else it did only when the result
-// says then_ran.
+// document turns out invalid, that work is thrown away and the sequence
+// above runs from the start, so `then` may run twice, or once and be
+// thrown away: it must report only to the sink it is given, and its
+// caller keeps what else it did only when the result says then_ran.
 [[nodiscard]] LoadResult LoadPlanFileThen(
     const std::string& path, const FrontEndOptions& options,
     DiagnosticSink& sink,

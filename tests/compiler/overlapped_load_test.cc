@@ -1,12 +1,12 @@
 // LoadPlanFileThen's fast path builds the plan without the schema while
-// another thread validates, and keeps that plan when the document is
-// valid and the build reported nothing. That is only right if, for every
-// such document, the plan built without the schema is the plan the
-// validating parse builds, and the validating parse reports nothing.
-// These tests hold the builder to it on every plan in the repository and
-// on each of them with every attribute respelled the ways the schema
-// normalizes (padding, character references, doubled spaces) or left to
-// its default; the front-end fuzzer does the same on what it generates.
+// another thread validates, and keeps that build, with what it reported,
+// when the schema accepts the document. That is only right if, for every
+// document the schema accepts, the build without the schema reports what
+// the validating parse reports and builds the same plan. These tests hold
+// the builder to it on every plan in the repository and on each of them
+// with every attribute respelled the ways the schema normalizes (padding,
+// character references, doubled spaces, tabs) or left to its default;
+// the front-end fuzzer does the same on what it generates.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -95,22 +95,32 @@ Parsed Parse(const std::string& xml, const FrontEndOptions& options) {
 
 FrontEndOptions NoSchema() { return FrontEndOptions{}; }
 
-// The fast path's condition, and what must follow from it. Returns
-// whether the fast path would have been taken.
-bool ExpectFastPathAgrees(const std::string& xml, const std::string& what) {
-  const Parsed built = Parse(xml, NoSchema());
-  if (!SchemaAccepts(xml, schema::ValidatingOptions()) || !built.plan ||
-      !built.diagnostics.empty()) {
-    return false;
+// Every diagnostic with its notes and help.
+std::string Report(const std::vector<Diagnostic>& diagnostics) {
+  std::string out;
+  for (const Diagnostic& d : diagnostics) {
+    out +=
+        Loc(d.loc) + CodeName(d.code) + " " + d.message + " | " + d.help + "\n";
+    for (const Note& n : d.notes) out += "  " + Loc(n.loc) + n.message + "\n";
   }
+  return out;
+}
+
+// The fast path's condition (the schema accepts the document), and what
+// must follow from it: the build without the schema reports what the
+// validating parse reports and builds the same plan. Returns whether the
+// fast path's plan would have been kept (a clean build).
+bool ExpectFastPathAgrees(const std::string& xml, const std::string& what) {
+  if (!SchemaAccepts(xml, schema::ValidatingOptions())) return false;
+  const Parsed built = Parse(xml, NoSchema());
   const Parsed reference = Parse(xml, schema::ValidatingOptions());
-  EXPECT_EQ(Summary(reference.diagnostics), "") << what;
-  EXPECT_TRUE(reference.plan.has_value()) << what;
-  if (reference.plan) {
+  EXPECT_EQ(Report(built.diagnostics), Report(reference.diagnostics)) << what;
+  EXPECT_EQ(built.plan.has_value(), reference.plan.has_value()) << what;
+  if (reference.plan && built.plan) {
     EXPECT_TRUE(Dump(*reference.plan) == Dump(*built.plan))
         << what << ": the plan built without the schema differs";
   }
-  return true;
+  return built.plan.has_value() && built.diagnostics.empty();
 }
 
 class OverlappedLoadFileTest : public ::testing::TestWithParam<std::string> {};

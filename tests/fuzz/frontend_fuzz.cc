@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "compiler/binary_reader.h"
 #include "compiler/binary_writer.h"
@@ -24,6 +25,20 @@
 #include "schema/plan_schema.h"
 
 namespace {
+
+// Every diagnostic, for comparing two parses' reports.
+std::string Report(const std::vector<biimaps::Diagnostic>& diagnostics) {
+  std::string out;
+  for (const biimaps::Diagnostic& d : diagnostics) {
+    out += std::to_string(d.loc.line) + ":" + std::to_string(d.loc.column) +
+           biimaps::CodeName(d.code) + d.message + "\n";
+    for (const biimaps::Note& n : d.notes) {
+      out += std::to_string(n.loc.line) + ":" + std::to_string(n.loc.column) +
+             n.message + "\n";
+    }
+  }
+  return out;
+}
 
 // What a plan holds, for comparing two builds of it.
 std::string Content(const biimaps::Plan& plan) {
@@ -40,16 +55,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!plan && !list.HasErrors()) std::abort();  // a refusal always says why
 
   // LoadPlanFileThen's fast path (big files): the plan built without the
-  // schema, kept when the document is valid and that build reported
-  // nothing. It sees every document first, so it must survive them all,
-  // and when it is kept it must be the validating parse's plan.
+  // schema, kept with its diagnostics when the schema accepts the
+  // document. It sees every document first, so it must survive them all,
+  // and when the schema accepts, it must report and build what the
+  // validating parse does.
   biimaps::DiagnosticList built_report;
   auto built = biimaps::ParsePlan(xml, "fuzz.xml", biimaps::FrontEndOptions{},
                                   built_report);
-  if (built && built_report.items().empty() &&
-      biimaps::SchemaAccepts(xml, biimaps::schema::ValidatingOptions())) {
-    if (!plan || !list.items().empty()) std::abort();
-    if (Content(*built) != Content(*plan)) std::abort();
+  if (biimaps::SchemaAccepts(xml, biimaps::schema::ValidatingOptions())) {
+    if (Report(built_report.items()) != Report(list.items())) std::abort();
+    if (built.has_value() != plan.has_value()) std::abort();
+    if (built && Content(*built) != Content(*plan)) std::abort();
   }
   if (!plan || list.HasErrors()) return 0;
   biimaps::lint::Lint(*plan, biimaps::lint::LintOptions{}, list);
