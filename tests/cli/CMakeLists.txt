@@ -25,3 +25,9 @@ add_dependencies(cli_atomic_output_test biimaps)
 biimaps_test(cli_deep_plan_test
   SOURCES deep_plan_test.cc
   LIBS biimaps_cli)
+
+# lint and compile on plans big enough to be validated on a second thread
+# (LoadPlanFileThen): the same report and output as the reference path.
+biimaps_test(cli_big_plan_test
+  SOURCES big_plan_test.cc
+  LIBS biimaps_cli)
