@@ -3,33 +3,21 @@
 #include <algorithm>
 
 namespace biimaps {
-namespace {
-
-// Length in bytes of the UTF-8 sequence that starts with byte b, and the
-// UTF-16 units it stands for. Invalid bytes count as one unit each so a
-// column is always defined.
-struct Utf8Step {
-  size_t bytes;
-  uint32_t units;
-};
-
-Utf8Step StepAt(std::string_view s, size_t i) {
+Utf8Step Utf8StepAt(std::string_view s, size_t i) {
   auto b = static_cast<unsigned char>(s[i]);
   size_t n = 1;
   uint32_t units = 1;
   if (b >= 0xF0 && b < 0xF8) {
     n = 4;
     units = 2;
-  } else if (b >= 0xE0) {
+  } else if (b >= 0xE0 && b < 0xF0) {
     n = 3;
-  } else if (b >= 0xC0) {
+  } else if (b >= 0xC0 && b < 0xE0) {
     n = 2;
   }
   if (i + n > s.size()) return {1, 1};
   return {n, units};
 }
-
-}  // namespace
 
 LineMap::LineMap(std::string_view text) : text_(text) {
   starts_.push_back(0);
@@ -49,7 +37,7 @@ SourceLoc LineMap::LocOf(size_t offset) const {
   size_t line_index = static_cast<size_t>(it - starts_.begin()) - 1;
   uint32_t column = 1;
   for (size_t i = starts_[line_index]; i < offset;) {
-    Utf8Step step = StepAt(text_, i);
+    Utf8Step step = Utf8StepAt(text_, i);
     column += step.units;
     i += step.bytes;
   }
@@ -63,7 +51,7 @@ size_t LineMap::OffsetOf(SourceLoc loc) const {
   uint32_t column = 1;
   while (i < text_.size() && column < loc.column && text_[i] != '\n' &&
          text_[i] != '\r') {
-    Utf8Step step = StepAt(text_, i);
+    Utf8Step step = Utf8StepAt(text_, i);
     column += step.units;
     i += step.bytes;
   }

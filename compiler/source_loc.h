@@ -21,6 +21,16 @@ struct SourceLoc {
   friend auto operator<=>(const SourceLoc&, const SourceLoc&) = default;
 };
 
+// The UTF-8 sequence that starts at s[i]: its length in bytes and the
+// UTF-16 units it stands for. A byte that starts no sequence, or one cut
+// short by the end of `s`, counts as one byte and one unit, so every
+// offset has a column.
+struct Utf8Step {
+  size_t bytes;
+  uint32_t units;
+};
+[[nodiscard]] Utf8Step Utf8StepAt(std::string_view s, size_t i);
+
 // Maps between byte offsets and SourceLocs of one text buffer. The buffer
 // must outlive the map.
 class LineMap {

@@ -266,20 +266,9 @@ class PositionMap {
       return SourceLoc{line, static_cast<uint32_t>(offset - start + 1)};
     uint32_t column = 1;
     for (size_t i = start; i < offset;) {
-      auto b = static_cast<unsigned char>(text_[i]);
-      size_t n = 1;
-      uint32_t units = 1;
-      if (b >= 0xF0 && b < 0xF8) {
-        n = 4;
-        units = 2;
-      } else if (b >= 0xE0) {
-        n = 3;
-      } else if (b >= 0xC0) {
-        n = 2;
-      }
-      if (i + n > text_.size()) n = 1, units = 1;
-      column += units;
-      i += n;
+      const Utf8Step step = Utf8StepAt(text_, i);
+      column += step.units;
+      i += step.bytes;
     }
     return SourceLoc{line, column};
   }
@@ -304,10 +293,9 @@ class PositionMap {
       units = static_cast<uint32_t>(anchor_offset - offset);
     } else {
       for (size_t i = offset; i < anchor_offset;) {
-        auto b = static_cast<unsigned char>(text_[i]);
-        size_t n = b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 1;
-        units += n == 4 ? 2 : 1;
-        i += n;
+        const Utf8Step step = Utf8StepAt(text_, i);
+        units += step.units;
+        i += step.bytes;
       }
     }
     return SourceLoc{anchor.line,
@@ -334,10 +322,9 @@ class PositionMap {
   }
 
   void Step() {
-    auto b = static_cast<unsigned char>(text_[offset_]);
-    size_t n = b >= 0xF0 ? 4 : b >= 0xE0 ? 3 : b >= 0xC0 ? 2 : 1;
-    column_ += n == 4 ? 2 : 1;
-    offset_ = std::min(offset_ + n, text_.size());
+    const Utf8Step step = Utf8StepAt(text_, offset_);
+    column_ += step.units;
+    offset_ += step.bytes;
   }
 
   std::string_view text_;

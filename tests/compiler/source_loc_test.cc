@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace biimaps {
 namespace {
 
@@ -29,4 +31,19 @@ TEST(LineMapTest, ClampsOutOfRange) {
 }
 
 }  // namespace
+TEST(Utf8StepTest, EverySequenceLengthAndWhatStartsNone) {
+  const std::string s = "a\xC3\xA9\xE2\x82\xAC\xF0\x9F\x90\x9F\xFF\x80\xE2\x82";
+  auto at = [&](size_t i) {
+    const Utf8Step step = Utf8StepAt(s, i);
+    return std::to_string(step.bytes) + "/" + std::to_string(step.units);
+  };
+  EXPECT_EQ(at(0), "1/1");   // a
+  EXPECT_EQ(at(1), "2/1");   // é
+  EXPECT_EQ(at(3), "3/1");   // €
+  EXPECT_EQ(at(6), "4/2");   // a fish: a surrogate pair in UTF-16
+  EXPECT_EQ(at(10), "1/1");  // 0xFF starts nothing
+  EXPECT_EQ(at(11), "1/1");  // a stray continuation byte
+  EXPECT_EQ(at(12), "1/1");  // a sequence cut short by the end
+}
+
 }  // namespace biimaps
