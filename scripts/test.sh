@@ -3,7 +3,7 @@
 # This is the README's test command and what CI runs (.ci/run).
 #
 # Three stages, each timed:
-#   1. the normal build (gcc, RelWithDebInfo) and the whole suite;
+#   1. the normal build (gcc, -O2, no debug information) and the whole suite;
 #   2. a clang build with AddressSanitizer, UndefinedBehaviorSanitizer and
 #      libFuzzer coverage; every fuzz target for a bounded time
 #      (BIIMAPS_FUZZ_SECONDS, default 60);
@@ -21,7 +21,10 @@ bash scripts/install-deps.sh
 jobs=$(nproc)
 build=${BIIMAPS_BUILD_DIR:-build/test}
 stage "normal build: $build"
-cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBIIMAPS_BUILD_TESTS=ON
+# -O2 without debug information: the suite needs no debugger here, and
+# leaving out -g makes compiling and linking the tests much cheaper.
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" -DBIIMAPS_BUILD_TESTS=ON
 cmake --build "$build" -j"$jobs"
 stage "normal suite"
 ctest --test-dir "$build" --output-on-failure -j"$jobs"
