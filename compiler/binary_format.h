@@ -163,10 +163,40 @@ constexpr std::array<uint32_t, 256> MakeCrcTable() {
 }
 inline constexpr std::array<uint32_t, 256> kCrcTable = MakeCrcTable();
 
+// Slicing-by-8 (Intel's, as zlib has it): kCrcTables[k][b] is the CRC of
+// byte b followed by k zero bytes, so eight bytes take one step.
+constexpr std::array<std::array<uint32_t, 256>, 8> MakeCrcTables() {
+  std::array<std::array<uint32_t, 256>, 8> tables{};
+  tables[0] = MakeCrcTable();
+  for (size_t k = 1; k < 8; ++k) {
+    for (size_t i = 0; i < 256; ++i) {
+      uint32_t c = tables[k - 1][i];
+      tables[k][i] = (c >> 8) ^ tables[0][c & 0xFF];
+    }
+  }
+  return tables;
+}
+inline constexpr std::array<std::array<uint32_t, 256>, 8> kCrcTables =
+    MakeCrcTables();
+
 constexpr uint32_t Crc32(std::string_view bytes) {
+  const auto& t = kCrcTables;
+  auto at = [&](size_t i) -> uint32_t {
+    return static_cast<uint8_t>(bytes[i]);
+  };
   uint32_t c = 0xFFFFFFFFu;
-  for (char ch : bytes) {
-    c = kCrcTable[(c ^ static_cast<uint8_t>(ch)) & 0xFF] ^ (c >> 8);
+  size_t i = 0;
+  for (; bytes.size() - i >= 8; i += 8) {
+    uint32_t lo =
+        c ^ (at(i) | at(i + 1) << 8 | at(i + 2) << 16 | at(i + 3) << 24);
+    uint32_t hi =
+        at(i + 4) | at(i + 5) << 8 | at(i + 6) << 16 | at(i + 7) << 24;
+    c = t[7][lo & 0xFF] ^ t[6][(lo >> 8) & 0xFF] ^ t[5][(lo >> 16) & 0xFF] ^
+        t[4][lo >> 24] ^ t[3][hi & 0xFF] ^ t[2][(hi >> 8) & 0xFF] ^
+        t[1][(hi >> 16) & 0xFF] ^ t[0][hi >> 24];
+  }
+  for (; i < bytes.size(); ++i) {
+    c = t[0][(c ^ at(i)) & 0xFF] ^ (c >> 8);
   }
   return c ^ 0xFFFFFFFFu;
 }

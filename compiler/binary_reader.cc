@@ -48,6 +48,34 @@ bool KindAllowed(Logic logic, ExprKind kind) {
   return false;
 }
 
+// A set of the goals' names for the duplicate check, as goal indices in
+// an open-addressing table: no allocation per name, which for a large
+// plan cost as much as the rest of the names section.
+class GoalNameSet {
+ public:
+  explicit GoalNameSet(const std::vector<Goal>& goals) : goals_(goals) {
+    size_t capacity = 16;
+    while (capacity < 2 * goals.size()) capacity *= 2;
+    slots_.assign(capacity, kNone);
+  }
+  // Adds goals_[goal].name; false when an earlier goal has the same name.
+  // REQUIRES: at most goals.size() insertions.
+  bool Insert(GoalIndex goal) {
+    const std::string& name = goals_[goal].name;
+    const size_t mask = slots_.size() - 1;
+    size_t i = std::hash<std::string_view>()(name) & mask;
+    for (; slots_[i] != kNone; i = (i + 1) & mask) {
+      if (goals_[slots_[i]].name == name) return false;
+    }
+    slots_[i] = goal;
+    return true;
+  }
+
+ private:
+  const std::vector<Goal>& goals_;
+  std::vector<GoalIndex> slots_;
+};
+
 class Decoder {
  public:
   Decoder(std::string_view bytes, const std::string& file, DiagnosticSink& sink)
@@ -118,6 +146,13 @@ class Decoder {
   std::vector<double> numbers_;
   std::vector<uint8_t> condition_mode_;
   std::vector<bool> has_op_;
+  // Tree's stack of expressions still waiting for children, kept between
+  // calls: one allocation, not one per tree.
+  struct OpenExpr {
+    ExprIndex expr;
+    uint32_t left;
+  };
+  std::vector<OpenExpr> tree_stack_;
 };
 
 bool Decoder::Malformed(uint64_t offset, std::string message) {
@@ -522,7 +557,8 @@ bool IsCode(uint32_t number) {
 // when the expressions section is parsed).
 bool Decoder::GoalRecord(Cursor& c, GoalIndex i,
                          std::vector<uint32_t>& counts) {
-  Goal g;
+  // Built in place (a Goal is large); on failure the plan is dropped.
+  Goal& g = plan_.goals.emplace_back();
   uint64_t at = c.offset();
   uint64_t children = c.in.Read(widths_.count);
   uint64_t priority = c.in.Read(bpl::kPriorityBits);
@@ -571,7 +607,6 @@ bool Decoder::GoalRecord(Cursor& c, GoalIndex i,
   counts.push_back(static_cast<uint32_t>(constraints));
   condition_mode_.push_back(mode);
   has_op_.push_back(has_op);
-  plan_.goals.push_back(std::move(g));
   return true;
 }
 
@@ -688,23 +723,20 @@ bool Decoder::Dependency(Cursor& c, GoalIndex owner, ExprIndex& root) {
 // A tree in pre-order with child counts, rebuilt with an explicit stack:
 // no recursion, however deep the file says the tree is.
 bool Decoder::Tree(Cursor& c, GoalIndex owner, Logic logic, ExprIndex& root) {
-  struct Open {
-    ExprIndex expr;
-    uint32_t left;
-  };
-  std::vector<Open> stack;
+  std::vector<OpenExpr>& stack = tree_stack_;
+  stack.clear();
   root = static_cast<ExprIndex>(plan_.exprs.size());
   do {
-    Expr e;
+    // Built in place (an Expr is large); on failure the plan is dropped.
+    auto index = static_cast<ExprIndex>(plan_.exprs.size());
+    Expr& e = plan_.exprs.emplace_back();
     e.owner = owner;
     uint32_t children = 0;
     if (!Node(c, e, logic, children)) return false;
-    auto index = static_cast<ExprIndex>(plan_.exprs.size());
     if (!stack.empty()) {
       plan_.exprs[stack.back().expr].children.push_back(index);
       if (--stack.back().left == 0) stack.pop_back();
     }
-    plan_.exprs.push_back(std::move(e));
     if (children > 0) stack.push_back({index, children});
   } while (!stack.empty());
   return true;
@@ -789,9 +821,7 @@ bool Decoder::OperationsSection() {
   Cursor c = Open(Tag::kOperations);
   for (GoalIndex i = 0; i < goal_count_; ++i) {
     if (!has_op_[i]) continue;
-    biimaps::Operation op;
-    if (!Operation(c, op)) return false;
-    plan_.goals[i].operation = std::move(op);
+    if (!Operation(c, plan_.goals[i].operation.emplace())) return false;
   }
   return Finish(c, Tag::kOperations);
 }
@@ -953,11 +983,12 @@ bool Decoder::NamesSection() {
   for (Vehicle& v : plan_.fleet) {
     if (!String(c, v.name, true)) return false;
   }
-  std::unordered_set<std::string> goal_names;
-  for (Goal& g : plan_.goals) {
+  GoalNameSet goal_names(plan_.goals);
+  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+    Goal& g = plan_.goals[i];
     uint64_t at = c.offset();
     if (!String(c, g.name, true)) return false;
-    if (!goal_names.insert(g.name).second) {
+    if (!goal_names.Insert(i)) {
       return Malformed(at, fmt::format("two goals are named '{}'", g.name));
     }
   }
@@ -1049,7 +1080,12 @@ void Decoder::DefaultConditions() {
 // Every accepted binary is the writer's own output for the plan it holds,
 // so decompile and recompile give it back byte for byte.
 bool Decoder::Canonical(const BinaryInfo& info) {
-  uint64_t fingerprint = PlanFingerprint(plan_);
+  BinaryWriteResult again =
+      WriteBinaryPlan(plan_, {.strip_names = !info.has_names});
+  // The writer hashes the plan as it encodes it; only a plan it cannot
+  // encode needs hashing here (the fingerprint is checked first).
+  const uint64_t fingerprint =
+      again.ok() ? again.fingerprint : PlanFingerprint(plan_);
   if (fingerprint != info.fingerprint) {
     sink_.Report(MakeDiagnostic<Code::kFingerprintMismatch>(
         file_, SourceLoc{}, FingerprintHex(info.fingerprint),
@@ -1057,14 +1093,14 @@ bool Decoder::Canonical(const BinaryInfo& info) {
     failed_ = true;
     return false;
   }
-  BinaryWriteResult again =
-      WriteBinaryPlan(plan_, {.strip_names = !info.has_names});
   if (!again.ok()) return Malformed(info.header_size, again.error);
-  size_t at = 0;
-  while (at < bytes_.size() && at < again.bytes.size() &&
-         bytes_[at] == again.bytes[at])
-    ++at;
-  if (at == bytes_.size() && at == again.bytes.size()) return true;
+  if (std::string_view(again.bytes) == bytes_) return true;
+  const size_t common = std::min(bytes_.size(), again.bytes.size());
+  const size_t at =
+      static_cast<size_t>(std::mismatch(bytes_.begin(), bytes_.begin() + common,
+                                        again.bytes.begin())
+                              .first -
+                          bytes_.begin());
   return Malformed(
       at,
       "not in canonical form (the writer encodes this plan differently "

@@ -6,8 +6,11 @@
 #include <bit>
 #include <cfloat>
 #include <cmath>
-#include <map>
-#include <set>
+#include <string_view>
+#include <system_error>
+#include <thread>
+#include <unordered_map>
+#include <vector>
 
 #include "compiler/binary_format.h"
 #include "compiler/bit_stream.h"
@@ -19,6 +22,12 @@ namespace {
 using bpl::IndexBits;
 using bpl::ValueBits;
 
+// From this many goals on, the fingerprint is hashed on a second thread
+// while the sections are encoded: FNV-1a goes a byte at a time, a fifth
+// of the encoding time of a large plan, and starting a thread costs tens
+// of microseconds.
+constexpr size_t kParallelFingerprintGoals = 10'000;
+
 // A double that survives the trip through float32 unchanged.
 bool IsFloat32Exact(double d) {
   if (std::isnan(d)) return false;
@@ -27,6 +36,73 @@ bool IsFloat32Exact(double d) {
   return std::bit_cast<uint64_t>(static_cast<double>(f)) ==
          std::bit_cast<uint64_t>(d);
 }
+
+// The distinct bit patterns of the plan's numbers, each with its index in
+// the number pool: an open-addressing hash table, since a large plan holds
+// hundreds of thousands of numbers and a tree of them was most of the
+// encoder's time. A slot holds key, index and mark together: one cache
+// line per probe.
+class NumberTable {
+ public:
+  NumberTable() { Rehash(1024); }
+
+  void Insert(uint64_t bits) {
+    Slot* slot = &slots_[Find(bits)];
+    if (slot->used) return;
+    if (2 * (size_ + 1) > slots_.size()) {
+      Rehash(2 * slots_.size());
+      slot = &slots_[Find(bits)];
+    }
+    *slot = {bits, 0, 1};
+    ++size_;
+  }
+  // REQUIRES: Insert(bits) was called.
+  [[nodiscard]] uint32_t IndexOf(uint64_t bits) const {
+    return slots_[Find(bits)].index;
+  }
+  void SetIndex(uint64_t bits, uint32_t index) {
+    slots_[Find(bits)].index = index;
+  }
+  // Every pattern inserted, in no particular order.
+  [[nodiscard]] std::vector<uint64_t> Keys() const {
+    std::vector<uint64_t> keys;
+    keys.reserve(size_);
+    for (const Slot& s : slots_) {
+      if (s.used) keys.push_back(s.key);
+    }
+    return keys;
+  }
+
+ private:
+  struct Slot {
+    uint64_t key;
+    uint32_t index;
+    uint32_t used;
+  };
+  // splitmix64's finaliser: the patterns of round numbers differ only in
+  // their top bits.
+  static uint64_t Mix(uint64_t x) {
+    x ^= x >> 30;
+    x *= 0xbf58476d1ce4e5b9ull;
+    x ^= x >> 27;
+    x *= 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+  }
+  [[nodiscard]] size_t Find(uint64_t bits) const {
+    const size_t mask = slots_.size() - 1;
+    size_t i = Mix(bits) & mask;
+    while (slots_[i].used && slots_[i].key != bits) i = (i + 1) & mask;
+    return i;
+  }
+  void Rehash(size_t capacity) {
+    std::vector<uint64_t> keys = Keys();
+    slots_.assign(capacity, Slot{0, 0, 0});
+    for (uint64_t k : keys) slots_[Find(k)] = {k, 0, 1};
+  }
+
+  std::vector<Slot> slots_;
+  size_t size_ = 0;
+};
 
 // Writes the sections twice: a first pass only collects the symbols,
 // numbers and largest count that the second pass then indexes with widths
@@ -40,8 +116,16 @@ class Encoder {
 
  private:
   void Check();
+  // Both passes; the bodies go to `body`, their tags and sizes to
+  // `sections`.
+  void Encode(BitWriter& body,
+              std::vector<std::pair<bpl::Tag, uint64_t>>& sections);
+  // The header, section table, bodies and checksum.
+  BinaryWriteResult Assemble(
+      uint64_t fingerprint, const BitWriter& body,
+      const std::vector<std::pair<bpl::Tag, uint64_t>>& sections);
   void Finalise();
-  std::string Section(bpl::Tag tag);
+  void Section(bpl::Tag tag, BitWriter& w);
   void PlanSection(BitWriter& w);
   void NamesSection(BitWriter& w);
   void SymbolsSection(BitWriter& w);
@@ -74,63 +158,123 @@ class Encoder {
   const Plan& plan_;
   BinaryWriteOptions options_;
   bool collecting_ = true;
-  std::set<std::string> symbol_set_;
-  std::set<uint64_t> number_set_;
+  // Symbols point into plan_'s strings. The first pass fills the map; the
+  // second numbers them in sorted order.
+  std::unordered_map<std::string_view, uint32_t> symbols_;
+  std::vector<std::string_view> sorted_symbols_;
+  NumberTable numbers_;
   uint64_t max_count_ = 0;
-  std::map<std::string, uint32_t, std::less<>> symbols_;
-  std::map<uint64_t, uint32_t> numbers_;
   std::vector<uint64_t> pool32_;
   std::vector<uint64_t> pool64_;
+  // Per goal: IsDefaultCondition, asked once instead of once per use.
+  std::vector<uint8_t> default_condition_;
   bpl::Widths widths_;
   std::string error_;
+  // Tree's stack, kept between calls: one allocation, not one per tree.
+  std::vector<std::pair<ExprIndex, ExprIndex>> tree_stack_;
 };
 
 BinaryWriteResult Encoder::Run() {
   BinaryWriteResult result;
   Check();
-  std::vector<std::pair<bpl::Tag, std::string>> sections;
+  if (!error_.empty()) {
+    result.error = error_;
+    return result;
+  }
+  // PlanFingerprint only reads the plan, as the encoder does. A jthread,
+  // so that a throw (bad_alloc) while encoding joins it instead of
+  // terminating; a throw on the hasher's side leaves `hashed` false and
+  // the hash is redone (and may throw) here.
+  uint64_t fingerprint = 0;
+  bool hashed = false;
+  std::jthread hasher;
+  if (plan_.goals.size() >= kParallelFingerprintGoals) {
+    try {
+      hasher = std::jthread([&] {
+        try {
+          fingerprint = PlanFingerprint(plan_);
+          hashed = true;
+        } catch (const std::exception&) {
+          // hashed stays false: redone below.
+        }
+      });
+    } catch (const std::system_error&) {
+      // No thread to be had: hashed on this one below.
+    }
+  }
+  // All section bodies go into one stream, each starting on a byte
+  // boundary, so the second pass reuses the first pass's buffer.
+  BitWriter body;
+  std::vector<std::pair<bpl::Tag, uint64_t>> sections;  // tag, body bytes
+  Encode(body, sections);
+  if (hasher.joinable()) hasher.join();
+  if (!error_.empty()) {
+    result.error = error_;
+    return result;
+  }
+  if (!hashed) fingerprint = PlanFingerprint(plan_);
+  return Assemble(fingerprint, body, sections);
+}
+
+void Encoder::Encode(BitWriter& body,
+                     std::vector<std::pair<bpl::Tag, uint64_t>>& sections) {
+  default_condition_.resize(plan_.goals.size());
+  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+    default_condition_[i] =
+        plan_.goals[i].condition != kNone && IsDefaultCondition(plan_, i);
+  }
   for (int pass = 0; pass < 2 && error_.empty(); ++pass) {
     if (pass == 1) Finalise();
     sections.clear();
+    body.Clear();
     for (uint8_t t = bpl::kFirstTag; t <= bpl::kLastTag; ++t) {
       auto tag = static_cast<bpl::Tag>(t);
       if (tag == bpl::Tag::kNames && options_.strip_names) continue;
       if (tag == bpl::Tag::kWorld && !plan_.has_world) continue;
       if (tag == bpl::Tag::kFleet && !plan_.has_fleet) continue;
       if (tag == bpl::Tag::kTargets && !plan_.targets) continue;
-      sections.emplace_back(tag, Section(tag));
+      const size_t start = body.bytes().size();
+      Section(tag, body);
+      sections.emplace_back(tag, body.bytes().size() - start);
     }
   }
-  if (!error_.empty()) {
-    result.error = error_;
-    return result;
-  }
-  result.fingerprint = PlanFingerprint(plan_);
+}
+
+BinaryWriteResult Encoder::Assemble(
+    uint64_t fingerprint, const BitWriter& body,
+    const std::vector<std::pair<bpl::Tag, uint64_t>>& sections) {
+  BinaryWriteResult result;
+  result.fingerprint = fingerprint;
   BitWriter table;
   table.Write(sections.size(), 8);
-  for (const auto& [tag, body] : sections) {
+  for (const auto& [tag, size] : sections) {
     table.Write(static_cast<uint8_t>(tag), 8);
-    table.WriteVarint(body.size());
+    table.WriteVarint(size);
   }
-  std::string file(bpl::kMagic.begin(), bpl::kMagic.end());
   BitWriter fixed;
   fixed.WriteLittleEndian(bpl::kVersion, 2);
   fixed.WriteLittleEndian(options_.strip_names ? 0 : bpl::kFlagNames, 2);
   fixed.WriteLittleEndian(result.fingerprint, 8);
-  uint64_t length =
-      file.size() + 16 + table.bytes().size() + bpl::kChecksumSize;
-  for (const auto& [tag, body] : sections) length += body.size();
+  const uint64_t length = bpl::kMagic.size() + 16 + table.bytes().size() +
+                          body.bytes().size() + bpl::kChecksumSize;
   if (length > UINT32_MAX) {
     result.error =
         fmt::format("the binary would be {} bytes, over 4 GiB", length);
     return result;
   }
   fixed.WriteLittleEndian(length, 4);
-  file += fixed.str() + table.str();
-  for (const auto& [tag, body] : sections) file += body;
+  std::string& file = result.bytes;
+  file.reserve(length);
+  auto append = [&file](const BitWriter& w) {
+    file.append(w.bytes().begin(), w.bytes().end());
+  };
+  file.append(bpl::kMagic.begin(), bpl::kMagic.end());
+  append(fixed);
+  append(table);
+  append(body);
   BitWriter crc;
   crc.WriteLittleEndian(bpl::Crc32(file), 4);
-  result.bytes = file + crc.str();
+  append(crc);
   return result;
 }
 
@@ -188,20 +332,27 @@ void Encoder::Check() {
   }
 }
 
+// The tables in their canonical order: symbols sorted bytewise, numbers
+// by bit pattern, float32-exact ones first.
 void Encoder::Finalise() {
   collecting_ = false;
+  sorted_symbols_.reserve(symbols_.size());
+  for (const auto& [s, index] : symbols_) sorted_symbols_.push_back(s);
+  std::sort(sorted_symbols_.begin(), sorted_symbols_.end());
   uint32_t i = 0;
-  for (const std::string& s : symbol_set_) symbols_.emplace(s, i++);
-  for (uint64_t bits : number_set_) {
+  for (std::string_view s : sorted_symbols_) symbols_[s] = i++;
+  std::vector<uint64_t> numbers = numbers_.Keys();
+  std::sort(numbers.begin(), numbers.end());
+  for (uint64_t bits : numbers) {
     (IsFloat32Exact(std::bit_cast<double>(bits)) ? pool32_ : pool64_)
         .push_back(bits);
   }
   i = 0;
-  for (uint64_t bits : pool32_) numbers_.emplace(bits, i++);
-  for (uint64_t bits : pool64_) numbers_.emplace(bits, i++);
+  for (uint64_t bits : pool32_) numbers_.SetIndex(bits, i++);
+  for (uint64_t bits : pool64_) numbers_.SetIndex(bits, i++);
   widths_.goal = IndexBits(plan_.goals.size());
   widths_.symbol = IndexBits(symbols_.size());
-  widths_.number = IndexBits(numbers_.size());
+  widths_.number = IndexBits(numbers.size());
   widths_.definition = IndexBits(plan_.definitions.size());
   widths_.variable = IndexBits(plan_.variables.size());
   widths_.count = ValueBits(max_count_);
@@ -210,8 +361,7 @@ void Encoder::Finalise() {
   widths_.vehicle_id = ValueBits(max_id);
 }
 
-std::string Encoder::Section(bpl::Tag tag) {
-  BitWriter w;
+void Encoder::Section(bpl::Tag tag, BitWriter& w) {
   switch (tag) {
     case bpl::Tag::kPlan:
       PlanSection(w);
@@ -248,17 +398,17 @@ std::string Encoder::Section(bpl::Tag tag) {
       break;
   }
   w.Align();
-  return w.str();
 }
 
 // ------------------------------------------------------------ helpers
 
 void Encoder::WSym(BitWriter& w, const std::string& s) {
   if (collecting_) {
-    if (!bpl::IsCleanText(s, nullptr)) {
+    // Checked when first seen: later uses of the same string would only
+    // repeat the (first-wins) error.
+    if (symbols_.emplace(s, 0).second && !bpl::IsCleanText(s, nullptr)) {
       Fail(fmt::format("'{}' holds a control character or invalid UTF-8", s));
     }
-    symbol_set_.insert(s);
     return;
   }
   w.Write(symbols_.find(s)->second, widths_.symbol);
@@ -266,11 +416,8 @@ void Encoder::WSym(BitWriter& w, const std::string& s) {
 
 void Encoder::WNum(BitWriter& w, double v) {
   auto bits = std::bit_cast<uint64_t>(v);
-  if (collecting_) {
-    number_set_.insert(bits);
-    return;
-  }
-  w.Write(numbers_.find(bits)->second, widths_.number);
+  if (collecting_) return numbers_.Insert(bits);
+  w.Write(numbers_.IndexOf(bits), widths_.number);
 }
 
 void Encoder::WCount(BitWriter& w, uint64_t n) {
@@ -317,8 +464,8 @@ void Encoder::NamesSection(BitWriter& w) {
 }
 
 void Encoder::SymbolsSection(BitWriter& w) {
-  w.WriteVarint(symbols_.size());
-  for (const auto& [s, index] : symbols_) {
+  w.WriteVarint(sorted_symbols_.size());
+  for (std::string_view s : sorted_symbols_) {
     w.WriteVarint(s.size());
     w.WriteBytes(s);
   }
@@ -394,7 +541,7 @@ void Encoder::GoalsSection(BitWriter& w) {
     WCount(w, g.dependencies.size());
     WCount(w, g.constraints.size());
     bpl::ConditionMode mode = g.condition == kNone ? bpl::ConditionMode::kNone
-                              : IsDefaultCondition(plan_, i)
+                              : default_condition_[i]
                                   ? bpl::ConditionMode::kDefault
                                   : bpl::ConditionMode::kExplicit;
     w.Write(static_cast<uint32_t>(mode), 2);
@@ -413,7 +560,7 @@ void Encoder::ExpressionsSection(BitWriter& w) {
     const Goal& g = plan_.goals[i];
     for (ExprIndex e : g.dependencies) Dependency(w, e);
     for (ExprIndex e : g.constraints) Tree(w, e);
-    if (g.condition != kNone && !IsDefaultCondition(plan_, i)) {
+    if (g.condition != kNone && !default_condition_[i]) {
       Tree(w, g.condition);
     }
   }
@@ -440,7 +587,8 @@ void Encoder::Dependency(BitWriter& w, ExprIndex root) {
 
 // Pre-order, iteratively; children must come after their parent (plan.h).
 void Encoder::Tree(BitWriter& w, ExprIndex root) {
-  std::vector<std::pair<ExprIndex, ExprIndex>> stack = {{root, kNone}};
+  std::vector<std::pair<ExprIndex, ExprIndex>>& stack = tree_stack_;
+  stack.assign(1, {root, kNone});
   while (!stack.empty() && error_.empty()) {
     auto [i, parent] = stack.back();
     stack.pop_back();
@@ -545,20 +693,28 @@ void Encoder::Operation(BitWriter& w, const biimaps::Operation& op) {
   if (kind >= bpl::kOpFieldsByKind.size())
     return Fail("unknown operation kind");
   w.Write(kind, bpl::kOpKindBits);
-  uint32_t allowed = bpl::kOpFieldsByKind[kind];
+  const uint32_t allowed = bpl::kOpFieldsByKind[kind];
+  uint32_t present = 0;
   for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
-    auto field = static_cast<bpl::OpField>(f);
-    if (allowed & bpl::Bit(field)) {
-      w.WriteBool(HasField(op, field));
-    } else if (HasField(op, field)) {
-      Fail(fmt::format("a {} operation cannot hold field {}",
-                       OpKindName(op.kind), f));
+    if (HasField(op, static_cast<bpl::OpField>(f))) present |= 1u << f;
+  }
+  // A presence bit per allowed field, in field order, in one write.
+  uint64_t presence = 0;
+  uint32_t presence_bits = 0;
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if ((allowed >> f) & 1) {
+      presence = (presence << 1) | ((present >> f) & 1);
+      ++presence_bits;
     }
   }
+  w.Write(presence, presence_bits);
+  if (uint32_t stray = present & ~allowed) {
+    Fail(fmt::format("a {} operation cannot hold field {}", OpKindName(op.kind),
+                     std::countr_zero(stray)));
+  }
   for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
-    auto field = static_cast<bpl::OpField>(f);
-    if ((allowed & bpl::Bit(field)) && HasField(op, field))
-      OpField(w, op, field);
+    if (((present & allowed) >> f) & 1)
+      OpField(w, op, static_cast<bpl::OpField>(f));
   }
 }
 

@@ -2,16 +2,6 @@
 
 namespace biimaps {
 
-void BitWriter::Write(uint64_t value, uint32_t bits) {
-  for (uint32_t i = bits; i-- > 0;) {
-    if (bits_ % 8 == 0) bytes_.push_back(0);
-    if ((value >> i) & 1) {
-      bytes_.back() |= static_cast<uint8_t>(0x80u >> (bits_ % 8));
-    }
-    ++bits_;
-  }
-}
-
 void BitWriter::WriteVarint(uint64_t value) {
   do {
     uint64_t group = value & 0x7F;
@@ -21,29 +11,16 @@ void BitWriter::WriteVarint(uint64_t value) {
 }
 
 void BitWriter::WriteBytes(std::string_view text) {
+  if (bits_ % 8 == 0) {  // byte-aligned: the bytes as they are
+    bytes_.insert(bytes_.end(), text.begin(), text.end());
+    bits_ += 8 * uint64_t{text.size()};
+    return;
+  }
   for (char c : text) Write(static_cast<uint8_t>(c), 8);
 }
 
 void BitWriter::WriteLittleEndian(uint64_t value, uint32_t bytes) {
   for (uint32_t i = 0; i < bytes; ++i) Write((value >> (8 * i)) & 0xFF, 8);
-}
-
-void BitWriter::Align() {
-  while (bits_ % 8 != 0) Write(0, 1);
-}
-
-uint64_t BitReader::Read(uint32_t bits) {
-  if (failed_ || bits > 64 || bits > bytes_.size() * 8 - pos_) {
-    failed_ = true;
-    return 0;
-  }
-  uint64_t value = 0;
-  for (uint32_t i = 0; i < bits; ++i) {
-    uint8_t byte = bytes_[pos_ / 8];
-    value = (value << 1) | ((byte >> (7 - pos_ % 8)) & 1);
-    ++pos_;
-  }
-  return value;
 }
 
 uint64_t BitReader::ReadVarint(uint32_t max_bits) {
@@ -71,6 +48,11 @@ std::string BitReader::ReadBytes(uint64_t n) {
   if (failed_ || n > remaining_bits() / 8) {
     failed_ = true;
     return {};
+  }
+  if (pos_ % 8 == 0) {  // byte-aligned: one copy
+    const auto* begin = reinterpret_cast<const char*>(bytes_.data()) + pos_ / 8;
+    pos_ += 8 * n;
+    return std::string(begin, static_cast<size_t>(n));
   }
   std::string out;
   out.reserve(n);  // bounded by the bytes that remain

@@ -16,7 +16,27 @@ namespace biimaps {
 class BitWriter {
  public:
   // Appends the low `bits` bits of `value` (bits <= 64), MSB first.
-  void Write(uint64_t value, uint32_t bits);
+  // Inline: a plan's encoding is millions of these, mostly a few bits each.
+  void Write(uint64_t value, uint32_t bits) {
+    if (bits == 0) return;
+    if (bits < 64) value &= (uint64_t{1} << bits) - 1;
+    const auto used = static_cast<uint32_t>(bits_ & 7);
+    bits_ += bits;
+    if (used != 0) {  // fill the last, partial byte first
+      const uint32_t room = 8 - used;
+      if (bits <= room) {
+        bytes_.back() |= static_cast<uint8_t>(value << (room - bits));
+        return;
+      }
+      bits -= room;
+      bytes_.back() |= static_cast<uint8_t>(value >> bits);
+    }
+    while (bits >= 8) {
+      bits -= 8;
+      bytes_.push_back(static_cast<uint8_t>(value >> bits));
+    }
+    if (bits != 0) bytes_.push_back(static_cast<uint8_t>(value << (8 - bits)));
+  }
   void WriteBool(bool value) { Write(value ? 1 : 0, 1); }
   // Unsigned LEB128 in whole 8-bit groups, minimal length.
   void WriteVarint(uint64_t value);
@@ -25,7 +45,13 @@ class BitWriter {
   // Little-endian bytes of a 32- or 64-bit pattern.
   void WriteLittleEndian(uint64_t value, uint32_t bytes);
   // Zero bits up to the next byte boundary.
-  void Align();
+  void Align() { bits_ = (bits_ + 7) & ~uint64_t{7}; }
+  // Empties the stream, keeping its buffer for the next use.
+  void Clear() {
+    bytes_.clear();
+    bits_ = 0;
+  }
+  void Reserve(size_t bytes) { bytes_.reserve(bytes); }
 
   [[nodiscard]] uint64_t bit_count() const { return bits_; }
   [[nodiscard]] const std::vector<uint8_t>& bytes() const { return bytes_; }
@@ -34,6 +60,8 @@ class BitWriter {
   }
 
  private:
+  // Every bit written so far; the last byte is partial (zero-filled) when
+  // bits_ is not a multiple of 8.
   std::vector<uint8_t> bytes_;
   uint64_t bits_ = 0;
 };
@@ -47,7 +75,24 @@ class BitReader {
   explicit BitReader(std::string_view bytes)
       : bytes_(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()) {}
 
-  uint64_t Read(uint32_t bits);
+  // Inline for the same reason as BitWriter::Write.
+  uint64_t Read(uint32_t bits) {
+    if (failed_ || bits > 64 || bits > bytes_.size() * 8 - pos_) {
+      failed_ = true;
+      return 0;
+    }
+    uint64_t value = 0;
+    while (bits != 0) {
+      const auto offset = static_cast<uint32_t>(pos_ & 7);
+      const uint32_t avail = 8 - offset;
+      const uint32_t take = bits < avail ? bits : avail;
+      const uint32_t byte = bytes_[pos_ >> 3];
+      value = (value << take) | ((byte >> (avail - take)) & ((1u << take) - 1));
+      pos_ += take;
+      bits -= take;
+    }
+    return value;
+  }
   bool ReadBool() { return Read(1) != 0; }
   // LEB128 of at most `max_bits` significant bits. Fails (sticky) on a
   // value that does not fit or a non-minimal encoding.

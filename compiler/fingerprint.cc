@@ -8,33 +8,6 @@
 
 namespace biimaps {
 
-void Fnv1a64::Bytes(std::string_view bytes) {
-  for (char c : bytes) {
-    hash_ ^= static_cast<uint8_t>(c);
-    hash_ *= kFnvPrime;
-  }
-}
-
-void Fnv1a64::U8(uint8_t v) {
-  hash_ ^= v;
-  hash_ *= kFnvPrime;
-}
-
-void Fnv1a64::U32(uint32_t v) {
-  for (int i = 0; i < 4; ++i) U8(static_cast<uint8_t>(v >> (8 * i)));
-}
-
-void Fnv1a64::U64(uint64_t v) {
-  for (int i = 0; i < 8; ++i) U8(static_cast<uint8_t>(v >> (8 * i)));
-}
-
-void Fnv1a64::F64(double v) { U64(std::bit_cast<uint64_t>(v)); }
-
-void Fnv1a64::Str(std::string_view s) {
-  U32(static_cast<uint32_t>(s.size()));
-  Bytes(s);
-}
-
 namespace {
 
 // Serialises the meaning of a plan into the hash, section by section, in
@@ -120,7 +93,8 @@ class FingerprintWriter {
   // (out of range, or not after its parent) hashes as a marker instead of
   // being followed, so a malformed IR cannot loop here.
   void Tree(ExprIndex root) {
-    std::vector<std::pair<ExprIndex, ExprIndex>> stack = {{root, kNone}};
+    std::vector<std::pair<ExprIndex, ExprIndex>>& stack = stack_;
+    stack.assign(1, {root, kNone});
     while (!stack.empty()) {
       auto [i, parent] = stack.back();
       stack.pop_back();
@@ -204,6 +178,8 @@ class FingerprintWriter {
 
   const Plan& plan_;
   Fnv1a64 h_;
+  // Tree's stack, kept between calls: one allocation, not one per tree.
+  std::vector<std::pair<ExprIndex, ExprIndex>> stack_;
 };
 
 }  // namespace

@@ -18,6 +18,7 @@
 #ifndef BIIMAPS_COMPILER_FINGERPRINT_H_
 #define BIIMAPS_COMPILER_FINGERPRINT_H_
 
+#include <bit>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -31,18 +32,35 @@ inline constexpr uint64_t kFnvPrime = 0x100000001b3ull;
 
 // Incremental 64-bit FNV-1a over typed fields; every field is written in a
 // fixed-width little-endian form or length-prefixed, so field boundaries
-// cannot be confused.
+// cannot be confused. Inline: hashing a large plan is tens of millions of
+// these calls.
 class Fnv1a64 {
  public:
-  void Bytes(std::string_view bytes);
-  void U8(uint8_t v);
-  void U32(uint32_t v);
-  void U64(uint64_t v);
-  void F64(double v);            // its IEEE-754 bit pattern
-  void Str(std::string_view s);  // u32 length, then the bytes
+  void Bytes(std::string_view bytes) {
+    uint64_t h = hash_;
+    for (char c : bytes) h = (h ^ static_cast<uint8_t>(c)) * kFnvPrime;
+    hash_ = h;
+  }
+  void U8(uint8_t v) { hash_ = (hash_ ^ v) * kFnvPrime; }
+  void U32(uint32_t v) { Le(v, 4); }
+  void U64(uint64_t v) { Le(v, 8); }
+  void F64(double v) { U64(std::bit_cast<uint64_t>(v)); }  // IEEE-754 bits
+  void Str(std::string_view s) {  // u32 length, then the bytes
+    U32(static_cast<uint32_t>(s.size()));
+    Bytes(s);
+  }
   [[nodiscard]] uint64_t value() const { return hash_; }
 
  private:
+  // The low `bytes` bytes of v, least significant first.
+  void Le(uint64_t v, int bytes) {
+    uint64_t h = hash_;
+    for (int i = 0; i < bytes; ++i) {
+      h = (h ^ static_cast<uint8_t>(v >> (8 * i))) * kFnvPrime;
+    }
+    hash_ = h;
+  }
+
   uint64_t hash_ = kFnvOffsetBasis;
 };
 

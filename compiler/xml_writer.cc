@@ -10,9 +10,37 @@
 #include <vector>
 
 #include "compiler/binary_writer.h"
+#include "compiler/memory_hint.h"
 
 namespace biimaps {
 namespace {
+
+// Number text in a stack buffer: a plan's XML is hundreds of thousands of
+// numbers, and a std::string for each was a fifth of the printing time.
+class NumberText {
+ public:
+  explicit NumberText(double value) {
+    if (std::isnan(value)) {
+      Set("NaN");
+    } else if (std::isinf(value)) {
+      Set(value > 0 ? "INF" : "-INF");
+    } else {
+      // Shortest round-trip form: at most 24 characters.
+      *fmt::format_to_n(buf_, sizeof buf_ - 1, "{}", value).out = '\0';
+    }
+  }
+  explicit NumberText(int64_t value) {
+    *fmt::format_to_n(buf_, sizeof buf_ - 1, "{}", value).out = '\0';
+  }
+  [[nodiscard]] const char* c_str() const { return buf_; }
+
+ private:
+  void Set(std::string_view text) {
+    text.copy(buf_, text.size());
+    buf_[text.size()] = '\0';
+  }
+  char buf_[32];
+};
 
 // XMLPrinter indents by four spaces; plans in this project use two. The
 // output goes straight into a std::string: XMLPrinter's own buffer grows
@@ -20,7 +48,10 @@ namespace {
 class Printer : public tinyxml2::XMLPrinter {
  public:
   Printer() : tinyxml2::XMLPrinter(nullptr, false, 0) {}
-  void Reserve(size_t bytes) { out_.reserve(bytes); }
+  void Reserve(size_t bytes) {
+    out_.reserve(bytes);
+    AdviseHugePages(out_.data(), out_.capacity());
+  }
   std::string Take() { return std::move(out_); }
 
  protected:
@@ -29,8 +60,13 @@ class Printer : public tinyxml2::XMLPrinter {
   // 100,000 levels would make the output quadratic (10 GB).
   static constexpr int kMaxIndent = 64;
   void PrintSpace(int depth) override {
+    static constexpr std::string_view kSpaces{
+        "                                                                "
+        "                                                                "};
+    static_assert(kSpaces.size() == 2 * kMaxIndent);
     if (depth > 0)
-      out_.append(2 * static_cast<size_t>(std::min(depth, kMaxIndent)), ' ');
+      out_.append(kSpaces.substr(
+          0, 2 * static_cast<size_t>(std::min(depth, kMaxIndent))));
   }
   void Write(const char* data, size_t size) override {
     out_.append(data, size);
@@ -61,7 +97,7 @@ class Printer : public tinyxml2::XMLPrinter {
 constexpr const char* kOpElements[] = {
     "waypoint", "lawnmower", "loiter",  "inspect", "sidescan",
     "camera",   "video",     "surface", "abort",   "action"};
-constexpr std::string_view kOpNames[] = {"eq", "ne", "lt", "le", "gt", "ge"};
+constexpr const char* kOpNames[] = {"eq", "ne", "lt", "le", "gt", "ge"};
 
 class XmlWriter {
  public:
@@ -69,10 +105,20 @@ class XmlWriter {
   std::string Run(std::string_view comment);
 
  private:
-  void Attr(const char* name, std::string_view value) {
-    p_.PushAttribute(name, std::string(value).c_str());
+  // XMLPrinter wants NUL-terminated values: std::strings and literals as
+  // they are, numbers through NumberText.
+  void Attr(const char* name, const char* value) {
+    p_.PushAttribute(name, value);
   }
-  void Attr(const char* name, double value) { Attr(name, XmlNumber(value)); }
+  void Attr(const char* name, const std::string& value) {
+    p_.PushAttribute(name, value.c_str());
+  }
+  void Attr(const char* name, double value) {
+    p_.PushAttribute(name, NumberText(value).c_str());
+  }
+  void Int(const char* name, int64_t value) {
+    p_.PushAttribute(name, NumberText(value).c_str());
+  }
   void Xyz(const Vec3& v) {
     Attr("x", v.x);
     Attr("y", v.y);
@@ -90,30 +136,42 @@ class XmlWriter {
   void OperationBody(const biimaps::Operation& op);
   void Coord(const char* element, const Coordinate& c);
   void Num(const char* element, const Number& n);
-  std::string GoalName(GoalIndex g) const {
-    return g < plan_.goals.size() ? plan_.goals[g].name : std::string();
+  const std::string& GoalName(GoalIndex g) const {
+    static const std::string kUnresolved;
+    return g < plan_.goals.size() ? plan_.goals[g].name : kUnresolved;
   }
 
   const Plan& plan_;
   Printer p_;
+  struct TreeStep {
+    ExprIndex expr;
+    ExprIndex parent;
+    bool close;
+  };
+  // Tree's stack, kept between calls: one allocation, not one per tree.
+  std::vector<TreeStep> tree_stack_;
 };
 
 std::string XmlWriter::Run(std::string_view comment) {
-  // Plans take about 300 bytes of XML per goal.
-  p_.Reserve(4096 + 320 * plan_.goals.size());
+  // Generated plans take 300 to 400 bytes of XML per goal, plus their
+  // names; a reservation that is too large costs only address space (the
+  // pages are not touched), one that is too small a copy of everything.
+  size_t names = plan_.name.size();
+  for (const Goal& g : plan_.goals) names += g.name.size();
+  p_.Reserve(4096 + 512 * plan_.goals.size() + 2 * names);
   p_.PushDeclaration(R"(xml version="1.0" encoding="UTF-8")");
   if (!comment.empty()) p_.PushComment(fmt::format(" {} ", comment).c_str());
   p_.OpenElement("plan");
   Attr("name", plan_.name);
-  Attr("format", fmt::format("{}", plan_.format));
-  Attr("id-bits", fmt::format("{}", plan_.id_bits));
+  Int("format", plan_.format);
+  Int("id-bits", plan_.id_bits);
   Definitions();
   World();
   Fleet();
   if (plan_.targets && plan_.targets->root < plan_.goals.size()) {
     p_.OpenElement("targets");
-    Attr("max-per-vehicle", fmt::format("{}", plan_.targets->max_per_vehicle));
-    Attr("priority", fmt::format("{}", plan_.targets->priority));
+    Int("max-per-vehicle", plan_.targets->max_per_vehicle);
+    Int("priority", plan_.targets->priority);
     Goals(plan_.targets->root);
     p_.CloseElement();
   }
@@ -150,8 +208,11 @@ void XmlWriter::World() {
     if (v.min) Attr("min", *v.min);
     if (v.max) Attr("max", *v.max);
     if (v.initial) {
-      Attr("initial", boolean ? (*v.initial != 0 ? "true" : "false")
-                              : XmlNumber(*v.initial));
+      if (boolean) {
+        Attr("initial", *v.initial != 0 ? "true" : "false");
+      } else {
+        Attr("initial", *v.initial);
+      }
     }
     if (!v.source.empty()) Attr("source", v.source);
     p_.CloseElement();
@@ -165,7 +226,7 @@ void XmlWriter::Fleet() {
   for (const Vehicle& v : plan_.fleet) {
     p_.OpenElement("vehicle");
     Attr("name", v.name);
-    Attr("id", fmt::format("{}", v.id));
+    Int("id", v.id);
     Attr("speed", v.speed);
     if (!v.capabilities.empty())
       Attr("capabilities", fmt::format("{}", fmt::join(v.capabilities, " ")));
@@ -204,8 +265,8 @@ void XmlWriter::OpenGoal(GoalIndex i) {
   const Goal& g = plan_.goals[i];
   p_.OpenElement("goal");
   Attr("name", g.name);
-  if (g.explicit_id) Attr("id", fmt::format("{}", g.id));
-  if (g.priority != 5) Attr("priority", fmt::format("{}", g.priority));
+  if (g.explicit_id) Int("id", g.id);
+  if (g.priority != 5) Int("priority", g.priority);
   if (g.floating) Attr("floating", "true");
   if (g.execution_lock) Attr("execution-lock", "true");
   if (g.completion_lock) Attr("completion-lock", "true");
@@ -245,14 +306,10 @@ void XmlWriter::GoalBody(GoalIndex i) {
 
 // Pre-order with explicit close steps: no recursion on expression depth.
 void XmlWriter::Tree(ExprIndex root) {
-  struct Step {
-    ExprIndex expr;
-    ExprIndex parent;
-    bool close;
-  };
-  std::vector<Step> stack = {{root, kNone, false}};
+  std::vector<TreeStep>& stack = tree_stack_;
+  stack.assign(1, {root, kNone, false});
   while (!stack.empty()) {
-    Step s = stack.back();
+    TreeStep s = stack.back();
     stack.pop_back();
     if (s.close) {
       p_.CloseElement();
@@ -274,7 +331,11 @@ void XmlWriter::OpenNode(const Expr& e) {
   switch (e.kind) {
     case ExprKind::kCompleted:
       p_.OpenElement("completed");
-      Attr("ref", e.is_this ? std::string("this") : GoalName(e.goal));
+      if (e.is_this) {
+        Attr("ref", "this");
+      } else {
+        Attr("ref", GoalName(e.goal));
+      }
       return;
     case ExprKind::kMessage:
       p_.OpenElement("message");
@@ -287,7 +348,7 @@ void XmlWriter::OpenNode(const Expr& e) {
       return p_.OpenElement("or");
     case ExprKind::kAtLeast:
       p_.OpenElement("atleast");
-      Attr("n", fmt::format("{}", e.n));
+      Int("n", e.n);
       return;
     case ExprKind::kNot:
       return p_.OpenElement("not");
@@ -298,8 +359,11 @@ void XmlWriter::OpenNode(const Expr& e) {
       Attr("op", kOpNames[static_cast<size_t>(e.op) % 6]);
       bool boolean =
           known && plan_.variables[e.variable].type == VarType::kBool;
-      Attr("value",
-           boolean ? (e.value != 0 ? "true" : "false") : XmlNumber(e.value));
+      if (boolean) {
+        Attr("value", e.value != 0 ? "true" : "false");
+      } else {
+        Attr("value", e.value);
+      }
       return;
     }
   }
@@ -317,10 +381,10 @@ void XmlWriter::Operation(const biimaps::Operation& op) {
       if (!op.enable.empty()) Attr("enable", op.enable);
       if (op.absolute) Attr("absolute", *op.absolute ? "true" : "false");
       if (op.local) Attr("local", *op.local ? "true" : "false");
-      if (op.mode) Attr("mode", fmt::format("{}", *op.mode));
+      if (op.mode) Int("mode", *op.mode);
       break;
     case OpKind::kLawnmower:
-      Attr("legs", fmt::format("{}", op.legs));
+      Int("legs", op.legs);
       Attr("leg-length", op.leg_length);
       Attr("spacing", op.spacing);
       Attr("heading", op.heading ? op.heading->value : 0.0);
@@ -413,11 +477,7 @@ void XmlWriter::Num(const char* element, const Number& n) {
 
 }  // namespace
 
-std::string XmlNumber(double value) {
-  if (std::isnan(value)) return "NaN";
-  if (std::isinf(value)) return value > 0 ? "INF" : "-INF";
-  return fmt::format("{}", value);
-}
+std::string XmlNumber(double value) { return NumberText(value).c_str(); }
 
 std::string WritePlanXml(const Plan& plan, std::string_view comment) {
   return XmlWriter(plan).Run(comment);

@@ -1,6 +1,8 @@
 // The bit writer and reader under the binary format and the status frame.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "compiler/binary_format.h"
 #include "compiler/bit_stream.h"
 
@@ -72,6 +74,85 @@ TEST(BinaryFormat, WidthHelpers) {
   EXPECT_EQ(bpl::ValueBits(256), 9u);
   EXPECT_EQ(bpl::TagName(9), "goals");
   EXPECT_EQ(bpl::TagName(99), "?");
+}
+
+// The writer and reader take whole bytes at a time where they can; against
+// a bit-at-a-time model, every mix of widths, alignments and byte strings
+// gives the same bits and reads back.
+TEST(BitStream, AnyMixOfWidthsMatchesABitAtATimeModel) {
+  std::mt19937_64 rng(20261214);
+  for (int round = 0; round < 200; ++round) {
+    BitWriter w;
+    std::vector<bool> model;
+    struct Field {
+      int kind;  // 0 value, 1 bytes, 2 align
+      uint64_t value;
+      uint32_t bits;
+      std::string text;
+    };
+    std::vector<Field> fields;
+    for (int i = 0; i < 60; ++i) {
+      Field f{static_cast<int>(rng() % 8 == 0 ? 1 + rng() % 2 : 0), rng(),
+              static_cast<uint32_t>(rng() % 65), ""};
+      if (f.kind == 0) {
+        w.Write(f.value, f.bits);
+        for (uint32_t b = f.bits; b-- > 0;) model.push_back((f.value >> b) & 1);
+        if (f.bits < 64) f.value &= (uint64_t{1} << f.bits) - 1;
+      } else if (f.kind == 1) {
+        f.text.resize(rng() % 12);
+        for (char& c : f.text) c = static_cast<char>(rng());
+        w.WriteBytes(f.text);
+        for (char c : f.text) {
+          for (int b = 8; b-- > 0;)
+            model.push_back((static_cast<uint8_t>(c) >> b) & 1);
+        }
+      } else {
+        w.Align();
+        while (model.size() % 8 != 0) model.push_back(false);
+      }
+      fields.push_back(f);
+      ASSERT_EQ(w.bit_count(), model.size());
+    }
+    std::vector<uint8_t> want((model.size() + 7) / 8, 0);
+    for (size_t i = 0; i < model.size(); ++i) {
+      if (model[i]) want[i / 8] |= static_cast<uint8_t>(0x80u >> (i % 8));
+    }
+    ASSERT_EQ(w.bytes(), want) << "round " << round;
+    BitReader r(w.bytes());
+    for (const Field& f : fields) {
+      if (f.kind == 0) {
+        EXPECT_EQ(r.Read(f.bits), f.value);
+      } else if (f.kind == 1) {
+        EXPECT_EQ(r.ReadBytes(f.text.size()), f.text);
+      } else {
+        r.AlignZero();
+      }
+    }
+    EXPECT_TRUE(r.ok());
+    EXPECT_EQ(r.position(), model.size());
+  }
+}
+
+// Crc32 takes eight bytes a step; it must equal the one-byte-a-step
+// definition for every length and alignment.
+TEST(BinaryFormat, Crc32MatchesTheBytewiseDefinition) {
+  auto bytewise = [](std::string_view bytes) {
+    uint32_t c = 0xFFFFFFFFu;
+    for (char ch : bytes) {
+      c = bpl::kCrcTable[(c ^ static_cast<uint8_t>(ch)) & 0xFF] ^ (c >> 8);
+    }
+    return c ^ 0xFFFFFFFFu;
+  };
+  std::mt19937 rng(7);
+  std::string data(300, '\0');
+  for (char& c : data) c = static_cast<char>(rng());
+  for (size_t offset = 0; offset < 8; ++offset) {
+    for (size_t n = 0; offset + n <= data.size(); n += 1 + n / 16) {
+      std::string_view bytes = std::string_view(data).substr(offset, n);
+      EXPECT_EQ(bpl::Crc32(bytes), bytewise(bytes)) << offset << "+" << n;
+    }
+  }
+  static_assert(bpl::Crc32("123456789") == 0xCBF43926u);
 }
 
 }  // namespace

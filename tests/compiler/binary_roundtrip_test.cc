@@ -4,10 +4,15 @@
 // stripped alike.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cstdio>
+#include <random>
+#include <set>
 
+#include "compiler/binary_format.h"
 #include "compiler/binary_reader.h"
 #include "compiler/binary_writer.h"
+#include "compiler/bit_stream.h"
 #include "compiler/fingerprint.h"
 #include "compiler/xml_writer.h"
 #include "tests/compiler/binary_test_util.h"
@@ -167,6 +172,72 @@ TEST(BinaryWriter, RefusesWhatTheFormatCannotHold) {
             "a lawnmower operation cannot hold field 5");
   EXPECT_EQ(error_of([](Plan& p) { p.goals[2].operation->enable = "012"; }),
             "enable '012' is not 1 to 16 of '0' and '1'");
+}
+
+// The number pool is canonical whatever order the numbers are used in:
+// float32-exact patterns first, each part in ascending bit-pattern order,
+// no duplicates. Thousands of numbers, so the writer's table grows.
+TEST(BinaryWriter, NumberPoolIsSortedAndDistinct) {
+  std::optional<Plan> base = LoadCleanPlan("tests/data/binary/small.xml");
+  ASSERT_TRUE(base);
+  Plan plan = *base;
+  std::mt19937 rng(11);
+  std::set<uint64_t> used;
+  for (int i = 0; i < 6000; ++i) {
+    Definition d;
+    d.name = "n" + std::to_string(i);
+    const int k = static_cast<int>(rng() % 4000) - 2000;
+    d.number = i % 3 == 0 ? k / 4.0 : k * 0.1;  // exact in float32, or not
+    used.insert(std::bit_cast<uint64_t>(d.number));
+    plan.definitions.push_back(d);
+  }
+  BinaryWriteResult r = WriteBinaryPlan(plan);
+  ASSERT_TRUE(r.ok()) << r.error;
+  DiagnosticList list;
+  std::optional<BinaryInfo> info = ReadBinaryInfo(r.bytes, "n.bpl", list);
+  ASSERT_TRUE(info);
+  const BinarySection* numbers = nullptr;
+  for (const BinarySection& s : info->sections) {
+    if (s.tag == static_cast<uint8_t>(bpl::Tag::kNumbers)) numbers = &s;
+  }
+  ASSERT_NE(numbers, nullptr);
+  BitReader in(
+      std::string_view(r.bytes).substr(numbers->offset, numbers->size));
+  const uint64_t n32 = in.ReadVarint();
+  const uint64_t n64 = in.ReadVarint();
+  std::vector<uint64_t> pool;
+  for (uint64_t i = 0; i < n32; ++i) {
+    auto f =
+        std::bit_cast<float>(static_cast<uint32_t>(in.ReadLittleEndian(4)));
+    pool.push_back(std::bit_cast<uint64_t>(static_cast<double>(f)));
+  }
+  for (uint64_t i = 0; i < n64; ++i) pool.push_back(in.ReadLittleEndian(8));
+  ASSERT_TRUE(in.ok());
+  EXPECT_TRUE(in.at_end());
+  EXPECT_GT(n32, 1000u);
+  EXPECT_GT(n64, 1000u);
+  for (size_t i = 1; i < pool.size(); ++i) {
+    if (i == n32) continue;  // where the float64 part starts again
+    EXPECT_LT(pool[i - 1], pool[i]) << "at " << i;
+  }
+  for (uint64_t i = 0; i < n32; ++i) {
+    double d = std::bit_cast<double>(pool[i]);
+    EXPECT_EQ(static_cast<double>(static_cast<float>(d)), d);
+  }
+  for (uint64_t i = n32; i < pool.size(); ++i) {
+    double d = std::bit_cast<double>(pool[i]);
+    EXPECT_NE(static_cast<double>(static_cast<float>(d)), d);
+  }
+  std::set<uint64_t> in_pool(pool.begin(), pool.end());
+  EXPECT_EQ(in_pool.size(), pool.size());
+  for (uint64_t bits : used) EXPECT_TRUE(in_pool.count(bits)) << bits;
+  std::optional<Plan> read = ReadBinaryPlan(r.bytes, "n.bpl", list);
+  ASSERT_TRUE(read);
+  ASSERT_EQ(read->definitions.size(), plan.definitions.size());
+  for (size_t i = 0; i < plan.definitions.size(); ++i) {
+    EXPECT_EQ(std::bit_cast<uint64_t>(read->definitions[i].number),
+              std::bit_cast<uint64_t>(plan.definitions[i].number));
+  }
 }
 
 // DESIGN's size goal: the stripped binary of the Loch Earn plan is at most
