@@ -6,11 +6,13 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli/binary_plan_io.h"
@@ -54,18 +56,30 @@ std::string Summary(const std::string& out, const Plan& plan,
 int RunCompile(const CompileCommandOptions& options, const Io& io) {
   DiagnosticList list;
   ErrorCounter counter(list);
-  // Lint, then encode a plan the linter accepts; on a big plan this runs
-  // while the schema validation is still going (LoadPlanFileThen).
+  // Lint, and encode while linting (into memory: the bytes are kept only
+  // when the linter finds no error). On a big plan both run while the
+  // schema validation is still going (LoadPlanFileThen).
   std::optional<BinaryWriteResult> encoded;
   LoadResult loaded = LoadPlanFileThen(
       options.file, schema::ValidatingOptions(), counter,
       [&](const Plan& plan, DiagnosticSink& sink) {
-        ErrorCounter lint_errors(sink);
-        (void)lint::Lint(plan, lint::LintOptions{}, lint_errors);
         encoded.reset();
-        if (lint_errors.errors() == 0) {
-          encoded = WriteBinaryPlan(plan, {.strip_names = options.strip_names});
+        BinaryWriteResult bytes;
+        std::exception_ptr failure;
+        ErrorCounter lint_errors(sink);
+        {
+          std::jthread encoder([&] {
+            try {
+              bytes =
+                  WriteBinaryPlan(plan, {.strip_names = options.strip_names});
+            } catch (...) {
+              failure = std::current_exception();
+            }
+          });
+          (void)lint::Lint(plan, lint::LintOptions{}, lint_errors);
         }
+        if (failure) std::rethrow_exception(failure);
+        if (lint_errors.errors() == 0) encoded = std::move(bytes);
       });
   if (loaded.io_error) {
     io.err << "error: " << loaded.io_error->message << '\n';
