@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 
 namespace biimaps {
 
@@ -60,20 +61,61 @@ std::vector<std::string> RequiredCapabilities(const Operation& op) {
   }
 }
 
+namespace {
+
+uint32_t NameHash(std::string_view name) {
+  const size_t h = std::hash<std::string_view>{}(name);
+  return static_cast<uint32_t>(h ^ (h >> 32));
+}
+
+}  // namespace
+
+void GoalNameIndex::Build(const std::vector<Goal>& goals) {
+  size_t size = 16;
+  while (size < goals.size() * 2) size *= 2;
+  slots_.assign(size, Slot{});
+  const size_t mask = size - 1;
+  for (GoalIndex i = 0; i < goals.size(); ++i) {
+    const uint32_t hash = NameHash(goals[i].name);
+    for (size_t at = hash & mask;; at = (at + 1) & mask) {
+      Slot& slot = slots_[at];
+      if (slot.goal == kNone) {
+        slot = Slot{hash, i};
+        break;
+      }
+      // The first goal of a name wins; later ones share it.
+      if (slot.hash == hash && goals[slot.goal].name == goals[i].name) break;
+    }
+  }
+}
+
+GoalIndex GoalNameIndex::Find(const std::vector<Goal>& goals,
+                              std::string_view name) const {
+  if (slots_.empty()) return kNone;
+  const uint32_t hash = NameHash(name);
+  const size_t mask = slots_.size() - 1;
+  for (size_t at = hash & mask;; at = (at + 1) & mask) {
+    const Slot& slot = slots_[at];
+    if (slot.goal == kNone) return kNone;
+    if (slot.hash == hash && slot.goal < goals.size() &&
+        goals[slot.goal].name == name) {
+      return slot.goal;
+    }
+  }
+}
+
 void IndexPlan(Plan& plan) {
-  plan.goal_by_name.clear();
+  plan.goal_by_name.Build(plan.goals);
   plan.goal_by_id.clear();
-  plan.goal_by_name.reserve(plan.goals.size());
-  for (GoalIndex i = 0; i < plan.goals.size(); ++i) {
-    const Goal& goal = plan.goals[i];
-    plan.goal_by_name.emplace(goal.name, i);  // first one wins on duplicates
-    if (i < plan.static_goal_count) plan.goal_by_id.emplace(goal.id, i);
+  plan.goal_by_id.reserve(plan.static_goal_count);
+  for (GoalIndex i = 0; i < plan.static_goal_count && i < plan.goals.size();
+       ++i) {
+    plan.goal_by_id.emplace(plan.goals[i].id, i);
   }
 }
 
 GoalIndex FindGoal(const Plan& plan, std::string_view name) {
-  auto it = plan.goal_by_name.find(std::string(name));
-  return it == plan.goal_by_name.end() ? kNone : it->second;
+  return plan.goal_by_name.Find(plan.goals, name);
 }
 
 uint32_t FindDefinition(const Plan& plan, std::string_view name) {

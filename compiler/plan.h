@@ -227,6 +227,24 @@ struct TargetTemplate {
 
 // ------------------------------------------------------------------ plan
 
+// Goal name -> the first goal (in index order) of that name, without a
+// copy of any name: an open-addressing table of goal indices, looked up
+// against the goals themselves. A plan of a million goals builds it with
+// no allocation per name (IndexPlan was a tenth of reading such a plan).
+class GoalNameIndex {
+ public:
+  void Build(const std::vector<Goal>& goals);
+  [[nodiscard]] GoalIndex Find(const std::vector<Goal>& goals,
+                               std::string_view name) const;
+
+ private:
+  struct Slot {
+    uint32_t hash = 0;
+    GoalIndex goal = kNone;  // kNone: empty
+  };
+  std::vector<Slot> slots_;  // a power of two, at most half full
+};
+
 struct Plan {
   std::string file;  // the path diagnostics name
   std::string name;
@@ -249,7 +267,7 @@ struct Plan {
   uint32_t static_id_end = 0;
 
   // Lookups built by the front end / binary reader (see IndexPlan).
-  std::unordered_map<std::string, GoalIndex> goal_by_name;
+  GoalNameIndex goal_by_name;                          // use FindGoal
   std::unordered_map<uint32_t, GoalIndex> goal_by_id;  // static goals
 };
 

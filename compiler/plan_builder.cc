@@ -946,8 +946,7 @@ void PlanBuilder::Impl::CheckGoalNames() {
   // looked at again, so a plan without duplicates builds no second table.
   std::unordered_set<std::string_view> shared;
   for (GoalIndex i = 0; i < n; ++i) {
-    auto it = plan_.goal_by_name.find(plan_.goals[i].name);
-    if (it == plan_.goal_by_name.end() || it->second != i) {
+    if (FindGoal(plan_, plan_.goals[i].name) != i) {
       shared.insert(plan_.goals[i].name);
     }
   }
