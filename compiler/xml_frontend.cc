@@ -1077,9 +1077,15 @@ LoadResult LoadPlanFileThen(
   // add. When it is not, the work is thrown away (the build stops as soon
   // as the validator knows) and the reference runs from the start.
   std::atomic<bool> invalid{false};
-  // A jthread: joined even if the build or `then` throws.
+  // A jthread: joined even if the build or `then` throws. Whatever stops
+  // the validator (say, memory) sends the file down the reference path,
+  // which reports it.
   std::jthread validator([&] {
-    if (!SchemaAccepts(bytes, options)) invalid = true;
+    try {
+      if (!SchemaAccepts(bytes, options)) invalid = true;
+    } catch (...) {
+      invalid = true;
+    }
   });
   FrontEndOptions build_options = options;
   build_options.schema_xsd = {};
