@@ -102,14 +102,19 @@ std::string XercesMessage(const XMLCh* message) {
   return text;
 }
 
+// Whether the document starts with a UTF-16 byte order mark.
+bool HasUtf16Bom(std::string_view xml) {
+  return xml.size() >= 2 && ((xml[0] == '\xFE' && xml[1] == '\xFF') ||
+                             (xml[0] == '\xFF' && xml[1] == '\xFE'));
+}
+
 // A UTF-16 document (by its BOM) as UTF-8, so that one byte-based
 // position map serves every document; nullopt for other documents, and
 // for UTF-16 that does not decode (xerces then reports it).
+
 std::optional<std::string> Utf16ToUtf8(std::string_view xml) {
-  if (xml.size() < 2) return std::nullopt;
-  bool big = xml[0] == '\xFE' && xml[1] == '\xFF';
-  bool little = xml[0] == '\xFF' && xml[1] == '\xFE';
-  if ((!big && !little) || xml.size() % 2 != 0) return std::nullopt;
+  if (!HasUtf16Bom(xml) || xml.size() % 2 != 0) return std::nullopt;
+  const bool big = xml[0] == '\xFE';
   std::u16string units((xml.size() - 2) / 2, u'\0');
   for (size_t i = 0; i < units.size(); ++i) {
     auto hi = static_cast<unsigned char>(xml[2 + 2 * i + (big ? 0 : 1)]);
@@ -941,7 +946,7 @@ bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
   if (options.schema_xsd.empty() ||
       xml.size() > options.limits.max_file_bytes ||
       xml.find_first_not_of(" \t\r\n") == std::string_view::npos ||
-      FindDoctype(xml) || Utf16ToUtf8(xml)) {
+      FindDoctype(xml) || HasUtf16Bom(xml)) {
     return false;
   }
   EnsureXercesInitialized();
