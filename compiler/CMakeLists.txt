@@ -11,6 +11,7 @@ biimaps_library(biimaps_compiler
   source_loc.cc
   status_frame.cc
   xml_frontend.cc
+  xml_scan.cc
   xml_writer.cc
 )
 target_link_libraries(biimaps_compiler PUBLIC fmt::fmt PRIVATE XercesC::XercesC tinyxml2::tinyxml2)

@@ -29,6 +29,7 @@
 
 #include "compiler/memory_hint.h"
 #include "compiler/plan_builder.h"
+#include "compiler/xml_scan.h"
 
 namespace biimaps {
 namespace {
@@ -386,6 +387,17 @@ class TagSite : public ElementSite {
     loc_ = Locate(lt);
   }
 
+  // The start tag at [tag_begin, tag_end) of the text, as ScanXml
+  // reports it: the same sites as xerces' position just past its '>'.
+  TagSite(PositionMap& positions, size_t tag_begin, size_t tag_end)
+      : positions_(positions) {
+    end_offset_ = tag_end;
+    end_ = positions.LocOf(tag_end);
+    tag_ = positions.text().substr(tag_begin, tag_end - tag_begin);
+    tag_offset_ = tag_begin;
+    loc_ = Locate(tag_begin);
+  }
+
   [[nodiscard]] SourceLoc loc() const override { return loc_; }
 
   [[nodiscard]] SourceLoc AttributeLoc(std::string_view name) const override {
@@ -614,6 +626,36 @@ class Handler : public xc::DefaultHandler {
   std::vector<XmlAttribute> attributes_;
 };
 
+// Feeds the builder from ScanXml, ending the scan once *cancel is set.
+class ScanFeeder : public XmlScanHandler {
+ public:
+  ScanFeeder(PositionMap& positions, PlanBuilder& builder,
+             const std::atomic<bool>* cancel)
+      : positions_(positions), builder_(builder), cancel_(cancel) {}
+
+  bool StartElement(std::string_view name,
+                    std::span<const XmlAttribute> attributes, size_t tag_begin,
+                    size_t tag_end) override {
+    if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) {
+      return false;
+    }
+    TagSite site(positions_, tag_begin, tag_end);
+    return builder_.StartElement(name, attributes, site) !=
+           PlanBuilder::Status::kStop;
+  }
+  void EndElement() override { builder_.EndElement(); }
+
+ private:
+  PositionMap& positions_;
+  PlanBuilder& builder_;
+  const std::atomic<bool>* cancel_;
+};
+
+// Forwards what a sink held once it is known to stand.
+void Replay(DiagnosticList& held, DiagnosticSink& sink) {
+  for (Diagnostic& d : held.Take()) sink.Report(std::move(d));
+}
+
 // Counts errors that the builder reports directly (limits, format).
 class CountingSink : public DiagnosticSink {
  public:
@@ -672,13 +714,13 @@ void Configure(xc::SAX2XMLReader* reader, xc::SecurityManager& security,
 // against the pool's (already loaded) grammar.
 std::unique_ptr<xc::SAX2XMLReader> MakeReader(
     xc::DefaultHandler& handler, xc::SecurityManager& security, bool validate,
-    xc::XMLGrammarPool* pool = nullptr) {
+    xc::XMLGrammarPool* pool = nullptr, bool content = true) {
   std::unique_ptr<xc::SAX2XMLReader> reader(
       pool == nullptr ? xc::XMLReaderFactory::createXMLReader()
                       : xc::XMLReaderFactory::createXMLReader(
                             xc::XMLPlatformUtils::fgMemoryManager, pool));
   Configure(reader.get(), security, validate);
-  reader->setContentHandler(&handler);
+  if (content) reader->setContentHandler(&handler);
   reader->setErrorHandler(&handler);
   reader->setLexicalHandler(&handler);
   reader->setEntityResolver(&handler);
@@ -851,10 +893,14 @@ std::optional<BadUtf8> FindBadUtf8(std::string_view xml) {
 namespace {
 
 // ParsePlan, ended early (with a meaningless result) once *cancel is set.
+// `accepted`: the caller has (or will have, and will otherwise discard the
+// result) the schema's word that the document is valid, so a document
+// without the schema may be read with ScanXml.
 std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
                                      const FrontEndOptions& options,
                                      DiagnosticSink& sink,
-                                     const std::atomic<bool>* cancel) {
+                                     const std::atomic<bool>* cancel,
+                                     bool accepted) {
   if (xml.size() > options.limits.max_file_bytes) {
     sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
         file, SourceLoc{}, fmt::format("file size {} bytes", xml.size()),
@@ -889,11 +935,24 @@ std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
       return std::nullopt;
     }
   }
+  const bool validate = !options.schema_xsd.empty();
+  if (accepted && !validate && !utf8 && positions.usable()) {
+    // Held until the scan is known to have read the whole document: what
+    // it does not read, xerces reads from the start.
+    DiagnosticList held;
+    PlanBuilder builder(file, options.limits, held);
+    builder.ReserveFor(xml.size());
+    ScanFeeder feeder(positions, builder, cancel);
+    if (ScanXml(xml, feeder) != ScanStatus::kNotRead) {
+      std::optional<Plan> plan = builder.Finish(!held.HasErrors());
+      Replay(held, sink);
+      return plan;
+    }
+  }
   Handler* handler_ptr = nullptr;
   CountingSink builder_sink(handler_ptr);
   PlanBuilder builder(file, options.limits, builder_sink);
   builder.ReserveFor(xml.size());
-  const bool validate = !options.schema_xsd.empty();
   Handler handler(file, positions, builder, sink, validate, cancel);
   handler_ptr = &handler;
   xc::SecurityManager security;
@@ -937,7 +996,17 @@ std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
 std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
                               const FrontEndOptions& options,
                               DiagnosticSink& sink) {
-  return ParseCancellable(xml, std::move(file), options, sink, nullptr);
+  return ParseCancellable(xml, std::move(file), options, sink, nullptr,
+                          /*accepted=*/false);
+}
+
+std::optional<Plan> BuildAccepted(std::string_view xml, std::string file,
+                                  const FrontEndOptions& options,
+                                  DiagnosticSink& sink) {
+  FrontEndOptions build_options = options;
+  build_options.schema_xsd = {};
+  return ParseCancellable(xml, std::move(file), build_options, sink, nullptr,
+                          /*accepted=*/true);
 }
 
 bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
@@ -955,7 +1024,7 @@ bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
   try {
     xc::XMLGrammarPool* pool = CachedGrammar(options.schema_xsd);
     if (pool == nullptr) return false;
-    auto reader = MakeReader(handler, security, /*validate=*/true, pool);
+    auto reader = MakeReader(handler, security, /*validate=*/true, pool, false);
     xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
                                  xml.size(), "plan", false);
     source.setCopyBufToStream(false);
@@ -1045,11 +1114,6 @@ std::optional<LoadResult> ReadPlanBytes(const std::string& path,
   return std::nullopt;
 }
 
-// Forwards what a sink held once it is known to stand.
-void Replay(DiagnosticList& held, DiagnosticSink& sink) {
-  for (Diagnostic& d : held.Take()) sink.Report(std::move(d));
-}
-
 }  // namespace
 
 LoadResult LoadPlanFileThen(
@@ -1097,7 +1161,8 @@ LoadResult LoadPlanFileThen(
   DiagnosticList built_report;
   DiagnosticList then_report;
   std::optional<Plan> plan =
-      ParseCancellable(bytes, path, build_options, built_report, &invalid);
+      ParseCancellable(bytes, path, build_options, built_report, &invalid,
+                       /*accepted=*/true);
   const bool clean = plan && !built_report.HasErrors();
   if (clean && !invalid) then(*plan, then_report);
   validator.join();

@@ -90,6 +90,17 @@ struct LoadResult {
     DiagnosticSink& sink,
     const std::function<void(const Plan&, DiagnosticSink&)>& then);
 
+// The build that LoadPlanFileThen runs beside validation: for a document
+// that SchemaAccepts, what ParsePlan with the schema reports and returns,
+// found without validating (options.schema_xsd is not used). It reads the
+// document with ScanXml (compiler/xml_scan.h), or with xerces-c without
+// the schema where that scanner does not read it. Any input is safe, but
+// on a document that the schema rejects the result means nothing.
+[[nodiscard]] std::optional<Plan> BuildAccepted(std::string_view xml,
+                                                std::string file,
+                                                const FrontEndOptions& options,
+                                                DiagnosticSink& sink);
+
 // Whether `xml` is valid against options.schema_xsd, by a parse that
 // builds nothing and ends at the first error. False also for what
 // ParsePlan refuses before it parses (size, empty, DOCTYPE) and for

@@ -27,7 +27,11 @@ if(BIIMAPS_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# Style: every C++ source is clang-format clean.
-add_test(NAME clang_format_clean
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh
-                 ${PROJECT_SOURCE_DIR})
+# Style: every C++ source is clang-format clean. The sources are the same
+# in every build, so a sanitizer build (which runs the suite a second time
+# in CI) leaves the check to the normal one.
+if(NOT BIIMAPS_SANITIZE)
+  add_test(NAME clang_format_clean
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/check_format.sh
+                   ${PROJECT_SOURCE_DIR})
+endif()

@@ -110,17 +110,30 @@ std::string Report(const std::vector<Diagnostic>& diagnostics) {
 // must follow from it: the build without the schema reports what the
 // validating parse reports and builds the same plan. Returns whether the
 // fast path's plan would have been kept (a clean build).
+// Both builds are held to it: BuildAccepted (the fast path's, which
+// reads with ScanXml) and xerces without the schema (what BuildAccepted
+// falls back to).
 bool ExpectFastPathAgrees(const std::string& xml, const std::string& what) {
   if (!SchemaAccepts(xml, schema::ValidatingOptions())) return false;
-  const Parsed built = Parse(xml, NoSchema());
   const Parsed reference = Parse(xml, schema::ValidatingOptions());
-  EXPECT_EQ(Report(built.diagnostics), Report(reference.diagnostics)) << what;
-  EXPECT_EQ(built.plan.has_value(), reference.plan.has_value()) << what;
-  if (reference.plan && built.plan) {
-    EXPECT_TRUE(Dump(*reference.plan) == Dump(*built.plan))
-        << what << ": the plan built without the schema differs";
+  Parsed scanned;
+  DiagnosticList list;
+  scanned.plan = BuildAccepted(xml, "plan.xml", NoSchema(), list);
+  scanned.diagnostics = list.Take();
+  const Parsed built = Parse(xml, NoSchema());
+  for (const auto& [how, result] :
+       {std::pair<const char*, const Parsed*>{"BuildAccepted", &scanned},
+        {"xerces without the schema", &built}}) {
+    EXPECT_EQ(Report(result->diagnostics), Report(reference.diagnostics))
+        << what << " (" << how << ")";
+    EXPECT_EQ(result->plan.has_value(), reference.plan.has_value())
+        << what << " (" << how << ")";
+    if (reference.plan && result->plan) {
+      EXPECT_TRUE(Dump(*reference.plan) == Dump(*result->plan))
+          << what << ": the plan built by " << how << " differs";
+    }
   }
-  return built.plan.has_value() && built.diagnostics.empty();
+  return scanned.plan.has_value() && scanned.diagnostics.empty();
 }
 
 class OverlappedLoadFileTest : public ::testing::TestWithParam<std::string> {};
@@ -176,6 +189,8 @@ std::vector<std::string> Respellings(const std::string& value) {
   return {" " + value + " ",
           "&#9;" + value + "&#10;&#13;",
           "\n" + value + "\n",
+          "\r\n" + value + "\r",
+          "&#x20;" + value + "&#xA;",
           doubled,
           tabbed,
           "&#32;" + value,

@@ -3,10 +3,11 @@
 // through every later stage, which must accept it: the binary encoder
 // (compile), the decoder (its output must re-encode to the same bytes and
 // keep the fingerprint), the XML writer (decompile) and the DOT writer
-// (render). The front end's no-schema build (LoadPlanFileThen's fast
-// path) runs on every document too and must agree with the validating
-// parse whenever it would be used. Any crash, hang, sanitizer report,
-// leak or abort is a bug.
+// (render). The front end's builds without the schema (LoadPlanFileThen's
+// fast path: BuildAccepted, and xerces without the schema where its
+// scanner does not read the document) run on every document too and
+// must agree with the validating parse whenever they would be used. Any crash,
+// hang, sanitizer report, leak or abort is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -40,9 +41,20 @@ std::string Report(const std::vector<biimaps::Diagnostic>& diagnostics) {
   return out;
 }
 
-// What a plan holds, for comparing two builds of it.
+std::string Loc(biimaps::SourceLoc loc) {
+  return std::to_string(loc.line) + ":" + std::to_string(loc.column) + " ";
+}
+
+// What a plan holds, for comparing two builds of it: every name and
+// value, and where each goal and expression is.
 std::string Content(const biimaps::Plan& plan) {
-  return biimaps::WritePlanXml(plan) + biimaps::WriteBinaryPlan(plan).bytes;
+  std::string out =
+      biimaps::WritePlanXml(plan) + biimaps::WriteBinaryPlan(plan).bytes;
+  for (const biimaps::Goal& g : plan.goals) {
+    out += Loc(g.loc) + Loc(g.id_loc) + Loc(g.suppress_loc);
+  }
+  for (const biimaps::Expr& e : plan.exprs) out += Loc(e.loc);
+  return out;
 }
 
 }  // namespace
@@ -59,13 +71,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // document. It sees every document first, so it must survive them all,
   // and when the schema accepts, it must report and build what the
   // validating parse does.
+  // It reads the document with ScanXml, or with xerces without the
+  // schema where ScanXml does not; both are held to it.
   biimaps::DiagnosticList built_report;
   auto built = biimaps::ParsePlan(xml, "fuzz.xml", biimaps::FrontEndOptions{},
                                   built_report);
+  biimaps::DiagnosticList scanned_report;
+  auto scanned = biimaps::BuildAccepted(
+      xml, "fuzz.xml", biimaps::FrontEndOptions{}, scanned_report);
   if (biimaps::SchemaAccepts(xml, biimaps::schema::ValidatingOptions())) {
     if (Report(built_report.items()) != Report(list.items())) std::abort();
     if (built.has_value() != plan.has_value()) std::abort();
     if (built && Content(*built) != Content(*plan)) std::abort();
+    if (Report(scanned_report.items()) != Report(list.items())) std::abort();
+    if (scanned.has_value() != plan.has_value()) std::abort();
+    if (scanned && Content(*scanned) != Content(*plan)) std::abort();
   }
   if (!plan || list.HasErrors()) return 0;
   biimaps::lint::Lint(*plan, biimaps::lint::LintOptions{}, list);
