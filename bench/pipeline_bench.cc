@@ -82,6 +82,27 @@ void Register(const std::string& path) {
                             static_cast<int64_t>(xml->size()));
     per_goal(state);
   });
+  // The two halves of LoadPlanFileThen's fast path (lint and compile on
+  // big plans): validation alone, and the build beside it.
+  add("schema_accepts/" + name, [=](benchmark::State& state) {
+    for (auto _ : state) {
+      benchmark::DoNotOptimize(
+          biimaps::SchemaAccepts(*xml, biimaps::schema::ValidatingOptions()));
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) *
+                            static_cast<int64_t>(xml->size()));
+    per_goal(state);
+  });
+  add("build_accepted/" + name, [=](benchmark::State& state) {
+    for (auto _ : state) {
+      biimaps::DiagnosticList list;
+      benchmark::DoNotOptimize(
+          biimaps::BuildAccepted(*xml, path, biimaps::FrontEndOptions{}, list));
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) *
+                            static_cast<int64_t>(xml->size()));
+    per_goal(state);
+  });
   add("lint/" + name, [=](benchmark::State& state) {
     for (auto _ : state) {
       CountingSink sink;

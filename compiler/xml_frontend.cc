@@ -711,7 +711,9 @@ void Configure(xc::SAX2XMLReader* reader, xc::SecurityManager& security,
 }
 
 // A reader for one plan parse. With a grammar pool, the reader validates
-// against the pool's (already loaded) grammar.
+// against the pool's (already loaded) grammar. Without `content`, the
+// handler hears no elements: SAX2 then does not build their attribute
+// lists, which is a sixth of a validation's time.
 std::unique_ptr<xc::SAX2XMLReader> MakeReader(
     xc::DefaultHandler& handler, xc::SecurityManager& security, bool validate,
     xc::XMLGrammarPool* pool = nullptr, bool content = true) {
@@ -1024,7 +1026,8 @@ bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
   try {
     xc::XMLGrammarPool* pool = CachedGrammar(options.schema_xsd);
     if (pool == nullptr) return false;
-    auto reader = MakeReader(handler, security, /*validate=*/true, pool, false);
+    auto reader = MakeReader(handler, security, /*validate=*/true, pool,
+                             /*content=*/false);
     xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
                                  xml.size(), "plan", false);
     source.setCopyBufToStream(false);

@@ -15,9 +15,11 @@
 # What it measures, all in one run so that the numbers share a machine
 # state:
 #  1. library stages with Google Benchmark (bench/pipeline_bench.cc):
-#     parse+validate, lint and each lint check, compile, decompile (read
-#     and print), render DOT, on plans up to 100k goals and a hand-written
-#     one (plans/loch-earn.xml, where the cached XSD grammar shows);
+#     parse+validate, validation alone and the build beside it (the two
+#     halves of lint's and compile's front end on big plans), lint and
+#     each lint check, compile, decompile (read and print), render DOT,
+#     on plans up to 100k goals and a hand-written one
+#     (plans/loch-earn.xml, where the cached XSD grammar shows);
 #  2. whole commands with hyperfine, `xmllint --noout --schema` beside
 #     `biimaps lint` on the same files: lint, compile, decompile,
 #     render -T dot at every size; one sim run and the 900-run sweep on

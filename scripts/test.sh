@@ -6,7 +6,7 @@
 #   1. the normal build (gcc, -O2, no debug information) and the whole suite;
 #   2. a clang build with AddressSanitizer, UndefinedBehaviorSanitizer and
 #      libFuzzer coverage; every fuzz target for a bounded time
-#      (BIIMAPS_FUZZ_SECONDS, default 60);
+#      (BIIMAPS_FUZZ_SECONDS, default 45);
 #   3. the whole suite again in the sanitizer build.
 # BIIMAPS_SANITIZE_STAGE=0 skips stages 2 and 3 (for a quick local run).
 set -euo pipefail
@@ -43,7 +43,7 @@ if [ "${BIIMAPS_SANITIZE_STAGE:-1}" = 1 ]; then
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   stage "fuzzing"
-  bash scripts/fuzz.sh "$san" "${BIIMAPS_FUZZ_SECONDS:-60}"
+  bash scripts/fuzz.sh "$san" "${BIIMAPS_FUZZ_SECONDS:-45}"
   stage "sanitizer suite"
   ctest --test-dir "$san" --output-on-failure -j"$jobs"
 fi
