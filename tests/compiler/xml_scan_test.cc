@@ -13,6 +13,7 @@
 #include "compiler/diagnostic.h"
 #include "compiler/xml_frontend.h"
 #include "schema/plan_schema.h"
+#include "tests/compiler/binary_test_util.h"
 
 namespace biimaps {
 namespace {
@@ -157,6 +158,21 @@ TEST(XmlScanTest, SurvivesEveryCutAndEveryByteChanged) {
       (void)ScanXml(changed, recorder);
     }
   }
+}
+
+// The scanner must read what it is there for: every plan in the
+// repository that the schema accepts, or the fast path would quietly be
+// xerces again (and the agreement tests would not test the scanner).
+TEST(XmlScanTest, ReadsEveryRepositoryDocumentTheSchemaAccepts) {
+  size_t accepted = 0;
+  for (const std::string& path : testing::CorpusFiles()) {
+    const std::string xml = testing::ReadText(path);
+    if (!SchemaAccepts(xml, schema::ValidatingOptions())) continue;
+    ++accepted;
+    Recorder recorder;
+    EXPECT_EQ(ScanXml(xml, recorder), ScanStatus::kDone) << path;
+  }
+  EXPECT_GT(accepted, 50U);
 }
 
 // BuildAccepted takes the scanner's path on a plain plan, and the plan
