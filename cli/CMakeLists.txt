@@ -1,30 +1,49 @@
 # cli/ is the only user of CLI11 and the only place that chains phases.
-# Every command is one <name>_command.cc; add yours to biimaps_cli and its
-# library to the target_link_libraries line.
-biimaps_library(biimaps_cli
+# Every command is one <name>_command.cc; add yours to
+# BIIMAPS_CLI11_SOURCES and its library to the target_link_libraries line.
+
+# The files that include <CLI/CLI.hpp>. CLI11 is header-only and costs
+# about 8 s of compile time in every file that includes it (code for its
+# inline functions and validator objects; a precompiled header saves only
+# a third of that), so these are compiled as one unity file and the other
+# files on their own. The merged files share one anonymous namespace:
+# their helpers need distinct names. -DCMAKE_UNITY_BUILD=OFF compiles them
+# one by one again (cheaper when editing one command: the group
+# recompiles whole).
+set(BIIMAPS_CLI11_SOURCES
   app.cc
-  binary_plan_io.cc
-  commands.cc
   compile_command.cc
   decompile_command.cc
-  diagnostic_printer.cc
   explain_command.cc
   inspect_command.cc
-  json_output.cc
   lint_command.cc
-  lint_pipeline.cc
-  lint_report.cc
   render_command.cc
-  rule_docs.cc
   rules_command.cc
-  sarif_output.cc
   schema_command.cc
   sim_command.cc
+  sweep_command.cc
+)
+biimaps_library(biimaps_cli
+  ${BIIMAPS_CLI11_SOURCES}
+  binary_plan_io.cc
+  commands.cc
+  diagnostic_printer.cc
+  json_output.cc
+  lint_pipeline.cc
+  lint_report.cc
+  rule_docs.cc
+  sarif_output.cc
   sim_plan_io.cc
   source_cache.cc
-  sweep_command.cc
   terminal.cc
 )
+set_source_files_properties(${BIIMAPS_CLI11_SOURCES} PROPERTIES
+  UNITY_GROUP cli11)
+if(NOT DEFINED CMAKE_UNITY_BUILD OR CMAKE_UNITY_BUILD)
+  set_target_properties(biimaps_cli PROPERTIES
+    UNITY_BUILD ON
+    UNITY_BUILD_MODE GROUP)
+endif()
 target_link_libraries(biimaps_cli PUBLIC
   CLI11::CLI11
   biimaps_compiler

@@ -19,29 +19,23 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "tests/cli/cli_test_util.h"
 #include "tests/cli/subprocess.h"
+#include "tests/test_files.h"
 
 namespace biimaps::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using ::biimaps::testing::ReadFile;
 using testing::RunBiimaps;
 
 // Contents no command would write: binary, with a NUL and no newline at
 // the end.
 const std::string kEarlier = std::string("earlier output\0\xFF\x01 kept", 22);
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 void Spit(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -148,7 +142,7 @@ class AtomicOutputTest : public ::testing::TestWithParam<Writer> {
     fs::path scratch = dir_ / "in" / "good-output";
     testing::CliRun run = RunBiimaps(Args(GetParam().good, scratch));
     EXPECT_EQ(run.exit_code, 0) << run.err;
-    std::string bytes = Slurp(scratch);
+    std::string bytes = ReadFile(scratch);
     fs::remove(scratch);
     return bytes;
   }
@@ -175,7 +169,7 @@ TEST_P(AtomicOutputTest, SuccessReplacesTheEarlierFile) {
   Spit(Out(), kEarlier);
   testing::CliRun run = RunBiimaps(Args(GetParam().good, Out()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_EQ(Slurp(Out()), good);
+  EXPECT_EQ(ReadFile(Out()), good);
   EXPECT_EQ(OutDirectory(), std::vector<std::string>{"result"});
   // An ordinary file, not mkstemp's 0600.
   EXPECT_EQ(fs::status(Out()).permissions() & fs::perms::all,
@@ -187,7 +181,7 @@ TEST_P(AtomicOutputTest, BadInputLeavesTheEarlierFile) {
   Spit(Out(), kEarlier);
   testing::CliRun run = RunBiimaps(Args(GetParam().bad, Out()));
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  EXPECT_EQ(Slurp(Out()), kEarlier);
+  EXPECT_EQ(ReadFile(Out()), kEarlier);
   EXPECT_EQ(OutDirectory(), std::vector<std::string>{"result"});
 }
 
@@ -199,7 +193,7 @@ TEST_P(AtomicOutputTest, ParentThatIsAFileIsAnError) {
                          "': Not a directory"),
             std::string::npos)
       << run.err;
-  EXPECT_EQ(Slurp(Out()), kEarlier);
+  EXPECT_EQ(ReadFile(Out()), kEarlier);
   EXPECT_EQ(OutDirectory(), std::vector<std::string>{"result"});
 }
 
@@ -229,7 +223,7 @@ TEST_P(AtomicOutputTest, FullDiskLeavesTheEarlierFileAndNoTemporaryFile) {
   ASSERT_TRUE(child.exited) << "signal " << child.signal << "\n" << child.out;
   EXPECT_EQ(child.exit_code, 2) << child.out;
   EXPECT_NE(child.out.find("File too large"), std::string::npos) << child.out;
-  EXPECT_EQ(Slurp(Out()), kEarlier);
+  EXPECT_EQ(ReadFile(Out()), kEarlier);
   EXPECT_EQ(OutDirectory(), std::vector<std::string>{"result"});
 }
 
@@ -253,7 +247,7 @@ TEST_P(AtomicOutputTest, KilledBeforeTheRenameLeavesTheEarlierFile) {
     ASSERT_TRUE(
         testing::KillAtSyscall(Args(GetParam().good, Out()), point.syscalls))
         << "the command never called " << point.what;
-    EXPECT_EQ(Slurp(Out()), kEarlier);
+    EXPECT_EQ(ReadFile(Out()), kEarlier);
     std::vector<std::string> names = OutDirectory();
     ASSERT_EQ(names.size(), 2u);
     EXPECT_EQ(names[0], "result");
@@ -262,7 +256,7 @@ TEST_P(AtomicOutputTest, KilledBeforeTheRenameLeavesTheEarlierFile) {
   // The next run replaces the file; the stale temporary file stays.
   testing::CliRun run = RunBiimaps(Args(GetParam().good, Out()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(Slurp(Out()), kEarlier);
+  EXPECT_NE(ReadFile(Out()), kEarlier);
   EXPECT_EQ(OutDirectory().size(), 2u);
 }
 #endif

@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,11 +20,13 @@
 #include "lint/linter.h"
 #include "schema/plan_schema.h"
 #include "tests/cli/cli_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using ::biimaps::testing::ReadFile;
 using testing::RunBiimaps;
 
 constexpr int kLeaves = 6000;
@@ -134,13 +135,6 @@ std::string Lines(const nlohmann::json& diagnostics) {
   return out;
 }
 
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 class BigPlanTest : public ::testing::TestWithParam<Variant> {
  protected:
   void SetUp() override {
@@ -179,7 +173,7 @@ TEST_P(BigPlanTest, CompileWritesTheReferenceEncodingOrNothing) {
   }
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_TRUE(ref.plan.has_value());
-  EXPECT_TRUE(Slurp(out) == WriteBinaryPlan(*ref.plan).bytes);
+  EXPECT_TRUE(ReadFile(out) == WriteBinaryPlan(*ref.plan).bytes);
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, BigPlanTest, ::testing::ValuesIn(Variants()),

@@ -6,8 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <regex>
 #include <set>
@@ -16,11 +14,13 @@
 
 #include "compiler/diagnostic.h"
 #include "tests/cli/pending_codes.h"
+#include "tests/test_files.h"
 
 namespace biimaps::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using ::biimaps::testing::ReadFile;
 
 // Code name -> the first .expected file (from tests/data) that shows it.
 std::map<std::string, std::string> ProducedCodes() {
@@ -34,8 +34,7 @@ std::map<std::string, std::string> ProducedCodes() {
   const std::regex tag(R"(\[(BIM[0-9]{3})\])");
   std::map<std::string, std::string> produced;
   for (const fs::path& file : files) {
-    std::ifstream in(file, std::ios::binary);
-    std::string text{std::istreambuf_iterator<char>(in), {}};
+    const std::string text = ReadFile(file);
     for (std::sregex_iterator it(text.begin(), text.end(), tag), end; it != end;
          ++it) {
       produced.emplace((*it)[1], fs::relative(file, data).generic_string());

@@ -2,14 +2,16 @@
 // `biimaps rules --format markdown` exactly.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <iterator>
 #include <string>
 
 #include "tests/cli/cli_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps::cli {
 namespace {
+
+using ::biimaps::testing::ReadFile;
+using ::biimaps::testing::SourcePath;
 
 // "line N: expected ... / actual ..." for the first difference.
 std::string FirstDifference(const std::string& committed,
@@ -35,9 +37,7 @@ std::string FirstDifference(const std::string& committed,
 TEST(DocsTest, DiagnosticsMdIsGenerated) {
   testing::CliRun run = testing::RunBiimaps({"rules", "--format", "markdown"});
   ASSERT_EQ(run.exit_code, 0);
-  std::ifstream in(std::string(BIIMAPS_SOURCE_DIR) + "/docs/diagnostics.md",
-                   std::ios::binary);
-  std::string committed{std::istreambuf_iterator<char>(in), {}};
+  const std::string committed = ReadFile(SourcePath("docs/diagnostics.md"));
   EXPECT_TRUE(committed == run.out)
       << "docs/diagnostics.md is out of date with compiler/diagnostics.def "
          "and compiler/rule_help.def; regenerate it with\n"

@@ -15,16 +15,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include "tests/cli/cli_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps::cli {
 namespace {
 
 namespace fs = std::filesystem;
+using ::biimaps::testing::ReadFile;
 
 struct GoldenCase {
   std::string input;     // from the repository root: tests/data/cli/x.xml
@@ -35,11 +36,6 @@ struct GoldenCase {
 
 // For gtest's messages about a parameter.
 void PrintTo(const GoldenCase& c, std::ostream* out) { *out << c.input; }
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 std::string TestName(const std::string& relative) {
   std::string name;
@@ -121,7 +117,7 @@ std::vector<std::string> SplitArgs(std::string_view line) {
 std::vector<std::string> CaseArgs(const GoldenCase& c) {
   std::string line = "lint {}";
   if (!c.args.empty()) {
-    line = ReadText(c.args);
+    line = ReadFile(c.args);
     line = line.substr(0, line.find('\n'));
   }
   std::vector<std::string> args = SplitArgs(line);
@@ -156,7 +152,7 @@ TEST_P(GoldenTest, OutputMatchesExpected) {
     std::cout << "updated " << c.expected << '\n';
     return;
   }
-  EXPECT_EQ(ReadText(c.expected), actual)
+  EXPECT_EQ(ReadFile(c.expected), actual)
       << c.expected << " differs from the output of `biimaps "
       << (c.args.empty() ? "lint {}" : "ARGS of " + c.args)
       << "`; if the new output is right, rerun with BIIMAPS_UPDATE_GOLDEN=1";

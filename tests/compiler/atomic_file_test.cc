@@ -5,20 +5,15 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
+
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadFile;
 
 class AtomicFileTest : public ::testing::Test {
  protected:
@@ -40,7 +35,7 @@ TEST_F(AtomicFileTest, WritesAndReplaces) {
   fs::path out = dir_ / "out.bin";
   ASSERT_FALSE(WriteFileAtomically(out.string(), "first"));
   ASSERT_FALSE(WriteFileAtomically(out.string(), std::string("se\0cond", 7)));
-  EXPECT_EQ(Slurp(out), std::string("se\0cond", 7));
+  EXPECT_EQ(ReadFile(out), std::string("se\0cond", 7));
   EXPECT_EQ(
       std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
 }
@@ -57,7 +52,7 @@ TEST_F(AtomicFileTest, FailureLeavesTheEarlierFileIntact) {
   EXPECT_NE(error->message.find("cannot write '" + blocked.string() + "'"),
             std::string::npos);
   EXPECT_TRUE(fs::is_directory(blocked / "child"));
-  EXPECT_EQ(Slurp(out), "earlier");
+  EXPECT_EQ(ReadFile(out), "earlier");
   // No temporary file is left behind.
   EXPECT_EQ(
       std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 2);

@@ -10,13 +10,13 @@
 #include "cli/command.h"
 #include "compiler/binary_reader.h"
 #include "compiler/binary_writer.h"
-#include "tests/compiler/binary_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::ReadText;
+using testing::ReadFile;
 
 struct CliRun {
   int exit_code;
@@ -58,8 +58,8 @@ TEST_F(BinaryCli, CompileWritesTheBinaryAndSaysWhat) {
                 ": 241 bytes, 5 goals (1 in the target template), fingerprint "
                 "0x0eec1ea7b0c4e75a\n");
   EXPECT_EQ(run.err, "");
-  EXPECT_EQ(ReadText(Path("s.bpl")),
-            ReadText("tests/data/binary/small-named.bpl"));
+  EXPECT_EQ(ReadFile(Path("s.bpl")),
+            ReadFile("tests/data/binary/small-named.bpl"));
 
   run = Biimaps({"compile", "tests/data/binary/small.xml", "-o", Path("t.bpl"),
                  "--strip-names"});
@@ -69,8 +69,8 @@ TEST_F(BinaryCli, CompileWritesTheBinaryAndSaysWhat) {
       Path("t.bpl") +
           ": 182 bytes, 5 goals (1 in the target template), names stripped, "
           "fingerprint 0x0eec1ea7b0c4e75a\n");
-  EXPECT_EQ(ReadText(Path("t.bpl")),
-            ReadText("tests/data/binary/small-stripped.bpl"));
+  EXPECT_EQ(ReadFile(Path("t.bpl")),
+            ReadFile("tests/data/binary/small-stripped.bpl"));
 }
 
 TEST_F(BinaryCli, CompileDefaultsToThePlanPathWithBpl) {
@@ -98,7 +98,7 @@ TEST_F(BinaryCli, CompileRefusesAPlanWithErrorsAndKeepsTheOldFile) {
                          "' has errors; nothing written\n"),
             std::string::npos)
       << run.err;
-  EXPECT_EQ(ReadText(Path("out.bpl")), "earlier");
+  EXPECT_EQ(ReadFile(Path("out.bpl")), "earlier");
   EXPECT_FALSE(fs::exists(Path("bad.bpl")));
 }
 
@@ -119,7 +119,7 @@ TEST_F(BinaryCli, DecompileGivesXmlThatCompilesToTheSameBytes) {
     ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
     CliRun to_file = Biimaps({"decompile", bpl, "-o", Path("d.xml")});
     ASSERT_EQ(to_file.exit_code, 0);
-    EXPECT_EQ(ReadText(Path("d.xml")), to_stdout.out);
+    EXPECT_EQ(ReadFile(Path("d.xml")), to_stdout.out);
     CliRun lint = Biimaps({"lint", Path("d.xml")});
     EXPECT_EQ(lint.exit_code, 0) << lint.out << lint.err;
     std::vector<std::string> args = {"compile", Path("d.xml"), "-o",
@@ -127,7 +127,7 @@ TEST_F(BinaryCli, DecompileGivesXmlThatCompilesToTheSameBytes) {
     if (std::string(input) == "small-stripped.bpl")
       args.push_back("--strip-names");
     ASSERT_EQ(Biimaps(args).exit_code, 0);
-    EXPECT_EQ(ReadText(Path("d.bpl")), ReadText(bpl)) << input;
+    EXPECT_EQ(ReadFile(Path("d.bpl")), ReadFile(bpl)) << input;
   }
 }
 

@@ -12,12 +12,13 @@
 #include "compiler/binary_writer.h"
 #include "compiler/fingerprint.h"
 #include "tests/compiler/binary_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
 
 using testing::FromHex;
-using testing::ReadText;
+using testing::ReadFile;
 
 std::string HexLine(std::string_view bytes) {
   std::string line;
@@ -63,11 +64,11 @@ void CheckGolden(bool strip, const std::string& hex_path,
     std::ofstream(hex_path, std::ios::binary)
         << AnnotatedHex(written.bytes, info);
   }
-  EXPECT_EQ(written.bytes, FromHex(ReadText(hex_path)))
+  EXPECT_EQ(written.bytes, FromHex(ReadFile(hex_path)))
       << "now:\n"
       << AnnotatedHex(written.bytes, info);
   // The .bpl beside it (used by the CLI goldens) holds the same bytes.
-  EXPECT_EQ(written.bytes, ReadText(bpl_path));
+  EXPECT_EQ(written.bytes, ReadFile(bpl_path));
 }
 
 TEST(BinaryGolden, NamedSmallPlan) {
@@ -81,7 +82,7 @@ TEST(BinaryGolden, StrippedSmallPlan) {
 }
 
 TEST(BinaryGolden, HeaderFieldsOfTheSmallPlan) {
-  std::string bytes = ReadText("tests/data/binary/small-named.bpl");
+  std::string bytes = ReadFile("tests/data/binary/small-named.bpl");
   DiagnosticList list;
   std::optional<BinaryInfo> info = ReadBinaryInfo(bytes, "small.bpl", list);
   ASSERT_TRUE(info);

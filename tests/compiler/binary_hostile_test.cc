@@ -10,19 +10,19 @@
 #include "compiler/binary_format.h"
 #include "compiler/binary_reader.h"
 #include "compiler/binary_writer.h"
-#include "tests/compiler/binary_test_util.h"
 #include "tests/sanitizer/sanitized.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
 
-using testing::ReadText;
+using testing::ReadFile;
 
 const std::string& Small(bool stripped) {
   static const std::string named =
-      ReadText("tests/data/binary/small-named.bpl");
+      ReadFile("tests/data/binary/small-named.bpl");
   static const std::string bare =
-      ReadText("tests/data/binary/small-stripped.bpl");
+      ReadFile("tests/data/binary/small-stripped.bpl");
   return stripped ? bare : named;
 }
 

@@ -16,13 +16,14 @@
 #include "compiler/fingerprint.h"
 #include "compiler/xml_writer.h"
 #include "tests/compiler/binary_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
 
-using testing::CorpusFiles;
 using testing::LoadCleanPlan;
 using testing::ParseCleanPlan;
+using testing::RepositoryXmlFiles;
 
 // XML -> bpl -> XML -> bpl: identical bytes, and the XML is a fixed point.
 void CheckRoundTrip(const Plan& plan, bool strip) {
@@ -53,7 +54,7 @@ void CheckRoundTrip(const Plan& plan, bool strip) {
 
 TEST(BinaryRoundTrip, EveryCleanPlanInTheCorpus) {
   int clean = 0;
-  for (const std::string& path : CorpusFiles()) {
+  for (const std::string& path : RepositoryXmlFiles()) {
     std::optional<Plan> plan = LoadCleanPlan(path);
     if (!plan) continue;
     ++clean;
@@ -67,7 +68,7 @@ TEST(BinaryRoundTrip, EveryCleanPlanInTheCorpus) {
 }
 
 TEST(BinaryRoundTrip, CompilingTwiceGivesIdenticalBytes) {
-  for (const std::string& path : CorpusFiles()) {
+  for (const std::string& path : RepositoryXmlFiles()) {
     std::optional<Plan> a = LoadCleanPlan(path);
     std::optional<Plan> b = LoadCleanPlan(path);
     if (!a) continue;
@@ -79,7 +80,7 @@ TEST(BinaryRoundTrip, CompilingTwiceGivesIdenticalBytes) {
 }
 
 TEST(BinaryRoundTrip, StrippedAndNamedCarryTheSameFingerprint) {
-  for (const std::string& path : CorpusFiles()) {
+  for (const std::string& path : RepositoryXmlFiles()) {
     std::optional<Plan> plan = LoadCleanPlan(path);
     if (!plan) continue;
     SCOPED_TRACE(path);

@@ -3,12 +3,8 @@
 #ifndef BIIMAPS_TESTS_COMPILER_BINARY_TEST_UTIL_H_
 #define BIIMAPS_TESTS_COMPILER_BINARY_TEST_UTIL_H_
 
-#include <algorithm>
 #include <cctype>
-#include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -39,28 +35,6 @@ inline std::optional<Plan> ParseCleanPlan(const std::string& xml,
   lint::Lint(*plan, {}, list);
   if (list.HasErrors()) return std::nullopt;
   return plan;
-}
-
-// Every .xml under plans/ and tests/data/, sorted.
-inline std::vector<std::string> CorpusFiles() {
-  std::vector<std::string> files;
-  for (const char* root : {"plans", "tests/data"}) {
-    for (const auto& entry :
-         std::filesystem::recursive_directory_iterator(root)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".xml") {
-        files.push_back(entry.path().generic_string());
-      }
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-inline std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Hex digits to bytes; whitespace is ignored and '#' starts a comment

@@ -11,9 +11,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,39 +20,18 @@
 #include "schema/plan_schema.h"
 #include "tests/sanitizer/sanitized.h"
 #include "tests/schema/schema_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
 
-namespace fs = std::filesystem;
+using ::biimaps::testing::ReadFile;
+using ::biimaps::testing::RepositoryXmlFiles;
 using ::biimaps::testing::SanitizedStride;
 using ::biimaps::testing::Summary;
 
 std::string SourcePath(const std::string& relative) {
   return std::string(BIIMAPS_SOURCE_DIR) + "/" + relative;
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Every .xml under plans/ and tests/data/, relative, sorted.
-std::vector<std::string> PlanFiles() {
-  std::vector<std::string> files;
-  for (const char* top : {"plans", "tests/data"}) {
-    const fs::path root = SourcePath(top);
-    for (const auto& entry : fs::recursive_directory_iterator(root)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".xml") {
-        files.push_back(
-            fs::relative(entry.path(), SourcePath("")).generic_string());
-      }
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
 }
 
 std::string Loc(SourceLoc loc) {
@@ -139,7 +115,7 @@ bool ExpectFastPathAgrees(const std::string& xml, const std::string& what) {
 class OverlappedLoadFileTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(OverlappedLoadFileTest, PlanBuiltWithoutTheSchemaIsTheValidatedPlan) {
-  const std::string xml = Slurp(SourcePath(GetParam()));
+  const std::string xml = ReadFile(SourcePath(GetParam()));
   const bool fast = ExpectFastPathAgrees(xml, GetParam());
   // A file the validating parse accepts without a word must take the
   // fast path, or the fast path is never taken.
@@ -200,7 +176,7 @@ std::vector<std::string> Respellings(const std::string& value) {
 // The files whose attribute values are worth respelling: all but the
 // hostile corpus, which is about the parser, not about values.
 std::vector<std::string> ValueFiles() {
-  std::vector<std::string> files = PlanFiles();
+  std::vector<std::string> files = RepositoryXmlFiles();
   std::erase_if(files, [](const std::string& f) {
     return f.starts_with("tests/data/hostile/");
   });
@@ -210,7 +186,7 @@ std::vector<std::string> ValueFiles() {
 class RespelledAttributesTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RespelledAttributesTest, BuildTheValidatedPlan) {
-  const std::string xml = Slurp(SourcePath(GetParam()));
+  const std::string xml = ReadFile(SourcePath(GetParam()));
   const bool clean = ExpectFastPathAgrees(xml, GetParam());
   size_t documents = 0;
   size_t fast = 0;
@@ -250,7 +226,7 @@ std::string ParamName(const ::testing::TestParamInfo<std::string>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Repository, OverlappedLoadFileTest,
-                         ::testing::ValuesIn(PlanFiles()), ParamName);
+                         ::testing::ValuesIn(RepositoryXmlFiles()), ParamName);
 INSTANTIATE_TEST_SUITE_P(Repository, RespelledAttributesTest,
                          ::testing::ValuesIn(ValueFiles()), ParamName);
 
@@ -287,7 +263,7 @@ ThenRun LoadThen(const std::string& path, uint64_t overlap_min_bytes) {
 
 TEST(OverlappedLoadTest, FastAndReferencePathsReportTheSame) {
   int fast_calls = 0;
-  for (const std::string& file : PlanFiles()) {
+  for (const std::string& file : RepositoryXmlFiles()) {
     const std::string path = SourcePath(file);
     const ThenRun reference = LoadThen(path, UINT64_MAX);
     const ThenRun overlapped = LoadThen(path, 0);
@@ -310,7 +286,7 @@ TEST(OverlappedLoadTest, UnreadableFileIsAnIoErrorOnBothPaths) {
 }
 
 TEST(OverlappedLoadTest, SchemaAcceptsOnlyWhatValidates) {
-  const std::string clean = Slurp(SourcePath("plans/loch-earn.xml"));
+  const std::string clean = ReadFile(SourcePath("plans/loch-earn.xml"));
   EXPECT_TRUE(SchemaAccepts(clean, schema::ValidatingOptions()));
   EXPECT_FALSE(SchemaAccepts(clean, NoSchema()));
   std::string bad = clean;

@@ -14,6 +14,7 @@
 #include "compiler/fingerprint.h"
 #include "tests/compiler/binary_test_util.h"
 #include "tests/compiler/test_plans.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
@@ -169,7 +170,7 @@ std::vector<uint32_t> GoalIds(const Plan& plan, const FrameLayout& l) {
 
 TEST(FrameCodec, RandomStatesOfEveryPlanFitAndDecodeEqual) {
   int plans = 0;
-  for (const std::string& path : testing::CorpusFiles()) {
+  for (const std::string& path : testing::RepositoryXmlFiles()) {
     std::optional<Plan> plan = testing::LoadCleanPlan(path);
     if (!plan) continue;
     SCOPED_TRACE(path);

@@ -13,7 +13,7 @@
 #include "compiler/diagnostic.h"
 #include "compiler/xml_frontend.h"
 #include "schema/plan_schema.h"
-#include "tests/compiler/binary_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
@@ -165,8 +165,8 @@ TEST(XmlScanTest, SurvivesEveryCutAndEveryByteChanged) {
 // xerces again (and the agreement tests would not test the scanner).
 TEST(XmlScanTest, ReadsEveryRepositoryDocumentTheSchemaAccepts) {
   size_t accepted = 0;
-  for (const std::string& path : testing::CorpusFiles()) {
-    const std::string xml = testing::ReadText(path);
+  for (const std::string& path : testing::RepositoryXmlFiles()) {
+    const std::string xml = testing::ReadFile(testing::SourcePath(path));
     if (!SchemaAccepts(xml, schema::ValidatingOptions())) continue;
     ++accepted;
     Recorder recorder;

@@ -8,9 +8,12 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "tests/test_files.h"
 
 namespace biimaps::cli {
 namespace {
+
+using ::biimaps::testing::ReadFile;
 
 const std::string kPlan =
     std::string(BIIMAPS_SOURCE_DIR) + "/plans/mcm-4auv.xml";
@@ -26,13 +29,6 @@ Result Cli(std::vector<std::string> args) {
   Io io{out, err};
   const int code = RunCli(args, io);
   return {code, out.str(), err.str()};
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::string Temp(const std::string& name) {
@@ -68,7 +64,7 @@ TEST(SimCommandTest, JsonHasTheMetricsAndTheLogIsWritten) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
   EXPECT_EQ(r.out.front(), '{');
-  const std::string timeline = Slurp(log);
+  const std::string timeline = ReadFile(log);
   EXPECT_NE(timeline.find("waiting at stoplight 'start'"), std::string::npos);
   std::filesystem::remove(log);
 }
@@ -116,7 +112,7 @@ TEST(SweepCommandTest, ShardFilesConcatenateToTheWholeCsv) {
     Result r = Cli(args);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(r.err, "");  // no progress bar off a terminal
-    return Slurp(out);
+    return ReadFile(out);
   };
   const std::string whole = run({"--jobs", "1"}, Temp("whole.csv"));
   EXPECT_EQ(
@@ -140,11 +136,11 @@ TEST(SweepCommandTest, PlotsAChartAndReplotsFromCsv) {
   Result r = Cli({"sweep", kPlan, "--vehicles", "2", "--comm", "1.0,0.5",
                   "--trials", "2", "-o", csv, "--plot", svg});
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string chart = Slurp(svg);
+  const std::string chart = ReadFile(svg);
   EXPECT_NE(chart.find("<polyline "), std::string::npos);
   r = Cli({"sweep", "--from", csv, "--plot", again});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(Slurp(again).find("<polyline "), std::string::npos);
+  EXPECT_NE(ReadFile(again).find("<polyline "), std::string::npos);
   r = Cli({"sweep", kPlan, "--shard", "3/3"});
   EXPECT_EQ(r.code, kExitUsage);
   EXPECT_EQ(r.err, "error: --shard wants I/N with 0 <= I < N, got '3/3'\n");

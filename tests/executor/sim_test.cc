@@ -14,9 +14,12 @@
 #include "executor/sim/survey.h"
 #include "schema/plan_schema.h"
 #include "tests/executor/test_plan.h"
+#include "tests/test_files.h"
 
 namespace biimaps::executor::sim {
 namespace {
+
+using ::biimaps::testing::ReadFile;
 
 std::string Repo(const std::string& path) {
   return std::string(BIIMAPS_SOURCE_DIR) + "/" + path;
@@ -49,13 +52,6 @@ SimConfig Config(System system, uint32_t vehicles, double comm, uint64_t seed) {
   c.comm = comm;
   c.seed = seed;
   return c;
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(SimTest, AtFullCommsNoGoalIsAchievedTwiceAndNoneIsMissed) {

@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -20,6 +19,7 @@
 #include "render/dot_writer.h"
 #include "render/render_options.h"
 #include "schema/plan_schema.h"
+#include "tests/test_files.h"
 
 namespace biimaps::render::testing {
 
@@ -62,10 +62,8 @@ inline std::string Dot(const Plan& plan, const RenderOptions& options = {}) {
   return out.str();
 }
 
-inline std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+// The shared reader, so render tests say testing::ReadFile too.
+using ::biimaps::testing::ReadFile;
 
 // The first line where the texts differ, for a readable failure.
 inline std::string FirstDifference(const std::string& expected,

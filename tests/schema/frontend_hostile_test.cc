@@ -13,7 +13,6 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -28,9 +27,13 @@
 #include "lint/linter.h"
 #include "schema/plan_schema.h"
 #include "tests/schema/schema_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
+
+using ::biimaps::testing::ReadFile;
+using ::biimaps::testing::SourcePath;
 
 // Generous: an expanding billion laughs or a recursive walk of 100,000
 // levels takes far longer (or crashes); a healthy refusal takes
@@ -55,17 +58,6 @@ Parsed Parse(std::string_view xml) {
   parsed.diagnostics = list.Take();
   SortDiagnostics(parsed.diagnostics);
   return parsed;
-}
-
-std::string SourcePath(std::string_view relative) {
-  return std::string(BIIMAPS_SOURCE_DIR) + "/" + std::string(relative);
-}
-
-std::string ReadFile(std::string_view relative) {
-  std::ifstream in(SourcePath(relative), std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
 }
 
 // "line:col: BIMnnn: message" per diagnostic, one per line, notes indented.
@@ -112,7 +104,8 @@ std::vector<std::string> Lines(std::string_view text) {
 }
 
 TEST(Figure2Test, PlanHoldsTheExcerptVerbatim) {
-  std::vector<std::string> file = Lines(ReadFile("plans/figure2-waypoint.xml"));
+  std::vector<std::string> file =
+      Lines(ReadFile(SourcePath("plans/figure2-waypoint.xml")));
   std::vector<std::string> figure = Lines(kFigure2);
   size_t start = 0;
   while (start < file.size() &&

@@ -30,6 +30,7 @@
 #include "tests/cli/cli_test_util.h"
 #include "tests/cli/subprocess.h"
 #include "tests/schema/schema_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
@@ -72,6 +73,8 @@ Checked Check(std::string_view xml) {
   return checked;
 }
 
+using testing::ReadFile;
+using testing::SourcePath;
 using testing::Summary;
 
 // Every diagnostic carries its code and a real position.
@@ -325,19 +328,10 @@ const HostileFile kFiles[] = {
      "6:1: BIM001: comment or processing instruction expected\n"},
 };
 
-std::string ReadSource(std::string_view relative) {
-  std::ifstream in(
-      std::string(BIIMAPS_SOURCE_DIR) + "/" + std::string(relative),
-      std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
 class HostileCorpusFileTest : public ::testing::TestWithParam<HostileFile> {};
 
 TEST_P(HostileCorpusFileTest, RefusedWithItsCodeAtItsLocation) {
-  Checked checked = Check(ReadSource(GetParam().path));
+  Checked checked = Check(ReadFile(SourcePath(GetParam().path)));
   EXPECT_EQ(Summary(checked.diagnostics), GetParam().expected);
   EXPECT_LT(checked.seconds, kQuickSeconds);
 }
@@ -365,7 +359,7 @@ TEST(InvalidUtf8Test, EveryKindIsNotWellFormedWhereItIs) {
        "5:6: BIM001: invalid UTF-8: 0xE2 0x82 does not encode a character\n"},
   };
   for (const auto& [path, expected] : kCases) {
-    Checked checked = Check(ReadSource(path));
+    Checked checked = Check(ReadFile(SourcePath(path)));
     EXPECT_EQ(Summary(checked.diagnostics), expected) << path;
     EXPECT_FALSE(checked.plan.has_value()) << path;
     ExpectLocated(checked.diagnostics, std::string(path));
@@ -479,7 +473,8 @@ INSTANTIATE_TEST_SUITE_P(Corpus, LintExecutableTest,
 // Binary plans through the executable: truncations, a flipped byte and
 // random bytes are each one BIM60x and exit 1.
 TEST(BinaryExecutableTest, DamagedBinariesExitOne) {
-  const std::string good = ReadSource("tests/data/binary/small-named.bpl");
+  const std::string good =
+      ReadFile(SourcePath("tests/data/binary/small-named.bpl"));
   ASSERT_GT(good.size(), 40u);
   std::vector<std::pair<std::string, std::string>> cases;
   for (size_t n :

@@ -23,11 +23,13 @@
 
 #include "compiler/diagnostic.h"
 #include "schema/plan_schema.h"
+#include "tests/test_files.h"
 
 namespace biimaps::schema {
 namespace {
 
 namespace fs = std::filesystem;
+using ::biimaps::testing::RepositoryXmlFiles;
 
 struct PolicyFile {
   std::string_view path;  // relative to the repository root
@@ -70,24 +72,6 @@ const PolicyFile* FindPolicy(std::string_view relative) {
 }
 
 fs::path SourceDir() { return fs::path(BIIMAPS_SOURCE_DIR); }
-
-// Every .xml under plans/ and tests/data/, relative to the source dir,
-// sorted so the test list is stable.
-std::vector<std::string> PlanFiles() {
-  std::vector<std::string> files;
-  for (const char* top : {"plans", "tests/data"}) {
-    fs::path root = SourceDir() / top;
-    if (!fs::is_directory(root)) continue;
-    for (const auto& entry : fs::recursive_directory_iterator(root)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".xml") {
-        files.push_back(
-            fs::relative(entry.path(), SourceDir()).generic_string());
-      }
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 bool HaveXmllint() {
   return std::system("xmllint --version >/dev/null 2>&1") == 0;
@@ -187,12 +171,12 @@ TEST_P(XmllintAgreementTest, SameVerdictOnSchemaValidity) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllPlans, XmllintAgreementTest,
-                         ::testing::ValuesIn(PlanFiles()), TestName);
+                         ::testing::ValuesIn(RepositoryXmlFiles()), TestName);
 
 // The walk above must not pass vacuously: the example plans and both
 // corpora are there, and every policy entry names a file that exists.
 TEST(XmllintAgreementCoverageTest, FindsThePlansAndTheCorpora) {
-  std::vector<std::string> files = PlanFiles();
+  std::vector<std::string> files = RepositoryXmlFiles();
   for (std::string_view must :
        {"plans/loch-earn.xml", "plans/figure2-waypoint.xml",
         "tests/data/frontend/bim101-duplicate-goal-name.xml",
