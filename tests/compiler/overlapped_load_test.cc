@@ -28,11 +28,8 @@ namespace {
 using ::biimaps::testing::ReadFile;
 using ::biimaps::testing::RepositoryXmlFiles;
 using ::biimaps::testing::SanitizedStride;
+using ::biimaps::testing::SourcePath;
 using ::biimaps::testing::Summary;
-
-std::string SourcePath(const std::string& relative) {
-  return std::string(BIIMAPS_SOURCE_DIR) + "/" + relative;
-}
 
 std::string Loc(SourceLoc loc) {
   return std::to_string(loc.line) + ":" + std::to_string(loc.column) + " ";

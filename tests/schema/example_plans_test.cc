@@ -15,16 +15,14 @@
 #include "lint/linter.h"
 #include "schema/plan_schema.h"
 #include "tests/schema/schema_test_util.h"
+#include "tests/test_files.h"
 
 namespace biimaps {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string SourcePath(std::string_view relative) {
-  return std::string(BIIMAPS_SOURCE_DIR) + "/" + std::string(relative);
-}
-
+using testing::SourcePath;
 using testing::Summary;
 
 // Loads a plan that must be clean; fails the test otherwise.
