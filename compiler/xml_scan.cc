@@ -184,7 +184,10 @@ class Scanner {
   // The next '<' from at_; text before it outside the root element must
   // be whitespace. npos at the end of the document.
   size_t NextMarkup() {
-    const void* found = std::memchr(xml_.data() + at_, '<', xml_.size() - at_);
+    // (An empty view may have no data pointer, which memchr must not get.)
+    const void* found = at_ < xml_.size() ? std::memchr(xml_.data() + at_, '<',
+                                                        xml_.size() - at_)
+                                          : nullptr;
     const size_t lt = found == nullptr
                           ? std::string_view::npos
                           : static_cast<size_t>(

@@ -102,6 +102,7 @@ TEST(XmlScanTest, LeavesToXercesWhatItDoesNotRead) {
 }
 
 TEST(XmlScanTest, NoticesWhatIsMalformed) {
+  Scan(std::string_view(), ScanStatus::kNotRead);  // no data at all
   for (const char* xml : {
            "",                              // no root
            "  \n",                          // no root
