@@ -31,6 +31,10 @@ struct Utf8Step {
 };
 [[nodiscard]] Utf8Step Utf8StepAt(std::string_view s, size_t i);
 
+// Appends the UTF-8 form of the code point `cp` (at most U+10FFFF) to
+// `out`.
+void AppendCodePointUtf8(uint32_t cp, std::string& out);
+
 // Maps between byte offsets and SourceLocs of one text buffer. The buffer
 // must outlive the map.
 class LineMap {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "compiler/source_loc.h"
+
 namespace biimaps {
 namespace {
 
@@ -32,24 +34,6 @@ constexpr std::array<bool, 256> kValueSpecial = [] {
 bool IsXmlChar(uint32_t cp) {
   return cp == 0x9 || cp == 0xA || cp == 0xD || (cp >= 0x20 && cp <= 0xD7FF) ||
          (cp >= 0xE000 && cp <= 0xFFFD) || (cp >= 0x10000 && cp <= 0x10FFFF);
-}
-
-void AppendUtf8(uint32_t cp, std::string& out) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
 }
 
 // The reference at the start of `ref` ("&amp;...", "&#x41;..."): appends
@@ -92,7 +76,7 @@ size_t AppendReference(std::string_view ref, std::string& out) {
     cp = cp * (hex ? 16 : 10) + digit;
   }
   if (!IsXmlChar(cp)) return 0;
-  AppendUtf8(cp, out);
+  AppendCodePointUtf8(cp, out);
   return semi + 1;
 }
 
