@@ -4,6 +4,7 @@ biimaps_library(biimaps_compiler
   binary_writer.cc
   bit_stream.cc
   diagnostic.cc
+  effective_priority.cc
   fingerprint.cc
   plan_builder.cc
   plan.cc

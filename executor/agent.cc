@@ -7,7 +7,10 @@ std::optional<NodeIndex> Agent::Decide(double now, const Vec3& position) {
   board_.PredictIdle(now, self());
   std::optional<NodeIndex> current = board_.CurrentOf(self());
   if (current && !board_.ShouldKeep(*current)) {
-    board_.Stop(now);
+    // Given up for a leaf of a preferred alternative, or lost.
+    const std::optional<NodeIndex> preferred =
+        board_.PreferredAlternative(*current);
+    board_.Stop(now, preferred.value_or(kNone));
     current.reset();
   }
   if (current && !board_.graph().node(*current).in_floating &&

@@ -1,6 +1,8 @@
 // The decision loop of one vehicle around its blackboard: predictions,
-// floating-goal preemption, giving up goals that are no longer its to do,
-// and selection when idle. A vehicle integration calls, every tick:
+// floating-goal preemption, giving up goals that are no longer its to do
+// (or that are a lower alternative of an or/atleast whose higher one it can
+// now work on: Blackboard::PreferredAlternative), and selection when idle. A
+// vehicle integration calls, every tick:
 //   agent.Receive(report, now)     for each status frame decoded
 //   agent.OperationDone(now)       when the current operation finished
 //   goal = agent.Decide(now, pos)  what to execute now (nullopt: idle)

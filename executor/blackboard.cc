@@ -29,6 +29,7 @@ void Blackboard::EnsureNodeTables() {
   const size_t n = graph().size();
   goal_dependents_.resize(n);
   completion_post_.resize(n, kNone);
+  own_post_.resize(n, kNone);
   lock_holders_.resize(n);
 }
 
@@ -112,8 +113,17 @@ void Blackboard::ClearCurrent(uint32_t v, bool to_end) {
   ++revision_;
 }
 
-// The goals whose predicted (not confirmed) completion makes n's
-// dependencies, or an ancestor's, hold.
+// Self's completion of n stands on a prediction (it may be rolled back).
+bool Blackboard::OwnTentative(NodeIndex n) const {
+  const uint32_t p = own_post_[n];
+  return p != kNone && posts_[p].live && posts_[p].retractable;
+}
+
+// The goals whose completion makes n's dependencies, or an ancestor's,
+// hold and may still be retracted: predicted ones, and self's own
+// completions that themselves relied on a prediction (so a rollback
+// reaches everything that depended on the wrong prediction, however
+// indirectly).
 std::vector<NodeIndex> Blackboard::PredictedSupport(NodeIndex n) const {
   const Plan& plan = graph().plan();
   std::vector<NodeIndex> support;
@@ -129,7 +139,9 @@ std::vector<NodeIndex> Blackboard::PredictedSupport(NodeIndex n) const {
       stack.insert(stack.end(), e.children.begin(), e.children.end());
       if (e.kind != ExprKind::kCompleted || e.is_this) continue;
       const NodeIndex m = graph().NodeOf(e.goal, context);
-      if (m != kNone && state_.Predicted(m)) support.push_back(m);
+      if (m != kNone && (state_.Predicted(m) || OwnTentative(m))) {
+        support.push_back(m);
+      }
     }
   }
   std::sort(support.begin(), support.end());
@@ -144,9 +156,9 @@ void Blackboard::Settle(double now) {
   for (;;) {
     for (const auto& [n, complete] : state_.TakeFlips()) OnFlip(n, complete);
     if (retract_queue_.empty()) break;
-    const auto [p, forced] = retract_queue_.back();
+    const Retraction r = retract_queue_.back();
     retract_queue_.pop_back();
-    RetractOne(p, forced, now);
+    RetractOne(r, now);
   }
   for (View& view : views_) view.rollback_mark = UINT32_MAX;
   const bool complete = MissionComplete();
@@ -161,7 +173,7 @@ void Blackboard::OnFlip(NodeIndex n, bool complete) {
   if (!complete) {
     for (uint32_t q : goal_dependents_[n]) {
       if (posts_[q].live && posts_[q].retractable) {
-        retract_queue_.emplace_back(q, false);
+        retract_queue_.push_back({q, false, n});
       }
     }
     return;
@@ -174,26 +186,29 @@ void Blackboard::OnFlip(NodeIndex n, bool complete) {
       state_.assertion(n) == Assertion::kNone) {
     // Self's goal met its condition (a message, ...) before its operation
     // ended: self completed it.
-    posts_[views_[self].post].retractable = false;
-    own_completed_.push_back(graph().node(n).id);
     state_.SetAssertion(n, Assertion::kConfirmed);
-    ClearCurrent(self, true);
-    Emit(clock_, Event::Kind::kFinished, self, n);
+    CompleteOwn(n, clock_);
   }
   for (uint32_t u = 0; u < views_.size(); ++u) {
     if (u == options_.self || views_[u].current != n) continue;
     // Someone else completed what u was believed to be doing.
     if (posts_[views_[u].post].retractable) {
-      retract_queue_.emplace_back(views_[u].post, true);
+      retract_queue_.push_back({views_[u].post, true});
     } else {
       ClearCurrent(u, true);
     }
   }
 }
 
-void Blackboard::RetractOne(uint32_t p, bool forced, double now) {
+void Blackboard::RetractOne(const Retraction& r, double now) {
+  const uint32_t p = r.post;
+  const bool forced = r.forced;
   if (!posts_[p].live || !posts_[p].retractable) return;
   const Post& post = posts_[p];
+  if (post.complete && post.vehicle == options_.self) {
+    RollBackOwn(p, r.cause, now);
+    return;
+  }
   // A start queued because a goal it relied on was un-completed stands
   // while its goal is still ready (an `or` met another way).
   if (!forced && !post.complete && state_.Enabled(post.node)) return;
@@ -225,12 +240,54 @@ void Blackboard::RetractOne(uint32_t p, bool forced, double now) {
     std::erase_if(views_[v].commits,
                   [p](const Commit& c) { return c.post == p; });
   }
-  for (uint32_t d : posts_[p].dependents) retract_queue_.emplace_back(d, true);
+  for (uint32_t d : posts_[p].dependents) retract_queue_.push_back({d, true});
+}
+
+// Self's completion of the goal of post p relied on `cause`, which is no
+// longer complete. Only the goal's dependencies are asked (a constraint
+// false now does not undo work done while it held); a goal whose own
+// condition still holds without self's work (a message) stays complete.
+// Returns whether the completion was rolled back.
+bool Blackboard::RollBackOwn(uint32_t p, NodeIndex cause, double now) {
+  const NodeIndex n = posts_[p].node;
+  if (state_.DependenciesHold(n)) return false;
+  const bool op_done = state_.OpDone(n);
+  state_.SetAssertion(n, Assertion::kNone);
+  state_.ClearOpDone(n);
+  if (state_.Complete(n, kConfirmed)) {
+    if (op_done) state_.SetOpDone(n);
+    state_.SetAssertion(n, Assertion::kConfirmed);
+    return false;
+  }
+  posts_[p].live = false;
+  own_post_[n] = kNone;
+  const uint32_t id = graph().node(n).id;
+  auto it = std::find(own_standing_.begin(), own_standing_.end(), id);
+  if (it != own_standing_.end()) own_standing_.erase(it);
+  ++rollbacks_;
+  ++own_rollbacks_;
+  ++revision_;
+  Emit(now, Event::Kind::kRolledBackOwn, options_.self, n, cause);
+  return true;
+}
+
+// The goal of self's current post is complete: the post becomes self's
+// completion, retractable while it stands on a prediction.
+void Blackboard::CompleteOwn(NodeIndex n, double now) {
+  const uint32_t self = options_.self;
+  const uint32_t p = views_[self].post;
+  posts_[p].complete = true;
+  own_post_[n] = p;
+  const uint32_t id = graph().node(n).id;
+  own_completed_.push_back(id);
+  own_standing_.push_back(id);
+  ClearCurrent(self, true);
+  Emit(now, Event::Kind::kFinished, self, n);
 }
 
 void Blackboard::Emit(double time, Event::Kind kind, uint32_t vehicle,
-                      NodeIndex node) {
-  events_.push_back(Event{time, kind, vehicle, node});
+                      NodeIndex node, NodeIndex other) {
+  events_.push_back(Event{time, kind, vehicle, node, other});
 }
 
 std::vector<Event> Blackboard::TakeEvents() {
@@ -281,23 +338,24 @@ bool Blackboard::Finish(double now) {
     Settle(now);
     return false;
   }
-  posts_[view.post].retractable = false;  // done is done
   AssertConfirmed(n);
-  own_completed_.push_back(graph().node(n).id);
-  ClearCurrent(self, true);
-  Emit(now, Event::Kind::kFinished, self, n);
+  CompleteOwn(n, now);
   Settle(now);
   return true;
 }
 
-void Blackboard::Stop(double now) {
+void Blackboard::Stop(double now, NodeIndex preferred) {
   const uint32_t self = options_.self;
   View& view = views_[self];
   if (view.current == kNone) return;
   const NodeIndex n = view.current;
   posts_[view.post].live = false;
   ClearCurrent(self, false);
-  Emit(now, Event::Kind::kAbandoned, self, n);
+  if (preferred != kNone) {
+    Emit(now, Event::Kind::kGaveUpForPreferred, self, n, preferred);
+  } else {
+    Emit(now, Event::Kind::kAbandoned, self, n);
+  }
   Settle(now);
 }
 
@@ -334,7 +392,7 @@ StatusReport Blackboard::OwnStatus() const {
   const View& view = views_[options_.self];
   if (view.current != kNone)
     report.current_goal_id = graph().node(view.current).id;
-  report.completed_ids = own_completed_;
+  report.completed_ids = own_standing_;
   report.targets = own_targets_;
   return report;
 }
@@ -346,8 +404,10 @@ std::string Blackboard::Describe(const Event& event) const {
   const std::string who = event.vehicle < plan.fleet.size()
                               ? plan.fleet[event.vehicle].name
                               : fmt::format("vehicle {}", event.vehicle);
-  const std::string what =
-      event.node < graph().size() ? graph().node(event.node).name : "";
+  auto name = [&](NodeIndex n) {
+    return n < graph().size() ? graph().node(n).name : std::string();
+  };
+  const std::string what = name(event.node);
   switch (event.kind) {
     case Event::Kind::kExecuting:
       return fmt::format("executing {}", what);
@@ -373,6 +433,20 @@ std::string Blackboard::Describe(const Event& event) const {
             what);
       }
       return fmt::format("Rolling back: {} is not doing {}", who, what);
+    case Event::Kind::kRolledBackOwn:
+      if (event.other == kNone) {
+        return fmt::format(
+            "Rolling back: own completion of {} (it relied on a wrong "
+            "prediction)",
+            what);
+      }
+      return fmt::format(
+          "Rolling back: own completion of {} (it relied on {}, wrongly "
+          "believed complete)",
+          what, name(event.other));
+    case Event::Kind::kGaveUpForPreferred:
+      return fmt::format("giving up {} for {} (preferred alternative)", what,
+                         name(event.other));
     case Event::Kind::kMissionComplete:
       return "mission complete";
   }

@@ -9,7 +9,11 @@
 // post it continues (a predicted completion continues the predicted start
 // of the same goal; a predicted start continues the predicted completion
 // before it). Retracting a post retracts everything that relied on it,
-// transitively. Confirmed posts and own completions are never retracted.
+// transitively. Confirmed posts are never retracted. An own completion is
+// retracted (rolled back: the vehicle will do the goal again) when it
+// relied on a predicted completion that is retracted and the goal's
+// dependencies no longer hold without it (docs/executor.md, "Posts,
+// prediction and rollback").
 //
 // Typical loop of a vehicle (executor/agent.h does this):
 //   bb.Merge(report, now)                  for each frame received
@@ -69,12 +73,17 @@ struct Event {
     kRolledBackComplete,  // retracted a predicted completion
     kRolledBackStart,     // retracted a start (predicted, or own on a
                           // retracted prediction)
+    kRolledBackOwn,       // retracted self's completion of `node`; `other`
+                          // is the wrongly predicted goal it relied on
+    kGaveUpForPreferred,  // self stopped `node` (a lower alternative of an
+                          // or/atleast) for `other`, a leaf of a higher one
     kMissionComplete,     // the root became complete
   };
   double time = 0;
   Kind kind = Kind::kExecuting;
   uint32_t vehicle = 0;
   NodeIndex node = kNone;
+  NodeIndex other = kNone;
   friend bool operator==(const Event&, const Event&) = default;
 };
 
@@ -107,17 +116,24 @@ class Blackboard {
   // complete (reported in OwnStatus from then on); false when its
   // condition still waits (e.g. a message) or it is floating.
   bool Finish(double now);
-  // Stops the current goal unfinished.
-  void Stop(double now);
+  // Stops the current goal unfinished. With `preferred` (a leaf of a
+  // higher-priority alternative, see PreferredAlternative), logs that it
+  // was given up for it rather than abandoned.
+  void Stop(double now, NodeIndex preferred = kNone);
   // Records an own discovery as this vehicle's next target (k = count so
   // far) and returns its first node; nullopt when max-per-vehicle targets
   // are already reported.
   std::optional<NodeIndex> AddOwnTarget(const Vec3& position, double now);
   // A known target within `radius` metres (horizontal) of `position`.
   [[nodiscard]] bool KnowsTargetNear(const Vec3& position, double radius) const;
-  // What this vehicle must tell the others (the whole story so far).
+  // What this vehicle must tell the others: its current goal, its
+  // completions that stand (a rolled-back completion is no longer listed
+  // until it is done again) and its targets.
   [[nodiscard]] StatusReport OwnStatus() const;
-  // The ids of the goals this vehicle completed, in order.
+  // The ids of the goals this vehicle completed, in order, once each time
+  // it completed one: append-only, so a completion that was rolled back
+  // stays listed and the redone goal is listed again (the simulator counts
+  // achievements, and redundancy, from this).
   [[nodiscard]] const std::vector<uint32_t>& own_completed() const {
     return own_completed_;
   }
@@ -156,9 +172,20 @@ class Blackboard {
   [[nodiscard]] bool Selectable(uint32_t v, NodeIndex n) const;
   // The completion-locked goals vehicle v is committed to, outermost first.
   [[nodiscard]] std::vector<NodeIndex> Commitments(uint32_t v) const;
-  // Whether self should keep executing n: still available and not lost to
-  // a lower-indexed vehicle whose report claims it (or its execution lock).
+  // Whether self should keep executing n: still available, not lost to a
+  // lower-indexed vehicle whose report claims it (or its execution lock),
+  // and no PreferredAlternative.
   [[nodiscard]] bool ShouldKeep(NodeIndex n) const;
+  // When self executes n inside an alternative X of an `or`/`atleast`
+  // condition (GoalGraph::AlternativeGroups) and keeps it by every other
+  // rule: a leaf m that self may select now (Selectable) inside another
+  // alternative Y of the same condition, with Y of strictly higher
+  // effective priority than X and m of higher effective priority than n.
+  // The fallback's work is useless once the preferred alternative
+  // completes, so self gives n up for it; ordinary work is never
+  // preempted. nullopt otherwise.
+  [[nodiscard]] std::optional<NodeIndex> PreferredAlternative(
+      NodeIndex n) const;
 
   // ---- observation
   // Events since the last call, in order.
@@ -167,12 +194,15 @@ class Blackboard {
   [[nodiscard]] std::string Describe(const Event& event) const;
   // Every belief, one per line, in a fixed order (tests compare states).
   [[nodiscard]] std::string DebugString() const;
+  // Retracted posts, own completions included.
   [[nodiscard]] uint32_t rollbacks() const { return rollbacks_; }
+  // Own completions rolled back (also counted in rollbacks()).
+  [[nodiscard]] uint32_t own_rollbacks() const { return own_rollbacks_; }
   [[nodiscard]] uint32_t predictions() const { return predictions_; }
 
  private:
   struct Post {
-    bool complete;  // false: a start
+    bool complete;  // false: a start (own starts become completions)
     bool retractable;
     bool live;
     uint32_t vehicle;
@@ -212,11 +242,22 @@ class Blackboard {
   void ClearCurrent(uint32_t v, bool to_end);
   void EnsureNodeTables();
   std::vector<NodeIndex> PredictedSupport(NodeIndex n) const;
+  bool OwnTentative(NodeIndex n) const;
+  void CompleteOwn(NodeIndex n, double now);
+  bool RollBackOwn(uint32_t p, NodeIndex cause, double now);
+  bool KeepIgnoringAlternatives(NodeIndex n) const;
+  NodeIndex FindPreferred(NodeIndex n) const;
   void Settle(double now);
   void OnFlip(NodeIndex n, bool complete);
   // forced: retract whatever holds; else only if its goal is no longer
-  // ready (it was queued because a goal it relied on was un-completed).
-  void RetractOne(uint32_t p, bool forced, double now);
+  // ready (it was queued because `cause`, a goal it relied on, was
+  // un-completed).
+  struct Retraction {
+    uint32_t post;
+    bool forced;
+    NodeIndex cause = kNone;
+  };
+  void RetractOne(const Retraction& r, double now);
   void AssertConfirmed(NodeIndex n);
   // The node that stands for n: itself, or the same goal of the instance
   // its duplicate group merged into.
@@ -242,17 +283,20 @@ class Blackboard {
   bool LockedForBy(uint32_t v, NodeIndex n, bool only_confirmed_lower) const;
   std::optional<NodeIndex> Best(uint32_t v, const Vec3& from,
                                 const CandidateSet& set, bool floating) const;
-  void Emit(double time, Event::Kind kind, uint32_t vehicle, NodeIndex node);
+  void Emit(double time, Event::Kind kind, uint32_t vehicle, NodeIndex node,
+            NodeIndex other = kNone);
 
   GoalState state_;
   BlackboardOptions options_;
   std::vector<View> views_;
   std::vector<Post> posts_;
-  std::vector<std::vector<uint32_t>> goal_dependents_;    // by node
-  std::vector<uint32_t> completion_post_;                 // by node
-  std::vector<std::vector<uint32_t>> lock_holders_;       // by node
-  std::vector<std::pair<uint32_t, bool>> retract_queue_;  // post, forced
-  std::vector<uint32_t> own_completed_;
+  std::vector<std::vector<uint32_t>> goal_dependents_;  // by node
+  std::vector<uint32_t> completion_post_;               // by node
+  std::vector<std::vector<uint32_t>> lock_holders_;     // by node
+  std::vector<uint32_t> own_post_;                      // by node
+  std::vector<Retraction> retract_queue_;
+  std::vector<uint32_t> own_completed_;  // every own completion, in order
+  std::vector<uint32_t> own_standing_;   // ids of those not rolled back
   std::vector<ReportedTarget> own_targets_;
   std::vector<Event> events_;
   std::vector<double> learned_at_;   // by instance: when this board learned it
@@ -263,7 +307,13 @@ class Blackboard {
   bool clock_started_ = false;
   uint64_t revision_ = 0;
   uint32_t rollbacks_ = 0;
+  uint32_t own_rollbacks_ = 0;
   uint32_t predictions_ = 0;
+  // FindPreferred's last answer, valid while revision() and n are the same
+  // (everything it reads bumps the revision).
+  mutable uint64_t preferred_revision_ = UINT64_MAX;
+  mutable NodeIndex preferred_for_ = kNone;
+  mutable NodeIndex preferred_ = kNone;
   bool was_complete_ = false;
 };
 

@@ -156,7 +156,7 @@ void Blackboard::MergeCurrent(uint32_t j, std::optional<NodeIndex> c,
   if (c && completion_post_[*c] != kNone) {
     const uint32_t cp = completion_post_[*c];
     if (posts_[cp].live && posts_[cp].retractable && posts_[cp].vehicle == j) {
-      retract_queue_.emplace_back(cp, true);
+      retract_queue_.push_back({cp, true});
       Settle(now);
       contradicted = cp;
     }
@@ -167,7 +167,7 @@ void Blackboard::MergeCurrent(uint32_t j, std::optional<NodeIndex> c,
   }
   if (view.current != kNone) {
     if (posts_[view.post].retractable) {
-      retract_queue_.emplace_back(view.post, true);
+      retract_queue_.push_back({view.post, true});
       Settle(now);
     } else {
       ClearCurrent(j, true);
@@ -208,7 +208,7 @@ void Blackboard::RefuteUnlisted(uint32_t j, const StatusReport& report,
     const uint32_t id = graph().node(posts_[p].node).id;
     if (std::find(report.completed_ids.begin(), report.completed_ids.end(),
                   id) == report.completed_ids.end()) {
-      retract_queue_.emplace_back(p, true);
+      retract_queue_.push_back({p, true});
     }
   }
   Settle(now);

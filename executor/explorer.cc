@@ -120,7 +120,8 @@ std::vector<Move> AbstractFleet::Moves() const {
         moves.push_back(Move{Move::Kind::kDiscover, v, kNone});
       continue;
     }
-    // Selection honours priority: only the best level v can select from.
+    // Selection honours effective priority: only the best rank (the key's
+    // high half, Node::rank) v can select from.
     bool found = false;
     uint64_t level = 0;
     for (const auto& [key, n] : b.state().candidates()) {
@@ -205,8 +206,15 @@ void AbstractFleet::Apply(const Move& move, std::vector<TraceNote>* log) {
     for (uint32_t w = 0; w < vehicles(); ++w) {
       const std::optional<NodeIndex> cur = boards_[w].CurrentOf(w);
       if (!cur || boards_[w].ShouldKeep(*cur)) continue;
-      boards_[w].Stop(now_);
-      if (logging) {
+      const std::optional<NodeIndex> preferred =
+          boards_[w].PreferredAlternative(*cur);
+      boards_[w].Stop(now_, preferred.value_or(kNone));
+      if (logging && preferred) {
+        Note(log, *cur,
+             fmt::format("{} gives up {} for {} (preferred alternative)",
+                         Name(w), GoalText(boards_[w], *cur),
+                         GoalText(boards_[w], *preferred)));
+      } else if (logging) {
         Note(log, *cur,
              fmt::format("{} abandons {}: it is no longer needed", Name(w),
                          GoalText(boards_[w], *cur)));
@@ -492,7 +500,7 @@ std::vector<uint32_t> LeafClasses(const Plan& plan) {
     for (GoalIndex h : plan.goals[goal.parent].children) {
       if (h >= g) break;
       if (out[h] == kNone || out[h] != h) continue;
-      if (plan.goals[h].priority == goal.priority &&
+      if (graph.node(h).rank == graph.node(g).rank &&
           graph.node(h).capabilities == graph.node(g).capabilities &&
           sidescan(h) == sidescan(g)) {
         out[g] = h;

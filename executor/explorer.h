@@ -11,7 +11,8 @@
 // held by others, completion-lock commitments), so the deep check has no
 // second copy of the semantics. A move is one of
 //   - an idle vehicle starts any goal its board lets it select among the
-//     highest priority level it can select from (the travel-time tie-break
+//     highest effective priority (Node::rank, compiler/effective_priority.h)
+//     it can select from (the travel-time tie-break
 //     needs positions and times the abstraction does not track, so every
 //     goal of that level is tried),
 //   - a vehicle's current operation finishes (in any order across
@@ -35,8 +36,8 @@
 // symmetric states: vehicles with the same capabilities and speed are
 // interchangeable, so their parts are sorted; and sibling leaves that
 // nothing tells apart (same parent with its default condition, same
-// priority and capabilities, no dependencies, named by no expression, a
-// default condition, the same sidescan payload) are interchangeable, so a
+// effective priority and capabilities, no dependencies, named by no expression,
+// a default condition, the same sidescan payload) are interchangeable, so a
 // state records only how many of them are complete and which vehicles
 // execute one (the twelve legs of an unlocked survey are one class).
 // Breadth-first, so the first deadlock found has a shortest trace;

@@ -16,6 +16,7 @@ GoalGraph::GoalGraph(const Plan& plan) : plan_(&plan) {
   BuildCapabilities();
   BuildStatic();
   BuildExprTables();
+  BuildAlternatives();
 }
 
 uint32_t GoalGraph::CapabilityIndex(const std::string& name) {
@@ -61,6 +62,8 @@ void GoalGraph::BuildStatic() {
   const Plan& plan = *plan_;
   const uint32_t count = plan.static_goal_count;
   nodes_.resize(count);
+  const EffectivePriority ranks(plan);
+  template_rank_ = ranks.template_rank();
   for (GoalIndex g = 0; g < count; ++g) {
     const Goal& goal = plan.goals[g];
     Node& n = nodes_[g];
@@ -72,6 +75,7 @@ void GoalGraph::BuildStatic() {
       if (c < count) n.children.push_back(c);
     }
     n.priority = goal.priority;
+    n.rank = ranks.Rank(g);
     n.leaf = n.children.empty();
     n.floating = goal.floating;
     n.in_floating =
@@ -117,6 +121,60 @@ void GoalGraph::BuildExprTables() {
     if (goal.condition != kNone)
       expr_role_[goal.condition] = ExprRole::kCondition;
   }
+}
+
+// Every `or` and `atleast` in a static goal's condition, outside any
+// `not`, found with an explicit stack (conditions may be deep).
+void GoalGraph::BuildAlternatives() {
+  const Plan& plan = *plan_;
+  for (GoalIndex g = 0; g < plan.static_goal_count; ++g) {
+    const ExprIndex root = plan.goals[g].condition;
+    if (root == kNone || root >= plan.exprs.size()) continue;
+    std::vector<ExprIndex> stack{root};
+    while (!stack.empty()) {
+      const ExprIndex e = stack.back();
+      stack.pop_back();
+      const Expr& expr = plan.exprs[e];
+      if (expr.kind == ExprKind::kNot) continue;
+      if (expr.kind == ExprKind::kOr || expr.kind == ExprKind::kAtLeast) {
+        AddAlternatives(g, e);
+      }
+      for (ExprIndex c : expr.children) {
+        if (c < plan.exprs.size()) stack.push_back(c);
+      }
+    }
+  }
+  std::sort(alternative_of_.begin(), alternative_of_.end());
+}
+
+void GoalGraph::AddAlternatives(GoalIndex owner, ExprIndex e) {
+  const Plan& plan = *plan_;
+  std::vector<NodeIndex> group;
+  for (ExprIndex c : plan.exprs[e].children) {
+    if (c >= plan.exprs.size()) continue;
+    const Expr& ref = plan.exprs[c];
+    if (ref.kind != ExprKind::kCompleted || ref.is_this) continue;
+    const GoalIndex x = ref.goal;
+    if (x == owner || x >= plan.static_goal_count || !Contains(owner, x)) {
+      continue;
+    }
+    if (std::find(group.begin(), group.end(), x) == group.end()) {
+      group.push_back(x);
+    }
+  }
+  if (group.size() < 2) return;
+  const auto id = static_cast<uint32_t>(alternative_groups_.size());
+  for (NodeIndex x : group) alternative_of_.emplace_back(x, id);
+  alternative_groups_.push_back(std::move(group));
+}
+
+std::span<const std::pair<NodeIndex, uint32_t>> GoalGraph::AlternativeGroups(
+    NodeIndex x) const {
+  const auto range = std::equal_range(
+      alternative_of_.begin(), alternative_of_.end(),
+      std::pair<NodeIndex, uint32_t>{x, 0},
+      [](const auto& a, const auto& b) { return a.first < b.first; });
+  return {range.first, range.second};
 }
 
 std::optional<NodeIndex> GoalGraph::FindId(uint32_t id) const {
@@ -176,6 +234,7 @@ uint32_t GoalGraph::Instantiate(uint32_t vehicle, uint32_t k,
     n.subtree_end = first + o + template_subtree_size_[o];
     n.instance = index;
     n.priority = tt.priority;
+    n.rank = template_rank_;
     n.leaf = n.children.empty();
     n.floating = goal.floating;
     n.in_floating = goal.floating || (o > 0 && nodes_[n.parent].in_floating);

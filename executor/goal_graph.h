@@ -11,10 +11,13 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
+#include "compiler/effective_priority.h"
 #include "compiler/plan.h"
 #include "executor/cost_model.h"
 
@@ -32,6 +35,9 @@ struct Node {
   NodeIndex subtree_end = 0;  // one past the last descendant (not the root)
   uint32_t instance = kNone;  // kNone for static goals
   int priority = 5;
+  // Effective priority (compiler/effective_priority.h): lower is preferred;
+  // instances take the template's rank.
+  uint32_t rank = 0;
   bool leaf = true;
   bool floating = false;               // the goal itself is floating
   bool in_floating = false;            // it or an ancestor is floating
@@ -96,6 +102,19 @@ class GoalGraph {
   }
   [[nodiscard]] bool CanDo(uint32_t vehicle, NodeIndex n) const;
 
+  // ---- alternatives of `or` / `atleast` conditions (static goals only)
+  // A group is the goals named by `completed` references that are direct
+  // children of one `or` or `atleast` (not under a `not`) in the condition
+  // of a goal C, restricted to strict descendants of C: the ways C can be
+  // met. AlternativeGroups(x): (x, group) for each group x is one of,
+  // groups ascending; empty for most goals.
+  [[nodiscard]] std::span<const std::pair<NodeIndex, uint32_t>>
+  AlternativeGroups(NodeIndex x) const;
+  [[nodiscard]] const std::vector<NodeIndex>& AlternativeGroup(
+      uint32_t group) const {
+    return alternative_groups_[group];
+  }
+
   // ---- expression slots
   [[nodiscard]] SlotIndex slot_count() const;
   [[nodiscard]] ExprIndex ExprOf(SlotIndex s) const;
@@ -117,6 +136,8 @@ class GoalGraph {
   void BuildStatic();
   void BuildExprTables();
   void BuildCapabilities();
+  void BuildAlternatives();
+  void AddAlternatives(GoalIndex owner, ExprIndex e);
   std::vector<uint32_t> NodeCapabilities(GoalIndex g) const;
   uint32_t CapabilityIndex(const std::string& name);
 
@@ -132,6 +153,9 @@ class GoalGraph {
   std::vector<std::vector<uint32_t>> vehicle_caps_;
   std::vector<std::vector<uint32_t>> goal_caps_;  // by IR goal
   std::vector<NodeIndex> template_subtree_size_;  // by template offset
+  uint32_t template_rank_ = 0;
+  std::vector<std::vector<NodeIndex>> alternative_groups_;
+  std::vector<std::pair<NodeIndex, uint32_t>> alternative_of_;  // sorted
 };
 
 }  // namespace biimaps::executor

@@ -31,9 +31,9 @@ double InitialValue(const WorldVariable& v) {
   return value;
 }
 
+// Effective priority first (the rank, lower preferred), then the id.
 uint64_t KeyOf(const Node& n) {
-  const int p = std::clamp(n.priority, 0, 20);
-  return (static_cast<uint64_t>(20 - p) << 32) | n.id;
+  return (static_cast<uint64_t>(n.rank) << 32) | n.id;
 }
 
 }  // namespace
@@ -320,6 +320,27 @@ void GoalState::SetOpDone(NodeIndex n) {
     PushAll(this_watchers_[n], layer);
   }
   Run();
+}
+
+void GoalState::ClearOpDone(NodeIndex n) {
+  if (!op_done_[n]) return;
+  op_done_[n] = false;
+  for (uint8_t layer = 0; layer < 2; ++layer) {
+    PushAll(this_watchers_[n], layer);
+  }
+  Run();
+}
+
+bool GoalState::DependenciesHold(NodeIndex n) const {
+  const Plan& plan = graph_.plan();
+  for (NodeIndex a = n; a != kNone; a = graph_.node(a).parent) {
+    const Node& node = graph_.node(a);
+    const uint32_t context = node.instance == kNone ? 0 : node.instance + 1;
+    for (ExprIndex e : plan.goals[node.goal].dependencies) {
+      if (!slots_[graph_.SlotOf(e, context)].value[kBelieved]) return false;
+    }
+  }
+  return true;
 }
 
 void GoalState::SetAssertion(NodeIndex n, Assertion a) {

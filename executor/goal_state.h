@@ -33,8 +33,9 @@ enum Layer : uint8_t { kBelieved = 0, kConfirmed = 1 };
 // status report or an own completion (confirmed) or a prediction.
 enum class Assertion : uint8_t { kNone, kPredicted, kConfirmed };
 
-// Available leaves, best first: highest priority, then lowest id. Selection
-// scans this and breaks priority ties by cost.
+// Available leaves, best first: highest effective priority (Node::rank,
+// the high 32 bits of the key), then lowest id. Selection scans this and
+// breaks ties of rank by cost.
 using CandidateKey = std::pair<uint64_t, NodeIndex>;
 using CandidateSet = std::set<CandidateKey>;
 
@@ -55,6 +56,9 @@ class GoalState {
   void PostMessage(std::string_view type, std::string_view source);
   // The local vehicle finished n's own operation (`completed ref="this"`).
   void SetOpDone(NodeIndex n);
+  // Undoes SetOpDone: the local vehicle's completion of n was rolled back
+  // (executor/blackboard.h) and it must do the operation again.
+  void ClearOpDone(NodeIndex n);
   [[nodiscard]] bool OpDone(NodeIndex n) const { return op_done_[n]; }
   void SetAssertion(NodeIndex n, Assertion a);
   [[nodiscard]] Assertion assertion(NodeIndex n) const { return asserted_[n]; }
@@ -82,6 +86,14 @@ class GoalState {
   [[nodiscard]] bool Needed(NodeIndex n) const;
   // A leaf that is enabled, needed and not complete.
   [[nodiscard]] bool Available(NodeIndex n) const;
+  // The dependencies (not the constraints) of n and every ancestor hold
+  // in the believed layer. O(depth + dependencies).
+  [[nodiscard]] bool DependenciesHold(NodeIndex n) const;
+  // Every available leaf (ordinary and floating), by node: a subtree's are
+  // the range [n, graph().SubtreeEnd(n)).
+  [[nodiscard]] const std::set<NodeIndex>& available() const {
+    return available_;
+  }
   [[nodiscard]] const CandidateSet& candidates() const { return candidates_; }
   [[nodiscard]] const CandidateSet& floating_candidates() const {
     return floating_;

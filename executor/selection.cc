@@ -1,5 +1,9 @@
-// Goal selection (DESIGN §3): among ready leaves, highest priority first,
-// then lowest travel time from the vehicle's position, then lowest id.
+// Goal selection (docs/executor.md, "Selection"): among ready leaves, the
+// highest effective priority first (Node::rank: priorities compared along
+// the path from the root, compiler/effective_priority.h), then the lowest
+// travel time from the vehicle's position, then the lowest id. Also the
+// rules for keeping the current goal, including giving up a lower
+// alternative of an or/atleast for a higher one.
 #include <algorithm>
 
 #include "executor/blackboard.h"
@@ -91,7 +95,7 @@ std::vector<NodeIndex> Blackboard::Commitments(uint32_t v) const {
   return out;
 }
 
-bool Blackboard::ShouldKeep(NodeIndex n) const {
+bool Blackboard::KeepIgnoringAlternatives(NodeIndex n) const {
   const uint32_t self = options_.self;
   if (!state_.Available(n) || !graph().CanDo(self, n)) return false;
   if (LockedForBy(self, n, true)) return false;
@@ -102,6 +106,58 @@ bool Blackboard::ShouldKeep(NodeIndex n) const {
     }
   }
   return true;
+}
+
+bool Blackboard::ShouldKeep(NodeIndex n) const {
+  return KeepIgnoringAlternatives(n) && FindPreferred(n) == kNone;
+}
+
+std::optional<NodeIndex> Blackboard::PreferredAlternative(NodeIndex n) const {
+  if (n >= graph().size() || !KeepIgnoringAlternatives(n)) return std::nullopt;
+  const NodeIndex m = FindPreferred(n);
+  if (m == kNone) return std::nullopt;
+  return m;
+}
+
+// Walks n's ancestors (n included); for each that is an alternative X,
+// the better alternatives Y of its groups are searched for an available
+// leaf self may select, better ranked than n. Among the first such leaf
+// of each Y (in node order) the best (rank, id) is returned, so the
+// search stops early in large alternatives.
+NodeIndex Blackboard::FindPreferred(NodeIndex n) const {
+  const GoalGraph& g = graph();
+  if (g.node(n).in_floating) return kNone;
+  const uint64_t rev = revision();
+  if (preferred_revision_ == rev && preferred_for_ == n) return preferred_;
+  NodeIndex best = kNone;
+  const auto better = [&](NodeIndex a, NodeIndex b) {
+    const Node& x = g.node(a);
+    const Node& y = g.node(b);
+    return x.rank != y.rank ? x.rank < y.rank : x.id < y.id;
+  };
+  const auto& available = state_.available();
+  for (NodeIndex x = n; x != kNone; x = g.node(x).parent) {
+    for (const auto& entry : g.AlternativeGroups(x)) {
+      for (NodeIndex y : g.AlternativeGroup(entry.second)) {
+        if (g.node(y).rank >= g.node(x).rank) continue;
+        const NodeIndex end = g.SubtreeEnd(y);
+        for (auto it = available.lower_bound(y);
+             it != available.end() && *it < end; ++it) {
+          const NodeIndex m = *it;
+          if (g.node(m).in_floating || g.node(m).rank >= g.node(n).rank ||
+              !Selectable(options_.self, m)) {
+            continue;
+          }
+          if (best == kNone || better(m, best)) best = m;
+          break;
+        }
+      }
+    }
+  }
+  preferred_revision_ = rev;
+  preferred_for_ = n;
+  preferred_ = best;
+  return best;
 }
 
 }  // namespace biimaps::executor

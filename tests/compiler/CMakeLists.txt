@@ -15,3 +15,8 @@ biimaps_test(compiler_binary_test
 biimaps_test(compiler_binary_cli_test
   SOURCES binary_cli_test.cc
   LIBS biimaps_cli)
+
+# Effective priority: ranks against the definition, deep plans.
+biimaps_test(compiler_effective_priority_test
+  SOURCES effective_priority_test.cc
+  LIBS biimaps_compiler)
