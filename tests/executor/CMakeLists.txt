@@ -1,6 +1,6 @@
 # Tests for executor/ and executor/sim/.
 biimaps_test(executor_test
-  SOURCES blackboard_test.cc
+  SOURCES blackboard_test.cc priority_test.cc
   LIBS biimaps_executor biimaps_schema)
 
 biimaps_test(explorer_test

@@ -253,6 +253,37 @@ TEST(ExplorerTest, NoFleetNothingToExplore) {
   EXPECT_EQ(r.states, 0u);
 }
 
+// One vehicle; Box is completion-locked and its second leg waits on Help,
+// outside it. Every leaf has priority 5: only the parents' priorities say
+// whether Help comes first (no deadlock) or the box may be entered first
+// (stuck inside, waiting on Help).
+std::string ParentPriorityPlan(int help_parent, int box_parent) {
+  return "<plan name=\"Parents\" format=\"1\">" + Fleet({{"", 1}}) +
+         "<goal name=\"Mission\"><goal name=\"Side\" priority=\"" +
+         std::to_string(help_parent) + "\">" + Waypoint("Help", 50, 0) +
+         "</goal><goal name=\"Work\" priority=\"" + std::to_string(box_parent) +
+         "\"><goal name=\"Box\" completion-lock=\"true\">" +
+         Waypoint("B1", 1, 0) +
+         Waypoint("B2", 2, 0, "", "<dependency ref=\"Help\"/>") +
+         "</goal></goal></goal></plan>";
+}
+
+TEST(ExplorerTest, OnlyTheBestEffectivePriorityIsTried) {
+  const Plan first = ParseOrFail(ParentPriorityPlan(7, 4));
+  const AbstractFleet fleet(first, 1);
+  const std::vector<Move> moves = fleet.Moves();
+  ASSERT_EQ(moves.size(), 1u);
+  EXPECT_EQ(fleet.board(0).graph().node(moves[0].node).name, "Help");
+  const ExploreResult r = Explore(first);
+  EXPECT_TRUE(r.complete);
+  EXPECT_TRUE(r.deadlocks.empty());
+  // The box's parent first: B1 is tried first and the vehicle is stuck.
+  const Plan boxed = ParseOrFail(ParentPriorityPlan(4, 7));
+  const ExploreResult s = Explore(boxed);
+  ASSERT_EQ(s.deadlocks.size(), 1u);
+  EXPECT_EQ(s.deadlocks[0].blame, GoalNamed(boxed, "Box"));
+}
+
 // ---------------------------------------------------------- agreement
 
 // Replays a deadlock's moves through real executor agents, one per vehicle,
