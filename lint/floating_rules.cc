@@ -1,14 +1,17 @@
 // Floating goals: BIM401 without a constraint, BIM403 unreachable (reads
 // a variable no module publishes, or its parent can never be current),
-// BIM404 shadowed by a higher-priority goal that can be ready at the same
-// time, BIM405 condition that is ignored.
+// BIM404 shadowed by a goal of higher effective priority (priorities
+// compared along the path from the root, compiler/effective_priority.h)
+// that can be ready at the same time, BIM405 condition that is ignored.
 #include <fmt/format.h>
 
-#include <array>
+#include <algorithm>
 #include <set>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "compiler/effective_priority.h"
 #include "lint/achievability.h"
 #include "lint/checks.h"
 #include "lint/constraint_domain.h"
@@ -18,8 +21,9 @@
 namespace biimaps::lint {
 namespace {
 
-// Distinct constraint chains compared per priority level for BIM404.
-constexpr size_t kMaxShadowChains = 64;
+// Distinct constraint chains compared for BIM404 (the best-ranked leaf of
+// each, best first).
+constexpr size_t kMaxShadowChains = 640;
 constexpr int kMaxPriority = 10;
 
 void CheckConstraintAndCondition(const Plan& plan, GoalIndex g,
@@ -104,7 +108,8 @@ class FloatingRules {
         reach_(context.achievability()),
         chains_(context.constraints()),
         reporter_(reporter),
-        explainer_(context) {}
+        explainer_(context),
+        ranks_(context.plan()) {}
 
   void Run() {
     FindVacuousAncestors();
@@ -175,58 +180,79 @@ class FloatingRules {
     return true;
   }
 
-  [[nodiscard]] int EffectivePriority(GoalIndex g) const {
-    if (plan_.targets && plan_.targets->root == g)
-      return plan_.targets->priority;
-    return plan_.goals[g].priority;
-  }
-
-  // Non-floating leaves that can be ready, by priority, one per distinct
-  // constraint chain.
+  // The best-ranked non-floating leaf that can be ready of each distinct
+  // constraint chain (compatibility depends on the chain alone), best
+  // first, at most kMaxShadowChains of them.
   void CollectShadowers() {
-    std::array<std::set<uint32_t>, kMaxPriority + 1> seen;
+    std::unordered_map<uint32_t, GoalIndex> best;
     for (GoalIndex g = 0; g < plan_.goals.size(); ++g) {
       const Goal& goal = plan_.goals[g];
       if (!IsLeaf(goal) || context_.facts().floating_scope[g] != kNone)
         continue;
       if (!reach_.CanBeReady(g)) continue;
-      int priority = EffectivePriority(g);
-      if (priority < 1 || priority > kMaxPriority) continue;
-      auto& level = shadowers_[priority];
-      if (level.size() < kMaxShadowChains &&
-          seen[priority].insert(chains_.ChainId(g)).second) {
-        level.push_back(g);
-      }
+      auto [it, fresh] = best.try_emplace(chains_.ChainId(g), g);
+      if (!fresh && Before(g, it->second)) it->second = g;
     }
+    for (const auto& entry : best) shadowers_.push_back(entry.second);
+    std::sort(shadowers_.begin(), shadowers_.end(),
+              [&](GoalIndex a, GoalIndex b) { return Before(a, b); });
+    if (shadowers_.size() > kMaxShadowChains) {
+      shadowers_.resize(kMaxShadowChains);
+    }
+  }
+
+  [[nodiscard]] bool Before(GoalIndex a, GoalIndex b) const {
+    const uint32_t ra = ranks_.Rank(a);
+    const uint32_t rb = ranks_.Rank(b);
+    return ra != rb ? ra < rb : a < b;
   }
 
   void CheckShadowed(GoalIndex g) {
     const Goal& goal = plan_.goals[g];
     if (!IsLeaf(goal) || !reach_.CanBeReady(g)) return;
-    for (int q = kMaxPriority; q > goal.priority; --q) {
-      for (GoalIndex other : shadowers_[q]) {
-        if (!chains_.Compatible(g, other)) continue;
-        ReportShadowed(g, other, q);
-        return;
-      }
+    for (GoalIndex other : shadowers_) {
+      if (ranks_.Rank(other) >= ranks_.Rank(g)) return;
+      if (!chains_.Compatible(g, other)) continue;
+      ReportShadowed(g, other);
+      return;
     }
   }
 
-  void ReportShadowed(GoalIndex g, GoalIndex other, int q) {
+  // The message names the two leaves; when ancestors decide (their paths
+  // diverge above the leaves), a note names the goals whose priorities
+  // decide and the help says which to raise.
+  void ReportShadowed(GoalIndex g, GoalIndex other) {
     const Goal& goal = plan_.goals[g];
-    Diagnostic d = MakeDiagnostic<Code::kFloatingShadowed>(
-        plan_.file, goal.loc, goal.name, goal.priority, plan_.goals[other].name,
-        q);
-    d.notes.push_back(NoteAt(
+    const EffectivePriority::Decision d = ranks_.Decide(g, other);
+    Diagnostic d404 = MakeDiagnostic<Code::kFloatingShadowed>(
+        plan_.file, goal.loc, goal.name, ranks_.PriorityOf(g),
+        plan_.goals[other].name, ranks_.PriorityOf(other));
+    d404.notes.push_back(NoteAt(
         plan_.goals[other].loc,
         fmt::format("'{}' can be ready at the same time and is selected first",
                     plan_.goals[other].name)));
-    d.help = q < kMaxPriority
-                 ? fmt::format("raise the priority of '{}' to {} or more",
-                               goal.name, q + 1)
-                 : fmt::format("give '{}' priority 10 and lower that of '{}'",
-                               goal.name, plan_.goals[other].name);
-    reporter_.Report(g, std::move(d));
+    if (d.a != g || d.b != other) {
+      d404.notes.push_back(NoteAt(
+          plan_.goals[d.b].loc,
+          fmt::format("priorities compare along the path from the root: "
+                      "'{}' (priority {}{}) outranks '{}' (priority {}{})",
+                      plan_.goals[d.b].name, d.priority_b, Above(d.b, other),
+                      plan_.goals[d.a].name, d.priority_a, Above(d.a, g))));
+    }
+    const std::string& raise = plan_.goals[d.a].name;
+    d404.help = d.priority_b < kMaxPriority
+                    ? fmt::format("raise the priority of '{}' to {} or more",
+                                  raise, d.priority_b + 1)
+                    : fmt::format(
+                          "give '{}' priority 10 and lower that of "
+                          "'{}'",
+                          raise, plan_.goals[d.b].name);
+    reporter_.Report(g, std::move(d404));
+  }
+
+  [[nodiscard]] std::string Above(GoalIndex ancestor, GoalIndex g) const {
+    if (ancestor == g) return "";
+    return fmt::format(", above '{}'", plan_.goals[g].name);
   }
 
   const LintContext& context_;
@@ -236,7 +262,8 @@ class FloatingRules {
   Reporter& reporter_;
   ReasonExplainer explainer_;
   std::vector<GoalIndex> vacuous_above_;
-  std::array<std::vector<GoalIndex>, kMaxPriority + 1> shadowers_;
+  EffectivePriority ranks_;
+  std::vector<GoalIndex> shadowers_;  // best first
 };
 
 }  // namespace

@@ -160,6 +160,50 @@ TEST(FloatingRulesTest, TargetTemplatePriorityCounts) {
             "  help: give 'Leak' priority 10 and lower that of 'Target'\n");
 }
 
+TEST(FloatingRulesTest, ParentPrioritiesShadowAHandler) {
+  // The leaves' own priorities favour the handler (9 against 5), but the
+  // survey's parent outranks the handlers' parent, and priorities compare
+  // along the path from the root.
+  EXPECT_EQ(LintText(PlanText(R"(
+    <goal name="Survey" priority="8">
+      <goal name="Leg"><operation><surface/></operation></goal>
+    </goal>
+    <goal name="Handlers" priority="3">
+      <goal name="Low Battery" floating="true" priority="9">
+        <constraint><var name="battery" op="lt" value="15"/></constraint>
+        <operation><surface/></operation>
+      </goal>
+      <goal name="Check"><operation><surface/></operation></goal>
+    </goal>)"),
+                     Code::kFloatingShadowed),
+            "12:7: warning: floating goal 'Low Battery' (priority 9) is "
+            "shadowed by 'Leg' (priority 5) [BIM404]\n"
+            "  9:7: note: 'Leg' can be ready at the same time and is selected "
+            "first\n"
+            "  8:5: note: priorities compare along the path from the root: "
+            "'Survey' (priority 8, above 'Leg') outranks 'Handlers' "
+            "(priority 3, above 'Low Battery')\n"
+            "  help: raise the priority of 'Handlers' to 9 or more\n");
+}
+
+TEST(FloatingRulesTest, ParentPrioritiesProtectAHandler) {
+  // The other way round: the handler's parent outranks the survey's, so
+  // the survey leaf's own priority 10 does not shadow it.
+  EXPECT_EQ(LintText(PlanText(R"(
+    <goal name="Survey" priority="3">
+      <goal name="Leg" priority="10"><operation><surface/></operation></goal>
+    </goal>
+    <goal name="Handlers" priority="8">
+      <goal name="Low Battery" floating="true" priority="6">
+        <constraint><var name="battery" op="lt" value="15"/></constraint>
+        <operation><surface/></operation>
+      </goal>
+      <goal name="Check"><operation><surface/></operation></goal>
+    </goal>)"),
+                     Code::kFloatingShadowed),
+            "");
+}
+
 TEST(FloatingRulesTest, WellFormedHandlerIsClean) {
   EXPECT_EQ(LintText(PlanText(R"(
     <goal name="Work"><operation><surface/></operation></goal>
