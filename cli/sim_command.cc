@@ -1,8 +1,10 @@
 // `biimaps sim PLAN --system biimaps|biimaps-2x|stoplight --vehicles N
-//  --comm P --seed K [--log FILE] [--format text|json]`: one simulated
-// mission (docs/experiment.md) and its scores. The expected time that t
-// compares against is the biimaps time at 100 % comms for the same seed
-// and fleet (one run more, unless this is that run).
+//  --comm P --seed K [--log FILE [--log-format lines|columns] [--start T]
+//  [--no-status-lines]] [--format text|json]`: one simulated mission
+// (docs/experiment.md) and its scores. The expected time that t compares
+// against is the biimaps time at 100 % comms for the same seed and fleet
+// (one run more, unless this is that run); undefined when that run hit
+// the time limit.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -32,50 +34,13 @@ struct SimCommandOptions {
   double comm = 1.0;
   uint64_t seed = 1;
   std::string log;
+  std::string log_format = "lines";
+  std::string start;  // YYYY-MM-DDTHH:MM:SS
+  bool no_status_lines = false;
   std::string format = "text";
-  uint32_t mines = 6;
   std::string leak;  // VEHICLE@SECONDS
-  double max_time = 6 * 3600;
-  std::vector<std::string> world;     // NAME=VALUE
-  std::vector<std::string> messages;  // TYPE[/SOURCE]@SECONDS
+  SimWorldOptions world;
 };
-
-// "visibility=12", "surface-traffic=false": a declared world variable.
-std::optional<executor::sim::WorldSetting> ParseWorld(const std::string& text,
-                                                      const Plan& plan) {
-  const size_t eq = text.find('=');
-  if (eq == std::string::npos) return std::nullopt;
-  const uint32_t var = FindVariable(plan, text.substr(0, eq));
-  if (var == kNone) return std::nullopt;
-  const std::string value = text.substr(eq + 1);
-  if (value == "true") return executor::sim::WorldSetting{var, 1};
-  if (value == "false") return executor::sim::WorldSetting{var, 0};
-  double number = 0;
-  auto [ptr, ec] =
-      std::from_chars(value.data(), value.data() + value.size(), number);
-  if (ec != std::errc() || ptr != value.data() + value.size()) {
-    return std::nullopt;
-  }
-  return executor::sim::WorldSetting{var, number};
-}
-
-// "hull-clear/cad-cac@600": a message type, optionally its module.
-std::optional<executor::sim::MessageEvent> ParseMessage(
-    const std::string& text) {
-  const size_t at = text.rfind('@');
-  if (at == std::string::npos || at == 0) return std::nullopt;
-  executor::sim::MessageEvent m;
-  const std::string what = text.substr(0, at);
-  const size_t slash = what.find('/');
-  m.type = what.substr(0, slash);
-  if (slash != std::string::npos) m.source = what.substr(slash + 1);
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data() + at + 1, end, m.time_s);
-  if (ec != std::errc() || ptr != end || !(m.time_s >= 0) || m.type.empty()) {
-    return std::nullopt;
-  }
-  return m;
-}
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
 std::optional<executor::sim::LeakEvent> ParseLeak(const std::string& text,
@@ -96,23 +61,39 @@ std::optional<executor::sim::LeakEvent> ParseLeak(const std::string& text,
   return std::nullopt;
 }
 
+// "0.2133", "0.2133 (at most: ...)" or "undefined (...)".
+std::string Bounded(const std::optional<double>& value, int precision,
+                    bool timed_out) {
+  if (!value) {
+    return "undefined (no expected time: the biimaps run at 100% comms hit "
+           "the time limit)";
+  }
+  return fmt::format("{:.{}f}{}", *value, precision,
+                     timed_out ? " (at most: the run hit the time limit)" : "");
+}
+
 void PrintText(const Plan& plan, const SimConfig& c, const RunResult& run,
-               double expected, const Scores& s, std::ostream& out) {
+               std::optional<double> expected, const Scores& s,
+               std::ostream& out) {
   out << fmt::format("plan '{}': {}, {} vehicles, comm {:.2f}, seed {}\n",
                      plan.name, executor::sim::SystemName(c.system), c.vehicles,
                      c.comm, c.seed);
-  out << fmt::format(
-      "time_s      {:.1f}{} (expected {:.1f}: biimaps at 100% "
-      "comms, same seed)\n",
-      run.time_s, run.timed_out ? " (time limit)" : "", expected);
-  out << fmt::format("t           {:.4f}\n", s.t);
+  out << fmt::format("time_s      {:.1f}{} (expected {}: biimaps at 100% "
+                     "comms, same seed)\n",
+                     run.time_s,
+                     run.timed_out ? " (time limit: the mission did not end)"
+                                   : "",
+                     expected ? fmt::format("{:.1f}", *expected)
+                              : std::string("undefined"));
+  out << fmt::format("t           {}\n", Bounded(s.t, 4, run.timed_out));
   out << fmt::format("r           {:.4f} ({} of {} achieved goals only once)\n",
                      s.r, run.achieved - run.redundant, run.achieved);
   out << fmt::format("m           {:.4f} ({} of {} goals achieved)\n", s.m,
                      run.achieved, run.goals);
   out << fmt::format("x           {:.4f} ({} of {} mines found)\n", s.x,
                      run.mines_found, run.mines);
-  out << fmt::format("efficiency  {:.2f}\n", s.efficiency);
+  out << fmt::format("efficiency  {}\n",
+                     Bounded(s.efficiency, 2, run.timed_out));
   out << fmt::format("frames      {} sent, {} received, largest {} bytes\n",
                      run.channel.frames_sent, run.channel.frames_received,
                      run.channel.max_frame_bytes);
@@ -120,8 +101,14 @@ void PrintText(const Plan& plan, const SimConfig& c, const RunResult& run,
                      run.predictions, run.rollbacks);
 }
 
+// A number, or null when undefined.
+std::string JsonNumber(const std::optional<double>& value, int precision) {
+  return value ? fmt::format("{:.{}f}", *value, precision) : "null";
+}
+
 void PrintJson(const Plan& plan, const SimConfig& c, const RunResult& run,
-               double expected, const Scores& s, std::ostream& out) {
+               std::optional<double> expected, const Scores& s,
+               std::ostream& out) {
   out << "{\n";
   out << fmt::format("  \"plan\": {},\n", JsonString(plan.name));
   out << fmt::format("  \"system\": \"{}\",\n",
@@ -129,14 +116,14 @@ void PrintJson(const Plan& plan, const SimConfig& c, const RunResult& run,
   out << fmt::format(
       "  \"vehicles\": {},\n  \"comm\": {:.2f},\n  \"seed\": {},\n", c.vehicles,
       c.comm, c.seed);
-  out << fmt::format("  \"time_s\": {:.1f},\n  \"expected_time_s\": {:.1f},\n",
-                     run.time_s, expected);
+  out << fmt::format("  \"time_s\": {:.1f},\n  \"expected_time_s\": {},\n",
+                     run.time_s, JsonNumber(expected, 1));
   out << fmt::format("  \"timed_out\": {},\n", run.timed_out);
   out << fmt::format(
-      "  \"t\": {:.4f},\n  \"r\": {:.4f},\n  \"m\": {:.4f},\n  \"x\": "
+      "  \"t\": {},\n  \"r\": {:.4f},\n  \"m\": {:.4f},\n  \"x\": "
       "{:.4f},\n",
-      s.t, s.r, s.m, s.x);
-  out << fmt::format("  \"efficiency\": {:.2f},\n", s.efficiency);
+      JsonNumber(s.t, 4), s.r, s.m, s.x);
+  out << fmt::format("  \"efficiency\": {},\n", JsonNumber(s.efficiency, 2));
   out << fmt::format(
       "  \"goals\": {},\n  \"achieved\": {},\n  \"redundant\": {},\n",
       run.goals, run.achieved, run.redundant);
@@ -161,34 +148,36 @@ std::optional<SimConfig> ConfigFor(const SimCommandOptions& o, const Plan& plan,
       o.vehicles == 0 ? static_cast<uint32_t>(plan.fleet.size()) : o.vehicles;
   c.comm = o.comm;
   c.seed = o.seed;
-  c.mines = o.mines;
-  c.max_time_s = o.max_time;
   if (!o.leak.empty() && !(c.leak = ParseLeak(o.leak, plan))) {
     io.err << "error: --leak wants VEHICLE@SECONDS with a vehicle of the "
               "plan's fleet (name or index), got '"
            << o.leak << "'\n";
     return std::nullopt;
   }
-  for (const std::string& w : o.world) {
-    auto setting = ParseWorld(w, plan);
-    if (!setting) {
-      io.err << "error: --world wants NAME=VALUE with a world variable of the "
-                "plan, got '"
-             << w << "'\n";
-      return std::nullopt;
-    }
-    c.world.push_back(*setting);
-  }
-  for (const std::string& m : o.messages) {
-    auto message = ParseMessage(m);
-    if (!message) {
-      io.err << "error: --message wants TYPE[/SOURCE]@SECONDS, got '" << m
-             << "'\n";
-      return std::nullopt;
-    }
-    c.messages.push_back(*message);
-  }
+  if (!ApplySimWorldOptions(o.world, plan, c, io)) return std::nullopt;
   return c;
+}
+
+// The timeline's layout from the options; nullopt after printing why.
+std::optional<executor::sim::TimelineOptions> TimelineFor(
+    const SimCommandOptions& o, const Io& io) {
+  executor::sim::TimelineOptions t;
+  if (o.log.empty() && (o.log_format != "lines" || !o.start.empty() ||
+                        o.no_status_lines)) {
+    io.err << "error: --log-format, --start and --no-status-lines lay out the "
+              "timeline: give --log FILE too\n";
+    return std::nullopt;
+  }
+  t.format = o.log_format == "columns" ? executor::sim::TimelineFormat::kColumns
+                                       : executor::sim::TimelineFormat::kLines;
+  t.status_lines = !o.no_status_lines;
+  if (!o.start.empty() && !(t.start_s = executor::sim::ParseStartTime(o.start))) {
+    io.err << "error: --start wants a date and time YYYY-MM-DDTHH:MM:SS "
+              "(1970 or later), got '"
+           << o.start << "'\n";
+    return std::nullopt;
+  }
+  return t;
 }
 
 int RunSim(const SimCommandOptions& o, const Io& io) {
@@ -196,24 +185,28 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   if (!loaded.plan) return loaded.exit_code;
   const Plan& plan = *loaded.plan;
   const std::optional<SimConfig> c = ConfigFor(o, plan, io);
-  if (!c) return kExitUsage;
+  const auto timeline = TimelineFor(o, io);
+  if (!c || !timeline) return kExitUsage;
   std::ostringstream log;
   std::string error;
-  std::optional<RunResult> run =
-      executor::sim::Simulate(plan, *c, o.log.empty() ? nullptr : &log, &error);
+  std::optional<RunResult> run = executor::sim::Simulate(
+      plan, *c, *timeline, o.log.empty() ? nullptr : &log, &error);
   if (!run) {
     io.err << "error: cannot simulate '" << o.plan << "': " << error << '\n';
     return kExitUsage;
   }
-  double expected = run->time_s;
+  RunResult reference = *run;
   if (c->system != executor::sim::System::kBiimaps || c->comm != 1.0) {
-    SimConfig reference = *c;  // the same run, as biimaps at 100 % comms
-    reference.system = executor::sim::System::kBiimaps;
-    reference.comm = 1.0;
-    expected = executor::sim::Simulate(plan, reference, nullptr, &error)
-                   .value_or(*run)
-                   .time_s;
+    SimConfig same = *c;  // the same run, as biimaps at 100 % comms
+    same.system = executor::sim::System::kBiimaps;
+    same.comm = 1.0;
+    reference =
+        executor::sim::Simulate(plan, same, nullptr, &error).value_or(*run);
   }
+  // A reference that hit the time limit has no time to compare against.
+  const std::optional<double> expected =
+      reference.timed_out ? std::nullopt
+                          : std::optional<double>(reference.time_s);
   if (o.log == "-") {
     io.out << log.str();
   } else if (!o.log.empty()) {
@@ -256,27 +249,25 @@ RunFn SetupSim(CLI::App& sub) {
                  "write the timeline (as the paper's Figure 11) to FILE, or "
                  "'-' for stdout")
       ->type_name("FILE");
+  sub.add_option("--log-format", o->log_format,
+                 "timeline layout: one line per event, or a time column and "
+                 "one column per vehicle")
+      ->check(CLI::IsMember({"lines", "columns"}))
+      ->capture_default_str();
+  sub.add_option("--start", o->start,
+                 "clock time of mission time 0: stamps become "
+                 "[YYYY-MM-DD hh:mm:ss]")
+      ->type_name("YYYY-MM-DDTHH:MM:SS");
+  sub.add_flag("--no-status-lines", o->no_status_lines,
+               "leave the 'Got a status update from' lines out of the "
+               "timeline");
   sub.add_option("--format", o->format, "output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
-  sub.add_option("--mines", o->mines, "mines placed in the survey area")
-      ->capture_default_str()
-      ->type_name("N");
   sub.add_option("--leak", o->leak,
                  "inject a leak on one vehicle (name or fleet index) at a time")
       ->type_name("VEHICLE@SECONDS");
-  sub.add_option("--world", o->world,
-                 "hold a world variable the simulator does not model at a "
-                 "value (repeatable)")
-      ->type_name("NAME=VALUE");
-  sub.add_option("--message", o->messages,
-                 "deliver a module's message to every vehicle at a time "
-                 "(repeatable)")
-      ->type_name("TYPE[/SOURCE]@SECONDS");
-  sub.add_option("--max-time", o->max_time, "time limit of the mission")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str()
-      ->type_name("SECONDS");
+  AddSimWorldOptions(sub, o->world);
   return [o](const Io& io) { return RunSim(*o, io); };
 }
 

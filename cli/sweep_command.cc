@@ -40,7 +40,7 @@ struct SweepCommandOptions {
   unsigned jobs = 0;
   std::string shard = "0/1";
   std::string from;
-  uint32_t mines = 6;
+  SimWorldOptions world;  // applied to every run
 };
 
 std::optional<Shard> ParseShard(const std::string& text) {
@@ -94,7 +94,7 @@ int PlotFromCsv(const SweepCommandOptions& o, const Io& io) {
 }
 
 SweepSpec SpecFor(const SweepCommandOptions& o) {
-  SweepSpec spec;
+  SweepSpec spec;  // the world options are applied by the caller
   for (const std::string& s : o.systems) {
     spec.systems.push_back(*executor::sim::ParseSystem(s));  // checked by CLI11
   }
@@ -102,8 +102,26 @@ SweepSpec SpecFor(const SweepCommandOptions& o) {
   spec.comms = o.comms;
   spec.trials = o.trials;
   spec.seed = o.seed;
-  spec.base.mines = o.mines;
   return spec;
+}
+
+// What the CSV's reader must not miss, on stderr (nothing when every run
+// ended in time): runs that hit the time limit, and fleet sizes whose
+// t and efficiency are undefined.
+void ReportLimits(const executor::sim::SweepSummary& s, double max_time,
+                  const Io& io) {
+  if (s.timed_out > 0) {
+    io.err << fmt::format(
+        "note: {} of {} runs hit the time limit ({:g} s; timed_out = 1): "
+        "their t and efficiency, where defined, are upper bounds\n",
+        s.timed_out, s.runs, max_time);
+  }
+  for (uint32_t n : s.no_reference) {
+    io.err << fmt::format(
+        "note: no biimaps run at 100% comms with {} vehicles finished: t and "
+        "efficiency are undefined (empty) for {} vehicles\n",
+        n, n);
+  }
 }
 
 // The CSV (header only in shard 0) to -o or stdout, the chart to --plot.
@@ -148,6 +166,10 @@ int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
   }
   SimPlan loaded = LoadSimPlan(o.plan, io);
   if (!loaded.plan) return loaded.exit_code;
+  SweepSpec spec = SpecFor(o);
+  if (!ApplySimWorldOptions(o.world, *loaded.plan, spec.base, io)) {
+    return kExitUsage;
+  }
   executor::sim::SweepProgress progress;
   if (io.tty) {
     progress = [&io](size_t done, size_t total) {
@@ -155,13 +177,14 @@ int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
     };
   }
   std::string error;
-  auto rows = executor::sim::RunSweep(*loaded.plan, SpecFor(o), *shard, o.jobs,
+  auto rows = executor::sim::RunSweep(*loaded.plan, spec, *shard, o.jobs,
                                       progress, &error);
   if (io.tty) io.err << '\n';
   if (!rows) {
     io.err << "error: cannot simulate '" << o.plan << "': " << error << '\n';
     return kExitUsage;
   }
+  ReportLimits(executor::sim::Summarize(*rows), o.world.max_time, io);
   return WriteResults(o, *loaded.plan, *shard, *rows, io);
 }
 
@@ -205,8 +228,7 @@ RunFn SetupSweep(CLI::App& sub) {
   sub.add_option("--from", o->from,
                  "draw --plot from this CSV instead of simulating")
       ->type_name("CSV");
-  sub.add_option("--mines", o->mines, "mines placed in the survey area per run")
-      ->capture_default_str();
+  AddSimWorldOptions(sub, o->world);
   return [o](const Io& io) { return RunSweepCommand(*o, io); };
 }
 

@@ -8,5 +8,6 @@ biimaps_library(biimaps_sim
   stoplight.cc
   survey.cc
   sweep.cc
+  timeline.cc
 )
 target_link_libraries(biimaps_sim PUBLIC biimaps_executor)

@@ -47,13 +47,17 @@ double RunResult::x() const {
   return mines == 0 ? 1.0 : static_cast<double>(mines_found) / mines;
 }
 
-Scores Score(const RunResult& run, double expected_time_s) {
+Scores Score(const RunResult& run, std::optional<double> expected_time_s) {
   Scores s;
-  s.t = run.time_s > 0 ? expected_time_s / run.time_s : 1.0;
   s.r = run.r();
   s.m = run.m();
   s.x = run.x();
-  s.efficiency = 100 * s.t * s.r * s.m * s.x;
+  if (expected_time_s) {
+    // A timed-out run's time_s is the limit, a lower bound of its time:
+    // this t is then an upper bound, as docs/experiment.md says.
+    s.t = run.time_s > 0 ? *expected_time_s / run.time_s : 1.0;
+    s.efficiency = 100 * *s.t * s.r * s.m * s.x;
+  }
   return s;
 }
 
@@ -69,6 +73,12 @@ constexpr double kSameMineMetres = 1.0;
 std::string Clock(double t) {
   const auto s = static_cast<int64_t>(std::floor(t));
   return fmt::format("{:02}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
+}
+
+std::vector<std::string> FleetNames(const Plan& plan, uint32_t n) {
+  std::vector<std::string> names;
+  for (uint32_t v = 0; v < n; ++v) names.push_back(plan.fleet[v].name);
+  return names;
 }
 
 struct Body {
@@ -89,28 +99,34 @@ struct Body {
 class Simulation {
  public:
   Simulation(const Plan& plan, const SimConfig& config, AcousticChannel channel,
-             std::ostream* log);
+             const TimelineOptions& timeline, std::ostream* log);
   RunResult Run();
 
  private:
   [[nodiscard]] bool Transmits(uint32_t v, uint64_t step) const;
   void Broadcasts(uint64_t step, double t);
   void UpdateWorld(uint32_t v, double t);
+  void DeliverToTruth(double t);
   void Act(uint32_t v, double t);
   void SetGoal(uint32_t v, std::optional<NodeIndex> goal);
   double Move(uint32_t v, double dt);  // returns unused time
-  void Scan(uint32_t v, double t);
+  void Scan(uint32_t v, const Vec3& from, double t);
+  void Found(uint32_t v, size_t mine, double t);
   void CountAchievements(uint32_t v);
   void Achieved(uint32_t v, NodeIndex n);
+  void TruthChanged(NodeIndex first = kNone);
+  [[nodiscard]] bool IsStatusLine(const LogLine& line) const;
   [[nodiscard]] bool AllDone() const;
   void Flush();
   void Header();
   RunResult Tally(double end, bool timed_out);
+  void CountGoals(RunResult& result) const;
 
   const Plan& plan_;
   SimConfig config_;
   AcousticChannel channel_;
-  std::ostream* log_;
+  std::optional<TimelineWriter> log_;
+  std::vector<std::string> status_texts_;  // "Got a status update from: X"
   uint32_t n_;
   StoplightScript script_;
   std::vector<std::unique_ptr<Controller>> ctl_;
@@ -124,19 +140,29 @@ class Simulation {
   std::vector<uint32_t> static_count_;               // by static goal
   std::vector<std::vector<uint32_t>> target_count_;  // by mine, template goal
   std::vector<size_t> counted_;  // own completions counted, by vehicle
+  // The ground truth (docs/experiment.md, "The metrics"): the plan on what
+  // happened; ever_ marks the nodes it ever had complete.
+  GoalState truth_;
+  std::vector<bool> ever_;
+  std::vector<NodeIndex> truth_target_;  // by mine: its instance's root
+  std::vector<uint32_t> truth_k_;        // by fleet vehicle: blocks used
   std::vector<LogLine> pending_;
   double last_done_ = 0;
 };
 
 Simulation::Simulation(const Plan& plan, const SimConfig& config,
-                       AcousticChannel channel, std::ostream* log)
+                       AcousticChannel channel, const TimelineOptions& timeline,
+                       std::ostream* log)
     : plan_(plan),
       config_(config),
       channel_(std::move(channel)),
-      log_(log),
       n_(config.vehicles),
       motion_(config.seed, Stream::kMotion),
-      sonar_(config.seed, Stream::kSonar) {
+      sonar_(config.seed, Stream::kSonar),
+      truth_(plan) {
+  if (log != nullptr) {
+    log_.emplace(timeline, FleetNames(plan, n_), config.max_time_s, *log);
+  }
   const double factor = config.system == System::kBiimaps2x ? 2.0 : 1.0;
   if (config.system == System::kStoplight) {
     script_ = BuildStoplightScript(plan, n_);
@@ -167,23 +193,44 @@ Simulation::Simulation(const Plan& plan, const SimConfig& config,
   static_count_.assign(plan.static_goal_count, 0);
   const uint32_t t = plan.targets ? plan.targets->goal_count : 0;
   target_count_.assign(mines_.size(), std::vector<uint32_t>(t, 0));
+  if (!timeline.status_lines) {
+    const Blackboard& board = ctl_[0]->board();
+    for (uint32_t u = 0; u < n_; ++u) {
+      status_texts_.push_back(
+          board.Describe(Event{0, Event::Kind::kStatusFrom, u, kNone}));
+    }
+  }
+  truth_target_.assign(mines_.size(), kNone);
+  truth_k_.assign(plan.fleet.size(), 0);
+  for (const WorldSetting& w : config.world) {
+    truth_.SetWorld(w.variable, w.value);
+  }
+  TruthChanged(0);
 }
 
 void Simulation::Header() {
-  if (log_ == nullptr) return;
-  *log_ << fmt::format(
+  if (!log_) return;
+  log_->Comment(fmt::format(
       "# biimaps sim: plan '{}', system {}, {} vehicles, comm {:.2f}, "
-      "seed {}\n",
-      plan_.name, SystemName(config_.system), n_, config_.comm, config_.seed);
+      "seed {}",
+      plan_.name, SystemName(config_.system), n_, config_.comm, config_.seed));
   for (size_t i = 0; i < mines_.size(); ++i) {
-    *log_ << fmt::format("# mine {} at [{:.1f},{:.1f},{:.1f}]\n", i + 1,
-                         mines_[i].x, mines_[i].y, mines_[i].z);
+    log_->Comment(fmt::format("# mine {} at [{:.1f},{:.1f},{:.1f}]", i + 1,
+                              mines_[i].x, mines_[i].y, mines_[i].z));
   }
 }
 
+// A status update is told by its exact wording (Blackboard::Describe of a
+// kStatusFrom event), which both controllers log unchanged.
+bool Simulation::IsStatusLine(const LogLine& line) const {
+  return std::find(status_texts_.begin(), status_texts_.end(), line.text) !=
+         status_texts_.end();
+}
+
 void Simulation::Flush() {
-  if (log_ == nullptr) {
+  if (!log_) {
     for (auto& c : ctl_) c->TakeLog(nullptr);
+    pending_.clear();
     return;
   }
   for (auto& c : ctl_) c->TakeLog(&pending_);
@@ -191,8 +238,8 @@ void Simulation::Flush() {
       pending_.begin(), pending_.end(),
       [](const LogLine& a, const LogLine& b) { return a.time < b.time; });
   for (const LogLine& line : pending_) {
-    *log_ << '[' << Clock(line.time) << "] " << plan_.fleet[line.vehicle].name
-          << ": " << line.text << '\n';
+    if (!status_texts_.empty() && IsStatusLine(line)) continue;
+    log_->Event(line.time, line.vehicle, line.text);
   }
   pending_.clear();
 }
@@ -232,6 +279,32 @@ void Simulation::UpdateWorld(uint32_t v, double t) {
       pending_.push_back(LogLine{
           t, v, fmt::format("message '{}' from '{}'", m.type, m.source)});
     }
+  }
+}
+
+// The truth hears every message when it is delivered (the vehicles'
+// sensor variables, battery and leak, are each vehicle's own and stay at
+// their initial values in the truth).
+void Simulation::DeliverToTruth(double t) {
+  bool any = false;
+  for (const MessageEvent& m : config_.messages) {
+    if (m.time_s <= t && m.time_s > t - config_.step_s) {
+      truth_.PostMessage(m.type, m.source);
+      any = true;
+    }
+  }
+  if (any) TruthChanged();
+}
+
+// Records what the truth has had complete, ever: the completions that
+// changed since the last call, and every node from `first` on (new ones).
+void Simulation::TruthChanged(NodeIndex first) {
+  ever_.resize(truth_.graph().size(), false);
+  for (const auto& [n, complete] : truth_.TakeFlips()) {
+    if (complete) ever_[n] = true;
+  }
+  for (NodeIndex n = first; n < ever_.size(); ++n) {
+    if (truth_.Complete(n, kConfirmed)) ever_[n] = true;
   }
 }
 
@@ -288,16 +361,50 @@ double Simulation::Move(uint32_t v, double dt) {
   return 0;
 }
 
-void Simulation::Scan(uint32_t v, double t) {
+// A sidescan looks sideways: a mine is seen, or missed, when it comes
+// abeam of the vehicle's motion from `from` to its position now, with the
+// chance the lateral-range curve gives for its distance across the track;
+// one draw per mine per goal (the pass). A vehicle that does not move
+// sees nothing.
+void Simulation::Scan(uint32_t v, const Vec3& from, double t) {
   Body& body = bodies_[v];
   if (body.scan_range <= 0) return;
+  const double dx = body.pos.x - from.x;
+  const double dy = body.pos.y - from.y;
+  const double len2 = dx * dx + dy * dy;
+  if (!(len2 > 0)) return;
   for (size_t i = 0; i < mines_.size(); ++i) {
     if (body.tried[i]) continue;
-    if (HorizontalDistance(body.pos, mines_[i]) > body.scan_range) continue;
+    const double mx = mines_[i].x - from.x;
+    const double my = mines_[i].y - from.y;
+    const double along = (mx * dx + my * dy) / len2;
+    if (along < 0 || along >= 1) continue;  // not abeam during this move
+    const double lateral = std::abs(mx * dy - my * dx) / std::sqrt(len2);
+    if (lateral > body.scan_range) continue;
     body.tried[i] = true;
-    if (!sonar_.Chance(config_.detect_probability)) continue;
-    found_[i] = true;
-    ctl_[v]->Discover(channel_.Quantise(mines_[i]), t);
+    const double p =
+        DetectionProbability(config_.sidescan, lateral, body.scan_range);
+    if (!sonar_.Chance(p)) continue;
+    Found(v, i, t);
+  }
+}
+
+// Vehicle v's sonar detected mine i. The truth gets one target instance
+// per mine, in a block of its own numbering (any valid block will do: the
+// truth is nobody's board); with none left, the mine's goals are counted
+// from the vehicles' completions alone.
+void Simulation::Found(uint32_t v, size_t mine, double t) {
+  ctl_[v]->Discover(channel_.Quantise(mines_[mine]), t);
+  if (found_[mine]) return;
+  found_[mine] = true;
+  const GoalGraph& graph = truth_.graph();
+  for (uint32_t u = 0; u < truth_k_.size(); ++u) {
+    if (!graph.ValidBlock(u, truth_k_[u])) continue;
+    const uint32_t instance =
+        truth_.Instantiate(u, truth_k_[u]++, channel_.Quantise(mines_[mine]));
+    truth_target_[mine] = graph.instances()[instance].first;
+    TruthChanged(truth_target_[mine]);
+    return;
   }
 }
 
@@ -316,13 +423,22 @@ void Simulation::Achieved(uint32_t v, NodeIndex n) {
   const Node& node = graph.node(n);
   if (node.in_floating) return;
   if (node.instance == kNone) {
-    if (n < static_count_.size()) ++static_count_[n];
+    if (n < static_count_.size()) {
+      ++static_count_[n];
+      truth_.SetAssertion(n, Assertion::kConfirmed);
+      TruthChanged();
+    }
     return;
   }
   const Vec3& at = graph.instances()[node.instance].position;
   for (size_t i = 0; i < mines_.size(); ++i) {
     if (HorizontalDistance(at, mines_[i]) <= kSameMineMetres) {
-      ++target_count_[i][node.goal - plan_.targets->root];
+      const uint32_t offset = node.goal - plan_.targets->root;
+      ++target_count_[i][offset];
+      if (truth_target_[i] != kNone) {
+        truth_.SetAssertion(truth_target_[i] + offset, Assertion::kConfirmed);
+        TruthChanged();
+      }
       return;
     }
   }
@@ -336,9 +452,10 @@ void Simulation::Act(uint32_t v, double t) {
   for (int i = 0; i < kMaxGoalsPerStep && left > 0; ++i) {
     SetGoal(v, ctl_[v]->Decide(now, body.pos));
     if (body.goal == kNone || body.op_done) return;
+    const Vec3 from = body.pos;
     const double rest = Move(v, left);
     now = t + config_.step_s - rest;
-    Scan(v, now);
+    Scan(v, from, now);
     if (!body.op_done) return;
     if (!ctl_[v]->OperationDone(now)) return;  // holds (floating, waiting)
     last_done_ = std::max(last_done_, now);
@@ -362,6 +479,7 @@ RunResult Simulation::Run() {
       static_cast<uint64_t>(std::ceil(config_.max_time_s / config_.step_s));
   for (uint64_t step = 0; step <= last; ++step) {
     const double t = static_cast<double>(step) * config_.step_s;
+    DeliverToTruth(t);
     for (uint32_t v = 0; v < n_; ++v) {
       ctl_[v]->BeginStep(t, Transmits(v, step));
       UpdateWorld(v, t);
@@ -377,6 +495,61 @@ RunResult Simulation::Run() {
   return Tally(config_.max_time_s, true);
 }
 
+// The goal accounting of docs/experiment.md ("The metrics") on the truth.
+void Simulation::CountGoals(RunResult& result) const {
+  const GoalGraph& graph = truth_.graph();
+  std::vector<uint32_t> times(graph.size(), 0);  // achieved by vehicles
+  std::copy(static_count_.begin(), static_count_.end(), times.begin());
+  for (size_t i = 0; i < mines_.size(); ++i) {
+    if (truth_target_[i] == kNone) continue;
+    for (uint32_t o = 0; o < target_count_[i].size(); ++o) {
+      times[truth_target_[i] + o] = target_count_[i][o];
+    }
+  }
+  // work[n]: a leaf under n was achieved or met; children follow parents.
+  std::vector<bool> work(graph.size(), false);
+  for (NodeIndex n = graph.size(); n-- > 0;) {
+    const Node& node = graph.node(n);
+    work[n] = node.leaf && (times[n] > 0 || ever_[n]);
+    for (NodeIndex c : node.children) work[n] = work[n] || work[c];
+  }
+  auto count = [&](uint32_t t) {
+    ++result.goals;
+    if (t > 0) ++result.achieved;
+    if (t > 1) ++result.redundant;
+  };
+  for (NodeIndex n = 0; n < graph.size();) {
+    const Node& node = graph.node(n);
+    const NodeIndex next = n + 1;
+    if (node.in_floating) {
+      n = next;
+    } else if (node.leaf) {
+      if (times[n] > 0) {
+        count(times[n]);
+      } else if (ever_[n] || truth_.Needed(n)) {
+        count(ever_[n] ? 1 : 0);  // met by its condition, or missed
+      }
+      n = next;
+    } else if (ever_[n] && !work[n] &&
+               std::none_of(node.children.begin(), node.children.end(),
+                            [&](NodeIndex c) { return ever_[c]; })) {
+      count(1);  // met by its own condition with nothing done under it
+      n = graph.SubtreeEnd(n);
+    } else {
+      n = next;
+    }
+  }
+  // Mines the truth had no block for: their template's leaves as done.
+  for (size_t i = 0; i < mines_.size(); ++i) {
+    if (!found_[i] || truth_target_[i] != kNone) continue;
+    for (uint32_t o = 0; o < target_count_[i].size(); ++o) {
+      if (plan_.goals[plan_.targets->root + o].children.empty()) {
+        count(target_count_[i][o]);
+      }
+    }
+  }
+}
+
 RunResult Simulation::Tally(double end, bool timed_out) {
   RunResult result;
   result.time_s = end;
@@ -384,42 +557,18 @@ RunResult Simulation::Tally(double end, bool timed_out) {
   result.mines = static_cast<uint32_t>(mines_.size());
   result.mines_found =
       static_cast<uint32_t>(std::count(found_.begin(), found_.end(), true));
-  // Static goals: the leaves the mission still needs given what was done
-  // (an `or` met one way does not miss the other), per the ground truth.
-  GoalState truth(plan_);
-  for (NodeIndex n = 0; n < static_count_.size(); ++n) {
-    if (static_count_[n] > 0) truth.SetAssertion(n, Assertion::kConfirmed);
-  }
-  const GoalGraph& graph = truth.graph();
-  auto count = [&](uint32_t times) {
-    ++result.goals;
-    if (times > 0) ++result.achieved;
-    if (times > 1) ++result.redundant;
-  };
-  for (NodeIndex n = 0; n < static_count_.size(); ++n) {
-    const Node& node = graph.node(n);
-    if (!node.leaf || node.in_floating) continue;
-    if (static_count_[n] > 0 || truth.Needed(n)) count(static_count_[n]);
-  }
-  for (size_t i = 0; i < mines_.size(); ++i) {
-    if (!found_[i]) continue;
-    for (uint32_t o = 0; o < target_count_[i].size(); ++o) {
-      if (plan_.goals[plan_.targets->root + o].children.empty()) {
-        count(target_count_[i][o]);
-      }
-    }
-  }
+  CountGoals(result);
   for (const auto& c : ctl_) {
     result.rollbacks += c->board().rollbacks();
     result.predictions += c->board().predictions();
   }
   result.channel = channel_.stats();
-  if (log_ != nullptr) {
-    *log_ << fmt::format(
+  if (log_) {
+    log_->Comment(fmt::format(
         "# end {}{}: {} of {} goals achieved, {} more than once; {} of {} "
-        "mines found\n",
+        "mines found",
         Clock(end), timed_out ? " (time limit)" : "", result.achieved,
-        result.goals, result.redundant, result.mines_found, result.mines);
+        result.goals, result.redundant, result.mines_found, result.mines));
   }
   return result;
 }
@@ -448,12 +597,25 @@ std::string CheckConfig(const Plan& plan, const SimConfig& c) {
   for (const WorldSetting& w : c.world) {
     if (w.variable >= plan.variables.size()) return "no such world variable";
   }
+  const SidescanModel& s = c.sidescan;
+  if (!(s.nadir_fraction >= 0 && s.nadir_fraction <= s.plateau_end_fraction &&
+        s.plateau_end_fraction <= 1 && s.plateau_probability >= 0 &&
+        s.plateau_probability <= 1)) {
+    return "the sidescan model needs 0 <= nadir <= plateau end <= 1 and a "
+           "probability in [0, 1]";
+  }
   return "";
 }
 
 }  // namespace
 
 std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
+                                  std::ostream* log, std::string* error) {
+  return Simulate(plan, config, TimelineOptions{}, log, error);
+}
+
+std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
+                                  const TimelineOptions& timeline,
                                   std::ostream* log, std::string* error) {
   SimConfig c = config;
   if (c.vehicles == 0) c.vehicles = static_cast<uint32_t>(plan.fleet.size());
@@ -467,7 +629,7 @@ std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
     if (error != nullptr) *error = problem;
     return std::nullopt;
   }
-  Simulation sim(plan, c, std::move(*channel), log);
+  Simulation sim(plan, c, std::move(*channel), timeline, log);
   return sim.Run();
 }
 

@@ -1,6 +1,8 @@
-// One simulated mission (DESIGN §6): the plan's first N vehicles at their
-// fleet speeds and start positions, straight-line kinematics, a sidescan
-// that detects mines within its swath, inspections that hold position,
+// One simulated mission (docs/experiment.md): the plan's first N vehicles
+// at their fleet speeds and start positions, straight-line kinematics, a
+// sidescan that detects mines abeam with a chance that depends on their
+// distance across the track, mines over the survey's operating area,
+// inspections that hold position,
 // battery drain, an injectable leak, and the acoustic channel. Driven by
 // the BIIMAPS executor (with prediction at factor 1 or 2) or by the
 // stoplight baseline. Deterministic: the same plan and config give the
@@ -17,6 +19,8 @@
 
 #include "compiler/plan.h"
 #include "executor/sim/acoustic_channel.h"
+#include "executor/sim/survey.h"
+#include "executor/sim/timeline.h"
 
 namespace biimaps::executor::sim {
 
@@ -57,16 +61,22 @@ struct SimConfig {
   double step_s = 1;
   double max_time_s = 6 * 3600;
   double speed_noise = 0.05;  // each goal runs at plan speed * U(1 +- this)
-  double detect_probability = 1.0;
+  SidescanModel sidescan;    // the chance of a detection across the track
   double battery_hours = 8;  // full to empty
   std::optional<LeakEvent> leak;
   std::vector<WorldSetting> world;
   std::vector<MessageEvent> messages;
 };
 
-// Ground truth of one run. Goals counted are the static leaves the mission
-// needs (not floating) and, for every discovered mine, the template's
-// leaves; a mine's goals count once however many instances name it.
+// Ground truth of one run (docs/experiment.md, "The metrics"). The truth
+// is the plan evaluated on what happened: the goals vehicles completed,
+// the messages delivered, the --world values, and one target instance per
+// discovered mine. Goals counted: every static, non-floating leaf that was
+// achieved or is still needed, and the same for each discovered mine's
+// instance; a goal whose condition the truth met without any vehicle
+// completing it (a message, ...) counts as achieved once; a non-leaf goal
+// so met with no work done under it counts as one goal instead of its
+// leaves. A mine's goals count once however many instances name it.
 struct RunResult {
   double time_s = 0;
   bool timed_out = false;
@@ -85,19 +95,27 @@ struct RunResult {
 
 // nullopt, with *error, when the plan cannot be simulated: no fleet,
 // vehicles out of range, a vehicle without positive speed, a bad config
-// value, or no status-frame layout.
+// value, or no status-frame layout. With `log`, writes the timeline in
+// `timeline`'s format (the default: one line per event).
 std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
                                   std::ostream* log, std::string* error);
+std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
+                                  const TimelineOptions& timeline,
+                                  std::ostream* log, std::string* error);
 
-// The paper's efficiency: t = expected / actual time, e = 100 t r m x.
+// The paper's efficiency: t = expected / mission time, e = 100 t r m x.
+// t and e are undefined (nullopt) when there is no expected time (no
+// reference run finished). A run that hit the time limit has only a lower
+// bound for its time, so its t and e are upper bounds, at most
+// expected / max_time (docs/experiment.md, "The metrics").
 struct Scores {
-  double t = 0;
+  std::optional<double> t;
   double r = 0;
   double m = 0;
   double x = 0;
-  double efficiency = 0;
+  std::optional<double> efficiency;
 };
-Scores Score(const RunResult& run, double expected_time_s);
+Scores Score(const RunResult& run, std::optional<double> expected_time_s);
 
 }  // namespace biimaps::executor::sim
 

@@ -50,20 +50,52 @@ double DistanceToSegment(const Vec3& p, const Segment& s) {
   return std::hypot(p.x - (s.a.x + t * dx), p.y - (s.a.y + t * dy));
 }
 
+double DetectionProbability(const SidescanModel& model, double lateral_m,
+                            double range_m) {
+  if (!(range_m > 0)) return 0;
+  const double x = std::abs(lateral_m) / range_m;
+  if (x < model.nadir_fraction || x > 1) return 0;
+  if (x <= model.plateau_end_fraction) return model.plateau_probability;
+  // Linear fall-off from the plateau's end to the maximum range.
+  return model.plateau_probability * (1 - x) /
+         (1 - model.plateau_end_fraction);
+}
+
+std::optional<Area> OperatingArea(const std::vector<Segment>& segments) {
+  if (segments.empty()) return std::nullopt;
+  Area area{std::numeric_limits<double>::infinity(),
+            std::numeric_limits<double>::infinity(),
+            -std::numeric_limits<double>::infinity(),
+            -std::numeric_limits<double>::infinity()};
+  double range = 0;
+  for (const Segment& s : segments) {
+    area.x0 = std::min({area.x0, s.a.x, s.b.x});
+    area.x1 = std::max({area.x1, s.a.x, s.b.x});
+    area.y0 = std::min({area.y0, s.a.y, s.b.y});
+    area.y1 = std::max({area.y1, s.a.y, s.b.y});
+    range = std::max(range, s.range);
+  }
+  area.x0 -= range;
+  area.y0 -= range;
+  area.x1 += range;
+  area.y1 += range;
+  return area;
+}
+
 namespace {
 
-// The segment whose swath covers p best (nearest), or nullptr.
-const Segment* Covering(const std::vector<Segment>& segments, const Vec3& p) {
-  const Segment* best = nullptr;
+// The segment nearest to p (horizontally). REQUIRES: segments not empty.
+const Segment& Nearest(const std::vector<Segment>& segments, const Vec3& p) {
+  const Segment* best = &segments.front();
   double best_d = std::numeric_limits<double>::infinity();
   for (const Segment& s : segments) {
     const double d = DistanceToSegment(p, s);
-    if (d <= s.range && d < best_d) {
+    if (d < best_d) {
       best = &s;
       best_d = d;
     }
   }
-  return best;
+  return *best;
 }
 
 }  // namespace
@@ -71,40 +103,20 @@ const Segment* Covering(const std::vector<Segment>& segments, const Vec3& p) {
 std::vector<Vec3> PlaceMines(const std::vector<Segment>& segments,
                              uint32_t count, double separation, Rng& rng) {
   std::vector<Vec3> mines;
-  if (segments.empty()) return mines;
-  // The box the tracks span (a survey's area, not the swath's overhang
-  // beyond its outer tracks), widened only along an axis it is thinner
-  // than a swath on, as for a single track.
-  double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x;
-  double hi_x = -lo_x, hi_y = -lo_x, range = 0;
-  for (const Segment& s : segments) {
-    lo_x = std::min({lo_x, s.a.x, s.b.x});
-    hi_x = std::max({hi_x, s.a.x, s.b.x});
-    lo_y = std::min({lo_y, s.a.y, s.b.y});
-    hi_y = std::max({hi_y, s.a.y, s.b.y});
-    range = std::max(range, s.range);
-  }
-  if (hi_x - lo_x < 2 * range) {
-    lo_x -= range;
-    hi_x += range;
-  }
-  if (hi_y - lo_y < 2 * range) {
-    lo_y -= range;
-    hi_y += range;
-  }
+  const std::optional<Area> area = OperatingArea(segments);
+  if (!area) return mines;
   const uint64_t budget = uint64_t{count} * 1000;
   for (uint64_t draw = 0; draw < budget && mines.size() < count; ++draw) {
-    Vec3 p{rng.Uniform(lo_x, hi_x), rng.Uniform(lo_y, hi_y), 0};
+    Vec3 p{rng.Uniform(area->x0, area->x1), rng.Uniform(area->y0, area->y1),
+           0};
     // Whole decimetres, as a sonar contact would be reported.
     p.x = std::round(p.x * 10) / 10;
     p.y = std::round(p.y * 10) / 10;
-    const Segment* s = Covering(segments, p);
-    if (s == nullptr) continue;
     const bool crowded = std::any_of(
         mines.begin(), mines.end(),
         [&](const Vec3& m) { return HorizontalDistance(m, p) < separation; });
     if (crowded) continue;
-    p.z = s->a.z;
+    p.z = Nearest(segments, p).a.z;
     mines.push_back(p);
   }
   return mines;

@@ -1,10 +1,13 @@
 // The survey a plan describes, as the simulated world needs it: the tracks
-// flown with a sidescan running (and its swath), and mines placed from the
-// seed inside the area those swaths cover.
+// flown with a sidescan running (and its range), the operating area they
+// are meant to cover, the sidescan's chance of detecting a mine at a given
+// distance across its track, and mines placed from the seed over the
+// operating area (docs/experiment.md, "The simulated world").
 #ifndef BIIMAPS_EXECUTOR_SIM_SURVEY_H_
 #define BIIMAPS_EXECUTOR_SIM_SURVEY_H_
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "compiler/plan.h"
@@ -20,6 +23,28 @@ inline constexpr double kDefaultSidescanRange = 50.0;
 // an ancestor's payload); 0 when no sidescan runs.
 double SidescanRange(const GoalGraph& graph, NodeIndex n);
 
+// A generic sidescan lateral-range curve: the chance that one pass
+// detects a mine, as a function of the mine's horizontal distance x
+// across the track, in fractions of the sonar's range R (the plan's
+// `<sidescan range>`). Zero in the nadir gap under the vehicle
+// (x < nadir_fraction R), plateau_probability across the useful swath
+// (up to plateau_end_fraction R), then falling linearly to zero at R;
+// zero beyond R. The defaults are assumptions of a generic curve (a
+// vehicle flying at about a tenth of the range above the seabed, whose
+// nadir gap is about as wide as its altitude), not measurements and not
+// tuned to any result. REQUIRES (checked by Simulate):
+// 0 <= nadir_fraction <= plateau_end_fraction <= 1, probability in [0, 1].
+struct SidescanModel {
+  double nadir_fraction = 0.1;
+  double plateau_end_fraction = 0.7;
+  double plateau_probability = 0.95;
+};
+
+// The curve above at lateral distance `lateral_m` for range `range_m`
+// (0 when range_m <= 0).
+double DetectionProbability(const SidescanModel& model, double lateral_m,
+                            double range_m);
+
 struct Segment {
   Vec3 a;
   Vec3 b;
@@ -33,10 +58,23 @@ std::vector<Segment> SurveySegments(const GoalGraph& graph);
 // Horizontal distance from p to the segment.
 double DistanceToSegment(const Vec3& p, const Segment& s);
 
-// `count` mines uniformly in the surveyed area (the box the tracks span,
-// and within a swath of some segment), at least `separation` metres
-// apart, at the depth of the nearest track. Fewer when the area cannot hold
-// them (rejection sampling with a fixed budget of draws).
+// An axis-aligned box in the horizontal plane.
+struct Area {
+  double x0 = 0;
+  double y0 = 0;
+  double x1 = 0;
+  double y1 = 0;
+};
+
+// The operating area of a survey: the bounding box of its tracks widened
+// on every side by the largest sidescan range, the area the survey's
+// swaths nominally cover. nullopt when there are no segments.
+std::optional<Area> OperatingArea(const std::vector<Segment>& segments);
+
+// `count` mines uniformly over the operating area (whole decimetres), at
+// least `separation` metres apart, each at the depth of the track nearest
+// to it. Fewer when the area cannot hold them (rejection sampling with a
+// fixed budget of draws); none without segments.
 std::vector<Vec3> PlaceMines(const std::vector<Segment>& segments,
                              uint32_t count, double separation, Rng& rng);
 

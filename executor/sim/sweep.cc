@@ -5,6 +5,7 @@
 #include <atomic>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <set>
 #include <thread>
@@ -148,40 +149,70 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
       return std::nullopt;
     }
   }
-  std::map<uint32_t, double> expected;  // DESIGN §6
+  // The expected time: the mean over the reference runs that finished (a
+  // timed-out run's time is only a lower bound); none finished: undefined.
+  std::map<uint32_t, std::optional<double>> expected;
   for (uint32_t n : sizes) {
     double sum = 0;
+    uint32_t finished = 0;
     for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
-      sum += list.Find(Reference(spec, n, trial)).result->time_s;
+      const RunResult& ref = *list.Find(Reference(spec, n, trial)).result;
+      if (ref.timed_out) continue;
+      sum += ref.time_s;
+      ++finished;
     }
-    expected[n] = sum / spec.trials;
+    if (finished > 0) expected[n] = sum / finished;
   }
   std::vector<SweepRow> rows;
   rows.reserve(row_tasks.size());
   for (size_t t : row_tasks) {
     SweepRow row = list.tasks[t].row;
     row.run = *list.tasks[t].result;
-    row.scores = Score(row.run, expected[row.vehicles]);
+    row.expected_time_s = expected[row.vehicles];
+    row.scores = Score(row.run, row.expected_time_s);
     rows.push_back(row);
   }
   return rows;
 }
 
+SweepSummary Summarize(const std::vector<SweepRow>& rows) {
+  SweepSummary summary;
+  std::set<uint32_t> undefined;
+  for (const SweepRow& row : rows) {
+    ++summary.runs;
+    if (row.run.timed_out) ++summary.timed_out;
+    if (!row.expected_time_s) undefined.insert(row.vehicles);
+  }
+  summary.no_reference.assign(undefined.begin(), undefined.end());
+  return summary;
+}
+
+namespace {
+
+// An empty field for an undefined value: what CSV readers (pandas, R,
+// spreadsheets) take as missing.
+std::string Field(const std::optional<double>& value, int precision) {
+  return value ? fmt::format("{:.{}f}", *value, precision) : std::string();
+}
+
+}  // namespace
+
 std::string SweepCsvLine(const SweepRow& row) {
-  return fmt::format(
-      "{},{},{:.2f},{},{},{:.1f},{:.4f},{:.4f},{:.4f},{:.4f},{:.2f}\n",
-      SystemName(row.system), row.vehicles, row.comm, row.trial, row.seed,
-      row.run.time_s, row.scores.t, row.scores.r, row.scores.m, row.scores.x,
-      row.scores.efficiency);
+  return fmt::format("{},{},{:.2f},{},{},{:.1f},{},{},{:.4f},{:.4f},{:.4f},{}\n",
+                     SystemName(row.system), row.vehicles, row.comm, row.trial,
+                     row.seed, row.run.time_s, row.run.timed_out ? 1 : 0,
+                     Field(row.scores.t, 4), row.scores.r, row.scores.m,
+                     row.scores.x, Field(row.scores.efficiency, 2));
 }
 
 std::vector<EfficiencyPoint> PointsOf(const std::vector<SweepRow>& rows) {
   std::vector<EfficiencyPoint> points;
   points.reserve(rows.size());
   for (const SweepRow& row : rows) {
+    if (!row.scores.efficiency) continue;  // undefined: nothing to plot
     // As the CSV has it, so a chart drawn from the CSV (--from) is the
     // same bytes as one drawn from the sweep.
-    const std::string e = fmt::format("{:.2f}", row.scores.efficiency);
+    const std::string e = fmt::format("{:.2f}", *row.scores.efficiency);
     double efficiency = 0;
     std::from_chars(e.data(), e.data() + e.size(), efficiency);
     points.push_back(EfficiencyPoint{std::string(SystemName(row.system)),
@@ -204,6 +235,10 @@ std::vector<std::string_view> SplitCommas(std::string_view line) {
   return fields;
 }
 
+// The layout before the timed_out column.
+constexpr std::string_view kOldSweepCsvHeader =
+    "system,vehicles,comm,trial,seed,time_s,t,r,m,x,efficiency";
+
 template <typename T>
 bool ParseNumber(std::string_view text, T& value) {
   auto [ptr, ec] =
@@ -224,18 +259,27 @@ std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
                                         : csv.substr(end + 1);
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty() || line == kSweepCsvHeader) continue;
+    if (line.empty() || line == kSweepCsvHeader ||
+        line == kOldSweepCsvHeader) {
+      continue;
+    }
     const std::vector<std::string_view> f = SplitCommas(line);
     EfficiencyPoint p;
-    if (f.size() != 11 || !ParseSystem(f[0]) ||
-        !ParseNumber(f[1], p.vehicles) || !ParseNumber(f[2], p.comm) ||
-        !ParseNumber(f[10], p.efficiency)) {
+    const bool fields = f.size() == 12 || f.size() == 11;
+    const std::string_view e = fields ? f.back() : std::string_view();
+    if (!fields || !ParseSystem(f[0]) || !ParseNumber(f[1], p.vehicles) ||
+        !ParseNumber(f[2], p.comm) ||
+        (f.size() == 12 && f[6] != "0" && f[6] != "1") ||
+        (!e.empty() && (!ParseNumber(e, p.efficiency) ||
+                        !std::isfinite(p.efficiency))) ||
+        (e.empty() && f.size() == 11)) {
       if (error != nullptr) {
         *error =
             fmt::format("line {}: not a row of '{}'", line_no, kSweepCsvHeader);
       }
       return std::nullopt;
     }
+    if (e.empty()) continue;  // efficiency undefined: not a point
     p.system = std::string(f[0]);
     points.push_back(std::move(p));
   }

@@ -1,7 +1,8 @@
 // The paper's experiment as a batch: every system x fleet size x comm
 // level x trial, each a seeded Simulate run, scored against the expected
-// time (DESIGN §6: the mean biimaps time at 100 % comms for that fleet
-// size, over the same trials). Rows are numbered in one fixed order
+// time (docs/experiment.md, "The metrics": the mean biimaps time at 100 %
+// comms for that fleet size over the same trials' runs that finished;
+// undefined when none did). Rows are numbered in one fixed order
 // (system, vehicles, comm, trial); results never depend on how many
 // threads ran them, and shard I of N is a contiguous slice of the rows,
 // so shard outputs concatenated in order are the whole sweep.
@@ -43,6 +44,7 @@ struct SweepRow {
   uint64_t seed = 0;   // of this run
   RunResult run;
   Scores scores;
+  std::optional<double> expected_time_s;  // of its fleet size
 };
 
 // The seed of trial `trial` (from 1): the same for every system, fleet
@@ -65,8 +67,9 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
                                               std::string* error);
 
 inline constexpr std::string_view kSweepCsvHeader =
-    "system,vehicles,comm,trial,seed,time_s,t,r,m,x,efficiency";
-// One CSV line (with '\n'); numbers in fixed precision.
+    "system,vehicles,comm,trial,seed,time_s,timed_out,t,r,m,x,efficiency";
+// One CSV line (with '\n'); numbers in fixed precision; timed_out is 0 or
+// 1; t and efficiency are empty fields when undefined.
 std::string SweepCsvLine(const SweepRow& row);
 
 // The parts of a CSV row the chart needs.
@@ -77,11 +80,22 @@ struct EfficiencyPoint {
   double efficiency = 0;
 };
 // Parses a sweep CSV (header optional, repeated headers from concatenated
-// shards skipped). nullopt, with *error naming the line, on a bad row.
+// shards skipped; rows of the layout before timed_out, 11 fields, are
+// read too). Rows whose efficiency is undefined (empty) give no point.
+// nullopt, with *error naming the line, on a bad row.
 std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
                                                           std::string* error);
-// The rows' points, efficiency rounded as the CSV prints it.
+// The rows' points, efficiency rounded as the CSV prints it; rows whose
+// efficiency is undefined give none.
 std::vector<EfficiencyPoint> PointsOf(const std::vector<SweepRow>& rows);
+
+// What a reader of the CSV should know first.
+struct SweepSummary {
+  size_t runs = 0;
+  size_t timed_out = 0;                // runs that hit the time limit
+  std::vector<uint32_t> no_reference;  // fleet sizes with t undefined
+};
+SweepSummary Summarize(const std::vector<SweepRow>& rows);
 
 }  // namespace biimaps::executor::sim
 
