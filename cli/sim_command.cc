@@ -78,13 +78,11 @@ void PrintText(const Plan& plan, const SimConfig& c, const RunResult& run,
   out << fmt::format("plan '{}': {}, {} vehicles, comm {:.2f}, seed {}\n",
                      plan.name, executor::sim::SystemName(c.system), c.vehicles,
                      c.comm, c.seed);
-  out << fmt::format("time_s      {:.1f}{} (expected {}: biimaps at 100% "
-                     "comms, same seed)\n",
-                     run.time_s,
-                     run.timed_out ? " (time limit: the mission did not end)"
-                                   : "",
-                     expected ? fmt::format("{:.1f}", *expected)
-                              : std::string("undefined"));
+  out << fmt::format(
+      "time_s      {:.1f}{} (expected {}: biimaps at 100% "
+      "comms, same seed)\n",
+      run.time_s, run.timed_out ? " (time limit: the mission did not end)" : "",
+      expected ? fmt::format("{:.1f}", *expected) : std::string("undefined"));
   out << fmt::format("t           {}\n", Bounded(s.t, 4, run.timed_out));
   out << fmt::format("r           {:.4f} ({} of {} achieved goals only once)\n",
                      s.r, run.achieved - run.redundant, run.achieved);
@@ -162,8 +160,8 @@ std::optional<SimConfig> ConfigFor(const SimCommandOptions& o, const Plan& plan,
 std::optional<executor::sim::TimelineOptions> TimelineFor(
     const SimCommandOptions& o, const Io& io) {
   executor::sim::TimelineOptions t;
-  if (o.log.empty() && (o.log_format != "lines" || !o.start.empty() ||
-                        o.no_status_lines)) {
+  if (o.log.empty() &&
+      (o.log_format != "lines" || !o.start.empty() || o.no_status_lines)) {
     io.err << "error: --log-format, --start and --no-status-lines lay out the "
               "timeline: give --log FILE too\n";
     return std::nullopt;
@@ -171,7 +169,8 @@ std::optional<executor::sim::TimelineOptions> TimelineFor(
   t.format = o.log_format == "columns" ? executor::sim::TimelineFormat::kColumns
                                        : executor::sim::TimelineFormat::kLines;
   t.status_lines = !o.no_status_lines;
-  if (!o.start.empty() && !(t.start_s = executor::sim::ParseStartTime(o.start))) {
+  if (!o.start.empty() &&
+      !(t.start_s = executor::sim::ParseStartTime(o.start))) {
     io.err << "error: --start wants a date and time YYYY-MM-DDTHH:MM:SS "
               "(1970 or later), got '"
            << o.start << "'\n";

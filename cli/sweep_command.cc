@@ -84,10 +84,17 @@ int PlotFromCsv(const SweepCommandOptions& o, const Io& io) {
     return kExitUsage;
   }
   std::string problem;
-  auto points = executor::sim::ParseSweepCsv(csv, &problem);
+  size_t undefined = 0;
+  auto points = executor::sim::ParseSweepCsv(csv, &problem, &undefined);
   if (!points) {
     io.err << "error: " << o.from << ": " << problem << '\n';
     return kExitFindings;
+  }
+  if (undefined > 0) {
+    io.err << fmt::format(
+        "note: {}: {} rows have no efficiency (undefined) and are not "
+        "plotted\n",
+        o.from, undefined);
   }
   return WriteOut(o.plot,
                   executor::sim::EfficiencyChartSvg(*points, "Efficiency"), io);

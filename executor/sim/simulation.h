@@ -61,8 +61,8 @@ struct SimConfig {
   double step_s = 1;
   double max_time_s = 6 * 3600;
   double speed_noise = 0.05;  // each goal runs at plan speed * U(1 +- this)
-  SidescanModel sidescan;    // the chance of a detection across the track
-  double battery_hours = 8;  // full to empty
+  SidescanModel sidescan;     // the chance of a detection across the track
+  double battery_hours = 8;   // full to empty
   std::optional<LeakEvent> leak;
   std::vector<WorldSetting> world;
   std::vector<MessageEvent> messages;

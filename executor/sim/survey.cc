@@ -57,8 +57,7 @@ double DetectionProbability(const SidescanModel& model, double lateral_m,
   if (x < model.nadir_fraction || x > 1) return 0;
   if (x <= model.plateau_end_fraction) return model.plateau_probability;
   // Linear fall-off from the plateau's end to the maximum range.
-  return model.plateau_probability * (1 - x) /
-         (1 - model.plateau_end_fraction);
+  return model.plateau_probability * (1 - x) / (1 - model.plateau_end_fraction);
 }
 
 std::optional<Area> OperatingArea(const std::vector<Segment>& segments) {
@@ -107,8 +106,7 @@ std::vector<Vec3> PlaceMines(const std::vector<Segment>& segments,
   if (!area) return mines;
   const uint64_t budget = uint64_t{count} * 1000;
   for (uint64_t draw = 0; draw < budget && mines.size() < count; ++draw) {
-    Vec3 p{rng.Uniform(area->x0, area->x1), rng.Uniform(area->y0, area->y1),
-           0};
+    Vec3 p{rng.Uniform(area->x0, area->x1), rng.Uniform(area->y0, area->y1), 0};
     // Whole decimetres, as a sonar contact would be reported.
     p.x = std::round(p.x * 10) / 10;
     p.y = std::round(p.y * 10) / 10;

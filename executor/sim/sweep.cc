@@ -198,11 +198,12 @@ std::string Field(const std::optional<double>& value, int precision) {
 }  // namespace
 
 std::string SweepCsvLine(const SweepRow& row) {
-  return fmt::format("{},{},{:.2f},{},{},{:.1f},{},{},{:.4f},{:.4f},{:.4f},{}\n",
-                     SystemName(row.system), row.vehicles, row.comm, row.trial,
-                     row.seed, row.run.time_s, row.run.timed_out ? 1 : 0,
-                     Field(row.scores.t, 4), row.scores.r, row.scores.m,
-                     row.scores.x, Field(row.scores.efficiency, 2));
+  return fmt::format(
+      "{},{},{:.2f},{},{},{:.1f},{},{},{:.4f},{:.4f},{:.4f},{}\n",
+      SystemName(row.system), row.vehicles, row.comm, row.trial, row.seed,
+      row.run.time_s, row.run.timed_out ? 1 : 0, Field(row.scores.t, 4),
+      row.scores.r, row.scores.m, row.scores.x,
+      Field(row.scores.efficiency, 2));
 }
 
 std::vector<EfficiencyPoint> PointsOf(const std::vector<SweepRow>& rows) {
@@ -249,8 +250,10 @@ bool ParseNumber(std::string_view text, T& value) {
 }  // namespace
 
 std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
-                                                          std::string* error) {
+                                                          std::string* error,
+                                                          size_t* undefined) {
   std::vector<EfficiencyPoint> points;
+  if (undefined != nullptr) *undefined = 0;
   size_t line_no = 0;
   while (!csv.empty()) {
     const size_t end = csv.find('\n');
@@ -259,8 +262,7 @@ std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
                                         : csv.substr(end + 1);
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line.empty() || line == kSweepCsvHeader ||
-        line == kOldSweepCsvHeader) {
+    if (line.empty() || line == kSweepCsvHeader || line == kOldSweepCsvHeader) {
       continue;
     }
     const std::vector<std::string_view> f = SplitCommas(line);
@@ -270,8 +272,8 @@ std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
     if (!fields || !ParseSystem(f[0]) || !ParseNumber(f[1], p.vehicles) ||
         !ParseNumber(f[2], p.comm) ||
         (f.size() == 12 && f[6] != "0" && f[6] != "1") ||
-        (!e.empty() && (!ParseNumber(e, p.efficiency) ||
-                        !std::isfinite(p.efficiency))) ||
+        (!e.empty() &&
+         (!ParseNumber(e, p.efficiency) || !std::isfinite(p.efficiency))) ||
         (e.empty() && f.size() == 11)) {
       if (error != nullptr) {
         *error =
@@ -279,7 +281,10 @@ std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
       }
       return std::nullopt;
     }
-    if (e.empty()) continue;  // efficiency undefined: not a point
+    if (e.empty()) {  // efficiency undefined: not a point
+      if (undefined != nullptr) ++*undefined;
+      continue;
+    }
     p.system = std::string(f[0]);
     points.push_back(std::move(p));
   }

@@ -81,10 +81,11 @@ struct EfficiencyPoint {
 };
 // Parses a sweep CSV (header optional, repeated headers from concatenated
 // shards skipped; rows of the layout before timed_out, 11 fields, are
-// read too). Rows whose efficiency is undefined (empty) give no point.
-// nullopt, with *error naming the line, on a bad row.
-std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
-                                                          std::string* error);
+// read too). Rows whose efficiency is undefined (empty) give no point;
+// *undefined, when given, counts them. nullopt, with *error naming the
+// line, on a bad row.
+std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(
+    std::string_view csv, std::string* error, size_t* undefined = nullptr);
 // The rows' points, efficiency rounded as the CSV prints it; rows whose
 // efficiency is undefined give none.
 std::vector<EfficiencyPoint> PointsOf(const std::vector<SweepRow>& rows);

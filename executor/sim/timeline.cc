@@ -58,9 +58,9 @@ bool Digits(std::string_view text, size_t at, size_t digits, int64_t& value) {
 }
 
 size_t CodePoints(std::string_view text) {
-  return static_cast<size_t>(std::count_if(text.begin(), text.end(), [](char c) {
-    return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
-  }));
+  return static_cast<size_t>(std::count_if(
+      text.begin(), text.end(),
+      [](char c) { return (static_cast<unsigned char>(c) & 0xC0) != 0x80; }));
 }
 
 // The byte length of the first `n` code points of text (all of it when
@@ -160,9 +160,7 @@ TimelineWriter::TimelineWriter(TimelineOptions options,
   options_.column_width = std::max<uint32_t>(options_.column_width, 8);
 }
 
-void TimelineWriter::Comment(std::string_view line) {
-  out_ << line << '\n';
-}
+void TimelineWriter::Comment(std::string_view line) { out_ << line << '\n'; }
 
 // One table row: `first` in the time column, cells[c] (wrapped lines)
 // in vehicle column c; as many lines as the tallest cell, each ending
@@ -181,8 +179,8 @@ void TimelineWriter::Row(std::string_view first,
       const std::string_view text =
           k < cells[c].size() ? std::string_view(cells[c][k]) : "";
       line += " | ";
-      line += c + 1 == last ? std::string(text)
-                            : Pad(text, options_.column_width);
+      line +=
+          c + 1 == last ? std::string(text) : Pad(text, options_.column_width);
     }
     while (!line.empty() && line.back() == ' ') line.pop_back();
     out_ << line << '\n';

@@ -17,6 +17,8 @@ using ::biimaps::testing::ReadFile;
 
 const std::string kPlan =
     std::string(BIIMAPS_SOURCE_DIR) + "/plans/mcm-4auv.xml";
+const std::string kHarbour =
+    std::string(BIIMAPS_SOURCE_DIR) + "/plans/harbour-inspection.xml";
 
 struct Result {
   int code;
@@ -116,7 +118,8 @@ TEST(SweepCommandTest, ShardFilesConcatenateToTheWholeCsv) {
   };
   const std::string whole = run({"--jobs", "1"}, Temp("whole.csv"));
   EXPECT_EQ(
-      whole.rfind("system,vehicles,comm,trial,seed,time_s,t,r,m,x,efficiency\n",
+      whole.rfind("system,vehicles,comm,trial,seed,time_s,timed_out,t,r,m,x,"
+                  "efficiency\n",
                   0),
       0u);
   EXPECT_EQ(run({"--jobs", "3"}, Temp("jobs.csv")), whole);
@@ -145,6 +148,143 @@ TEST(SweepCommandTest, PlotsAChartAndReplotsFromCsv) {
   EXPECT_EQ(r.code, kExitUsage);
   EXPECT_EQ(r.err, "error: --shard wants I/N with 0 <= I < N, got '3/3'\n");
   for (const std::string& f : {csv, svg, again}) std::filesystem::remove(f);
+}
+
+// The harbour plan's wall survey waits for visibility the simulator does
+// not model: without --world every run hits the time limit.
+TEST(SimCommandTest, ATimedOutRunIsNotScoredAsOnTime) {
+  Result r = Cli({"sim", kHarbour, "--max-time", "600", "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* key :
+       {"\"timed_out\": true,", "\"expected_time_s\": null,", "\"t\": null,",
+        "\"efficiency\": null,", "\"m\": 0.4000,"}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+  }
+  r = Cli({"sim", kHarbour, "--max-time", "600"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("time_s      600.0 (time limit: the mission did not "
+                       "end) (expected undefined"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\nt           undefined (no expected time"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("\nefficiency  undefined"), std::string::npos);
+  // The leak strands the stoplight inspector; biimaps, the reference,
+  // finishes: t is bounded by expected / max_time.
+  r = Cli({"sim", kPlan, "--system", "stoplight", "--vehicles", "3", "--seed",
+           "3", "--leak", "0@300", "--max-time", "7200", "--format", "json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"timed_out\": true,"), std::string::npos);
+  const size_t at = r.out.find("\"t\": ");
+  ASSERT_NE(at, std::string::npos);
+  const double t = std::stod(r.out.substr(at + 5));
+  EXPECT_GT(t, 0.2);
+  EXPECT_LT(t, 0.5);  // about 2,000 s of 7,200
+}
+
+TEST(SimCommandTest, AGoalMetByAMessageIsAccomplished) {
+  Result r = Cli({"sim", kHarbour, "--world", "visibility=12", "--message",
+                  "hull-clear/cad-cac@0"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\nm           1.0000 (5 of 5 goals achieved)\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\nr           1.0000 (5 of 5 achieved goals only "
+                       "once)\n"),
+            std::string::npos);
+}
+
+TEST(SimCommandTest, GoldenColumnsTimeline) {
+  const std::string log = Temp("columns.log");
+  Result r = Cli({"sim", kPlan, "--vehicles", "2", "--comm", "0.5", "--seed",
+                  "7", "--log", log, "--log-format", "columns", "--start",
+                  "2008-10-02T12:32:41", "--no-status-lines"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string path = std::string(BIIMAPS_SOURCE_DIR) +
+                           "/tests/data/executor/mcm-2auv-comm50-seed7.columns";
+  const std::string got = ReadFile(log);
+  if (std::getenv("BIIMAPS_UPDATE_GOLDEN") != nullptr) {
+    std::ofstream(path, std::ios::binary) << got;
+  }
+  EXPECT_EQ(got, ReadFile(path));
+  EXPECT_NE(got.find("\n[2008-10-02 12:32:41] | executing Leg 1\n"),
+            std::string::npos);
+  EXPECT_EQ(got.find("Got a status update"), std::string::npos);
+  std::filesystem::remove(log);
+}
+
+TEST(SimCommandTest, TimelineOptionsAreChecked) {
+  Result r =
+      Cli({"sim", kPlan, "--log", "-", "--start", "2008-02-30T00:00:00"});
+  EXPECT_EQ(r.code, kExitUsage);
+  EXPECT_EQ(r.err,
+            "error: --start wants a date and time YYYY-MM-DDTHH:MM:SS (1970 or "
+            "later), got '2008-02-30T00:00:00'\n");
+  r = Cli({"sim", kPlan, "--log-format", "columns"});
+  EXPECT_EQ(r.code, kExitUsage);
+  EXPECT_EQ(r.err,
+            "error: --log-format, --start and --no-status-lines lay out the "
+            "timeline: give --log FILE too\n");
+  r = Cli({"sim", kPlan, "--log", "-", "--log-format", "table"});
+  EXPECT_EQ(r.code, kExitUsage);
+}
+
+TEST(SweepCommandTest, WorldAndMessageApplyToEveryRun) {
+  const std::vector<std::string> args = {"sweep",      kHarbour,
+                                         "--systems",  "biimaps,stoplight",
+                                         "--vehicles", "2",
+                                         "--comm",     "1.0,0.5",
+                                         "--trials",   "2",
+                                         "--world",    "visibility=12",
+                                         "--message",  "hull-clear/cad-cac@0"};
+  Result r = Cli(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  std::istringstream csv(r.out);
+  std::string line;
+  std::getline(csv, line);  // the header
+  size_t rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    // timed_out 0, t defined, m 1: the message met Hull Check.
+    EXPECT_NE(line.find(",0,"), std::string::npos) << line;
+    EXPECT_NE(line.find(",1.0000,1.0000,1.0000,"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 8u);
+  // The same parsing as sim's.
+  r = Cli({"sweep", kHarbour, "--world", "clarity=3"});
+  EXPECT_EQ(r.code, kExitUsage);
+  EXPECT_EQ(r.err,
+            "error: --world wants NAME=VALUE with a world variable of the "
+            "plan, got 'clarity=3'\n");
+  r = Cli({"sweep", kHarbour, "--message", "@5"});
+  EXPECT_EQ(r.code, kExitUsage);
+  EXPECT_EQ(r.err, "error: --message wants TYPE[/SOURCE]@SECONDS, got '@5'\n");
+}
+
+TEST(SweepCommandTest, TimedOutRunsAreReportedAndNotPlotted) {
+  const std::string csv = Temp("late.csv"), svg = Temp("late.svg");
+  Result r = Cli({"sweep", kHarbour, "--systems", "biimaps", "--vehicles", "2",
+                  "--comm", "1.0,0.5", "--trials", "2", "--max-time", "900",
+                  "-o", csv, "--plot", svg});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "note: 4 of 4 runs hit the time limit (900 s; timed_out = 1): "
+            "their t and efficiency, where defined, are upper bounds\n"
+            "note: no biimaps run at 100% comms with 2 vehicles finished: t "
+            "and efficiency are undefined (empty) for 2 vehicles\n");
+  const std::string rows = ReadFile(csv);
+  EXPECT_NE(rows.find("\nbiimaps,2,1.00,1,"), std::string::npos);
+  EXPECT_NE(rows.find(",900.0,1,,1.0000,0.4000,1.0000,\n"), std::string::npos)
+      << rows;
+  EXPECT_EQ(ReadFile(svg).find("<polyline "), std::string::npos);
+  r = Cli({"sweep", "--from", csv, "--plot", svg});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "note: " + csv +
+                       ": 4 rows have no efficiency (undefined) and are not "
+                       "plotted\n");
+  EXPECT_EQ(ReadFile(svg).find("<polyline "), std::string::npos);
+  for (const std::string& f : {csv, svg}) std::filesystem::remove(f);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "executor/sim/simulation.h"
 #include "executor/sim/stoplight.h"
 #include "executor/sim/survey.h"
+#include "executor/sim/timeline.h"
 #include "schema/plan_schema.h"
 #include "tests/executor/test_plan.h"
 #include "tests/test_files.h"
@@ -64,8 +65,7 @@ TEST(SimTest, AtFullCommsNoGoalIsAchievedTwiceAndNoneIsMissed) {
         EXPECT_FALSE(r.timed_out);
         EXPECT_EQ(r.redundant, 0u);
         EXPECT_EQ(r.achieved, r.goals);
-        EXPECT_EQ(r.mines_found, r.mines);
-        EXPECT_EQ(r.goals, 12 + r.mines);  // legs + one target per mine
+        EXPECT_EQ(r.goals, 12 + r.mines_found);  // legs + one per found mine
       }
     }
   }
@@ -137,6 +137,89 @@ TEST(SimTest, APlanThatCannotCompleteRunsToTheTimeLimit) {
   EXPECT_EQ(r.achieved, 1u);
   EXPECT_EQ(r.goals, 2u);
   EXPECT_DOUBLE_EQ(r.m(), 0.5);
+  // Its time is only a lower bound: never scored as on time.
+  const Scores none = Score(r, std::nullopt);
+  EXPECT_FALSE(none.t);
+  EXPECT_FALSE(none.efficiency);
+  const Scores bounded = Score(r, 300.0);
+  EXPECT_DOUBLE_EQ(*bounded.t, 0.5);  // expected / max_time
+  EXPECT_DOUBLE_EQ(*bounded.efficiency, 25);
+}
+
+RunResult RunWithMessage(const Plan& plan, const std::string& type) {
+  SimConfig c = Config(System::kBiimaps, 0, 1.0, 1);
+  if (!type.empty()) c.messages.push_back({type, "", 0});
+  return RunSim(plan, c);
+}
+
+TEST(SimTest, AGoalMetByAMessageIsAccomplished) {
+  DiagnosticList sink;
+  LoadResult loaded =
+      schema::LoadPlan(Repo("plans/harbour-inspection.xml"), sink);
+  ASSERT_TRUE(loaded.plan);
+  SimConfig c = Config(System::kBiimaps, 0, 1.0, 1);
+  c.world.push_back({FindVariable(*loaded.plan, "visibility"), 12});
+  c.messages.push_back({"hull-clear", "cad-cac", 0});
+  // Nobody loiters at Hull Check: the CAD/CAC's message met its condition.
+  const RunResult r = RunSim(*loaded.plan, c);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.goals, 5u);  // 2 wall runs, the hull, 2 of the 3 bottles
+  EXPECT_EQ(r.achieved, 5u);
+  EXPECT_EQ(r.redundant, 0u);
+  EXPECT_DOUBLE_EQ(r.m(), 1.0);
+}
+
+TEST(SimTest, AGroupMetByAMessageCountsAsOneGoal) {
+  // Box is complete once "box-clear" arrives; nothing under it is needed.
+  Plan plan = testing::ParseOrFail(
+      "<plan name=\"msg\" format=\"1\"><fleet>"
+      "<vehicle name=\"A\" id=\"1\" speed=\"2\"/></fleet>"
+      "<goal name=\"Mission\">" +
+      testing::Waypoint("W", 20, 0) +
+      "<goal name=\"Box\"><condition><message type=\"box-clear\"/>"
+      "</condition>" +
+      testing::Waypoint("B1", 0, 40) + testing::Waypoint("B2", 0, 80) +
+      "</goal></goal></plan>");
+  const RunResult cleared = RunWithMessage(plan, "box-clear");
+  EXPECT_FALSE(cleared.timed_out);
+  EXPECT_EQ(cleared.goals, 2u);  // W, and Box as one
+  EXPECT_EQ(cleared.achieved, 2u);
+  EXPECT_EQ(cleared.redundant, 0u);
+  const RunResult flown = RunWithMessage(plan, "");
+  EXPECT_EQ(flown.goals, 3u);  // W, B1, B2
+  EXPECT_EQ(flown.achieved, 3u);
+}
+
+TEST(SimTest, ASparseSurveyMissesMines) {
+  DiagnosticList sink;
+  LoadResult loaded =
+      schema::LoadPlan(Repo("tests/data/executor/sparse-survey.xml"), sink);
+  ASSERT_TRUE(loaded.plan);
+  uint32_t mines = 0, found = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const RunResult r =
+        RunSim(*loaded.plan, Config(System::kBiimaps, 0, 1, seed));
+    EXPECT_FALSE(r.timed_out);
+    EXPECT_EQ(r.achieved, r.goals);
+    mines += r.mines;
+    found += r.mines_found;
+  }
+  EXPECT_EQ(mines, 120u);
+  EXPECT_GT(found, 0u);
+  // The swaths cover under half of the area (less still after the nadir
+  // gap and the fall-off); allow for the transits between legs.
+  EXPECT_LT(found, mines / 2);
+}
+
+TEST(SimTest, DetectionIsNeverCertainOnTheMcmPlan) {
+  uint32_t mines = 0, found = 0;
+  for (uint64_t seed = 1; seed <= 30; ++seed) {
+    const RunResult r = RunSim(Mcm(), Config(System::kBiimaps, 4, 1.0, seed));
+    mines += r.mines;
+    found += r.mines_found;
+  }
+  EXPECT_LT(found, mines);  // nadir gaps, fall-off and the plateau's 0.95
+  EXPECT_GT(found, mines / 2);
 }
 
 TEST(SimTest, GoldenTimeline) {
@@ -156,6 +239,81 @@ TEST(SimTest, GoldenTimeline) {
     EXPECT_NE(log.find(words), std::string::npos) << words;
   }
   EXPECT_FALSE(r.timed_out);
+}
+
+// The same run without the status-update lines is the golden timeline
+// without them.
+TEST(SimTest, StatusLinesCanBeLeftOut) {
+  TimelineOptions options;
+  options.status_lines = false;
+  std::ostringstream out;
+  std::string error;
+  ASSERT_TRUE(Simulate(Mcm(), Config(System::kBiimaps, 2, 0.5, 7), options,
+                       &out, &error));
+  std::istringstream golden(
+      ReadFile(Repo("tests/data/executor/mcm-2auv-comm50-seed7.log")));
+  std::string expected, line;
+  size_t dropped = 0;
+  while (std::getline(golden, line)) {
+    if (line.find("Got a status update from: ") != std::string::npos) {
+      ++dropped;
+      continue;
+    }
+    expected += line + "\n";
+  }
+  EXPECT_GT(dropped, 100u);
+  EXPECT_EQ(out.str(), expected);
+}
+
+TEST(TimelineTest, StartTimesAndStamps) {
+  EXPECT_EQ(ParseStartTime("1970-01-01T00:00:00"), 0);
+  EXPECT_EQ(ParseStartTime("2008-10-02T12:32:41"), 1222950761);
+  EXPECT_EQ(ParseStartTime("2008-02-29T00:00:00"), 1204243200);
+  for (const char* bad :
+       {"2009-02-29T00:00:00", "2008-13-01T00:00:00", "2008-10-02 12:32:41",
+        "2008-10-02T24:00:00", "1969-12-31T23:59:59", "2008-10-2T12:32:41",
+        "2008-10-02T12:32:41Z", ""}) {
+    EXPECT_FALSE(ParseStartTime(bad)) << bad;
+  }
+  TimelineOptions o;
+  EXPECT_EQ(TimelineStamp(o, 272.9), "[00:04:32]");
+  EXPECT_EQ(TimelineStamp(o, 100 * 3600), "[100:00:00]");
+  o.start_s = ParseStartTime("2008-12-31T23:59:30");
+  EXPECT_EQ(TimelineStamp(o, 45), "[2009-01-01 00:00:15]");
+}
+
+TEST(TimelineTest, TextsWrapAtSpacesAndLongWordsAreCut) {
+  EXPECT_EQ(WrapText("Predicting that REMUS 1 has completed Leg 1", 20),
+            (std::vector<std::string>{"Predicting that", "REMUS 1 has",
+                                      "completed Leg 1"}));
+  EXPECT_EQ(WrapText("Target [326.1,188.3,5]", 10),
+            (std::vector<std::string>{"Target", "[326.1,188", ".3,5]"}));
+  // Code points, not bytes: "DELPHÍS" is seven wide.
+  EXPECT_EQ(WrapText("DELPHÍS DELPHÍS", 7),
+            (std::vector<std::string>{"DELPHÍS", "DELPHÍS"}));
+  EXPECT_EQ(WrapText("ÍÍÍÍÍ", 2), (std::vector<std::string>{"ÍÍ", "ÍÍ", "Í"}));
+  EXPECT_TRUE(WrapText("", 5).empty());
+}
+
+TEST(TimelineTest, ColumnsPutEachVehicleInItsOwn) {
+  TimelineOptions o;
+  o.format = TimelineFormat::kColumns;
+  o.column_width = 12;
+  std::ostringstream out;
+  TimelineWriter w(o, {"REMUS", "Nessie III"}, 3600, out);
+  w.Comment("# header");
+  w.Event(1, 1, "finished Target [56.38,-4.27,5]");
+  w.Event(2, 0, "executing Waypoint 8");
+  EXPECT_EQ(out.str(),
+            "# header\n"
+            "Time       | REMUS        | Nessie III\n"
+            "-----------+--------------+-------------\n"
+            "[00:00:01] |              | finished\n"
+            "           |              | Target\n"
+            "           |              | [56.38,-4.27\n"
+            "           |              | ,5]\n"
+            "[00:00:02] | executing\n"
+            "           | Waypoint 8\n");
 }
 
 TEST(SimTest, TheSameSeedGivesTheSameBytes) {
@@ -260,25 +418,67 @@ TEST(StoplightTest, PureInspectorsFreeHybridsToSurvey) {
   EXPECT_EQ(s.steps[1].size(), 1u);
 }
 
-TEST(SurveyTest, MinesLieInTheSurveyedAreaApartFromEachOther) {
+TEST(SurveyTest, MinesLieInTheOperatingAreaApartFromEachOther) {
   GoalGraph graph(Mcm());
   const std::vector<Segment> segments = SurveySegments(graph);
   ASSERT_EQ(segments.size(), 23u);  // 12 legs and the 11 turns between them
+  const std::optional<Area> area = OperatingArea(segments);
+  ASSERT_TRUE(area);  // the tracks' box, 550 x 500, and 40 m all round
+  EXPECT_NEAR(area->x0, -40, 1e-9);
+  EXPECT_NEAR(area->y0, -40, 1e-9);
+  EXPECT_NEAR(area->x1, 590, 1e-9);
+  EXPECT_NEAR(area->y1, 540, 1e-9);
+  bool outside_the_tracks_box = false;
   for (uint64_t seed = 1; seed <= 50; ++seed) {
     Rng rng(seed, Stream::kMines);
     const std::vector<Vec3> mines = PlaceMines(segments, 6, 30, rng);
     ASSERT_EQ(mines.size(), 6u);
     for (size_t i = 0; i < mines.size(); ++i) {
-      EXPECT_GE(mines[i].x, 0);
-      EXPECT_LE(mines[i].x, 550);
-      EXPECT_GE(mines[i].y, 0);
-      EXPECT_LE(mines[i].y, 500);
+      EXPECT_GE(mines[i].x, -40);
+      EXPECT_LE(mines[i].x, 590);
+      EXPECT_GE(mines[i].y, -40);
+      EXPECT_LE(mines[i].y, 540);
+      outside_the_tracks_box = outside_the_tracks_box || mines[i].x < 0 ||
+                               mines[i].x > 550 || mines[i].y < 0 ||
+                               mines[i].y > 500;
       EXPECT_EQ(mines[i].z, 5);
       for (size_t k = 0; k < i; ++k) {
         EXPECT_GE(HorizontalDistance(mines[i], mines[k]), 30);
       }
     }
   }
+  EXPECT_TRUE(outside_the_tracks_box);
+}
+
+TEST(SurveyTest, TheSidescanCurveHasANadirGapAPlateauAndAFallOff) {
+  const SidescanModel model;  // nadir 0.1 R, plateau to 0.7 R at 0.95
+  EXPECT_EQ(DetectionProbability(model, 0, 40), 0);    // under the vehicle
+  EXPECT_EQ(DetectionProbability(model, 3.9, 40), 0);  // still the gap
+  EXPECT_EQ(DetectionProbability(model, 4, 40), 0.95);
+  EXPECT_EQ(DetectionProbability(model, 20, 40), 0.95);
+  EXPECT_EQ(DetectionProbability(model, -20, 40), 0.95);  // either side
+  EXPECT_EQ(DetectionProbability(model, 28, 40), 0.95);
+  EXPECT_NEAR(DetectionProbability(model, 34, 40), 0.475, 1e-12);  // halfway
+  EXPECT_NEAR(DetectionProbability(model, 40, 40), 0, 1e-12);
+  EXPECT_EQ(DetectionProbability(model, 40.1, 40), 0);
+  EXPECT_EQ(DetectionProbability(model, 10, 0), 0);  // no sonar
+  // Falling off: never rising between the plateau and the range.
+  double last = 1;
+  for (double x = 28; x <= 40; x += 0.5) {
+    const double p = DetectionProbability(model, x, 40);
+    EXPECT_LE(p, last);
+    last = p;
+  }
+}
+
+TEST(SimTest, ABadSidescanModelIsRefused) {
+  SimConfig c = Config(System::kBiimaps, 2, 1.0, 1);
+  c.sidescan.nadir_fraction = 0.8;  // beyond the plateau's end
+  std::string error;
+  EXPECT_FALSE(Simulate(Mcm(), c, nullptr, &error));
+  EXPECT_EQ(error,
+            "the sidescan model needs 0 <= nadir <= plateau end <= 1 and a "
+            "probability in [0, 1]");
 }
 
 TEST(RandomTest, StreamsAreFixedAndIndependent) {

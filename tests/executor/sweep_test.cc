@@ -80,7 +80,7 @@ TEST(SweepTest, RowsComeInAFixedOrderWithSharedTrialSeeds) {
   // average to the ratio of the mean to each time.
   double sum = 0;
   for (int i = 0; i < 3; ++i) sum += (*rows)[i].run.time_s;
-  EXPECT_DOUBLE_EQ((*rows)[0].scores.t, sum / 3 / (*rows)[0].run.time_s);
+  EXPECT_DOUBLE_EQ(*(*rows)[0].scores.t, sum / 3 / (*rows)[0].run.time_s);
 }
 
 TEST(SweepTest, CsvLinesAreFixedPrecisionAndParseBack) {
@@ -95,19 +95,122 @@ TEST(SweepTest, CsvLinesAreFixedPrecisionAndParseBack) {
   const std::string line = SweepCsvLine(row);
   EXPECT_EQ(
       line,
-      "biimaps-2x,3,0.30,7,123,1234.6,0.9877,1.0000,0.9375,1.0000,92.59\n");
+      "biimaps-2x,3,0.30,7,123,1234.6,0,0.9877,1.0000,0.9375,1.0000,92.59\n");
+  // A run that hit the limit, scored against no expected time.
+  SweepRow late = row;
+  late.run.time_s = 21600;
+  late.run.timed_out = true;
+  late.scores = Scores{std::nullopt, 1, 0.4, 1, std::nullopt};
+  const std::string undefined = SweepCsvLine(late);
+  EXPECT_EQ(undefined,
+            "biimaps-2x,3,0.30,7,123,21600.0,1,,1.0000,0.4000,1.0000,\n");
   std::string error;
-  auto points = ParseSweepCsv(std::string(kSweepCsvHeader) + "\n" + line +
-                                  std::string(kSweepCsvHeader) + "\n" + line,
-                              &error);
+  auto points =
+      ParseSweepCsv(std::string(kSweepCsvHeader) + "\n" + line +
+                        std::string(kSweepCsvHeader) + "\n" + line + undefined,
+                    &error);
   ASSERT_TRUE(points) << error;
-  ASSERT_EQ(points->size(), 2u);
+  ASSERT_EQ(points->size(), 2u);  // the undefined row is no point
   EXPECT_EQ((*points)[0].system, "biimaps-2x");
   EXPECT_EQ((*points)[0].efficiency, 92.59);
-  EXPECT_FALSE(ParseSweepCsv("biimaps,3,x\n", &error));
-  EXPECT_EQ(error,
-            "line 1: not a row of "
-            "'system,vehicles,comm,trial,seed,time_s,t,r,m,x,efficiency'");
+  // The layout before timed_out still reads.
+  points = ParseSweepCsv(
+      "system,vehicles,comm,trial,seed,time_s,t,r,m,x,efficiency\n"
+      "stoplight,2,0.50,1,9,3000.0,0.9000,1.0000,1.0000,1.0000,90.00\n",
+      &error);
+  ASSERT_TRUE(points) << error;
+  ASSERT_EQ(points->size(), 1u);
+  EXPECT_EQ((*points)[0].efficiency, 90);
+  for (const char* bad :
+       {"biimaps,3,x\n", "biimaps,3,0.30,7,123,1.0,2,0.9,1,1,1,90\n",
+        "biimaps,3,0.30,7,123,1.0,0,0.9,1,1,1,nan\n",
+        "biimaps,3,0.30,7,123,1.0,0.9,1,1,1,\n"}) {
+    EXPECT_FALSE(ParseSweepCsv(bad, &error)) << bad;
+    EXPECT_EQ(error,
+              "line 1: not a row of "
+              "'system,vehicles,comm,trial,seed,time_s,timed_out,t,r,m,x,"
+              "efficiency'");
+  }
+}
+
+// A time limit that some reference runs beat and others do not.
+TEST(SweepTest, TimedOutRunsAreFlaggedAndNeverOnTime) {
+  SweepSpec spec;
+  spec.systems = {System::kBiimaps, System::kStoplight};
+  spec.vehicles = {2};
+  spec.comms = {1.0, 0.3};
+  spec.trials = 8;
+  spec.seed = 3;
+  spec.base.max_time_s = 2850;
+  std::string error;
+  auto rows = RunSweep(Mcm(), spec, {}, 2, nullptr, &error);
+  ASSERT_TRUE(rows) << error;
+  double sum = 0;
+  uint32_t finished = 0;
+  for (int i = 0; i < 8; ++i) {  // biimaps at 100 %: the reference runs
+    if ((*rows)[i].run.timed_out) continue;
+    sum += (*rows)[i].run.time_s;
+    ++finished;
+  }
+  ASSERT_GT(finished, 0u);
+  ASSERT_LT(finished, 8u);
+  const double expected = sum / finished;  // over the runs that finished
+  size_t late = 0;
+  for (const SweepRow& row : *rows) {
+    ASSERT_TRUE(row.expected_time_s);
+    EXPECT_DOUBLE_EQ(*row.expected_time_s, expected);
+    ASSERT_TRUE(row.scores.t);
+    if (!row.run.timed_out) continue;
+    ++late;
+    EXPECT_EQ(row.run.time_s, 2850);
+    EXPECT_DOUBLE_EQ(*row.scores.t, expected / 2850);
+    EXPECT_LT(*row.scores.t, 1);
+    EXPECT_NE(SweepCsvLine(row).find(",2850.0,1,"), std::string::npos);
+  }
+  const SweepSummary summary = Summarize(*rows);
+  EXPECT_EQ(summary.runs, 32u);
+  EXPECT_EQ(summary.timed_out, late);
+  EXPECT_GT(late, 8 - finished);  // stoplight ran late too
+  EXPECT_TRUE(summary.no_reference.empty());
+}
+
+// No reference run finishes: t and efficiency are undefined, not 1.
+TEST(SweepTest, ACellWhoseReferenceRunsAllTimedOutHasNoTime) {
+  DiagnosticList sink;
+  const Plan harbour = schema::LoadPlan(std::string(BIIMAPS_SOURCE_DIR) +
+                                            "/plans/harbour-inspection.xml",
+                                        sink)
+                           .plan.value_or(Plan{});
+  SweepSpec spec;
+  spec.systems = {System::kBiimaps, System::kStoplight};
+  spec.vehicles = {2};
+  spec.comms = {1.0, 0.5};
+  spec.trials = 2;
+  spec.base.max_time_s = 900;  // the wall survey waits for visibility
+  std::string error;
+  auto rows = RunSweep(harbour, spec, {}, 2, nullptr, &error);
+  ASSERT_TRUE(rows) << error;
+  for (const SweepRow& row : *rows) {
+    EXPECT_TRUE(row.run.timed_out);
+    EXPECT_FALSE(row.expected_time_s);
+    EXPECT_FALSE(row.scores.t);
+    EXPECT_FALSE(row.scores.efficiency);
+    EXPECT_EQ(SweepCsvLine(row).substr(SweepCsvLine(row).size() - 2), ",\n");
+  }
+  EXPECT_TRUE(PointsOf(*rows).empty());  // nothing to plot
+  const SweepSummary summary = Summarize(*rows);
+  EXPECT_EQ(summary.timed_out, 8u);
+  EXPECT_EQ(summary.no_reference, std::vector<uint32_t>{2});
+  // Given the world, the same sweep finishes and is scored.
+  spec.base.world.push_back({FindVariable(harbour, "visibility"), 12});
+  spec.base.messages.push_back({"hull-clear", "cad-cac", 0});
+  rows = RunSweep(harbour, spec, {}, 2, nullptr, &error);
+  ASSERT_TRUE(rows) << error;
+  for (const SweepRow& row : *rows) {
+    EXPECT_FALSE(row.run.timed_out);
+    EXPECT_TRUE(row.scores.efficiency);
+    EXPECT_DOUBLE_EQ(row.scores.m, 1.0);
+  }
 }
 
 TEST(SweepTest, ShardRangesPartitionTheRows) {
