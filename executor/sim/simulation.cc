@@ -120,6 +120,7 @@ class Simulation {
   void Flush();
   void Header();
   RunResult Tally(double end, bool timed_out);
+  [[nodiscard]] std::vector<uint32_t> TruthTimes() const;
   void CountGoals(RunResult& result) const;
 
   const Plan& plan_;
@@ -495,10 +496,9 @@ RunResult Simulation::Run() {
   return Tally(config_.max_time_s, true);
 }
 
-// The goal accounting of docs/experiment.md ("The metrics") on the truth.
-void Simulation::CountGoals(RunResult& result) const {
-  const GoalGraph& graph = truth_.graph();
-  std::vector<uint32_t> times(graph.size(), 0);  // achieved by vehicles
+// How many times vehicles achieved each node of the truth.
+std::vector<uint32_t> Simulation::TruthTimes() const {
+  std::vector<uint32_t> times(truth_.graph().size(), 0);
   std::copy(static_count_.begin(), static_count_.end(), times.begin());
   for (size_t i = 0; i < mines_.size(); ++i) {
     if (truth_target_[i] == kNone) continue;
@@ -506,6 +506,13 @@ void Simulation::CountGoals(RunResult& result) const {
       times[truth_target_[i] + o] = target_count_[i][o];
     }
   }
+  return times;
+}
+
+// The goal accounting of docs/experiment.md ("The metrics") on the truth.
+void Simulation::CountGoals(RunResult& result) const {
+  const GoalGraph& graph = truth_.graph();
+  const std::vector<uint32_t> times = TruthTimes();
   // work[n]: a leaf under n was achieved or met; children follow parents.
   std::vector<bool> work(graph.size(), false);
   for (NodeIndex n = graph.size(); n-- > 0;) {
