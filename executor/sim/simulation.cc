@@ -525,25 +525,24 @@ void Simulation::CountGoals(RunResult& result) const {
     if (t > 0) ++result.achieved;
     if (t > 1) ++result.redundant;
   };
-  for (NodeIndex n = 0; n < graph.size();) {
+  // A group met by its own condition with nothing done under it.
+  auto met_as_one = [&](NodeIndex n) {
     const Node& node = graph.node(n);
-    const NodeIndex next = n + 1;
-    if (node.in_floating) {
-      n = next;
-    } else if (node.leaf) {
-      if (times[n] > 0) {
-        count(times[n]);
-      } else if (ever_[n] || truth_.Needed(n)) {
-        count(ever_[n] ? 1 : 0);  // met by its condition, or missed
-      }
-      n = next;
-    } else if (ever_[n] && !work[n] &&
-               std::none_of(node.children.begin(), node.children.end(),
-                            [&](NodeIndex c) { return ever_[c]; })) {
-      count(1);  // met by its own condition with nothing done under it
-      n = graph.SubtreeEnd(n);
-    } else {
-      n = next;
+    return ever_[n] && !work[n] &&
+           std::none_of(node.children.begin(), node.children.end(),
+                        [&](NodeIndex c) { return ever_[c]; });
+  };
+  for (NodeIndex n = 0; n < graph.size(); ++n) {
+    const Node& node = graph.node(n);
+    if (node.in_floating) continue;
+    if (!node.leaf) {
+      if (!met_as_one(n)) continue;
+      count(1);
+      n = graph.SubtreeEnd(n) - 1;  // past the leaves it stands for
+    } else if (times[n] > 0) {
+      count(times[n]);
+    } else if (ever_[n] || truth_.Needed(n)) {
+      count(ever_[n] ? 1 : 0);  // met by its condition, or missed
     }
   }
   // Mines the truth had no block for: their template's leaves as done.
