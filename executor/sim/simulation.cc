@@ -120,6 +120,7 @@ class Simulation {
   void Flush();
   void Header();
   RunResult Tally(double end, bool timed_out);
+  [[nodiscard]] std::vector<uint32_t> TruthTimes() const;
   void CountGoals(RunResult& result) const;
 
   const Plan& plan_;
@@ -495,10 +496,9 @@ RunResult Simulation::Run() {
   return Tally(config_.max_time_s, true);
 }
 
-// The goal accounting of docs/experiment.md ("The metrics") on the truth.
-void Simulation::CountGoals(RunResult& result) const {
-  const GoalGraph& graph = truth_.graph();
-  std::vector<uint32_t> times(graph.size(), 0);  // achieved by vehicles
+// How many times vehicles achieved each node of the truth.
+std::vector<uint32_t> Simulation::TruthTimes() const {
+  std::vector<uint32_t> times(truth_.graph().size(), 0);
   std::copy(static_count_.begin(), static_count_.end(), times.begin());
   for (size_t i = 0; i < mines_.size(); ++i) {
     if (truth_target_[i] == kNone) continue;
@@ -506,6 +506,13 @@ void Simulation::CountGoals(RunResult& result) const {
       times[truth_target_[i] + o] = target_count_[i][o];
     }
   }
+  return times;
+}
+
+// The goal accounting of docs/experiment.md ("The metrics") on the truth.
+void Simulation::CountGoals(RunResult& result) const {
+  const GoalGraph& graph = truth_.graph();
+  const std::vector<uint32_t> times = TruthTimes();
   // work[n]: a leaf under n was achieved or met; children follow parents.
   std::vector<bool> work(graph.size(), false);
   for (NodeIndex n = graph.size(); n-- > 0;) {
@@ -518,25 +525,24 @@ void Simulation::CountGoals(RunResult& result) const {
     if (t > 0) ++result.achieved;
     if (t > 1) ++result.redundant;
   };
-  for (NodeIndex n = 0; n < graph.size();) {
+  // A group met by its own condition with nothing done under it.
+  auto met_as_one = [&](NodeIndex n) {
     const Node& node = graph.node(n);
-    const NodeIndex next = n + 1;
-    if (node.in_floating) {
-      n = next;
-    } else if (node.leaf) {
-      if (times[n] > 0) {
-        count(times[n]);
-      } else if (ever_[n] || truth_.Needed(n)) {
-        count(ever_[n] ? 1 : 0);  // met by its condition, or missed
-      }
-      n = next;
-    } else if (ever_[n] && !work[n] &&
-               std::none_of(node.children.begin(), node.children.end(),
-                            [&](NodeIndex c) { return ever_[c]; })) {
-      count(1);  // met by its own condition with nothing done under it
-      n = graph.SubtreeEnd(n);
-    } else {
-      n = next;
+    return ever_[n] && !work[n] &&
+           std::none_of(node.children.begin(), node.children.end(),
+                        [&](NodeIndex c) { return ever_[c]; });
+  };
+  for (NodeIndex n = 0; n < graph.size(); ++n) {
+    const Node& node = graph.node(n);
+    if (node.in_floating) continue;
+    if (!node.leaf) {
+      if (!met_as_one(n)) continue;
+      count(1);
+      n = graph.SubtreeEnd(n) - 1;  // past the leaves it stands for
+    } else if (times[n] > 0) {
+      count(times[n]);
+    } else if (ever_[n] || truth_.Needed(n)) {
+      count(ever_[n] ? 1 : 0);  // met by its condition, or missed
     }
   }
   // Mines the truth had no block for: their template's leaves as done.
