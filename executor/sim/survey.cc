@@ -60,6 +60,40 @@ double DetectionProbability(const SidescanModel& model, double lateral_m,
   return model.plateau_probability * (1 - x) / (1 - model.plateau_end_fraction);
 }
 
+namespace {
+
+// Half the across-track distance from s to the nearest other segment that
+// runs parallel to it (within about 3 degrees) beside it (their along-track
+// extents overlap), or nullopt when none does: the half-width of s's lane.
+std::optional<double> HalfLane(const std::vector<Segment>& segments,
+                               const Segment& s) {
+  const double dx = s.b.x - s.a.x;
+  const double dy = s.b.y - s.a.y;
+  const double len = std::hypot(dx, dy);
+  if (!(len > 0)) return std::nullopt;
+  const double ux = dx / len;
+  const double uy = dy / len;
+  std::optional<double> best;
+  for (const Segment& o : segments) {
+    const double ox = o.b.x - o.a.x;
+    const double oy = o.b.y - o.a.y;
+    const double olen = std::hypot(ox, oy);
+    if (&o == &s || !(olen > 0) || std::abs(ux * oy - uy * ox) > 0.05 * olen) {
+      continue;
+    }
+    // o's ends in s's frame: along-track t, across-track d.
+    const double ta = (o.a.x - s.a.x) * ux + (o.a.y - s.a.y) * uy;
+    const double tb = (o.b.x - s.a.x) * ux + (o.b.y - s.a.y) * uy;
+    const double d = std::abs((o.a.x - s.a.x) * uy - (o.a.y - s.a.y) * ux);
+    const bool beside = std::max(ta, tb) > 0 && std::min(ta, tb) < len;
+    if (beside && d > 1e-6 && (!best || d < *best)) best = d;
+  }
+  if (best) *best /= 2;
+  return best;
+}
+
+}  // namespace
+
 std::optional<Area> OperatingArea(const std::vector<Segment>& segments) {
   if (segments.empty()) return std::nullopt;
   Area area{std::numeric_limits<double>::infinity(),
@@ -67,17 +101,27 @@ std::optional<Area> OperatingArea(const std::vector<Segment>& segments) {
             -std::numeric_limits<double>::infinity(),
             -std::numeric_limits<double>::infinity()};
   double range = 0;
+  std::vector<double> half_lanes;
   for (const Segment& s : segments) {
     area.x0 = std::min({area.x0, s.a.x, s.b.x});
     area.x1 = std::max({area.x1, s.a.x, s.b.x});
     area.y0 = std::min({area.y0, s.a.y, s.b.y});
     area.y1 = std::max({area.y1, s.a.y, s.b.y});
     range = std::max(range, s.range);
+    if (auto h = HalfLane(segments, s)) half_lanes.push_back(*h);
   }
-  area.x0 -= range;
-  area.y0 -= range;
-  area.x1 += range;
-  area.y1 += range;
+  // Each leg answers for its lane, half the leg spacing on either side (the
+  // median over the legs that have a neighbour); a lone track for its
+  // whole swath. Never wider than the swath.
+  double margin = range;
+  if (!half_lanes.empty()) {
+    std::sort(half_lanes.begin(), half_lanes.end());
+    margin = std::min(range, half_lanes[half_lanes.size() / 2]);
+  }
+  area.x0 -= margin;
+  area.y0 -= margin;
+  area.x1 += margin;
+  area.y1 += margin;
   return area;
 }
 

@@ -67,8 +67,11 @@ struct Area {
 };
 
 // The operating area of a survey: the bounding box of its tracks widened
-// on every side by the largest sidescan range, the area the survey's
-// swaths nominally cover. nullopt when there are no segments.
+// on every side by half the spacing of its parallel legs (each leg answers
+// for its lane: the median, over the segments with a parallel neighbour
+// beside them, of half the distance to the nearest one), at most the
+// largest sidescan range; by that range when no two segments run side by
+// side (a single track). nullopt when there are no segments.
 std::optional<Area> OperatingArea(const std::vector<Segment>& segments);
 
 // `count` mines uniformly over the operating area (whole decimetres), at

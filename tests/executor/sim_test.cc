@@ -423,21 +423,22 @@ TEST(SurveyTest, MinesLieInTheOperatingAreaApartFromEachOther) {
   const std::vector<Segment> segments = SurveySegments(graph);
   ASSERT_EQ(segments.size(), 23u);  // 12 legs and the 11 turns between them
   const std::optional<Area> area = OperatingArea(segments);
-  ASSERT_TRUE(area);  // the tracks' box, 550 x 500, and 40 m all round
-  EXPECT_NEAR(area->x0, -40, 1e-9);
-  EXPECT_NEAR(area->y0, -40, 1e-9);
-  EXPECT_NEAR(area->x1, 590, 1e-9);
-  EXPECT_NEAR(area->y1, 540, 1e-9);
+  // The tracks' box, 550 x 500, and half the 50 m leg spacing all round.
+  ASSERT_TRUE(area);
+  EXPECT_NEAR(area->x0, -25, 1e-9);
+  EXPECT_NEAR(area->y0, -25, 1e-9);
+  EXPECT_NEAR(area->x1, 575, 1e-9);
+  EXPECT_NEAR(area->y1, 525, 1e-9);
   bool outside_the_tracks_box = false;
   for (uint64_t seed = 1; seed <= 50; ++seed) {
     Rng rng(seed, Stream::kMines);
     const std::vector<Vec3> mines = PlaceMines(segments, 6, 30, rng);
     ASSERT_EQ(mines.size(), 6u);
     for (size_t i = 0; i < mines.size(); ++i) {
-      EXPECT_GE(mines[i].x, -40);
-      EXPECT_LE(mines[i].x, 590);
-      EXPECT_GE(mines[i].y, -40);
-      EXPECT_LE(mines[i].y, 540);
+      EXPECT_GE(mines[i].x, -25);
+      EXPECT_LE(mines[i].x, 575);
+      EXPECT_GE(mines[i].y, -25);
+      EXPECT_LE(mines[i].y, 525);
       outside_the_tracks_box = outside_the_tracks_box || mines[i].x < 0 ||
                                mines[i].x > 550 || mines[i].y < 0 ||
                                mines[i].y > 500;
