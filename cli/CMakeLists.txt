@@ -35,6 +35,7 @@ biimaps_library(biimaps_cli
   sarif_output.cc
   sim_plan_io.cc
   source_cache.cc
+  stoplight_script_io.cc
   terminal.cc
 )
 set_source_files_properties(${BIIMAPS_CLI11_SOURCES} PROPERTIES

@@ -1,5 +1,6 @@
 // `biimaps sim PLAN --system biimaps|biimaps-2x|stoplight --vehicles N
-//  --comm P --seed K [--log FILE] [--format text|json]`: one simulated
+//  --comm P --seed K [--log FILE] [--format text|json] [--script FILE]
+//  [--print-script]`: one simulated
 // mission (docs/experiment.md) and its scores. The expected time that t
 // compares against is the biimaps time at 100 % comms for the same seed
 // and fleet (one run more, unless this is that run).
@@ -15,6 +16,7 @@
 
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
+#include "cli/stoplight_script_io.h"
 #include "compiler/atomic_file.h"
 #include "executor/sim/simulation.h"
 
@@ -38,6 +40,8 @@ struct SimCommandOptions {
   double max_time = 6 * 3600;
   std::vector<std::string> world;     // NAME=VALUE
   std::vector<std::string> messages;  // TYPE[/SOURCE]@SECONDS
+  std::string script;                 // the stoplight script, docs/stoplight.md
+  bool print_script = false;
 };
 
 // "visibility=12", "surface-traffic=false": a declared world variable.
@@ -195,8 +199,31 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   SimPlan loaded = LoadSimPlan(o.plan, io);
   if (!loaded.plan) return loaded.exit_code;
   const Plan& plan = *loaded.plan;
-  const std::optional<SimConfig> c = ConfigFor(o, plan, io);
+  std::optional<SimConfig> c = ConfigFor(o, plan, io);
   if (!c) return kExitUsage;
+  // The stoplight script (docs/stoplight.md): the user's, or the default
+  // rule's; --print-script shows it instead of running it.
+  LoadedScripts scripts;
+  if (!o.script.empty() || o.print_script) {
+    if (c->system != executor::sim::System::kStoplight) {
+      io.err << "error: --script and --print-script are for --system "
+                "stoplight\n";
+      return kExitUsage;
+    }
+    if (!o.script.empty()) {
+      scripts = LoadStoplightScripts({o.script}, plan, o.vehicles, io);
+      if (scripts.exit_code != kExitOk) return scripts.exit_code;
+      c->vehicles = static_cast<uint32_t>(scripts.scripts[0].vehicles.size());
+      c->stoplight_scripts = &scripts.scripts;
+    }
+    if (o.print_script) {
+      io.out << executor::sim::WriteStoplightScript(
+          plan, scripts.scripts.empty() ? executor::sim::DefaultStoplightScript(
+                                              plan, c->vehicles)
+                                        : scripts.scripts[0]);
+      return kExitOk;
+    }
+  }
   std::ostringstream log;
   std::string error;
   std::optional<RunResult> run =
@@ -273,6 +300,12 @@ RunFn SetupSim(CLI::App& sub) {
                  "deliver a module's message to every vehicle at a time "
                  "(repeatable)")
       ->type_name("TYPE[/SOURCE]@SECONDS");
+  sub.add_option("--script", o->script,
+                 "run this stoplight script (docs/stoplight.md) instead of "
+                 "the default rule's")
+      ->type_name("FILE");
+  sub.add_flag("--print-script", o->print_script,
+               "print the stoplight script the run would use, and stop");
   sub.add_option("--max-time", o->max_time, "time limit of the mission")
       ->check(CLI::PositiveNumber)
       ->capture_default_str()

@@ -1,6 +1,6 @@
 // `biimaps sweep PLAN --systems ... --vehicles 2,3,4 --comm 1.0,...,0.1
 //  --trials K --seed S -o results.csv [--plot chart.svg] [--jobs J]
-//  [--shard I/N]`: the paper's experiment (docs/experiment.md). The CSV
+//  [--shard I/N] [--script FILE...]`: the paper's experiment (docs/experiment.md). The CSV
 // is the same bytes whatever --jobs is; shards 0..N-1 concatenated in
 // order are the CSV of the whole sweep (only shard 0 writes the header).
 // `--from results.csv --plot chart.svg` draws the chart of an existing
@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <charconv>
 #include <memory>
 #include <ostream>
@@ -16,6 +17,7 @@
 
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
+#include "cli/stoplight_script_io.h"
 #include "compiler/atomic_file.h"
 #include "compiler/xml_frontend.h"
 #include "executor/sim/chart.h"
@@ -41,6 +43,7 @@ struct SweepCommandOptions {
   std::string shard = "0/1";
   std::string from;
   uint32_t mines = 6;
+  std::vector<std::string> scripts;  // stoplight scripts, docs/stoplight.md
 };
 
 std::optional<Shard> ParseShard(const std::string& text) {
@@ -154,8 +157,27 @@ int RunSweepCommand(const SweepCommandOptions& o, const Io& io) {
       DrawProgress(done, total, io.err);
     };
   }
+  // Stoplight scripts, one per fleet size; other sizes run the default.
+  SweepSpec spec = SpecFor(o);
+  LoadedScripts scripts =
+      LoadStoplightScripts(o.scripts, *loaded.plan, /*vehicles=*/0, io);
+  if (scripts.exit_code != kExitOk) return scripts.exit_code;
+  if (!o.scripts.empty() &&
+      std::count(o.systems.begin(), o.systems.end(), "stoplight") == 0) {
+    io.err << "error: --script is for the stoplight system\n";
+    return kExitUsage;
+  }
+  for (const auto& script : scripts.scripts) {
+    if (std::count(o.vehicles.begin(), o.vehicles.end(),
+                   script.vehicles.size()) == 0) {
+      io.err << "error: a --script is for " << script.vehicles.size()
+             << " vehicles, which --vehicles does not sweep\n";
+      return kExitUsage;
+    }
+  }
+  spec.base.stoplight_scripts = &scripts.scripts;
   std::string error;
-  auto rows = executor::sim::RunSweep(*loaded.plan, SpecFor(o), *shard, o.jobs,
+  auto rows = executor::sim::RunSweep(*loaded.plan, spec, *shard, o.jobs,
                                       progress, &error);
   if (io.tty) io.err << '\n';
   if (!rows) {
@@ -207,6 +229,10 @@ RunFn SetupSweep(CLI::App& sub) {
       ->type_name("CSV");
   sub.add_option("--mines", o->mines, "mines placed in the survey area per run")
       ->capture_default_str();
+  sub.add_option("--script", o->scripts,
+                 "stoplight script (docs/stoplight.md) for the fleet size it "
+                 "scripts (repeatable); other sizes run the default rule's")
+      ->type_name("FILE");
   return [o](const Io& io) { return RunSweepCommand(*o, io); };
 }
 

@@ -9,6 +9,7 @@ biimaps_library(biimaps_compiler
   plan.cc
   rule_help.cc
   source_loc.cc
+  stoplight_script_file.cc
   status_frame.cc
   xml_frontend.cc
   xml_scan.cc

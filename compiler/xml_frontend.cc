@@ -29,6 +29,7 @@
 
 #include "compiler/memory_hint.h"
 #include "compiler/plan_builder.h"
+#include "compiler/xml_document.h"
 #include "compiler/xml_scan.h"
 
 namespace biimaps {
@@ -412,12 +413,12 @@ class Handler : public xc::DefaultHandler {
   // `validating`: schema errors can arrive, so where children began is
   // remembered for them (see NoteChild).
   // `cancel`, if set, ends the parse at the next element once it is true.
-  Handler(std::string file, PositionMap& positions, PlanBuilder& builder,
-          DiagnosticSink& sink, bool validating,
+  Handler(std::string file, PositionMap& positions,
+          XmlContentHandler& content, DiagnosticSink& sink, bool validating,
           const std::atomic<bool>* cancel)
       : file_(std::move(file)),
         positions_(positions),
-        builder_(builder),
+        content_(content),
         sink_(sink),
         validating_(validating),
         cancel_(cancel) {}
@@ -440,23 +441,23 @@ class Handler : public xc::DefaultHandler {
     if (validating_) NoteChild(name_, site.loc());
     std::vector<Diagnostic> before_root;
     if (!root_seen_) before_root.swap(pending_);
-    auto status = builder_.StartElement(name_, attributes_, site);
+    const bool go_on = content_.StartElement(name_, attributes_, site);
     if (!root_seen_) {
       root_seen_ = true;
       // Errors found in the root's start tag are moot when its format is
       // one we do not read (BIM005 comes before any schema error).
-      if (!builder_.unsupported_format()) {
+      if (!content_.DropsEarlierErrors()) {
         for (Diagnostic& d : before_root) Forward(std::move(d));
       }
       for (Diagnostic& d : pending_) Forward(std::move(d));
       pending_.clear();
     }
-    if (status == PlanBuilder::Status::kStop) throw AbortParse{};
+    if (!go_on) throw AbortParse{};
   }
 
   void endElement(const XMLCh*, const XMLCh*, const XMLCh*) override {
     if (validating_ && open_depth_ > 0) --open_depth_;
-    builder_.EndElement();
+    content_.EndElement();
   }
 
   void startDTD(const XMLCh*, const XMLCh*, const XMLCh*) override {
@@ -595,7 +596,7 @@ class Handler : public xc::DefaultHandler {
 
   std::string file_;
   PositionMap& positions_;
-  PlanBuilder& builder_;
+  XmlContentHandler& content_;
   DiagnosticSink& sink_;
   const bool validating_;
   const std::atomic<bool>* cancel_;
@@ -880,6 +881,104 @@ std::optional<BadUtf8> FindBadUtf8(std::string_view xml) {
 
 namespace {
 
+// A plan's elements, to the plan builder.
+class PlanContent : public XmlContentHandler {
+ public:
+  explicit PlanContent(PlanBuilder& builder) : builder_(builder) {}
+  bool StartElement(std::string_view name,
+                    std::span<const XmlAttribute> attributes,
+                    const ElementSite& site) override {
+    return builder_.StartElement(name, attributes, site) !=
+           PlanBuilder::Status::kStop;
+  }
+  void EndElement() override { builder_.EndElement(); }
+  [[nodiscard]] bool DropsEarlierErrors() const override {
+    return builder_.unsupported_format();
+  }
+
+ private:
+  PlanBuilder& builder_;
+};
+
+// What is refused before any parse: too large, empty, a DOCTYPE. False
+// when it reported one of them.
+bool PrecheckDocument(std::string_view xml, const std::string& file,
+                      const FrontEndLimits& limits, std::string_view what,
+                      DiagnosticSink& sink) {
+  if (xml.size() > limits.max_file_bytes) {
+    sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
+        file, SourceLoc{}, fmt::format("file size {} bytes", xml.size()),
+        fmt::format("{} bytes", limits.max_file_bytes)));
+    return false;
+  }
+  if (xml.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    sink.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
+        file, SourceLoc{1, 1}, fmt::format("the document is empty: {}", what)));
+    return false;
+  }
+  if (auto doctype = FindDoctype(xml)) {
+    sink.Report(MakeDiagnostic<Code::kForbiddenConstruct>(
+        file, *doctype, "a DOCTYPE declaration"));
+    return false;
+  }
+  return true;
+}
+
+// xerces reports broken UTF-8 where its decode buffer ends, often lines
+// away; this finds it first and reports it where it is. False when it
+// reported. `transcoded`: the document was UTF-16, now UTF-8.
+bool CheckUtf8(std::string_view xml, bool transcoded,
+               const PositionMap& positions, const std::string& file,
+               DiagnosticSink& sink) {
+  if (transcoded || !DeclaresUtf8(xml)) return true;
+  std::optional<BadUtf8> bad = FindBadUtf8(xml);
+  if (!bad) return true;
+  sink.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
+      file, positions.LocOf(bad->offset),
+      fmt::format("invalid UTF-8: {} does not encode a character",
+                  bad->bytes)));
+  return false;
+}
+
+// The xerces pass over a prechecked document, validating against `xsd`
+// unless it is empty; what it finds goes to the handler. False when the
+// schema itself did not load (reported).
+bool RunXerces(std::string_view xml, const std::string& file, bool transcoded,
+               std::string_view xsd, Handler& handler) {
+  const bool validate = !xsd.empty();
+  xc::SecurityManager security;
+  bool ok = true;
+  try {
+    xc::XMLGrammarPool* pool = validate ? CachedGrammar(xsd) : nullptr;
+    auto reader = MakeReader(handler, security, validate, pool);
+    if (validate && pool == nullptr && !LoadSchema(*reader, xsd, handler)) {
+      ok = false;
+    } else {
+      xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
+                                   xml.size(), file.c_str(), false);
+      // xerces reads the caller's buffer in place instead of copying it.
+      source.setCopyBufToStream(false);
+      if (transcoded) source.setEncoding(u"UTF-8");
+      try {
+        reader->parse(source);
+      } catch (const AbortParse&) {
+      }
+    }
+  } catch (const xc::OutOfMemoryException&) {
+    handler.Report(MakeDiagnostic<Code::kLimitExceeded>(
+        file, SourceLoc{}, "memory needed to parse", "what is available"));
+  } catch (const xc::XMLException& e) {
+    handler.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
+        file, SourceLoc{static_cast<uint32_t>(e.getSrcLine()), 0},
+        XercesMessage(e.getMessage())));
+  } catch (const xc::SAXException& e) {
+    handler.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
+        file, SourceLoc{}, XercesMessage(e.getMessage())));
+  }
+  handler.FlushPending();
+  return ok;
+}
+
 // ParsePlan, ended early (with a meaningless result) once *cancel is set.
 // `accepted`: the caller has (or will have, and will otherwise discard the
 // result) the schema's word that the document is valid, so a document
@@ -889,21 +988,8 @@ std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
                                      DiagnosticSink& sink,
                                      const std::atomic<bool>* cancel,
                                      bool accepted) {
-  if (xml.size() > options.limits.max_file_bytes) {
-    sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
-        file, SourceLoc{}, fmt::format("file size {} bytes", xml.size()),
-        fmt::format("{} bytes", options.limits.max_file_bytes)));
-    return std::nullopt;
-  }
-  if (xml.find_first_not_of(" \t\r\n") == std::string_view::npos) {
-    sink.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
-        file, SourceLoc{1, 1},
-        "the document is empty: a plan starts with a <plan> element"));
-    return std::nullopt;
-  }
-  if (auto doctype = FindDoctype(xml)) {
-    sink.Report(MakeDiagnostic<Code::kForbiddenConstruct>(
-        file, *doctype, "a DOCTYPE declaration"));
+  if (!PrecheckDocument(xml, file, options.limits,
+                        "a plan starts with a <plan> element", sink)) {
     return std::nullopt;
   }
   EnsureXercesInitialized();
@@ -912,16 +998,8 @@ std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
   std::optional<std::string> utf8 = Utf16ToUtf8(xml);
   if (utf8) xml = *utf8;
   PositionMap positions(xml);
-  // xerces reports broken UTF-8 where its decode buffer ends, often lines
-  // away; find it first and report it where it is.
-  if (!utf8 && DeclaresUtf8(xml)) {
-    if (std::optional<BadUtf8> bad = FindBadUtf8(xml)) {
-      sink.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
-          file, positions.LocOf(bad->offset),
-          fmt::format("invalid UTF-8: {} does not encode a character",
-                      bad->bytes)));
-      return std::nullopt;
-    }
+  if (!CheckUtf8(xml, utf8.has_value(), positions, file, sink)) {
+    return std::nullopt;
   }
   const bool validate = !options.schema_xsd.empty();
   if (accepted && !validate && !utf8 && positions.usable()) {
@@ -941,41 +1019,12 @@ std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
   CountingSink builder_sink(handler_ptr);
   PlanBuilder builder(file, options.limits, builder_sink);
   builder.ReserveFor(xml.size());
-  Handler handler(file, positions, builder, sink, validate, cancel);
+  PlanContent content(builder);
+  Handler handler(file, positions, content, sink, validate, cancel);
   handler_ptr = &handler;
-  xc::SecurityManager security;
-  bool ok = true;
-  try {
-    xc::XMLGrammarPool* pool =
-        validate ? CachedGrammar(options.schema_xsd) : nullptr;
-    auto reader = MakeReader(handler, security, validate, pool);
-    if (validate && pool == nullptr &&
-        !LoadSchema(*reader, options.schema_xsd, handler)) {
-      ok = false;
-    } else {
-      xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
-                                   xml.size(), file.c_str(), false);
-      // xerces reads the caller's buffer in place instead of copying it.
-      source.setCopyBufToStream(false);
-      if (utf8) source.setEncoding(u"UTF-8");
-      try {
-        reader->parse(source);
-      } catch (const AbortParse&) {
-      }
-    }
-  } catch (const xc::OutOfMemoryException&) {
-    handler.Report(MakeDiagnostic<Code::kLimitExceeded>(
-        file, SourceLoc{}, "memory needed to parse", "what is available"));
-  } catch (const xc::XMLException& e) {
-    handler.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
-        file, SourceLoc{static_cast<uint32_t>(e.getSrcLine()), 0},
-        XercesMessage(e.getMessage())));
-  } catch (const xc::SAXException& e) {
-    handler.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
-        file, SourceLoc{}, XercesMessage(e.getMessage())));
+  if (!RunXerces(xml, file, utf8.has_value(), options.schema_xsd, handler)) {
+    return std::nullopt;
   }
-  handler.FlushPending();
-  if (!ok) return std::nullopt;
   return builder.Finish(handler.errors() == 0);
 }
 
@@ -995,6 +1044,24 @@ std::optional<Plan> BuildAccepted(std::string_view xml, std::string file,
   build_options.schema_xsd = {};
   return ParseCancellable(xml, std::move(file), build_options, sink, nullptr,
                           /*accepted=*/true);
+}
+
+bool ParseValidatedXml(std::string_view xml, const std::string& file,
+                       std::string_view xsd, const FrontEndLimits& limits,
+                       std::string_view what, XmlContentHandler& content,
+                       DiagnosticSink& sink) {
+  if (xsd.empty() || !PrecheckDocument(xml, file, limits, what, sink)) {
+    return false;
+  }
+  EnsureXercesInitialized();
+  std::optional<std::string> utf8 = Utf16ToUtf8(xml);
+  if (utf8) xml = *utf8;
+  PositionMap positions(xml);
+  if (!CheckUtf8(xml, utf8.has_value(), positions, file, sink)) return false;
+  Handler handler(file, positions, content, sink, /*validating=*/true,
+                  /*cancel=*/nullptr);
+  return RunXerces(xml, file, utf8.has_value(), xsd, handler) &&
+         handler.errors() == 0;
 }
 
 bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {

@@ -6,6 +6,8 @@ biimaps_library(biimaps_sim
   controller.cc
   simulation.cc
   stoplight.cc
+  stoplight_script.cc
+  stoplight_script_resolve.cc
   survey.cc
   sweep.cc
 )

@@ -139,7 +139,12 @@ Simulation::Simulation(const Plan& plan, const SimConfig& config,
       sonar_(config.seed, Stream::kSonar) {
   const double factor = config.system == System::kBiimaps2x ? 2.0 : 1.0;
   if (config.system == System::kStoplight) {
-    script_ = BuildStoplightScript(plan, n_);
+    script_ = DefaultStoplightScript(plan, n_);
+    if (config.stoplight_scripts != nullptr) {
+      for (const StoplightScript& given : *config.stoplight_scripts) {
+        if (given.vehicles.size() == n_) script_ = given;
+      }
+    }
   }
   for (uint32_t v = 0; v < n_; ++v) {
     ctl_.push_back(config.system == System::kStoplight

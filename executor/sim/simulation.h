@@ -22,6 +22,8 @@ namespace biimaps::executor::sim {
 
 enum class System : uint8_t { kBiimaps, kBiimaps2x, kStoplight };
 
+struct StoplightScript;  // executor/sim/stoplight_script.h
+
 // "biimaps", "biimaps-2x", "stoplight".
 std::string_view SystemName(System system);
 std::optional<System> ParseSystem(std::string_view name);
@@ -62,6 +64,11 @@ struct SimConfig {
   std::optional<LeakEvent> leak;
   std::vector<WorldSetting> world;
   std::vector<MessageEvent> messages;
+  // The stoplight system's scripts given by the user, at most one per
+  // fleet size, each checked against the plan (ResolveStoplightScript): a
+  // run of N vehicles runs the one for N, or the default rule's when there
+  // is none (stoplight_script.h). Must outlive the run.
+  const std::vector<StoplightScript>* stoplight_scripts = nullptr;
 };
 
 // Ground truth of one run. Goals counted are the static leaves the mission

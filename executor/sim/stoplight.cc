@@ -10,104 +10,20 @@
 namespace biimaps::executor::sim {
 namespace {
 
-// Vehicles that can do every leaf of the target template; of those, the
-// ones that can do no static leaf (pure inspectors) when there are any.
-std::vector<bool> Inspectors(const Plan& plan, uint32_t vehicles) {
-  std::vector<bool> can(vehicles, false), pure(vehicles, false);
-  GoalGraph graph(plan);
-  if (!graph.ValidBlock(0, 0)) return can;
-  const Instance& inst = graph.instances()[graph.Instantiate(0, 0, {})];
-  bool any_pure = false;
-  for (uint32_t v = 0; v < vehicles; ++v) {
-    can[v] = true;
-    for (NodeIndex n = inst.first; n < graph.SubtreeEnd(inst.first); ++n) {
-      if (graph.node(n).leaf && !graph.CanDo(v, n)) can[v] = false;
-    }
-    pure[v] = can[v];
-    for (NodeIndex n = 0; n < plan.static_goal_count && pure[v]; ++n) {
-      const Node& node = graph.node(n);
-      if (node.leaf && !node.in_floating && graph.CanDo(v, n)) pure[v] = false;
-    }
-    any_pure = any_pure || pure[v];
-  }
-  return any_pure ? pure : can;
-}
-
-// Splits `run` among `who` in contiguous chunks proportional to speed
-// (largest remainder, ties to the lower index).
-void Split(const Plan& plan, const std::vector<NodeIndex>& run,
-           const std::vector<uint32_t>& who, StoplightScript& script) {
-  double total = 0;
-  for (uint32_t v : who) total += std::max(plan.fleet[v].speed, 0.0);
-  std::vector<size_t> share(who.size(), 0);
-  std::vector<std::pair<double, size_t>> rest;
-  size_t given = 0;
-  for (size_t i = 0; i < who.size(); ++i) {
-    const auto size = static_cast<double>(run.size());
-    const double exact =
-        total > 0 ? size * std::max(plan.fleet[who[i]].speed, 0.0) / total
-                  : size / static_cast<double>(who.size());
-    share[i] = static_cast<size_t>(std::floor(exact));
-    given += share[i];
-    rest.emplace_back(-(exact - std::floor(exact)), i);
-  }
-  std::sort(rest.begin(), rest.end());
-  for (size_t i = 0; given < run.size(); ++i, ++given) ++share[rest[i].second];
-  size_t next = 0;
-  for (size_t i = 0; i < who.size(); ++i) {
-    for (size_t k = 0; k < share[i]; ++k) {
-      script.steps[who[i]].push_back(run[next++]);
-    }
-  }
-}
-
-}  // namespace
-
-StoplightScript BuildStoplightScript(const Plan& plan, uint32_t vehicles) {
-  StoplightScript script;
-  vehicles =
-      std::min<uint32_t>(vehicles, static_cast<uint32_t>(plan.fleet.size()));
-  script.inspector = Inspectors(plan, vehicles);
-  script.steps.assign(vehicles, {});
-  GoalGraph graph(plan);
-  std::vector<NodeIndex> run;
-  std::vector<uint32_t> run_who;
-  for (NodeIndex n = 0; n < plan.static_goal_count; ++n) {
-    const Node& node = graph.node(n);
-    if (!node.leaf || node.in_floating) continue;
-    std::vector<uint32_t> who, any;
-    for (uint32_t v = 0; v < vehicles; ++v) {
-      if (!graph.CanDo(v, n)) continue;
-      any.push_back(v);
-      if (!script.inspector[v]) who.push_back(v);
-    }
-    if (who.empty()) who = any;
-    if (who.empty()) continue;  // nobody can: it will be missed
-    if (who != run_who && !run.empty()) {
-      Split(plan, run, run_who, script);
-      run.clear();
-    }
-    run_who = who;
-    run.push_back(n);
-  }
-  if (!run.empty()) Split(plan, run, run_who, script);
-  return script;
-}
-
-namespace {
-
 class StoplightController : public Controller {
  public:
   StoplightController(const Plan& plan, uint32_t self, uint32_t vehicles,
                       const StoplightScript& script)
       : board_(plan,
-               BlackboardOptions{
-                   .self = self, .vehicles = vehicles, .predict = false}),
+               BlackboardOptions{.self = self,
+                                 .vehicles = vehicles,
+                                 .predict = false,
+                                 .same_target_radius_m = kSameContactMetres}),
         script_(script),
+        steps_(script.vehicles[self].steps),
+        role_(script.vehicles[self].role),
         self_(self),
-        heard_(vehicles, false) {
-    heard_[self] = true;
-  }
+        heard_at_(vehicles, -1) {}
 
   const Blackboard& board() const override { return board_; }
   Blackboard& mutable_board() override { return board_; }
@@ -116,7 +32,9 @@ class StoplightController : public Controller {
   }
   void Receive(const StatusReport& report, bool /*whole*/,
                double now) override {
-    if (report.sender_index < heard_.size()) heard_[report.sender_index] = true;
+    if (report.sender_index < heard_at_.size()) {
+      heard_at_[report.sender_index] = now;
+    }
     board_.Merge(report, now);
   }
   bool OperationDone(double now) override { return board_.Finish(now); }
@@ -135,20 +53,33 @@ class StoplightController : public Controller {
  private:
   std::optional<NodeIndex> Handler(double now, const Vec3& at);
   bool Started(double now);
+  bool PassLight(double now);
   std::optional<NodeIndex> NextStep(double now);
   std::optional<NodeIndex> NearestTarget(const Vec3& at) const;
+  std::string NextGoalName() const;
   bool Done(NodeIndex n) const {
     return board_.state().Complete(n) || !board_.state().Needed(n);
   }
+  bool SameGoal(NodeIndex a, NodeIndex b) const;
   bool TakenByOther(NodeIndex n) const {
-    for (uint32_t u = 0; u < heard_.size(); ++u) {
-      if (u != self_ && board_.CurrentOf(u) == n) return true;
+    for (uint32_t u = 0; u < heard_at_.size(); ++u) {
+      if (u == self_) continue;
+      const std::optional<NodeIndex> c = board_.CurrentOf(u);
+      if (c && SameGoal(*c, n)) return true;
     }
     return false;
   }
-  bool StepsDone(uint32_t v) const {
-    return std::all_of(script_.steps[v].begin(), script_.steps[v].end(),
+  bool GoalsDone(uint32_t v) const {
+    const std::vector<NodeIndex> goals = script_.Goals(v);
+    return std::all_of(goals.begin(), goals.end(),
                        [&](NodeIndex n) { return Done(n); });
+  }
+  // Own script: every step from the cursor is a goal known done.
+  bool ScriptDone() const {
+    return std::all_of(steps_.begin() + static_cast<ptrdiff_t>(cursor_),
+                       steps_.end(), [&](const StoplightStep& s) {
+                         return !s.stoplight && Done(s.goal);
+                       });
   }
   void Say(double now, std::string text) {
     lines_.push_back(LogLine{now, self_, std::move(text)});
@@ -156,11 +87,15 @@ class StoplightController : public Controller {
 
   Blackboard board_;
   const StoplightScript& script_;
+  const std::vector<StoplightStep>& steps_;
+  ScriptRole role_;
   uint32_t self_;
-  std::vector<bool> heard_;
+  std::vector<double> heard_at_;  // by vehicle: the last report, -1: none
+  size_t cursor_ = 0;             // the next step
   bool started_ = false;
   bool transmits_ = false;
   bool said_waiting_ = false;
+  double light_reached_ = -1;  // at the stoplight step cursor_ since; -1: not
   NodeIndex waiting_on_ = kNone;
   std::vector<LogLine> lines_;
 };
@@ -184,7 +119,11 @@ std::optional<NodeIndex> StoplightController::Handler(double now,
 
 bool StoplightController::Started(double now) {
   if (started_) return true;
-  if (std::all_of(heard_.begin(), heard_.end(), [](bool b) { return b; })) {
+  bool all = true;
+  for (uint32_t u = 0; u < heard_at_.size(); ++u) {
+    if (u != self_ && heard_at_[u] < 0) all = false;
+  }
+  if (all) {
     started_ = true;
     Say(now, "passed stoplight 'start'");
     return true;
@@ -194,20 +133,66 @@ bool StoplightController::Started(double now) {
   return false;
 }
 
+std::string StoplightController::NextGoalName() const {
+  for (size_t i = cursor_; i < steps_.size(); ++i) {
+    if (!steps_[i].stoplight) {
+      return "before " + board_.graph().node(steps_[i].goal).name;
+    }
+  }
+  return "at the end of the script";
+}
+
+// The stoplight at the cursor: passed once every other vehicle has been
+// heard since this vehicle reached it (a report heard in the same step
+// but before reaching it does not count).
+bool StoplightController::PassLight(double now) {
+  if (light_reached_ < 0) {
+    light_reached_ = now;
+    Say(now, "waiting at stoplight " + NextGoalName());
+  }
+  for (uint32_t u = 0; u < heard_at_.size(); ++u) {
+    if (u != self_ && !(heard_at_[u] > light_reached_)) return false;
+  }
+  Say(now, "passed stoplight " + NextGoalName());
+  light_reached_ = -1;
+  return true;
+}
+
 std::optional<NodeIndex> StoplightController::NextStep(double now) {
-  for (NodeIndex n : script_.steps[self_]) {
-    if (Done(n)) continue;
-    if (!board_.state().Enabled(n)) {
-      if (waiting_on_ != n) {
-        Say(now, fmt::format("waiting at stoplight before {}",
-                             board_.graph().node(n).name));
+  for (; cursor_ < steps_.size(); ++cursor_) {
+    const StoplightStep& step = steps_[cursor_];
+    if (step.stoplight) {
+      if (!PassLight(now)) return std::nullopt;
+      continue;
+    }
+    if (Done(step.goal)) continue;
+    if (!board_.state().Enabled(step.goal)) {
+      if (waiting_on_ != step.goal) {
+        Say(now, fmt::format("waiting for the dependencies of {}",
+                             board_.graph().node(step.goal).name));
       }
-      waiting_on_ = n;
+      waiting_on_ = step.goal;
       return std::nullopt;
     }
-    return n;
+    return step.goal;
   }
   return std::nullopt;
+}
+
+// The same goal of the same mine: one node, or the same template goal of
+// two instances within kSameContactMetres (duplicates not yet merged on
+// this board, or whose claim names the other copy).
+bool StoplightController::SameGoal(NodeIndex a, NodeIndex b) const {
+  if (a == b) return true;
+  const GoalGraph& graph = board_.graph();
+  const Node& na = graph.node(a);
+  const Node& nb = graph.node(b);
+  if (na.instance == kNone || nb.instance == kNone || na.goal != nb.goal) {
+    return false;
+  }
+  return HorizontalDistance(graph.instances()[na.instance].position,
+                            graph.instances()[nb.instance].position) <=
+         kSameContactMetres;
 }
 
 // Targets as they come: the nearest known one not known to be done or
@@ -236,23 +221,32 @@ std::optional<NodeIndex> StoplightController::NearestTarget(
 std::optional<NodeIndex> StoplightController::Decide(double now,
                                                      const Vec3& at) {
   if (auto handler = Handler(now, at)) return handler;
-  if (auto current = board_.CurrentOf(self_))
-    return current;  // scripted: no
-                     // second thoughts
+  if (auto current = board_.CurrentOf(self_)) return current;  // no second
+                                                               // thoughts
   if (!Started(now)) return std::nullopt;
-  std::optional<NodeIndex> next = NextStep(now);
-  // Scripts run on the link's cycle: an inspector takes a new target in
-  // its own transmit slot, so its claim goes out at once.
-  if (!next && script_.inspector[self_] && transmits_) next = NearestTarget(at);
+  // Scripts run on the link's cycle: a vehicle takes a new target in its
+  // own transmit slot, so its claim goes out at once. An inspector with a
+  // target open waits for its slot rather than start a step.
+  std::optional<NodeIndex> next;
+  if (role_ == ScriptRole::kInspect) {
+    next = NearestTarget(at);
+    if (next && !transmits_) return std::nullopt;
+    if (!next) next = NextStep(now);
+  } else {
+    next = NextStep(now);
+    if (!next && role_ == ScriptRole::kBoth && transmits_ && ScriptDone()) {
+      next = NearestTarget(at);
+    }
+  }
   if (next) board_.Start(*next, now, at);
   return next;
 }
 
 bool StoplightController::Finished() const {
-  if (board_.CurrentOf(self_) || !StepsDone(self_)) return false;
-  if (!script_.inspector[self_]) return true;
-  for (uint32_t v = 0; v < script_.steps.size(); ++v) {
-    if (v != self_ && !StepsDone(v)) return false;
+  if (board_.CurrentOf(self_) || !ScriptDone()) return false;
+  if (!script_.Inspects(self_)) return true;
+  for (uint32_t v = 0; v < script_.vehicles.size(); ++v) {
+    if (v != self_ && !GoalsDone(v)) return false;
   }
   return !NearestTarget(Vec3{}).has_value();
 }
