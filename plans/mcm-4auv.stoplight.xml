@@ -2,15 +2,13 @@
 <!--
   A stoplight script for plans/mcm-4auv.xml with all four vehicles, as the
   user of a script-based system would plan it in advance
-  (docs/stoplight.md):
-
-    biimaps sim plans/mcm-4auv.xml --system stoplight \
-      --script plans/mcm-4auv.stoplight.xml
+  (docs/stoplight.md). Run it with the stoplight system of `biimaps sim`
+  or `biimaps sweep` and their script option.
 
   The two REMUS mow half the box each and check in with everybody at a
   stoplight halfway; the two Nessies, which carry the cameras, take the
-  targets as they come. `biimaps sim PLAN --system stoplight --vehicles N
-  --print-script` prints the default rule's script to start from.
+  targets as they come. The print-script option of
+  `biimaps sim` prints the default rule's script to start from.
 -->
 <stoplight-script format="1">
   <vehicle name="REMUS 1" role="survey">

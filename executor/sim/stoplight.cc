@@ -81,8 +81,16 @@ class StoplightController : public Controller {
                          return !s.stoplight && Done(s.goal);
                        });
   }
+  // The board's events so far come first, so the log keeps the order in
+  // which things happened.
   void Say(double now, std::string text) {
+    DrainEvents();
     lines_.push_back(LogLine{now, self_, std::move(text)});
+  }
+  void DrainEvents() {
+    for (const Event& e : board_.TakeEvents()) {
+      lines_.push_back(LogLine{e.time, self_, board_.Describe(e)});
+    }
   }
 
   Blackboard board_;
@@ -252,13 +260,10 @@ bool StoplightController::Finished() const {
 }
 
 void StoplightController::TakeLog(std::vector<LogLine>* out) {
-  std::vector<Event> events = board_.TakeEvents();
+  DrainEvents();
   std::vector<LogLine> lines;
   lines.swap(lines_);
   if (out == nullptr) return;
-  for (const Event& e : events) {
-    out->push_back(LogLine{e.time, self_, board_.Describe(e)});
-  }
   for (LogLine& line : lines) out->push_back(std::move(line));
 }
 

@@ -11,6 +11,10 @@ biimaps_test(sim_test
   SOURCES sim_test.cc
   LIBS biimaps_sim biimaps_schema)
 
+biimaps_test(stoplight_test
+  SOURCES stoplight_test.cc
+  LIBS biimaps_sim biimaps_schema)
+
 biimaps_test(sweep_test
   SOURCES sweep_test.cc
   LIBS biimaps_sim biimaps_schema)

@@ -10,7 +10,6 @@
 #include "executor/goal_graph.h"
 #include "executor/sim/random.h"
 #include "executor/sim/simulation.h"
-#include "executor/sim/stoplight.h"
 #include "executor/sim/survey.h"
 #include "schema/plan_schema.h"
 #include "tests/executor/test_plan.h"
@@ -221,44 +220,7 @@ TEST(SimTest, ConfigurationErrorsAreReportedNotCrashed) {
   EXPECT_EQ(error, "the plan has no fleet to simulate");
 }
 
-TEST(StoplightTest, ScriptsGiveOneRoleEachAndSplitLegsBySpeed) {
-  const Plan& plan = Mcm();
-  auto legs = [&](const StoplightScript& s, uint32_t v) {
-    std::string out;
-    for (NodeIndex n : s.steps[v]) out += plan.goals[n].name.substr(4) + " ";
-    return out;
-  };
-  // Two: Nessie 1 carries the camera, so it inspects; REMUS 1 mows alone.
-  StoplightScript two = BuildStoplightScript(plan, 2);
-  EXPECT_EQ(two.inspector, (std::vector<bool>{false, true}));
-  EXPECT_EQ(legs(two, 0), "1 2 3 4 5 6 7 8 9 10 11 12 ");
-  EXPECT_EQ(legs(two, 1), "");
-  // Three: REMUS 1 and REMUS 2 share the legs, six each.
-  StoplightScript three = BuildStoplightScript(plan, 3);
-  EXPECT_EQ(three.inspector, (std::vector<bool>{false, true, false}));
-  EXPECT_EQ(legs(three, 0), "1 2 3 4 5 6 ");
-  EXPECT_EQ(legs(three, 2), "7 8 9 10 11 12 ");
-  StoplightScript four = BuildStoplightScript(plan, 4);
-  EXPECT_EQ(four.inspector, (std::vector<bool>{false, true, false, true}));
-}
-
-TEST(StoplightTest, PureInspectorsFreeHybridsToSurvey) {
-  Plan plan = testing::ParseOrFail(
-      "<plan name=\"p\" format=\"1\"><fleet>"
-      "<vehicle name=\"S\" id=\"1\" speed=\"2\" capabilities=\"sidescan\"/>"
-      "<vehicle name=\"H\" id=\"2\" speed=\"1\" capabilities=\"sidescan camera "
-      "hover\"/>"
-      "<vehicle name=\"C\" id=\"3\" speed=\"1\" capabilities=\"camera hover\"/>"
-      "</fleet><targets><goal name=\"T\"><operation><inspect/></operation>"
-      "</goal></targets><goal name=\"M\"><goal name=\"Scan\"><operation>"
-      "<sidescan/></operation>" +
-      testing::Waypoint("A", 0, 10) + testing::Waypoint("B", 0, 20) +
-      testing::Waypoint("C2", 0, 30) + "</goal></goal></plan>");
-  StoplightScript s = BuildStoplightScript(plan, 3);
-  EXPECT_EQ(s.inspector, (std::vector<bool>{false, false, true}));
-  EXPECT_EQ(s.steps[0].size(), 2u);  // speed 2 of 3: two of the three legs
-  EXPECT_EQ(s.steps[1].size(), 1u);
-}
+// The stoplight scripts are tested in stoplight_test.cc.
 
 TEST(SurveyTest, MinesLieInTheSurveyedAreaApartFromEachOther) {
   GoalGraph graph(Mcm());
