@@ -45,7 +45,7 @@ class Resolver {
   void CheckCapabilities(const ScriptVehicleEntry& entry, uint32_t v,
                          const ScriptStepEntry& step, NodeIndex leaf);
   void CheckRole(const ScriptVehicleEntry& entry, uint32_t v);
-  std::string Missing(uint32_t v, NodeIndex n) const;
+  static std::string Missing(const GoalGraph& graph, uint32_t v, NodeIndex n);
   void CheckLocks();
   void CheckWhole(NodeIndex lock, const std::vector<Placed>& in);
   void CheckUnscripted();
@@ -166,14 +166,16 @@ void Resolver::Steps(const ScriptVehicleEntry& entry, uint32_t v,
   }
 }
 
-// The capabilities n needs that v lacks, "'camera', 'hover'".
-std::string Resolver::Missing(uint32_t v, NodeIndex n) const {
-  const std::vector<uint32_t>& has = graph_.VehicleCapabilities(v);
+// The capabilities node n of `graph` needs that v lacks, "'camera',
+// 'hover'".
+std::string Resolver::Missing(const GoalGraph& graph, uint32_t v,
+                              NodeIndex n) {
+  const std::vector<uint32_t>& has = graph.VehicleCapabilities(v);
   std::string out;
-  for (uint32_t c : graph_.node(n).capabilities) {
+  for (uint32_t c : graph.node(n).capabilities) {
     if (std::binary_search(has.begin(), has.end(), c)) continue;
     if (!out.empty()) out += ", ";
-    out += fmt::format("'{}'", graph_.capability_names()[c]);
+    out += fmt::format("'{}'", graph.capability_names()[c]);
   }
   return out;
 }
@@ -183,7 +185,7 @@ void Resolver::CheckCapabilities(const ScriptVehicleEntry& entry, uint32_t v,
   if (graph_.CanDo(v, leaf)) return;
   Report<Code::kIncapableScriptVehicle>(
       step.ref_loc, fmt::format("'{}' cannot do '{}': it lacks {}", entry.name,
-                                graph_.node(leaf).name, Missing(v, leaf)));
+                                graph_.node(leaf).name, Missing(graph_, v, leaf)));
 }
 
 // A vehicle that takes targets must be able to do the template's leaves.
@@ -201,7 +203,7 @@ void Resolver::CheckRole(const ScriptVehicleEntry& entry, uint32_t v) {
         fmt::format("'{}' has role '{}' but cannot do the target template's "
                     "'{}': it lacks {}",
                     entry.name, ScriptRoleName(entry.role),
-                    plan_.goals[graph.node(n).goal].name, Missing(v, n)));
+                    plan_.goals[graph.node(n).goal].name, Missing(graph, v, n)));
     return;
   }
 }
