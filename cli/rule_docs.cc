@@ -30,6 +30,8 @@ std::string_view BlockTitle(int hundred) {
       return "Fleet and operations";
     case 6:
       return "Binary plans";
+    case 7:
+      return "Stoplight scripts";
     default:
       return "Other";
   }

@@ -12,8 +12,11 @@
 
 #include "cli/diagnostic_printer.h"
 #include "cli/lint_pipeline.h"
+#include "cli/stoplight_script_io.h"
 #include "compiler/binary_reader.h"
 #include "compiler/rule_help.h"
+#include "compiler/xml_frontend.h"
+#include "schema/plan_schema.h"
 #include "tests/cli/pending_codes.h"
 
 namespace biimaps {
@@ -81,6 +84,32 @@ std::optional<std::string> BinaryExample(std::string_view example) {
   return bytes;
 }
 
+// Stoplight script rules (BIM7xx) give a plan followed by a stoplight
+// script for it (docs/stoplight.md): {plan, script}; nullopt for other
+// examples.
+std::optional<std::pair<std::string, std::string>> ScriptExample(
+    std::string_view example) {
+  const size_t at = example.find("<stoplight-script");
+  if (at == std::string_view::npos) return std::nullopt;
+  return std::make_pair(std::string(example.substr(0, at)),
+                        std::string(example.substr(at)));
+}
+
+// The plan linted, then the script checked against it (as `biimaps sim
+// --script` does): every diagnostic of both.
+FileResult LintWithScript(const std::string& plan_xml,
+                          const std::string& script_xml) {
+  FileResult result = LintXml(plan_xml, "plan.xml", {});
+  DiagnosticList list;
+  std::optional<Plan> plan =
+      ParsePlan(plan_xml, "plan.xml", schema::ValidatingOptions(), list);
+  if (plan && !list.HasErrors()) {
+    for (Diagnostic& d : CheckStoplightScript(*plan, script_xml, "script.xml"))
+      result.diagnostics.push_back(std::move(d));
+  }
+  return result;
+}
+
 class RuleHelpExampleTest : public ::testing::TestWithParam<RuleHelp> {
  protected:
   void SetUp() override {
@@ -105,6 +134,14 @@ TEST_P(RuleHelpExampleTest, BadExampleProducesItsCode) {
         << " does not produce it";
     return;
   }
+  if (auto script = ScriptExample(bad)) {
+    FileResult result = LintWithScript(script->first, script->second);
+    EXPECT_TRUE(Produces(result, help.code))
+        << "the bad example of " << CodeName(help.code)
+        << " in compiler/rule_help.def does not produce it; it gives:\n"
+        << Describe(result, "script.xml", script->second);
+    return;
+  }
   FileResult result = LintXml(bad, "bad.xml", {});
   EXPECT_TRUE(Produces(result, help.code))
       << "the bad example of " << CodeName(help.code)
@@ -114,6 +151,15 @@ TEST_P(RuleHelpExampleTest, BadExampleProducesItsCode) {
 
 TEST_P(RuleHelpExampleTest, GoodExampleLintsClean) {
   const RuleHelp& help = GetParam();
+  if (auto script = ScriptExample(help.good_example)) {
+    FileResult result = LintWithScript(script->first, script->second);
+    EXPECT_TRUE(result.linted);
+    EXPECT_TRUE(result.diagnostics.empty())
+        << "the good example of " << CodeName(help.code)
+        << " in compiler/rule_help.def is not clean:\n"
+        << Describe(result, "script.xml", script->second);
+    return;
+  }
   FileResult result = LintXml(help.good_example, "good.xml", {});
   EXPECT_TRUE(result.linted);
   EXPECT_TRUE(result.diagnostics.empty())
