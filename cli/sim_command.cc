@@ -218,9 +218,9 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
     }
     if (o.print_script) {
       io.out << executor::sim::WriteStoplightScript(
-          plan, scripts.scripts.empty() ? executor::sim::DefaultStoplightScript(
-                                              plan, c->vehicles)
-                                        : scripts.scripts[0]);
+          plan, scripts.scripts.empty()
+                    ? executor::sim::DefaultStoplightScript(plan, c->vehicles)
+                    : scripts.scripts[0]);
       return kExitOk;
     }
   }

@@ -27,7 +27,8 @@ LoadedScripts LoadStoplightScripts(const std::vector<std::string>& paths,
     }
     std::optional<executor::sim::StoplightScript> script;
     if (file.script) {
-      script = executor::sim::ResolveStoplightScript(plan, *file.script, vehicles, counter);
+      script = executor::sim::ResolveStoplightScript(plan, *file.script,
+                                                     vehicles, counter);
     }
     if (!list.items().empty()) PrintFileDiagnostics(path, list.Take(), io);
     if (!script || counter.errors() > 0) {
@@ -53,9 +54,10 @@ std::vector<Diagnostic> CheckStoplightScript(const Plan& plan,
                                              std::string_view xml,
                                              const std::string& file) {
   DiagnosticList list;
-  std::optional<StoplightScriptFile> parsed = ParseStoplightScript(
-      xml, file, schema::StoplightScriptSchema(), list);
-  if (parsed) (void)executor::sim::ResolveStoplightScript(plan, *parsed, 0, list);
+  std::optional<StoplightScriptFile> parsed =
+      ParseStoplightScript(xml, file, schema::StoplightScriptSchema(), list);
+  if (parsed)
+    (void)executor::sim::ResolveStoplightScript(plan, *parsed, 0, list);
   return list.Take();
 }
 

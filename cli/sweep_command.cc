@@ -1,6 +1,7 @@
 // `biimaps sweep PLAN --systems ... --vehicles 2,3,4 --comm 1.0,...,0.1
 //  --trials K --seed S -o results.csv [--plot chart.svg] [--jobs J]
-//  [--shard I/N] [--script FILE...]`: the paper's experiment (docs/experiment.md). The CSV
+//  [--shard I/N] [--script FILE...]`: the paper's experiment
+//  (docs/experiment.md). The CSV
 // is the same bytes whatever --jobs is; shards 0..N-1 concatenated in
 // order are the CSV of the whole sweep (only shard 0 writes the header).
 // `--from results.csv --plot chart.svg` draws the chart of an existing

@@ -45,8 +45,8 @@ struct ScriptVehicleEntry {
 };
 
 struct StoplightScriptFile {
-  std::string file;  // the path diagnostics name
-  SourceLoc loc;     // the root element
+  std::string file;                          // the path diagnostics name
+  SourceLoc loc;                             // the root element
   std::vector<ScriptVehicleEntry> vehicles;  // in document order
 };
 

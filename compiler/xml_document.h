@@ -41,13 +41,10 @@ class XmlContentHandler {
 // neither these checks nor the parser reported an error to `sink`: the
 // document is well-formed and valid and `content` saw all of it, unless it
 // ended the parse itself. What `content` reports is its own business.
-[[nodiscard]] bool ParseValidatedXml(std::string_view xml,
-                                     const std::string& file,
-                                     std::string_view xsd,
-                                     const FrontEndLimits& limits,
-                                     std::string_view what,
-                                     XmlContentHandler& content,
-                                     DiagnosticSink& sink);
+[[nodiscard]] bool ParseValidatedXml(
+    std::string_view xml, const std::string& file, std::string_view xsd,
+    const FrontEndLimits& limits, std::string_view what,
+    XmlContentHandler& content, DiagnosticSink& sink);
 
 }  // namespace biimaps
 

@@ -413,8 +413,8 @@ class Handler : public xc::DefaultHandler {
   // `validating`: schema errors can arrive, so where children began is
   // remembered for them (see NoteChild).
   // `cancel`, if set, ends the parse at the next element once it is true.
-  Handler(std::string file, PositionMap& positions,
-          XmlContentHandler& content, DiagnosticSink& sink, bool validating,
+  Handler(std::string file, PositionMap& positions, XmlContentHandler& content,
+          DiagnosticSink& sink, bool validating,
           const std::atomic<bool>* cancel)
       : file_(std::move(file)),
         positions_(positions),

@@ -76,10 +76,9 @@ class StoplightController : public Controller {
   }
   // Own script: every step from the cursor is a goal known done.
   bool ScriptDone() const {
-    return std::all_of(steps_.begin() + static_cast<ptrdiff_t>(cursor_),
-                       steps_.end(), [&](const StoplightStep& s) {
-                         return !s.stoplight && Done(s.goal);
-                       });
+    return std::all_of(
+        steps_.begin() + static_cast<ptrdiff_t>(cursor_), steps_.end(),
+        [&](const StoplightStep& s) { return !s.stoplight && Done(s.goal); });
   }
   // The board's events so far come first, so the log keeps the order in
   // which things happened.
@@ -229,8 +228,9 @@ std::optional<NodeIndex> StoplightController::NearestTarget(
 std::optional<NodeIndex> StoplightController::Decide(double now,
                                                      const Vec3& at) {
   if (auto handler = Handler(now, at)) return handler;
-  if (auto current = board_.CurrentOf(self_)) return current;  // no second
-                                                               // thoughts
+  if (auto current = board_.CurrentOf(self_))
+    return current;  // no second
+                     // thoughts
   if (!Started(now)) return std::nullopt;
   // Scripts run on the link's cycle: a vehicle takes a new target in its
   // own transmit slot, so its claim goes out at once. An inspector with a

@@ -99,9 +99,8 @@ std::vector<ScriptRole> DefaultRoles(const Plan& plan, const GoalGraph& graph,
   uint32_t inspectors = 0;
   for (uint32_t v = 0; v < n; ++v) {
     if (!CanInspect(plan, v)) continue;
-    const bool surveys = std::any_of(leaves.begin(), leaves.end(), [&](auto l) {
-      return graph.CanDo(v, l);
-    });
+    const bool surveys = std::any_of(leaves.begin(), leaves.end(),
+                                     [&](auto l) { return graph.CanDo(v, l); });
     if (surveys) {
       hybrids.push_back(v);
     } else {
@@ -161,8 +160,9 @@ std::vector<uint32_t> UnitCrew(const GoalGraph& graph, const Unit& unit,
                                const std::vector<ScriptRole>& roles) {
   std::vector<uint32_t> surveyors, any;
   for (uint32_t v = 0; v < roles.size(); ++v) {
-    const bool can = std::all_of(unit.leaves.begin(), unit.leaves.end(),
-                                 [&](NodeIndex n) { return graph.CanDo(v, n); });
+    const bool can =
+        std::all_of(unit.leaves.begin(), unit.leaves.end(),
+                    [&](NodeIndex n) { return graph.CanDo(v, n); });
     if (!can) continue;
     any.push_back(v);
     if (roles[v] == ScriptRole::kSurvey) surveyors.push_back(v);

@@ -94,8 +94,8 @@ std::vector<uint32_t> Resolver::Vehicles(uint32_t run) {
     index.push_back(kNone);
     if (v == plan_.fleet.size()) {
       Report<Code::kBadScriptVehicle>(
-          e.name_loc, fmt::format("no vehicle of the fleet is named '{}'",
-                                  e.name));
+          e.name_loc,
+          fmt::format("no vehicle of the fleet is named '{}'", e.name));
     } else if (v >= run) {
       Report<Code::kBadScriptVehicle>(
           e.name_loc,
@@ -168,8 +168,7 @@ void Resolver::Steps(const ScriptVehicleEntry& entry, uint32_t v,
 
 // The capabilities node n of `graph` needs that v lacks, "'camera',
 // 'hover'".
-std::string Resolver::Missing(const GoalGraph& graph, uint32_t v,
-                              NodeIndex n) {
+std::string Resolver::Missing(const GoalGraph& graph, uint32_t v, NodeIndex n) {
   const std::vector<uint32_t>& has = graph.VehicleCapabilities(v);
   std::string out;
   for (uint32_t c : graph.node(n).capabilities) {
@@ -184,8 +183,9 @@ void Resolver::CheckCapabilities(const ScriptVehicleEntry& entry, uint32_t v,
                                  const ScriptStepEntry& step, NodeIndex leaf) {
   if (graph_.CanDo(v, leaf)) return;
   Report<Code::kIncapableScriptVehicle>(
-      step.ref_loc, fmt::format("'{}' cannot do '{}': it lacks {}", entry.name,
-                                graph_.node(leaf).name, Missing(graph_, v, leaf)));
+      step.ref_loc,
+      fmt::format("'{}' cannot do '{}': it lacks {}", entry.name,
+                  graph_.node(leaf).name, Missing(graph_, v, leaf)));
 }
 
 // A vehicle that takes targets must be able to do the template's leaves.
@@ -203,7 +203,8 @@ void Resolver::CheckRole(const ScriptVehicleEntry& entry, uint32_t v) {
         fmt::format("'{}' has role '{}' but cannot do the target template's "
                     "'{}': it lacks {}",
                     entry.name, ScriptRoleName(entry.role),
-                    plan_.goals[graph.node(n).goal].name, Missing(graph, v, n)));
+                    plan_.goals[graph.node(n).goal].name,
+                    Missing(graph, v, n)));
     return;
   }
 }

@@ -2,6 +2,8 @@
 // locked goals kept whole, stoplight points, merged target reports, and
 // user scripts (the file format's findings are golden tests in
 // tests/data/stoplight/).
+#include "executor/sim/stoplight.h"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -9,7 +11,6 @@
 
 #include "compiler/stoplight_script_file.h"
 #include "executor/sim/simulation.h"
-#include "executor/sim/stoplight.h"
 #include "executor/sim/stoplight_script.h"
 #include "schema/plan_schema.h"
 #include "schema/stoplight_schema.h"
@@ -34,8 +35,7 @@ const Plan& Mcm() {
   return plan;
 }
 const Plan& Identical() {
-  static const Plan plan =
-      Load("tests/data/executor/mcm-4identical-8legs.xml");
+  static const Plan plan = Load("tests/data/executor/mcm-4identical-8legs.xml");
   return plan;
 }
 const Plan& Locked() {
