@@ -303,6 +303,16 @@ std::string XmlAttr(std::string_view text) {
   return out;
 }
 
+// Text for inside an XML comment, which may not hold "--".
+std::string CommentText(std::string_view text) {
+  std::string out = XmlAttr(text);
+  for (size_t at = out.find("--"); at != std::string::npos;
+       at = out.find("--", at)) {
+    out.replace(at, 2, "- -");
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<StoplightScript> ResolveStoplightScript(
@@ -318,7 +328,7 @@ std::string WriteStoplightScript(const Plan& plan,
       "<!-- Stoplight script for plan '{}', {} vehicles (docs/stoplight.md).\n"
       "     Every vehicle first waits at the start stoplight until it has\n"
       "     heard every other vehicle. -->\n",
-      XmlAttr(plan.name), script.vehicles.size());
+      CommentText(plan.name), script.vehicles.size());
   out += "<stoplight-script format=\"1\">\n";
   for (uint32_t v = 0; v < script.vehicles.size(); ++v) {
     const VehicleScript& vs = script.vehicles[v];

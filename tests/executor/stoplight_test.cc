@@ -147,8 +147,8 @@ TEST(StoplightScriptTest, TheDefaultScriptReadsBackAsItself) {
 
 TEST(StoplightScriptTest, TheExampleScriptIsWhatRuns) {
   DiagnosticList list;
-  StoplightScriptLoad file =
-      schema::LoadStoplightScript(Repo("plans/mcm-4auv.stoplight.xml"), list);
+  StoplightScriptLoad file = schema::LoadStoplightScript(
+      Repo("plans/scripts/mcm-4auv.stoplight.xml"), list);
   ASSERT_TRUE(file.script);
   std::optional<StoplightScript> script =
       ResolveStoplightScript(Mcm(), *file.script, 4, list);
