@@ -1,10 +1,10 @@
 // `biimaps sim PLAN --system biimaps|biimaps-2x|stoplight --vehicles N
 //  --comm P --seed K [--log FILE [--log-format lines|columns] [--start T]
-//  [--no-status-lines]] [--format text|json]`: one simulated mission
-// (docs/experiment.md) and its scores. The expected time that t compares
-// against is the biimaps time at 100 % comms for the same seed and fleet
-// (one run more, unless this is that run); undefined when that run hit
-// the time limit.
+//  [--no-status-lines]] [--format text|json] [--script FILE]
+//  [--print-script]`: one simulated mission (docs/experiment.md) and its
+// scores. The expected time that t compares against is the biimaps time at
+// 100 % comms for the same seed and fleet (one run more, unless this is
+// that run); undefined when that run hit the time limit.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -17,6 +17,7 @@
 
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
+#include "cli/stoplight_script_io.h"
 #include "compiler/atomic_file.h"
 #include "executor/sim/simulation.h"
 
@@ -40,6 +41,8 @@ struct SimCommandOptions {
   std::string format = "text";
   std::string leak;  // VEHICLE@SECONDS
   SimWorldOptions world;
+  std::string script;  // the stoplight script, docs/stoplight.md
+  bool print_script = false;
 };
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
@@ -183,9 +186,32 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   SimPlan loaded = LoadSimPlan(o.plan, io);
   if (!loaded.plan) return loaded.exit_code;
   const Plan& plan = *loaded.plan;
-  const std::optional<SimConfig> c = ConfigFor(o, plan, io);
+  std::optional<SimConfig> c = ConfigFor(o, plan, io);
   const auto timeline = TimelineFor(o, io);
   if (!c || !timeline) return kExitUsage;
+  // The stoplight script (docs/stoplight.md): the user's, or the default
+  // rule's; --print-script shows it instead of running it.
+  LoadedScripts scripts;
+  if (!o.script.empty() || o.print_script) {
+    if (c->system != executor::sim::System::kStoplight) {
+      io.err << "error: --script and --print-script are for --system "
+                "stoplight\n";
+      return kExitUsage;
+    }
+    if (!o.script.empty()) {
+      scripts = LoadStoplightScripts({o.script}, plan, o.vehicles, io);
+      if (scripts.exit_code != kExitOk) return scripts.exit_code;
+      c->vehicles = static_cast<uint32_t>(scripts.scripts[0].vehicles.size());
+      c->stoplight_scripts = &scripts.scripts;
+    }
+    if (o.print_script) {
+      io.out << executor::sim::WriteStoplightScript(
+          plan, scripts.scripts.empty()
+                    ? executor::sim::DefaultStoplightScript(plan, c->vehicles)
+                    : scripts.scripts[0]);
+      return kExitOk;
+    }
+  }
   std::ostringstream log;
   std::string error;
   std::optional<RunResult> run = executor::sim::Simulate(
@@ -267,6 +293,12 @@ RunFn SetupSim(CLI::App& sub) {
                  "inject a leak on one vehicle (name or fleet index) at a time")
       ->type_name("VEHICLE@SECONDS");
   AddSimWorldOptions(sub, o->world);
+  sub.add_option("--script", o->script,
+                 "run this stoplight script (docs/stoplight.md) instead of "
+                 "the default rule's")
+      ->type_name("FILE");
+  sub.add_flag("--print-script", o->print_script,
+               "print the stoplight script the run would use, and stop");
   return [o](const Io& io) { return RunSim(*o, io); };
 }
 
