@@ -15,12 +15,14 @@ set(BIIMAPS_CLI11_SOURCES
   compile_command.cc
   decompile_command.cc
   explain_command.cc
+  generate_command.cc
   inspect_command.cc
   lint_command.cc
   render_command.cc
   rules_command.cc
   schema_command.cc
   sim_command.cc
+  study_command.cc
   sweep_command.cc
 )
 biimaps_library(biimaps_cli

@@ -15,6 +15,8 @@ RunFn SetupDecompile(CLI::App& sub);
 RunFn SetupInspect(CLI::App& sub);
 RunFn SetupSim(CLI::App& sub);
 RunFn SetupSweep(CLI::App& sub);
+RunFn SetupStudy(CLI::App& sub);
+RunFn SetupGenerate(CLI::App& sub);
 
 namespace {
 constexpr std::array kCommands = {
@@ -37,6 +39,14 @@ constexpr std::array kCommands = {
             "run the paper's experiment: many seeded dry-runs, CSV "
             "and chart",
             SetupSweep},
+    Command{"generate",
+            "generate plans from a seeded family (generate mcm: MCM "
+            "surveys)",
+            SetupGenerate},
+    Command{"study",
+            "the experiment on many plans: mean efficiency with 95 % "
+            "intervals across plans",
+            SetupStudy},
 };
 }  // namespace
 

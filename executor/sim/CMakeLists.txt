@@ -4,9 +4,11 @@ biimaps_library(biimaps_sim
   acoustic_channel.cc
   chart.cc
   controller.cc
+  mcm_family.cc
   simulation.cc
   stoplight.cc
   survey.cc
+  study.cc
   sweep.cc
 )
 target_link_libraries(biimaps_sim PUBLIC biimaps_executor)

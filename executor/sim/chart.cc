@@ -198,8 +198,8 @@ std::string Header(double width, double height, std::string_view title) {
       kTop + kPanelH / 2);
 }
 
-void Legend(const std::vector<std::string>& systems, double y,
-            std::string& svg) {
+void Legend(const std::vector<std::string>& systems, std::string_view note,
+            double y, std::string& svg) {
   double x = kLeft;
   for (const std::string& system : systems) {
     svg += fmt::format(
@@ -209,17 +209,22 @@ void Legend(const std::vector<std::string>& systems, double y,
         x, y - 9, ColorOf(system), ColorOf(system), x + 30, y, Escape(system));
     x += 140;
   }
-  svg += fmt::format(
-      "<text x=\"{:.1f}\" y=\"{:.1f}\">lines: mean over trials; bands: 95% "
-      "confidence interval of the mean</text>\n",
-      x, y);
+  svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", x, y,
+                     Escape(note));
 }
 
 }  // namespace
 
 std::string EfficiencyChartSvg(const std::vector<EfficiencyPoint>& points,
                                std::string_view title) {
-  const std::vector<EfficiencyCell> cells = Aggregate(points);
+  return EfficiencyCellsChartSvg(
+      Aggregate(points), title,
+      "lines: mean over trials; bands: 95% confidence interval of the mean");
+}
+
+std::string EfficiencyCellsChartSvg(const std::vector<EfficiencyCell>& cells,
+                                    std::string_view title,
+                                    std::string_view note) {
   const Extent e = ExtentOf(cells);
   const double panels =
       static_cast<double>(std::max<size_t>(e.sizes.size(), 1));
@@ -241,7 +246,7 @@ std::string EfficiencyChartSvg(const std::vector<EfficiencyPoint>& points,
       if (!series.empty()) Series(f, series, svg);
     }
   }
-  Legend(e.systems, height - 22, svg);
+  Legend(e.systems, note, height - 22, svg);
   return svg + "</svg>\n";
 }
 

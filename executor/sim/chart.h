@@ -35,6 +35,13 @@ double StudentT975(uint32_t df);
 std::string EfficiencyChartSvg(const std::vector<EfficiencyPoint>& points,
                                std::string_view title);
 
+// The same chart of cells aggregated elsewhere (biimaps study: means and
+// intervals across plans, executor/sim/study.h), in Aggregate's order;
+// `note` ends the legend, saying what the lines and bands are.
+std::string EfficiencyCellsChartSvg(const std::vector<EfficiencyCell>& cells,
+                                    std::string_view title,
+                                    std::string_view note);
+
 }  // namespace biimaps::executor::sim
 
 #endif  // BIIMAPS_EXECUTOR_SIM_CHART_H_

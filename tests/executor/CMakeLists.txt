@@ -15,6 +15,16 @@ biimaps_test(sweep_test
   SOURCES sweep_test.cc
   LIBS biimaps_sim biimaps_schema)
 
+# The generated MCM family (every member through the real front end and
+# linter) and the study across plans.
+biimaps_test(mcm_family_test
+  SOURCES mcm_family_test.cc
+  LIBS biimaps_sim biimaps_schema biimaps_lint)
+
+biimaps_test(study_test
+  SOURCES study_test.cc
+  LIBS biimaps_sim biimaps_schema)
+
 biimaps_test(sim_command_test
   SOURCES sim_command_test.cc
   LIBS biimaps_cli)
