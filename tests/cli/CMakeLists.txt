@@ -31,3 +31,9 @@ biimaps_test(cli_deep_plan_test
 biimaps_test(cli_big_plan_test
   SOURCES big_plan_test.cc
   LIBS biimaps_cli)
+
+# generate mcm and study end to end: determinism, option errors, the same
+# study whatever --jobs and wherever its plans come from.
+biimaps_test(cli_study_command_test
+  SOURCES study_command_test.cc
+  LIBS biimaps_cli)

@@ -52,8 +52,9 @@ struct Writer {
 
 void PrintTo(const Writer& w, std::ostream* out) { *out << w.name; }
 
-// A plan with lint errors (compile, render, sim and sweep refuse it), a
-// corrupt binary (decompile refuses it) and a CSV that is not a sweep's.
+// A plan with lint errors (compile, render, sim, sweep and study refuse
+// it), a corrupt binary (decompile refuses it) and a CSV that is not a
+// sweep's.
 constexpr const char* kBadPlan =
     "tests/data/lint/bim502-bad-operation-parameter.xml";
 constexpr const char* kBadBinary = "tests/data/binary/bad-checksum.bpl";
@@ -65,6 +66,12 @@ std::vector<std::string> Sweep(const char* plan) {
   return {"sweep",  plan,     "--trials", "1",         "--vehicles",
           "2",      "--comm", "1",        "--systems", "biimaps",
           "--jobs", "1",      "--seed",   "3"};
+}
+
+std::vector<std::string> Study(const char* plan) {
+  std::vector<std::string> args = Sweep(plan);
+  args[0] = "study";
+  return args;
 }
 
 std::vector<std::string> With(std::vector<std::string> args,
@@ -98,6 +105,8 @@ std::vector<Writer> Writers() {
       {"sweep_plot",
        {"sweep", "--from", "CSV", "--plot", "OUT"},
        {"sweep", "--from", "BADCSV", "--plot", "OUT"}},
+      {"study_summary", With(Study(kMcm), {"-o", "OUT"}),
+       With(Study(kBadPlan), {"-o", "OUT"})},
   };
 }
 
