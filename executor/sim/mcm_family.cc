@@ -41,8 +41,14 @@ constexpr std::array kParams = {
                  &McmFamilySpec::leg_length_m, 0.1, 100, 2000},
     McmParamInfo{"--spacing", "distance between legs (m)",
                  &McmFamilySpec::spacing_m, 0.1, 10, 300},
-    McmParamInfo{"--heading", "heading of the odd legs (degrees)",
-                 &McmFamilySpec::heading_deg, 1, 0, 359},
+    // A quarter-turn grid: the simulator places mines in the axis-aligned
+    // box the tracks span (executor/sim/survey.h), which for a rotated
+    // survey reaches past the legs' ends to where only the hop from one
+    // leg to the next passes, so only a vehicle flying both in turn finds
+    // a mine there -- a bias for fixed scripts that has nothing to do with
+    // coordination (docs/experiment.md).
+    McmParamInfo{"--heading", "heading of the odd legs (degrees, 0/90/180/270)",
+                 &McmFamilySpec::heading_deg, 90, 0, 270},
     McmParamInfo{"--origin-x", "east of the first leg's start (m)",
                  &McmFamilySpec::origin_x_m, 0.1, -10000, 10000},
     McmParamInfo{"--origin-y", "north of the first leg's start (m)",
@@ -202,7 +208,7 @@ McmPlanParams DrawMcmPlan(const McmFamilySpec& spec, uint64_t seed) {
   p.legs = static_cast<uint32_t>(d.On(spec.legs, 1));
   p.leg_length_m = d.On(spec.leg_length_m, 0.1);
   p.spacing_m = d.On(spec.spacing_m, 0.1);
-  p.heading_deg = d.On(spec.heading_deg, 1);
+  p.heading_deg = d.On(spec.heading_deg, 90);
   p.origin_x_m = d.On(spec.origin_x_m, 0.1);
   p.origin_y_m = d.On(spec.origin_y_m, 0.1);
   p.depth_m = d.On(spec.depth_m, 0.1);

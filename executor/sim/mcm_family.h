@@ -42,7 +42,7 @@ struct McmFamilySpec {
   ParamRange legs{8, 16};               // integer, 2..60
   ParamRange leg_length_m{300, 700};    // 100..2000
   ParamRange spacing_m{40, 70};         // 10..300, hi <= 2 * range lo
-  ParamRange heading_deg{0, 359};       // integer, 0..359
+  ParamRange heading_deg{0, 270};       // 0, 90, 180 or 270
   ParamRange origin_x_m{0, 1000};       // -10000..10000
   ParamRange origin_y_m{0, 1000};       // -10000..10000
   ParamRange depth_m{3, 10};            // 1..100
@@ -84,7 +84,8 @@ struct McmVehicle {
 };
 
 // What one seed drew from a valid spec; values already on the grid the XML
-// prints (0.1 m, 1 degree, 0.01 m/s, 1 s), so the plan holds them exactly.
+// prints (0.1 m, 90 degrees, 0.01 m/s, 1 s), so the plan holds them
+// exactly.
 struct McmPlanParams {
   uint64_t seed = 0;
   uint32_t legs = 0;

@@ -101,6 +101,7 @@ TEST(McmFamilyTest, ExtremeSpecsLintClean) {
 TEST(McmFamilyTest, DrawsStayInTheirRangesOnTheirGrids) {
   const McmFamilySpec spec;
   std::set<uint32_t> legs;
+  std::set<double> headings;
   for (uint64_t seed = 0; seed < 300; ++seed) {
     const McmPlanParams p = DrawMcmPlan(spec, seed);
     legs.insert(p.legs);
@@ -109,9 +110,7 @@ TEST(McmFamilyTest, DrawsStayInTheirRangesOnTheirGrids) {
     EXPECT_GE(p.spacing_m, 40);
     EXPECT_LE(p.spacing_m, 70);
     EXPECT_LE(p.spacing_m, 2 * p.sidescan_range_m);
-    EXPECT_GE(p.heading_deg, 0);
-    EXPECT_LE(p.heading_deg, 359);
-    EXPECT_EQ(p.heading_deg, std::round(p.heading_deg));
+    headings.insert(p.heading_deg);
     EXPECT_NEAR(p.leg_length_m * 10, std::round(p.leg_length_m * 10), 1e-6);
     EXPECT_GE(p.inspect_s, 30);
     EXPECT_LE(p.inspect_s, 120);
@@ -124,6 +123,7 @@ TEST(McmFamilyTest, DrawsStayInTheirRangesOnTheirGrids) {
   // Both ends of an integer range are drawn.
   EXPECT_EQ(*legs.begin(), 8u);
   EXPECT_EQ(*legs.rbegin(), 16u);
+  EXPECT_EQ(headings, (std::set<double>{0, 90, 180, 270}));
 }
 
 TEST(McmFamilyTest, FixingOneParameterLeavesTheOthersOfASeed) {
@@ -166,22 +166,35 @@ TEST(McmFamilyTest, EveryFleetCanInspectWithTwoVehicles) {
   }
 }
 
-TEST(McmFamilyTest, ARunOfAMemberFindsEveryMineAndAchievesEveryGoal) {
-  McmFamilySpec spec;
-  spec.legs = {4, 4};
-  spec.leg_length_m = {200, 200};
-  Plan plan;
-  ASSERT_TRUE(Findings(Xml(spec, 11), &plan).empty());
-  SimConfig config;
-  config.vehicles = 2;
-  config.seed = 3;
-  std::string error;
-  const std::optional<RunResult> run = Simulate(plan, config, nullptr, &error);
-  ASSERT_TRUE(run) << error;
-  EXPECT_FALSE(run->timed_out);
-  EXPECT_EQ(run->mines_found, run->mines);
-  EXPECT_EQ(run->mines, 6u);
-  EXPECT_EQ(run->achieved, run->goals);
+// Every mine lies where a leg's swath passes, whoever flies the legs in
+// whatever order: each system finds all of them on every member (40 mines
+// a run, so that any corner of the area the legs miss would get some).
+TEST(McmFamilyTest, RunsOfMembersFindEveryMineAndAchieveEveryGoal) {
+  const McmFamilySpec spec;
+  for (uint32_t i = 0; i < 30; ++i) {
+    Plan plan;
+    ASSERT_TRUE(
+        Findings(McmPlanXml(DrawMcmPlan(spec, FamilyMemberSeed(2, i)), "m"),
+                 &plan)
+            .empty());
+    for (System system : {System::kBiimaps, System::kStoplight}) {
+      SimConfig config;
+      config.system = system;
+      config.vehicles = 2 + i % 3;
+      config.seed = i;
+      config.mines = 40;
+      config.mine_separation_m = 10;
+      std::string error;
+      const std::optional<RunResult> run =
+          Simulate(plan, config, nullptr, &error);
+      ASSERT_TRUE(run) << error;
+      EXPECT_FALSE(run->timed_out) << i;
+      EXPECT_EQ(run->mines, 40u) << i;
+      EXPECT_EQ(run->mines_found, run->mines)
+          << "member " << i << ", " << SystemName(system);
+      EXPECT_EQ(run->achieved, run->goals) << i;
+    }
+  }
 }
 
 TEST(McmFamilyTest, ValidationNamesTheOption) {
@@ -206,7 +219,11 @@ TEST(McmFamilyTest, ValidationNamesTheOption) {
   EXPECT_EQ(problem([](McmFamilySpec& s) {
               s.heading_deg = {0, 360};
             }),
-            "--heading: 0:360 is outside the allowed 0..359");
+            "--heading: 0:360 is outside the allowed 0..270");
+  EXPECT_EQ(problem([](McmFamilySpec& s) {
+              s.heading_deg = {45, 45};
+            }),
+            "--heading: 45:45 holds no multiple of 90");
   EXPECT_EQ(problem([](McmFamilySpec& s) { s.fleet_size = 3; }),
             "--fleet-size: 3 is outside the allowed 4..8");
   EXPECT_EQ(problem([](McmFamilySpec& s) { s.fleet_size = 9; }),
