@@ -167,8 +167,10 @@ TEST(McmFamilyTest, EveryFleetCanInspectWithTwoVehicles) {
 }
 
 // Every mine lies where a leg's swath passes, whoever flies the legs in
-// whatever order: each system finds all of them on every member (40 mines
-// a run, so that any corner of the area the legs miss would get some).
+// whatever order: each system finds all of them on every member (with 40
+// mines a run, so that any corner of the area the legs miss would get
+// some), and with the default 6 mines achieves every goal (40 would
+// exceed the 16 targets a vehicle may report).
 TEST(McmFamilyTest, RunsOfMembersFindEveryMineAndAchieveEveryGoal) {
   const McmFamilySpec spec;
   for (uint32_t i = 0; i < 30; ++i) {
@@ -178,21 +180,25 @@ TEST(McmFamilyTest, RunsOfMembersFindEveryMineAndAchieveEveryGoal) {
                  &plan)
             .empty());
     for (System system : {System::kBiimaps, System::kStoplight}) {
-      SimConfig config;
-      config.system = system;
-      config.vehicles = 2 + i % 3;
-      config.seed = i;
-      config.mines = 40;
-      config.mine_separation_m = 10;
-      std::string error;
-      const std::optional<RunResult> run =
-          Simulate(plan, config, nullptr, &error);
-      ASSERT_TRUE(run) << error;
-      EXPECT_FALSE(run->timed_out) << i;
-      EXPECT_EQ(run->mines, 40u) << i;
-      EXPECT_EQ(run->mines_found, run->mines)
-          << "member " << i << ", " << SystemName(system);
-      EXPECT_EQ(run->achieved, run->goals) << i;
+      for (uint32_t mines : {40u, 6u}) {
+        SimConfig config;
+        config.system = system;
+        config.vehicles = 2 + i % 3;
+        config.seed = i;
+        config.mines = mines;
+        config.mine_separation_m = 10;
+        std::string error;
+        const std::optional<RunResult> run =
+            Simulate(plan, config, nullptr, &error);
+        ASSERT_TRUE(run) << error;
+        SCOPED_TRACE(::testing::Message()
+                     << "member " << i << ", " << SystemName(system) << ", "
+                     << mines << " mines");
+        EXPECT_FALSE(run->timed_out);
+        EXPECT_EQ(run->mines, mines);
+        EXPECT_EQ(run->mines_found, run->mines);
+        if (mines == 6) EXPECT_EQ(run->achieved, run->goals);
+      }
     }
   }
 }
