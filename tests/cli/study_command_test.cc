@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -188,6 +189,33 @@ TEST_F(GenerateStudyTest, AStudyOfADirectoryIsTheStudyOfTheSameFamily) {
   for (const char* file : {"-summary.csv", "-runs.csv", "-chart.svg"}) {
     EXPECT_EQ(ReadFile(Path("d") + file), ReadFile(Path("m") + file)) << file;
   }
+}
+
+TEST_F(GenerateStudyTest, ADirectoryIsReadWithNumbersInOrder) {
+  ASSERT_EQ(RunBiimaps(Args({"generate", "mcm", "--family-seed", "4", "--count",
+                             "3", "-o", Path("f")},
+                            kTiny))
+                .exit_code,
+            0);
+  fs::create_directories(Path("n"));
+  fs::copy_file(Path("f/mcm-4-000.xml"), Path("n/p10.xml"));
+  fs::copy_file(Path("f/mcm-4-001.xml"), Path("n/p2.xml"));
+  fs::copy_file(Path("f/mcm-4-002.xml"), Path("n/p010a.xml"));
+  std::ofstream(Path("n/notes.txt")) << "not a plan\n";
+  CliRun run = RunBiimaps({"study", Path("n"), "--systems", "biimaps",
+                           "--vehicles", "2", "--comm", "1", "--trials", "1",
+                           "--runs-csv", Path("runs.csv")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string runs = ReadFile(Path("runs.csv"));
+  const size_t p2 = runs.find("\np2,");
+  const size_t p10 = runs.find("\np10,");
+  const size_t p010a = runs.find("\np010a,");
+  ASSERT_NE(p2, std::string::npos) << runs;
+  ASSERT_NE(p10, std::string::npos) << runs;
+  ASSERT_NE(p010a, std::string::npos) << runs;
+  EXPECT_LT(p2, p10);
+  EXPECT_LT(p10, p010a);
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 4);
 }
 
 TEST_F(GenerateStudyTest, OnePlanHasNoInterval) {
