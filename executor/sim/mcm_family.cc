@@ -259,8 +259,7 @@ std::string EscapeXml(std::string_view text) {
 struct Frame {
   double ox, oy, ax, ay, rx, ry;
   [[nodiscard]] std::string At(double right, double along) const {
-    return fmt::format("x=\"{}\" y=\"{}\"",
-                       Metres(ox + rx * right + ax * along),
+    return fmt::format(R"(x="{}" y="{}")", Metres(ox + rx * right + ax * along),
                        Metres(oy + ry * right + ay * along));
   }
 };
@@ -323,8 +322,9 @@ void Preamble(const McmPlanParams& p, const Frame& f, std::string& xml) {
   const std::vector<std::string> names = VehicleNames(p);
   for (size_t i = 0; i < p.vehicles.size(); ++i) {
     // Two abreast behind the survey's start, as in plans/mcm-4auv.xml.
+    const size_t row = i / 2;
     const double right = -30.0 - 10.0 * static_cast<double>(i % 2);
-    const double along = -30.0 - 10.0 * static_cast<double>(i / 2);
+    const double along = -30.0 - 10.0 * static_cast<double>(row);
     xml += fmt::format(
         "    <vehicle name=\"{}\" id=\"{}\" speed=\"{:.2f}\" "
         "capabilities=\"{}\"\n             {} z=\"0\"/>\n",

@@ -33,7 +33,7 @@ std::vector<std::string> Findings(const std::string& xml, Plan* out) {
     findings.push_back(std::to_string(d.loc.line) + ":" +
                        std::to_string(d.loc.column) + ": " + d.message);
   }
-  if (!plan) findings.push_back("no plan");
+  if (!plan) findings.emplace_back("no plan");
   if (plan && out != nullptr) *out = std::move(*plan);
   return findings;
 }
