@@ -4,11 +4,13 @@ biimaps_library(biimaps_sim
   acoustic_channel.cc
   chart.cc
   controller.cc
+  mcm_family.cc
   simulation.cc
   stoplight.cc
   stoplight_script.cc
   stoplight_script_resolve.cc
   survey.cc
+  study.cc
   sweep.cc
   timeline.cc
 )
