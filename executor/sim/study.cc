@@ -86,13 +86,24 @@ struct Gathered {
   StudyCell cell;
   std::vector<std::vector<double>> efficiency;  // per plan
   uint32_t runs = 0;
+  uint32_t scored = 0;  // runs with a defined t
 };
 
 void Add(const SweepRow& row, size_t plan, Gathered& g) {
   if (g.efficiency.size() <= plan) g.efficiency.resize(plan + 1);
-  g.efficiency[plan].push_back(row.scores.efficiency);
+  // A run whose expected time is undefined (no reference run of its plan
+  // and fleet size finished) has no efficiency: it is left out of the
+  // mean and counted.
+  if (row.scores.efficiency) {
+    g.efficiency[plan].push_back(*row.scores.efficiency);
+  } else {
+    ++g.cell.undefined;
+  }
+  if (row.scores.t) {
+    g.cell.t += *row.scores.t;
+    ++g.scored;
+  }
   g.cell.time_s += row.run.time_s;
-  g.cell.t += row.scores.t;
   g.cell.r += row.scores.r;
   g.cell.m += row.scores.m;
   g.cell.x += row.scores.x;
@@ -124,7 +135,7 @@ std::vector<StudyCell> SummariseStudy(
     StudyCell cell = g.cell;
     const double n = g.runs;
     cell.time_s /= n;
-    cell.t /= n;
+    cell.t = g.scored > 0 ? cell.t / g.scored : 0;
     cell.r /= n;
     cell.m /= n;
     cell.x /= n;
@@ -160,12 +171,14 @@ std::string StudySummaryCsv(const std::vector<StudyCell>& cells) {
         e.half_width ? std::optional(e.mean - *e.half_width) : std::nullopt;
     const std::optional<double> hi =
         e.half_width ? std::optional(e.mean + *e.half_width) : std::nullopt;
+    const std::optional<double> mean =
+        e.clusters > 0 ? std::optional(e.mean) : std::nullopt;
     csv += fmt::format(
-        "{},{},{:.2f},{},{},{:.2f},{},{},{},{:.1f},{:.4f},{:.4f},{:.4f},{:.4f},"
-        "{}\n",
-        SystemName(c.system), c.vehicles, c.comm, e.clusters, e.n, e.mean,
-        Optional(lo, 2), Optional(hi, 2), Optional(e.sd, 2), c.time_s, c.t, c.r,
-        c.m, c.x, c.timed_out);
+        "{},{},{:.2f},{},{},{},{},{},{},{:.1f},{:.4f},{:.4f},{:.4f},{:.4f},"
+        "{},{}\n",
+        SystemName(c.system), c.vehicles, c.comm, e.clusters, e.n,
+        Optional(mean, 2), Optional(lo, 2), Optional(hi, 2), Optional(e.sd, 2),
+        c.time_s, c.t, c.r, c.m, c.x, c.timed_out, c.undefined);
   }
   return csv;
 }
@@ -188,24 +201,40 @@ std::string StudyTable(const std::vector<StudyCell>& cells) {
       "system", "AUVs", "comm", "plans", "runs", "mean", "95% CI", "time_s",
       "t", "r", "m", "x", "timed out");
   bool undefined = false;
+  bool no_reference = false;
+  bool some_undefined = false;
   for (const StudyCell& c : cells) {
+    some_undefined = some_undefined || c.undefined > 0;
     const ClusteredMean& e = c.efficiency;
     std::string ci = "n/a (1 plan)";
-    if (e.half_width) {
+    std::string mean = fmt::format("{:.2f}", e.mean);
+    if (e.clusters == 0) {
+      mean = "n/a";
+      ci = "n/a (no reference)";
+      no_reference = true;
+    } else if (e.half_width) {
       ci = fmt::format("[{:.2f}, {:.2f}]", e.mean - *e.half_width,
                        e.mean + *e.half_width);
     } else {
       undefined = true;
     }
     out += fmt::format(
-        "{:<11} {:>4} {:>5.2f} {:>5} {:>6} {:>7.2f}  {:<17} {:>7.1f} {:>6.3f} "
+        "{:<11} {:>4} {:>5.2f} {:>5} {:>6} {:>7}  {:<17} {:>7.1f} {:>6.3f} "
         "{:>6.3f} {:>6.3f} {:>6.3f} {:>9}\n",
-        SystemName(c.system), c.vehicles, c.comm, e.clusters, e.n, e.mean, ci,
+        SystemName(c.system), c.vehicles, c.comm, e.clusters, e.n, mean, ci,
         c.time_s, c.t, c.r, c.m, c.x, c.timed_out);
   }
   out +=
       "mean: of the plans' trial means; 95% CI: t distribution over the plan "
       "means (plans - 1 degrees of freedom)\n";
+  if (some_undefined) {
+    out +=
+        "runs whose plan had no finished reference run (biimaps, 100 % "
+        "comms) have no efficiency and are left out of mean and interval\n";
+  }
+  if (no_reference) {
+    out += "n/a (no reference): no run of the cell has an efficiency\n";
+  }
   if (undefined) {
     out +=
         "a cell with one plan has no interval: the spread between plans "

@@ -69,11 +69,15 @@ struct StudyCell {
   double comm = 0;
   ClusteredMean efficiency;  // clusters = plans, n = runs
   double time_s = 0;         // means over the runs
-  double t = 0;
+  double t = 0;              // over the runs whose t is defined
   double r = 0;
   double m = 0;
   double x = 0;
   uint32_t timed_out = 0;  // runs that hit SimConfig::max_time_s
+  // Runs without an efficiency: no reference run of their plan and fleet
+  // size finished, so the expected time is undefined (left out of the
+  // efficiency's mean and interval).
+  uint32_t undefined = 0;
 };
 
 struct StudyResult {
@@ -100,7 +104,7 @@ std::vector<StudyCell> SummariseStudy(
 
 inline constexpr std::string_view kStudyCsvHeader =
     "system,vehicles,comm,plans,runs,mean,ci_low,ci_high,plan_sd,time_s,t,r,"
-    "m,x,timed_out";
+    "m,x,timed_out,undefined";
 // The summary CSV with its header; ci_low, ci_high and plan_sd are empty
 // when a cell has one plan.
 std::string StudySummaryCsv(const std::vector<StudyCell>& cells);

@@ -64,7 +64,8 @@ namespace {
 
 // Half the across-track distance from s to the nearest other segment that
 // runs parallel to it (within about 3 degrees) beside it (their along-track
-// extents overlap), or nullopt when none does: the half-width of s's lane.
+// extents overlap by a quarter of the shorter), or nullopt when none does: the
+// half-width of s's lane.
 std::optional<double> HalfLane(const std::vector<Segment>& segments,
                                const Segment& s) {
   const double dx = s.b.x - s.a.x;
@@ -85,7 +86,11 @@ std::optional<double> HalfLane(const std::vector<Segment>& segments,
     const double ta = (o.a.x - s.a.x) * ux + (o.a.y - s.a.y) * uy;
     const double tb = (o.b.x - s.a.x) * ux + (o.b.y - s.a.y) * uy;
     const double d = std::abs((o.a.x - s.a.x) * uy - (o.a.y - s.a.y) * ux);
-    const bool beside = std::max(ta, tb) > 0 && std::min(ta, tb) < len;
+    // Beside: their along-track extents overlap by a quarter of the shorter
+    // one (the hops of a lawnmower only touch end to end).
+    const double overlap =
+        std::min(std::max(ta, tb), len) - std::max(std::min(ta, tb), 0.0);
+    const bool beside = overlap > 0.25 * std::min(len, olen);
     if (beside && d > 1e-6 && (!best || d < *best)) best = d;
   }
   if (best) *best /= 2;
@@ -100,28 +105,43 @@ std::optional<Area> OperatingArea(const std::vector<Segment>& segments) {
             std::numeric_limits<double>::infinity(),
             -std::numeric_limits<double>::infinity(),
             -std::numeric_limits<double>::infinity()};
-  double range = 0;
-  std::vector<double> half_lanes;
-  for (const Segment& s : segments) {
-    area.x0 = std::min({area.x0, s.a.x, s.b.x});
-    area.x1 = std::max({area.x1, s.a.x, s.b.x});
-    area.y0 = std::min({area.y0, s.a.y, s.b.y});
-    area.y1 = std::max({area.y1, s.a.y, s.b.y});
-    range = std::max(range, s.range);
-    if (auto h = HalfLane(segments, s)) half_lanes.push_back(*h);
+  auto include = [&area](double x, double y) {
+    area.x0 = std::min(area.x0, x);
+    area.x1 = std::max(area.x1, x);
+    area.y0 = std::min(area.y0, y);
+    area.y1 = std::max(area.y1, y);
+  };
+  // Each leg answers for its lane: half the distance to the leg beside it
+  // on either side, across the track (never more than the swath). Segments
+  // with no leg beside them (the hops between legs, transits) add only
+  // their ends; a survey of lone tracks answers for their whole swaths.
+  std::vector<std::optional<double>> half(segments.size());
+  bool any_lane = false;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    half[i] = HalfLane(segments, segments[i]);
+    any_lane = any_lane || half[i].has_value();
   }
-  // Each leg answers for its lane, half the leg spacing on either side (the
-  // median over the legs that have a neighbour); a lone track for its
-  // whole swath. Never wider than the swath.
-  double margin = range;
-  if (!half_lanes.empty()) {
-    std::sort(half_lanes.begin(), half_lanes.end());
-    margin = std::min(range, half_lanes[half_lanes.size() / 2]);
+  for (size_t i = 0; i < segments.size(); ++i) {
+    const Segment& s = segments[i];
+    double w = 0;
+    if (half[i]) {
+      w = std::min(*half[i], s.range);
+    } else if (!any_lane) {
+      w = s.range;
+    }
+    const double len = std::hypot(s.b.x - s.a.x, s.b.y - s.a.y);
+    const double nx = len > 0 ? -(s.b.y - s.a.y) / len : 0;
+    const double ny = len > 0 ? (s.b.x - s.a.x) / len : 0;
+    for (const Vec3& p : {s.a, s.b}) {
+      if (len > 0) {
+        include(p.x + w * nx, p.y + w * ny);
+        include(p.x - w * nx, p.y - w * ny);
+      } else {
+        include(p.x - w, p.y - w);
+        include(p.x + w, p.y + w);
+      }
+    }
   }
-  area.x0 -= margin;
-  area.y0 -= margin;
-  area.x1 += margin;
-  area.y1 += margin;
   return area;
 }
 

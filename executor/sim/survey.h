@@ -66,12 +66,13 @@ struct Area {
   double y1 = 0;
 };
 
-// The operating area of a survey: the bounding box of its tracks widened
-// on every side by half the spacing of its parallel legs (each leg answers
-// for its lane: the median, over the segments with a parallel neighbour
-// beside them, of half the distance to the nearest one), at most the
-// largest sidescan range; by that range when no two segments run side by
-// side (a single track). nullopt when there are no segments.
+// The operating area of a survey, the box of its legs' lanes: each segment
+// that has a parallel segment beside it (a leg) answers for its lane, half
+// the distance to the nearest such neighbour on either side across the
+// track, at most its sidescan range; the other segments (hops between legs,
+// transits) add only their ends. When no segment has a neighbour (a lone
+// track), each answers for its whole swath. nullopt when there are no
+// segments.
 std::optional<Area> OperatingArea(const std::vector<Segment>& segments);
 
 // `count` mines uniformly over the operating area (whole decimetres), at

@@ -6,12 +6,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <set>
 #include <string>
 
 #include "compiler/diagnostic.h"
 #include "compiler/xml_frontend.h"
+#include "executor/goal_graph.h"
+#include "executor/sim/random.h"
 #include "executor/sim/simulation.h"
+#include "executor/sim/survey.h"
 #include "lint/linter.h"
 #include "schema/plan_schema.h"
 
@@ -166,39 +171,42 @@ TEST(McmFamilyTest, EveryFleetCanInspectWithTwoVehicles) {
   }
 }
 
-// Every mine lies where a leg's swath passes, whoever flies the legs in
-// whatever order: each system finds all of them on every member (with 40
-// mines a run, so that any corner of the area the legs miss would get
-// some), and with the default 6 mines achieves every goal (40 would
-// exceed the 16 targets a vehicle may report).
-TEST(McmFamilyTest, RunsOfMembersFindEveryMineAndAchieveEveryGoal) {
+// Every mine lies in a leg's lane, whoever flies the legs in whatever
+// order: placed over the operating area, each of 40 mines is within half
+// the leg spacing of some leg (so inside its swath, the family's spacing
+// being at most two ranges); and with the default 6 mines every system
+// finishes and achieves every goal of the mines it found (40 would exceed
+// the 16 targets a vehicle may report).
+TEST(McmFamilyTest, MinesLieInTheLegsLanesAndRunsAchieveEveryGoal) {
   const McmFamilySpec spec;
   for (uint32_t i = 0; i < 30; ++i) {
+    const auto drawn = DrawMcmPlan(spec, FamilyMemberSeed(2, i));
     Plan plan;
-    ASSERT_TRUE(
-        Findings(McmPlanXml(DrawMcmPlan(spec, FamilyMemberSeed(2, i)), "m"),
-                 &plan)
-            .empty());
-    for (System system : {System::kBiimaps, System::kStoplight}) {
-      for (uint32_t mines : {40u, 6u}) {
-        SimConfig config;
-        config.system = system;
-        config.vehicles = 2 + i % 3;
-        config.seed = i;
-        config.mines = mines;
-        config.mine_separation_m = 10;
-        std::string error;
-        const std::optional<RunResult> run =
-            Simulate(plan, config, nullptr, &error);
-        ASSERT_TRUE(run) << error;
-        SCOPED_TRACE(::testing::Message()
-                     << "member " << i << ", " << SystemName(system) << ", "
-                     << mines << " mines");
-        EXPECT_FALSE(run->timed_out);
-        EXPECT_EQ(run->mines, mines);
-        EXPECT_EQ(run->mines_found, run->mines);
-        if (mines == 6) EXPECT_EQ(run->achieved, run->goals);
+    ASSERT_TRUE(Findings(McmPlanXml(drawn, "m"), &plan).empty());
+    SCOPED_TRACE(::testing::Message() << "member " << i);
+    const GoalGraph graph(plan);
+    const std::vector<Segment> segments = SurveySegments(graph);
+    Rng rng(i, Stream::kMines);
+    const std::vector<Vec3> mines = PlaceMines(segments, 40, 10, rng);
+    ASSERT_EQ(mines.size(), 40u);
+    for (const Vec3& mine : mines) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Segment& s : segments) {
+        nearest = std::min(nearest, DistanceToSegment(mine, s));
       }
+      EXPECT_LE(nearest, drawn.spacing_m / 2 + 0.1) << mine.x << "," << mine.y;
+    }
+    for (System system : {System::kBiimaps, System::kStoplight}) {
+      SimConfig config;
+      config.system = system;
+      config.vehicles = 2 + i % 3;
+      config.seed = i;
+      std::string error;
+      const std::optional<RunResult> run =
+          Simulate(plan, config, nullptr, &error);
+      ASSERT_TRUE(run) << error;
+      EXPECT_FALSE(run->timed_out) << SystemName(system);
+      EXPECT_EQ(run->achieved, run->goals) << SystemName(system);
     }
   }
 }

@@ -385,12 +385,14 @@ TEST(SurveyTest, MinesLieInTheOperatingAreaApartFromEachOther) {
   const std::vector<Segment> segments = SurveySegments(graph);
   ASSERT_EQ(segments.size(), 23u);  // 12 legs and the 11 turns between them
   const std::optional<Area> area = OperatingArea(segments);
-  // The tracks' box, 550 x 500, and half the 50 m leg spacing all round.
+  // The legs' lanes: the tracks' box, 550 x 500, and half the 50 m leg
+  // spacing on either side across the legs (north-south), nothing beyond
+  // the legs' ends.
   ASSERT_TRUE(area);
   EXPECT_NEAR(area->x0, -25, 1e-9);
-  EXPECT_NEAR(area->y0, -25, 1e-9);
+  EXPECT_NEAR(area->y0, 0, 1e-9);
   EXPECT_NEAR(area->x1, 575, 1e-9);
-  EXPECT_NEAR(area->y1, 525, 1e-9);
+  EXPECT_NEAR(area->y1, 500, 1e-9);
   bool outside_the_tracks_box = false;
   for (uint64_t seed = 1; seed <= 50; ++seed) {
     Rng rng(seed, Stream::kMines);
@@ -399,8 +401,8 @@ TEST(SurveyTest, MinesLieInTheOperatingAreaApartFromEachOther) {
     for (size_t i = 0; i < mines.size(); ++i) {
       EXPECT_GE(mines[i].x, -25);
       EXPECT_LE(mines[i].x, 575);
-      EXPECT_GE(mines[i].y, -25);
-      EXPECT_LE(mines[i].y, 525);
+      EXPECT_GE(mines[i].y, 0);
+      EXPECT_LE(mines[i].y, 500);
       outside_the_tracks_box = outside_the_tracks_box || mines[i].x < 0 ||
                                mines[i].x > 550 || mines[i].y < 0 ||
                                mines[i].y > 500;

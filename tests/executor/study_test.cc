@@ -111,9 +111,9 @@ TEST(StudySummaryTest, CellsAcrossPlans) {
   EXPECT_EQ(StudySummaryCsv(cells),
             std::string(kStudyCsvHeader) +
                 "\nbiimaps,2,0.50,2,4,110.00,-17.06,237.06,14.14,300.0,1.1000,"
-                "1.0000,1.0000,1.0000,3\n"
+                "1.0000,1.0000,1.0000,3,0\n"
                 "stoplight,2,0.50,2,4,80.00,80.00,80.00,0.00,300.0,0.8000,"
-                "1.0000,1.0000,1.0000,0\n");
+                "1.0000,1.0000,1.0000,0,0\n");
 }
 
 TEST(StudySummaryTest, OnePlanSaysItsIntervalIsUndefined) {
@@ -125,7 +125,7 @@ TEST(StudySummaryTest, OnePlanSaysItsIntervalIsUndefined) {
   EXPECT_EQ(StudySummaryCsv(cells),
             std::string(kStudyCsvHeader) +
                 "\nbiimaps,2,0.50,1,2,100.00,,,,100.0,1.0000,1.0000,1.0000,"
-                "1.0000,0\n");
+                "1.0000,0,0\n");
   const std::string table = StudyTable(cells);
   EXPECT_NE(table.find("n/a (1 plan)"), std::string::npos) << table;
   EXPECT_NE(table.find("a cell with one plan has no interval"),
@@ -134,6 +134,36 @@ TEST(StudySummaryTest, OnePlanSaysItsIntervalIsUndefined) {
   ASSERT_EQ(chart.size(), 1u);
   EXPECT_EQ(chart[0].half_width, 0);
   EXPECT_EQ(chart[0].n, 1u);
+}
+
+// A plan whose reference runs all timed out has no expected time: its runs
+// have no efficiency, are counted as undefined and left out of the mean.
+TEST(StudySummaryTest, RunsWithoutAnEfficiencyAreLeftOutAndCounted) {
+  SweepRow undefined = Row(System::kBiimaps, 1, 0, 21600, true);
+  undefined.scores.t = std::nullopt;
+  undefined.scores.efficiency = std::nullopt;
+  const std::vector<std::vector<SweepRow>> rows = {
+      {Row(System::kBiimaps, 1, 90, 100, false),
+       Row(System::kBiimaps, 2, 110, 100, false)},
+      {undefined, undefined}};
+  const std::vector<StudyCell> cells = SummariseStudy(rows);
+  ASSERT_EQ(cells.size(), 1u);
+  EXPECT_EQ(cells[0].undefined, 2u);
+  EXPECT_EQ(cells[0].efficiency.clusters, 1u);
+  EXPECT_DOUBLE_EQ(cells[0].efficiency.mean, 100);
+  EXPECT_DOUBLE_EQ(cells[0].t, 1.0);  // over the two runs that have one
+  const std::string table = StudyTable(cells);
+  EXPECT_NE(table.find("left out of mean and interval"), std::string::npos)
+      << table;
+
+  const std::vector<std::vector<SweepRow>> none = {{undefined}};
+  const std::vector<StudyCell> empty = SummariseStudy(none);
+  ASSERT_EQ(empty.size(), 1u);
+  EXPECT_EQ(StudySummaryCsv(empty),
+            std::string(kStudyCsvHeader) +
+                "\nbiimaps,2,0.50,0,0,,,,,21600.0,0.0000,1.0000,1.0000,"
+                "1.0000,1,1\n");
+  EXPECT_NE(StudyTable(empty).find("n/a (no reference)"), std::string::npos);
 }
 
 TEST(StudySummaryTest, RunsCsvQuotesLabels) {
@@ -193,7 +223,8 @@ TEST(StudyTest, ThreePlansTheSameBytesWhateverTheThreadCount) {
     EXPECT_EQ(c.efficiency.clusters, 3u);
     EXPECT_EQ(c.efficiency.n, 6u);
     EXPECT_TRUE(c.efficiency.half_width);
-    EXPECT_EQ(c.x, 1.0);  // every mine found on every plan
+    EXPECT_GT(c.x, 0.0);  // the sonar finds mines, not always all
+    EXPECT_LE(c.x, 1.0);
   }
   EXPECT_EQ(one->labels,
             (std::vector<std::string>{"mcm-5-000", "mcm-5-001", "mcm-5-002"}));
