@@ -43,7 +43,7 @@ struct SweepCommandOptions {
   unsigned jobs = 0;
   std::string shard = "0/1";
   std::string from;
-  SimWorldOptions world;  // applied to every run
+  SimWorldOptions world;             // applied to every run
   std::vector<std::string> scripts;  // stoplight scripts, docs/stoplight.md
 };
 
