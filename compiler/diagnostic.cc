@@ -83,4 +83,41 @@ void SortDiagnostics(std::vector<Diagnostic>& diagnostics) {
                    });
 }
 
+void CappedSink::Report(Diagnostic diagnostic) {
+  const bool error = diagnostic.severity == Severity::kError;
+  if (error && !error_kept_) {
+    // Whoever counts errors downstream must see one: forwarded even past
+    // the cap (after the held one, which would otherwise come later).
+    error_kept_ = true;
+    if (forwarded_ + 1 >= max_ && last_) {
+      ++forwarded_;
+      next_.Report(std::move(*last_));
+      last_ = std::move(diagnostic);
+      return;
+    }
+  }
+  if (forwarded_ + 1 < max_) {
+    ++forwarded_;
+    next_.Report(std::move(diagnostic));
+  } else if (!last_) {
+    last_ = std::move(diagnostic);
+  } else {
+    ++dropped_;
+  }
+}
+
+void CappedSink::Finish() {
+  if (!last_) return;
+  if (dropped_ > 0) {
+    last_->notes.push_back(Note{
+        "", SourceLoc{},
+        fmt::format("{} more diagnostic{} in this file not shown (at most {} "
+                    "are reported)",
+                    dropped_, dropped_ == 1 ? "" : "s", max_)});
+  }
+  ++forwarded_;
+  next_.Report(std::move(*last_));
+  last_.reset();
+}
+
 }  // namespace biimaps

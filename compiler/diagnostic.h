@@ -135,6 +135,30 @@ class ErrorCounter : public DiagnosticSink {
   size_t errors_ = 0;
 };
 
+// Forwards the first `max` diagnostics to another sink and counts the
+// rest: a hostile plan can make a million findings (one per attribute of
+// an 80,000-attribute element) and nobody reads past the first screen.
+// The last one forwarded is held until Finish, which adds to it a note
+// saying how many more there were. The first error is never dropped (a
+// counter downstream decides on it), so at most max + 1 are forwarded.
+// REQUIRES: max >= 1.
+class CappedSink : public DiagnosticSink {
+ public:
+  CappedSink(DiagnosticSink& next, size_t max) : next_(next), max_(max) {}
+  void Report(Diagnostic diagnostic) override;
+  // Forwards the held diagnostic, with the note when some were dropped.
+  void Finish();
+  [[nodiscard]] size_t dropped() const { return dropped_; }
+
+ private:
+  DiagnosticSink& next_;
+  size_t max_;
+  size_t forwarded_ = 0;
+  size_t dropped_ = 0;
+  bool error_kept_ = false;
+  std::optional<Diagnostic> last_;
+};
+
 // Sorts by file, then location, then code; stable for equal keys. Output is
 // printed in this order so it does not depend on the order of the checks.
 void SortDiagnostics(std::vector<Diagnostic>& diagnostics);

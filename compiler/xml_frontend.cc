@@ -13,6 +13,7 @@
 #include <vector>
 #include <xercesc/framework/MemBufInputSource.hpp>
 #include <xercesc/framework/XMLGrammarPoolImpl.hpp>
+#include <xercesc/framework/XMLPScanToken.hpp>
 #include <xercesc/internal/XMLScanner.hpp>
 #include <xercesc/sax/InputSource.hpp>
 #include <xercesc/sax/Locator.hpp>
@@ -25,6 +26,7 @@
 #include <xercesc/util/PlatformUtils.hpp>
 #include <xercesc/util/SecurityManager.hpp>
 #include <xercesc/util/XMLUni.hpp>
+#include <xercesc/validators/DTD/DTDGrammar.hpp>
 #include <xercesc/validators/common/Grammar.hpp>
 
 #include "compiler/memory_hint.h"
@@ -123,29 +125,62 @@ std::optional<std::string> Utf16ToUtf8(std::string_view xml) {
   return out;
 }
 
-// xerces calls startDTD only for some DOCTYPEs (not for a bare
-// `<!DOCTYPE plan>`), so the prolog is also scanned before parsing. The
-// prolog is read as ASCII: UTF-16 documents by their low bytes. Returns
-// where a DOCTYPE starts, if there is one.
-std::optional<SourceLoc> FindDoctype(std::string_view xml) {
+// Where a document's characters sit, from its first four bytes (XML 1.0
+// Appendix F): code units of `step` bytes (1, 2 or 4), the first one's
+// low byte at `start`. UTF-32 and UTF-16 are found with or without a byte
+// order mark; everything else is read a byte at a time.
+struct UnitLayout {
   size_t start = 0;
   size_t step = 1;
-  if (xml.size() >= 2 && xml[0] == '\xFE' && xml[1] == '\xFF') {
-    start = 3, step = 2;
-  } else if (xml.size() >= 2 && xml[0] == '\xFF' && xml[1] == '\xFE') {
-    start = 2, step = 2;
-  } else if (xml.size() >= 2 && xml[0] == '\0') {
-    start = 1, step = 2;
-  } else if (xml.size() >= 2 && xml[1] == '\0') {
-    step = 2;
+};
+
+UnitLayout DetectLayout(std::string_view xml) {
+  auto b = [&](size_t i) {
+    return i < xml.size() ? static_cast<unsigned char>(xml[i]) : 0x100U;
+  };
+  if (xml.size() >= 4) {
+    if (b(0) == 0 && b(1) == 0 && b(2) == 0xFE && b(3) == 0xFF) return {7, 4};
+    if (b(0) == 0xFF && b(1) == 0xFE && b(2) == 0 && b(3) == 0) return {4, 4};
+    if (b(0) == 0 && b(1) == 0 && b(2) == 0 && b(3) != 0) return {3, 4};
+    if (b(0) != 0 && b(1) == 0 && b(2) == 0 && b(3) == 0) return {0, 4};
+    if (b(0) == 0 && b(1) == 0 && b(2) != 0 && b(3) == 0) return {2, 4};
+    if (b(0) == 0 && b(1) != 0 && b(2) == 0 && b(3) == 0) return {1, 4};
   }
-  std::string prolog;
-  constexpr size_t kMaxProlog = 1 << 20;
-  for (size_t i = start; i < xml.size() && prolog.size() < kMaxProlog;
-       i += step) {
-    prolog.push_back(xml[i]);
+  if (b(0) == 0xFE && b(1) == 0xFF) return {3, 2};
+  if (b(0) == 0xFF && b(1) == 0xFE) return {2, 2};
+  if (xml.size() >= 2 && b(0) == 0) return {1, 2};
+  if (xml.size() >= 2 && b(1) == 0) return {0, 2};
+  return {};
+}
+
+// The document's characters as bytes, for the prolog scan: a code unit
+// whose other bytes are not all zero (not ASCII) becomes 0x80.
+std::string NarrowUnits(std::string_view xml, UnitLayout layout) {
+  std::string out;
+  out.reserve(xml.size() / layout.step + 1);
+  const size_t low = layout.start % layout.step;
+  for (size_t i = layout.start; i < xml.size(); i += layout.step) {
+    const size_t unit = i - low;
+    bool ascii = unit + layout.step <= xml.size();
+    for (size_t k = 0; ascii && k < layout.step; ++k) {
+      if (unit + k != i && xml[unit + k] != '\0') ascii = false;
+    }
+    out.push_back(ascii ? xml[i] : '\x80');
   }
-  std::string_view p = prolog;
+  return out;
+}
+
+// xerces calls startDTD only for some DOCTYPEs (not for a bare
+// `<!DOCTYPE plan>`), so the prolog is also scanned before parsing, in
+// whatever encoding the first bytes say, to its end however long it is
+// (comments and processing instructions may fill megabytes); Handler
+// asks xerces as well (SawDoctype). Returns where a DOCTYPE starts, if
+// there is one.
+std::optional<SourceLoc> FindDoctype(std::string_view xml) {
+  const UnitLayout layout = DetectLayout(xml);
+  std::string narrow;
+  if (layout.step > 1) narrow = NarrowUnits(xml, layout);
+  std::string_view p = layout.step > 1 ? std::string_view(narrow) : xml;
   size_t at = p.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
   while (at < p.size()) {
     at = p.find_first_not_of(" \t\r\n", at);
@@ -405,6 +440,27 @@ class TagSite : public ElementSite {
   std::string_view tag_;
 };
 
+// Whether the scanner behind `reader` has read a DOCTYPE. xerces calls
+// startDTD only for a DOCTYPE with a subset or an external id; this also
+// catches a bare one in any encoding xerces reads.
+bool SawDoctype(xc::SAX2XMLReader& reader) {
+  // A DOCTYPE declares its root element in the scanner's DTD grammar,
+  // created for that reason (and only for it: elements met without a
+  // DTD are faulted in with another reason).
+  auto* dtd = dynamic_cast<xc::DTDGrammar*>(
+      reader.getGrammar(xc::XMLUni::fgDTDEntityString));
+  if (dtd == nullptr) return false;
+  xc::NameIdPoolEnumerator<xc::DTDElementDecl> elements =
+      dtd->getElemEnumerator();
+  while (elements.hasMoreElements()) {
+    if (elements.nextElement().getCreateReason() ==
+        xc::XMLElementDecl::AsRootElem) {
+      return true;
+    }
+  }
+  return false;
+}
+
 // SAX2 callbacks: content to the builder, errors to the sink, and every
 // DTD or entity refused.
 class Handler : public xc::DefaultHandler {
@@ -422,6 +478,9 @@ class Handler : public xc::DefaultHandler {
         validating_(validating),
         cancel_(cancel) {}
 
+  // The reader that calls this handler, asked whether it read a DOCTYPE.
+  void set_reader(xc::SAX2XMLReader* reader) { reader_ = reader; }
+
   void setDocumentLocator(const xc::Locator* locator) override {
     locator_ = locator;
   }
@@ -438,6 +497,11 @@ class Handler : public xc::DefaultHandler {
     AppendUtf8(localname, xc::XMLString::stringLen(localname), name_);
     LoadAttributes(attrs);
     if (validating_) NoteChild(name_, site.loc());
+    if (!root_seen_ && reader_ != nullptr && SawDoctype(*reader_)) {
+      // A DOCTYPE the prolog scan did not see (an encoding it does not
+      // read): at the root, where xerces has read it by now.
+      Refuse(DoctypeLoc(site.loc()), "a DOCTYPE declaration");
+    }
     std::vector<Diagnostic> before_root;
     if (!root_seen_) before_root.swap(pending_);
     auto status = builder_.StartElement(name_, attributes_, site);
@@ -475,7 +539,7 @@ class Handler : public xc::DefaultHandler {
   void error(const xc::SAXParseException& e) override {
     // Validity errors are found at the end of a tag; point at its '<'.
     SourceLoc at = LocOf(e);
-    if (at.valid()) at = TagSite(positions_, at).loc();
+    if (at.valid()) at = TagStart(at);
     std::string message = XercesMessage(e.getMessage());
     if (auto child = OffendingChild(message)) at = *child;
     Report(
@@ -509,6 +573,15 @@ class Handler : public xc::DefaultHandler {
     return SourceLoc{static_cast<uint32_t>(locator_->getLineNumber()),
                      static_cast<uint32_t>(locator_->getColumnNumber())};
   }
+  // Where the last DOCTYPE before the root at `root` starts, when the
+  // text can be searched; else the root.
+  SourceLoc DoctypeLoc(SourceLoc root) {
+    if (!positions_.usable() || !root.valid()) return root;
+    size_t offset = positions_.OffsetOf(root);
+    size_t found = positions_.text().rfind("<!DOCTYPE", offset);
+    if (found == std::string_view::npos) return root;
+    return positions_.LocOf(found);
+  }
   // The position of the last `token` at or before `at` on its line.
   SourceLoc Back(SourceLoc at, std::string_view token) {
     if (!positions_.usable() || !at.valid()) return at;
@@ -518,6 +591,16 @@ class Handler : public xc::DefaultHandler {
     std::string_view between = positions_.text().substr(found, offset - found);
     if (between.find_first_of("\r\n") != std::string_view::npos) return at;
     return positions_.LocBefore(found, at, offset);
+  }
+  // Where the tag that ends at `end` starts. Every error about one start
+  // tag arrives at its end (80,000 unknown attributes: 80,000 errors), and
+  // finding its '<' walks back over the whole tag: done once per tag.
+  SourceLoc TagStart(SourceLoc end) {
+    if (end != tag_end_) {
+      tag_end_ = end;
+      tag_start_ = TagSite(positions_, end).loc();
+    }
+    return tag_start_;
   }
   static SourceLoc LocOf(const xc::SAXParseException& e) {
     return SourceLoc{static_cast<uint32_t>(e.getLineNumber()),
@@ -600,6 +683,7 @@ class Handler : public xc::DefaultHandler {
   const bool validating_;
   const std::atomic<bool>* cancel_;
   const xc::Locator* locator_ = nullptr;
+  xc::SAX2XMLReader* reader_ = nullptr;
   bool root_seen_ = false;
   std::vector<Diagnostic> pending_;
   size_t errors_ = 0;
@@ -607,6 +691,8 @@ class Handler : public xc::DefaultHandler {
   // open_[0, open_depth_) are the open elements.
   std::vector<std::vector<std::pair<std::string, SourceLoc>>> open_;
   size_t open_depth_ = 0;
+  SourceLoc tag_end_;    // TagStart's last question
+  SourceLoc tag_start_;  // and its answer
   std::string name_;
   std::vector<std::string> attr_storage_;
   std::vector<XmlAttribute> attributes_;
@@ -636,6 +722,11 @@ class ScanFeeder : public XmlScanHandler {
   PlanBuilder& builder_;
   const std::atomic<bool>* cancel_;
 };
+
+bool HasCode(const DiagnosticList& list, Code code) {
+  return std::any_of(list.items().begin(), list.items().end(),
+                     [code](const Diagnostic& d) { return d.code == code; });
+}
 
 // Forwards what a sink held once it is known to stand.
 void Replay(DiagnosticList& held, DiagnosticSink& sink) {
@@ -880,15 +971,12 @@ std::optional<BadUtf8> FindBadUtf8(std::string_view xml) {
 
 namespace {
 
-// ParsePlan, ended early (with a meaningless result) once *cancel is set.
-// `accepted`: the caller has (or will have, and will otherwise discard the
-// result) the schema's word that the document is valid, so a document
-// without the schema may be read with ScanXml.
-std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
-                                     const FrontEndOptions& options,
-                                     DiagnosticSink& sink,
-                                     const std::atomic<bool>* cancel,
-                                     bool accepted) {
+// ParseCancellable below, reporting everything it finds.
+std::optional<Plan> ParseUncapped(std::string_view xml, std::string file,
+                                  const FrontEndOptions& options,
+                                  DiagnosticSink& sink,
+                                  const std::atomic<bool>* cancel,
+                                  bool accepted) {
   if (xml.size() > options.limits.max_file_bytes) {
     sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
         file, SourceLoc{}, fmt::format("file size {} bytes", xml.size()),
@@ -949,6 +1037,7 @@ std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
     xc::XMLGrammarPool* pool =
         validate ? CachedGrammar(options.schema_xsd) : nullptr;
     auto reader = MakeReader(handler, security, validate, pool);
+    handler.set_reader(reader.get());
     if (validate && pool == nullptr &&
         !LoadSchema(*reader, options.schema_xsd, handler)) {
       ok = false;
@@ -979,6 +1068,23 @@ std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
   return builder.Finish(handler.errors() == 0);
 }
 
+// ParsePlan, ended early (with a meaningless result) once *cancel is set.
+// `accepted`: the caller has (or will have, and will otherwise discard the
+// result) the schema's word that the document is valid, so a document
+// without the schema may be read with ScanXml. At most
+// limits.max_diagnostics are reported, the last with a note of the rest.
+std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
+                                     const FrontEndOptions& options,
+                                     DiagnosticSink& sink,
+                                     const std::atomic<bool>* cancel,
+                                     bool accepted) {
+  CappedSink capped(sink, std::max<size_t>(options.limits.max_diagnostics, 1));
+  std::optional<Plan> plan =
+      ParseUncapped(xml, std::move(file), options, capped, cancel, accepted);
+  capped.Finish();
+  return plan;
+}
+
 }  // namespace
 
 std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
@@ -997,33 +1103,56 @@ std::optional<Plan> BuildAccepted(std::string_view xml, std::string file,
                           /*accepted=*/true);
 }
 
-bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
+namespace {
+
+enum class Verdict : uint8_t { kValid, kInvalid, kCancelled };
+
+// SchemaAccepts, read token by token (xerces' progressive parse) so that
+// *cancel, once set, ends it within one token: the caller no longer needs
+// the answer (LoadPlanFileThen's build stopped at a limit, or failed).
+Verdict Validate(std::string_view xml, const FrontEndOptions& options,
+                 const std::atomic<bool>* cancel) {
   // What the reference parse would report before xerces, or treats
   // specially (UTF-16), is left to it: "no".
   if (options.schema_xsd.empty() ||
       xml.size() > options.limits.max_file_bytes ||
       xml.find_first_not_of(" \t\r\n") == std::string_view::npos ||
       FindDoctype(xml) || HasUtf16Bom(xml)) {
-    return false;
+    return Verdict::kInvalid;
   }
   EnsureXercesInitialized();
   ValidityHandler handler;
   xc::SecurityManager security;
   try {
     xc::XMLGrammarPool* pool = CachedGrammar(options.schema_xsd);
-    if (pool == nullptr) return false;
+    if (pool == nullptr) return Verdict::kInvalid;
     auto reader = MakeReader(handler, security, /*validate=*/true, pool,
                              /*content=*/false);
     xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
                                  xml.size(), "plan", false);
     source.setCopyBufToStream(false);
-    reader->parse(source);
+    xc::XMLPScanToken token;
+    bool more = reader->parseFirst(source, token);
+    if (SawDoctype(*reader)) return Verdict::kInvalid;
+    while (more) {
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) {
+        reader->parseReset(token);
+        return Verdict::kCancelled;
+      }
+      more = reader->parseNext(token);
+    }
   } catch (const AbortParse&) {
-    return false;
+    return Verdict::kInvalid;
   } catch (...) {  // an XMLException, SAXException or OutOfMemoryException
-    return false;
+    return Verdict::kInvalid;
   }
-  return !handler.failed();
+  return handler.failed() ? Verdict::kInvalid : Verdict::kValid;
+}
+
+}  // namespace
+
+bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
+  return Validate(xml, options, nullptr) == Verdict::kValid;
 }
 
 std::optional<IoError> ReadFileBytes(const std::string& path,
@@ -1135,35 +1264,57 @@ LoadResult LoadPlanFileThen(
   // add. When it is not, the work is thrown away (the build stops as soon
   // as the validator knows) and the reference runs from the start.
   std::atomic<bool> invalid{false};
-  // A jthread: joined even if the build or `then` throws. Whatever stops
-  // the validator (say, memory) sends the file down the reference path,
-  // which reports it.
-  std::jthread validator([&] {
-    try {
-      if (!SchemaAccepts(bytes, options)) invalid = true;
-    } catch (...) {
-      invalid = true;
+  std::atomic<bool> cancel_validator{false};
+  bool validator_cancelled = false;
+  {
+    // Joined on every way out, the validator told to stop first: an
+    // exception from the build (say, memory) must not wait for it.
+    std::jthread validator([&] {
+      try {
+        Verdict verdict = Validate(bytes, options, &cancel_validator);
+        if (verdict == Verdict::kInvalid) invalid = true;
+        if (verdict == Verdict::kCancelled) validator_cancelled = true;
+      } catch (...) {
+        invalid = true;
+      }
+    });
+    struct StopFirst {
+      std::atomic<bool>& cancel;
+      std::jthread& thread;
+      ~StopFirst() {
+        if (thread.joinable()) {
+          cancel = true;
+          thread.join();
+        }
+      }
+    } stop_first{cancel_validator, validator};
+    FrontEndOptions build_options = options;
+    build_options.schema_xsd = {};
+    DiagnosticList built_report;
+    DiagnosticList then_report;
+    std::optional<Plan> plan =
+        ParseCancellable(bytes, path, build_options, built_report, &invalid,
+                         /*accepted=*/true);
+    // A build that stopped at a limit is not kept whatever the schema
+    // says (the reference stops there too, having reported what comes
+    // before it): the validator's answer is not worth waiting for, and on
+    // a hostile document (100,000 levels deep) it would take minutes.
+    const bool stopped = !plan || HasCode(built_report, Code::kLimitExceeded);
+    const bool clean = plan && !built_report.HasErrors();
+    if (clean && !invalid) then(*plan, then_report);
+    if (stopped) cancel_validator = true;
+    validator.join();
+    if (!stopped && !invalid) {
+      Replay(built_report, sink);
+      Replay(then_report, sink);
+      LoadResult result;
+      result.plan = std::move(plan);
+      result.then_ran = clean;
+      return result;
     }
-  });
-  FrontEndOptions build_options = options;
-  build_options.schema_xsd = {};
-  DiagnosticList built_report;
-  DiagnosticList then_report;
-  std::optional<Plan> plan =
-      ParseCancellable(bytes, path, build_options, built_report, &invalid,
-                       /*accepted=*/true);
-  const bool clean = plan && !built_report.HasErrors();
-  if (clean && !invalid) then(*plan, then_report);
-  validator.join();
-  if (invalid) {
-    plan.reset();
-    return reference();
   }
-  Replay(built_report, sink);
-  Replay(then_report, sink);
-  LoadResult result;
-  result.plan = std::move(plan);
-  result.then_ran = clean;
+  LoadResult result = reference();
+  result.validator_cancelled = validator_cancelled;
   return result;
 }
 

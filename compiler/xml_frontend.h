@@ -33,6 +33,9 @@ struct FrontEndLimits {
   uint32_t max_goals = 2'000'000;
   uint32_t max_name_length = 1024;
   uint32_t max_expr_nodes = 100'000;  // nodes in one goal's expressions
+  // Diagnostics one parse reports; the last one kept then carries a note
+  // saying how many more were found ("80000 more diagnostics ...").
+  uint32_t max_diagnostics = 100;
 };
 
 struct FrontEndOptions {
@@ -67,6 +70,10 @@ struct LoadResult {
   // LoadPlanFileThen: `then` ran on `plan` and that run stands. When
   // false, whatever `then` left behind is from a run that was thrown away.
   bool then_ran = false;
+  // LoadPlanFileThen: the validating thread was told to stop before it
+  // finished, because the build beside it stopped at a limit (BIM004) or
+  // failed, so its answer was not needed. The reference parse ran.
+  bool validator_cancelled = false;
 };
 [[nodiscard]] LoadResult LoadPlanFile(const std::string& path,
                                       const FrontEndOptions& options,
