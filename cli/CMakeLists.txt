@@ -31,6 +31,7 @@ biimaps_library(biimaps_cli
   json_output.cc
   lint_pipeline.cc
   lint_report.cc
+  output_paths.cc
   rule_docs.cc
   sarif_output.cc
   sim_plan_io.cc

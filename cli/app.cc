@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/output_paths.h"
 
 namespace biimaps::cli {
 namespace {
@@ -53,6 +54,34 @@ bool ReportUnknownCommand(std::span<const std::string> args, const Io& io) {
   return false;
 }
 
+// The output-path rule (cli/output_paths.h) for every file option a
+// command writes (-o/--output, --log, --plot) against every file it reads
+// (its positional arguments and --from): checked here, once, for all
+// commands. Prints the first problem and returns false.
+bool OutputsAllowed(const CLI::App& sub, const Io& io) {
+  std::vector<std::string> inputs;
+  for (const CLI::Option* option : sub.get_options()) {
+    if (option->get_positional() || option->check_lname("from")) {
+      for (const std::string& value : option->results())
+        inputs.push_back(value);
+    }
+  }
+  for (const CLI::Option* option : sub.get_options()) {
+    if (option->count() == 0) continue;
+    for (const char* name : {"output", "log", "plot"}) {
+      if (!option->check_lname(name)) continue;
+      for (const std::string& value : option->results()) {
+        if (auto problem =
+                OutputPathProblem("--" + std::string(name), value, inputs)) {
+          io.err << "error: " << *problem << '\n';
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 int ParseAndRun(std::span<const std::string> args, const Io& io) {
   if (ReportUnknownCommand(args, io)) return kExitUsage;
   CLI::App app{
@@ -72,7 +101,9 @@ int ParseAndRun(std::span<const std::string> args, const Io& io) {
     return ReportParseError(app, error, io);
   }
   for (const Subcommand& sub : subcommands) {
-    if (sub.app->parsed()) return sub.run(io);
+    if (!sub.app->parsed()) continue;
+    if (!OutputsAllowed(*sub.app, io)) return kExitUsage;
+    return sub.run(io);
   }
   return kExitUsage;  // unreachable: require_subcommand(1)
 }

@@ -17,6 +17,7 @@
 
 #include "cli/binary_plan_io.h"
 #include "cli/command.h"
+#include "cli/output_paths.h"
 #include "compiler/atomic_file.h"
 #include "compiler/binary_writer.h"
 #include "compiler/fingerprint.h"
@@ -100,6 +101,11 @@ int RunCompile(const CompileCommandOptions& options, const Io& io) {
   }
   std::string out =
       options.output.empty() ? DefaultOutput(options.file) : options.output;
+  // The default too (a plan named plan.bpl would be its own default).
+  if (auto problem = OutputPathProblem("-o", out, {{options.file}})) {
+    io.err << "error: " << *problem << '\n';
+    return kExitUsage;
+  }
   if (auto error = WriteFileAtomically(out, written.bytes)) {
     io.err << "error: " << error->message << '\n';
     return kExitUsage;

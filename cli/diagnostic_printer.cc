@@ -5,6 +5,8 @@
 #include <ostream>
 #include <vector>
 
+#include "cli/terminal.h"
+
 namespace biimaps::cli {
 namespace {
 
@@ -136,13 +138,14 @@ std::string LocationPrefix(const std::string& file, SourceLoc loc) {
 
 void PrintHeader(const std::string& file, SourceLoc loc, Severity severity,
                  std::string_view message, bool color, std::ostream& out) {
-  std::string prefix = LocationPrefix(file, loc);
+  std::string prefix = LocationPrefix(EscapeControls(file), loc);
   Paint(out, color, kBold, prefix);
   Paint(out, color, SeverityStyle(severity),
         fmt::format("{}:", SeverityName(severity)));
   out << ' ';
   // Like clang, the message of an error or warning is bold, a note's not.
-  Paint(out, color && severity != Severity::kNote, kBold, message);
+  Paint(out, color && severity != Severity::kNote, kBold,
+        EscapeControls(message));
   out << '\n';
 }
 
@@ -204,7 +207,7 @@ void PrintDiagnostic(const Diagnostic& d, SourceCache& sources, bool color,
     PrintHeader(file, note.loc, Severity::kNote, note.message, color, out);
     PrintSource(file, note.loc, sources, color, out);
   }
-  if (!d.help.empty()) out << "  help: " << d.help << '\n';
+  if (!d.help.empty()) out << "  help: " << EscapeControls(d.help) << '\n';
 }
 
 std::string SummaryLine(const Tally& tally) {

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace biimaps {
@@ -32,9 +33,44 @@ int WriteAll(int fd, std::string_view bytes) {
 
 }  // namespace
 
+namespace {
+
+// Writes to a file that is not a regular file (a device such as
+// /dev/null, a FIFO, a terminal) where it is: renaming over it would
+// replace the device node itself (as root) with a regular file.
+std::optional<IoError> WriteThrough(const std::string& path,
+                                    std::string_view bytes) {
+  int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) return ErrnoError("write", path, errno);
+  int err = WriteAll(fd, bytes);
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) return ErrnoError("write", path, err);
+  return std::nullopt;
+}
+
+// Where the bytes must end up: `path`, or the final target of a
+// symbolic link at `path`, so that the link stays a link.
+std::string Target(const std::string& path) {
+  struct stat link {};
+  if (::lstat(path.c_str(), &link) != 0 || !S_ISLNK(link.st_mode)) return path;
+  char* resolved = ::realpath(path.c_str(), nullptr);
+  if (resolved == nullptr) return path;  // dangling: replaced, as before
+  std::string target(resolved);
+  std::free(resolved);
+  return target;
+}
+
+}  // namespace
+
 std::optional<IoError> WriteFileAtomically(const std::string& path,
                                            std::string_view bytes) {
-  std::string temp = path + ".tmp-XXXXXX";
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) &&
+      !S_ISDIR(st.st_mode)) {
+    return WriteThrough(path, bytes);
+  }
+  const std::string target = Target(path);
+  std::string temp = target + ".tmp-XXXXXX";
   int fd = ::mkstemp(temp.data());
   if (fd < 0) return ErrnoError("write", path, errno);
   int err = WriteAll(fd, bytes);
@@ -42,7 +78,7 @@ std::optional<IoError> WriteFileAtomically(const std::string& path,
   // mkstemp creates 0600; outputs are ordinary files.
   if (err == 0 && ::fchmod(fd, 0644) != 0) err = errno;
   if (::close(fd) != 0 && err == 0) err = errno;
-  if (err == 0 && std::rename(temp.c_str(), path.c_str()) != 0) err = errno;
+  if (err == 0 && std::rename(temp.c_str(), target.c_str()) != 0) err = errno;
   if (err != 0) {
     ::unlink(temp.c_str());
     return ErrnoError("write", path, err);

@@ -14,6 +14,13 @@ namespace biimaps {
 
 // Writes `bytes` to `path` atomically. Returns the failure, if any
 // ("cannot write 'out.bpl': No space left on device").
+//
+// A regular file (or none) is replaced by rename; a symbolic link stays a
+// link and its target is replaced. A path that names something else
+// that can be opened for writing (a character or block device, a FIFO,
+// also through a link: /dev/null, /dev/stdout on a terminal or pipe) is
+// written through, in place: there is no earlier file to keep, and a
+// rename would put a regular file where the device node was.
 [[nodiscard]] std::optional<IoError> WriteFileAtomically(
     const std::string& path, std::string_view bytes);
 

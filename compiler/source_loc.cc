@@ -1,6 +1,8 @@
 #include "compiler/source_loc.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <limits>
 
 namespace biimaps {
 void AppendCodePointUtf8(uint32_t cp, std::string& out) {
@@ -47,14 +49,70 @@ LineMap::LineMap(std::string_view text) : text_(text) {
       starts_.push_back(i + 1);
     }
   }
+  ascii_.resize(starts_.size());
+  for (size_t line = 0; line < starts_.size(); ++line) {
+    const size_t begin = starts_[line];
+    const size_t end =
+        line + 1 < starts_.size() ? starts_[line + 1] : text.size();
+    ascii_[line] =
+        std::all_of(text.begin() + static_cast<std::ptrdiff_t>(begin),
+                    text.begin() + static_cast<std::ptrdiff_t>(end),
+                    [](char c) { return (c & 0x80) == 0; });
+    if (!ascii_[line] && end - begin > kStride) AddCheckpoints(begin, end);
+  }
+}
+
+// The walk OffsetOf and LocOf make from a line's start, remembered every
+// kStride bytes: either resumes at the last checkpoint before its target,
+// so a long line of other scripts costs no more per lookup than a short
+// one (40,000 diagnostics on one line would otherwise walk it 40,000
+// times).
+void LineMap::AddCheckpoints(size_t begin, size_t end) {
+  uint32_t column = 1;
+  size_t last = begin;
+  for (size_t i = begin; i < end && text_[i] != '\n' && text_[i] != '\r';) {
+    if (i - last >= kStride) {
+      checkpoints_.push_back({i, column});
+      last = i;
+    }
+    const Utf8Step step = Utf8StepAt(text_, i);
+    column += step.units;
+    i += step.bytes;
+  }
+}
+
+// The last checkpoint of the line [begin, end) at or before `offset`, or
+// with a column at or before `column`; {begin, 1} when there is none.
+LineMap::Checkpoint LineMap::Resume(size_t begin, size_t end, size_t offset,
+                                    uint32_t column) const {
+  auto first = std::lower_bound(
+      checkpoints_.begin(), checkpoints_.end(), begin,
+      [](const Checkpoint& c, size_t at) { return c.offset < at; });
+  auto past = std::lower_bound(
+      first, checkpoints_.end(), end,
+      [](const Checkpoint& c, size_t at) { return c.offset < at; });
+  auto after = std::upper_bound(
+      first, past, Checkpoint{offset, column},
+      [](const Checkpoint& want, const Checkpoint& c) {
+        return c.offset > want.offset || c.column > want.column;
+      });
+  if (after == first) return {begin, 1};
+  return *(after - 1);
 }
 
 SourceLoc LineMap::LocOf(size_t offset) const {
   offset = std::min(offset, text_.size());
   auto it = std::upper_bound(starts_.begin(), starts_.end(), offset);
   size_t line_index = static_cast<size_t>(it - starts_.begin()) - 1;
-  uint32_t column = 1;
-  for (size_t i = starts_[line_index]; i < offset;) {
+  const size_t begin = starts_[line_index];
+  if (ascii_[line_index]) {
+    return {static_cast<uint32_t>(line_index + 1),
+            static_cast<uint32_t>(offset - begin + 1)};
+  }
+  const Checkpoint from = Resume(begin, LineEnd(line_index), offset,
+                                 std::numeric_limits<uint32_t>::max());
+  uint32_t column = from.column;
+  for (size_t i = from.offset; i < offset;) {
     Utf8Step step = Utf8StepAt(text_, i);
     column += step.units;
     i += step.bytes;
@@ -65,8 +123,22 @@ SourceLoc LineMap::LocOf(size_t offset) const {
 size_t LineMap::OffsetOf(SourceLoc loc) const {
   if (loc.line == 0) return 0;
   if (loc.line > starts_.size()) return text_.size();
-  size_t i = starts_[loc.line - 1];
-  uint32_t column = 1;
+  const size_t line_index = loc.line - 1;
+  const size_t begin = starts_[line_index];
+  if (ascii_[line_index]) {
+    const size_t end = LineEnd(line_index);
+    size_t content_end = end;
+    while (content_end > begin &&
+           (text_[content_end - 1] == '\n' || text_[content_end - 1] == '\r')) {
+      --content_end;
+    }
+    const size_t column = loc.column == 0 ? 1 : loc.column;
+    return std::min(begin + column - 1, content_end);
+  }
+  const Checkpoint from =
+      Resume(begin, LineEnd(line_index), text_.size(), loc.column);
+  size_t i = from.offset;
+  uint32_t column = from.column;
   while (i < text_.size() && column < loc.column && text_[i] != '\n' &&
          text_[i] != '\r') {
     Utf8Step step = Utf8StepAt(text_, i);
@@ -74,6 +146,11 @@ size_t LineMap::OffsetOf(SourceLoc loc) const {
     i += step.bytes;
   }
   return i;
+}
+
+size_t LineMap::LineEnd(size_t line_index) const {
+  return line_index + 1 < starts_.size() ? starts_[line_index + 1]
+                                         : text_.size();
 }
 
 std::string_view LineMap::Line(uint32_t line) const {

@@ -36,7 +36,8 @@ struct Utf8Step {
 void AppendCodePointUtf8(uint32_t cp, std::string& out);
 
 // Maps between byte offsets and SourceLocs of one text buffer. The buffer
-// must outlive the map.
+// must outlive the map. Each lookup costs O(log lines) plus, on a line
+// that is not all ASCII, a walk of at most 256 bytes.
 class LineMap {
  public:
   explicit LineMap(std::string_view text);
@@ -52,8 +53,22 @@ class LineMap {
   }
 
  private:
+  // A place the column walk of a line passes: its byte offset and column.
+  struct Checkpoint {
+    size_t offset;
+    uint32_t column;
+  };
+  static constexpr size_t kStride = 256;
+  void AddCheckpoints(size_t begin, size_t end);
+  [[nodiscard]] Checkpoint Resume(size_t begin, size_t end, size_t offset,
+                                  uint32_t column) const;
+  [[nodiscard]] size_t LineEnd(size_t line_index) const;
+
   std::string_view text_;
   std::vector<size_t> starts_;  // byte offset of each line's first byte
+  std::vector<bool> ascii_;     // per line: all ASCII (columns are bytes)
+  // Of lines longer than kStride that are not all ASCII, in text order.
+  std::vector<Checkpoint> checkpoints_;
 };
 
 }  // namespace biimaps
