@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(pipeline_bench pipeline_bench.cc)
 target_link_libraries(pipeline_bench PRIVATE biimaps_render biimaps_lint biimaps_schema
                       biimaps_compiler benchmark::benchmark)
+
+# The hostile shapes at x1/x2/x4 (docs/security.md); scripts/bench.sh runs it.
+add_executable(hostile_bench hostile_bench.cc)
+target_link_libraries(hostile_bench PRIVATE biimaps_cli benchmark::benchmark)

@@ -88,7 +88,7 @@ void RunDeepCheck(const Plan& plan, std::span<const Code> disabled,
   if (explored.too_large) {
     summary.status = DeepCheckSummary::Status::kSkipped;
     summary.too_large = true;
-    summary.size = static_cast<uint64_t>(plan.goals.size()) * plan.fleet.size();
+    summary.size = executor::FleetSize(plan);
     part.deep = summary;
     return;
   }

@@ -57,10 +57,11 @@ std::string DeepCheckLine(const FileEntry& file) {
   switch (deep.status) {
     case DeepCheckSummary::Status::kSkipped:
       if (deep.too_large) {
-        return line + fmt::format(
-                          "skipped, the plan is too large for it ({} goals x "
-                          "vehicles; the limit is {}).",
-                          deep.size, executor::kDeepSizeLimit);
+        return line +
+               fmt::format(
+                   "skipped, the plan is too large for it ({} = vehicles "
+                   "x (goals + vehicles); the limit is {}).",
+                   deep.size, executor::kDeepSizeLimit);
       }
       return line + "skipped, the plan has errors.";
     case DeepCheckSummary::Status::kComplete:

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "compiler/binary_format.h"
 #include "compiler/memory_hint.h"
 
 namespace biimaps {
@@ -164,6 +165,7 @@ class Attributes {
     }
     return std::nullopt;
   }
+  [[nodiscard]] std::span<const XmlAttribute> all() const { return attrs_; }
   [[nodiscard]] std::string String(std::string_view name) const {
     return std::string(Get(name).value_or(""));
   }
@@ -277,6 +279,7 @@ class PlanBuilder::Impl {
     if (it != definition_by_name_.end()) definition_used_[it->second] = true;
   }
 
+  void CheckText(const Attributes& attrs, const ElementSite& site);
   void CheckNameLengths(std::string_view element, const Attributes& attrs,
                         const ElementSite& site);
 
@@ -295,6 +298,38 @@ class PlanBuilder::Impl {
 };
 
 // ------------------------------------------------------------- dispatch
+
+// Every attribute value is text a binary plan can hold (bpl::IsCleanText:
+// no control character below U+0020, tab included, no U+FFFE/U+FFFF), so
+// what lints clean also compiles: XML 1.1 character references (&#x1B;)
+// and &#9; would otherwise pass here and fail in the encoder.
+void PlanBuilder::Impl::CheckText(const Attributes& attrs,
+                                  const ElementSite& site) {
+  for (const XmlAttribute& a : attrs.all()) {
+    // Nearly every value is plain: look for the two bytes that can start
+    // a refused character (< 0x20, or 0xEF of U+FFFE/U+FFFF) first.
+    const bool suspect =
+        std::any_of(a.value.begin(), a.value.end(), [](char c) {
+          const auto b = static_cast<unsigned char>(c);
+          return b < 0x20 || b == 0xEF;
+        });
+    if (!suspect || bpl::IsCleanText(a.value, nullptr)) continue;
+    uint32_t bad = a.value.find("\xEF\xBF\xBE") != std::string_view::npos
+                       ? 0xFFFE
+                       : 0xFFFF;
+    for (char c : a.value) {
+      if (static_cast<unsigned char>(c) < 0x20) {
+        bad = static_cast<unsigned char>(c);
+        break;
+      }
+    }
+    sink_.Report(MakeDiagnostic<Code::kSchemaViolation>(
+        plan_.file, site.AttributeLoc(a.name),
+        fmt::format("the value of '{}' holds the character U+{:04X}: a "
+                    "plan's text holds no control characters",
+                    a.name, bad)));
+  }
+}
 
 // The attributes that hold a name (the XSD's Name type). Their length is a
 // front-end limit (BIM004, docs/limits.md), counted in characters.
@@ -327,6 +362,7 @@ PlanBuilder::Status PlanBuilder::Impl::Start(std::string_view name,
         plan_.file, site.loc(), "element nesting depth", limits_.max_depth));
     return Status::kStop;
   }
+  CheckText(attrs, site);
   CheckNameLengths(name, attrs, site);
   const Ctx ctx = frames_.back().ctx;
   switch (ctx) {
@@ -1059,8 +1095,18 @@ void PlanBuilder::Impl::CheckThisRefs() {
   }
 }
 
+// How many ids a plan may use: 2^id-bits, but never 2^32, since status
+// frames (compiler/status_frame.h) count the id space in 32 bits. One
+// rule for explicit ids and the whole id space, so that what the front
+// end accepts, `sim` and `inspect --frames` accept too.
+namespace {
+uint64_t IdLimit(uint32_t id_bits) {
+  return std::min<uint64_t>(uint64_t{1} << id_bits, UINT32_MAX);
+}
+}  // namespace
+
 void PlanBuilder::Impl::AllocateIds() {
-  const uint64_t id_limit = uint64_t{1} << plan_.id_bits;
+  const uint64_t id_limit = IdLimit(plan_.id_bits);
   std::unordered_map<uint32_t, GoalIndex> explicit_ids;
   for (GoalIndex i = 0; i < plan_.static_goal_count; ++i) {
     const Goal& g = plan_.goals[i];
@@ -1096,7 +1142,7 @@ void PlanBuilder::Impl::AllocateIds() {
   std::unordered_set<uint32_t> taken;
   taken.reserve(explicit_ids.size());
   for (const auto& [id, goal] : explicit_ids) taken.insert(id);
-  // S may be 2^32, one past the largest 32-bit id.
+  // S may be 2^32 - 1, one past the largest id a plan may use.
   static_end_ = AllocateGoalIds(plan_, taken, id_limit);
   plan_.goal_by_id.clear();
   plan_.goal_by_id.reserve(plan_.static_goal_count);
@@ -1106,7 +1152,7 @@ void PlanBuilder::Impl::AllocateIds() {
 }
 
 void PlanBuilder::Impl::CheckIdSpace() {
-  const uint64_t id_limit = uint64_t{1} << plan_.id_bits;
+  const uint64_t id_limit = IdLimit(plan_.id_bits);
   const uint64_t needed = static_end_ + TargetIdCount(plan_);
   if (needed <= id_limit) return;
   std::string detail;

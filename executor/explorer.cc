@@ -512,14 +512,53 @@ std::vector<uint32_t> LeafClasses(const Plan& plan) {
   return out;
 }
 
+namespace {
+
+// Whether vehicle v has done nothing yet that tells it apart: idle, no
+// commitments, no targets of its own.
+bool Blank(const AbstractFleet& fleet, uint32_t v) {
+  const Blackboard& b = fleet.board(v);
+  if (b.CurrentOf(v) || !b.Commitments(v).empty()) return false;
+  for (const Instance& inst : b.graph().instances()) {
+    if (inst.vehicle == v) return false;
+  }
+  return true;
+}
+
+// Two blank vehicles of one class are interchangeable, so one starting
+// goal n leads to a permutation of the state the other starting it leads
+// to: the state's key is the same (AbstractFleet::Key), and only the first
+// such move needs trying. Skipping the rest keeps the search's states and
+// order and saves (vehicles - 1) x goals moves per state, each a copy of
+// the fleet (300 identical vehicles: 136 s before). Returns true for such
+// a repeat; marks the first in `tried` (class x node).
+bool SymmetricMoveTried(const AbstractFleet& fleet, const Move& m,
+                        const std::vector<uint32_t>& class_of,
+                        std::vector<char>& tried) {
+  if (m.kind != Move::Kind::kStart || !Blank(fleet, m.vehicle)) return false;
+  const size_t nodes = fleet.board(0).graph().size();
+  const size_t slot = static_cast<size_t>(class_of[m.vehicle]) * nodes + m.node;
+  if (tried.empty()) tried.assign(fleet.vehicles() * nodes, 0);
+  if (slot >= tried.size()) return false;
+  if (tried[slot] != 0) return true;
+  tried[slot] = 1;
+  return false;
+}
+
+}  // namespace
+
+uint64_t FleetSize(const Plan& plan) {
+  return static_cast<uint64_t>(plan.fleet.size()) *
+         (static_cast<uint64_t>(plan.goals.size()) + plan.fleet.size());
+}
+
 ExploreResult Explore(const Plan& plan, const ExploreOptions& options) {
   ExploreResult result;
   if (plan.fleet.empty()) {
     result.complete = true;
     return result;
   }
-  if (static_cast<uint64_t>(plan.goals.size()) * plan.fleet.size() >
-      options.size_limit) {
+  if (FleetSize(plan) > options.size_limit) {
     result.too_large = true;
     return result;
   }
@@ -564,8 +603,12 @@ ExploreResult Explore(const Plan& plan, const ExploreOptions& options) {
   AbstractFleet fleet = initial;
   AbstractFleet next = initial;
   // Copying or replaying a state costs about this much work.
-  const uint64_t unit = static_cast<uint64_t>(initial.board(0).graph().size()) *
-                        initial.vehicles();
+  // Every board keeps a view of every vehicle besides its goals, and a
+  // move broadcasts to every board: vehicles x (goals + vehicles).
+  const uint64_t unit =
+      static_cast<uint64_t>(initial.vehicles()) *
+      (static_cast<uint64_t>(initial.board(0).graph().size()) +
+       initial.vehicles());
   uint64_t work = 0;
   auto build = [&](uint32_t id) {
     work += unit;
@@ -590,6 +633,9 @@ ExploreResult Explore(const Plan& plan, const ExploreOptions& options) {
   while (!queue.empty()) {
     const uint32_t id = queue.front();
     queue.pop_front();
+    // Checking the states left after the budget ran out costs a rebuild
+    // each: at most as much work again, then the rest stay unchecked.
+    if (exhausted && work >= 2 * options.work_budget) break;
     build(id);
     const std::vector<Move> moves = fleet.Moves();
     if (moves.empty()) {
@@ -607,8 +653,13 @@ ExploreResult Explore(const Plan& plan, const ExploreOptions& options) {
       }
       continue;
     }
-    if (exhausted) continue;  // still checked for deadlock above
+    if (exhausted) continue;        // still checked for deadlock above
+    std::vector<char> tried_blank;  // by class x node: a blank vehicle's start
     for (const Move& m : moves) {
+      if (options.symmetry &&
+          SymmetricMoveTried(fleet, m, class_of, tried_blank)) {
+        continue;
+      }
       if (work >= options.work_budget) {
         exhausted = true;
         result.work_limited = true;

@@ -60,13 +60,15 @@ namespace biimaps::executor {
 inline constexpr uint64_t kDefaultDeepBudget = 20000;
 
 // Work the deep check may spend, in goal-copies: building or copying a
-// state costs (goals tracked) x (vehicles), and a large plan stops early
+// state costs vehicles x (goals tracked + vehicles), each board holding
+// its goals and a view of every vehicle, and a large plan stops early
 // rather than run for hours (about 1-2 s of copying on this machine).
 // Every plan in plans/ needs at most half of it.
 inline constexpr uint64_t kDeepWorkBudget = 20'000'000;
 
-// Plans whose goals x vehicles exceed this are not explored at all: each
-// state would copy that many goals, so the budget would buy almost nothing.
+// Plans whose FleetSize exceeds this are not explored at all: each state
+// would copy that much, so the budget would buy almost nothing (and 2,000
+// vehicles would need gigabytes per state).
 inline constexpr uint64_t kDeepSizeLimit = 20'000;
 
 struct ExploreOptions {
@@ -76,7 +78,7 @@ struct ExploreOptions {
   bool goal_symmetry = true;         // identify interchangeable sibling leaves
   uint32_t targets_per_vehicle = 1;  // discoveries per vehicle (<= M)
   uint64_t work_budget = kDeepWorkBudget;  // goal-copies, see above
-  uint64_t size_limit = kDeepSizeLimit;    // goals x vehicles, see above
+  uint64_t size_limit = kDeepSizeLimit;    // FleetSize, see above
 };
 
 // One move of the abstract fleet.
@@ -105,7 +107,7 @@ struct Deadlock {
 struct ExploreResult {
   bool complete = false;      // every reachable state was explored
   bool work_limited = false;  // stopped by the work budget, not the states
-  bool too_large = false;     // not explored: goals x vehicles > size_limit
+  bool too_large = false;     // not explored: FleetSize > size_limit
   uint64_t states = 0;        // distinct states reached
   uint64_t transitions = 0;   // moves tried
   uint32_t depth = 0;         // longest shortest-path in moves
@@ -167,6 +169,10 @@ class AbstractFleet {
 // Classes of interchangeable static leaves (see above), by goal: the
 // lowest goal index of the class, or kNone for a goal in no class.
 [[nodiscard]] std::vector<uint32_t> LeafClasses(const Plan& plan);
+
+// What one state of the search costs to copy, in words: vehicles x
+// (goals + vehicles). The size limit applies to it.
+[[nodiscard]] uint64_t FleetSize(const Plan& plan);
 
 // Explores `plan` (the plan as written; DeepCheckPlan is applied inside).
 // An empty fleet gives a complete result with no states.

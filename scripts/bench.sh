@@ -20,6 +20,7 @@
 #     each lint check, compile, decompile (read and print), render DOT,
 #     on plans up to 100k goals and a hand-written one
 #     (plans/loch-earn.xml, where the cached XSD grammar shows);
+#     and the hostile shapes at x1/x2/x4 (bench/hostile_bench.cc);
 #  2. whole commands with hyperfine, `xmllint --noout --schema` beside
 #     `biimaps lint` on the same files: lint, compile, decompile,
 #     render -T dot at every size; one sim run and the 900-run sweep on
@@ -50,7 +51,7 @@ mkdir -p "$out/plans"
 if [ "$build_it" = 1 ]; then
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBIIMAPS_BUILD_TESTS=OFF \
     -DBIIMAPS_BUILD_BENCHMARKS=ON >/dev/null
-  cmake --build "$build" -j"$(nproc)" --target biimaps plangen pipeline_bench
+  cmake --build "$build" -j"$(nproc)" --target biimaps plangen pipeline_bench hostile_bench
 fi
 bin=$build/cli/biimaps
 xsd=schema/biimaps.xsd
@@ -89,6 +90,11 @@ done
 BIIMAPS_BENCH_PLANS=$(IFS=:; echo "${lib_plans[*]}") "$build/bench/pipeline_bench" \
   --benchmark_out="$out/pipeline.json" --benchmark_out_format=json \
   --benchmark_min_time=0.5 | tee "$out/pipeline.txt"
+
+# 1b. The hostile scaling family (bench/hostile_bench.cc): each shape at
+# x1, x2 and x4; a ratio well above 2 between neighbours is a regression.
+"$build/bench/hostile_bench" --benchmark_out="$out/hostile.json" \
+  --benchmark_out_format=json | tee "$out/hostile.txt"
 
 # 2 and 3. Whole commands.
 : > "$out/time.tsv"

@@ -240,7 +240,7 @@ TEST(ExplorerTest, LargePlansAreBoundedByWorkAndSize) {
   EXPECT_FALSE(cut.complete);
   EXPECT_TRUE(cut.work_limited);
   EXPECT_LT(cut.states, whole.states);
-  const uint64_t size = plan.goals.size() * plan.fleet.size();
+  const uint64_t size = FleetSize(plan);
   EXPECT_TRUE(Explore(plan, {.size_limit = size - 1}).too_large);
   EXPECT_FALSE(Explore(plan, {.size_limit = size}).too_large);
 }

@@ -24,3 +24,10 @@ biimaps_test(hostile_corpus_test
   SOURCES hostile_corpus_test.cc
   LIBS biimaps_cli)
 add_dependencies(hostile_corpus_test biimaps)
+
+# The second round of hostile shapes: cancellation, the diagnostic cap,
+# escaping, output paths, the one id and name rule, DOCTYPEs anywhere.
+biimaps_test(hostile_round2_test
+  SOURCES hostile_round2_test.cc
+  LIBS biimaps_cli)
+add_dependencies(hostile_round2_test biimaps)
