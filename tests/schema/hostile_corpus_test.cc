@@ -439,6 +439,12 @@ const LintRun kLintRuns[] = {
     {"tests/data/hostile/integer-beyond-64-bits.xml", 1, "[BIM002]"},
     {"tests/data/hostile/format-beyond-64-bits.xml", 1, "[BIM005]"},
     {"tests/data/hostile/negative-ids.xml", 1, "[BIM002]"},
+    {"tests/data/hostile/doctype-utf32le-no-bom.xml", 1, "[BIM003]"},
+    {"tests/data/hostile/doctype-utf32be-no-bom.xml", 1, "[BIM003]"},
+    {"tests/data/hostile/control-character-in-name.xml", 1, "[BIM002]"},
+    {"tests/data/hostile/id-space-32-bits.xml", 1, "[BIM102]"},
+    {"tests/data/hostile/terminal-escape-in-name.xml", 1, "[BIM101]"},
+    {"tests/data/hostile/terminal-escape-in-value.xml", 1, "[BIM002]"},
 };
 
 class LintExecutableTest : public ::testing::TestWithParam<LintRun> {};

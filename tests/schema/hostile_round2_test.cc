@@ -65,7 +65,7 @@ TEST(ValidatorCancelTest, DeepDocumentStopsTheValidatingThread) {
 
 TEST(ValidatorCancelTest, ValidPlanIsNotCancelled) {
   const fs::path path = Scratch("fleet.xml");
-  std::string xml = testing::FleetPlan(4000, 2);
+  std::string xml = testing::FleetPlan(10000, 2);
   ASSERT_GE(xml.size(), size_t{1} << 20);
   WriteText(path, xml);
   DiagnosticList list;
@@ -164,26 +164,41 @@ bool HasRawControl(const std::string& out) {
   return false;
 }
 
-TEST(EscapeTest, NoControlCharacterFromAPlanReachesTheTerminal) {
-  const std::string plan =
-      SourcePath("tests/data/hostile/terminal-escape-in-name.xml");
+// `biimaps lint` on `file` with --color never and always: our own colour
+// codes removed, what is left.
+std::vector<std::string> LintOutputs(const std::string& file) {
+  std::vector<std::string> outputs;
   for (const char* color : {"never", "always"}) {
-    cli::testing::ChildResult r =
-        cli::testing::RunChild({"lint", "--color", color, plan});
-    ASSERT_TRUE(r.exited);
+    cli::testing::ChildResult r = cli::testing::RunChild(
+        {"lint", "--color", color, SourcePath(file)});
+    EXPECT_TRUE(r.exited);
     EXPECT_EQ(r.exit_code, 1);
     std::string text = r.out;
-    // Our own colour codes are the only ESCs allowed.
     for (std::string_view sgr : {"\x1b[1m", "\x1b[1;31m", "\x1b[1;35m",
                                  "\x1b[1;36m", "\x1b[1;32m", "\x1b[0m"}) {
       for (size_t at; (at = text.find(sgr)) != std::string::npos;) {
         text.erase(at, sgr.size());
       }
     }
-    EXPECT_FALSE(HasRawControl(text)) << r.out;
-    EXPECT_NE(text.find("duplicate goal name 'x\\u009B31m'"), std::string::npos)
-        << r.out;
-    EXPECT_NE(text.find("\\x1B[2J"), std::string::npos) << r.out;
+    outputs.push_back(text);
+  }
+  return outputs;
+}
+
+TEST(EscapeTest, NoControlCharacterFromAPlanReachesTheTerminal) {
+  for (const std::string& text :
+       LintOutputs("tests/data/hostile/terminal-escape-in-name.xml")) {
+    EXPECT_FALSE(HasRawControl(text)) << text;
+    EXPECT_NE(text.find("duplicate goal name 'x\\u009B31m'"),
+              std::string::npos)
+        << text;
+  }
+  for (const std::string& text :
+       LintOutputs("tests/data/hostile/terminal-escape-in-value.xml")) {
+    EXPECT_FALSE(HasRawControl(text)) << text;
+    EXPECT_NE(text.find("value '7\\x1B[2J' does not match"),
+              std::string::npos)
+        << text;
   }
 }
 
@@ -206,12 +221,19 @@ TEST(LintRuleTest, TheIdSpaceLintAcceptsIsTheOneFramesCanCount) {
   // One below is accepted, and simulates (the frame layout takes it).
   const fs::path ok = Scratch("id-ok.xml");
   WriteText(ok,
-            "<plan name=\"p\" format=\"1\" id-bits=\"32\"><goal name=\"g\" "
-            "id=\"4294967294\"/></plan>\n");
+            "<plan name=\"p\" format=\"1\" id-bits=\"32\"><fleet><vehicle "
+            "name=\"v\" id=\"1\" speed=\"1\"/></fleet><goal name=\"g\" "
+            "id=\"4294967294\"><operation><waypoint><request><coordinate "
+            "x=\"0\" y=\"1\" z=\"0\"/></request></waypoint></operation>"
+            "</goal></plan>\n");
   cli::testing::ChildResult lint = cli::testing::RunChild({"lint", ok});
   EXPECT_EQ(lint.exit_code, 0) << lint.out;
+  const fs::path bpl = Scratch("id-ok.bpl");
+  cli::testing::ChildResult compiled =
+      cli::testing::RunChild({"compile", ok, "-o", bpl});
+  EXPECT_EQ(compiled.exit_code, 0) << compiled.out;
   cli::testing::ChildResult frames =
-      cli::testing::RunChild({"inspect", "--frames", ok});
+      cli::testing::RunChild({"inspect", "--frames", bpl});
   EXPECT_EQ(frames.exit_code, 0) << frames.out;
 }
 
@@ -313,7 +335,7 @@ TEST(DeepCheckBudgetTest, IdenticalVehiclesAreTriedOncePerGoal) {
 
 TEST(DeepCheckBudgetTest, AHugeFleetIsNotExplored) {
   const Plan plan = FleetOf(3, 2000);
-  EXPECT_EQ(executor::FleetSize(plan), 2000u * 2003u);
+  EXPECT_EQ(executor::FleetSize(plan), 2000u * (4u + 2000u));  // root + 3
   EXPECT_TRUE(executor::Explore(plan).too_large);
 }
 
