@@ -279,7 +279,8 @@ class PlanBuilder::Impl {
     if (it != definition_by_name_.end()) definition_used_[it->second] = true;
   }
 
-  void CheckText(const Attributes& attrs, const ElementSite& site);
+  void CheckText(std::string_view element, const Attributes& attrs,
+                 const ElementSite& site);
   void CheckNameLengths(std::string_view element, const Attributes& attrs,
                         const ElementSite& site);
 
@@ -299,13 +300,26 @@ class PlanBuilder::Impl {
 
 // ------------------------------------------------------------- dispatch
 
-// Every attribute value is text a binary plan can hold (bpl::IsCleanText:
-// no control character below U+0020, tab included, no U+FFFE/U+FFFF), so
-// what lints clean also compiles: XML 1.1 character references (&#x1B;)
-// and &#9; would otherwise pass here and fail in the encoder.
-void PlanBuilder::Impl::CheckText(const Attributes& attrs,
+namespace {
+// Whether `attribute` of `element` holds a name: name, ref, source and
+// type (but <variable type="..."> is an enumeration).
+bool IsNameAttribute(std::string_view element, std::string_view attribute) {
+  if (attribute == "type") return element != "variable";
+  return attribute == "name" || attribute == "ref" || attribute == "source";
+}
+}  // namespace
+
+// Every name (the attributes CheckNameLengths reads) is text a binary
+// plan can hold (bpl::IsCleanText: no control character below U+0020, tab
+// included, no U+FFFE/U+FFFF), so what lints clean also compiles: XML 1.1
+// character references (&#x1B;) and &#9; would otherwise pass here and
+// fail in the encoder. Other attributes are numbers, tokens and lists,
+// whose tabs the schema's whitespace rules collapse.
+void PlanBuilder::Impl::CheckText(std::string_view element,
+                                  const Attributes& attrs,
                                   const ElementSite& site) {
   for (const XmlAttribute& a : attrs.all()) {
+    if (!IsNameAttribute(element, a.name)) continue;
     // Nearly every value is plain: look for the two bytes that can start
     // a refused character (< 0x20, or 0xEF of U+FFFE/U+FFFF) first.
     const bool suspect =
@@ -337,8 +351,7 @@ void PlanBuilder::Impl::CheckNameLengths(std::string_view element,
                                          const Attributes& attrs,
                                          const ElementSite& site) {
   for (std::string_view attribute : {"name", "ref", "source", "type"}) {
-    // <variable type="..."> is an enumeration, not a name.
-    if (attribute == "type" && element == "variable") continue;
+    if (!IsNameAttribute(element, attribute)) continue;
     std::optional<std::string_view> value = attrs.Get(attribute);
     if (!value || value->size() <= limits_.max_name_length) continue;
     size_t characters = 0;
@@ -362,7 +375,7 @@ PlanBuilder::Status PlanBuilder::Impl::Start(std::string_view name,
         plan_.file, site.loc(), "element nesting depth", limits_.max_depth));
     return Status::kStop;
   }
-  CheckText(attrs, site);
+  CheckText(name, attrs, site);
   CheckNameLengths(name, attrs, site);
   const Ctx ctx = frames_.back().ctx;
   switch (ctx) {

@@ -169,8 +169,8 @@ bool HasRawControl(const std::string& out) {
 std::vector<std::string> LintOutputs(const std::string& file) {
   std::vector<std::string> outputs;
   for (const char* color : {"never", "always"}) {
-    cli::testing::ChildResult r = cli::testing::RunChild(
-        {"lint", "--color", color, SourcePath(file)});
+    cli::testing::ChildResult r =
+        cli::testing::RunChild({"lint", "--color", color, SourcePath(file)});
     EXPECT_TRUE(r.exited);
     EXPECT_EQ(r.exit_code, 1);
     std::string text = r.out;
@@ -189,15 +189,13 @@ TEST(EscapeTest, NoControlCharacterFromAPlanReachesTheTerminal) {
   for (const std::string& text :
        LintOutputs("tests/data/hostile/terminal-escape-in-name.xml")) {
     EXPECT_FALSE(HasRawControl(text)) << text;
-    EXPECT_NE(text.find("duplicate goal name 'x\\u009B31m'"),
-              std::string::npos)
+    EXPECT_NE(text.find("duplicate goal name 'x\\u009B31m'"), std::string::npos)
         << text;
   }
   for (const std::string& text :
        LintOutputs("tests/data/hostile/terminal-escape-in-value.xml")) {
     EXPECT_FALSE(HasRawControl(text)) << text;
-    EXPECT_NE(text.find("value '7\\x1B[2J' does not match"),
-              std::string::npos)
+    EXPECT_NE(text.find("value '7\\x1B[2J' does not match"), std::string::npos)
         << text;
   }
 }

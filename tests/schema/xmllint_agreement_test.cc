@@ -59,6 +59,12 @@ constexpr std::array kPolicyFiles = {
                Code::kForbiddenConstruct, kDoctypeReason},
     PolicyFile{"tests/data/hostile/quadratic-blowup.xml",
                Code::kForbiddenConstruct, kDoctypeReason},
+    PolicyFile{"tests/data/hostile/doctype-utf32be-no-bom.xml",
+               Code::kForbiddenConstruct, kDoctypeReason},
+    PolicyFile{"tests/data/hostile/control-character-in-name.xml",
+               Code::kSchemaViolation,
+               "a plan's text holds no control characters (docs/limits.md: "
+               "what a binary plan can hold), which the XSD's types allow"},
     PolicyFile{"tests/data/hostile/long-name.xml", Code::kLimitExceeded,
                "name length is a front-end limit (docs/limits.md), not part "
                "of the XSD's Name type"},
