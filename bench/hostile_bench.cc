@@ -3,14 +3,16 @@
 // shows as a ratio above 2 between neighbours:
 //
 //   hostile_deep/N         LoadPlanFileThen on a goal nested N <and>s deep
-//                          (the validating thread is cancelled at BIM004)
+//                          (over 1 MiB: the validating thread is cancelled
+//                          at BIM004)
 //   hostile_attributes/N   ParsePlan on one element with N unknown
 //                          attributes (one tag-start lookup per tag, and
 //                          at most 100 diagnostics)
 //   hostile_one_line/N     the text report of N diagnostics on one long
 //                          non-ASCII line (LineMap's checkpoints)
 //   hostile_fleet/N        the deep check of 3 goals and N identical
-//                          vehicles (moves of idle twins tried once)
+//                          vehicles (moves of idle twins tried once; 120
+//                          is near the size limit, beyond it nothing runs)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -94,9 +96,9 @@ void Fleet(benchmark::State& state) {
 
 BENCHMARK(Deep)
     ->Name("hostile_deep")
-    ->Arg(25'000)
-    ->Arg(50'000)
     ->Arg(100'000)
+    ->Arg(200'000)
+    ->Arg(400'000)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(Attributes)
     ->Name("hostile_attributes")
@@ -112,9 +114,9 @@ BENCHMARK(OneLine)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(Fleet)
     ->Name("hostile_fleet")
-    ->Arg(75)
-    ->Arg(150)
-    ->Arg(300)
+    ->Arg(30)
+    ->Arg(60)
+    ->Arg(120)
     ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -63,8 +63,8 @@ inline constexpr uint64_t kDefaultDeepBudget = 20000;
 // state costs vehicles x (goals tracked + vehicles), each board holding
 // its goals and a view of every vehicle, and a large plan stops early
 // rather than run for hours (about 1-2 s of copying on this machine).
-// Every plan in plans/ needs at most half of it.
-inline constexpr uint64_t kDeepWorkBudget = 20'000'000;
+// The largest plan in plans/ (mcm-4auv) needs about two thirds of it.
+inline constexpr uint64_t kDeepWorkBudget = 30'000'000;
 
 // Plans whose FleetSize exceeds this are not explored at all: each state
 // would copy that much, so the budget would buy almost nothing (and 2,000
