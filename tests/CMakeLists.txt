@@ -27,6 +27,11 @@ if(BIIMAPS_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# The tables of docs/experiment.md come from scripts/experiment_tables.py.
+add_test(NAME experiment_tables
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/experiment_tables_test.sh
+                 ${PROJECT_SOURCE_DIR})
+
 # Style: every C++ source is clang-format clean. The sources are the same
 # in every build, so a sanitizer build (which runs the suite a second time
 # in CI) leaves the check to the normal one.

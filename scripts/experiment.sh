@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Reruns every result of docs/experiment.md and prints its tables.
+#   bash scripts/experiment.sh [BIIMAPS] [OUT_DIR]
+# BIIMAPS defaults to build/release/cli/biimaps (built by scripts/demo.sh),
+# OUT_DIR to out/experiment. Everything is seeded: a rerun gives the same
+# bytes. About a minute of CPU per 10,000 runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+biimaps=${1:-build/release/cli/biimaps}
+out=${2:-out/experiment}
+mkdir -p "$out"
+tables() {
+  for kind in efficiency composition totals; do
+    python3 scripts/experiment_tables.py "$kind" "$1"
+    echo
+  done
+}
+
+set -x
+"$biimaps" sweep plans/mcm-4auv.xml --trials 10 --seed 1 \
+  -o "$out/mcm-10.csv" --plot "$out/mcm-10.svg"
+"$biimaps" sweep plans/mcm-4auv.xml --trials 100 --seed 1 \
+  -o "$out/mcm-100.csv" --plot "$out/mcm-100.svg"
+"$biimaps" sweep tests/data/executor/mcm-4identical-8legs.xml --trials 100 \
+  --seed 1 -o "$out/identical-100.csv" --plot "$out/identical-100.svg"
+"$biimaps" study --plans 20 --family-seed 1 --trials 10 --seed 1 \
+  -o "$out/family-20.csv" --runs-csv "$out/family-20-runs.csv" \
+  --plot "$out/family-20.svg" > "$out/family-20.txt"
+set +x
+
+for name in mcm-10 mcm-100 identical-100; do
+  echo "## $name"
+  tables "$out/$name.csv"
+done
+echo "## family-20"
+cat "$out/family-20.txt"
