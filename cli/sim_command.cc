@@ -18,6 +18,7 @@
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
 #include "cli/stoplight_script_io.h"
+#include "cli/terminal.h"
 #include "compiler/atomic_file.h"
 #include "executor/sim/simulation.h"
 
@@ -232,10 +233,13 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   const std::optional<double> expected =
       reference.timed_out ? std::nullopt
                           : std::optional<double>(reference.time_s);
+  // Names come from the plan: no control character of theirs reaches a
+  // terminal (docs/security.md).
+  const std::string timeline_text = EscapeControlsByLine(log.str());
   if (o.log == "-") {
-    io.out << log.str();
+    io.out << timeline_text;
   } else if (!o.log.empty()) {
-    if (auto failure = WriteFileAtomically(o.log, log.str())) {
+    if (auto failure = WriteFileAtomically(o.log, timeline_text)) {
       io.err << "error: " << failure->message << '\n';
       return kExitUsage;
     }
@@ -244,7 +248,9 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   if (o.format == "json") {
     PrintJson(plan, *c, *run, expected, scores, io.out);
   } else {
-    PrintText(plan, *c, *run, expected, scores, io.out);
+    std::ostringstream text;
+    PrintText(plan, *c, *run, expected, scores, text);
+    io.out << EscapeControlsByLine(text.str());
   }
   return kExitOk;
 }

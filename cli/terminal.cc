@@ -79,4 +79,17 @@ std::string EscapeControls(std::string_view text) {
   return out;
 }
 
+std::string EscapeControlsByLine(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  while (!text.empty()) {
+    const size_t end = text.find('\n');
+    out += EscapeControls(text.substr(0, end));
+    if (end == std::string_view::npos) break;
+    out += '\n';
+    text.remove_prefix(end + 1);
+  }
+  return out;
+}
+
 }  // namespace biimaps::cli

@@ -24,6 +24,9 @@ bool ResolveColorChoice(std::string_view choice, bool automatic);
 // too: an escape spelled out in a plan is harmless text). With or without
 // colour, ESC, BEL or CSI from a plan never reaches the terminal.
 std::string EscapeControls(std::string_view text);
+// EscapeControls line by line: the line breaks of a multi-line text (a
+// timeline, a report) are kept, every other control character escaped.
+std::string EscapeControlsByLine(std::string_view text);
 
 }  // namespace biimaps::cli
 

@@ -287,5 +287,36 @@ TEST(SweepCommandTest, TimedOutRunsAreReportedAndNotPlotted) {
   for (const std::string& f : {csv, svg}) std::filesystem::remove(f);
 }
 
+// Vehicle names may hold DEL and C1 characters (XML 1.0 allows them and
+// the linter accepts them); the timeline and the text report escape them,
+// in the log file as on stdout, and keep their line breaks.
+TEST(SimCommandTest, ControlCharactersInNamesAreEscaped) {
+  const std::string plan = Temp("controls.xml"), log = Temp("controls.log");
+  std::ofstream(plan) << "<plan name=\"bell&#x85;\" format=\"1\"><fleet>"
+                         "<vehicle name=\"V&#x7F;1\" id=\"1\" speed=\"2\"/>"
+                         "</fleet><goal name=\"Go&#x9B;2J\"><operation>"
+                         "<waypoint><request><coordinate x=\"10\" y=\"0\" "
+                         "z=\"0\"/></request></waypoint></operation></goal>"
+                         "</plan>";
+  Result r = Cli({"sim", plan, "--log", log});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string timeline = ReadFile(log);
+  EXPECT_NE(timeline.find("] V\\x7F1: executing Go\\u009B2J\n"),
+            std::string::npos)
+      << timeline;
+  r = Cli({"sim", plan, "--log", "-"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const std::string& text : {timeline, r.out}) {
+    for (char c : text) {
+      const auto b = static_cast<unsigned char>(c);
+      EXPECT_TRUE(b == '\n' || (b >= 0x20 && b != 0x7F)) << int{b};
+    }
+    EXPECT_EQ(text.find("\xC2\x85"), std::string::npos);
+    EXPECT_EQ(text.find("\xC2\x9B"), std::string::npos);
+  }
+  EXPECT_NE(r.out.find("bell\\u0085"), std::string::npos) << r.out;
+  for (const std::string& f : {plan, log}) std::filesystem::remove(f);
+}
+
 }  // namespace
 }  // namespace biimaps::cli
