@@ -18,6 +18,7 @@ set(BIIMAPS_CLI11_SOURCES
   generate_command.cc
   inspect_command.cc
   lint_command.cc
+  plan_input.cc
   render_command.cc
   rules_command.cc
   schema_command.cc

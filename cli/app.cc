@@ -9,6 +9,7 @@
 
 #include "cli/command.h"
 #include "cli/output_paths.h"
+#include "compiler/spelling.h"
 
 namespace biimaps::cli {
 namespace {
@@ -28,10 +29,66 @@ std::vector<Subcommand> AddSubcommands(CLI::App& app) {
   return subcommands;
 }
 
+// The long options of `sub` and of the program, for suggestions.
+ClosestName ClosestOption(const std::string& word, const CLI::App& app,
+                          const CLI::App* sub) {
+  ClosestName closest(word);
+  for (const CLI::App* owner : {&app, sub}) {
+    if (owner == nullptr) continue;
+    for (const CLI::Option* option : owner->get_options()) {
+      for (const std::string& name : option->get_lnames()) {
+        closest.Consider("--" + name);
+      }
+    }
+  }
+  return closest;
+}
+
+// For an argument CLI11 did not expect: "did you mean '--werror'?" for
+// each misspelt long option, from the options of the command given.
+std::string OptionSuggestions(std::span<const std::string> args,
+                              const CLI::App& app,
+                              std::span<const Subcommand> subcommands) {
+  const CLI::App* sub = nullptr;
+  std::string said;
+  for (const std::string& arg : args) {
+    if (sub == nullptr && !arg.empty() && arg[0] != '-') {
+      for (const Subcommand& candidate : subcommands) {
+        if (candidate.app->get_name() == arg) sub = candidate.app;
+      }
+      continue;
+    }
+    if (arg.size() < 3 || arg.substr(0, 2) != "--") continue;
+    const std::string word = arg.substr(0, arg.find('='));
+    ClosestName closest = ClosestOption(word, app, sub);
+    // An option that exists was not the problem.
+    if (closest.best().empty()) continue;
+    bool known = false;
+    for (const CLI::App* owner : {&app, sub}) {
+      if (owner != nullptr && owner->get_option_no_throw(word) != nullptr) {
+        known = true;
+      }
+    }
+    if (!known)
+      said += "unknown option '" + word + "'; " + closest.DidYouMean() + '\n';
+  }
+  return said;
+}
+
 // Help and --version are successful "errors" in CLI11: print them to out
-// and return 0. Real parse errors print CLI11's message to err.
+// and return 0. Real parse errors print CLI11's message to err (with a
+// suggestion for a misspelt option).
 int ReportParseError(const CLI::App& app, const CLI::ParseError& error,
-                     const Io& io) {
+                     std::span<const std::string> args,
+                     std::span<const Subcommand> subcommands, const Io& io) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr) {
+    if (std::string said = OptionSuggestions(args, app, subcommands);
+        !said.empty()) {
+      io.err << error.what() << '\n'
+             << said << "Run with --help for more information.\n";
+      return kExitUsage;
+    }
+  }
   int code = app.exit(error, io.out, io.err);
   io.out.flush();
   return code == static_cast<int>(CLI::ExitCodes::Success) ? kExitOk
@@ -47,8 +104,11 @@ bool ReportUnknownCommand(std::span<const std::string> args, const Io& io) {
     for (const Command& command : AllCommands()) {
       if (command.name == arg) return false;
     }
-    io.err << "unknown command '" << arg
-           << "'\nRun with --help for more information.\n";
+    ClosestName closest(arg);
+    for (const Command& command : AllCommands()) closest.Consider(command.name);
+    io.err << "unknown command '" << arg << "'";
+    if (!closest.best().empty()) io.err << "; " << closest.DidYouMean();
+    io.err << "\nRun with --help for more information.\n";
     return true;
   }
   return false;
@@ -98,7 +158,7 @@ int ParseAndRun(std::span<const std::string> args, const Io& io) {
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& error) {
-    return ReportParseError(app, error, io);
+    return ReportParseError(app, error, args, subcommands, io);
   }
   for (const Subcommand& sub : subcommands) {
     if (!sub.app->parsed()) continue;

@@ -12,12 +12,14 @@
 namespace biimaps::cli {
 
 void PrintFileDiagnostics(const std::string& path,
-                          std::vector<Diagnostic> diagnostics, const Io& io) {
+                          std::vector<Diagnostic> diagnostics, const Io& io,
+                          const std::string* text) {
   LintReport report;
   report.files.push_back({path, std::nullopt});
   report.diagnostics = std::move(diagnostics);
   SortDiagnostics(report.diagnostics);
   SourceCache sources;
+  if (text != nullptr) sources.Add(path, *text);
   PrintTextReport(report, sources, /*color=*/false, io.err);
 }
 

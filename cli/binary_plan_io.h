@@ -15,9 +15,11 @@
 namespace biimaps::cli {
 
 // Prints `diagnostics` (sorted here) about `path` and the summary line to
-// io.err, as `biimaps lint` prints them.
+// io.err, as `biimaps lint` prints them. `text`, when given, is the
+// file's content (a plan read from standard input); else it is read again.
 void PrintFileDiagnostics(const std::string& path,
-                          std::vector<Diagnostic> diagnostics, const Io& io);
+                          std::vector<Diagnostic> diagnostics, const Io& io,
+                          const std::string* text = nullptr);
 
 // A binary plan file, read and checked.
 struct BinaryFile {

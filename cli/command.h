@@ -28,6 +28,8 @@ struct Io {
   std::ostream& err;
   bool color = false;  // stdout is a tty and NO_COLOR is unset
   bool tty = false;    // stderr is a tty (progress bars)
+  // Standard input, for a plan given as `-` (cli/plan_input.h); null: none.
+  std::istream* in = nullptr;
 };
 
 using RunFn = std::function<int(const Io&)>;

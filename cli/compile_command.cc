@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -18,6 +19,7 @@
 #include "cli/binary_plan_io.h"
 #include "cli/command.h"
 #include "cli/output_paths.h"
+#include "cli/plan_input.h"
 #include "compiler/atomic_file.h"
 #include "compiler/binary_writer.h"
 #include "compiler/fingerprint.h"
@@ -30,7 +32,8 @@ namespace {
 
 struct CompileCommandOptions {
   std::string file;
-  std::string output;  // default: the plan's path with extension .bpl
+  std::string stdin_name;  // --stdin-filename
+  std::string output;      // default: the plan's path with extension .bpl
   bool strip_names = false;
 };
 
@@ -54,48 +57,84 @@ std::string Summary(const std::string& out, const Plan& plan,
       stripped ? "names stripped, " : "", FingerprintHex(written.fingerprint));
 }
 
+// LoadPlanFileThen for a plan read from standard input: the same
+// diagnostics, without the second thread (the text is in memory).
+LoadResult LoadTextThen(
+    const PlanSource& source, DiagnosticSink& sink,
+    const std::function<void(const Plan&, DiagnosticSink&)>& then) {
+  LoadResult loaded;
+  ErrorCounter errors(sink);
+  loaded.plan =
+      ParsePlan(*source.text, source.name, schema::ValidatingOptions(), errors);
+  if (loaded.plan && errors.errors() == 0) {
+    then(*loaded.plan, errors);
+    loaded.then_ran = true;
+  }
+  return loaded;
+}
+
+// Lints `plan` and encodes it meanwhile (into memory: the bytes are kept
+// only when the linter finds no error).
+std::optional<BinaryWriteResult> LintAndEncode(const Plan& plan,
+                                               DiagnosticSink& sink,
+                                               bool strip_names) {
+  BinaryWriteResult bytes;
+  std::exception_ptr failure;
+  ErrorCounter lint_errors(sink);
+  {
+    std::jthread encoder([&] {
+      try {
+        bytes = WriteBinaryPlan(plan, {.strip_names = strip_names});
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    });
+    (void)lint::Lint(plan, lint::LintOptions{}, lint_errors);
+  }
+  if (failure) std::rethrow_exception(failure);
+  if (lint_errors.errors() > 0) return std::nullopt;
+  return bytes;
+}
+
 int RunCompile(const CompileCommandOptions& options, const Io& io) {
+  std::optional<PlanSource> source =
+      OpenPlanArgument(options.file, options.stdin_name, io);
+  if (!source) return kExitUsage;
+  if (source->text && options.output.empty()) {
+    io.err << "error: a plan read from standard input needs -o OUT.bpl "
+              "(there is no path to put it beside)\n";
+    return kExitUsage;
+  }
+  const std::string& name = source->name;
   DiagnosticList list;
   ErrorCounter counter(list);
-  // Lint, and encode while linting (into memory: the bytes are kept only
-  // when the linter finds no error). On a big plan both run while the
-  // schema validation is still going (LoadPlanFileThen).
+  // On a big plan the linter and the encoder run while the schema
+  // validation is still going (LoadPlanFileThen).
   std::optional<BinaryWriteResult> encoded;
-  LoadResult loaded = LoadPlanFileThen(
-      options.file, schema::ValidatingOptions(), counter,
-      [&](const Plan& plan, DiagnosticSink& sink) {
-        encoded.reset();
-        BinaryWriteResult bytes;
-        std::exception_ptr failure;
-        ErrorCounter lint_errors(sink);
-        {
-          std::jthread encoder([&] {
-            try {
-              bytes =
-                  WriteBinaryPlan(plan, {.strip_names = options.strip_names});
-            } catch (...) {
-              failure = std::current_exception();
-            }
-          });
-          (void)lint::Lint(plan, lint::LintOptions{}, lint_errors);
-        }
-        if (failure) std::rethrow_exception(failure);
-        if (lint_errors.errors() == 0) encoded = std::move(bytes);
-      });
+  auto then = [&](const Plan& plan, DiagnosticSink& sink) {
+    encoded = LintAndEncode(plan, sink, options.strip_names);
+  };
+  LoadResult loaded =
+      source->text
+          ? LoadTextThen(*source, counter, then)
+          : LoadPlanFileThen(name, schema::ValidatingOptions(), counter, then);
   if (loaded.io_error) {
     io.err << "error: " << loaded.io_error->message << '\n';
     return kExitUsage;
   }
   std::vector<Diagnostic> diagnostics = list.Take();
-  if (!diagnostics.empty()) PrintFileDiagnostics(options.file, diagnostics, io);
+  if (!diagnostics.empty()) {
+    PrintFileDiagnostics(name, diagnostics, io,
+                         source->text ? &*source->text : nullptr);
+  }
   if (!loaded.then_ran) encoded.reset();
   if (!loaded.plan || counter.errors() > 0 || !encoded) {
-    io.err << "error: '" << options.file << "' has errors; nothing written\n";
+    io.err << "error: '" << name << "' has errors; nothing written\n";
     return kExitFindings;
   }
   const BinaryWriteResult& written = *encoded;
   if (!written.ok()) {
-    io.err << "error: cannot encode '" << options.file << "': " << written.error
+    io.err << "error: cannot encode '" << name << "': " << written.error
            << "; nothing written\n";
     return kExitFindings;
   }
@@ -118,7 +157,8 @@ int RunCompile(const CompileCommandOptions& options, const Io& io) {
 
 RunFn SetupCompile(CLI::App& sub) {
   auto options = std::make_shared<CompileCommandOptions>();
-  sub.add_option("plan", options->file, "plan file (XML) to compile")
+  sub.add_option("plan", options->file,
+                 "plan file (XML) to compile; - reads it from standard input")
       ->required()
       ->type_name("PLAN");
   sub.add_option("-o,--output", options->output,
@@ -128,6 +168,7 @@ RunFn SetupCompile(CLI::App& sub) {
   sub.add_flag("--strip-names", options->strip_names,
                "leave out goal, definition, vehicle and plan names (the "
                "fingerprint does not change)");
+  AddStdinFilenameOption(sub, options->stdin_name);
   return [options](const Io& io) { return RunCompile(*options, io); };
 }
 

@@ -20,7 +20,11 @@ RunFn SetupExplain(CLI::App& sub) {
     std::optional<Code> code = ParseCode(*code_text);
     if (!code) {
       io.err << "error: unknown diagnostic code '" << *code_text
-             << "' (`biimaps rules` lists them)\n";
+             << "' (`biimaps rules` lists them)";
+      if (std::string hint = CodeSuggestion(*code_text); !hint.empty()) {
+        io.err << "; " << hint;
+      }
+      io.err << '\n';
       return kExitUsage;
     }
     WriteExplanation(RuleOf(*code), io.out);

@@ -1,6 +1,8 @@
 // `biimaps lint FILE...` (installed also as biimaps-lint): front end and
 // linter on every file, then one report in text, JSON or SARIF.
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <filesystem>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -11,9 +13,12 @@
 #include "cli/json_output.h"
 #include "cli/lint_pipeline.h"
 #include "cli/lint_report.h"
+#include "cli/plan_input.h"
+#include "cli/rule_docs.h"
 #include "cli/sarif_output.h"
 #include "cli/source_cache.h"
 #include "cli/terminal.h"
+#include "compiler/plan_files.h"
 #include "executor/explorer.h"
 
 namespace biimaps::cli {
@@ -28,13 +33,17 @@ struct LintCommandOptions {
   uint64_t deep_budget = executor::kDefaultDeepBudget;
   bool no_deep = false;
   bool deep_stats = false;
+  std::string stdin_name;            // --stdin-filename
+  std::vector<std::string> exclude;  // --exclude GLOB, for directories
 };
 
 CLI::Validator CodeValidator() {
   return {[](std::string& text) -> std::string {
             if (ParseCode(text)) return "";
+            std::string hint = CodeSuggestion(text);
             return "unknown diagnostic code '" + text +
-                   "' (see `biimaps rules`)";
+                   "' (see `biimaps rules`)" + (hint.empty() ? "" : "; ") +
+                   hint;
           },
           ""};
 }
@@ -47,29 +56,108 @@ std::vector<Code> DisabledCodes(const LintCommandOptions& options) {
   return codes;
 }
 
+// Lints one argument: a file, or `-` (standard input, whose text goes
+// into `sources` for the printers). An I/O failure is printed on `err`.
+FileEntry LintArgument(const std::string& arg,
+                       const LintCommandOptions& options,
+                       std::span<const Code> disabled,
+                       const DeepCheckOptions& deep, const Io& io,
+                       SourceCache& sources, LintReport& report) {
+  FileResult result;
+  std::string name = arg;
+  if (IsStdinArgument(arg)) {
+    name = options.stdin_name;
+    std::optional<PlanSource> source =
+        OpenPlanArgument(arg, options.stdin_name, io);
+    if (!source) return FileEntry{name, "cannot read standard input"};
+    result = LintXml(*source->text, name, disabled, deep);
+    sources.Add(name, std::move(*source->text));
+  } else {
+    result = LintFile(arg, disabled, deep);
+  }
+  FileEntry entry{name, std::nullopt, result.deep};
+  if (result.io_error) {
+    io.err << "error: " << result.io_error->message << '\n';
+    entry.io_error = result.io_error->message;
+  }
+  for (Diagnostic& d : result.diagnostics) {
+    report.diagnostics.push_back(std::move(d));
+  }
+  report.suppressed += result.suppressed;
+  return entry;
+}
+
+// The files to lint for the arguments: a directory stands for the plans
+// under it (compiler/plan_files.h); files in it whose root element is not
+// <plan> are left out with a note, and a directory that cannot be read is
+// an I/O failure (an entry with io_error). A file named on the command
+// line is always linted, whatever its root.
+struct Target {
+  std::string path;
+  std::optional<std::string> error;  // a directory that cannot be read
+};
+
+std::vector<Target> ExpandArguments(const LintCommandOptions& options,
+                                    const Io& io) {
+  std::vector<Target> files;
+  for (const std::string& arg : options.files) {
+    std::error_code ec;
+    if (IsStdinArgument(arg) || !std::filesystem::is_directory(arg, ec)) {
+      files.push_back({arg, std::nullopt});
+      continue;
+    }
+    PlanFiles found = FindPlanFiles(arg, options.exclude);
+    if (found.error) {
+      io.err << "error: " << *found.error << '\n';
+      files.push_back({arg, found.error});
+      continue;
+    }
+    size_t plans = 0;
+    for (std::string& file : found.files) {
+      std::optional<std::string> root = FileRootElementName(file);
+      if (root && *root != "plan") {
+        io.err << "note: skipped '" << file << "': its root element is <"
+               << *root << ">, not <plan>\n";
+        continue;
+      }
+      files.push_back({std::move(file), std::nullopt});
+      ++plans;
+    }
+    if (plans == 0) io.err << "note: no plan (*.xml) under '" << arg << "'\n";
+  }
+  return files;
+}
+
 // Lints every file; I/O failures are reported on `err` as they happen.
-LintReport LintAll(const LintCommandOptions& options, std::ostream& err) {
+LintReport LintAll(const LintCommandOptions& options, const Io& io,
+                   SourceCache& sources) {
   std::vector<Code> disabled = DisabledCodes(options);
   DeepCheckOptions deep;
   deep.enabled = !options.no_deep;
   deep.budget = options.deep_budget;
   deep.timing = options.deep_stats;
   LintReport report;
-  for (const std::string& path : options.files) {
-    FileResult result = LintFile(path, disabled, deep);
-    FileEntry entry{path, std::nullopt, result.deep};
-    if (result.io_error) {
-      err << "error: " << result.io_error->message << '\n';
-      entry.io_error = result.io_error->message;
+  for (const Target& target : ExpandArguments(options, io)) {
+    if (target.error) {
+      report.files.push_back(FileEntry{target.path, target.error});
+      continue;
     }
-    report.files.push_back(std::move(entry));
-    for (Diagnostic& d : result.diagnostics) {
-      report.diagnostics.push_back(std::move(d));
-    }
-    report.suppressed += result.suppressed;
+    report.files.push_back(LintArgument(target.path, options, disabled, deep,
+                                        io, sources, report));
   }
   SortDiagnostics(report.diagnostics);
   return report;
+}
+
+// `-` twice would read standard input twice (the second time, nothing).
+bool OneStdin(const LintCommandOptions& options, const Io& io) {
+  if (std::count_if(options.files.begin(), options.files.end(),
+                    [](const std::string& f) { return IsStdinArgument(f); }) <=
+      1) {
+    return true;
+  }
+  io.err << "error: '-' (standard input) can be given only once\n";
+  return false;
 }
 
 int ExitCode(const LintReport& report, bool werror) {
@@ -82,8 +170,9 @@ int ExitCode(const LintReport& report, bool werror) {
 }
 
 int RunLint(const LintCommandOptions& options, const Io& io) {
-  LintReport report = LintAll(options, io.err);
+  if (!OneStdin(options, io)) return kExitUsage;
   SourceCache sources;
+  LintReport report = LintAll(options, io, sources);
   if (options.format == "json") {
     WriteJsonReport(report, io.out);
   } else if (options.format == "sarif") {
@@ -105,7 +194,9 @@ int RunLint(const LintCommandOptions& options, const Io& io) {
 
 RunFn SetupLint(CLI::App& sub) {
   auto options = std::make_shared<LintCommandOptions>();
-  sub.add_option("files", options->files, "plan files (XML) to check")
+  sub.add_option("files", options->files,
+                 "plan files (XML) to check; a directory: the *.xml plans "
+                 "under it; - reads one from standard input")
       ->required()
       ->type_name("FILE");
   sub.add_option("--format", options->format,
@@ -137,6 +228,12 @@ RunFn SetupLint(CLI::App& sub) {
                  "NO_COLOR is set), always or never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->type_name("WHEN");
+  AddStdinFilenameOption(sub, options->stdin_name);
+  sub.add_option("--exclude", options->exclude,
+                 "in directories, leave out files and directories matching "
+                 "GLOB (repeatable)")
+      ->allow_extra_args(false)
+      ->type_name("GLOB");
   return [options](const Io& io) { return RunLint(*options, io); };
 }
 

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
       std::cout, std::cerr,
       biimaps::cli::WantColor(isatty(STDOUT_FILENO) != 0,
                               std::getenv("NO_COLOR"), std::getenv("TERM")),
-      isatty(STDERR_FILENO) != 0};
+      isatty(STDERR_FILENO) != 0, &std::cin};
   int code = biimaps::cli::RunCli(args, io);
   std::cout.flush();
   return code;

@@ -13,8 +13,10 @@
 #include "cli/command.h"
 #include "cli/diagnostic_printer.h"
 #include "cli/lint_report.h"
+#include "cli/plan_input.h"
 #include "cli/source_cache.h"
 #include "compiler/atomic_file.h"
+#include "compiler/spelling.h"
 #include "lint/linter.h"
 #include "render/dot_writer.h"
 #include "render/graphviz_renderer.h"
@@ -26,6 +28,7 @@ namespace {
 
 struct RenderCommandOptions {
   std::string file;
+  std::string stdin_name;  // --stdin-filename
   std::string format = "dot";
   std::string output;
   std::string focus;
@@ -38,6 +41,7 @@ struct RenderCommandOptions {
 
 // A loaded plan and everything the front end and the linter said.
 struct Checked {
+  PlanSource source;
   std::optional<Plan> plan;
   std::vector<Diagnostic> diagnostics;  // sorted
   bool errors = false;
@@ -45,10 +49,20 @@ struct Checked {
 
 // Front end, then (on a plan it accepted) the linter, as `biimaps lint`
 // does. Returns nullopt after printing an I/O failure.
-std::optional<Checked> LoadAndLint(const std::string& path, const Io& io) {
+std::optional<Checked> LoadAndLint(const RenderCommandOptions& options,
+                                   const Io& io) {
+  std::optional<PlanSource> source =
+      OpenPlanArgument(options.file, options.stdin_name, io);
+  if (!source) return std::nullopt;
   DiagnosticList list;
   ErrorCounter counter(list);
-  LoadResult loaded = schema::LoadPlan(path, counter);
+  LoadResult loaded;
+  if (source->text) {
+    loaded.plan = ParsePlan(*source->text, source->name,
+                            schema::ValidatingOptions(), counter);
+  } else {
+    loaded = schema::LoadPlan(source->name, counter);
+  }
   if (loaded.io_error) {
     io.err << "error: " << loaded.io_error->message << '\n';
     return std::nullopt;
@@ -56,17 +70,19 @@ std::optional<Checked> LoadAndLint(const std::string& path, const Io& io) {
   if (loaded.plan && counter.errors() == 0) {
     (void)lint::Lint(*loaded.plan, lint::LintOptions{}, counter);
   }
-  Checked checked{std::move(loaded.plan), list.Take(), counter.errors() > 0};
+  Checked checked{std::move(*source), std::move(loaded.plan), list.Take(),
+                  counter.errors() > 0};
   SortDiagnostics(checked.diagnostics);
   return checked;
 }
 
-void PrintDiagnostics(const std::string& path, std::vector<Diagnostic> d,
+void PrintDiagnostics(const PlanSource& source, std::vector<Diagnostic> d,
                       const Io& io) {
   LintReport report;
-  report.files.push_back({path, std::nullopt});
+  report.files.push_back({source.name, std::nullopt});
   report.diagnostics = std::move(d);
   SourceCache sources;
+  if (source.text) sources.Add(source.name, *source.text);
   PrintTextReport(report, sources, /*color=*/false, io.err);
 }
 
@@ -78,7 +94,11 @@ std::optional<std::string> MakeDot(const RenderCommandOptions& options,
   if (!options.focus.empty()) {
     render.focus = FindGoal(plan, options.focus);
     if (render.focus == kNone) {
-      io.err << "error: --focus: no goal named '" << options.focus << "'\n";
+      ClosestName closest(options.focus);
+      for (const Goal& goal : plan.goals) closest.Consider(goal.name);
+      io.err << "error: --focus: no goal named '" << options.focus << "'";
+      if (!closest.best().empty()) io.err << "; " << closest.DidYouMean();
+      io.err << '\n';
       return std::nullopt;
     }
   }
@@ -125,15 +145,17 @@ int RunRender(const RenderCommandOptions& options, const Io& io) {
     io.err << "error: PNG output needs -o FILE (it is binary)\n";
     return kExitUsage;
   }
-  std::optional<Checked> checked = LoadAndLint(options.file, io);
+  std::optional<Checked> checked = LoadAndLint(options, io);
   if (!checked) return kExitUsage;
   if (!checked->plan || (checked->errors && !options.lint)) {
-    PrintDiagnostics(options.file, std::move(checked->diagnostics), io);
+    PrintDiagnostics(checked->source, std::move(checked->diagnostics), io);
     return kExitFindings;
   }
   std::optional<std::string> dot = MakeDot(options, *checked, io);
   if (!dot) return kExitUsage;
-  if (options.lint) PrintDiagnostics(options.file, checked->diagnostics, io);
+  if (options.lint) {
+    PrintDiagnostics(checked->source, checked->diagnostics, io);
+  }
   const int code = Emit(options, std::move(*dot), io);
   if (code != kExitOk) return code;
   return checked->errors ? kExitFindings : kExitOk;
@@ -143,7 +165,8 @@ int RunRender(const RenderCommandOptions& options, const Io& io) {
 
 RunFn SetupRender(CLI::App& sub) {
   auto options = std::make_shared<RenderCommandOptions>();
-  sub.add_option("plan", options->file, "plan file (XML) to draw")
+  sub.add_option("plan", options->file,
+                 "plan file (XML) to draw; - reads it from standard input")
       ->required()
       ->type_name("PLAN");
   sub.add_option("-T,--format", options->format,
@@ -173,6 +196,7 @@ RunFn SetupRender(CLI::App& sub) {
   sub.add_flag("--lint", options->lint,
                "run the linter and mark findings on the goals (errors red, "
                "warnings amber); draws plans with errors; exit 1 if any");
+  AddStdinFilenameOption(sub, options->stdin_name);
   return [options](const Io& io) { return RunRender(*options, io); };
 }
 

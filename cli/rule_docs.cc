@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "compiler/rule_help.h"
+#include "compiler/spelling.h"
 
 namespace biimaps::cli {
 namespace {
@@ -263,6 +264,24 @@ void WriteExplanation(const Rule& rule, std::ostream& out) {
   out << fmt::format("Example that produces {}:\n\n", CodeName(rule.code))
       << Indent(help->bad_example, "    ") << "\nFixed:\n\n"
       << Indent(help->good_example, "    ");
+}
+
+std::string CodeSuggestion(std::string_view text) {
+  // Codes are matched in capitals, as ParseCode accepts any case.
+  std::string word(text);
+  const bool code_like = word.size() >= 3 && (word[0] | 0x20) == 'b' &&
+                         (word[1] | 0x20) == 'i' && (word[2] | 0x20) == 'm';
+  if (code_like) {
+    std::transform(word.begin(), word.end(), word.begin(),
+                   [](char c) { return c >= 'a' && c <= 'z' ? c - 32 : c; });
+  }
+  ClosestName closest(word);
+  for (const Rule& rule : AllRules()) {
+    closest.Consider(code_like ? CodeName(rule.code) : std::string(rule.slug));
+  }
+  // A code is a number: two digits changed is another code, not a typo.
+  if (code_like && EditDistance(word, closest.best(), 1) > 1) return {};
+  return closest.DidYouMean();
 }
 
 }  // namespace biimaps::cli

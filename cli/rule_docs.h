@@ -32,6 +32,10 @@ void WriteRulesMarkdown(std::ostream& out);
 // `biimaps explain`: everything about one code, wrapped for a terminal.
 void WriteExplanation(const Rule& rule, std::ostream& out);
 
+// For a code ParseCode does not know: "did you mean 'BIM103'?" (or a
+// slug) when one is close (compiler/spelling.h), else "".
+std::string CodeSuggestion(std::string_view text);
+
 }  // namespace biimaps::cli
 
 #endif  // BIIMAPS_CLI_RULE_DOCS_H_

@@ -20,6 +20,7 @@
 #include "cli/stoplight_script_io.h"
 #include "cli/terminal.h"
 #include "compiler/atomic_file.h"
+#include "compiler/spelling.h"
 #include "executor/sim/simulation.h"
 
 namespace biimaps::cli {
@@ -31,6 +32,7 @@ using executor::sim::SimConfig;
 
 struct SimCommandOptions {
   std::string plan;
+  std::string stdin_name;  // --stdin-filename
   std::string system = "biimaps";
   uint32_t vehicles = 0;
   double comm = 1.0;
@@ -151,9 +153,13 @@ std::optional<SimConfig> ConfigFor(const SimCommandOptions& o, const Plan& plan,
   c.comm = o.comm;
   c.seed = o.seed;
   if (!o.leak.empty() && !(c.leak = ParseLeak(o.leak, plan))) {
+    ClosestName closest(o.leak.substr(0, o.leak.rfind('@')));
+    for (const Vehicle& vehicle : plan.fleet) closest.Consider(vehicle.name);
     io.err << "error: --leak wants VEHICLE@SECONDS with a vehicle of the "
               "plan's fleet (name or index), got '"
-           << o.leak << "'\n";
+           << o.leak << "'";
+    if (!closest.best().empty()) io.err << "; " << closest.DidYouMean();
+    io.err << '\n';
     return std::nullopt;
   }
   if (!ApplySimWorldOptions(o.world, plan, c, io)) return std::nullopt;
@@ -184,7 +190,7 @@ std::optional<executor::sim::TimelineOptions> TimelineFor(
 }
 
 int RunSim(const SimCommandOptions& o, const Io& io) {
-  SimPlan loaded = LoadSimPlan(o.plan, io);
+  SimPlan loaded = LoadSimPlan(o.plan, io, o.stdin_name);
   if (!loaded.plan) return loaded.exit_code;
   const Plan& plan = *loaded.plan;
   std::optional<SimConfig> c = ConfigFor(o, plan, io);
@@ -218,7 +224,9 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   std::optional<RunResult> run = executor::sim::Simulate(
       plan, *c, *timeline, o.log.empty() ? nullptr : &log, &error);
   if (!run) {
-    io.err << "error: cannot simulate '" << o.plan << "': " << error << '\n';
+    io.err << "error: cannot simulate '"
+           << (IsStdinArgument(o.plan) ? o.stdin_name : o.plan)
+           << "': " << error << '\n';
     return kExitUsage;
   }
   RunResult reference = *run;
@@ -259,9 +267,12 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
 
 RunFn SetupSim(CLI::App& sub) {
   auto o = std::make_shared<SimCommandOptions>();
-  sub.add_option("plan", o->plan, "plan to run (XML or compiled .bpl)")
+  sub.add_option("plan", o->plan,
+                 "plan to run (XML or compiled .bpl); - reads it from "
+                 "standard input")
       ->required()
       ->type_name("PLAN");
+  AddStdinFilenameOption(sub, o->stdin_name);
   sub.add_option("--system", o->system, "coordination system")
       ->check(CLI::IsMember({"biimaps", "biimaps-2x", "stoplight"}))
       ->capture_default_str();

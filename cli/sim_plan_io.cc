@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "cli/binary_plan_io.h"
+#include "cli/plan_input.h"
 #include "compiler/binary_reader.h"
 #include "compiler/diagnostic.h"
+#include "compiler/spelling.h"
 #include "compiler/xml_frontend.h"
 #include "lint/linter.h"
 #include "schema/plan_schema.h"
@@ -58,16 +60,42 @@ std::optional<executor::sim::MessageEvent> ParseMessage(
 }
 
 SimPlan Refuse(const std::string& path, std::vector<Diagnostic> diagnostics,
-               const Io& io) {
+               const Io& io, const std::string* text = nullptr) {
   if (!diagnostics.empty())
-    PrintFileDiagnostics(path, std::move(diagnostics), io);
+    PrintFileDiagnostics(path, std::move(diagnostics), io, text);
   io.err << "error: '" << path << "' has errors; not simulated\n";
   return SimPlan{std::nullopt, kExitFindings};
 }
 
+// A plan read from standard input: binary or XML, as a file would be.
+SimPlan LoadStdinPlan(const PlanSource& source, const Io& io) {
+  const std::string& bytes = *source.text;
+  DiagnosticList list;
+  ErrorCounter counter(list);
+  std::optional<Plan> plan;
+  if (bytes.size() <= kMaxBinaryPlanBytes && LooksLikeBinaryPlan(bytes)) {
+    plan = ReadBinaryPlan(bytes, source.name, counter);
+  } else {
+    plan = ParsePlan(bytes, source.name, schema::ValidatingOptions(), counter);
+  }
+  if (plan && counter.errors() == 0) {
+    (void)lint::Lint(*plan, lint::LintOptions{}, counter);
+  }
+  if (!plan || counter.errors() > 0) {
+    return Refuse(source.name, list.Take(), io, &bytes);
+  }
+  return SimPlan{std::move(plan), kExitOk};
+}
+
 }  // namespace
 
-SimPlan LoadSimPlan(const std::string& path, const Io& io) {
+SimPlan LoadSimPlan(const std::string& path, const Io& io,
+                    const std::string& stdin_name) {
+  if (IsStdinArgument(path)) {
+    std::optional<PlanSource> source = OpenPlanArgument(path, stdin_name, io);
+    if (!source) return SimPlan{std::nullopt, kExitUsage};
+    return LoadStdinPlan(*source, io);
+  }
   std::string bytes;
   bool too_large = false;
   if (auto error = ReadFileBytes(path, kMaxBinaryPlanBytes, bytes, too_large);
@@ -121,9 +149,13 @@ bool ApplySimWorldOptions(const SimWorldOptions& options, const Plan& plan,
   for (const std::string& w : options.world) {
     auto setting = ParseWorld(w, plan);
     if (!setting) {
+      ClosestName closest(w.substr(0, w.find('=')));
+      for (const WorldVariable& v : plan.variables) closest.Consider(v.name);
       io.err << "error: --world wants NAME=VALUE with a world variable of the "
                 "plan, got '"
-             << w << "'\n";
+             << w << "'";
+      if (!closest.best().empty()) io.err << "; " << closest.DidYouMean();
+      io.err << '\n';
       return false;
     }
     config.world.push_back(*setting);

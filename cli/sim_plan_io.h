@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/plan_input.h"
 #include "compiler/plan.h"
 #include "executor/sim/simulation.h"
 
@@ -27,7 +28,11 @@ struct SimPlan {
 };
 
 // Reads and checks `path`, printing diagnostics and failures to io.err.
-[[nodiscard]] SimPlan LoadSimPlan(const std::string& path, const Io& io);
+// `-` reads the plan (XML or binary) from standard input, and diagnostics
+// call it `stdin_name` (cli/plan_input.h).
+[[nodiscard]] SimPlan LoadSimPlan(
+    const std::string& path, const Io& io,
+    const std::string& stdin_name = std::string(kDefaultStdinName));
 
 // --mines, --max-time, --world NAME=VALUE, --message TYPE[/SOURCE]@SECONDS.
 struct SimWorldOptions {

@@ -7,9 +7,12 @@ biimaps_library(biimaps_compiler
   effective_priority.cc
   fingerprint.cc
   plan_builder.cc
+  plan_files.cc
   plan.cc
   rule_help.cc
+  schema_hints.cc
   source_loc.cc
+  spelling.cc
   stoplight_script_file.cc
   status_frame.cc
   xml_frontend.cc

@@ -31,6 +31,7 @@
 
 #include "compiler/memory_hint.h"
 #include "compiler/plan_builder.h"
+#include "compiler/schema_hints.h"
 #include "compiler/xml_document.h"
 #include "compiler/xml_scan.h"
 
@@ -1109,7 +1110,9 @@ std::optional<Plan> ParseUncapped(std::string_view xml, std::string file,
   PlanBuilder builder(file, options.limits, builder_sink);
   builder.ReserveFor(xml.size());
   PlanContent content(builder);
-  Handler handler(file, positions, content, sink, validate, cancel);
+  // The schema's names as "did you mean" help on BIM002 (schema_hints.h).
+  SchemaHintSink hinted(options.schema_xsd, sink);
+  Handler handler(file, positions, content, hinted, validate, cancel);
   handler_ptr = &handler;
   if (!RunXerces(xml, file, utf8.has_value(), options.schema_xsd, handler)) {
     return std::nullopt;

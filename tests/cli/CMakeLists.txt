@@ -3,7 +3,7 @@
 # table, its tests and its docs in step.
 biimaps_test(cli_unit_test
   SOURCES diagnostic_printer_test.cc json_output_test.cc sarif_output_test.cc
-          app_test.cc
+          app_test.cc habits_test.cc
   LIBS biimaps_cli)
 target_compile_definitions(cli_unit_test PRIVATE
   BIIMAPS_VERSION="${PROJECT_VERSION}")

@@ -34,6 +34,20 @@ inline CliRun RunBiimaps(const std::vector<std::string>& args,
   return run;
 }
 
+// RunBiimaps with `input` as standard input.
+inline CliRun RunBiimapsWithInput(const std::vector<std::string>& args,
+                                  const std::string& input) {
+  std::ostringstream out;
+  std::ostringstream err;
+  std::istringstream in(input);
+  Io io{out, err, false, false, &in};
+  CliRun run;
+  run.exit_code = RunCli(args, io);
+  run.out = out.str();
+  run.err = err.str();
+  return run;
+}
+
 class RepoRootEnvironment : public ::testing::Environment {
  public:
   void SetUp() override { std::filesystem::current_path(BIIMAPS_SOURCE_DIR); }

@@ -1,0 +1,257 @@
+// The command-line habits of docs/cli.md: `-` for standard input with
+// --stdin-filename, directories searched for plans with --exclude, and
+// "did you mean" for commands, options, codes and names.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "tests/cli/cli_test_util.h"
+#include "tests/test_files.h"
+
+namespace biimaps::cli {
+namespace {
+
+using ::biimaps::testing::ReadFile;
+using testing::CliRun;
+using testing::RunBiimaps;
+using testing::RunBiimapsWithInput;
+
+constexpr const char* kThreeCodes = "tests/data/cli/disable.xml";
+constexpr const char* kTree = "tests/data/cli/tree";
+
+TEST(StdinTest, LintReadsStandardInputUnderItsName) {
+  const std::string plan = ReadFile(kThreeCodes);
+  CliRun file = RunBiimaps({"lint", kThreeCodes});
+  CliRun piped = RunBiimapsWithInput({"lint", "-"}, plan);
+  EXPECT_EQ(piped.exit_code, file.exit_code);
+  // The same report, source lines included, with the file's name replaced.
+  std::string expected = file.out;
+  for (size_t at = expected.find(kThreeCodes); at != std::string::npos;
+       at = expected.find(kThreeCodes, at)) {
+    expected.replace(at, std::string(kThreeCodes).size(), "<stdin>");
+  }
+  EXPECT_EQ(piped.out, expected);
+  EXPECT_NE(piped.out.find("    <number name=\"unused\""), std::string::npos);
+
+  CliRun named =
+      RunBiimapsWithInput({"lint", "--stdin-filename", kThreeCodes, "-"}, plan);
+  EXPECT_EQ(named.out, file.out);
+  EXPECT_EQ(named.err, "");
+}
+
+TEST(StdinTest, LintStandardInputBesideFilesAndInJson) {
+  CliRun run =
+      RunBiimapsWithInput({"lint", "--format", "json", "--stdin-filename",
+                           "piped.xml", "-", "tests/data/cli/werror.xml"},
+                          ReadFile(kThreeCodes));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.out.find("      \"path\": \"piped.xml\"\n"), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("\"file\": \"piped.xml\""), std::string::npos);
+  EXPECT_NE(run.out.find("\"file\": \"tests/data/cli/werror.xml\""),
+            std::string::npos);
+}
+
+TEST(StdinTest, StandardInputOnlyOnceAndMustExist) {
+  CliRun run = RunBiimapsWithInput({"lint", "-", "-"}, "");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "error: '-' (standard input) can be given only once\n");
+  run = RunBiimaps({"lint", "-"});  // no input stream at all
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("there is none"), std::string::npos) << run.err;
+  // Empty input is the front end's finding, as an empty file is.
+  run = RunBiimapsWithInput({"lint", "-"}, "");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out.rfind("<stdin>", 0), 0u) << run.out;
+}
+
+TEST(StdinTest, CompileRenderAndSimReadStandardInput) {
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "habits_stdin_test.bpl";
+  std::filesystem::remove(out);
+  const std::string plan = ReadFile("plans/figure2-waypoint.xml");
+  CliRun run = RunBiimapsWithInput({"compile", "-"}, plan);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("needs -o OUT.bpl"), std::string::npos);
+  run = RunBiimapsWithInput({"compile", "-o", out.string(), "-"}, plan);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  CliRun from_file =
+      RunBiimaps({"compile", "-o", out.string(), "plans/figure2-waypoint.xml"});
+  EXPECT_EQ(run.out, from_file.out);
+  std::filesystem::remove(out);
+
+  run = RunBiimapsWithInput(
+      {"compile", "--stdin-filename", "p.xml", "-o", out.string(), "-"},
+      ReadFile(kThreeCodes));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("p.xml:10:19: error: reference to unknown goal"),
+            std::string::npos)
+      << run.err;
+  EXPECT_NE(run.err.find("      <dependency ref=\"Nowhere\"/>"),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  const std::string waypoint = "plans/figure2-waypoint.xml";
+  run =
+      RunBiimapsWithInput({"render", "--stdin-filename", waypoint, "-"}, plan);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, RunBiimaps({"render", waypoint}).out);
+  run = RunBiimapsWithInput({"render", "--stdin-filename", "r.xml", "-"},
+                            ReadFile(kThreeCodes));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err.rfind("r.xml:", 0), 0u) << run.err;
+
+  const std::string loch = "plans/loch-earn.xml";
+  CliRun sim_file = RunBiimaps({"sim", loch});
+  CliRun sim_pipe = RunBiimapsWithInput({"sim", "--stdin-filename", loch, "-"},
+                                        ReadFile(loch));
+  EXPECT_EQ(sim_pipe.err, sim_file.err);
+  EXPECT_EQ(sim_pipe.exit_code, sim_file.exit_code);
+  EXPECT_EQ(sim_pipe.out, sim_file.out);
+}
+
+TEST(DirectoryTest, LintSearchesTheTreeSortedSkippingNonPlans) {
+  CliRun run = RunBiimaps({"lint", "--format", "json", kTree});
+  EXPECT_EQ(run.exit_code, 1);
+  // Sorted by relative path; hidden directories and non-*.xml left out;
+  // pom.xml skipped with a note, not a BIM002.
+  const std::string files =
+      "  \"files\": [\n"
+      "    {\n"
+      "      \"path\": \"tests/data/cli/tree/a.xml\"\n"
+      "    },\n"
+      "    {\n"
+      "      \"path\": \"tests/data/cli/tree/generated/gen.xml\"\n"
+      "    },\n"
+      "    {\n"
+      "      \"path\": \"tests/data/cli/tree/plans/b.xml\"\n"
+      "    },\n"
+      "    {\n"
+      "      \"path\": \"tests/data/cli/tree/plans/legacy/old.xml\"\n"
+      "    }\n"
+      "  ],\n";
+  EXPECT_NE(run.out.find(files), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("BIM002"), std::string::npos);
+  EXPECT_EQ(run.err,
+            "note: skipped 'tests/data/cli/tree/pom.xml': its root element is "
+            "<project>, not <plan>\n");
+  // Named on its own, it is linted: the user asked for it.
+  EXPECT_NE(
+      RunBiimaps({"lint", "tests/data/cli/tree/pom.xml"}).out.find("[BIM002]"),
+      std::string::npos);
+}
+
+TEST(DirectoryTest, ExcludeMatchesComponentsAndRelativePaths) {
+  // A component name, and a path relative to the argument.
+  CliRun run = RunBiimaps({"lint", "--format", "json", "--exclude", "legacy",
+                           "--exclude", "generated/*.xml", kTree});
+  const std::string files =
+      "  \"files\": [\n"
+      "    {\n"
+      "      \"path\": \"tests/data/cli/tree/a.xml\"\n"
+      "    },\n"
+      "    {\n"
+      "      \"path\": \"tests/data/cli/tree/plans/b.xml\"\n"
+      "    }\n"
+      "  ],\n";
+  EXPECT_NE(run.out.find(files), std::string::npos) << run.out;
+  run = RunBiimaps({"lint", "--exclude", "plans", "--exclude", "generated",
+                    "--exclude", "*.xml", kTree});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err, "note: no plan (*.xml) under 'tests/data/cli/tree'\n");
+  // A glob does not cross '/': "plans*" is no match for plans/b.xml's
+  // path, but it is for its component "plans".
+  run = RunBiimaps({"lint", "--format", "json", "--exclude", "p*/b.xml",
+                    "--exclude", "*/*/old.xml", "--exclude", "gen*", kTree});
+  EXPECT_NE(run.out.find("      \"path\": \"tests/data/cli/tree/a.xml\"\n"
+                         "    }\n  ]"),
+            std::string::npos)
+      << run.out;
+}
+
+TEST(DirectoryTest, UnreadableDirectoryIsAnIoError) {
+  CliRun run = RunBiimaps({"lint", "tests/data/cli/tree/no-such-dir"});
+  EXPECT_EQ(run.exit_code, 2);  // a missing path stays a missing file
+  EXPECT_NE(run.err.find("cannot open"), std::string::npos) << run.err;
+}
+
+TEST(DidYouMeanTest, Commands) {
+  CliRun run = RunBiimaps({"lnit", "x.xml"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "unknown command 'lnit'; did you mean 'lint'?\n"
+            "Run with --help for more information.\n");
+  EXPECT_EQ(RunBiimaps({"frobnicate"}).err,
+            "unknown command 'frobnicate'\n"
+            "Run with --help for more information.\n");
+}
+
+TEST(DidYouMeanTest, Options) {
+  CliRun run = RunBiimaps({"lint", "--werorr", kThreeCodes});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "The following argument was not expected: --werorr\n"
+            "unknown option '--werorr'; did you mean '--werror'?\n"
+            "Run with --help for more information.\n");
+  run = RunBiimaps({"render", "--focsu=Leg", kThreeCodes});
+  EXPECT_NE(run.err.find("did you mean '--focus'?"), std::string::npos)
+      << run.err;
+  // Nothing close: CLI11's message alone.
+  run = RunBiimaps({"lint", "--bogus", kThreeCodes});
+  EXPECT_EQ(run.err.find("did you mean"), std::string::npos) << run.err;
+}
+
+TEST(DidYouMeanTest, CodesAndSlugs) {
+  CliRun run = RunBiimaps({"explain", "BIM13"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "error: unknown diagnostic code 'BIM13' (`biimaps rules` lists "
+            "them); did you mean 'BIM103'?\n");
+  EXPECT_NE(RunBiimaps({"explain", "bim1030"}).err.find("'BIM103'"),
+            std::string::npos);
+  EXPECT_NE(RunBiimaps({"explain", "unknwon-goal"}).err.find("'unknown-goal'"),
+            std::string::npos);
+  // Codes are numbers: one edit only ("BIM999" is no typo of BIM109).
+  EXPECT_EQ(RunBiimaps({"explain", "BIM999"}).err.find("did you mean"),
+            std::string::npos);
+  run = RunBiimaps({"lint", "--disable", "unused-defintion", kThreeCodes});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("did you mean 'unused-definition'?"),
+            std::string::npos)
+      << run.err;
+}
+
+TEST(DidYouMeanTest, FocusLeakAndWorld) {
+  CliRun run =
+      RunBiimaps({"render", "--focus", "Misison", "tests/data/cli/werror.xml"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err,
+            "error: --focus: no goal named 'Misison'; did you mean "
+            "'Mission'?\n");
+  const std::string loch = "plans/loch-earn.xml";
+  run = RunBiimaps({"sim", "--leak", "REMSU@10", loch});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("got 'REMSU@10'; did you mean 'REMUS'?"),
+            std::string::npos)
+      << run.err;
+  run = RunBiimaps({"sim", "--world", "batery=3", loch});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("got 'batery=3'; did you mean 'battery'?"),
+            std::string::npos)
+      << run.err;
+}
+
+TEST(DidYouMeanTest, SchemaNames) {
+  CliRun run = RunBiimaps({"lint", "tests/data/cli/misspelt-schema.xml"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.out.find("  help: did you mean 'name'?"), std::string::npos)
+      << run.out;
+  EXPECT_NE(run.out.find("  help: did you mean 'operation'?"),
+            std::string::npos)
+      << run.out;
+}
+
+}  // namespace
+}  // namespace biimaps::cli
