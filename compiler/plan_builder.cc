@@ -10,6 +10,7 @@
 
 #include "compiler/binary_format.h"
 #include "compiler/memory_hint.h"
+#include "compiler/spelling.h"
 
 namespace biimaps {
 namespace {
@@ -1023,41 +1024,15 @@ void PlanBuilder::Impl::CheckGoalNames() {
 namespace biimaps {
 namespace {
 
-// Edit distance, capped: names further apart than `cap` are not similar.
-size_t EditDistance(std::string_view a, std::string_view b, size_t cap) {
-  if (a.size() > b.size() + cap || b.size() > a.size() + cap) return cap + 1;
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
-                         diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 // Suggestions are only looked for among this many goals, so a plan full of
 // typos stays linear.
 constexpr size_t kMaxSuggestionScan = 20'000;
 
 std::string SuggestGoal(const Plan& plan, std::string_view name) {
   if (plan.goals.size() > kMaxSuggestionScan) return {};
-  size_t cap = std::max<size_t>(1, name.size() / 3);
-  size_t best = cap + 1;
-  std::string_view best_name;
-  for (const Goal& g : plan.goals) {
-    size_t d = EditDistance(name, g.name, cap);
-    if (d < best) {
-      best = d;
-      best_name = g.name;
-    }
-  }
-  return std::string(best_name);
+  ClosestName closest(name);
+  for (const Goal& g : plan.goals) closest.Consider(g.name);
+  return closest.best();
 }
 
 }  // namespace
