@@ -70,11 +70,51 @@ std::string SchemaNameHint(std::string_view message, std::string_view xsd) {
   return {};
 }
 
-void SchemaHintSink::Report(Diagnostic diagnostic) {
-  if (diagnostic.code == Code::kSchemaViolation && diagnostic.help.empty()) {
-    diagnostic.help = SchemaNameHint(diagnostic.message, xsd_);
+bool SchemaHintSink::Holds(const Diagnostic& d) {
+  if (d.code != Code::kSchemaViolation) return false;
+  const std::string_view message = d.message;
+  std::string_view element =
+      Quoted(message, "no declaration found for element '");
+  if (!element.empty()) {
+    if (!held_.empty()) Flush();  // a different element's
+    held_element_ = std::string(element);
+    return true;
   }
-  next_.Report(std::move(diagnostic));
+  if (held_.empty() || d.loc != held_.front().loc) return false;
+  constexpr std::string_view kFor = "' is not declared for element '";
+  if (Quoted(message, "attribute '").empty()) return false;
+  const size_t at = message.find(kFor);
+  return at != std::string_view::npos &&
+         message.substr(at + kFor.size()) == held_element_ + "'";
+}
+
+void SchemaHintSink::Report(Diagnostic diagnostic) {
+  if (Holds(diagnostic)) {
+    held_.push_back(std::move(diagnostic));
+    return;
+  }
+  if (!held_.empty() && diagnostic.code == Code::kSchemaViolation &&
+      diagnostic.loc == held_.front().loc &&
+      Quoted(diagnostic.message, "element '") == held_element_ &&
+      diagnostic.message.find("' is not allowed for content model '") !=
+          std::string::npos) {
+    held_.clear();  // the content model error says it all
+  }
+  Flush();
+  Pass(std::move(diagnostic));
+}
+
+void SchemaHintSink::Flush() {
+  std::vector<Diagnostic> held;
+  held.swap(held_);
+  for (Diagnostic& d : held) Pass(std::move(d));
+}
+
+void SchemaHintSink::Pass(Diagnostic d) {
+  if (d.code == Code::kSchemaViolation && d.help.empty()) {
+    d.help = SchemaNameHint(d.message, xsd_);
+  }
+  next_.Report(std::move(d));
 }
 
 }  // namespace biimaps

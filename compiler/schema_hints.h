@@ -6,6 +6,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "compiler/diagnostic.h"
 
@@ -20,17 +21,36 @@ namespace biimaps {
 [[nodiscard]] std::string SchemaNameHint(std::string_view message,
                                          std::string_view xsd);
 
-// Passes every diagnostic on to `next`, with SchemaNameHint as the help of
-// each BIM002 that has none.
+// Between the xerces-c error handler and the rest: passes every
+// diagnostic on to `next`, with SchemaNameHint as the help of each BIM002
+// that has none, and one BIM002 for one misplaced element. xerces-c
+// reports an element that its parent's content model does not allow three
+// ways at the same position: "no declaration found for element 'X'", then
+// "attribute 'A' is not declared for element 'X'" for each attribute, then
+// "element 'X' is not allowed for content model '...'". The first two are
+// held, and dropped when the third follows for the same element at the
+// same position; otherwise (an undeclared root, say) they are passed on
+// unchanged, so no distinct error is hidden. Held diagnostics are passed
+// on before any other and at Flush (or destruction).
 class SchemaHintSink : public DiagnosticSink {
  public:
   SchemaHintSink(std::string_view xsd, DiagnosticSink& next)
       : xsd_(xsd), next_(next) {}
+  SchemaHintSink(const SchemaHintSink&) = delete;
+  SchemaHintSink& operator=(const SchemaHintSink&) = delete;
+  ~SchemaHintSink() override { Flush(); }
   void Report(Diagnostic diagnostic) override;
+  void Flush();
 
  private:
+  // Whether `d` is a consequence of the held undeclared element.
+  bool Holds(const Diagnostic& d);
+  void Pass(Diagnostic d);
+
   std::string_view xsd_;
   DiagnosticSink& next_;
+  std::vector<Diagnostic> held_;
+  std::string held_element_;  // the element of held_.front()
 };
 
 }  // namespace biimaps

@@ -128,10 +128,9 @@ TEST(FrontEndCacheTest, PositionsOnMixedLinesAndEncodingsAreTheElements) {
   std::vector<SourceLoc> starts = ElementStarts(xml, "bogus");
   ASSERT_EQ(starts.size(), 3u);
   EXPECT_EQ(starts[0].line, 3u);
-  // Two findings each: the undeclared element, and the content model.
-  std::vector<SourceLoc> want;
-  for (SourceLoc at : starts) want.insert(want.end(), 2, at);
-  EXPECT_EQ(LocsOf(parsed.diagnostics), want)
+  // One finding each: the content model (the undeclared element is not
+  // said again, compiler/schema_hints.h).
+  EXPECT_EQ(LocsOf(parsed.diagnostics), starts)
       << ::testing::PrintToString(Summaries(parsed.diagnostics));
 }
 

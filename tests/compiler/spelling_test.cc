@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "compiler/schema_hints.h"
 
 namespace biimaps {
@@ -74,6 +77,54 @@ TEST(SchemaHintTest, ContentModelAndAttributes) {
                            xsd),
             "");
   EXPECT_EQ(SchemaNameHint("missing required attribute 'name'", xsd), "");
+}
+
+Diagnostic Bim002(uint32_t line, std::string message) {
+  return MakeDiagnostic<Code::kSchemaViolation>("p.xml", SourceLoc{line, 5},
+                                                std::move(message));
+}
+
+std::vector<std::string> Messages(DiagnosticList& list) {
+  std::vector<std::string> out;
+  for (const Diagnostic& d : list.Take()) out.push_back(d.message);
+  return out;
+}
+
+TEST(SchemaHintTest, OneFindingForOneMisplacedElement) {
+  DiagnosticList list;
+  {
+    SchemaHintSink sink("", list);
+    sink.Report(Bim002(3, "no declaration found for element 'message'"));
+    sink.Report(Bim002(3,
+                       "attribute 'type' is not declared for element "
+                       "'message'"));
+    sink.Report(Bim002(3,
+                       "element 'message' is not allowed for content "
+                       "model '(completed|and)'"));
+    // An undeclared root: no content model follows, nothing is dropped.
+    sink.Report(Bim002(9, "no declaration found for element 'project'"));
+    sink.Report(Bim002(9,
+                       "attribute 'xmlns' is not declared for element "
+                       "'project'"));
+  }  // destruction passes on what is held
+  EXPECT_EQ(Messages(list),
+            (std::vector<std::string>{
+                "element 'message' is not allowed for content model "
+                "'(completed|and)'",
+                "no declaration found for element 'project'",
+                "attribute 'xmlns' is not declared for element 'project'"}));
+
+  // Another element's content model error, or another position: kept.
+  {
+    SchemaHintSink sink("", list);
+    sink.Report(Bim002(3, "no declaration found for element 'a'"));
+    sink.Report(Bim002(4, "attribute 'x' is not declared for element 'a'"));
+    sink.Report(Bim002(3,
+                       "element 'b' is not allowed for content model "
+                       "'(c)'"));
+    sink.Flush();
+  }
+  EXPECT_EQ(Messages(list).size(), 3u);
 }
 
 }  // namespace

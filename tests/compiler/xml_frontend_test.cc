@@ -52,7 +52,6 @@ TEST(XmlFrontEndTest, SchemaErrorsAllReportedAtTheirTags) {
       (Lines{
           "2:1 BIM002 value '11' must be less than or equal to maxInclusive "
           "facet value '10'",
-          "3:29 BIM002 no declaration found for element 'fly'",
           "3:29 BIM002 element 'fly' is not allowed for content model "
           "'(waypoint|lawnmower|loiter|inspect|sidescan|camera|video|surface|"
           "abort|action)'"}));
