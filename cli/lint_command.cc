@@ -18,8 +18,11 @@
 #include "cli/sarif_output.h"
 #include "cli/source_cache.h"
 #include "cli/terminal.h"
+#include "compiler/atomic_file.h"
 #include "compiler/plan_files.h"
+#include "compiler/xml_frontend.h"
 #include "executor/explorer.h"
+#include "lint/fixes.h"
 
 namespace biimaps::cli {
 namespace {
@@ -35,6 +38,8 @@ struct LintCommandOptions {
   bool deep_stats = false;
   std::string stdin_name;            // --stdin-filename
   std::vector<std::string> exclude;  // --exclude GLOB, for directories
+  bool fix = false;                  // --fix
+  bool dry_run = false;              // --dry-run (with --fix)
 };
 
 CLI::Validator CodeValidator() {
@@ -56,13 +61,48 @@ std::vector<Code> DisabledCodes(const LintCommandOptions& options) {
   return codes;
 }
 
+// --fix on one file whose findings are `result`: applies the fixes of
+// lint/fixes.h with one atomic write and lints the file again, so the
+// report is of what is left; with --dry-run prints the unified diff on
+// stdout instead and changes nothing. Each fix is said on stderr.
+// Returns how many fixes there were.
+size_t FixFile(const std::string& path, const LintCommandOptions& options,
+               std::span<const Code> disabled, const DeepCheckOptions& deep,
+               const Io& io, FileResult& result) {
+  std::string text;
+  bool too_large = false;
+  if (ReadFileBytes(path, FrontEndLimits{}.max_file_bytes, text, too_large)) {
+    return 0;  // the lint has said why already
+  }
+  const std::vector<lint::Fix> fixes = lint::FixesFor(text, result.diagnostics);
+  if (fixes.empty()) return 0;
+  const std::string fixed = lint::ApplyFixes(text, fixes);
+  for (const lint::Fix& fix : fixes) {
+    io.err << (options.dry_run ? "would fix " : "fixed ") << path << ':'
+           << fix.loc.line << ':' << fix.loc.column << ": "
+           << CodeName(fix.code) << ' ' << fix.description << '\n';
+  }
+  if (options.dry_run) {
+    io.out << lint::UnifiedDiff(path, text, fixed);
+    return fixes.size();
+  }
+  if (auto error = WriteFileAtomically(path, fixed)) {
+    io.err << "error: " << error->message << '\n';
+    result.io_error = std::move(error);
+    return 0;
+  }
+  result = LintFile(path, disabled, deep);
+  return fixes.size();
+}
+
 // Lints one argument: a file, or `-` (standard input, whose text goes
 // into `sources` for the printers). An I/O failure is printed on `err`.
 FileEntry LintArgument(const std::string& arg,
                        const LintCommandOptions& options,
                        std::span<const Code> disabled,
                        const DeepCheckOptions& deep, const Io& io,
-                       SourceCache& sources, LintReport& report) {
+                       SourceCache& sources, LintReport& report,
+                       size_t& fixes) {
   FileResult result;
   std::string name = arg;
   if (IsStdinArgument(arg)) {
@@ -74,6 +114,9 @@ FileEntry LintArgument(const std::string& arg,
     sources.Add(name, std::move(*source->text));
   } else {
     result = LintFile(arg, disabled, deep);
+    if (options.fix && !result.io_error) {
+      fixes += FixFile(arg, options, disabled, deep, io, result);
+    }
   }
   FileEntry entry{name, std::nullopt, result.deep};
   if (result.io_error) {
@@ -130,7 +173,7 @@ std::vector<Target> ExpandArguments(const LintCommandOptions& options,
 
 // Lints every file; I/O failures are reported on `err` as they happen.
 LintReport LintAll(const LintCommandOptions& options, const Io& io,
-                   SourceCache& sources) {
+                   SourceCache& sources, size_t& fixes) {
   std::vector<Code> disabled = DisabledCodes(options);
   DeepCheckOptions deep;
   deep.enabled = !options.no_deep;
@@ -143,7 +186,7 @@ LintReport LintAll(const LintCommandOptions& options, const Io& io,
       continue;
     }
     report.files.push_back(LintArgument(target.path, options, disabled, deep,
-                                        io, sources, report));
+                                        io, sources, report, fixes));
   }
   SortDiagnostics(report.diagnostics);
   return report;
@@ -169,10 +212,19 @@ int ExitCode(const LintReport& report, bool werror) {
   return kExitOk;
 }
 
-int RunLint(const LintCommandOptions& options, const Io& io) {
-  if (!OneStdin(options, io)) return kExitUsage;
-  SourceCache sources;
-  LintReport report = LintAll(options, io, sources);
+// `--fix` rewrites files: standard input has none to rewrite.
+bool FixAllowed(const LintCommandOptions& options, const Io& io) {
+  if (!options.fix ||
+      std::none_of(options.files.begin(), options.files.end(),
+                   [](const std::string& f) { return IsStdinArgument(f); })) {
+    return true;
+  }
+  io.err << "error: --fix rewrites files; it cannot fix standard input\n";
+  return false;
+}
+
+void PrintReport(const LintCommandOptions& options, const LintReport& report,
+                 SourceCache& sources, const Io& io) {
   if (options.format == "json") {
     WriteJsonReport(report, io.out);
   } else if (options.format == "sarif") {
@@ -187,6 +239,23 @@ int RunLint(const LintCommandOptions& options, const Io& io) {
     }
   }
   io.out.flush();
+}
+
+int RunLint(const LintCommandOptions& options, const Io& io) {
+  if (!OneStdin(options, io) || !FixAllowed(options, io)) return kExitUsage;
+  SourceCache sources;
+  size_t fixes = 0;
+  LintReport report = LintAll(options, io, sources, fixes);
+  if (options.fix && options.dry_run) {
+    // The diff is the output (as `ruff --diff`): exit 1 when it is not
+    // empty.
+    io.out.flush();
+    for (const FileEntry& file : report.files) {
+      if (file.io_error) return kExitUsage;
+    }
+    return fixes > 0 ? kExitFindings : kExitOk;
+  }
+  PrintReport(options, report, sources, io);
   return ExitCode(report, options.werror);
 }
 
@@ -229,6 +298,14 @@ RunFn SetupLint(CLI::App& sub) {
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->type_name("WHEN");
   AddStdinFilenameOption(sub, options->stdin_name);
+  CLI::Option* fix = sub.add_flag(
+      "--fix", options->fix,
+      "apply the fixes that have one obvious answer (did-you-mean goal "
+      "references, unused definitions), then report what is left");
+  sub.add_flag("--dry-run", options->dry_run,
+               "with --fix: print the fixes as a unified diff instead of "
+               "writing them")
+      ->needs(fix);
   sub.add_option("--exclude", options->exclude,
                  "in directories, leave out files and directories matching "
                  "GLOB (repeatable)")

@@ -13,6 +13,7 @@ biimaps_library(biimaps_lint
   lock_rules.cc
   operation_rules.cc
   plan_facts.cc
+  fixes.cc
   reporter.cc
 )
 target_link_libraries(biimaps_lint PUBLIC biimaps_compiler)

@@ -5,7 +5,10 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
+#include "compiler/diagnostic.h"
+#include "lint/fixes.h"
 #include "tests/cli/cli_test_util.h"
 #include "tests/test_files.h"
 
@@ -251,6 +254,82 @@ TEST(DidYouMeanTest, SchemaNames) {
   EXPECT_NE(run.out.find("  help: did you mean 'operation'?"),
             std::string::npos)
       << run.out;
+}
+
+constexpr const char* kTypos = "tests/data/fix/typos.xml";
+
+TEST(FixTest, DryRunPrintsTheUnifiedDiffAndWritesNothing) {
+  const std::string before = ReadFile(kTypos);
+  CliRun run = RunBiimaps({"lint", "--fix", "--dry-run", kTypos});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out, ReadFile("tests/data/fix/typos.diff"));
+  EXPECT_EQ(run.err,
+            "would fix tests/data/fix/typos.xml:7:5: BIM107 removed unused "
+            "definition 'unused'\n"
+            "would fix tests/data/fix/typos.xml:8:5: BIM107 removed unused "
+            "definition 'speed'\n"
+            "would fix tests/data/fix/typos.xml:11:21: BIM103 'Lge' -> "
+            "'Leg'\n");
+  EXPECT_EQ(ReadFile(kTypos), before);
+  // Nothing to fix: no diff, exit 0.
+  run = RunBiimaps({"lint", "--fix", "--dry-run", "tests/data/cli/tree/a.xml",
+                    "--disable", "BIM107"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out, "");
+  // --dry-run alone, and --fix on standard input, are usage errors.
+  EXPECT_EQ(RunBiimaps({"lint", "--dry-run", kTypos}).exit_code, 2);
+  EXPECT_EQ(RunBiimapsWithInput({"lint", "--fix", "-"}, before).exit_code, 2);
+}
+
+TEST(FixTest, FixRewritesOnlyTheFixedBytesAndRelints) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "habits_fix_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "typos.xml").string();
+  std::filesystem::copy_file(kTypos, path);
+  CliRun run = RunBiimaps({"lint", "--fix", path});
+  // Byte for byte: comments, spacing and the CRLF line kept.
+  EXPECT_EQ(ReadFile(path), ReadFile("tests/data/fix/typos.xml.fixed"));
+  // The report is of what is left: the ambiguous reference.
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.out.find("BIM107"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("'Lge'"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find(path + ":10:47: error: reference to unknown goal "
+                                "'Leg C' [BIM103]"),
+            std::string::npos)
+      << run.out;
+  EXPECT_NE(run.err.find("fixed " + path + ":11:21: BIM103 'Lge' -> 'Leg'\n"),
+            std::string::npos)
+      << run.err;
+  // A second run has nothing left to fix and leaves the file alone.
+  run = RunBiimaps({"lint", "--fix", path});
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(ReadFile(path), ReadFile("tests/data/fix/typos.xml.fixed"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FixTest, LibraryEditsAndDiff) {
+  const std::string xml = "<a>\n  <number name=\"x\" value=\"1\"/>\n</a>";
+  Diagnostic unused =
+      MakeDiagnostic<Code::kUnusedDefinition>("f.xml", SourceLoc{2, 3}, "x");
+  const std::vector<Diagnostic> found = {unused};
+  std::vector<lint::Fix> fixes = lint::FixesFor(xml, found);
+  ASSERT_EQ(fixes.size(), 1u);
+  EXPECT_EQ(fixes[0].edits,
+            (std::vector<lint::TextEdit>{{4, 35, ""}}));  // the whole line
+  const std::string fixed = lint::ApplyFixes(xml, fixes);
+  EXPECT_EQ(fixed, "<a>\n</a>");
+  EXPECT_EQ(lint::UnifiedDiff("f.xml", xml, fixed),
+            "--- a/f.xml\n+++ b/f.xml\n@@ -1,3 +1,2 @@\n <a>\n"
+            "-  <number name=\"x\" value=\"1\"/>\n </a>\n"
+            "\\ No newline at end of file\n");
+  EXPECT_EQ(lint::UnifiedDiff("f.xml", xml, xml), "");
+  // The text is not what the finding says (the file changed): no fix.
+  Diagnostic stale =
+      MakeDiagnostic<Code::kUnusedDefinition>("f.xml", SourceLoc{2, 3}, "y");
+  const std::vector<Diagnostic> stale_found = {stale};
+  EXPECT_TRUE(lint::FixesFor(xml, stale_found).empty());
 }
 
 }  // namespace
