@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Google Benchmark of the hostile shapes (docs/security.md), each at x1,
 // x2 and x4 of its size, so that a cost growing faster than the input
 // shows as a ratio above 2 between neighbours:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // lsp_bench: a scripted client for `biimaps lsp` (docs/performance.md,
 // "Language server"). It opens PLAN, then times, over real pipes:
 //  - one-character edits (incremental didChange of a priority digit, one

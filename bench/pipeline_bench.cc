@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Google Benchmark over plan files: each library stage on each file.
 // scripts/bench.sh generates the plans with tools/plangen and runs this
 // with BIIMAPS_BENCH_PLANS set to a colon-separated list of plan files.

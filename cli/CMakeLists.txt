@@ -22,6 +22,7 @@ set(BIIMAPS_CLI11_SOURCES
   lint_command.cc
   lsp_command.cc
   manual.cc
+  plan_input.cc
   render_command.cc
   rules_command.cc
   schema_command.cc
@@ -33,6 +34,7 @@ biimaps_library(biimaps_cli
   ${BIIMAPS_CLI11_SOURCES}
   binary_plan_io.cc
   commands.cc
+  lint_config.cc
   lint_pipeline.cc
   output_paths.cc
   sim_plan_io.cc
@@ -51,6 +53,7 @@ target_link_libraries(biimaps_cli PUBLIC
   biimaps_compiler
   biimaps_schema
   biimaps_lint
+  biimaps_config
   biimaps_render
   biimaps_executor
   biimaps_sim

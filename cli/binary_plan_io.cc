@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cli/binary_plan_io.h"
 
 #include <ostream>
@@ -11,12 +12,14 @@
 namespace biimaps::cli {
 
 void PrintFileDiagnostics(const std::string& path,
-                          std::vector<Diagnostic> diagnostics, const Io& io) {
+                          std::vector<Diagnostic> diagnostics, const Io& io,
+                          const std::string* text) {
   report::LintReport report;
   report.files.push_back({path, std::nullopt});
   report.diagnostics = std::move(diagnostics);
   SortDiagnostics(report.diagnostics);
   report::SourceCache sources;
+  if (text != nullptr) sources.Add(path, *text);
   report::PrintTextReport(report, sources, /*color=*/false, io.err);
 }
 

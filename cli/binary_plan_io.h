@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared by `compile`, `decompile` and `inspect`: reading a binary plan
 // file and printing what went wrong with a file.
 #ifndef BIIMAPS_CLI_BINARY_PLAN_IO_H_
@@ -17,9 +18,11 @@
 namespace biimaps::cli {
 
 // Prints `diagnostics` (sorted here) about `path` and the summary line to
-// io.err, as `biimaps lint` prints them.
+// io.err, as `biimaps lint` prints them. `text`, when given, is the
+// file's content (a plan read from standard input); else it is read again.
 void PrintFileDiagnostics(const std::string& path,
-                          std::vector<Diagnostic> diagnostics, const Io& io);
+                          std::vector<Diagnostic> diagnostics, const Io& io,
+                          const std::string* text = nullptr);
 
 // A binary plan file, read and checked (compiler/binary_reader.h's
 // LoadBinaryPlanFile), with what the reader reported.

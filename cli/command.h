@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A subcommand of `biimaps`: one file per command (cli/<name>_command.cc)
 // with an options struct, a setup function that binds CLI11 flags to it,
 // and a run function that calls the libraries and returns an exit code.
@@ -28,6 +29,8 @@ struct Io {
   std::ostream& err;
   bool color = false;  // stdout is a tty and NO_COLOR is unset
   bool tty = false;    // stderr is a tty (progress bars)
+  // Standard input, for a plan given as `-` (cli/plan_input.h); null: none.
+  std::istream* in = nullptr;
 };
 
 using RunFn = std::function<int(const Io&)>;

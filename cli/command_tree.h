@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `biimaps` command tree as CLI11 objects: what RunCli parses, and
 // what the man pages and shell completions are generated from
 // (cli/manual.h), so the three never disagree about an option.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The table of subcommands: help, dispatch and docs come from it.
 #include <array>
 

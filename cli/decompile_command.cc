@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps decompile IN.bpl [-o OUT.xml]`: a binary plan back as
 // canonical XML (compiler/xml_writer.h) that lints clean and compiles
 // back to the same bytes. A binary that does not check out is refused

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // biimaps-docgen OUTDIR: writes the man pages and shell completions
 // (cli/manual.h) under OUTDIR, in the layout `cmake --install` copies:
 //   man/man1/<page>.1

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps estimate PLAN [--vehicles N] [--comm P] [--trials K] [--seed S]
 //  [--system ...] [--format text|json]`: the expected mission duration
 // with its 95 % confidence interval and each vehicle's workload, from K

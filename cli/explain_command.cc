@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps explain CODE`: one diagnostic code in full, with a bad and a
 // good example.
 #include <CLI/CLI.hpp>
@@ -20,7 +21,12 @@ RunFn SetupExplain(CLI::App& sub) {
     std::optional<Code> code = ParseCode(*code_text);
     if (!code) {
       io.err << "error: unknown diagnostic code '" << *code_text
-             << "' (`biimaps rules` lists them)\n";
+             << "' (`biimaps rules` lists them)";
+      if (std::string hint = report::CodeSuggestion(*code_text);
+          !hint.empty()) {
+        io.err << "; " << hint;
+      }
+      io.err << '\n';
       return kExitUsage;
     }
     report::WriteExplanation(RuleOf(*code), io.out);

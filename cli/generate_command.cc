@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps generate mcm [--seed S | --family-seed S (--index I | --count N)]
 //  [--legs LO:HI ...] [-o PLAN.xml | -o DIR]`: MCM plans drawn from a
 // family (executor/sim/mcm_family.h, docs/experiment.md). One plan goes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps inspect IN.bpl [--frames] [--verify NAME.pub]...`: what a
 // binary plan holds -- its header, its sections with offsets and sizes, its
 // fingerprint, its signature (checked against the --verify keys) -- and,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps keygen -o NAME [--force]`: a new Ed25519 key pair for signing
 // binary plans (compiler/plan_signature.h): NAME.key, the secret, written
 // atomically with mode 0600 from the start, and NAME.pub, the public key

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The lint pipeline of `biimaps lint`: front end (with the embedded
 // schema), then, when the front end found no error, the linter, then,
 // when the plan has a fleet and the linter found no error, the deep check

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps lsp`: the language server (lsp/server.h) on stdin and stdout,
 // for editors (docs/editors.md). The protocol owns both streams, so this
 // command reads std::cin; its log goes to io.err.

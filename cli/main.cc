@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The biimaps executables. Built three times: `biimaps`, and with
 // BIIMAPS_FIXED_COMMAND as `biimaps-lint` (= `biimaps lint`) and
 // `biimaps-compile` (= `biimaps compile`).
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
       std::cout, std::cerr,
       biimaps::report::WantColor(isatty(STDOUT_FILENO) != 0,
                                  std::getenv("NO_COLOR"), std::getenv("TERM")),
-      isatty(STDERR_FILENO) != 0};
+      isatty(STDERR_FILENO) != 0, &std::cin};
   int code = biimaps::cli::RunCli(args, io);
   std::cout.flush();
   return code;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // WriteManPage and WriteCompletion (manual.h): both walk the CLI11 tree
 // MakeCommandTree builds, reduced first to the plain OptionDoc records
 // below so the roff and the three shells' syntax stay apart from CLI11.

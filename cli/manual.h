@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Man pages and shell completions, generated from the command tree that
 // RunCli parses (cli/command_tree.h): every option a command accepts is on
 // its page and completes, with no second list to keep in step. The build

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The options that describe a family of generated MCM plans
 // (executor/sim/mcm_family.h), shared by `biimaps generate mcm` and
 // `biimaps study --plans N`. Defined in cli/generate_command.cc.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one rule for the files a command writes (docs/security.md, "Output
 // files"), checked before the command runs: an output path is never
 // empty (`-o ''` would otherwise mean "the default") and never the file

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps render PLAN`: the plan as a diagram, DOT from render/'s writer,
 // SVG and PNG laid out in-process by Graphviz. A plan with errors (front
 // end or lint) is not drawn unless --lint asks for the diagram as a lint
@@ -11,7 +12,9 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/plan_input.h"
 #include "compiler/atomic_file.h"
+#include "compiler/spelling.h"
 #include "lint/linter.h"
 #include "render/dot_writer.h"
 #include "render/graphviz_renderer.h"
@@ -22,10 +25,15 @@
 #include "schema/plan_schema.h"
 
 namespace biimaps::cli {
+using report::LintReport;
+using report::PrintTextReport;
+using report::SourceCache;
+
 namespace {
 
 struct RenderCommandOptions {
   std::string file;
+  std::string stdin_name;  // --stdin-filename
   std::string format = "dot";
   std::string output;
   std::string focus;
@@ -38,6 +46,7 @@ struct RenderCommandOptions {
 
 // A loaded plan and everything the front end and the linter said.
 struct Checked {
+  PlanSource source;
   std::optional<Plan> plan;
   std::vector<Diagnostic> diagnostics;  // sorted
   bool errors = false;
@@ -45,10 +54,20 @@ struct Checked {
 
 // Front end, then (on a plan it accepted) the linter, as `biimaps lint`
 // does. Returns nullopt after printing an I/O failure.
-std::optional<Checked> LoadAndLint(const std::string& path, const Io& io) {
+std::optional<Checked> LoadAndLint(const RenderCommandOptions& options,
+                                   const Io& io) {
+  std::optional<PlanSource> source =
+      OpenPlanArgument(options.file, options.stdin_name, io);
+  if (!source) return std::nullopt;
   DiagnosticList list;
   ErrorCounter counter(list);
-  LoadResult loaded = schema::LoadPlan(path, counter);
+  LoadResult loaded;
+  if (source->text) {
+    loaded.plan = ParsePlan(*source->text, source->name,
+                            schema::ValidatingOptions(), counter);
+  } else {
+    loaded = schema::LoadPlan(source->name, counter);
+  }
   if (loaded.io_error) {
     io.err << "error: " << loaded.io_error->message << '\n';
     return std::nullopt;
@@ -56,18 +75,20 @@ std::optional<Checked> LoadAndLint(const std::string& path, const Io& io) {
   if (loaded.plan && counter.errors() == 0) {
     (void)lint::Lint(*loaded.plan, lint::LintOptions{}, counter);
   }
-  Checked checked{std::move(loaded.plan), list.Take(), counter.errors() > 0};
+  Checked checked{std::move(*source), std::move(loaded.plan), list.Take(),
+                  counter.errors() > 0};
   SortDiagnostics(checked.diagnostics);
   return checked;
 }
 
-void PrintDiagnostics(const std::string& path, std::vector<Diagnostic> d,
+void PrintDiagnostics(const PlanSource& source, std::vector<Diagnostic> d,
                       const Io& io) {
-  report::LintReport report;
-  report.files.push_back({path, std::nullopt});
+  LintReport report;
+  report.files.push_back({source.name, std::nullopt});
   report.diagnostics = std::move(d);
-  report::SourceCache sources;
-  report::PrintTextReport(report, sources, /*color=*/false, io.err);
+  SourceCache sources;
+  if (source.text) sources.Add(source.name, *source.text);
+  PrintTextReport(report, sources, /*color=*/false, io.err);
 }
 
 // The DOT, or nullopt after printing why the options do not fit the plan.
@@ -78,7 +99,11 @@ std::optional<std::string> MakeDot(const RenderCommandOptions& options,
   if (!options.focus.empty()) {
     render.focus = FindGoal(plan, options.focus);
     if (render.focus == kNone) {
-      io.err << "error: --focus: no goal named '" << options.focus << "'\n";
+      ClosestName closest(options.focus);
+      for (const Goal& goal : plan.goals) closest.Consider(goal.name);
+      io.err << "error: --focus: no goal named '" << options.focus << "'";
+      if (!closest.best().empty()) io.err << "; " << closest.DidYouMean();
+      io.err << '\n';
       return std::nullopt;
     }
   }
@@ -125,15 +150,17 @@ int RunRender(const RenderCommandOptions& options, const Io& io) {
     io.err << "error: PNG output needs -o FILE (it is binary)\n";
     return kExitUsage;
   }
-  std::optional<Checked> checked = LoadAndLint(options.file, io);
+  std::optional<Checked> checked = LoadAndLint(options, io);
   if (!checked) return kExitUsage;
   if (!checked->plan || (checked->errors && !options.lint)) {
-    PrintDiagnostics(options.file, std::move(checked->diagnostics), io);
+    PrintDiagnostics(checked->source, std::move(checked->diagnostics), io);
     return kExitFindings;
   }
   std::optional<std::string> dot = MakeDot(options, *checked, io);
   if (!dot) return kExitUsage;
-  if (options.lint) PrintDiagnostics(options.file, checked->diagnostics, io);
+  if (options.lint) {
+    PrintDiagnostics(checked->source, checked->diagnostics, io);
+  }
   const int code = Emit(options, std::move(*dot), io);
   if (code != kExitOk) return code;
   return checked->errors ? kExitFindings : kExitOk;
@@ -143,7 +170,8 @@ int RunRender(const RenderCommandOptions& options, const Io& io) {
 
 RunFn SetupRender(CLI::App& sub) {
   auto options = std::make_shared<RenderCommandOptions>();
-  sub.add_option("plan", options->file, "plan file (XML) to draw")
+  sub.add_option("plan", options->file,
+                 "plan file (XML) to draw; - reads it from standard input")
       ->required()
       ->type_name("PLAN");
   sub.add_option("-T,--format", options->format,
@@ -173,6 +201,7 @@ RunFn SetupRender(CLI::App& sub) {
   sub.add_flag("--lint", options->lint,
                "run the linter and mark findings on the goals (errors red, "
                "warnings amber); draws plans with errors; exit 1 if any");
+  AddStdinFilenameOption(sub, options->stdin_name);
   return [options](const Io& io) { return RunRender(*options, io); };
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps rules`: the diagnostics table, as text, markdown (the page
 // docs/diagnostics.md) or JSON.
 #include <CLI/CLI.hpp>

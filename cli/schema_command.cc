@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps schema`: the plan language's XSD as built into this binary, for
 // editors and other validators.
 #include <CLI/CLI.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What `biimaps sim` and `biimaps sweep` share: loading the plan they run
 // (XML through the front end with the embedded schema, then the linter, or
 // a compiled binary, .bpl, told apart by its magic; a plan with errors is
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/plan_input.h"
 #include "compiler/plan.h"
 #include "executor/sim/simulation.h"
 
@@ -27,7 +29,11 @@ struct SimPlan {
 };
 
 // Reads and checks `path`, printing diagnostics and failures to io.err.
-[[nodiscard]] SimPlan LoadSimPlan(const std::string& path, const Io& io);
+// `-` reads the plan (XML or binary) from standard input, and diagnostics
+// call it `stdin_name` (cli/plan_input.h).
+[[nodiscard]] SimPlan LoadSimPlan(
+    const std::string& path, const Io& io,
+    const std::string& stdin_name = std::string(kDefaultStdinName));
 
 // --mines, --max-time, --world NAME=VALUE, --message TYPE[/SOURCE]@SECONDS.
 struct SimWorldOptions {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `--emit-slurm DIR`: the batch scripts that run a sharded command as a
 // Slurm job array and merge its parts after it (docs/experiment.md, "On a
 // Slurm cluster"). The set, all paths absolute so that it runs from any

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Loading the stoplight scripts that `biimaps sim --script` and `biimaps
 // sweep --script` run (docs/stoplight.md): each file read and validated
 // against the embedded schema (schema/stoplight-script.xsd), then checked

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps study (PLAN|DIR ... | --plans N [--family-seed S] [family
 //  options]) --systems ... --vehicles ... --comm ... --trials K --seed S
 //  [-o summary.csv] [--runs-csv runs.csv] [--plot chart.svg] [--jobs J]`:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps sweep PLAN --systems ... --vehicles 2,3,4 --comm 1.0,...,0.1
 //  --trials K --seed S -o results.csv [--plot chart.svg] [--jobs J]
 //  [--shard I/N] [--script FILE...]`: the paper's experiment

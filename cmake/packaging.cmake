@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The pkg-config file, the installed docs and the Debian package
 # (`cpack -G DEB` in a build tree: biimaps_<version>_<arch>.deb).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The headers a library user includes, installed under include/biimaps/
 # (so "compiler/plan.h" resolves with -I<prefix>/include/biimaps). Every
 # header a public header includes is public too: the install test compiles

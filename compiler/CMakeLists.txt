@@ -11,11 +11,14 @@ biimaps_library(biimaps_compiler
   input_screen.cc
   plan_builder.cc
   plan_resolve.cc
+  plan_files.cc
   plan.cc
   position_map.cc
   plan_signature.cc
   rule_help.cc
+  schema_hints.cc
   source_loc.cc
+  spelling.cc
   stoplight_script_file.cc
   status_frame.cc
   xerces_reader.cc

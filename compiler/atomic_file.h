@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing output files so that a failure never leaves a half-written file:
 // the bytes go to a temporary file beside the target, which is flushed and
 // then renamed over it. An earlier file at the path stays intact on error.

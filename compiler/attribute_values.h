@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Attribute values as the plan language reads them: XML Schema's
 // lexical forms (whitespace trimmed, INF/NaN, out-of-range literals as
 // the schema rounds them), and the attributes of one element looked up by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The binary plan format (.bpl), version 1: constants and tags shared by
 // the writer, the reader and `biimaps inspect`. The layout, byte by byte
 // and bit by bit, is docs/binary-format.md. The numbers below are written

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading binary plans (.bpl, compiler/binary_format.h,
 // docs/binary-format.md). The input is hostile: it may come over an
 // acoustic link or from anywhere. Every offset, count and reference is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing binary plans (.bpl): the format of compiler/binary_format.h,
 // documented in docs/binary-format.md. Deterministic: the same plan (the
 // same IR, whatever XML spelling it came from) gives the same bytes.

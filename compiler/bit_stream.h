@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bit-level writing and reading, MSB first: the first field occupies the
 // most significant bits of the first byte. Used by the binary plan format
 // and the status frame (docs/binary-format.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "compiler/diagnostic.h"
 
 #include <algorithm>
@@ -50,6 +51,8 @@ std::string_view PhaseName(Phase phase) {
       return "binary";
     case Phase::kScript:
       return "script";
+    case Phase::kConfig:
+      return "config";
   }
   return "lint";
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Diagnostics: the table of codes (diagnostics.def), the Diagnostic value,
 // and sinks that receive them. Findings about a plan go to a sink; they
 // never abort the phase that found them.
@@ -33,13 +34,14 @@ enum class Phase : uint8_t {
   kDeep,      // the deep check for the declared fleet (executor/explorer.h)
   kBinary,    // the binary plan reader: BIM6xx
   kScript,    // the stoplight script check: BIM7xx
+  kConfig,    // the project configuration, biimaps.toml: BIM8xx
 };
 
-inline constexpr Phase kAllPhases[] = {Phase::kDocument, Phase::kNames,
-                                       Phase::kLint,     Phase::kDeep,
-                                       Phase::kBinary,   Phase::kScript};
+inline constexpr Phase kAllPhases[] = {
+    Phase::kDocument, Phase::kNames,  Phase::kLint,  Phase::kDeep,
+    Phase::kBinary,   Phase::kScript, Phase::kConfig};
 
-// "document", "names", "lint", "deep", "binary", "script".
+// "document", "names", "lint", "deep", "binary", "script", "config".
 std::string_view PhaseName(Phase phase);
 
 enum class Code : uint16_t {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Effective priority (docs/design.md, "Priorities"): the order in which
 // selection prefers goals, taking the priorities of their ancestors into
 // account, computed once per plan as an integer rank per goal.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading whole files: what the front end, the binary reader and the CLI
 // read plans, binaries and scripts with. A failure to read is the
 // environment's problem, not the input's, and is kept apart from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plan fingerprint: a 64-bit hash of what a plan means to a vehicle,
 // so that vehicles (and a named and a stripped binary, and the XML they
 // came from) can tell they hold the same plan.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "compiler/input_screen.h"
 
 #include <fmt/format.h>

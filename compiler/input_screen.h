@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The checks the front end makes on a document's bytes before any parser
 // sees them, and the re-encoding of UTF-16 documents. Each refusal is a
 // located diagnostic: too large or empty, a DOCTYPE anywhere in the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A hint to the kernel for large buffers that are about to be filled.
 #ifndef BIIMAPS_COMPILER_MEMORY_HINT_H_
 #define BIIMAPS_COMPILER_MEMORY_HINT_H_

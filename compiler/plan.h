@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plan IR: what the XML front end builds, what the binary reader
 // rebuilds, and what lint, render and the executor read. Value types,
 // index-linked (no pointers), so a Plan can be copied and compared.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "compiler/plan_builder.h"
 
 #include <fmt/format.h>

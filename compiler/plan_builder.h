@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Builds the plan IR from a stream of XML element events. Knows the plan
 // language but not the XML parser: the front end (xml_frontend.cc) feeds
 // it from xerces-c SAX2, tests may feed it directly.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plan builder's state (compiler/plan_builder.h): the element
 // handlers that turn XML into IR are in compiler/plan_builder.cc, the
 // resolve passes of phase 2 (names, references, ids, default conditions)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Signed binary plans: Ed25519 (libsodium's crypto_sign) over the whole
 // .bpl, in an 80-byte trailer after the plan's checksum, and a loader that
 // takes a set of trusted public keys. Formats (key files and trailer),

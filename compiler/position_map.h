@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Positions in a document as the front end reports them. xerces-c gives
 // (line, UTF-16 column) just past a start tag; diagnostics want the tag's
 // '<' and its attributes. PositionMap maps between those positions and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "compiler/rule_help.h"
 
 #include <fmt/format.h>

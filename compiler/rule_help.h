@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The explain table (compiler/rule_help.def): for each diagnostic code,
 // what it means and why it matters, the usual fix, and a bad and a good
 // example plan. `biimaps explain`, the SARIF rule descriptions and

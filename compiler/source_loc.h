@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Source locations in plan files.
 #ifndef BIIMAPS_COMPILER_SOURCE_LOC_H_
 #define BIIMAPS_COMPILER_SOURCE_LOC_H_

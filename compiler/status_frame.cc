@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "compiler/status_frame.h"
 
 #include <fmt/format.h>

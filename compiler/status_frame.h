@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The status frame: what a vehicle broadcasts over the acoustic link, at
 // most 32 bytes (docs/design.md, "Status frames"). Layout, bit by bit, and the
 // rotation policy: docs/binary-format.md, "Status frame".

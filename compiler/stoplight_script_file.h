@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stoplight script file (docs/stoplight.md): what a user plans in
 // advance for the stoplight baseline of the dry-run experiment, one
 // <vehicle> per vehicle taking part with its role and its ordered steps

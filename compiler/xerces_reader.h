@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The xerces-c side of the front end: SAX2 with every DTD, entity and
 // external resource refused, errors located at the tag they are about,
 // the XSD grammar loaded once per schema text and shared by every parse

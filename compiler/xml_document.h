@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One schema-validated XML document other than a plan, read with the plan
 // front end's xerces-c setup (compiler/xml_frontend.h): the same checks
 // before the parse (size, empty, DOCTYPE, broken UTF-8), the same refusal

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Escaping text for XML and SVG output. Every writer that builds markup by
 // hand (the stoplight script writer, the plan-family generator, the sweep
 // charts) escapes through this one function, so they agree on what is safe.

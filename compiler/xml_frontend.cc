@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "compiler/xml_frontend.h"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "compiler/input_screen.h"
 #include "compiler/plan_builder.h"
 #include "compiler/position_map.h"
+#include "compiler/schema_hints.h"
 #include "compiler/xerces_reader.h"
 #include "compiler/xml_document.h"
 #include "compiler/xml_scan.h"
@@ -118,7 +120,9 @@ std::optional<Plan> ParseUncapped(std::string_view xml, std::string file,
   PlanBuilder builder(file, options.limits, builder_sink);
   builder.ReserveFor(xml.size());
   PlanContent content(builder);
-  XercesReader reader(file, positions, content, sink, validate, cancel);
+  // The schema's names as "did you mean" help on BIM002 (schema_hints.h).
+  SchemaHintSink hinted(options.schema_xsd, sink);
+  XercesReader reader(file, positions, content, hinted, validate, cancel);
   reader_ptr = &reader;
   if (!reader.Run(xml, utf8.has_value(), options.schema_xsd)) {
     return std::nullopt;

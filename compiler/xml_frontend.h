@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The XML front end: one xerces-c SAX2 pass that validates a plan against
 // the schema and builds the IR, then resolves names and allocates ids.
 // This header is its whole public interface; behind it, in the order a

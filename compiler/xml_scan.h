@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A reader of well-formed XML for the one caller that has a validator's
 // word for the document: the plan build that runs beside schema
 // validation (LoadPlanFileThen, through BuildAccepted in xml_frontend.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writing a plan back as XML (`biimaps decompile`): canonical XML that the
 // front end reads back into a plan with the same binary encoding, so
 // XML -> bpl -> XML -> bpl gives identical bytes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The decision loop of one vehicle around its blackboard: predictions,
 // floating-goal preemption, giving up goals that are no longer its to do
 // (or that are a lower alternative of an or/atleast whose higher one it can

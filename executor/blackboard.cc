@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Blackboard core: posts, currents, locks, rollback and the local
 // vehicle's own progress. Merging and prediction are in
 // blackboard_remote.cc, selection in selection.cc.

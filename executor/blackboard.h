@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The blackboard of one vehicle (docs/design.md, "Semantics"): what
 // it believes about every goal and every vehicle, updated from its own
 // progress, from status reports it receives, and from its predictions of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Other vehicles: merging their status reports and predicting them while
 // they are silent (the paper's use of RMM), with rollback when a report
 // contradicts a prediction.

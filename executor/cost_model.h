@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The geometry and timing of operations: where a goal's operation starts,
 // the track it follows, how long it holds still, and how long it takes a
 // vehicle at a given speed. Goal selection (travel cost), prediction

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The deep check (BIM305): explores the abstract executions of a plan for
 // its declared fleet and finds lock deadlocks, reachable states where the
 // mission is incomplete and no vehicle can make progress.

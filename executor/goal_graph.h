@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The goals a blackboard tracks: the plan's static goals plus one copy of
 // the target template per discovered target, instantiated under the root
 // in the id block of docs/design.md, "Goal ids". Static goal i is node i; the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Incremental truth maintenance for one vehicle's view of a plan: goal
 // completion, readiness (dependencies, constraints) and which leaves are
 // available, kept up to date as inputs arrive. Nothing is recomputed over

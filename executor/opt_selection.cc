@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The mission-cost planner (docs/executor.md, "Mission-cost selection"):
 // cheapest insertion of the remaining jobs into one route per vehicle,
 // tried once per candidate for the selecting vehicle's next goal.

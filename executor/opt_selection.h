@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The mission-cost goal selection (`biimaps-opt`, docs/executor.md,
 // "Mission-cost selection"): among the goals the rules let a vehicle start
 // now at its best effective priority, the one after which the whole

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Goal selection (docs/executor.md, "Selection"): among ready leaves, the
 // highest effective priority first (Node::rank: priorities compared along
 // the path from the root, compiler/effective_priority.h), then the lowest

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Mission-cost selection (docs/executor.md, "Mission-cost selection"): the
 // Blackboard side. It decides which goals the planner may choose from,
 // using only the tests greedy selection uses (Eligible), so the rules

@@ -15,6 +15,16 @@ biimaps_library(biimaps_lint
   lock_rules.cc
   operation_rules.cc
   plan_facts.cc
+  fixes.cc
   reporter.cc
 )
 target_link_libraries(biimaps_lint PUBLIC biimaps_compiler)
+
+# The project configuration file, biimaps.toml (lint/config.h): a library
+# of its own, kept out of the installed ones, so that only the commands
+# that read it link toml++.
+find_package(tomlplusplus REQUIRED)
+biimaps_library(biimaps_config config.cc)
+target_link_libraries(biimaps_config
+  PUBLIC biimaps_compiler
+  PRIVATE tomlplusplus::tomlplusplus)

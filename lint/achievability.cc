@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // BIM203: goals that can never complete, and for the root "the mission can
 // never complete", with the reason chain in notes: from the goal, through
 // the requirement that fails at each step, down to the cause (a floating

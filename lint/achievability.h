@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Which goals can ever become ready and ever complete: the least fixed
 // point of the wait graph (dependency_graph.h), with readiness also
 // needing satisfiable constraints (constraint_domain.h). Linear time.

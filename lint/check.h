@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The registry of lint checks: one table (linter.cc) of named checks, each
 // with the codes it may produce and a run function. `Lint` runs them in
 // table order; a check whose codes are all disabled is skipped.

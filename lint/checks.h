@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The run functions of the registered checks (the table is in linter.cc),
 // one family per file.
 #ifndef BIIMAPS_LINT_CHECKS_H_

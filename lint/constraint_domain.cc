@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "lint/constraint_domain.h"
 
 #include <cmath>

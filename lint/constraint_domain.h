@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Constraint domains: what values of the world variables a constraint
 // allows, as a bounded disjunction of boxes (one interval per variable).
 // Numbers use real intervals with open or closed ends and, when asked, the

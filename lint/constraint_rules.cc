@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // BIM209 (goal) and BIM402 (floating goal): constraints that can never all
 // be true, alone, within the declared ranges of their variables, or
 // together with the constraints of the goal's ancestors. Reported where

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // BIM201/BIM202 (cycles of the wait graph) and BIM204 (a dependency on an
 // ancestor or a descendant, which the cycle search leaves to this rule).
 #include "lint/cycle_check.h"

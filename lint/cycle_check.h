@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cycles of the wait graph (dependency_graph.h): strongly connected
 // components by an iterative Tarjan, each classified by evaluating it on
 // its own with everything outside it assumed achievable. If some node of

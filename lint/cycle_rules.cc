@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reports the cycles of cycle_check.h (BIM201, BIM202) and dependencies on
 // an ancestor or a descendant (BIM204). A cycle's notes walk it step by
 // step, each at the element that makes the step: the dependency or the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The wait graph: what must hold before a goal can be ready, and before
 // it can complete. One node per goal for "can be ready" (R), one per goal
 // for "can complete" (C), and one per goal-logic expression (E); each node

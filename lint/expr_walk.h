@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Iterative walks over expression trees (no recursion: a 100,000-deep
 // <and> must not overflow the stack).
 #ifndef BIIMAPS_LINT_EXPR_WALK_H_

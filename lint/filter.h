@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one filter of a lint run (docs/design.md, "Diagnostics"): a code
 // disabled for the run (`biimaps lint --disable`) is dropped and not
 // counted; a finding attributed to a goal whose `suppress` attribute lists

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Small helpers for building findings.
 #ifndef BIIMAPS_LINT_FINDING_H_
 #define BIIMAPS_LINT_FINDING_H_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Floating goals: BIM401 without a constraint, BIM403 unreachable (reads
 // a variable no module publishes, or its parent can never be current),
 // BIM404 shadowed by a goal of higher effective priority (priorities

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Goal structure rules: BIM205 leaf with nothing to do, BIM206 condition
 // naming a goal that is not a sub-goal, BIM207 sub-goal nothing needs,
 // BIM208 empty and/or, atleast n out of range.

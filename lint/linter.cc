@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // lint::Lint: the table of checks, the shared analyses, and the filters
 // (--disable, suppress attributes) applied by the Reporter.
 #include "lint/linter.h"

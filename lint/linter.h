@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The linter: every static analysis of a plan that the front end has
 // accepted (no errors in phases 1 and 2, see compiler/xml_frontend.h).
 #ifndef BIIMAPS_LINT_LINTER_H_

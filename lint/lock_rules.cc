@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Lock rules (docs/design.md, "Locks"): BIM301 lock on a leaf, BIM302
 // completion-locked goal waiting outside itself, BIM303 floating goal under an
 // execution lock, BIM304 execution lock repeated inside another.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fleet and operation rules: BIM501 capability no vehicle has (alone, or
 // together with the payloads of the goal's ancestors), BIM502 bad
 // operation parameter, BIM503 motion operation on a non-leaf goal, BIM504

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Structural facts about a plan that several checks need, computed once in
 // linear time without recursion: the effective parent of every goal (a
 // target template's root behaves as a child of the plan's root, which is

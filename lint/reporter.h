@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Reporter every check reports through: lint::Lint's use of the one
 // filter (lint/filter.h). Codes disabled on the command line are dropped
 // and not counted; findings attributed to a goal whose suppress attribute

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the editor features know about one version of a document: the
 // diagnostics of the real front end and linter (the same chain as
 // `biimaps lint`: front end with the embedded schema, then the linter when

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An open document: the client's text (kept in sync through full and
 // incremental didChange events) and its version.
 #ifndef BIIMAPS_LSP_DOCUMENT_H_

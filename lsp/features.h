@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The editor features on one analysed document: each takes the request's
 // params and returns the result JSON (null when there is nothing there).
 // Positions are converted with the document's line index in the

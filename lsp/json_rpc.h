@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // JSON-RPC 2.0 messages with the Language Server Protocol's base framing:
 // "Content-Length: N\r\n" (other headers ignored), a blank line, then N
 // bytes of UTF-8 JSON (docs/editors.md, "Protocol").

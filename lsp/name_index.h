@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The names a plan declares and uses, found in the tolerant outline, so
 // definition, references and rename work on a document that does not
 // parse. Goals are declared by <goal name> (static and template goals) and

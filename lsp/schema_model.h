@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plan language's XSD (schema/biimaps.xsd, as built in) read as a
 // model for the editor: which child elements and attributes each element
 // may have, the enumerated values of an attribute, and the xs:documentation

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The biimaps language server (docs/editors.md): LSP 3.17 over a pair of
 // streams, one JSON-RPC message per Content-Length frame.
 //

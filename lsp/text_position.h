@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Positions in a document's text: byte offsets (what the analyses use) and
 // LSP positions (line from 0, character in the negotiated encoding: UTF-16
 // code units by default, UTF-8 bytes when the client offers "utf-8").

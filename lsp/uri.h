@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // file: URIs and paths, for the names diagnostics carry.
 #ifndef BIIMAPS_LSP_URI_H_
 #define BIIMAPS_LSP_URI_H_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A tolerant scan of a plan's XML text for the editor features: elements
 // and attributes with their byte ranges, in document order. Unlike the
 // front end (compiler/xml_frontend.h), which refuses a document that is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The visual language of biimaps diagrams, in one place: colours and
 // glyphs shared by the goal nodes and the legend that explains them.
 // Internal to render/. docs/render.md describes the same table in words.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Turning user strings into DOT text. Every string from a plan goes
 // through one of these: names, messages and values may hold quotes,
 // backslashes, line breaks, markup characters or (in hand-built plans)

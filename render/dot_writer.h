@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plan as a Graphviz DOT graph, in the style of the paper's Figure 1
 // and more: goals as nodes with their name, id and priority; the goal
 // hierarchy; each goal's operation in a white box inside it; dependencies

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The HTML-like labels and tooltips of goal nodes and folded groups.
 // Internal to render/; returned labels exclude the enclosing < >.
 #ifndef BIIMAPS_RENDER_GOAL_LABEL_H_

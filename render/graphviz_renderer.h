@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // In-process layout and rendering of DOT text with Graphviz's libgvc
 // (dot layout), for SVG and PNG output without running the `dot` program.
 // Graphviz keeps global state, so calls are serialised by a mutex; its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The legend: one row per symbol the drawing uses, each with a sample
 // drawn the way dot_writer.cc and goal_label.cc draw the real thing.
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Which goal a diagnostic is about, so lint findings can be drawn on the
 // diagram. Diagnostics carry a location, not a goal: a finding belongs to
 // the goal whose element starts last at or before its location (a goal's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Short human-readable text for the parts of a goal the diagram shows:
 // operations, constraints, conditions and dependency expressions. Plain
 // text (not yet escaped for DOT); expressions are walked without

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Which goals a diagram draws and how: the selection that --focus and
 // --depth make, computed once so the DOT writer only has to print it.
 #ifndef BIIMAPS_RENDER_PLAN_VIEW_H_

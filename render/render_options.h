@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What `WriteDot` draws: which part of the plan, how much detail, and the
 // lint findings to mark on it. Plain data; the cli fills it from flags.
 #ifndef BIIMAPS_RENDER_RENDER_OPTIONS_H_

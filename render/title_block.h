@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The diagram's title block: plan name, fleet, world, what the view
 // shows, the lint summary, and a legend of exactly the symbols that the
 // drawing uses. Written as the graph's HTML-like label so it never

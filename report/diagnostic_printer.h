@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The text output of `biimaps lint`, clang style:
 //
 //   plan.xml:12:7: error: duplicate goal name 'Leg 1' [BIM101]

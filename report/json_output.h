@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps lint --format json`: the report as one JSON document, shape
 // version 1 (docs/cli.md). Keys are in a fixed order and the output is
 // byte-deterministic: 2-space indent, UTF-8, a final newline.

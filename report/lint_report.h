@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What one `biimaps lint` run found, as the three output formats
 // (report/diagnostic_printer.h, report/json_output.h, report/sarif_output.h)
 // print it.

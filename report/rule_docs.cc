@@ -1,12 +1,15 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "report/rule_docs.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "compiler/rule_help.h"
+#include "compiler/spelling.h"
 
 namespace biimaps::report {
 namespace {
@@ -32,6 +35,8 @@ std::string_view BlockTitle(int hundred) {
       return "Binary plans";
     case 7:
       return "Stoplight scripts";
+    case 8:
+      return "Project configuration";
     default:
       return "Other";
   }
@@ -59,6 +64,9 @@ std::string_view PhaseDescription(Phase phase) {
     case Phase::kScript:
       return "the stoplight script check (`sim` and `sweep` with "
              "`--script`)";
+    case Phase::kConfig:
+      return "the project configuration reader (`biimaps lint`, on the "
+             "biimaps.toml it finds or `--config` names)";
   }
   return "";
 }
@@ -234,11 +242,13 @@ std::string RuleHelpText(const Rule& rule) {
 std::string RuleHelpMarkdown(const Rule& rule) {
   const RuleHelp* help = FindRuleHelp(rule.code);
   if (help == nullptr) return fmt::format("{}.\n", MarkdownText(rule.summary));
+  // Configuration examples are biimaps.toml files; the rest are plans.
+  const std::string_view lang = rule.phase == Phase::kConfig ? "toml" : "xml";
   return fmt::format(
-      "**Fix.** {}\n\nExample that produces {}:\n\n```xml\n{}\n```\n\n"
-      "Fixed:\n\n```xml\n{}\n```\n",
-      MarkdownText(help->fix), CodeName(rule.code), help->bad_example,
-      help->good_example);
+      "**Fix.** {}\n\nExample that produces {}:\n\n```{}\n{}\n```\n\n"
+      "Fixed:\n\n```{}\n{}\n```\n",
+      MarkdownText(help->fix), CodeName(rule.code), lang, help->bad_example,
+      lang, help->good_example);
 }
 
 void WriteRulesText(std::ostream& out) {
@@ -305,6 +315,33 @@ void WriteExplanation(const Rule& rule, std::ostream& out) {
   out << fmt::format("Example that produces {}:\n\n", CodeName(rule.code))
       << Indent(help->bad_example, "    ") << "\nFixed:\n\n"
       << Indent(help->good_example, "    ");
+}
+
+std::vector<std::string> RuleTags(const Rule& rule) {
+  std::string family;
+  for (char c : BlockTitle(BlockOf(rule.code))) {
+    if (c == ',') continue;
+    family += c == ' ' ? '-' : static_cast<char>(std::tolower(c));
+  }
+  return {std::string(PhaseName(rule.phase)), family};
+}
+
+std::string CodeSuggestion(std::string_view text) {
+  // Codes are matched in capitals, as ParseCode accepts any case.
+  std::string word(text);
+  const bool code_like = word.size() >= 3 && (word[0] | 0x20) == 'b' &&
+                         (word[1] | 0x20) == 'i' && (word[2] | 0x20) == 'm';
+  if (code_like) {
+    std::transform(word.begin(), word.end(), word.begin(),
+                   [](char c) { return c >= 'a' && c <= 'z' ? c - 32 : c; });
+  }
+  ClosestName closest(word);
+  for (const Rule& rule : AllRules()) {
+    closest.Consider(code_like ? CodeName(rule.code) : std::string(rule.slug));
+  }
+  // A code is a number: two digits changed is another code, not a typo.
+  if (code_like && EditDistance(word, closest.best(), 1) > 1) return {};
+  return closest.DidYouMean();
 }
 
 }  // namespace biimaps::report

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The diagnostics table as documents: `biimaps rules` (text, markdown,
 // JSON), `biimaps explain`, and the rule help in SARIF logs. All of it
 // comes from compiler/diagnostics.def and compiler/rule_help.def;
@@ -8,6 +9,7 @@
 #include <iosfwd>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "compiler/diagnostic.h"
 
@@ -31,6 +33,14 @@ void WriteRulesJson(std::ostream& out);
 void WriteRulesMarkdown(std::ostream& out);
 // `biimaps explain`: everything about one code, wrapped for a terminal.
 void WriteExplanation(const Rule& rule, std::ostream& out);
+
+// The SARIF tags of a rule: its phase ("lint", "binary", ...) and its
+// family, the docs' section title as a slug ("locks", "binary-plans").
+std::vector<std::string> RuleTags(const Rule& rule);
+
+// For a code ParseCode does not know: "did you mean 'BIM103'?" (or a
+// slug) when one is close (compiler/spelling.h), else "".
+std::string CodeSuggestion(std::string_view text);
 
 }  // namespace biimaps::report
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "report/sarif_output.h"
 
 #include <fmt/format.h>
@@ -86,6 +87,7 @@ Json RuleJson(const Rule& rule) {
       Json{{"text", RuleHelpText(rule)}, {"markdown", RuleHelpMarkdown(rule)}};
   json["helpUri"] = RuleDocsUri(rule.code);
   json["defaultConfiguration"] = Json{{"level", SarifLevel(rule.severity)}};
+  json["properties"] = Json{{"tags", RuleTags(rule)}};
   return json;
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps lint --format sarif`: the report as a SARIF 2.1.0 log with one
 // run. tool.driver.rules lists every code of the table (whether or not it
 // was found), results point at their rule by id and index, locations are

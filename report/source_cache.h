@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The text of the files diagnostics point into, read once each, for the
 // source lines the printers show and the SARIF fingerprints hash.
 #ifndef BIIMAPS_REPORT_SOURCE_CACHE_H_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Whether to colour output, decided once in main from the environment.
 #ifndef BIIMAPS_REPORT_TERMINAL_H_
 #define BIIMAPS_REPORT_TERMINAL_H_

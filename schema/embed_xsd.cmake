@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # cmake -DINPUT=biimaps.xsd -DOUTPUT=plan_schema_data.cc
 #       [-DSYMBOL=kPlanXsd] -P embed_xsd.cmake
 if(NOT DEFINED SYMBOL)

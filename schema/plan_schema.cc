@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "schema/plan_schema.h"
 
 namespace biimaps::schema {

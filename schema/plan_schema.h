@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plan language's XSD, compiled in (schema/biimaps.xsd).
 #ifndef BIIMAPS_SCHEMA_PLAN_SCHEMA_H_
 #define BIIMAPS_SCHEMA_PLAN_SCHEMA_H_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "schema/stoplight_schema.h"
 
 namespace biimaps::schema {

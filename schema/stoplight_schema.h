@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stoplight script's XSD, compiled in (schema/stoplight-script.xsd;
 // the format is in docs/stoplight.md).
 #ifndef BIIMAPS_SCHEMA_STOPLIGHT_SCHEMA_H_

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs every benchmark and writes out/bench/ (docs/performance.md explains
 # the numbers). One command:
 #

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs what is missing, builds the tools and runs the main job on the
 # Loch Earn example plan: lint, render, compile, dry-run. Outputs go to out/.
 set -euo pipefail

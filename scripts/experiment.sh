@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Reruns every result of docs/experiment.md and prints its tables.
 #   bash scripts/experiment.sh [BIIMAPS] [OUT_DIR]
 # BIIMAPS defaults to build/release/cli/biimaps (built by scripts/demo.sh),

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Markdown tables for docs/experiment.md from a `biimaps sweep` CSV.
 
   experiment_tables.py efficiency RESULTS.csv    mean efficiency per cell

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs every libFuzzer target for a bounded time, seeded from plans/ and
 # tests/data/, and saves what it finds under out/fuzz/<target>/.
 #   scripts/fuzz.sh BUILD_DIR [SECONDS_PER_TARGET]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Paired mission-time comparison of two systems from a `biimaps study` runs CSV.
 
   paired_time.py RUNS.csv [BASE [OTHER]]     (default biimaps, biimaps-opt)

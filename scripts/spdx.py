@@ -15,6 +15,7 @@ import subprocess
 import sys
 
 TAG = "SPDX-License-Identifier: Apache-2.0"
+SKIPPED = 77  # CTest's SKIP_RETURN_CODE (tests/CMakeLists.txt)
 PATTERNS = ["*.cc", "*.h", "*.def", "*.cmake", "*.in", "CMakeLists.txt", "*.sh",
             "*.py", "*.lua", "*.xsd", ".ci/run"]
 EXCLUDED = ("tests/data/", "plans/", "docs/")
@@ -22,7 +23,7 @@ EXCLUDED = ("tests/data/", "plans/", "docs/")
 
 def comment(path):
     name = os.path.basename(path)
-    if name.endswith((".cc", ".h", ".def")):
+    if name.endswith((".cc", ".h", ".def", ".h.in")):
         return f"// {TAG}"
     if name.endswith(".xsd"):
         return f"<!-- {TAG} -->"
@@ -52,6 +53,10 @@ def main(argv):
     check = "--check" in argv
     args = [a for a in argv[1:] if a != "--check"]
     root = args[0] if args else "."
+    if not os.path.exists(os.path.join(root, ".git")):
+        # The file list is git's: a source tarball has none to ask.
+        print(f"spdx: skipped: {root} is not a git checkout")
+        return SKIPPED
     missing = []
     for rel in sources(root):
         path = os.path.join(root, rel)

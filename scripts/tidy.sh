@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # clang-tidy over biimaps' own sources with the repository's .clang-tidy,
 # where every warning is an error (WarningsAsErrors: '*'). Exits 1 on any
 # finding, listing each once; 0 when the sources are clean.

@@ -65,3 +65,9 @@ add_test(NAME parallel_shards
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/parallel_test.sh
                  $<TARGET_FILE:biimaps> ${PROJECT_SOURCE_DIR})
 set_tests_properties(parallel_shards PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 150)
+
+# Every source file carries its licence line (LICENSE, scripts/spdx.py).
+add_test(NAME spdx_headers
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/spdx.py --check
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(spdx_headers PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Files of the source tree as the tests read them: a path from the
 // repository root, a whole file's bytes, and the corpus of XML documents
 // (every .xml under plans/ and tests/data/).

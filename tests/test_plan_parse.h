@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one way tests turn plan XML into a Plan: the real front end with the
 // embedded schema (schema::ValidatingOptions), from a string or a file.
 // ParseText keeps every diagnostic for tests that look at them; ParseOk,

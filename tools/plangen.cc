@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // plangen: writes a valid, realistic BIIMAPS plan of about N goals, for
 // benchmarks and scale tests. Same options, same bytes.
 //

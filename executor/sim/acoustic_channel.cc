@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "executor/sim/acoustic_channel.h"
 
 #include <algorithm>

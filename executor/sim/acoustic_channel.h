@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The simulated acoustic link. Every broadcast is a real status frame
 // (compiler/status_frame.h): the sender's FrameEncoder packs its status
 // into at most 32 bytes, rotating what does not fit, and each receiver

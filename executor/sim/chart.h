@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The chart of a sweep, as the paper's Figures 4-6 draw it: efficiency
 // against communication success, one line per system, one panel per
 // fleet size, and a shaded 95 % confidence band around each mean (Student

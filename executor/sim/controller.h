@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What drives one simulated vehicle: the BIIMAPS agent (executor/agent.h)
 // or the stoplight baseline (stoplight.h). Both keep their knowledge on a
 // Blackboard, so ids, target instances and status frames are the same.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Seeded dry runs summarised for an operator (executor/sim/estimate.h).
 // Each trial is its own cluster of one observation, so ClusteredMeanCi's
 // interval is the ordinary t interval over the trials.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Mission-time estimates for operators (`biimaps estimate`,
 // docs/cli.md): K seeded dry runs of one plan with one system, fleet size
 // and comm level, and the mean mission time with its 95 % confidence

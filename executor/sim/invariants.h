@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The executor's invariants, checked after every step of a simulated run
 // (`sim`/`sweep --check-invariants`, docs/executor.md, "Invariants"):
 //

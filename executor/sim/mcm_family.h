@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A family of generated MCM plans (docs/experiment.md, "A family of
 // generated plans"): lawnmower surveys shaped like plans/mcm-4auv.xml whose
 // geometry, fleet and target template are drawn from a seed, so that the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Seeded randomness for the simulator. Every run draws from its own
 // std::mt19937_64 streams, explicitly seeded from the run's seed (never
 // std::random_device), and converts raw 64-bit draws with the functions

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One simulated mission (docs/experiment.md): the plan's first N vehicles
 // at their fleet speeds and start positions, straight-line kinematics, a
 // sidescan that detects mines abeam with a chance that depends on their

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The baseline of the paper's experiment: a stoplight system
 // (docs/stoplight.md). Each vehicle runs its script (stoplight_script.h:
 // the default rule's or the user's), one step after another:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scripts of the stoplight baseline (docs/stoplight.md): what each
 // vehicle does, planned before the mission, as a user of a script-based
 // system plans it. Either the default rule's (DefaultStoplightScript) or a

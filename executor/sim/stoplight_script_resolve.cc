@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ResolveStoplightScript and WriteStoplightScript (stoplight_script.h):
 // the user's file against the plan, and a script back to a file.
 #include <fmt/format.h>

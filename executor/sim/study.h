@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A study: the sweep of the paper's experiment run on many plans (a
 // generated family, executor/sim/mcm_family.h, or any plans), one RunSweep
 // per plan with its own expected times, and every system x fleet size x

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Parts of a sharded study and their merge (docs/experiment.md, "A study
 // in shards"). Shard I of N of a study of P plans sweeps plans I·P/N to
 // (I+1)·P/N (each with its own sweep seed, as in the whole study) and

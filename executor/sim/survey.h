@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The survey a plan describes, as the simulated world needs it: the tracks
 // flown with a sidescan running (and its range), the operating area they
 // are meant to cover, the sidescan's chance of detecting a mine at a given

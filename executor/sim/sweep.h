@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper's experiment as a batch: every system x fleet size x comm
 // level x trial, each a seeded Simulate run, scored against the expected
 // time (docs/experiment.md, "The metrics": the mean biimaps time at 100 %

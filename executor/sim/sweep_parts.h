@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Parts of a sharded sweep and their merge (docs/experiment.md, "Spreading
 // a large study"). A part is the CSV of one shard (`--shard I/N`) after one
 // line that says what it is:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The timeline of a simulated mission as text, as the paper's Figure 11
 // prints one (docs/experiment.md, "What a timeline looks like"): either
 // one line per event, `[hh:mm:ss] Vehicle: text` (the default), or a table

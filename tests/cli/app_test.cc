@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RunCli end to end: option parsing, exit codes, --werror, --disable,
 // colour, and the small commands.
 #include <gmock/gmock.h>

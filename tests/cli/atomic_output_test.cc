@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every command that writes a file replaces it atomically (docs/security.md,
 // "Output files"; compiler/atomic_file.h): whatever goes wrong, an earlier file
 // at the output path is left byte for byte as it was.

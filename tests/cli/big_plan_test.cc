@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps lint` and `biimaps compile` on plans big enough for the front
 // end to validate on a second thread while the plan is built and linted
 // (LoadPlanFileThen, at 1 MiB and up): clean, with a name error, a lint

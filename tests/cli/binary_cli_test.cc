@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps compile`, `decompile` and `inspect`, run in-process: what they
 // print, what they write, and what they refuse to write.
 #include <gmock/gmock.h>

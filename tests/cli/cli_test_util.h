@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for the cli tests: run `biimaps ARGS...` in-process and capture
 // what it writes. Tests run from the repository root (tests/CMakeLists.txt
 // sets it; RepoRootEnvironment makes sure when the binary is run by hand),
@@ -27,6 +28,20 @@ inline CliRun RunBiimaps(const std::vector<std::string>& args,
   std::ostringstream out;
   std::ostringstream err;
   Io io{out, err, color, false};
+  CliRun run;
+  run.exit_code = RunCli(args, io);
+  run.out = out.str();
+  run.err = err.str();
+  return run;
+}
+
+// RunBiimaps with `input` as standard input.
+inline CliRun RunBiimapsWithInput(const std::vector<std::string>& args,
+                                  const std::string& input) {
+  std::ostringstream out;
+  std::ostringstream err;
+  std::istringstream in(input);
+  Io io{out, err, false, false, &in};
   CliRun run;
   run.exit_code = RunCli(args, io);
   run.out = out.str();

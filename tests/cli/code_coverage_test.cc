@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every code of the diagnostics table is produced by at least one golden
 // test (as "[BIMnnn]" in some tests/data/**/*.expected), unless it is
 // listed in tests/data/pending-codes.txt -- and a listed code that a

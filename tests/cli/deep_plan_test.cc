@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A plan 100,000 goals deep through every stage after the front end: lint,
 // the DOT writer, the binary encoder and decoder, the fingerprint, the XML
 // writer (decompile) and a whole simulated run. None of them may recurse

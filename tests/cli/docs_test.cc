@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // docs/diagnostics.md is generated: it must equal
 // `biimaps rules --format markdown` exactly. And every citation in the
 // repository points at a section of its own docs that exists.

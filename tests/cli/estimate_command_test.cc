@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps estimate` end to end, in-process: the text and JSON shapes,
 // the interval against one computed here from the same seeded runs
 // (Simulate with the sweep's trial seeds), determinism, and bad input as

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The golden runner: every tests/data/**/NAME.xml (or NAME.bpl) with a
 // sibling NAME.expected is one test. It runs `biimaps ARGS` in-process,
 // ARGS from NAME.args (one line, split like a shell: quotes and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The generated man pages and completions against the real binary and the
 # real tools: every option `biimaps <command> --help` lists is on the
 # command's man page; groff formats every page without a warning; bash

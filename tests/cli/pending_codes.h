@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tests/data/pending-codes.txt: the one list of codes that no golden test
 // produces yet. One code (BIMnnn) per line; '#' starts a comment.
 #ifndef BIIMAPS_TESTS_CLI_PENDING_CODES_H_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps render`, run in-process.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every row of compiler/rule_help.def, through the real pipeline (front
 // end with the embedded schema, then the linter): the bad example must
 // produce its code and the good one must lint clean. Rows whose code is
@@ -17,6 +18,7 @@
 #include "compiler/plan_signature.h"
 #include "compiler/rule_help.h"
 #include "compiler/xml_frontend.h"
+#include "lint/config.h"
 #include "report/diagnostic_printer.h"
 #include "schema/plan_schema.h"
 #include "tests/cli/pending_codes.h"
@@ -151,6 +153,16 @@ TEST_P(RuleHelpExampleTest, BadExampleProducesItsCode) {
         << " does not produce it";
     return;
   }
+  if (phase == Phase::kConfig) {
+    DiagnosticList list;
+    EXPECT_FALSE(lint::ParseConfig(bad, "biimaps.toml", list));
+    EXPECT_TRUE(
+        std::any_of(list.items().begin(), list.items().end(),
+                    [&](const Diagnostic& d) { return d.code == help.code; }))
+        << "the bad example of " << CodeName(help.code)
+        << " (a biimaps.toml) does not produce it";
+    return;
+  }
   if (phase == Phase::kScript) {
     std::optional<std::pair<std::string, std::string>> script =
         ScriptExample(bad);
@@ -173,6 +185,12 @@ TEST_P(RuleHelpExampleTest, BadExampleProducesItsCode) {
 
 TEST_P(RuleHelpExampleTest, GoodExampleLintsClean) {
   const RuleHelp& help = GetParam();
+  if (RuleOf(help.code).phase == Phase::kConfig) {
+    DiagnosticList list;
+    EXPECT_TRUE(lint::ParseConfig(help.good_example, "biimaps.toml", list));
+    EXPECT_TRUE(list.items().empty()) << CodeName(help.code);
+    return;
+  }
   if (RuleOf(help.code).phase == Phase::kScript) {
     std::optional<std::pair<std::string, std::string>> script =
         ScriptExample(help.good_example);
@@ -214,6 +232,12 @@ TEST(RuleHelpTableTest, RowsAreFilledIn) {
   for (const RuleHelp& help : AllRuleHelp()) {
     EXPECT_FALSE(help.explanation.empty()) << CodeName(help.code);
     EXPECT_FALSE(help.fix.empty()) << CodeName(help.code);
+    // Configuration examples are biimaps.toml files, named in a comment.
+    if (RuleOf(help.code).phase == Phase::kConfig) {
+      EXPECT_EQ(help.bad_example.substr(0, 15), "# biimaps.toml\n");
+      EXPECT_EQ(help.good_example.substr(0, 15), "# biimaps.toml\n");
+      continue;
+    }
     EXPECT_EQ(help.bad_example.substr(0, 1), "<") << CodeName(help.code);
     EXPECT_EQ(help.good_example.substr(0, 1), "<") << CodeName(help.code);
     EXPECT_EQ(help.bad_example.back(), '>') << CodeName(help.code);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps lint --format sarif` on plans with errors (notes, help, code
 // flows for a cycle and a lock deadlock, an unreadable file) validates
 // against the official OASIS SARIF 2.1.0 schema, which the repository

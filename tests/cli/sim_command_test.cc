@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps sim` and `biimaps sweep` end to end, in-process.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps generate mcm` and `biimaps study` end to end, in-process: the
 // same bytes for the same options, a family member is the same file
 // whichever way it is asked for, bad options are usage errors (exit 2)

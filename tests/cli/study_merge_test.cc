@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps study --shard`, `--merge` and `--emit-slurm` end to end,
 // in-process: a study merged from its parts writes the one-process
 // study's summary, runs CSV, chart and table byte for byte (generated

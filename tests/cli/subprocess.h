@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runs the real `biimaps` executable as a child process, for tests that
 // need its exit status, a resource limit, or to kill it part-way.
 #ifndef BIIMAPS_TESTS_CLI_SUBPROCESS_H_

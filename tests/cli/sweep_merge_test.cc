@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps sweep --shard`, `--merge` and `--emit-slurm` end to end,
 // in-process: parts merge to the bytes of the one-process sweep (and its
 // chart), a bad set of parts is refused naming the shard with nothing

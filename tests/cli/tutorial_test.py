@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Runs docs/tutorial.md: writes its files, applies its edits, runs every
 `$ ` command of its console blocks in a scratch directory with the built
 biimaps first on PATH, and compares each command's output (stdout and

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Validates a SARIF log against the SARIF 2.1.0 JSON schema.
 
 usage: validate_sarif.py SCHEMA.json LOG.sarif

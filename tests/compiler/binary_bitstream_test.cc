@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bit writer and reader under the binary format and the status frame.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Golden bytes: tests/data/binary/small.xml compiles to exactly the bytes
 // of small.bpl.hex (named) and small-stripped.bpl.hex. The hex files are
 // annotated by section; BIIMAPS_UPDATE_GOLDEN=1 rewrites them (review the

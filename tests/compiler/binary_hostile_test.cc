@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The reader as a wall: every truncation and every single-byte change of
 // the small binaries, random bytes, and changes the checksum is made to
 // agree with, are refused with a BIM6xx code and the byte offset -- never

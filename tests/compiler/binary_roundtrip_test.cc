@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Round trips over the whole corpus: every plan in plans/ and tests/data
 // that lints clean compiles deterministically, reads back, decompiles to
 // XML that lints clean, and recompiles to the same bytes, named and

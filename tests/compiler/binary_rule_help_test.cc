@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The explain rows of the binary codes (compiler/rule_help.def, 6xx): the
 // bad example, a broken binary written as "<!-- bpl: HEX -->", gives its
 // code when read; the good example lints clean and compiles.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for the binary-format tests: the corpus of plans that lint
 // clean, compiling, and hex files.
 #ifndef BIIMAPS_TESTS_COMPILER_BINARY_TEST_UTIL_H_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Effective priority (compiler/effective_priority.h): ranks agree with the
 // definition (priority sequences from the root, padded with the goal's own
 // priority, compared lexicographically) on hand-made and random trees, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fingerprint hashes what a plan means, not how it is written.
 #include "compiler/fingerprint.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The front end against hostile and broken documents (docs/design.md, "Hostile
 // input"): each fails with its code at its exact location, quickly, without a
 // crash, and without touching the network. And the paper's Figure 2 excerpt,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // compiler/operations.def is the one list of operation kinds. These tests
 // hold the places that cannot be generated from it to the table: the XSD's
 // Operation choice, the plan-language reference's operations table and

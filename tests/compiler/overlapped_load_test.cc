@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LoadPlanFileThen's fast path builds the plan without the schema while
 // another thread validates, and keeps that build, with what it reported,
 // when the schema accepts the document. That is only right if, for every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Signed binary plans (compiler/plan_signature.h): signing and verifying,
 // key files, and a loader that refuses every unsigned, wrongly signed,
 // truncated or changed file when it is given trusted keys.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "compiler/source_loc.h"
 
 #include <gtest/gtest.h>

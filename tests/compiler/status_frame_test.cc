@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The 32-byte status frame: layout, codec, hostile decoding, and the
 // rotation that delivers every completion and target under loss.
 #include "compiler/status_frame.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for tests that parse small plans from strings (ParseText and
 // Parsed are tests/test_plan_parse.h's).
 #ifndef BIIMAPS_TESTS_COMPILER_TEST_PLANS_H_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ScanXml: what it reads (elements and attributes as SAX2 reports them
 // without a schema), what it leaves to xerces, and that it survives any
 // input. That BuildAccepted, which uses it, builds what the validating

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One test per rule of docs/design.md, "Semantics", on small plans built by the
 // front end.
 #include "executor/blackboard.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The deep check (executor/explorer.h): deadlocks found with shortest
 // traces, plans that get through, the budget, symmetry reduction, and
 // agreement with the executor and the simulator.

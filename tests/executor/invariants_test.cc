@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The executor's invariants (executor/sim/invariants.h): the checker finds
 // violations it is shown, and the executor keeps every invariant on
 // generated plans x random comm loss x seeds, with and without comms

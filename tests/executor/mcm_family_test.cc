@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The generated MCM family: deterministic, within its ranges, every member
 // accepted by the real front end (with the schema) and clean under the
 // real linter, fleets that can always inspect, and a spec validation that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Mission-cost selection (biimaps-opt, docs/executor.md "Mission-cost
 // selection"): the planner on its own, and the policy inside real agents
 // and the simulator, where every choice it makes must be one the rules

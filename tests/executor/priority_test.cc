@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Effective priority in selection, giving up a lower alternative of an `or`
 // for a higher one, and the rollback of the vehicle's own completions
 // (docs/executor.md, "Selection" and "Posts, prediction and rollback").

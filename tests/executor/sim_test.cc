@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The simulator and the paper's properties, over many seeds.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

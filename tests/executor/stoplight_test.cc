@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stoplight baseline (docs/stoplight.md): the default rule's scripts,
 // locked goals kept whole, stoplight points, merged target reports, and
 // user scripts (the file format's findings are golden tests in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The parts of a sharded study (executor/sim/study_parts.h): rows read back
 // to the same doubles, labels with '%', CR and LF survive, and every way
 // a set of parts can fail to be one study's shards exactly once and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The study: the clustered mean and its interval on hand-computed data,
 // the cells of per-plan rows, the CSVs and the table, and a run over three
 // small generated plans that is the same bytes whatever the thread count.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Speed of the simulator (a benchmark, not a test; docs/experiment.md
 // quotes it). Built with -DBIIMAPS_BUILD_BENCHMARKS=ON:
 //   sweep_benchmark            one run, and the paper's 900-run sweep

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The parts of a sharded sweep and their merge (executor/sim/sweep_parts.h):
 // the part line round-trips, parts merge in any order to the bytes of the
 // whole, and every way a set of parts can fail to be one sweep's shards

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The sweep: deterministic whatever the thread count, shards that add up
 // to the whole, the CSV, the chart.
 #include "executor/sim/sweep.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plans for executor tests, written as XML and built by the real front end.
 #ifndef BIIMAPS_TESTS_EXECUTOR_TEST_PLAN_H_
 #define BIIMAPS_TESTS_EXECUTOR_TEST_PLAN_H_

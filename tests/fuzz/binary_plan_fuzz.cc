@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the binary plan decoder. A plan that decodes must
 // re-encode to the same bytes (the reader only accepts canonical input).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: arbitrary frame sequences into the blackboards of a
 // three-vehicle plan with a target template. The input is a sequence of
 // records: a control byte, a length byte, then that many bytes (at most

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the XML front end and, for documents it accepts, the
 // whole lint pipeline. A plan that lints without errors then goes on
 // through every later stage, which must accept it: the binary encoder

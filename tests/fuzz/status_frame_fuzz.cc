@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the status frame decoder, for the layouts of a few
 // plans (chosen by the first byte). A frame that decodes must encode back
 // to the same bytes.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Builds the Debian package from a build tree, checks its control fields
 # and contents, installs it with dpkg into a throwaway root, and uses the
 # installed files: biimaps lint on a plan, the man page, and a program

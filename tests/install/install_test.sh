@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs the build into a scratch prefix, checks what is installed, and
 # builds and runs a consumer project against find_package(biimaps).
 #   install_test.sh SOURCE_DIR BUILD_DIR

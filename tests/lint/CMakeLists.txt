@@ -12,3 +12,7 @@ biimaps_test(lint_test
     operation_rules_test.cc
     scale_test.cc
   LIBS biimaps_lint biimaps_schema)
+
+biimaps_test(lint_config_test
+  SOURCES config_test.cc
+  LIBS biimaps_config)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Achievability (BIM203): the fixed point and the reason chains.
 #include "lint/achievability.h"
 

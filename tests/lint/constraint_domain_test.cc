@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Constraint domains and the rules on them (BIM209, BIM402).
 #include "lint/constraint_domain.h"
 

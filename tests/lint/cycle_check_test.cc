@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cycles of the wait graph (BIM201, BIM202) and dependencies on lineage
 // (BIM204).
 #include "lint/cycle_check.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Floating goals: BIM401, BIM403, BIM404, BIM405.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Goal structure rules: BIM205-BIM208.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for the linter's tests: lint an XML plan through the real front
 // end (with the embedded schema) and print the findings compactly, or
 // build a Plan in code for plans the XML front end would refuse (100,000

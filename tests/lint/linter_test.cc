@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The lint framework: the registry of checks, suppression, --disable,
 // determinism, and the example plans.
 #include "lint/linter.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Lock rules: BIM301-BIM304.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fleet and operation rules: BIM501-BIM504.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plans of 100,000 goals, 100,000 levels deep or wide, and 100,000-deep
 // expressions: every analysis must finish without recursion overflowing
 // the stack (the front end caps XML nesting at 256, so these plans are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `biimaps lsp` executable through real pipes: a session with the deep
 // check (BIM305 arrives after the fast diagnostics), and a client that
 // disconnects.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The server in-process, through streams: lifecycle, bad input, document
 // sync, diagnostics and every feature.
 #include <gtest/gtest.h>

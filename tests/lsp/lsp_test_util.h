@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Drives the language server in-process: a script of messages in, every
 // message the server wrote out.
 #ifndef BIIMAPS_TESTS_LSP_LSP_TEST_UTIL_H_

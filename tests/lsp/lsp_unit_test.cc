@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The server's pieces: Content-Length framing, position conversion in both
 // encodings, document edits, the tolerant outline and the schema model.
 #include <gtest/gtest.h>

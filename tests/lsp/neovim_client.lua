@@ -1,3 +1,4 @@
+-- SPDX-License-Identifier: Apache-2.0
 -- A real editor as the client: neovim's built-in LSP client (0.7) drives
 -- `biimaps lsp` on a copy of plans/harbour-inspection.xml with one unused
 -- definition added. Run by tests/lsp/neovim_test.sh; every wait has a

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The language server with a real client: neovim, headless, runs
 # tests/lsp/neovim_client.lua against `biimaps lsp`. Usage:
 #   neovim_test.sh BIIMAPS_EXECUTABLE SOURCE_DIR

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A 1,000-goal plan renders to SVG. The times are printed (and recorded as
 // test properties) for the report, not asserted: the machine is shared.
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every plan in plans/ (and the render tests' own plans) through the
 // whole renderer: the `dot` program accepts our DOT without a word, the
 // in-process SVG is well-formed and names every goal, and the PNG is one.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for the render tests: plans from XML strings or files, DOT text,
 // and golden files under tests/render/golden/ (regenerate them with
 // BIIMAPS_UPDATE_GOLDEN=1 after a deliberate change, then review the diff).

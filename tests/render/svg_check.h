@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading back the SVG that Graphviz made: well-formed XML (tinyxml2) and
 // the text a reader sees or hovers (node text and tooltips).
 #ifndef BIIMAPS_TESTS_RENDER_SVG_CHECK_H_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "report/diagnostic_printer.h"
 
 #include <gtest/gtest.h>

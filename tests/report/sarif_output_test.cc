@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "report/sarif_output.h"
 
 #include <gmock/gmock.h>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "compiler/rule_help.h"
+#include "report/rule_docs.h"
 
 using ::testing::HasSubstr;
 
@@ -54,6 +56,10 @@ TEST(SarifOutputTest, RunHeaderAndEveryRule) {
     EXPECT_EQ(json["defaultConfiguration"]["level"],
               SeverityName(rule.severity));
     EXPECT_EQ(json["helpUri"], RuleDocsUri(rule.code));
+    // Tags: the phase, then the family (the docs' section title).
+    ASSERT_EQ(json["properties"]["tags"].size(), 2u);
+    EXPECT_EQ(json["properties"]["tags"][0], PhaseName(rule.phase));
+    EXPECT_NE(json["properties"]["tags"][1], "other") << CodeName(rule.code);
     EXPECT_FALSE(json["help"]["text"].get<std::string>().empty());
     EXPECT_FALSE(json["help"]["markdown"].get<std::string>().empty());
     if (const RuleHelp* help = FindRuleHelp(rule.code)) {
@@ -62,6 +68,15 @@ TEST(SarifOutputTest, RunHeaderAndEveryRule) {
                   HasSubstr(help->bad_example));
     }
   }
+}
+
+TEST(SarifOutputTest, RuleTagsNameTheFamily) {
+  EXPECT_EQ(RuleTags(RuleOf(Code{301})),
+            (std::vector<std::string>{"lint", "locks"}));
+  EXPECT_EQ(RuleTags(RuleOf(Code{605})),
+            (std::vector<std::string>{"binary", "binary-plans"}));
+  EXPECT_EQ(RuleTags(RuleOf(Code{501})),
+            (std::vector<std::string>{"lint", "fleet-and-operations"}));
 }
 
 TEST(SarifOutputTest, ExactResult) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Whether this test binary is built with AddressSanitizer (the sanitizer
 // build, -DBIIMAPS_SANITIZE=address,undefined). Exhaustive loops that cost
 // minutes there (every byte of a file set to every value, say) take a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The example plans in plans/: each loads and lints without a single
 // diagnostic, and says what its comments and docs/plan-language.md say it
 // does (the paper's Loch Earn set-up, the id allocation worked out in the

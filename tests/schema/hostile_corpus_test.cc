@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The rest of the hostile corpus (docs/security.md), beside
 // frontend_hostile_test.cc: every numeric attribute given NaN, infinities,
 // out-of-range doubles, integers beyond 64 bits and negative values;

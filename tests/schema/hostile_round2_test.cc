@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The second round of hostile shapes (docs/security.md, "What hardening
 // found"): behaviour only. Their cost is shown by bench/hostile_bench.cc
 // (x1/x2/x4 of each shape), never by a timed assertion here.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Generators of the hostile shapes whose cost once grew with the square of
 // their size (docs/security.md, "What hardening found"), shared by
 // tests/schema/hostile_round2_test.cc (behaviour) and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers shared by the schema/front-end tests.
 #ifndef BIIMAPS_TESTS_SCHEMA_SCHEMA_TEST_UTIL_H_
 #define BIIMAPS_TESTS_SCHEMA_SCHEMA_TEST_UTIL_H_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A second, independent validator in the suite: libxml2's xmllint, run on
 // every .xml file under plans/ and tests/data/, must agree with the biimaps
 // front end on schema validity:

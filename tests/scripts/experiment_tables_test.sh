@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # scripts/experiment_tables.py prints the tables of docs/experiment.md: on a
 # small sweep CSV (two systems, a repeated shard header, runs without an
 # efficiency, a timed-out run) its three tables are exactly the expected

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # scripts/paired_time.py: on a small runs CSV (two plans, two trials, a
 # third system to ignore) the table is the one worked out by hand: plan a
 # 1 - 90/100 = 10 %, plan b 1 - 160/200 = 20 %, mean 15 %, sd 7.07 %,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The GNU parallel recipe of docs/experiment.md ("With GNU parallel"): the
 # shards of a small sweep as parallel jobs with a job log, one of them
 # failing (a wrapper fails shard 2), the merge refusing the incomplete

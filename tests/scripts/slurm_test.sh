@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The Slurm recipe of docs/experiment.md ("On a Slurm cluster") against a
 # real Slurm: a throwaway single-node cluster (munged, slurmctld and slurmd
 # from Debian's munge and slurm-wlm, everything in a temporary directory,

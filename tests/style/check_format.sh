@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Every C++ source in the repository is clang-format clean (.clang-format).
 # Lists the files that are not and how to fix them; exit 1 if any.
 set -euo pipefail

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Vehicle software and a CI tool in one, built only from the installed
 // package: parses a plan, lints it, compiles it to a binary plan, prints
 // the findings as SARIF, and dry-runs it once. Prints one line:
