@@ -44,7 +44,7 @@ std::string_view PhaseName(Phase phase);
 
 enum class Code : uint16_t {
 #define BIIMAPS_DIAG(number, name, severity, phase, slug, summary, format) \
-  name = number,
+  name = (number),
 #include "compiler/diagnostics.def"
 #undef BIIMAPS_DIAG
 };
@@ -91,7 +91,7 @@ constexpr const char* FormatOf(Code code) {
   switch (code) {
 #define BIIMAPS_DIAG(number, name, severity, phase, slug, summary, format) \
   case Code::name:                                                         \
-    return format;
+    return (format);
 #include "compiler/diagnostics.def"
 #undef BIIMAPS_DIAG
   }

@@ -159,10 +159,19 @@ void AbstractFleet::Broadcast(uint32_t from) {
 }
 
 void AbstractFleet::Apply(const Move& move, std::vector<TraceNote>* log) {
-  const uint32_t v = move.vehicle;
-  Blackboard& b = boards_[v];
   now_ += 1;
   ++step_;
+  Perform(move, log);
+  Broadcast(move.vehicle);
+  GiveUpStaleGoals(log);
+  // The boards' event logs are not part of the state; dropping them keeps
+  // copies of the fleet small.
+  for (Blackboard& board : boards_) (void)board.TakeEvents();
+}
+
+void AbstractFleet::Perform(const Move& move, std::vector<TraceNote>* log) {
+  const uint32_t v = move.vehicle;
+  Blackboard& b = boards_[v];
   const bool logging = log != nullptr;  // words only when they are kept
   switch (move.kind) {
     case Move::Kind::kStart:
@@ -199,7 +208,10 @@ void AbstractFleet::Apply(const Move& move, std::vector<TraceNote>* log) {
       break;
     }
   }
-  Broadcast(v);
+}
+
+void AbstractFleet::GiveUpStaleGoals(std::vector<TraceNote>* log) {
+  const bool logging = log != nullptr;
   // A vehicle gives up a goal that is no longer its to do (Agent::Decide).
   for (bool changed = true; changed;) {
     changed = false;
@@ -223,9 +235,6 @@ void AbstractFleet::Apply(const Move& move, std::vector<TraceNote>* log) {
       changed = true;
     }
   }
-  // The boards' event logs are not part of the state; dropping them keeps
-  // copies of the fleet small.
-  for (Blackboard& board : boards_) (void)board.TakeEvents();
 }
 
 void AbstractFleet::Ref(const Blackboard& b, NodeIndex n,
@@ -353,75 +362,80 @@ std::string AbstractFleet::WhyNot(uint32_t v, NodeIndex n) const {
 }
 
 void AbstractFleet::Explain(Deadlock& out) const {
+  out.blame = boards_.front().graph().node(0).goal;
+  out.committed_vehicle.clear();
+  for (uint32_t v = 0; v < vehicles(); ++v) ExplainVehicle(v, out);
+}
+
+size_t AbstractFleet::ListStuckLeaves(uint32_t v, NodeIndex first,
+                                      NodeIndex end, Deadlock& out) const {
   const Blackboard& front = boards_.front();
   const GoalGraph& graph = front.graph();
-  out.blame = graph.node(0).goal;
-  out.committed_vehicle.clear();
-  auto list_leaves = [&](uint32_t v, NodeIndex first, NodeIndex end) {
-    size_t listed = 0;
-    size_t more = 0;
-    for (NodeIndex m = first; m < end; ++m) {
-      const Node& node = graph.node(m);
-      if (!node.leaf || node.in_floating || front.state().Complete(m) ||
-          !front.state().Needed(m)) {
-        continue;
-      }
-      if (node.instance != kNone && front.state().IsDuplicate(node.instance)) {
-        continue;
-      }
-      if (listed == 4) {
-        ++more;
-        continue;
-      }
-      ++listed;
-      out.stuck.push_back(
-          TraceNote{node.goal, fmt::format("{} cannot select {}: {}", Name(v),
-                                           GoalText(front, m), WhyNot(v, m))});
-    }
-    if (more > 0) {
-      out.stuck.push_back(
-          TraceNote{graph.node(first == 0 ? 0 : first - 1).goal,
-                    fmt::format("... and {} more goals left to do", more)});
-    }
-    return listed + more;
-  };
-  for (uint32_t v = 0; v < vehicles(); ++v) {
-    const Blackboard& b = boards_[v];
-    if (const std::optional<NodeIndex> cur = b.CurrentOf(v)) {
-      out.stuck.push_back(TraceNote{
-          graph.node(*cur).goal,
-          fmt::format("deadlock: {} has done the operation of {} and waits "
-                      "for its condition",
-                      Name(v), GoalText(b, *cur))});
+  size_t listed = 0;
+  size_t more = 0;
+  for (NodeIndex m = first; m < end; ++m) {
+    const Node& node = graph.node(m);
+    if (!node.leaf || node.in_floating || front.state().Complete(m) ||
+        !front.state().Needed(m)) {
       continue;
     }
-    const std::vector<NodeIndex> commits = b.Commitments(v);
-    if (!commits.empty()) {
-      const NodeIndex s = commits.back();  // the innermost
-      if (out.committed_vehicle.empty()) {
-        out.blame = graph.node(s).goal;
-        out.committed_vehicle = Name(v);
-      }
-      out.stuck.push_back(TraceNote{
-          graph.node(s).goal,
-          fmt::format("deadlock: {} is committed to completion-locked {} and "
-                      "may select only inside it; inside it nothing can be "
-                      "selected",
-                      Name(v), GoalText(b, s))});
-      if (list_leaves(v, s + 1, graph.SubtreeEnd(s)) == 0) {
-        out.stuck.push_back(TraceNote{
-            graph.node(s).goal,
-            fmt::format("nothing inside '{}' is left to do, yet it is not "
-                        "complete",
-                        graph.node(s).name)});
-      }
+    if (node.instance != kNone && front.state().IsDuplicate(node.instance)) {
       continue;
+    }
+    if (listed == 4) {
+      ++more;
+      continue;
+    }
+    ++listed;
+    out.stuck.push_back(
+        TraceNote{node.goal, fmt::format("{} cannot select {}: {}", Name(v),
+                                         GoalText(front, m), WhyNot(v, m))});
+  }
+  if (more > 0) {
+    out.stuck.push_back(
+        TraceNote{graph.node(first == 0 ? 0 : first - 1).goal,
+                  fmt::format("... and {} more goals left to do", more)});
+  }
+  return listed + more;
+}
+
+void AbstractFleet::ExplainVehicle(uint32_t v, Deadlock& out) const {
+  const GoalGraph& graph = boards_.front().graph();
+  const Blackboard& b = boards_[v];
+  if (const std::optional<NodeIndex> cur = b.CurrentOf(v)) {
+    out.stuck.push_back(TraceNote{
+        graph.node(*cur).goal,
+        fmt::format("deadlock: {} has done the operation of {} and waits "
+                    "for its condition",
+                    Name(v), GoalText(b, *cur))});
+    return;
+  }
+  const std::vector<NodeIndex> commits = b.Commitments(v);
+  if (!commits.empty()) {
+    const NodeIndex s = commits.back();  // the innermost
+    if (out.committed_vehicle.empty()) {
+      out.blame = graph.node(s).goal;
+      out.committed_vehicle = Name(v);
     }
     out.stuck.push_back(TraceNote{
-        graph.node(0).goal,
-        fmt::format("deadlock: {} is idle and can select nothing", Name(v))});
-    list_leaves(v, 0, graph.size());
+        graph.node(s).goal,
+        fmt::format("deadlock: {} is committed to completion-locked {} and "
+                    "may select only inside it; inside it nothing can be "
+                    "selected",
+                    Name(v), GoalText(b, s))});
+    if (ListStuckLeaves(v, s + 1, graph.SubtreeEnd(s), out) == 0) {
+      out.stuck.push_back(TraceNote{
+          graph.node(s).goal,
+          fmt::format("nothing inside '{}' is left to do, yet it is not "
+                      "complete",
+                      graph.node(s).name)});
+    }
+    return;
   }
+  out.stuck.push_back(TraceNote{
+      graph.node(0).goal,
+      fmt::format("deadlock: {} is idle and can select nothing", Name(v))});
+  ListStuckLeaves(v, 0, graph.size(), out);
 }
 
 // ---------------------------------------------------------------- search
@@ -452,11 +466,12 @@ std::vector<uint32_t> VehicleClasses(const Plan& plan, bool symmetry) {
   return class_of;
 }
 
-std::vector<uint32_t> LeafClasses(const Plan& plan) {
+namespace {
+
+// Goals some expression tells apart: any reference but the default
+// condition of their parent.
+std::vector<bool> NamedGoals(const Plan& plan) {
   const auto count = static_cast<uint32_t>(plan.goals.size());
-  std::vector<uint32_t> out(count, kNone);
-  // Goals some expression tells apart: any reference but the default
-  // condition of their parent.
   std::vector<ExprIndex> parent(plan.exprs.size(), kNone);
   for (ExprIndex e = 0; e < plan.exprs.size(); ++e) {
     for (ExprIndex c : plan.exprs[e].children) parent[c] = e;
@@ -476,18 +491,43 @@ std::vector<uint32_t> LeafClasses(const Plan& plan) {
         plan.goals[owner].condition == root && plan.exprs[root].implicit;
     if (!default_condition) named[expr.goal] = true;
   }
-  auto eligible = [&](GoalIndex g) {
-    const Goal& goal = plan.goals[g];
-    if (!goal.children.empty() || goal.in_template || goal.floating ||
-        named[g] || goal.parent == kNone || !goal.dependencies.empty() ||
-        goal.condition == kNone) {
-      return false;
-    }
-    const Goal& up = plan.goals[goal.parent];
-    const Expr& cond = plan.exprs[goal.condition];
-    return cond.kind == ExprKind::kCompleted && cond.is_this &&
-           up.condition != kNone && plan.exprs[up.condition].implicit;
-  };
+  return named;
+}
+
+// A leaf that may share a class: unnamed, static, not floating, no
+// dependencies, completed when done, under a parent with the default
+// condition.
+bool MayShareClass(const Plan& plan, const std::vector<bool>& named,
+                   GoalIndex g) {
+  const Goal& goal = plan.goals[g];
+  if (!goal.children.empty() || goal.in_template || goal.floating || named[g] ||
+      goal.parent == kNone || !goal.dependencies.empty() ||
+      goal.condition == kNone) {
+    return false;
+  }
+  const Goal& up = plan.goals[goal.parent];
+  const Expr& cond = plan.exprs[goal.condition];
+  return cond.kind == ExprKind::kCompleted && cond.is_this &&
+         up.condition != kNone && plan.exprs[up.condition].implicit;
+}
+
+// A class of one is no class.
+void DropSingletonClasses(std::vector<uint32_t>& classes) {
+  std::vector<uint32_t> size(classes.size(), 0);
+  for (uint32_t c : classes) {
+    if (c != kNone) ++size[c];
+  }
+  for (uint32_t& c : classes) {
+    if (c != kNone && size[c] < 2) c = kNone;
+  }
+}
+
+}  // namespace
+
+std::vector<uint32_t> LeafClasses(const Plan& plan) {
+  const auto count = static_cast<uint32_t>(plan.goals.size());
+  std::vector<uint32_t> out(count, kNone);
+  const std::vector<bool> named = NamedGoals(plan);
   const GoalGraph graph(plan);
   auto sidescan = [&](GoalIndex g) {
     const Operation* op = graph.OperationOf(g);
@@ -495,7 +535,10 @@ std::vector<uint32_t> LeafClasses(const Plan& plan) {
   };
   for (GoalIndex g = 0; g < count; ++g) {
     // Static goal g is node g (goal_graph.h); anything else is left alone.
-    if (g >= graph.size() || graph.node(g).goal != g || !eligible(g)) continue;
+    if (g >= graph.size() || graph.node(g).goal != g ||
+        !MayShareClass(plan, named, g)) {
+      continue;
+    }
     const Goal& goal = plan.goals[g];
     for (GoalIndex h : plan.goals[goal.parent].children) {
       if (h >= g) break;
@@ -509,14 +552,7 @@ std::vector<uint32_t> LeafClasses(const Plan& plan) {
     }
     if (out[g] == kNone) out[g] = g;
   }
-  // A class of one is no class.
-  std::vector<uint32_t> size(count, 0);
-  for (uint32_t c : out) {
-    if (c != kNone) ++size[c];
-  }
-  for (uint32_t& c : out) {
-    if (c != kNone && size[c] < 2) c = kNone;
-  }
+  DropSingletonClasses(out);
   return out;
 }
 

@@ -145,6 +145,14 @@ class AbstractFleet {
 
  private:
   void Broadcast(uint32_t from);
+  // Apply's parts: the move itself, then the goals vehicles give up.
+  void Perform(const Move& move, std::vector<TraceNote>* log);
+  void GiveUpStaleGoals(std::vector<TraceNote>* log);
+  // Explain's parts: one vehicle, and the leaves [first, end) it cannot
+  // select (at most four listed; returns how many there were).
+  void ExplainVehicle(uint32_t v, Deadlock& out) const;
+  size_t ListStuckLeaves(uint32_t v, NodeIndex first, NodeIndex end,
+                         Deadlock& out) const;
   [[nodiscard]] bool CanDiscover(uint32_t v) const;
   [[nodiscard]] std::string Name(uint32_t v) const;
   [[nodiscard]] std::string GoalText(const Blackboard& b, NodeIndex n) const;
