@@ -25,7 +25,7 @@
 #include "executor/explorer.h"
 #include "report/diagnostic_printer.h"
 #include "schema/plan_schema.h"
-#include "tests/schema/hostile_shapes.h"
+#include "tests/compiler/hostile_shapes.h"
 
 namespace {
 

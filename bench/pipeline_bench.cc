@@ -62,7 +62,7 @@ void Register(const std::string& path) {
   auto xml = std::make_shared<std::string>(Slurp(path));
   auto plan = std::make_shared<biimaps::Plan>(MustParse(*xml, path));
   auto bytes =
-      std::make_shared<std::string>(biimaps::WriteBinaryPlan(*plan).bytes);
+      std::make_shared<std::string>(biimaps::WriteBinaryPlan(*plan)->bytes);
   const std::string name = path.substr(path.find_last_of('/') + 1);
   const auto goals = static_cast<int64_t>(plan->goals.size());
   auto per_goal = [goals](benchmark::State& state) {

@@ -64,14 +64,14 @@ bool ReportUnknownCommand(std::span<const std::string> args, const Io& io) {
 // The output-path rule (cli/output_paths.h) for every file option a
 // command writes (-o/--output, --log, --plot) against every file it reads
 // (its positional arguments, --from and the key files of --sign,
-// --verify and --fleet-key): checked here, once, for all
+// --verify, --trust and --fleet-key): checked here, once, for all
 // commands. Prints the first problem and returns false.
 bool OutputsAllowed(const CLI::App& sub, const Io& io) {
   std::vector<std::string> inputs;
   for (const CLI::Option* option : sub.get_options()) {
     if (option->get_positional() || option->check_lname("from") ||
         option->check_lname("sign") || option->check_lname("verify") ||
-        option->check_lname("fleet-key")) {
+        option->check_lname("trust") || option->check_lname("fleet-key")) {
       for (const std::string& value : option->results())
         inputs.push_back(value);
     }

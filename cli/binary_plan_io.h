@@ -21,17 +21,13 @@ namespace biimaps::cli {
 void PrintFileDiagnostics(const std::string& path,
                           std::vector<Diagnostic> diagnostics, const Io& io);
 
-// A binary plan file, read and checked (compiler/binary_reader.h's
+// A binary plan file, read and checked (compiler/plan_signature.h's
 // LoadBinaryPlanFile), with what the reader reported.
-struct BinaryFile {
-  std::string bytes;               // the whole file as read
-  std::optional<BinaryInfo> info;  // header and sections, when they check out
-  std::optional<Plan> plan;        // the whole plan, when it checks out
-  std::optional<SignatureInfo> signature;  // with `plan`, when signed
+struct BinaryFile : BinaryPlanFile {
   std::vector<Diagnostic> diagnostics;
 };
 
-// Reads `path`, signed or not (compiler/plan_signature.h). nullopt after
+// LoadBinaryPlanFile on `path`, signed or not. nullopt after
 // printing an I/O failure ("error: cannot open ..."), for exit code 2;
 // otherwise whatever could be read, with the reader's diagnostic
 // (BIM601-608) when something could not. With `trusted` keys the plan must

@@ -55,33 +55,23 @@ std::string Summary(const std::string& out, const Plan& plan,
     goals += fmt::format(" ({} in the target template)", template_goals);
   }
   return fmt::format(
-      "{}: {} bytes, {}, {}{}fingerprint {}\n", out, written.bytes.size(),
+      "{}: {} bytes, {}, {}{}fingerprint {}\n", out, written->bytes.size(),
       goals, stripped ? "names stripped, " : "",
       key ? fmt::format("signed by key {}, ", KeyId(key->public_key())) : "",
-      FingerprintHex(written.fingerprint));
+      FingerprintHex(written->fingerprint));
 }
 
 // The --sign key, read before any work. nullopt after printing why not.
 std::optional<std::optional<SecretKey>> ReadSigningKey(const std::string& path,
                                                        const Io& io) {
   if (path.empty()) return std::optional<SecretKey>();
-  std::string text;
-  bool too_large = false;
-  std::string why;
-  std::optional<SecretKey> key;
-  if (auto error = ReadFileBytes(path, 4096, text, too_large)) {
-    why = error->message;
-  } else if (too_large) {
-    why = fmt::format("'{}' is not a secret key file: over 4096 bytes", path);
-  } else if (!(key = ParseSecretKeyFile(text, &why))) {
-    why = fmt::format("'{}' is not a secret key file: {}", path, why);
-  }
-  // The key's text is never echoed: only where it failed to parse.
-  if (!key) {
-    io.err << "error: " << report::EscapeControls(why) << '\n';
+  StatusOr<SecretKey> key = LoadSecretKeyFile(path);
+  if (!key.ok()) {
+    io.err << "error: " << report::EscapeControls(key.status().message())
+           << '\n';
     return std::nullopt;
   }
-  return key;
+  return std::optional<SecretKey>(std::move(key).value());
 }
 
 int RunCompile(const CompileCommandOptions& options, const Io& io) {
@@ -98,7 +88,7 @@ int RunCompile(const CompileCommandOptions& options, const Io& io) {
       options.file, schema::ValidatingOptions(), counter,
       [&](const Plan& plan, DiagnosticSink& sink) {
         encoded.reset();
-        BinaryWriteResult bytes;
+        std::optional<BinaryWriteResult> bytes;
         std::exception_ptr failure;
         ErrorCounter lint_errors(sink);
         {
@@ -115,8 +105,8 @@ int RunCompile(const CompileCommandOptions& options, const Io& io) {
         if (failure) std::rethrow_exception(failure);
         if (lint_errors.errors() == 0) encoded = std::move(bytes);
       });
-  if (loaded.io_error) {
-    io.err << "error: " << loaded.io_error->message << '\n';
+  if (!loaded.status.ok()) {
+    io.err << "error: " << loaded.status.message() << '\n';
     return kExitUsage;
   }
   std::vector<Diagnostic> diagnostics = list.Take();
@@ -128,22 +118,22 @@ int RunCompile(const CompileCommandOptions& options, const Io& io) {
   }
   BinaryWriteResult& written = *encoded;
   if (!written.ok()) {
-    io.err << "error: cannot encode '" << options.file << "': " << written.error
-           << "; nothing written\n";
+    io.err << "error: cannot encode '" << options.file
+           << "': " << written.status().message() << "; nothing written\n";
     return kExitFindings;
   }
   std::string out =
       options.output.empty() ? DefaultOutput(options.file) : options.output;
   // The default too (a plan named plan.bpl would be its own default).
-  if (*key) written.bytes = SignBinaryPlan(written.bytes, **key);
+  if (*key) written->bytes = SignBinaryPlan(written->bytes, **key);
   std::vector<std::string> inputs = {options.file};
   if (!options.sign.empty()) inputs.push_back(options.sign);
   if (auto problem = OutputPathProblem("-o", out, inputs)) {
     io.err << "error: " << *problem << '\n';
     return kExitUsage;
   }
-  if (auto error = WriteFileAtomically(out, written.bytes)) {
-    io.err << "error: " << error->message << '\n';
+  if (Status error = WriteFileAtomically(out, written->bytes); !error.ok()) {
+    io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }
   io.out << Summary(out, *loaded.plan, written, options.strip_names, *key);

@@ -40,8 +40,8 @@ int RunDecompile(const DecompileCommandOptions& options, const Io& io) {
     io.out << xml;
     return kExitOk;
   }
-  if (auto error = WriteFileAtomically(options.output, xml)) {
-    io.err << "error: " << error->message << '\n';
+  if (Status error = WriteFileAtomically(options.output, xml); !error.ok()) {
+    io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }
   return kExitOk;

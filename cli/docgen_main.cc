@@ -20,8 +20,10 @@ namespace fs = std::filesystem;
 bool Write(const fs::path& path, const std::string& bytes) {
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
-  if (auto error = biimaps::WriteFileAtomically(path.string(), bytes)) {
-    std::cerr << "biimaps-docgen: " << error->message << '\n';
+  if (biimaps::Status error =
+          biimaps::WriteFileAtomically(path.string(), bytes);
+      !error.ok()) {
+    std::cerr << "biimaps-docgen: " << error.message() << '\n';
     return false;
   }
   return true;

@@ -31,6 +31,7 @@ struct EstimateCommandOptions {
   uint64_t seed = 1;
   std::string format = "text";
   SimWorldOptions world;
+  std::vector<std::string> trust;  // --trust: public key files
 };
 
 // "1234.5 [1200.1, 1268.9]", or "1234.5 [n/a: 1 trial]".
@@ -114,16 +115,13 @@ void PrintEstimateJson(const std::string& plan_name,
 }
 
 int RunEstimate(const EstimateCommandOptions& o, const Io& io) {
-  SimPlan loaded = LoadSimPlan(o.plan, io);
+  SimPlan loaded = LoadSimPlan(o.plan, o.trust, io);
   if (!loaded.plan) return loaded.exit_code;
   const Plan& plan = *loaded.plan;
   executor::sim::EstimateSpec spec;
   spec.trials = o.trials;
   spec.seed = o.seed;
-  spec.base.system = *executor::sim::ParseSystem(o.system);  // CLI11 checked
-  spec.base.vehicles =
-      o.vehicles == 0 ? static_cast<uint32_t>(plan.fleet.size()) : o.vehicles;
-  spec.base.comm = o.comm;
+  ApplyRunOptions(o.system, o.vehicles, o.comm, plan, spec.base);
   if (!ApplySimWorldOptions(o.world, plan, spec.base, io)) return kExitUsage;
   std::string error;
   const auto estimate = executor::sim::EstimateMission(plan, spec, &error);
@@ -148,14 +146,8 @@ RunFn SetupEstimate(CLI::App& sub) {
   sub.add_option("plan", o->plan, "plan to estimate (XML or compiled .bpl)")
       ->required()
       ->type_name("PLAN");
-  sub.add_option("--vehicles", o->vehicles,
-                 "take the first N vehicles of the plan's fleet (default: all)")
-      ->type_name("N");
-  sub.add_option("--comm", o->comm,
-                 "chance that each receiver hears each status frame")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str()
-      ->type_name("P");
+  AddVehiclesOption(sub, o->vehicles);
+  AddCommOption(sub, o->comm);
   sub.add_option("--trials", o->trials, "seeded dry runs to average")
       ->check(CLI::Range(1u, 100000u))
       ->capture_default_str()
@@ -163,14 +155,12 @@ RunFn SetupEstimate(CLI::App& sub) {
   sub.add_option("--seed", o->seed, "seed of the estimate (trial k: as sweep)")
       ->capture_default_str()
       ->type_name("S");
-  sub.add_option("--system", o->system, "coordination system")
-      ->check(
-          CLI::IsMember({"biimaps", "biimaps-2x", "stoplight", "biimaps-opt"}))
-      ->capture_default_str();
+  AddSystemOption(sub, o->system);
   sub.add_option("--format", o->format, "output format")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
   AddSimWorldOptions(sub, o->world);
+  AddTrustOption(sub, o->trust);
   return [o](const Io& io) { return RunEstimate(*o, io); };
 }
 

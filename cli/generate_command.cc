@@ -50,25 +50,23 @@ void AddMcmFamilyOptions(CLI::App& app, McmFamilyOptions& options) {
       ->default_str(std::to_string(defaults.fleet_size));
 }
 
-std::optional<sim::McmFamilySpec> McmFamilySpecOf(
-    const McmFamilyOptions& options, std::string* error) {
+StatusOr<sim::McmFamilySpec> McmFamilySpecOf(const McmFamilyOptions& options) {
   sim::McmFamilySpec spec;
   const auto params = sim::McmFamilyParams();
   for (size_t i = 0; i < params.size() && i < options.ranges.size(); ++i) {
     if (options.ranges[i].empty()) continue;
     const auto range = sim::ParseParamRange(options.ranges[i]);
     if (!range) {
-      *error = fmt::format("{}: want a number or LO:HI, got '{}'",
-                           params[i].option, options.ranges[i]);
-      return std::nullopt;
+      return Status(StatusCode::kInvalidArgument,
+                    fmt::format("{}: want a number or LO:HI, got '{}'",
+                                params[i].option, options.ranges[i]));
     }
     spec.*params[i].field = *range;
   }
   if (!options.fleet.empty()) spec.fleet = *sim::ParseFleetKind(options.fleet);
   if (options.fleet_size != 0) spec.fleet_size = options.fleet_size;
   if (auto problem = sim::ValidateMcmFamily(spec)) {
-    *error = *problem;
-    return std::nullopt;
+    return Status(StatusCode::kInvalidArgument, *problem);
   }
   return spec;
 }
@@ -107,17 +105,16 @@ int GenerateFamily(const GenerateOptions& o, const sim::McmFamilySpec& spec,
     const std::string xml = sim::McmPlanXml(
         sim::DrawMcmPlan(spec, sim::FamilyMemberSeed(o.family_seed, i)), name);
     const std::string path = (fs::path(o.output) / (name + ".xml")).string();
-    if (auto error = WriteFileAtomically(path, xml)) {
-      return GenerateFailed(error->message, io);
+    if (Status error = WriteFileAtomically(path, xml); !error.ok()) {
+      return GenerateFailed(error.message(), io);
     }
   }
   return kExitOk;
 }
 
 int RunGenerateMcm(const GenerateOptions& o, const Io& io) {
-  std::string problem;
-  const auto spec = McmFamilySpecOf(o.family, &problem);
-  if (!spec) return GenerateFailed(problem, io);
+  const auto spec = McmFamilySpecOf(o.family);
+  if (!spec.ok()) return GenerateFailed(spec.status().message(), io);
   const bool member = o.family_seed_option->count() > 0;
   if (o.count > 0) {
     if (o.output.empty()) {
@@ -141,8 +138,8 @@ int RunGenerateMcm(const GenerateOptions& o, const Io& io) {
     io.out << xml;
     return kExitOk;
   }
-  if (auto error = WriteFileAtomically(o.output, xml)) {
-    return GenerateFailed(error->message, io);
+  if (Status error = WriteFileAtomically(o.output, xml); !error.ok()) {
+    return GenerateFailed(error.message(), io);
   }
   return kExitOk;
 }

@@ -45,14 +45,16 @@ int RunKeygen(const KeygenCommandOptions& options, const Io& io) {
   }
   SecretKey key = GenerateSecretKey();
   // The secret first: a public key without its secret would be useless.
-  if (auto error =
-          WriteSecretFileAtomically(secret_path, FormatSecretKeyFile(key))) {
-    io.err << "error: " << error->message << '\n';
+  if (Status error =
+          WriteSecretFileAtomically(secret_path, FormatSecretKeyFile(key));
+      !error.ok()) {
+    io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }
-  if (auto error = WriteFileAtomically(public_path,
-                                       FormatPublicKeyFile(key.public_key()))) {
-    io.err << "error: " << error->message << '\n';
+  if (Status error = WriteFileAtomically(public_path,
+                                         FormatPublicKeyFile(key.public_key()));
+      !error.ok()) {
+    io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }
   io.out << fmt::format(

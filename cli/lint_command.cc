@@ -60,9 +60,9 @@ report::LintReport LintAll(const LintCommandOptions& options,
   for (const std::string& path : options.files) {
     FileResult result = LintFile(path, disabled, deep);
     report::FileEntry entry{path, std::nullopt, result.deep};
-    if (result.io_error) {
-      err << "error: " << result.io_error->message << '\n';
-      entry.io_error = result.io_error->message;
+    if (!result.status.ok()) {
+      err << "error: " << result.status.message() << '\n';
+      entry.io_error = result.status.message();
     }
     report.files.push_back(std::move(entry));
     for (Diagnostic& d : result.diagnostics) {

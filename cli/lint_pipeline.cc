@@ -135,8 +135,8 @@ FileResult LintFile(const std::string& path, std::span<const Code> disabled,
                        [&](const Plan& plan, DiagnosticSink& sink) {
                          part = LintPlan(plan, disabled, deep, sink);
                        });
-  if (loaded.io_error) {
-    result.io_error = std::move(loaded.io_error);
+  if (!loaded.status.ok()) {
+    result.status = std::move(loaded.status);
     return result;
   }
   result.diagnostics = kept.Take();

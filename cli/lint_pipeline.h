@@ -28,7 +28,7 @@ struct DeepCheckOptions {
 };
 
 struct FileResult {
-  std::optional<IoError> io_error;      // set: nothing else was done
+  Status status;  // not ok: the file could not be read; nothing else done
   std::vector<Diagnostic> diagnostics;  // in report order, not sorted
   size_t suppressed = 0;  // silenced by goals' suppress attributes
   bool linted = false;    // the linter ran (the front end found no error)

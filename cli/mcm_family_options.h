@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/status.h"
 #include "executor/sim/mcm_family.h"
 
 namespace CLI {
@@ -30,10 +31,10 @@ struct McmFamilyOptions {
 // Adds --legs ... --inspect, --fleet and --fleet-size to `app`.
 void AddMcmFamilyOptions(CLI::App& app, McmFamilyOptions& options);
 
-// The spec the options describe, or nullopt with *error naming the option
+// The spec the options describe, or kInvalidArgument naming the option
 // ("--legs: ...").
-std::optional<executor::sim::McmFamilySpec> McmFamilySpecOf(
-    const McmFamilyOptions& options, std::string* error);
+StatusOr<executor::sim::McmFamilySpec> McmFamilySpecOf(
+    const McmFamilyOptions& options);
 
 }  // namespace biimaps::cli
 

@@ -49,8 +49,8 @@ std::optional<Checked> LoadAndLint(const std::string& path, const Io& io) {
   DiagnosticList list;
   ErrorCounter counter(list);
   LoadResult loaded = schema::LoadPlan(path, counter);
-  if (loaded.io_error) {
-    io.err << "error: " << loaded.io_error->message << '\n';
+  if (!loaded.status.ok()) {
+    io.err << "error: " << loaded.status.message() << '\n';
     return std::nullopt;
   }
   if (loaded.plan && counter.errors() == 0) {
@@ -102,8 +102,8 @@ int Emit(const RenderCommandOptions& options, std::string dot, const Io& io) {
                                            ? render::ImageFormat::kPng
                                            : render::ImageFormat::kSvg;
     std::string image;
-    if (auto error = render::RenderDot(bytes, format, image)) {
-      io.err << "error: " << error->message << '\n';
+    if (Status error = render::RenderDot(bytes, format, image); !error.ok()) {
+      io.err << "error: " << error.message() << '\n';
       return kExitUsage;
     }
     bytes = std::move(image);
@@ -113,8 +113,8 @@ int Emit(const RenderCommandOptions& options, std::string dot, const Io& io) {
     io.out.flush();
     return kExitOk;
   }
-  if (auto error = WriteFileAtomically(options.output, bytes)) {
-    io.err << "error: " << error->message << '\n';
+  if (Status error = WriteFileAtomically(options.output, bytes); !error.ok()) {
+    io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }
   return kExitOk;

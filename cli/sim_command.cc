@@ -45,6 +45,7 @@ struct SimCommandOptions {
   SimWorldOptions world;
   std::string script;  // the stoplight script, docs/stoplight.md
   bool print_script = false;
+  std::vector<std::string> trust;  // --trust: public key files
 };
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
@@ -152,10 +153,7 @@ void PrintJson(const Plan& plan, const SimConfig& c, const RunResult& run,
 std::optional<SimConfig> ConfigFor(const SimCommandOptions& o, const Plan& plan,
                                    const Io& io) {
   SimConfig c;
-  c.system = *executor::sim::ParseSystem(o.system);  // checked by CLI11
-  c.vehicles =
-      o.vehicles == 0 ? static_cast<uint32_t>(plan.fleet.size()) : o.vehicles;
-  c.comm = o.comm;
+  ApplyRunOptions(o.system, o.vehicles, o.comm, plan, c);
   c.seed = o.seed;
   if (!o.leak.empty() && !(c.leak = ParseLeak(o.leak, plan))) {
     io.err << "error: --leak wants VEHICLE@SECONDS with a vehicle of the "
@@ -191,7 +189,7 @@ std::optional<executor::sim::TimelineOptions> TimelineFor(
 }
 
 int RunSim(const SimCommandOptions& o, const Io& io) {
-  SimPlan loaded = LoadSimPlan(o.plan, io);
+  SimPlan loaded = LoadSimPlan(o.plan, o.trust, io);
   if (!loaded.plan) return loaded.exit_code;
   const Plan& plan = *loaded.plan;
   std::optional<SimConfig> c = ConfigFor(o, plan, io);
@@ -251,8 +249,9 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   if (o.log == "-") {
     io.out << timeline_text;
   } else if (!o.log.empty()) {
-    if (auto failure = WriteFileAtomically(o.log, timeline_text)) {
-      io.err << "error: " << failure->message << '\n';
+    if (Status failure = WriteFileAtomically(o.log, timeline_text);
+        !failure.ok()) {
+      io.err << "error: " << failure.message() << '\n';
       return kExitUsage;
     }
   }
@@ -274,18 +273,9 @@ RunFn SetupSim(CLI::App& sub) {
   sub.add_option("plan", o->plan, "plan to run (XML or compiled .bpl)")
       ->required()
       ->type_name("PLAN");
-  sub.add_option("--system", o->system, "coordination system")
-      ->check(
-          CLI::IsMember({"biimaps", "biimaps-2x", "stoplight", "biimaps-opt"}))
-      ->capture_default_str();
-  sub.add_option("--vehicles", o->vehicles,
-                 "take the first N vehicles of the plan's fleet (default: all)")
-      ->type_name("N");
-  sub.add_option("--comm", o->comm,
-                 "chance that each receiver hears each status frame")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str()
-      ->type_name("P");
+  AddSystemOption(sub, o->system);
+  AddVehiclesOption(sub, o->vehicles);
+  AddCommOption(sub, o->comm);
   sub.add_option("--seed", o->seed, "seed of the run (mines, losses, noise)")
       ->capture_default_str()
       ->type_name("K");
@@ -312,6 +302,7 @@ RunFn SetupSim(CLI::App& sub) {
                  "inject a leak on one vehicle (name or fleet index) at a time")
       ->type_name("VEHICLE@SECONDS");
   AddSimWorldOptions(sub, o->world);
+  AddTrustOption(sub, o->trust);
   sub.add_option("--script", o->script,
                  "run this stoplight script (docs/stoplight.md) instead of "
                  "the default rule's")

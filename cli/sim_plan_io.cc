@@ -9,6 +9,8 @@
 #include "cli/binary_plan_io.h"
 #include "compiler/binary_reader.h"
 #include "compiler/diagnostic.h"
+#include "compiler/file_io.h"
+#include "compiler/plan_signature.h"
 #include "compiler/xml_frontend.h"
 #include "lint/linter.h"
 #include "schema/plan_schema.h"
@@ -65,23 +67,35 @@ SimPlan Refuse(const std::string& path, std::vector<Diagnostic> diagnostics,
 
 }  // namespace
 
-SimPlan LoadSimPlan(const std::string& path, const Io& io) {
+SimPlan LoadSimPlan(const std::string& path,
+                    const std::vector<std::string>& trust, const Io& io) {
+  std::optional<std::vector<PublicKey>> trusted = ReadPublicKeyFiles(trust, io);
+  if (!trusted) return SimPlan{std::nullopt, kExitUsage};
+  // Read once, to tell a binary from XML by its magic; a binary is then
+  // checked from these bytes, an XML plan read again by the front end.
   std::string bytes;
   bool too_large = false;
-  if (auto error = ReadFileBytes(path, kMaxBinaryPlanBytes, bytes, too_large);
-      error && !too_large) {
-    io.err << "error: " << error->message << '\n';
+  if (Status read = ReadFileBytes(
+          path, kMaxBinaryPlanBytes + kSignatureTrailerBytes, bytes, too_large);
+      !read.ok()) {
+    io.err << "error: " << read.message() << '\n';
+    return SimPlan{std::nullopt, kExitUsage};
+  }
+  const bool binary = !too_large && LooksLikeBinaryPlan(bytes);
+  if (!binary && !trusted->empty()) {
+    io.err << "error: --trust needs a signed binary plan (.bpl), and '" << path
+           << "' is not one\n";
     return SimPlan{std::nullopt, kExitUsage};
   }
   DiagnosticList list;
   ErrorCounter counter(list);
   std::optional<Plan> plan;
-  if (!too_large && LooksLikeBinaryPlan(bytes)) {
-    plan = ReadBinaryPlan(bytes, path, counter);
+  if (binary) {
+    plan = CheckBinaryPlanFile(std::move(bytes), path, *trusted, counter).plan;
   } else {
     LoadResult loaded = schema::LoadPlan(path, counter);
-    if (loaded.io_error) {
-      io.err << "error: " << loaded.io_error->message << '\n';
+    if (!loaded.status.ok()) {
+      io.err << "error: " << loaded.status.message() << '\n';
       return SimPlan{std::nullopt, kExitUsage};
     }
     plan = std::move(loaded.plan);
@@ -91,6 +105,72 @@ SimPlan LoadSimPlan(const std::string& path, const Io& io) {
   }
   if (!plan || counter.errors() > 0) return Refuse(path, list.Take(), io);
   return SimPlan{std::move(plan), kExitOk};
+}
+
+void AddTrustOption(CLI::App& app, std::vector<std::string>& trust) {
+  app.add_option("--trust", trust,
+                 "require a binary plan signed by this Ed25519 public key "
+                 "(from `biimaps keygen`; repeat for several trusted keys): "
+                 "an XML, unsigned or wrongly signed plan is refused")
+      ->type_name("NAME.pub")
+      ->allow_extra_args(false);
+}
+
+namespace {
+
+const std::vector<std::string> kSystems = {"biimaps", "biimaps-2x", "stoplight",
+                                           "biimaps-opt"};
+
+}  // namespace
+
+void AddSystemOption(CLI::App& app, std::string& system) {
+  app.add_option("--system", system, "coordination system")
+      ->check(CLI::IsMember(kSystems))
+      ->capture_default_str();
+}
+
+void AddVehiclesOption(CLI::App& app, uint32_t& vehicles) {
+  app.add_option("--vehicles", vehicles,
+                 "take the first N vehicles of the plan's fleet (default: all)")
+      ->type_name("N");
+}
+
+void AddCommOption(CLI::App& app, double& comm) {
+  app.add_option("--comm", comm,
+                 "chance that each receiver hears each status frame")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str()
+      ->type_name("P");
+}
+
+void ApplyRunOptions(const std::string& system, uint32_t vehicles, double comm,
+                     const Plan& plan, executor::sim::SimConfig& config) {
+  config.system = *executor::sim::ParseSystem(system);
+  config.vehicles =
+      vehicles == 0 ? static_cast<uint32_t>(plan.fleet.size()) : vehicles;
+  config.comm = comm;
+}
+
+void AddGridOptions(CLI::App& app, std::vector<std::string>& systems,
+                    std::vector<uint32_t>& vehicles, std::vector<double>& comms,
+                    uint32_t& trials, const std::string& fleet,
+                    const std::string& cell) {
+  app.add_option("--systems", systems, "coordination systems to compare")
+      ->delimiter(',')
+      ->check(CLI::IsMember(kSystems))
+      ->capture_default_str();
+  app.add_option("--vehicles", vehicles,
+                 "fleet sizes (the first N vehicles of " + fleet + " fleet)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--comm", comms, "communication success levels")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--trials", trials, "trials per " + cell)
+      ->check(CLI::Range(1u, 1000000u))
+      ->capture_default_str();
 }
 
 void AddSimWorldOptions(CLI::App& app, SimWorldOptions& options) {

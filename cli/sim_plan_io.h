@@ -27,7 +27,34 @@ struct SimPlan {
 };
 
 // Reads and checks `path`, printing diagnostics and failures to io.err.
-[[nodiscard]] SimPlan LoadSimPlan(const std::string& path, const Io& io);
+// With `trust` (public key files, --trust), the plan must be a binary
+// signed by one of those keys (BIM605-608, compiler/plan_signature.h); an
+// XML plan is then refused (kExitUsage). Without, a binary may be signed
+// or not and its signature is not checked.
+[[nodiscard]] SimPlan LoadSimPlan(const std::string& path,
+                                  const std::vector<std::string>& trust,
+                                  const Io& io);
+
+// Adds --trust NAME.pub (repeatable), for LoadSimPlan's `trust`.
+void AddTrustOption(CLI::App& app, std::vector<std::string>& trust);
+
+// The options of one run that `sim` and `estimate` bind alike, each added
+// where the command lists it: --system, --vehicles N, --comm P.
+void AddSystemOption(CLI::App& app, std::string& system);
+void AddVehiclesOption(CLI::App& app, uint32_t& vehicles);
+void AddCommOption(CLI::App& app, double& comm);
+// Sets config's system, vehicles (0: the whole fleet) and comm from them.
+// REQUIRES: `system` passed AddSystemOption's check.
+void ApplyRunOptions(const std::string& system, uint32_t vehicles, double comm,
+                     const Plan& plan, executor::sim::SimConfig& config);
+
+// The grid that `sweep` and `study` bind alike: --systems, --vehicles,
+// --comm (comma lists) and --trials. `fleet` names whose fleet the sizes
+// take from ("the plan's"), `cell` what a trial is per ("cell").
+void AddGridOptions(CLI::App& app, std::vector<std::string>& systems,
+                    std::vector<uint32_t>& vehicles, std::vector<double>& comms,
+                    uint32_t& trials, const std::string& fleet,
+                    const std::string& cell);
 
 // --mines, --max-time, --world NAME=VALUE, --message TYPE[/SOURCE]@SECONDS.
 struct SimWorldOptions {

@@ -158,8 +158,8 @@ int WriteSlurmArray(const SlurmArraySpec& spec, const Io& io) {
   }
   for (const auto& [name, bytes] : SlurmArrayFiles(spec)) {
     const std::string path = (fs::path(spec.dir) / name).string();
-    if (auto error = WriteFileAtomically(path, bytes)) {
-      io.err << "error: " << error->message << '\n';
+    if (Status error = WriteFileAtomically(path, bytes); !error.ok()) {
+      io.err << "error: " << error.message() << '\n';
       return kExitUsage;
     }
   }

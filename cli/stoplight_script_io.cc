@@ -20,8 +20,8 @@ LoadedScripts LoadStoplightScripts(const std::vector<std::string>& paths,
     DiagnosticList list;
     ErrorCounter counter(list);
     StoplightScriptLoad file = schema::LoadStoplightScript(path, counter);
-    if (file.io_error) {
-      io.err << "error: " << file.io_error->message << '\n';
+    if (!file.status.ok()) {
+      io.err << "error: " << file.status.message() << '\n';
       loaded.exit_code = kExitUsage;
       return loaded;
     }

@@ -66,6 +66,7 @@ struct StudyCommandOptions {
   std::string emit_slurm;           // directory of the job array
   uint32_t shards = 0;              // its task count
   std::vector<std::string> replay;  // the options as given, for the tasks
+  std::vector<std::string> trust;   // --trust: public key files
 };
 
 int StudyUsage(const std::string& message, const Io& io) {
@@ -168,9 +169,8 @@ int LoadStudyPlans(const StudyCommandOptions& o,
                    std::vector<sim::StudyPlan>& plans, std::string& identity,
                    const Io& io) {
   if (o.plans > 0) {
-    std::string problem;
-    const auto spec = McmFamilySpecOf(o.family, &problem);
-    if (!spec) return StudyUsage(problem, io);
+    const auto spec = McmFamilySpecOf(o.family);
+    if (!spec.ok()) return StudyUsage(spec.status().message(), io);
     for (uint32_t i = 0; i < o.plans; ++i) {
       const std::string name = sim::FamilyMemberName(o.family_seed, i);
       const std::string xml = sim::McmPlanXml(
@@ -186,13 +186,14 @@ int LoadStudyPlans(const StudyCommandOptions& o,
   std::vector<std::string> files;
   if (!ExpandInputs(o.inputs, files, io)) return kExitUsage;
   for (const std::string& file : files) {
-    SimPlan loaded = LoadSimPlan(file, io);
+    SimPlan loaded = LoadSimPlan(file, o.trust, io);
     if (!loaded.plan) return loaded.exit_code;
     const std::string label = std::filesystem::path(file).stem().string();
     std::string bytes;
     bool too_large = false;
-    if (auto error = ReadFileBytes(file, 1ull << 30, bytes, too_large)) {
-      return StudyUsage(error->message, io);
+    if (Status error = ReadFileBytes(file, 1ull << 30, bytes, too_large);
+        !error.ok()) {
+      return StudyUsage(error.message(), io);
     }
     AddIdentity(label, bytes, identity);
     plans.push_back({label, std::move(*loaded.plan)});
@@ -236,8 +237,8 @@ void DrawStudyProgress(size_t plan, size_t plans, size_t done, size_t total,
 int WriteStudyFile(const std::string& path, const std::string& bytes,
                    const Io& io) {
   if (path.empty()) return kExitOk;
-  if (auto error = WriteFileAtomically(path, bytes)) {
-    io.err << "error: " << error->message << '\n';
+  if (Status error = WriteFileAtomically(path, bytes); !error.ok()) {
+    io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }
   return kExitOk;
@@ -367,8 +368,9 @@ int MergeStudy(const StudyCommandOptions& o, const Io& io) {
   for (const std::string& path : o.merge) {
     sim::SweepPart part{path, {}};
     bool too_large = false;
-    if (auto error = ReadFileBytes(path, 1ull << 30, part.bytes, too_large)) {
-      return StudyUsage(error->message, io);
+    if (Status error = ReadFileBytes(path, 1ull << 30, part.bytes, too_large);
+        !error.ok()) {
+      return StudyUsage(error.message(), io);
     }
     parts.push_back(std::move(part));
   }
@@ -490,23 +492,8 @@ RunFn SetupStudy(CLI::App& sub) {
                  "seed of the generated family")
       ->capture_default_str();
   AddMcmFamilyOptions(sub, o->family);
-  sub.add_option("--systems", o->systems, "coordination systems to compare")
-      ->delimiter(',')
-      ->check(
-          CLI::IsMember({"biimaps", "biimaps-2x", "stoplight", "biimaps-opt"}))
-      ->capture_default_str();
-  sub.add_option("--vehicles", o->vehicles,
-                 "fleet sizes (the first N vehicles of each plan's fleet)")
-      ->delimiter(',')
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sub.add_option("--comm", o->comms, "communication success levels")
-      ->delimiter(',')
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  sub.add_option("--trials", o->trials, "trials per plan and cell")
-      ->check(CLI::Range(1u, 1000000u))
-      ->capture_default_str();
+  AddGridOptions(sub, o->systems, o->vehicles, o->comms, o->trials,
+                 "each plan's", "plan and cell");
   sub.add_option("--seed", o->seed,
                  "seed of the study (each plan's sweep seed derives from it)")
       ->capture_default_str();
@@ -538,6 +525,7 @@ RunFn SetupStudy(CLI::App& sub) {
   sub.add_option("--shards", o->shards, "tasks of --emit-slurm")
       ->check(CLI::Range(1u, 1000000u))
       ->type_name("N");
+  AddTrustOption(sub, o->trust);
   return [o, &sub](const Io& io) {
     o->sharded = sub.get_option("--shard")->count() > 0;
     o->replay = StudyReplay(sub);

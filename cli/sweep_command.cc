@@ -55,6 +55,7 @@ struct SweepCommandOptions {
   uint32_t shards = 0;               // its task count
   SimWorldOptions world;             // applied to every run
   std::vector<std::string> scripts;  // stoplight scripts, docs/stoplight.md
+  std::vector<std::string> trust;    // --trust: public key files
 };
 
 std::optional<Shard> ParseShard(const std::string& text) {
@@ -88,8 +89,8 @@ int SweepUsage(const std::string& message, const Io& io) {
 }
 
 int WriteOut(const std::string& path, const std::string& bytes, const Io& io) {
-  if (auto error = WriteFileAtomically(path, bytes)) {
-    io.err << "error: " << error->message << '\n';
+  if (Status error = WriteFileAtomically(path, bytes); !error.ok()) {
+    io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }
   return kExitOk;
@@ -98,8 +99,9 @@ int WriteOut(const std::string& path, const std::string& bytes, const Io& io) {
 int PlotFromCsv(const SweepCommandOptions& o, const Io& io) {
   std::string csv;
   bool too_large = false;
-  if (auto error = ReadFileBytes(o.from, 1ull << 30, csv, too_large)) {
-    io.err << "error: " << error->message << '\n';
+  if (Status error = ReadFileBytes(o.from, 1ull << 30, csv, too_large);
+      !error.ok()) {
+    io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }
   std::string problem;
@@ -189,8 +191,9 @@ std::optional<uint64_t> GridFingerprint(const SweepCommandOptions& o,
   for (const std::string& file : files) {
     std::string bytes;
     bool too_large = false;
-    if (auto error = ReadFileBytes(file, 1ull << 30, bytes, too_large)) {
-      io.err << "error: " << error->message << '\n';
+    if (Status error = ReadFileBytes(file, 1ull << 30, bytes, too_large);
+        !error.ok()) {
+      io.err << "error: " << error.message() << '\n';
       return std::nullopt;
     }
     text += fmt::format("file {}", bytes.size()) + '\0' + bytes;
@@ -232,7 +235,7 @@ struct PreparedSweep {
 };
 
 int PrepareSweep(const SweepCommandOptions& o, PreparedSweep& p, const Io& io) {
-  p.loaded = LoadSimPlan(o.plan, io);
+  p.loaded = LoadSimPlan(o.plan, o.trust, io);
   if (!p.loaded.plan) return p.loaded.exit_code;
   p.spec = SpecFor(o);
   if (!ApplySimWorldOptions(o.world, *p.loaded.plan, p.spec.base, io)) {
@@ -306,8 +309,9 @@ int MergeParts(const SweepCommandOptions& o, const Io& io) {
   for (const std::string& path : o.merge) {
     executor::sim::SweepPart part{path, {}};
     bool too_large = false;
-    if (auto error = ReadFileBytes(path, 1ull << 30, part.bytes, too_large)) {
-      io.err << "error: " << error->message << '\n';
+    if (Status error = ReadFileBytes(path, 1ull << 30, part.bytes, too_large);
+        !error.ok()) {
+      io.err << "error: " << error.message() << '\n';
       return kExitUsage;
     }
     parts.push_back(std::move(part));
@@ -408,23 +412,8 @@ RunFn SetupSweep(CLI::App& sub) {
   auto o = std::make_shared<SweepCommandOptions>();
   sub.add_option("plan", o->plan, "plan to run (XML or compiled .bpl)")
       ->type_name("PLAN");
-  sub.add_option("--systems", o->systems, "coordination systems to compare")
-      ->delimiter(',')
-      ->check(
-          CLI::IsMember({"biimaps", "biimaps-2x", "stoplight", "biimaps-opt"}))
-      ->capture_default_str();
-  sub.add_option("--vehicles", o->vehicles,
-                 "fleet sizes (the first N vehicles of the plan's fleet)")
-      ->delimiter(',')
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  sub.add_option("--comm", o->comms, "communication success levels")
-      ->delimiter(',')
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  sub.add_option("--trials", o->trials, "trials per cell")
-      ->check(CLI::Range(1u, 1000000u))
-      ->capture_default_str();
+  AddGridOptions(sub, o->systems, o->vehicles, o->comms, o->trials,
+                 "the plan's", "cell");
   sub.add_option("--seed", o->seed,
                  "seed of the sweep (trial seeds derive from it)")
       ->capture_default_str();
@@ -456,6 +445,7 @@ RunFn SetupSweep(CLI::App& sub) {
                  "draw --plot from this CSV instead of simulating")
       ->type_name("CSV");
   AddSimWorldOptions(sub, o->world);
+  AddTrustOption(sub, o->trust);
   sub.add_option("--script", o->scripts,
                  "stoplight script (docs/stoplight.md) for the fleet size it "
                  "scripts (repeatable); other sizes run the default rule's")

@@ -19,6 +19,7 @@ set(BIIMAPS_PUBLIC_HEADERS
   compiler/rule_help.def
   compiler/rule_help.h
   compiler/source_loc.h
+  compiler/status.h
   compiler/status_frame.h
   compiler/stoplight_script_file.h
   compiler/xml_escape.h

@@ -13,9 +13,9 @@
 namespace biimaps {
 namespace {
 
-IoError ErrnoError(std::string_view what, const std::string& path, int err) {
-  return IoError{
-      fmt::format("cannot {} '{}': {}", what, path, std::strerror(err))};
+Status ErrnoError(std::string_view what, const std::string& path, int err) {
+  return IoFailure(
+      fmt::format("cannot {} '{}': {}", what, path, std::strerror(err)));
 }
 
 // Writes all of `bytes` to fd, retrying short writes and EINTR.
@@ -38,14 +38,13 @@ namespace {
 // Writes to a file that is not a regular file (a device such as
 // /dev/null, a FIFO, a terminal) where it is: renaming over it would
 // replace the device node itself (as root) with a regular file.
-std::optional<IoError> WriteThrough(const std::string& path,
-                                    std::string_view bytes) {
+Status WriteThrough(const std::string& path, std::string_view bytes) {
   int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) return ErrnoError("write", path, errno);
   int err = WriteAll(fd, bytes);
   if (::close(fd) != 0 && err == 0) err = errno;
   if (err != 0) return ErrnoError("write", path, err);
-  return std::nullopt;
+  return {};
 }
 
 // Where the bytes must end up: `path`, or the final target of a
@@ -60,8 +59,8 @@ std::string Target(const std::string& path) {
   return target;
 }
 
-std::optional<IoError> WriteWithMode(const std::string& path,
-                                     std::string_view bytes, mode_t mode) {
+Status WriteWithMode(const std::string& path, std::string_view bytes,
+                     mode_t mode) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) &&
       !S_ISDIR(st.st_mode)) {
@@ -82,18 +81,17 @@ std::optional<IoError> WriteWithMode(const std::string& path,
     ::unlink(temp.c_str());
     return ErrnoError("write", path, err);
   }
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace
 
-std::optional<IoError> WriteFileAtomically(const std::string& path,
-                                           std::string_view bytes) {
+Status WriteFileAtomically(const std::string& path, std::string_view bytes) {
   return WriteWithMode(path, bytes, 0644);
 }
 
-std::optional<IoError> WriteSecretFileAtomically(const std::string& path,
-                                                 std::string_view bytes) {
+Status WriteSecretFileAtomically(const std::string& path,
+                                 std::string_view bytes) {
   return WriteWithMode(path, bytes, 0600);
 }
 

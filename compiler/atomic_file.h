@@ -4,15 +4,14 @@
 #ifndef BIIMAPS_COMPILER_ATOMIC_FILE_H_
 #define BIIMAPS_COMPILER_ATOMIC_FILE_H_
 
-#include <optional>
 #include <string>
 #include <string_view>
 
-#include "compiler/file_io.h"
+#include "compiler/status.h"
 
 namespace biimaps {
 
-// Writes `bytes` to `path` atomically. Returns the failure, if any
+// Writes `bytes` to `path` atomically. Returns the failure, kIoError
 // ("cannot write 'out.bpl': No space left on device").
 //
 // A regular file (or none) is replaced by rename; a symbolic link stays a
@@ -21,14 +20,13 @@ namespace biimaps {
 // also through a link: /dev/null, /dev/stdout on a terminal or pipe) is
 // written through, in place: there is no earlier file to keep, and a
 // rename would put a regular file where the device node was.
-[[nodiscard]] std::optional<IoError> WriteFileAtomically(
-    const std::string& path, std::string_view bytes);
+Status WriteFileAtomically(const std::string& path, std::string_view bytes);
 
 // WriteFileAtomically for a secret (a signing key): the file is mode 0600
 // from its creation on (mkstemp's mode, never widened), so no other user
 // can read it at any moment. Special files are written through as above.
-[[nodiscard]] std::optional<IoError> WriteSecretFileAtomically(
-    const std::string& path, std::string_view bytes);
+Status WriteSecretFileAtomically(const std::string& path,
+                                 std::string_view bytes);
 
 }  // namespace biimaps
 

@@ -34,6 +34,17 @@ inline constexpr size_t kSectionCountOffset = 24;
 inline constexpr size_t kFixedHeaderSize = 25;
 inline constexpr size_t kChecksumSize = 4;
 
+// The n-byte little-endian integer at `offset` (the header's fields; the
+// reader and the signature trailer's locator read them so).
+// REQUIRES: offset + n <= bytes.size(), n <= 8.
+inline uint64_t LittleEndian(std::string_view bytes, size_t offset, size_t n) {
+  uint64_t v = 0;
+  for (size_t i = 0; i < n; ++i) {
+    v |= uint64_t{static_cast<uint8_t>(bytes[offset + i])} << (8 * i);
+  }
+  return v;
+}
+
 // Header flags.
 inline constexpr uint16_t kFlagNames = 1u << 0;  // a names section is present
 inline constexpr uint16_t kKnownFlags = kFlagNames;

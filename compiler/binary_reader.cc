@@ -20,13 +20,7 @@ namespace {
 
 using bpl::Tag;
 
-uint64_t LittleEndian(std::string_view bytes, size_t offset, size_t n) {
-  uint64_t v = 0;
-  for (size_t i = 0; i < n; ++i) {
-    v |= uint64_t{static_cast<uint8_t>(bytes[offset + i])} << (8 * i);
-  }
-  return v;
-}
+using bpl::LittleEndian;
 
 // Which expression kinds a tree may hold (XSD groups).
 enum class Logic : uint8_t { kDependency, kCondition, kConstraint };
@@ -1102,7 +1096,7 @@ bool Decoder::Canonical(const BinaryInfo& info) {
   // The writer hashes the plan as it encodes it; only a plan it cannot
   // encode needs hashing here (the fingerprint is checked first).
   const uint64_t fingerprint =
-      again.ok() ? again.fingerprint : PlanFingerprint(plan_);
+      again.ok() ? again->fingerprint : PlanFingerprint(plan_);
   if (fingerprint != info.fingerprint) {
     sink_.Report(MakeDiagnostic<Code::kFingerprintMismatch>(
         file_, SourceLoc{}, FingerprintHex(info.fingerprint),
@@ -1110,14 +1104,14 @@ bool Decoder::Canonical(const BinaryInfo& info) {
     failed_ = true;
     return false;
   }
-  if (!again.ok()) return Malformed(info.header_size, again.error);
-  if (std::string_view(again.bytes) == bytes_) return true;
-  const size_t common = std::min(bytes_.size(), again.bytes.size());
-  const size_t at =
-      static_cast<size_t>(std::mismatch(bytes_.begin(), bytes_.begin() + common,
-                                        again.bytes.begin())
-                              .first -
-                          bytes_.begin());
+  if (!again.ok()) return Malformed(info.header_size, again.status().message());
+  const std::string& encoded = again->bytes;
+  if (std::string_view(encoded) == bytes_) return true;
+  const size_t common = std::min(bytes_.size(), encoded.size());
+  const size_t at = static_cast<size_t>(
+      std::mismatch(bytes_.begin(), bytes_.begin() + common, encoded.begin())
+          .first -
+      bytes_.begin());
   return Malformed(
       at,
       "not in canonical form (the writer encodes this plan differently "
@@ -1168,25 +1162,6 @@ std::optional<Plan> ReadBinaryPlan(std::string_view bytes,
   std::optional<Plan> plan = decoder.Body(*header);
   if (plan && info) *info = *std::move(header);
   return plan;
-}
-
-BinaryPlanFile LoadBinaryPlanFile(const std::string& path,
-                                  DiagnosticSink& sink) {
-  BinaryPlanFile result;
-  std::string bytes;
-  bool too_large = false;
-  result.io_error = ReadFileBytes(path, kMaxBinaryPlanBytes, bytes, too_large);
-  if (result.io_error) return result;
-  if (too_large) {
-    sink.Report(MakeDiagnostic<Code::kBinaryMalformed>(
-        path, SourceLoc{}, kMaxBinaryPlanBytes,
-        fmt::format("the file is over the limit of {} bytes",
-                    kMaxBinaryPlanBytes)));
-    return result;
-  }
-  result.info = ReadBinaryInfo(bytes, path, sink);
-  if (result.info) result.plan = ReadBinaryPlan(bytes, path, sink);
-  return result;
 }
 
 }  // namespace biimaps

@@ -23,7 +23,6 @@
 #include <vector>
 
 #include "compiler/diagnostic.h"
-#include "compiler/file_io.h"
 #include "compiler/plan.h"
 
 namespace biimaps {
@@ -73,22 +72,8 @@ std::optional<Plan> ReadBinaryPlan(std::string_view bytes,
                                    DiagnosticSink& sink,
                                    BinaryInfo* info = nullptr);
 
-// A binary plan file, read and checked.
-struct BinaryPlanFile {
-  std::optional<IoError> io_error;  // the file could not be read: no more
-  std::optional<BinaryInfo> info;   // header and sections, when they check
-                                    // out (even when the body does not)
-  std::optional<Plan> plan;         // the whole plan, when it checks out
-};
-
-// Reads `path`: the header alone first (ReadBinaryInfo), so that a tool can
-// show it even when the body is malformed, then the whole plan
-// (ReadBinaryPlan, which checks the header again, quietly passing). A file
-// over kMaxBinaryPlanBytes is refused unread with one BIM601. What does
-// not check out is reported to `sink` (one diagnostic, BIM601-604).
-// `biimaps decompile` and `biimaps inspect` read binaries with it.
-[[nodiscard]] BinaryPlanFile LoadBinaryPlanFile(const std::string& path,
-                                                DiagnosticSink& sink);
+// Files are loaded with LoadBinaryPlanFile (compiler/plan_signature.h),
+// which reads signed and unsigned plans.
 
 }  // namespace biimaps
 

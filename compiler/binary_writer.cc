@@ -175,12 +175,8 @@ class Encoder {
 };
 
 BinaryWriteResult Encoder::Run() {
-  BinaryWriteResult result;
   Check();
-  if (!error_.empty()) {
-    result.error = error_;
-    return result;
-  }
+  if (!error_.empty()) return Status(StatusCode::kEncodeError, error_);
   // PlanFingerprint only reads the plan, as the encoder does. A jthread,
   // so that a throw (bad_alloc) while encoding joins it instead of
   // terminating; a throw on the hasher's side leaves `hashed` false and
@@ -208,10 +204,7 @@ BinaryWriteResult Encoder::Run() {
   std::vector<std::pair<bpl::Tag, uint64_t>> sections;  // tag, body bytes
   Encode(body, sections);
   if (hasher.joinable()) hasher.join();
-  if (!error_.empty()) {
-    result.error = error_;
-    return result;
-  }
+  if (!error_.empty()) return Status(StatusCode::kEncodeError, error_);
   if (!hashed) fingerprint = PlanFingerprint(plan_);
   return Assemble(fingerprint, body, sections);
 }
@@ -243,7 +236,7 @@ void Encoder::Encode(BitWriter& body,
 BinaryWriteResult Encoder::Assemble(
     uint64_t fingerprint, const BitWriter& body,
     const std::vector<std::pair<bpl::Tag, uint64_t>>& sections) {
-  BinaryWriteResult result;
+  EncodedPlan result;
   result.fingerprint = fingerprint;
   BitWriter table;
   table.Write(sections.size(), 8);
@@ -258,9 +251,9 @@ BinaryWriteResult Encoder::Assemble(
   const uint64_t length = bpl::kMagic.size() + 16 + table.bytes().size() +
                           body.bytes().size() + bpl::kChecksumSize;
   if (length > UINT32_MAX) {
-    result.error =
-        fmt::format("the binary would be {} bytes, over 4 GiB", length);
-    return result;
+    return Status(
+        StatusCode::kEncodeError,
+        fmt::format("the binary would be {} bytes, over 4 GiB", length));
   }
   fixed.WriteLittleEndian(length, 4);
   std::string& file = result.bytes;

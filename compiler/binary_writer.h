@@ -8,6 +8,7 @@
 #include <string>
 
 #include "compiler/plan.h"
+#include "compiler/status.h"
 
 namespace biimaps {
 
@@ -18,17 +19,17 @@ struct BinaryWriteOptions {
   bool strip_names = false;
 };
 
-struct BinaryWriteResult {
-  std::string bytes;         // the whole file; empty on error
+struct EncodedPlan {
+  std::string bytes;         // the whole file
   uint64_t fingerprint = 0;  // compiler/fingerprint.h
-  std::string error;         // why the plan cannot be encoded; empty on success
-  [[nodiscard]] bool ok() const { return error.empty(); }
 };
+// The encoded plan, or kEncodeError saying why the plan cannot be encoded.
+using BinaryWriteResult = StatusOr<EncodedPlan>;
 
 // Encodes `plan`. REQUIRES nothing beyond plan.h's invariants: a plan
 // with unresolved references (kNone goals, variables, definitions), or
 // values the format cannot hold (priority outside 1..10, an id outside
-// id-bits, an enable string not of 1..16 '0'/'1'), gives an error instead.
+// id-bits, an enable string not of 1..16 '0'/'1'), gives kEncodeError.
 // A plan the front end and linter accepted always encodes.
 [[nodiscard]] BinaryWriteResult WriteBinaryPlan(
     const Plan& plan, const BinaryWriteOptions& options = {});

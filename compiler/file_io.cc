@@ -11,26 +11,25 @@
 
 namespace biimaps {
 
-std::optional<IoError> ReadFileBytes(const std::string& path,
-                                     uint64_t max_bytes, std::string& out,
-                                     bool& too_large) {
+Status ReadFileBytes(const std::string& path, uint64_t max_bytes,
+                     std::string& out, bool& too_large) {
   too_large = false;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    return IoError{
-        fmt::format("cannot open '{}': {}", path, std::strerror(errno))};
+    return IoFailure(
+        fmt::format("cannot open '{}': {}", path, std::strerror(errno)));
   }
   struct stat st {};
   uint64_t expected = 0;
   if (::stat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) {
-      return IoError{fmt::format("cannot read '{}': Is a directory", path)};
+      return IoFailure(fmt::format("cannot read '{}': Is a directory", path));
     }
     // Refuse before reading a byte: a huge file costs nothing.
     if (S_ISREG(st.st_mode) && static_cast<uint64_t>(st.st_size) > max_bytes) {
       too_large = true;
       out.clear();
-      return std::nullopt;
+      return {};
     }
     if (S_ISREG(st.st_mode)) expected = static_cast<uint64_t>(st.st_size);
   }
@@ -44,10 +43,9 @@ std::optional<IoError> ReadFileBytes(const std::string& path,
     in.read(out.data(), static_cast<std::streamsize>(expected));
     out.resize(static_cast<size_t>(in.gcount()));
     if (in.bad())
-      return IoError{
-          fmt::format("cannot read '{}': {}", path, std::strerror(errno))};
-    if (out.size() < expected)
-      return std::nullopt;  // it shrank: what was there
+      return IoFailure(
+          fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
+    if (out.size() < expected) return {};  // it shrank: what was there
   }
   // Pipes and other unsized files, or a file that grew since stat: read
   // in chunks up to the limit.
@@ -57,13 +55,13 @@ std::optional<IoError> ReadFileBytes(const std::string& path,
     if (out.size() > max_bytes) {
       too_large = true;
       out.clear();
-      return std::nullopt;
+      return {};
     }
   }
   if (in.bad())
-    return IoError{
-        fmt::format("cannot read '{}': {}", path, std::strerror(errno))};
-  return std::nullopt;
+    return IoFailure(
+        fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
+  return {};
 }
 
 }  // namespace biimaps

@@ -6,23 +6,19 @@
 #define BIIMAPS_COMPILER_FILE_IO_H_
 
 #include <cstdint>
-#include <optional>
 #include <string>
+
+#include "compiler/status.h"
 
 namespace biimaps {
 
-// Failure to read a file: the environment's problem, not the plan's.
-struct IoError {
-  std::string message;  // "cannot open 'x.xml': No such file or directory"
-};
-
 // Reads a whole file into `out`, refusing more than max_bytes (too_large
 // set, `out` empty, nothing read past the limit; a regular file is refused
-// before its first byte is read). Returns the error, or nullopt.
-[[nodiscard]] std::optional<IoError> ReadFileBytes(const std::string& path,
-                                                   uint64_t max_bytes,
-                                                   std::string& out,
-                                                   bool& too_large);
+// before its first byte is read: that is not a failure, the status is ok).
+// Returns kIoError ("cannot open 'x.xml': No such file or directory") when
+// the file cannot be read.
+Status ReadFileBytes(const std::string& path, uint64_t max_bytes,
+                     std::string& out, bool& too_large);
 
 }  // namespace biimaps
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "compiler/binary_format.h"
+#include "compiler/file_io.h"
 
 namespace biimaps {
 namespace {
@@ -47,10 +48,13 @@ int HexValue(char c) {
   return -1;
 }
 
+Status BadKeyFile(std::string message) {
+  return {StatusCode::kBadFormat, std::move(message)};
+}
+
 // The two lines of a key file, each without its line break ("\n" or
 // "\r\n"); the last line break may be missing. nullopt on anything else.
-std::optional<std::array<std::string_view, 2>> TwoLines(std::string_view text,
-                                                        std::string* error) {
+StatusOr<std::array<std::string_view, 2>> TwoLines(std::string_view text) {
   std::vector<std::string_view> lines;
   while (!text.empty()) {
     size_t end = text.find('\n');
@@ -60,23 +64,19 @@ std::optional<std::array<std::string_view, 2>> TwoLines(std::string_view text,
     text = end == std::string_view::npos ? "" : text.substr(end + 1);
   }
   if (lines.size() != 2) {
-    if (error)
-      *error = fmt::format("expected 2 lines, the file has {}", lines.size());
-    return std::nullopt;
+    return BadKeyFile(
+        fmt::format("expected 2 lines, the file has {}", lines.size()));
   }
   return std::array<std::string_view, 2>{lines[0], lines[1]};
 }
 
 // A key file's 32 bytes, after its header line.
-std::optional<std::array<uint8_t, 32>> ParseKeyFile(std::string_view text,
-                                                    std::string_view header,
-                                                    std::string* error) {
-  auto lines = TwoLines(text, error);
-  if (!lines) return std::nullopt;
-  if ((*lines)[0] != header) {
-    if (error) *error = fmt::format("line 1: expected '{}'", header);
-    return std::nullopt;
-  }
+StatusOr<std::array<uint8_t, 32>> ParseKeyFile(std::string_view text,
+                                               std::string_view header) {
+  auto lines = TwoLines(text);
+  if (!lines.ok()) return lines.status();
+  if ((*lines)[0] != header)
+    return BadKeyFile(fmt::format("line 1: expected '{}'", header));
   std::string_view hex = (*lines)[1];
   std::array<uint8_t, 32> out{};
   bool good = hex.size() == 2 * out.size();
@@ -86,20 +86,8 @@ std::optional<std::array<uint8_t, 32>> ParseKeyFile(std::string_view text,
     good = hi >= 0 && lo >= 0;
     out[i] = static_cast<uint8_t>(hi << 4 | lo);
   }
-  if (!good) {
-    if (error) *error = "line 2: expected 64 hex digits";
-    return std::nullopt;
-  }
+  if (!good) return BadKeyFile("line 2: expected 64 hex digits");
   return out;
-}
-
-uint32_t LengthField(std::string_view bytes) {
-  uint32_t length = 0;
-  for (size_t i = 0; i < 4; ++i) {
-    length |= uint32_t{static_cast<uint8_t>(bytes[bpl::kLengthOffset + i])}
-              << (8 * i);
-  }
-  return length;
 }
 
 struct Trailer {
@@ -235,18 +223,59 @@ std::string FormatPublicKeyFile(const PublicKey& key) {
   return fmt::format("{}\n{}\n", kPublicHeader, Hex(key));
 }
 
-std::optional<SecretKey> ParseSecretKeyFile(std::string_view text,
-                                            std::string* error) {
-  auto seed = ParseKeyFile(text, kSecretHeader, error);
-  if (!seed) return std::nullopt;
+StatusOr<SecretKey> ParseSecretKeyFile(std::string_view text) {
+  auto seed = ParseKeyFile(text, kSecretHeader);
+  if (!seed.ok()) return seed.status();
   SecretKey key(*seed);
   sodium_memzero(seed->data(), seed->size());
   return key;
 }
 
-std::optional<PublicKey> ParsePublicKeyFile(std::string_view text,
-                                            std::string* error) {
-  return ParseKeyFile(text, kPublicHeader, error);
+StatusOr<PublicKey> ParsePublicKeyFile(std::string_view text) {
+  return ParseKeyFile(text, kPublicHeader);
+}
+
+namespace {
+
+// The text of a key file, or why not; `kind` is "secret" or "public".
+StatusOr<std::string> KeyFileText(const std::string& path,
+                                  std::string_view kind) {
+  std::string text;
+  bool too_large = false;
+  if (Status read = ReadFileBytes(path, kMaxKeyFileBytes, text, too_large);
+      !read.ok()) {
+    return read;
+  }
+  if (too_large) {
+    return BadKeyFile(fmt::format("'{}' is not a {} key file: over {} bytes",
+                                  path, kind, kMaxKeyFileBytes));
+  }
+  return text;
+}
+
+// `parsed`, or its failure with the file named.
+template <typename Key>
+StatusOr<Key> Named(StatusOr<Key> parsed, const std::string& path,
+                    std::string_view kind) {
+  if (parsed.ok()) return parsed;
+  return BadKeyFile(fmt::format("'{}' is not a {} key file: {}", path, kind,
+                                parsed.status().message()));
+}
+
+}  // namespace
+
+StatusOr<SecretKey> LoadSecretKeyFile(const std::string& path) {
+  StatusOr<std::string> text = KeyFileText(path, "secret");
+  if (!text.ok()) return text.status();
+  StatusOr<SecretKey> key = Named(ParseSecretKeyFile(*text), path, "secret");
+  sodium_memzero(text->data(), text->size());
+  return key;
+}
+
+StatusOr<PublicKey> LoadPublicKeyFile(const std::string& path) {
+  StatusOr<std::string> text = KeyFileText(path, "public");
+  if (!text.ok()) return text.status();
+  return Named(ParsePublicKeyFile(*text), path, "public");
 }
 
 std::string SignBinaryPlan(std::string_view plan, const SecretKey& key) {
@@ -273,7 +302,7 @@ std::string SignBinaryPlan(std::string_view plan, const SecretKey& key) {
 std::string_view UnsignedPart(std::string_view bytes) {
   if (!LooksLikeBinaryPlan(bytes) || bytes.size() < bpl::kLengthOffset + 4)
     return bytes;
-  uint32_t length = LengthField(bytes);
+  const uint64_t length = bpl::LittleEndian(bytes, bpl::kLengthOffset, 4);
   if (length >= bytes.size()) return bytes;
   std::string_view rest = bytes.substr(length);
   size_t n = std::min(rest.size(), kSignatureMagic.size());
@@ -307,25 +336,42 @@ std::optional<Plan> ReadTrustedBinaryPlan(
   return read;
 }
 
-LoadResult LoadTrustedBinaryPlanFile(const std::string& path,
-                                     std::span<const PublicKey> trusted,
-                                     DiagnosticSink& sink) {
-  LoadResult result;
+BinaryPlanFile LoadBinaryPlanFile(const std::string& path,
+                                  std::span<const PublicKey> trusted,
+                                  DiagnosticSink& sink) {
   std::string bytes;
   bool too_large = false;
   // A signed plan is a plan of at most the limit plus its trailer.
-  result.io_error = ReadFileBytes(
+  Status read = ReadFileBytes(
       path, kMaxBinaryPlanBytes + kSignatureTrailerBytes, bytes, too_large);
-  if (result.io_error) return result;
+  if (!read.ok()) {
+    BinaryPlanFile unread;
+    unread.status = std::move(read);
+    return unread;
+  }
   if (too_large) {
     sink.Report(MakeDiagnostic<Code::kBinaryMalformed>(
         path, SourceLoc{}, kMaxBinaryPlanBytes,
         fmt::format("the file is over the limit of {} bytes",
                     kMaxBinaryPlanBytes)));
-    return result;
+    return {};
   }
-  result.plan = ReadTrustedBinaryPlan(bytes, path, trusted, sink);
-  return result;
+  return CheckBinaryPlanFile(std::move(bytes), path, trusted, sink);
+}
+
+BinaryPlanFile CheckBinaryPlanFile(std::string bytes, const std::string& path,
+                                   std::span<const PublicKey> trusted,
+                                   DiagnosticSink& sink) {
+  BinaryPlanFile file;
+  file.bytes = std::move(bytes);
+  // The header alone first, for `inspect`. Its diagnostics are dropped:
+  // the plan's reader reports the first problem itself, and with trusted
+  // keys that is the signature's, checked before anything else.
+  DiagnosticList header_list;
+  file.info = ReadBinaryInfo(UnsignedPart(file.bytes), path, header_list);
+  file.plan = ReadTrustedBinaryPlan(file.bytes, path, trusted, sink, nullptr,
+                                    &file.signature);
+  return file;
 }
 
 }  // namespace biimaps

@@ -33,7 +33,7 @@
 #include "compiler/binary_reader.h"
 #include "compiler/diagnostic.h"
 #include "compiler/plan.h"
-#include "compiler/xml_frontend.h"
+#include "compiler/status.h"
 
 namespace biimaps {
 
@@ -85,12 +85,18 @@ std::string KeyId(const PublicKey& key);
 // lower-case hex digits; each line ends with "\n".
 std::string FormatSecretKeyFile(const SecretKey& key);
 std::string FormatPublicKeyFile(const PublicKey& key);
-// nullopt, with *error ("line 2: expected 64 hex digits"), when `text` is
-// not such a file.
-std::optional<SecretKey> ParseSecretKeyFile(std::string_view text,
-                                            std::string* error);
-std::optional<PublicKey> ParsePublicKeyFile(std::string_view text,
-                                            std::string* error);
+// kBadFormat, saying where ("line 2: expected 64 hex digits"), when
+// `text` is not such a file.
+StatusOr<SecretKey> ParseSecretKeyFile(std::string_view text);
+StatusOr<PublicKey> ParsePublicKeyFile(std::string_view text);
+
+// Reads and parses the key file at `path` (at most kMaxKeyFileBytes):
+// kIoError when it cannot be read, else kBadFormat naming the file and
+// the problem ("'k.pub' is not a public key file: line 1: expected ...").
+// A secret key's text is never echoed, only where it failed to parse.
+inline constexpr uint64_t kMaxKeyFileBytes = 4096;
+StatusOr<SecretKey> LoadSecretKeyFile(const std::string& path);
+StatusOr<PublicKey> LoadPublicKeyFile(const std::string& path);
 
 // `plan` followed by its signature trailer. REQUIRES: `plan` is an
 // unsigned binary plan (WriteBinaryPlan's bytes).
@@ -121,11 +127,33 @@ std::optional<Plan> ReadTrustedBinaryPlan(
     BinaryInfo* info = nullptr,
     std::optional<SignatureInfo>* signature = nullptr);
 
-// LoadBinaryPlanFile with ReadTrustedBinaryPlan: io_error when the file
-// cannot be read; otherwise `plan` is what the reader returned.
-[[nodiscard]] LoadResult LoadTrustedBinaryPlanFile(
+// A binary plan file, read and checked.
+struct BinaryPlanFile {
+  Status status;      // not ok: the file could not be read; nothing else set
+  std::string bytes;  // the whole file as read
+  // The header and sections, when they check out, even when the body or
+  // the signature does not (so `inspect` can show them).
+  std::optional<BinaryInfo> info;
+  std::optional<Plan> plan;                // the plan, when it checks out
+  std::optional<SignatureInfo> signature;  // with `plan`, when signed
+};
+
+// The one loader of .bpl files (`decompile`, `inspect`, and `sim`,
+// `sweep`, `study`, `estimate` on a binary): reads `path`, refusing a file
+// over kMaxBinaryPlanBytes plus a trailer unread (BIM603), and checks it
+// with ReadTrustedBinaryPlan against `trusted` (empty: no signature is
+// required). What does not check out is reported to `sink`: one
+// diagnostic, BIM601-608.
+[[nodiscard]] BinaryPlanFile LoadBinaryPlanFile(
     const std::string& path, std::span<const PublicKey> trusted,
     DiagnosticSink& sink);
+
+// LoadBinaryPlanFile on bytes already read from `path` (a tool that read a
+// file to tell XML from binary by its magic). REQUIRES: `bytes` is at most
+// kMaxBinaryPlanBytes + kSignatureTrailerBytes long.
+[[nodiscard]] BinaryPlanFile CheckBinaryPlanFile(
+    std::string bytes, const std::string& path,
+    std::span<const PublicKey> trusted, DiagnosticSink& sink);
 
 }  // namespace biimaps
 

@@ -104,9 +104,9 @@ StoplightScriptLoad LoadStoplightScriptFile(const std::string& path,
   StoplightScriptLoad result;
   std::string bytes;
   bool too_large = false;
-  result.io_error =
+  result.status =
       ReadFileBytes(path, kMaxStoplightScriptBytes, bytes, too_large);
-  if (result.io_error) return result;
+  if (!result.status.ok()) return result;
   if (too_large) {
     sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
         path, SourceLoc{}, "file size",

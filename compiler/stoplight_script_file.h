@@ -62,7 +62,7 @@ std::optional<StoplightScriptFile> ParseStoplightScript(std::string_view xml,
                                                         DiagnosticSink& sink);
 
 struct StoplightScriptLoad {
-  std::optional<IoError> io_error;  // the file could not be read
+  Status status;  // not ok: the file could not be read
   std::optional<StoplightScriptFile> script;
 };
 

@@ -187,16 +187,16 @@ bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
 namespace {
 
 // Reads `path` for LoadPlanFile and LoadPlanFileThen: the bytes, or the
-// result to return (an IoError, or nothing after a size BIM004).
+// result to return (a failed read, or nothing after a size BIM004).
 std::optional<LoadResult> ReadPlanBytes(const std::string& path,
                                         const FrontEndOptions& options,
                                         DiagnosticSink& sink,
                                         std::string& bytes) {
   LoadResult result;
   bool too_large = false;
-  result.io_error =
+  result.status =
       ReadFileBytes(path, options.limits.max_file_bytes, bytes, too_large);
-  if (result.io_error) return result;
+  if (!result.status.ok()) return result;
   if (too_large) {
     sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
         path, SourceLoc{}, "file size",

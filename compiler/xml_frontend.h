@@ -64,10 +64,10 @@ std::optional<Plan> ParsePlan(std::string_view xml, std::string file,
                               DiagnosticSink& sink);
 
 // Reads `path` (refusing files over the size limit with BIM004, no read)
-// and parses it. Returns an IoError when the file cannot be read;
-// otherwise what ParsePlan returns, in `plan`.
+// and parses it. `status` is kIoError when the file cannot be read;
+// otherwise `plan` is what ParsePlan returns.
 struct LoadResult {
-  std::optional<IoError> io_error;
+  Status status;
   std::optional<Plan> plan;
   // LoadPlanFileThen: `then` ran on `plan` and that run stands. When
   // false, whatever `then` left behind is from a run that was thrown away.

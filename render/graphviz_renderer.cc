@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <mutex>
+#include <optional>
 
 namespace biimaps::render {
 namespace {
@@ -70,11 +71,10 @@ bool SplitMessages(const std::string& messages,
   return error;
 }
 
-RenderError Failure(std::string_view step,
-                    const std::vector<std::string>& lines) {
+Status Failure(std::string_view step, const std::vector<std::string>& lines) {
   std::string message = "graphviz could not " + std::string(step);
   for (const std::string& line : lines) message += "\n  " + line;
-  return RenderError{std::move(message)};
+  return {StatusCode::kRenderError, std::move(message)};
 }
 
 }  // namespace
@@ -110,9 +110,8 @@ std::optional<std::string> RenderLocked(std::string_view dot,
 
 }  // namespace
 
-std::optional<RenderError> RenderDot(std::string_view dot, ImageFormat format,
-                                     std::string& out,
-                                     std::vector<std::string>* warnings) {
+Status RenderDot(std::string_view dot, ImageFormat format, std::string& out,
+                 std::vector<std::string>* warnings) {
   out.clear();
   std::lock_guard<std::mutex> lock(GraphvizMutex());
   std::string messages;
@@ -131,7 +130,7 @@ std::optional<RenderError> RenderDot(std::string_view dot, ImageFormat format,
   if (warnings != nullptr) {
     warnings->insert(warnings->end(), lines.begin(), lines.end());
   }
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace biimaps::render

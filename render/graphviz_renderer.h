@@ -6,10 +6,11 @@
 #define BIIMAPS_RENDER_GRAPHVIZ_RENDERER_H_
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "compiler/status.h"
 
 namespace biimaps::render {
 
@@ -18,18 +19,13 @@ enum class ImageFormat : uint8_t { kSvg, kPng };
 // "svg", "png".
 std::string_view ImageFormatName(ImageFormat format);
 
-// Graphviz failed: bad DOT, a failed layout, a missing plugin. The message
-// says which step failed and what Graphviz said.
-struct RenderError {
-  std::string message;
-};
-
 // Lays `dot` out with the dot engine and renders it to `out` (replaced).
-// Thread-safe. Returns the failure, if any; `out` is then empty. When
-// `warnings` is given, Graphviz's warnings are appended to it, one a line.
-[[nodiscard]] std::optional<RenderError> RenderDot(
-    std::string_view dot, ImageFormat format, std::string& out,
-    std::vector<std::string>* warnings = nullptr);
+// Thread-safe. When Graphviz fails (bad DOT, a failed layout, a missing
+// plugin) returns kRenderError, whose message says which step failed and
+// what Graphviz said; `out` is then empty. When `warnings` is given,
+// Graphviz's warnings are appended to it, one a line.
+Status RenderDot(std::string_view dot, ImageFormat format, std::string& out,
+                 std::vector<std::string>* warnings = nullptr);
 
 }  // namespace biimaps::render
 

@@ -73,3 +73,11 @@ biimaps_test(render_command_test
 biimaps_test(sim_command_test
   SOURCES sim_command_test.cc
   LIBS biimaps_cli)
+
+# The hostile corpus through the executable: exit codes and located
+# errors, damaged binaries, no control character on the terminal, output
+# paths that are inputs, devices or links.
+biimaps_test(cli_hostile_test
+  SOURCES hostile_cli_test.cc
+  LIBS biimaps_cli)
+add_dependencies(cli_hostile_test biimaps)

@@ -177,7 +177,7 @@ TEST_P(BigPlanTest, CompileWritesTheReferenceEncodingOrNothing) {
   }
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_TRUE(ref.plan.has_value());
-  EXPECT_TRUE(ReadFile(out) == WriteBinaryPlan(*ref.plan).bytes);
+  EXPECT_TRUE(ReadFile(out) == WriteBinaryPlan(*ref.plan)->bytes);
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, BigPlanTest, ::testing::ValuesIn(Variants()),

@@ -167,9 +167,8 @@ TEST_F(BinaryCli, KeygenWritesASecretOnlyTheOwnerReadsAndRefusesToReplaceIt) {
             fs::perms::owner_read | fs::perms::owner_write |
                 fs::perms::group_read | fs::perms::others_read);
   std::string secret = ReadFile(Path("fleet.key"));
-  std::optional<PublicKey> pub =
-      ParsePublicKeyFile(ReadFile(Path("fleet.pub")), nullptr);
-  ASSERT_TRUE(pub);
+  StatusOr<PublicKey> pub = ParsePublicKeyFile(ReadFile(Path("fleet.pub")));
+  ASSERT_TRUE(pub.ok());
   EXPECT_EQ(run.out, Path("fleet.key") + ", " + Path("fleet.pub") +
                          ": Ed25519 key " + KeyId(*pub) + "\n");
 

@@ -6,10 +6,12 @@
 #define BIIMAPS_TESTS_CLI_CLI_TEST_UTIL_H_
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/command.h"
@@ -33,6 +35,29 @@ inline CliRun RunBiimaps(const std::vector<std::string>& args,
   run.err = err.str();
   return run;
 }
+
+// A fixture with a fresh scratch directory for each test, removed after
+// it: <tmp>/biimaps-<prefix>-<pid>-<test name>.
+class ScratchDirTest : public ::testing::Test {
+ protected:
+  explicit ScratchDirTest(std::string prefix) : prefix_(std::move(prefix)) {}
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("biimaps-" + prefix_ + "-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  // `name` in the scratch directory.
+  [[nodiscard]] std::string Path(const std::string& name) const {
+    return (dir_ / name).string();
+  }
+  std::filesystem::path dir_;
+
+ private:
+  std::string prefix_;
+};
 
 class RepoRootEnvironment : public ::testing::Environment {
  public:

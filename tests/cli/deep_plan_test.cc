@@ -103,14 +103,14 @@ void RendersToDot() {
 void CompilesDecompilesAndRoundTrips() {
   const Plan& plan = DeepPlan();
   BinaryWriteResult written = WriteBinaryPlan(plan, {});
-  ASSERT_TRUE(written.ok()) << written.error;
-  EXPECT_EQ(written.fingerprint, PlanFingerprint(plan));
+  ASSERT_TRUE(written.ok()) << written.status().message();
+  EXPECT_EQ(written->fingerprint, PlanFingerprint(plan));
   DiagnosticList list;
-  std::optional<Plan> read = ReadBinaryPlan(written.bytes, "deep.bpl", list);
+  std::optional<Plan> read = ReadBinaryPlan(written->bytes, "deep.bpl", list);
   ASSERT_TRUE(read.has_value()) << list.items()[0].message;
   EXPECT_EQ(read->goals.size(), plan.goals.size());
-  EXPECT_EQ(PlanFingerprint(*read), written.fingerprint);
-  EXPECT_EQ(WriteBinaryPlan(*read, {}).bytes, written.bytes);
+  EXPECT_EQ(PlanFingerprint(*read), written->fingerprint);
+  EXPECT_EQ(WriteBinaryPlan(*read, {})->bytes, written->bytes);
   const std::string xml = WritePlanXml(*read);
   EXPECT_EQ(Count(xml, "<goal "), static_cast<size_t>(kDepth));
   EXPECT_EQ(Count(xml, "</goal>"), static_cast<size_t>(kDepth));
@@ -171,9 +171,9 @@ TEST(DeepPlanTest, EveryStageAfterTheFrontEnd) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   BinaryWriteResult written = WriteBinaryPlan(DeepPlan(), {});
-  ASSERT_TRUE(written.ok()) << written.error;
+  ASSERT_TRUE(written.ok()) << written.status().message();
   const std::string bpl = (dir / "deep.bpl").string();
-  ASSERT_FALSE(WriteFileAtomically(bpl, written.bytes));
+  ASSERT_TRUE(WriteFileAtomically(bpl, written->bytes).ok());
   {
     SCOPED_TRACE("biimaps decompile, lint");
     DecompileWritesTheDeepXmlAndLintRefusesIt(dir, bpl);

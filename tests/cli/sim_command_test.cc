@@ -321,5 +321,71 @@ TEST(SimCommandTest, ControlCharactersInNamesAreEscaped) {
   for (const std::string& f : {plan, log}) std::filesystem::remove(f);
 }
 
+// --trust: sim, sweep, study and estimate run a binary only when one of
+// the keys verifies its signature (tests/data/signed/README.md).
+std::string Signed(const std::string& name) {
+  return std::string(BIIMAPS_SOURCE_DIR) + "/tests/data/signed/" + name;
+}
+
+TEST(SimTrustTest, ASignedPlanByATrustedKeyRuns) {
+  Result r = Cli({"sim", Signed("signed.bpl"), "--trust", Signed("other.pub"),
+                  "--trust", Signed("fleet.pub")});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("efficiency"));
+  // Without --trust a binary runs signed or not, as before.
+  EXPECT_EQ(Cli({"sim", Signed("signed.bpl")}).code, 0);
+  EXPECT_EQ(Cli({"sim", Signed("unsigned.bpl")}).code, 0);
+}
+
+TEST(SimTrustTest, UnsignedUntrustedAndChangedPlansAreRefused) {
+  struct Case {
+    std::string file;
+    std::string code;
+  };
+  for (const Case& c :
+       std::vector<Case>{{"unsigned.bpl", "[BIM605]"},
+                         {"other-signer.bpl", "[BIM606]"},
+                         {"tampered.bpl", "[BIM607]"},
+                         {"truncated-signature.bpl", "[BIM608]"}}) {
+    Result r = Cli({"sim", Signed(c.file), "--trust", Signed("fleet.pub")});
+    EXPECT_EQ(r.code, 1) << c.file;
+    EXPECT_THAT(r.err, HasSubstr(c.code)) << c.file;
+    EXPECT_THAT(r.err, HasSubstr("has errors; not simulated")) << c.file;
+    EXPECT_TRUE(r.out.empty()) << c.file;
+  }
+}
+
+TEST(SimTrustTest, SweepStudyAndEstimateRequireTheSignatureToo) {
+  const std::vector<std::string> grid = {"--systems", "biimaps", "--vehicles",
+                                         "2",         "--comm",  "1",
+                                         "--trials",  "1"};
+  for (const std::string& command : {"sweep", "study", "estimate"}) {
+    std::vector<std::string> args = {command, Signed("unsigned.bpl"), "--trust",
+                                     Signed("fleet.pub")};
+    if (command != "estimate")
+      args.insert(args.end(), grid.begin(), grid.end());
+    Result r = Cli(args);
+    EXPECT_EQ(r.code, 1) << command << r.err;
+    EXPECT_THAT(r.err, HasSubstr("[BIM605]")) << command;
+    args[1] = Signed("signed.bpl");
+    if (command == "estimate") args.insert(args.end(), {"--trials", "1"});
+    r = Cli(args);
+    EXPECT_EQ(r.code, 0) << command << r.err;
+  }
+}
+
+TEST(SimTrustTest, AnXmlPlanOrABadKeyFileIsAUsageError) {
+  Result r =
+      Cli({"sim", Signed("mission.xml"), "--trust", Signed("fleet.pub")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--trust needs a signed binary plan (.bpl)"));
+  r = Cli({"sim", Signed("signed.bpl"), "--trust", Signed("fleet.key")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("is not a public key file"));
+  r = Cli({"sim", Signed("signed.bpl"), "--trust", Signed("none.pub")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("cannot open"));
+}
+
 }  // namespace
 }  // namespace biimaps::cli

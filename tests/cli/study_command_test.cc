@@ -5,7 +5,6 @@
 // whether its plans were generated in memory or read from a directory.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -25,20 +24,9 @@ using ::biimaps::testing::ReadFile;
 using testing::CliRun;
 using testing::RunBiimaps;
 
-class GenerateStudyTest : public ::testing::Test {
+class GenerateStudyTest : public testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("biimaps-study-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  [[nodiscard]] std::string Path(const std::string& name) const {
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
+  GenerateStudyTest() : ScratchDirTest("study-test") {}
 };
 
 // Tiny plans (2-3 legs of 100-150 m) keep a study to a fraction of a second.

@@ -5,7 +5,6 @@
 // refused naming the shard with nothing written, and the Slurm scripts
 // expect the very part lines the shards write.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -27,19 +26,9 @@ const std::vector<std::string> kGrid = {
     "--systems", "biimaps,stoplight", "--vehicles", "2",      "--comm",
     "1.0,0.5",   "--trials",          "2",          "--seed", "4"};
 
-class StudyMergeTest : public ::testing::Test {
+class StudyMergeTest : public testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("biimaps-study-merge-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  [[nodiscard]] std::string Path(const std::string& name) const {
-    return (dir_ / name).string();
-  }
+  StudyMergeTest() : ScratchDirTest("study-merge-test") {}
   // `biimaps study PLANS... GRID EXTRA...`.
   CliRun Study(const std::vector<std::string>& plans,
                const std::vector<std::string>& extra) {
@@ -84,7 +73,6 @@ class StudyMergeTest : public ::testing::Test {
       EXPECT_EQ(ReadFile(Path(std::string("m-") + f)), ReadFile(Path(f))) << f;
     }
   }
-  fs::path dir_;
 };
 
 TEST_F(StudyMergeTest, GeneratedPlansMergeToTheOneProcessStudy) {

@@ -6,7 +6,6 @@
 // very part lines the shards write. tests/scripts/slurm_test.sh runs the
 // scripts on a real Slurm.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -32,19 +31,9 @@ const std::vector<std::string> kSweep = {"sweep",      "plans/mcm-4auv.xml",
                                          "--trials",   "2",
                                          "--seed",     "5"};
 
-class SweepMergeTest : public ::testing::Test {
+class SweepMergeTest : public testing::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("biimaps-merge-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  [[nodiscard]] std::string Path(const std::string& name) const {
-    return (dir_ / name).string();
-  }
+  SweepMergeTest() : ScratchDirTest("merge-test") {}
   // The sweep with `extra` options; its output file's bytes.
   // An option of `extra` that kSweep has replaces its value there.
   std::string Sweep(const std::vector<std::string>& extra,
@@ -80,7 +69,6 @@ class SweepMergeTest : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     return RunBiimaps(args);
   }
-  fs::path dir_;
 };
 
 TEST_F(SweepMergeTest, PartsMergeToTheOneProcessCsvAndChart) {

@@ -23,9 +23,29 @@ biimaps_test(frontend_hostile_test
   SOURCES frontend_hostile_test.cc
   LIBS biimaps_schema biimaps_lint Threads::Threads)
 
+# The rest of the hostile corpus: numbers, invalid UTF-8, huge inputs,
+# each through the front end and linter, the clean ones on through the
+# binary format, DOT and a simulated run (tests/cli/hostile_cli_test.cc
+# runs the corpus through the executable).
+biimaps_test(hostile_corpus_test
+  SOURCES hostile_corpus_test.cc
+  LIBS biimaps_schema biimaps_lint biimaps_render biimaps_sim)
+
+# The second round of hostile shapes: cancellation, the diagnostic cap,
+# escaping, the one id and name rule, DOCTYPEs anywhere, the deep check's
+# budget.
+biimaps_test(hostile_round2_test
+  SOURCES hostile_round2_test.cc
+  LIBS biimaps_schema biimaps_report biimaps_executor Threads::Threads)
+
 # Effective priority: ranks against the definition, deep plans.
 biimaps_test(compiler_effective_priority_test
   SOURCES effective_priority_test.cc
+  LIBS biimaps_compiler)
+
+# Status and StatusOr, the one type for failures of the environment.
+biimaps_test(compiler_status_test
+  SOURCES status_test.cc
   LIBS biimaps_compiler)
 
 # The one XML escaper the hand-built writers share.

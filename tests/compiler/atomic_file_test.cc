@@ -36,8 +36,9 @@ class AtomicFileTest : public ::testing::Test {
 
 TEST_F(AtomicFileTest, WritesAndReplaces) {
   fs::path out = dir_ / "out.bin";
-  ASSERT_FALSE(WriteFileAtomically(out.string(), "first"));
-  ASSERT_FALSE(WriteFileAtomically(out.string(), std::string("se\0cond", 7)));
+  ASSERT_TRUE(WriteFileAtomically(out.string(), "first").ok());
+  ASSERT_TRUE(
+      WriteFileAtomically(out.string(), std::string("se\0cond", 7)).ok());
   EXPECT_EQ(ReadFile(out), std::string("se\0cond", 7));
   EXPECT_EQ(
       std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
@@ -45,14 +46,15 @@ TEST_F(AtomicFileTest, WritesAndReplaces) {
 
 TEST_F(AtomicFileTest, FailureLeavesTheEarlierFileIntact) {
   fs::path out = dir_ / "out.bin";
-  ASSERT_FALSE(WriteFileAtomically(out.string(), "earlier"));
+  ASSERT_TRUE(WriteFileAtomically(out.string(), "earlier").ok());
   // Root may write into a read-only directory, so make the rename fail by
   // putting a directory where the temporary file's target is.
   fs::path blocked = dir_ / "blocked";
   fs::create_directories(blocked / "child");
-  auto error = WriteFileAtomically(blocked.string(), "new");
-  ASSERT_TRUE(error);
-  EXPECT_THAT(error->message,
+  Status error = WriteFileAtomically(blocked.string(), "new");
+  ASSERT_FALSE(error.ok());
+  EXPECT_EQ(error.code(), StatusCode::kIoError);
+  EXPECT_THAT(error.message(),
               HasSubstr("cannot write '" + blocked.string() + "'"));
   EXPECT_TRUE(fs::is_directory(blocked / "child"));
   EXPECT_EQ(ReadFile(out), "earlier");
@@ -62,10 +64,10 @@ TEST_F(AtomicFileTest, FailureLeavesTheEarlierFileIntact) {
 }
 
 TEST_F(AtomicFileTest, MissingDirectoryIsAnError) {
-  auto error =
+  Status error =
       WriteFileAtomically((dir_ / "no" / "such" / "file").string(), "x");
-  ASSERT_TRUE(error);
-  EXPECT_THAT(error->message, HasSubstr("No such file or directory"));
+  ASSERT_FALSE(error.ok());
+  EXPECT_THAT(error.message(), HasSubstr("No such file or directory"));
 }
 
 }  // namespace

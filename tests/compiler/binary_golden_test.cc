@@ -56,19 +56,19 @@ void CheckGolden(bool strip, const std::string& hex_path,
       testing::LoadCleanPlan("tests/data/binary/small.xml");
   ASSERT_TRUE(plan);
   BinaryWriteResult written = WriteBinaryPlan(*plan, {.strip_names = strip});
-  ASSERT_TRUE(written.ok()) << written.error;
+  ASSERT_TRUE(written.ok()) << written.status().message();
   DiagnosticList list;
   BinaryInfo info;
-  ASSERT_TRUE(ReadBinaryPlan(written.bytes, "small.bpl", list, &info));
+  ASSERT_TRUE(ReadBinaryPlan(written->bytes, "small.bpl", list, &info));
   if (std::getenv("BIIMAPS_UPDATE_GOLDEN") != nullptr) {
     std::ofstream(hex_path, std::ios::binary)
-        << AnnotatedHex(written.bytes, info);
+        << AnnotatedHex(written->bytes, info);
   }
-  EXPECT_EQ(written.bytes, FromHex(ReadFile(hex_path)))
+  EXPECT_EQ(written->bytes, FromHex(ReadFile(hex_path)))
       << "now:\n"
-      << AnnotatedHex(written.bytes, info);
+      << AnnotatedHex(written->bytes, info);
   // The .bpl beside it (used by the CLI goldens) holds the same bytes.
-  EXPECT_EQ(written.bytes, ReadFile(bpl_path));
+  EXPECT_EQ(written->bytes, ReadFile(bpl_path));
 }
 
 TEST(BinaryGolden, NamedSmallPlan) {

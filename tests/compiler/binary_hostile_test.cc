@@ -117,7 +117,7 @@ TEST(BinaryHostile, ChangesBehindAValidChecksum) {
           continue;
         }
         ++accepted;
-        EXPECT_EQ(WriteBinaryPlan(*plan, {.strip_names = stripped}).bytes,
+        EXPECT_EQ(WriteBinaryPlan(*plan, {.strip_names = stripped})->bytes,
                   bytes)
             << what;
       }

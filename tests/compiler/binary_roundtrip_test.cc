@@ -31,16 +31,16 @@ using testing::RepositoryXmlFiles;
 // XML -> bpl -> XML -> bpl: identical bytes, and the XML is a fixed point.
 void CheckRoundTrip(const Plan& plan, bool strip) {
   BinaryWriteResult first = WriteBinaryPlan(plan, {.strip_names = strip});
-  ASSERT_TRUE(first.ok()) << first.error;
-  EXPECT_EQ(first.fingerprint, PlanFingerprint(plan));
+  ASSERT_TRUE(first.ok()) << first.status().message();
+  EXPECT_EQ(first->fingerprint, PlanFingerprint(plan));
 
   DiagnosticList read_diags;
-  std::optional<Plan> read = ReadBinaryPlan(first.bytes, "x.bpl", read_diags);
+  std::optional<Plan> read = ReadBinaryPlan(first->bytes, "x.bpl", read_diags);
   ASSERT_TRUE(read) << (read_diags.items().empty()
                             ? ""
                             : read_diags.items()[0].message);
   EXPECT_TRUE(read_diags.items().empty());
-  EXPECT_EQ(PlanFingerprint(*read), first.fingerprint);
+  EXPECT_EQ(PlanFingerprint(*read), first->fingerprint);
 
   std::string xml = WritePlanXml(*read);
   DiagnosticList parse_diags;
@@ -50,8 +50,8 @@ void CheckRoundTrip(const Plan& plan, bool strip) {
                                 ? ""
                                 : parse_diags.items()[0].message);
   BinaryWriteResult second = WriteBinaryPlan(*reparsed, {.strip_names = strip});
-  ASSERT_TRUE(second.ok()) << second.error;
-  EXPECT_EQ(second.bytes, first.bytes) << xml;
+  ASSERT_TRUE(second.ok()) << second.status().message();
+  EXPECT_EQ(second->bytes, first->bytes) << xml;
   EXPECT_EQ(WritePlanXml(*reparsed), xml);
 }
 
@@ -76,9 +76,9 @@ TEST(BinaryRoundTrip, CompilingTwiceGivesIdenticalBytes) {
     std::optional<Plan> b = LoadCleanPlan(path);
     if (!a) continue;
     SCOPED_TRACE(path);
-    EXPECT_EQ(WriteBinaryPlan(*a).bytes, WriteBinaryPlan(*b).bytes);
-    EXPECT_EQ(WriteBinaryPlan(*a, {.strip_names = true}).bytes,
-              WriteBinaryPlan(*b, {.strip_names = true}).bytes);
+    EXPECT_EQ(WriteBinaryPlan(*a)->bytes, WriteBinaryPlan(*b)->bytes);
+    EXPECT_EQ(WriteBinaryPlan(*a, {.strip_names = true})->bytes,
+              WriteBinaryPlan(*b, {.strip_names = true})->bytes);
   }
 }
 
@@ -89,13 +89,13 @@ TEST(BinaryRoundTrip, StrippedAndNamedCarryTheSameFingerprint) {
     SCOPED_TRACE(path);
     BinaryWriteResult named = WriteBinaryPlan(*plan);
     BinaryWriteResult stripped = WriteBinaryPlan(*plan, {.strip_names = true});
-    EXPECT_EQ(named.fingerprint, stripped.fingerprint);
-    EXPECT_LT(stripped.bytes.size(), named.bytes.size());
+    EXPECT_EQ(named->fingerprint, stripped->fingerprint);
+    EXPECT_LT(stripped->bytes.size(), named->bytes.size());
     DiagnosticList list;
     BinaryInfo a;
     BinaryInfo b;
-    ASSERT_TRUE(ReadBinaryPlan(named.bytes, "n.bpl", list, &a));
-    ASSERT_TRUE(ReadBinaryPlan(stripped.bytes, "s.bpl", list, &b));
+    ASSERT_TRUE(ReadBinaryPlan(named->bytes, "n.bpl", list, &a));
+    ASSERT_TRUE(ReadBinaryPlan(stripped->bytes, "s.bpl", list, &b));
     EXPECT_EQ(a.fingerprint, b.fingerprint);
     EXPECT_TRUE(a.has_names);
     EXPECT_FALSE(b.has_names);
@@ -152,8 +152,9 @@ TEST(BinaryWriter, RefusesWhatTheFormatCannotHold) {
     Plan plan = *base;
     edit(plan);
     BinaryWriteResult r = WriteBinaryPlan(plan);
-    EXPECT_TRUE(r.bytes.empty());
-    return r.error;
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.status().code(), StatusCode::kEncodeError);
+    return r.status().message();
   };
   EXPECT_EQ(
       error_of([](Plan& p) { p.goals[1].name = "Sur\tvey"; }),
@@ -195,9 +196,9 @@ TEST(BinaryWriter, NumberPoolIsSortedAndDistinct) {
     plan.definitions.push_back(d);
   }
   BinaryWriteResult r = WriteBinaryPlan(plan);
-  ASSERT_TRUE(r.ok()) << r.error;
+  ASSERT_TRUE(r.ok()) << r.status().message();
   DiagnosticList list;
-  std::optional<BinaryInfo> info = ReadBinaryInfo(r.bytes, "n.bpl", list);
+  std::optional<BinaryInfo> info = ReadBinaryInfo(r->bytes, "n.bpl", list);
   ASSERT_TRUE(info);
   const BinarySection* numbers = nullptr;
   for (const BinarySection& s : info->sections) {
@@ -205,7 +206,7 @@ TEST(BinaryWriter, NumberPoolIsSortedAndDistinct) {
   }
   ASSERT_NE(numbers, nullptr);
   BitReader in(
-      std::string_view(r.bytes).substr(numbers->offset, numbers->size));
+      std::string_view(r->bytes).substr(numbers->offset, numbers->size));
   const uint64_t n32 = in.ReadVarint();
   const uint64_t n64 = in.ReadVarint();
   std::vector<uint64_t> pool;
@@ -234,7 +235,7 @@ TEST(BinaryWriter, NumberPoolIsSortedAndDistinct) {
   std::set<uint64_t> in_pool(pool.begin(), pool.end());
   EXPECT_EQ(in_pool.size(), pool.size());
   for (uint64_t bits : used) EXPECT_TRUE(in_pool.count(bits)) << bits;
-  std::optional<Plan> read = ReadBinaryPlan(r.bytes, "n.bpl", list);
+  std::optional<Plan> read = ReadBinaryPlan(r->bytes, "n.bpl", list);
   ASSERT_TRUE(read);
   ASSERT_EQ(read->definitions.size(), plan.definitions.size());
   for (size_t i = 0; i < plan.definitions.size(); ++i) {
@@ -260,10 +261,10 @@ TEST(BinarySize, LochEarnStrippedIsAtMostHalfOfGzip9) {
   BinaryWriteResult stripped = WriteBinaryPlan(*plan, {.strip_names = true});
   ASSERT_TRUE(stripped.ok());
   std::printf("loch-earn: stripped %zu bytes, gzip -9 %ld bytes, ratio %.2f\n",
-              stripped.bytes.size(), gzip_bytes,
-              static_cast<double>(stripped.bytes.size()) /
+              stripped->bytes.size(), gzip_bytes,
+              static_cast<double>(stripped->bytes.size()) /
                   static_cast<double>(gzip_bytes));
-  EXPECT_LE(2 * static_cast<long>(stripped.bytes.size()), gzip_bytes);
+  EXPECT_LE(2 * static_cast<long>(stripped->bytes.size()), gzip_bytes);
 }
 
 }  // namespace

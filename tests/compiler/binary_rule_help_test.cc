@@ -63,20 +63,20 @@ TEST(BinaryRuleHelp, BadExamplesGiveTheirCodeAndGoodOnesCompile) {
         help.code == Code::kFingerprintMismatch) {
       // One byte apart from the real thing, besides a recomputed checksum.
       std::string bad = BinaryOfExample(help.bad_example);
-      ASSERT_EQ(bad.size(), written.bytes.size());
+      ASSERT_EQ(bad.size(), written->bytes.size());
       int differ = 0;
       for (size_t i = 0; i + 4 < bad.size(); ++i)
-        differ += bad[i] != written.bytes[i];
+        differ += bad[i] != written->bytes[i];
       EXPECT_EQ(differ, 1);
     }
     if (help.code == Code::kPlanUnsigned) {
-      EXPECT_EQ(BinaryOfExample(help.bad_example), written.bytes);
+      EXPECT_EQ(BinaryOfExample(help.bad_example), written->bytes);
     }
     if (help.code == Code::kMalformedSignature) {
       // The good example signed with the trusted key, one byte short.
       std::string bad = BinaryOfExample(help.bad_example);
-      ASSERT_EQ(bad.size(), written.bytes.size() + kSignatureTrailerBytes - 1);
-      EXPECT_EQ(bad.substr(0, written.bytes.size()), written.bytes);
+      ASSERT_EQ(bad.size(), written->bytes.size() + kSignatureTrailerBytes - 1);
+      EXPECT_EQ(bad.substr(0, written->bytes.size()), written->bytes);
       // The missing byte (the signature's last, 01) makes it whole again.
       DiagnosticList whole;
       EXPECT_TRUE(ReadTrustedBinaryPlan(
@@ -89,7 +89,7 @@ TEST(BinaryRuleHelp, BadExamplesGiveTheirCodeAndGoodOnesCompile) {
     }
     if (help.code == Code::kBinaryMalformed) {
       EXPECT_EQ(BinaryOfExample(help.bad_example),
-                written.bytes.substr(0, written.bytes.size() - 1));
+                written->bytes.substr(0, written->bytes.size() - 1));
     }
   }
   EXPECT_EQ(rows, 8);

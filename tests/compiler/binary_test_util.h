@@ -19,7 +19,8 @@ namespace biimaps::testing {
 inline std::optional<Plan> LoadCleanPlan(const std::string& path) {
   DiagnosticList list;
   LoadResult loaded = schema::LoadPlan(path, list);
-  if (loaded.io_error || !loaded.plan || list.HasErrors()) return std::nullopt;
+  if (!loaded.status.ok() || !loaded.plan || list.HasErrors())
+    return std::nullopt;
   lint::Lint(*loaded.plan, {}, list);
   if (list.HasErrors()) return std::nullopt;
   return std::move(loaded.plan);

@@ -150,7 +150,7 @@ TEST(Fingerprint, BinaryReaderAgreesWithTheFrontEnd) {
         WriteBinaryPlan(*parsed.plan, {.strip_names = strip});
     ASSERT_TRUE(written.ok());
     DiagnosticList list;
-    std::optional<Plan> read = ReadBinaryPlan(written.bytes, "p.bpl", list);
+    std::optional<Plan> read = ReadBinaryPlan(written->bytes, "p.bpl", list);
     ASSERT_TRUE(read);
     EXPECT_EQ(PlanFingerprint(*read), PlanFingerprint(*parsed.plan));
   }

@@ -125,7 +125,7 @@ TEST(Figure2Test, PlanDefinesTheExcerptsRefsAndLintsClean) {
   DiagnosticList list;
   LoadResult loaded =
       schema::LoadPlan(SourcePath("plans/figure2-waypoint.xml"), list);
-  ASSERT_FALSE(loaded.io_error.has_value());
+  ASSERT_TRUE(loaded.status.ok());
   ASSERT_TRUE(loaded.plan.has_value()) << Summary(list.items());
   const Plan& plan = *loaded.plan;
   EXPECT_EQ(Summary(list.items()), "");
@@ -206,7 +206,7 @@ TEST_P(HostileFileTest, RefusedWithItsCodeAtItsLocation) {
   double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
-  ASSERT_FALSE(loaded.io_error.has_value()) << loaded.io_error->message;
+  ASSERT_TRUE(loaded.status.ok()) << loaded.status.message();
   std::vector<Diagnostic> diagnostics = list.Take();
   SortDiagnostics(diagnostics);
   EXPECT_EQ(Summary(diagnostics), file.expected) << file.path;
@@ -332,7 +332,7 @@ TEST(GeneratedHostileTest, EmptyDocument) {
   DiagnosticList list;
   LoadResult loaded = schema::LoadPlan(
       SourcePath("tests/data/frontend/bim001-empty-file.xml"), list);
-  ASSERT_FALSE(loaded.io_error.has_value());
+  ASSERT_TRUE(loaded.status.ok());
   EXPECT_EQ(Summary(list.items()), expected);
   EXPECT_FALSE(loaded.plan.has_value());
 }

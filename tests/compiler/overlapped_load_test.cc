@@ -43,7 +43,7 @@ std::string Loc(SourceLoc loc) {
 std::string Dump(const Plan& plan) {
   std::string out = WritePlanXml(plan);
   const BinaryWriteResult binary = WriteBinaryPlan(plan);
-  out += binary.bytes + binary.error + "\n" + Loc(plan.loc);
+  out += binary->bytes + binary.status().message() + "\n" + Loc(plan.loc);
   for (const Definition& d : plan.definitions) out += Loc(d.loc);
   for (const WorldVariable& v : plan.variables) out += Loc(v.loc);
   for (const Vehicle& v : plan.fleet) out += Loc(v.loc);
@@ -259,7 +259,7 @@ ThenRun LoadThen(const std::string& path, uint64_t overlap_min_bytes) {
   run.report = Summary(list.Take());
   if (loaded.plan) run.plan = Dump(*loaded.plan);
   run.then_ran = loaded.then_ran;
-  if (loaded.io_error) run.report += "io: " + loaded.io_error->message;
+  if (!loaded.status.ok()) run.report += "io: " + loaded.status.message();
   return run;
 }
 

@@ -3,6 +3,7 @@
 // truncated or changed file when it is given trusted keys.
 #include "compiler/plan_signature.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <set>
@@ -16,6 +17,7 @@
 namespace biimaps {
 namespace {
 
+using ::testing::HasSubstr;
 using testing::ReadFile;
 
 std::array<uint8_t, kKeySeedBytes> Seed(uint8_t first) {
@@ -31,7 +33,7 @@ std::string Compiled(const std::string& path) {
   if (!plan) return "";
   BinaryWriteResult written = WriteBinaryPlan(*plan);
   EXPECT_TRUE(written.ok());
-  return written.bytes;
+  return written->bytes;
 }
 
 // The code of the one diagnostic a refused read reports.
@@ -89,7 +91,7 @@ TEST(PlanSignature, SignedPlansReadWithAndWithoutKeys) {
     EXPECT_TRUE(signature->verified);
     EXPECT_EQ(signature->offset, plain.size());
     EXPECT_EQ(signature->key_id, KeyId(Fleet().public_key()));
-    EXPECT_EQ(WriteBinaryPlan(*plan).bytes, plain);
+    EXPECT_EQ(WriteBinaryPlan(*plan)->bytes, plain);
 
     // No key required: signed and unsigned both read, nothing verified.
     signature.reset();
@@ -168,22 +170,20 @@ TEST(PlanSignature, KeysSharingAnIdAreAllTried) {
 
 TEST(PlanSignature, KeyFilesRoundTripAndBadOnesSayWhy) {
   SecretKey fresh = GenerateSecretKey();
-  std::string error;
-  std::optional<SecretKey> back =
-      ParseSecretKeyFile(FormatSecretKeyFile(fresh), &error);
-  ASSERT_TRUE(back) << error;
+  StatusOr<SecretKey> back = ParseSecretKeyFile(FormatSecretKeyFile(fresh));
+  ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(back->public_key(), fresh.public_key());
   EXPECT_NE(GenerateSecretKey().public_key(), fresh.public_key());
-  std::optional<PublicKey> pub =
-      ParsePublicKeyFile(FormatPublicKeyFile(fresh.public_key()), &error);
-  ASSERT_TRUE(pub) << error;
+  StatusOr<PublicKey> pub =
+      ParsePublicKeyFile(FormatPublicKeyFile(fresh.public_key()));
+  ASSERT_TRUE(pub.ok()) << pub.status().message();
   EXPECT_EQ(*pub, fresh.public_key());
 
   std::string text = FormatPublicKeyFile(fresh.public_key());
   std::string crlf = text;
   crlf.insert(crlf.find('\n'), "\r");
-  EXPECT_TRUE(ParsePublicKeyFile(crlf, &error));
-  EXPECT_TRUE(ParsePublicKeyFile(text.substr(0, text.size() - 1), &error));
+  EXPECT_TRUE(ParsePublicKeyFile(crlf).ok());
+  EXPECT_TRUE(ParsePublicKeyFile(text.substr(0, text.size() - 1)).ok());
   struct Bad {
     std::string text;
     std::string why;
@@ -199,29 +199,42 @@ TEST(PlanSignature, KeyFilesRoundTripAndBadOnesSayWhy) {
            {"biimaps-ed25519-public-key 1\n" + hex.substr(1) + "g\n",
             "line 2: expected 64 hex digits"},
        }) {
-    error.clear();
-    EXPECT_FALSE(ParsePublicKeyFile(bad.text, &error)) << bad.text;
-    EXPECT_EQ(error, bad.why);
+    StatusOr<PublicKey> parsed = ParsePublicKeyFile(bad.text);
+    EXPECT_FALSE(parsed.ok()) << bad.text;
+    EXPECT_EQ(parsed.status().code(), StatusCode::kBadFormat);
+    EXPECT_EQ(parsed.status().message(), bad.why);
   }
   // A public key is not a secret key, and the other way round.
-  EXPECT_FALSE(ParseSecretKeyFile(text, &error));
-  EXPECT_FALSE(ParsePublicKeyFile(FormatSecretKeyFile(fresh), &error));
+  EXPECT_FALSE(ParseSecretKeyFile(text).ok());
+  EXPECT_FALSE(ParsePublicKeyFile(FormatSecretKeyFile(fresh)).ok());
 }
 
 TEST(PlanSignature, LoaderReadsFiles) {
   DiagnosticList list;
   std::vector<PublicKey> fleet = {Fleet().public_key()};
-  LoadResult loaded =
-      LoadTrustedBinaryPlanFile("tests/data/signed/signed.bpl", fleet, list);
-  EXPECT_FALSE(loaded.io_error);
+  BinaryPlanFile loaded =
+      LoadBinaryPlanFile("tests/data/signed/signed.bpl", fleet, list);
+  EXPECT_TRUE(loaded.status.ok());
   EXPECT_TRUE(loaded.plan);
-  loaded =
-      LoadTrustedBinaryPlanFile("tests/data/signed/unsigned.bpl", fleet, list);
+  ASSERT_TRUE(loaded.signature);
+  EXPECT_TRUE(loaded.signature->verified);
+  EXPECT_EQ(loaded.bytes, ReadFile("tests/data/signed/signed.bpl"));
+  // Without trusted keys a signed plan reads, its signature unchecked.
+  loaded = LoadBinaryPlanFile("tests/data/signed/signed.bpl", {}, list);
+  EXPECT_TRUE(loaded.plan);
+  ASSERT_TRUE(loaded.signature);
+  EXPECT_FALSE(loaded.signature->verified);
+  EXPECT_TRUE(list.items().empty());
+  loaded = LoadBinaryPlanFile("tests/data/signed/unsigned.bpl", fleet, list);
   EXPECT_FALSE(loaded.plan);
+  EXPECT_TRUE(loaded.info) << "the header checks out, for inspect";
   ASSERT_EQ(list.items().size(), 1u);
   EXPECT_EQ(list.items()[0].code, Code::kPlanUnsigned);
-  loaded = LoadTrustedBinaryPlanFile("tests/data/signed/none.bpl", fleet, list);
-  EXPECT_TRUE(loaded.io_error);
+  loaded = LoadBinaryPlanFile("tests/data/signed/none.bpl", fleet, list);
+  EXPECT_FALSE(loaded.status.ok());
+  EXPECT_EQ(loaded.status.code(), StatusCode::kIoError);
+  EXPECT_THAT(loaded.status.message(),
+              HasSubstr("cannot open 'tests/data/signed/none.bpl'"));
 }
 
 }  // namespace

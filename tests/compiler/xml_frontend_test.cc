@@ -137,8 +137,8 @@ TEST(XmlFrontEndTest, SchemaLocationHintsAreIgnored) {
 TEST(XmlFrontEndTest, MissingFileIsAnIoError) {
   DiagnosticList list;
   LoadResult r = schema::LoadPlan("/nonexistent/plan.xml", list);
-  ASSERT_TRUE(r.io_error);
-  EXPECT_EQ(r.io_error->message,
+  ASSERT_FALSE(r.status.ok());
+  EXPECT_EQ(r.status.message(),
             "cannot open '/nonexistent/plan.xml': No such file or directory");
   EXPECT_TRUE(list.items().empty());
 }

@@ -329,9 +329,9 @@ TEST(SimTest, TheSameSeedGivesTheSameBytes) {
 TEST(SimTest, ACompiledPlanRunsExactlyLikeItsXml) {
   for (bool strip : {false, true}) {
     BinaryWriteResult bin = WriteBinaryPlan(Mcm(), {.strip_names = strip});
-    ASSERT_TRUE(bin.ok()) << bin.error;
+    ASSERT_TRUE(bin.ok()) << bin.status().message();
     DiagnosticList sink;
-    std::optional<Plan> plan = ReadBinaryPlan(bin.bytes, "mcm.bpl", sink);
+    std::optional<Plan> plan = ReadBinaryPlan(bin->bytes, "mcm.bpl", sink);
     ASSERT_TRUE(plan);
     std::string from_xml, from_bpl;
     const SimConfig c = Config(System::kBiimaps, 3, 0.4, 5);

@@ -80,7 +80,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     biimaps::ReadBinaryPlan(bytes, "fuzz.bpl", again, &info);
     biimaps::BinaryWriteOptions options;
     options.strip_names = !info.has_names;
-    if (biimaps::WriteBinaryPlan(*plan, options).bytes != bytes) std::abort();
+    if (biimaps::WriteBinaryPlan(*plan, options)->bytes != bytes) std::abort();
   }
   return 0;
 }

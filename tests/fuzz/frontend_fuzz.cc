@@ -49,7 +49,7 @@ std::string Loc(biimaps::SourceLoc loc) {
 // value, and where each goal and expression is.
 std::string Content(const biimaps::Plan& plan) {
   std::string out =
-      biimaps::WritePlanXml(plan) + biimaps::WriteBinaryPlan(plan).bytes;
+      biimaps::WritePlanXml(plan) + biimaps::WriteBinaryPlan(plan)->bytes;
   for (const biimaps::Goal& g : plan.goals) {
     out += Loc(g.loc) + Loc(g.id_loc) + Loc(g.suppress_loc);
   }
@@ -94,11 +94,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // What `compile` writes for a clean plan, `decompile` and `render` read.
   biimaps::BinaryWriteResult written = biimaps::WriteBinaryPlan(*plan, {});
   if (!written.ok()) std::abort();
-  if (written.fingerprint != biimaps::PlanFingerprint(*plan)) std::abort();
+  if (written->fingerprint != biimaps::PlanFingerprint(*plan)) std::abort();
   biimaps::DiagnosticList again;
-  auto read = biimaps::ReadBinaryPlan(written.bytes, "fuzz.bpl", again);
+  auto read = biimaps::ReadBinaryPlan(written->bytes, "fuzz.bpl", again);
   if (!read || again.HasErrors()) std::abort();
-  if (biimaps::WriteBinaryPlan(*read, {}).bytes != written.bytes) std::abort();
+  if (biimaps::WriteBinaryPlan(*read, {})->bytes != written->bytes)
+    std::abort();
   if (biimaps::WritePlanXml(*read).empty()) std::abort();
   std::ostringstream dot;
   biimaps::render::WriteDot(*plan, biimaps::render::RenderOptions{}, dot);

@@ -22,8 +22,8 @@ TEST(GraphvizRendererTest, SvgOfTheFeatureTour) {
   Plan plan = testing::LoadOk("tests/render/plans/features.xml");
   std::string svg;
   std::vector<std::string> warnings;
-  ASSERT_FALSE(
-      RenderDot(testing::Dot(plan), ImageFormat::kSvg, svg, &warnings));
+  ASSERT_TRUE(
+      RenderDot(testing::Dot(plan), ImageFormat::kSvg, svg, &warnings).ok());
   EXPECT_TRUE(warnings.empty()) << warnings.front();
   bool ok = false;
   const std::string text = SvgText(svg, ok);
@@ -36,21 +36,20 @@ TEST(GraphvizRendererTest, SvgOfTheFeatureTour) {
 
 TEST(GraphvizRendererTest, PngStartsWithTheSignature) {
   std::string png;
-  ASSERT_FALSE(RenderDot("digraph { a -> b }", ImageFormat::kPng, png));
+  ASSERT_TRUE(RenderDot("digraph { a -> b }", ImageFormat::kPng, png).ok());
   EXPECT_TRUE(IsPng(png));
   EXPECT_GT(png.size(), 100u);
 }
 
 TEST(GraphvizRendererTest, BadDotIsAnErrorThenTheNextRenderWorks) {
   std::string out = "stale";
-  std::optional<RenderError> error =
-      RenderDot("digraph { a -> ", ImageFormat::kSvg, out);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_TRUE(error->message.starts_with("graphviz could not read the DOT"))
-      << error->message;
-  EXPECT_THAT(error->message, HasSubstr("syntax error")) << error->message;
+  Status error = RenderDot("digraph { a -> ", ImageFormat::kSvg, out);
+  ASSERT_FALSE(error.ok());
+  EXPECT_TRUE(error.message().starts_with("graphviz could not read the DOT"))
+      << error.message();
+  EXPECT_THAT(error.message(), HasSubstr("syntax error")) << error.message();
   EXPECT_TRUE(out.empty());
-  ASSERT_FALSE(RenderDot("digraph { a -> b }", ImageFormat::kSvg, out));
+  ASSERT_TRUE(RenderDot("digraph { a -> b }", ImageFormat::kSvg, out).ok());
   bool ok = false;
   EXPECT_THAT(SvgText(out, ok), HasSubstr("a"));
   EXPECT_TRUE(ok);
@@ -58,18 +57,19 @@ TEST(GraphvizRendererTest, BadDotIsAnErrorThenTheNextRenderWorks) {
 
 TEST(GraphvizRendererTest, BadHtmlLabelIsAnError) {
   std::string out;
-  std::optional<RenderError> error =
+  Status error =
       RenderDot("digraph { a [label=<<B>unclosed>] }", ImageFormat::kSvg, out);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_THAT(error->message, HasSubstr("Error")) << error->message;
+  ASSERT_FALSE(error.ok());
+  EXPECT_THAT(error.message(), HasSubstr("Error")) << error.message();
   EXPECT_TRUE(out.empty());
 }
 
 TEST(GraphvizRendererTest, WarningsAreCollectedNotPrinted) {
   std::string out;
   std::vector<std::string> warnings;
-  ASSERT_FALSE(RenderDot("digraph { a [shape=nosuchshape] }", ImageFormat::kSvg,
-                         out, &warnings));
+  ASSERT_TRUE(RenderDot("digraph { a [shape=nosuchshape] }", ImageFormat::kSvg,
+                        out, &warnings)
+                  .ok());
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_THAT(warnings[0], HasSubstr("nosuchshape")) << warnings[0];
 }
@@ -78,13 +78,13 @@ TEST(GraphvizRendererTest, ConcurrentRendersAreSerialised) {
   Plan plan = testing::LoadOk("tests/render/plans/features.xml");
   const std::string dot = testing::Dot(plan);
   std::string expected;
-  ASSERT_FALSE(RenderDot(dot, ImageFormat::kSvg, expected));
+  ASSERT_TRUE(RenderDot(dot, ImageFormat::kSvg, expected).ok());
   std::vector<std::string> results(4);
   std::vector<bool> failed(4, false);
   std::vector<std::thread> threads;
   for (size_t i = 0; i < results.size(); ++i) {
     threads.emplace_back([&, i] {
-      failed[i] = RenderDot(dot, ImageFormat::kSvg, results[i]).has_value();
+      failed[i] = !RenderDot(dot, ImageFormat::kSvg, results[i]).ok();
     });
   }
   for (std::thread& t : threads) t.join();

@@ -63,7 +63,7 @@ TEST(LargePlanTest, ThousandGoalsRenderToSvg) {
   const double dot_seconds = Seconds(start);
   start = std::chrono::steady_clock::now();
   std::string svg;
-  ASSERT_FALSE(RenderDot(dot, ImageFormat::kSvg, svg));
+  ASSERT_TRUE(RenderDot(dot, ImageFormat::kSvg, svg).ok());
   const double svg_seconds = Seconds(start);
   bool ok = false;
   const std::string text = testing::SvgText(svg, ok);
@@ -84,7 +84,7 @@ TEST(LargePlanTest, DepthKeepsTheThousandGoalsReadable) {
   const std::string dot = testing::Dot(plan, options);
   EXPECT_THAT(dot, HasSubstr("<B>110 goals</B>"));
   std::string svg;
-  ASSERT_FALSE(RenderDot(dot, ImageFormat::kSvg, svg));
+  ASSERT_TRUE(RenderDot(dot, ImageFormat::kSvg, svg).ok());
 }
 
 }  // namespace

@@ -88,8 +88,8 @@ TEST_F(PlansRenderTest, InProcessSvgNamesEveryGoal) {
     ASSERT_TRUE(plan.has_value());
     std::string svg;
     std::vector<std::string> warnings;
-    ASSERT_FALSE(
-        RenderDot(testing::Dot(*plan), ImageFormat::kSvg, svg, &warnings));
+    ASSERT_TRUE(
+        RenderDot(testing::Dot(*plan), ImageFormat::kSvg, svg, &warnings).ok());
     EXPECT_TRUE(warnings.empty()) << warnings.front();
     bool ok = false;
     const std::string text = testing::SvgText(svg, ok);
@@ -106,7 +106,7 @@ TEST_F(PlansRenderTest, InProcessPngIsAPng) {
     std::optional<Plan> plan = Load(file);
     ASSERT_TRUE(plan.has_value());
     std::string png;
-    ASSERT_FALSE(RenderDot(testing::Dot(*plan), ImageFormat::kPng, png));
+    ASSERT_TRUE(RenderDot(testing::Dot(*plan), ImageFormat::kPng, png).ok());
     EXPECT_TRUE(testing::IsPng(png));
   }
 }

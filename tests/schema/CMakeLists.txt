@@ -10,17 +10,3 @@ biimaps_test(xmllint_agreement_test
 biimaps_test(example_plans_test
   SOURCES example_plans_test.cc
   LIBS biimaps_schema biimaps_lint)
-
-# The rest of the hostile corpus: numbers, invalid UTF-8, huge inputs, and
-# the corpus through the executable (so it links the CLI and needs it).
-biimaps_test(hostile_corpus_test
-  SOURCES hostile_corpus_test.cc
-  LIBS biimaps_cli)
-add_dependencies(hostile_corpus_test biimaps)
-
-# The second round of hostile shapes: cancellation, the diagnostic cap,
-# escaping, output paths, the one id and name rule, DOCTYPEs anywhere.
-biimaps_test(hostile_round2_test
-  SOURCES hostile_round2_test.cc
-  LIBS biimaps_cli)
-add_dependencies(hostile_round2_test biimaps)

@@ -29,7 +29,7 @@ using testing::Summary;
 Plan LoadClean(std::string_view relative) {
   DiagnosticList list;
   LoadResult loaded = schema::LoadPlan(SourcePath(relative), list);
-  EXPECT_FALSE(loaded.io_error.has_value()) << relative;
+  EXPECT_TRUE(loaded.status.ok()) << relative;
   EXPECT_EQ(Summary(list.items()), "") << relative;
   if (!loaded.plan) {
     ADD_FAILURE() << relative << " did not load";

@@ -128,7 +128,7 @@ BiimapsResult RunBiimaps(const fs::path& file) {
   DiagnosticList list;
   LoadResult loaded = LoadPlan(file.string(), list);
   BiimapsResult result;
-  if (loaded.io_error) result.summary = loaded.io_error->message + "\n";
+  if (!loaded.status.ok()) result.summary = loaded.status.message() + "\n";
   for (const Diagnostic& d : list.items()) {
     result.summary += std::to_string(d.loc.line) + ":" +
                       std::to_string(d.loc.column) + ": " + CodeName(d.code) +

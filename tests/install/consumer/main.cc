@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   if (argc != 3) return 2;
   biimaps::DiagnosticList list;
   biimaps::LoadResult loaded = biimaps::schema::LoadPlan(argv[1], list);
-  if (loaded.io_error || !loaded.plan || list.HasErrors()) return 1;
+  if (!loaded.status.ok() || !loaded.plan || list.HasErrors()) return 1;
   const biimaps::Plan& plan = *loaded.plan;
   biimaps::lint::Lint(plan, {}, list);
 
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cout << plan.goals.size() << " goals, " << list.items().size()
-            << " findings, " << binary.bytes.size() << " bytes, sarif "
+            << " findings, " << binary->bytes.size() << " bytes, sarif "
             << report.diagnostics.size() << ", sim " << std::fixed
             << std::setprecision(1) << run->time_s << " s\n";
   return 0;

@@ -3,7 +3,6 @@
 // (x1/x2/x4 of each shape), never by a timed assertion here.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -18,11 +17,8 @@
 #include "executor/explorer.h"
 #include "report/terminal.h"
 #include "schema/plan_schema.h"
-#include "tests/cli/subprocess.h"
-#include "tests/schema/hostile_shapes.h"
+#include "tests/compiler/hostile_shapes.h"
 #include "tests/test_files.h"
-
-using ::testing::HasSubstr;
 
 namespace biimaps {
 namespace {
@@ -157,53 +153,6 @@ TEST(EscapeTest, EveryControlCharacterIsEscaped) {
   EXPECT_EQ(report::EscapeControls("\xC2\xA0ok"), "\xC2\xA0ok");  // U+00A0
 }
 
-bool HasRawControl(const std::string& out) {
-  for (size_t i = 0; i < out.size(); ++i) {
-    const auto b = static_cast<unsigned char>(out[i]);
-    if ((b < 0x20 && b != '\n') || b == 0x7F) return true;
-    if (b == 0xC2 && i + 1 < out.size() &&
-        static_cast<unsigned char>(out[i + 1]) >= 0x80 &&
-        static_cast<unsigned char>(out[i + 1]) <= 0x9F) {
-      return true;
-    }
-  }
-  return false;
-}
-
-// `biimaps lint` on `file` with --color never and always: our own colour
-// codes removed, what is left.
-std::vector<std::string> LintOutputs(const std::string& file) {
-  std::vector<std::string> outputs;
-  for (const char* color : {"never", "always"}) {
-    cli::testing::ChildResult r =
-        cli::testing::RunChild({"lint", "--color", color, SourcePath(file)});
-    EXPECT_TRUE(r.exited);
-    EXPECT_EQ(r.exit_code, 1);
-    std::string text = r.out;
-    for (std::string_view sgr : {"\x1b[1m", "\x1b[1;31m", "\x1b[1;35m",
-                                 "\x1b[1;36m", "\x1b[1;32m", "\x1b[0m"}) {
-      for (size_t at; (at = text.find(sgr)) != std::string::npos;) {
-        text.erase(at, sgr.size());
-      }
-    }
-    outputs.push_back(text);
-  }
-  return outputs;
-}
-
-TEST(EscapeTest, NoControlCharacterFromAPlanReachesTheTerminal) {
-  for (const std::string& text :
-       LintOutputs("tests/data/hostile/terminal-escape-in-name.xml")) {
-    EXPECT_FALSE(HasRawControl(text)) << text;
-    EXPECT_THAT(text, HasSubstr("duplicate goal name 'x\\u009B31m'")) << text;
-  }
-  for (const std::string& text :
-       LintOutputs("tests/data/hostile/terminal-escape-in-value.xml")) {
-    EXPECT_FALSE(HasRawControl(text)) << text;
-    EXPECT_THAT(text, HasSubstr("value '7\\x1B[2J' does not match")) << text;
-  }
-}
-
 TEST(LintRuleTest, ControlCharacterInANameIsRefusedWhereItIs) {
   std::vector<Diagnostic> d = Parse(
       ReadFile(SourcePath("tests/data/hostile/control-character-in-name.xml")));
@@ -220,23 +169,7 @@ TEST(LintRuleTest, TheIdSpaceLintAcceptsIsTheOneFramesCanCount) {
       Parse(ReadFile(SourcePath("tests/data/hostile/id-space-32-bits.xml")));
   ASSERT_EQ(d.size(), 1u);
   EXPECT_EQ(d[0].code, Code::kBadGoalId);
-  // One below is accepted, and simulates (the frame layout takes it).
-  const fs::path ok = Scratch("id-ok.xml");
-  WriteText(ok,
-            "<plan name=\"p\" format=\"1\" id-bits=\"32\"><fleet><vehicle "
-            "name=\"v\" id=\"1\" speed=\"1\"/></fleet><goal name=\"g\" "
-            "id=\"4294967294\"><operation><waypoint><request><coordinate "
-            "x=\"0\" y=\"1\" z=\"0\"/></request></waypoint></operation>"
-            "</goal></plan>\n");
-  cli::testing::ChildResult lint = cli::testing::RunChild({"lint", ok});
-  EXPECT_EQ(lint.exit_code, 0) << lint.out;
-  const fs::path bpl = Scratch("id-ok.bpl");
-  cli::testing::ChildResult compiled =
-      cli::testing::RunChild({"compile", ok, "-o", bpl});
-  EXPECT_EQ(compiled.exit_code, 0) << compiled.out;
-  cli::testing::ChildResult frames =
-      cli::testing::RunChild({"inspect", "--frames", bpl});
-  EXPECT_EQ(frames.exit_code, 0) << frames.out;
+  // One below is accepted: tests/cli/hostile_cli_test.cc runs it.
 }
 
 TEST(DoctypeTest, AfterAMegabyteOfProlog) {
@@ -259,58 +192,6 @@ TEST(DoctypeTest, InUtf32WithoutAByteOrderMark) {
     EXPECT_EQ(d[0].code, Code::kForbiddenConstruct) << file;
     EXPECT_EQ(d[0].loc, (SourceLoc{1, 1})) << file;
   }
-}
-
-TEST(OutputPathTest, AnInputOrAnEmptyPathIsRefused) {
-  const fs::path plan = Scratch("out-plan.xml");
-  fs::copy_file(SourcePath("plans/figure2-waypoint.xml"), plan,
-                fs::copy_options::overwrite_existing);
-  const std::string before = ReadFile(plan);
-  const fs::path link = Scratch("out-link.xml");
-  fs::remove(link);
-  fs::create_symlink(plan, link);
-  const std::vector<std::vector<std::string>> refused = {
-      {"compile", plan, "-o", plan},
-      {"compile", plan, "-o", link},
-      {"compile", plan, "-o", ""},
-      {"render", plan, "-T", "dot", "-o", plan},
-      {"sim", plan, "--log", plan},
-      {"sweep", plan, "--trials", "1", "-o", plan},
-  };
-  for (const auto& args : refused) {
-    cli::testing::ChildResult r = cli::testing::RunChild(args);
-    EXPECT_EQ(r.exit_code, 2) << args[0] << " " << args.back() << r.out;
-    EXPECT_THAT(r.out, HasSubstr("error: --")) << r.out;
-  }
-  EXPECT_EQ(ReadFile(plan), before);
-  EXPECT_TRUE(fs::is_symlink(link));
-}
-
-TEST(OutputPathTest, DevicesAreWrittenThroughAndLinksKept) {
-  const std::string plan = SourcePath("plans/figure2-waypoint.xml");
-  const fs::path link = Scratch("null-link");
-  fs::remove(link);
-  fs::create_symlink("/dev/null", link);
-  for (const std::string out : {std::string("/dev/null"), link.string()}) {
-    cli::testing::ChildResult r =
-        cli::testing::RunChild({"compile", plan, "-o", out});
-    EXPECT_EQ(r.exit_code, 0) << r.out;
-  }
-  struct stat st {};
-  ASSERT_EQ(::stat("/dev/null", &st), 0);
-  EXPECT_TRUE(S_ISCHR(st.st_mode));
-  EXPECT_TRUE(fs::is_symlink(link));
-  // A link to a regular file stays a link; its target gets the output.
-  const fs::path target = Scratch("target.bpl");
-  const fs::path file_link = Scratch("file-link.bpl");
-  WriteText(target, "old");
-  fs::remove(file_link);
-  fs::create_symlink(target, file_link);
-  cli::testing::ChildResult r =
-      cli::testing::RunChild({"compile", plan, "-o", file_link});
-  EXPECT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_TRUE(fs::is_symlink(file_link));
-  EXPECT_NE(ReadFile(target), "old");
 }
 
 Plan FleetOf(size_t goals, size_t vehicles) {

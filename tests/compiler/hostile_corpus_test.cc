@@ -1,9 +1,9 @@
 // The rest of the hostile corpus (docs/security.md), beside
 // frontend_hostile_test.cc: every numeric attribute given NaN, infinities,
 // out-of-range doubles, integers beyond 64 bits and negative values;
-// invalid UTF-8; a 20 MB attribute; 200,000 sibling goals; and the corpus
-// through the real `biimaps` executable, exit status checked. Each input
-// gets its code and exit 1 (or passes when it is valid) in bounded time.
+// invalid UTF-8; a 20 MB attribute; 200,000 sibling goals. Each input gets
+// its code (or passes when it is valid) in bounded time. The corpus through
+// the real `biimaps` executable is tests/cli/hostile_cli_test.cc.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -25,11 +25,10 @@
 #include "compiler/diagnostic.h"
 #include "compiler/plan.h"
 #include "compiler/xml_frontend.h"
+#include "executor/sim/simulation.h"
 #include "lint/linter.h"
 #include "render/dot_writer.h"
 #include "schema/plan_schema.h"
-#include "tests/cli/cli_test_util.h"
-#include "tests/cli/subprocess.h"
 #include "tests/schema/schema_test_util.h"
 #include "tests/test_files.h"
 
@@ -250,9 +249,6 @@ TEST(NumericAttributeTest, IntegersBeyond64BitsAndNegativesAreRefused) {
 // every later stage without a crash (the sanitizer build checks the float
 // to integer conversions on the way): compile, decode, render, sim.
 TEST(NumericAttributeTest, HugeFiniteValuesThatLintCleanCompileAndRun) {
-  const fs::path plan_path =
-      fs::temp_directory_path() /
-      ("biimaps-huge-" + std::to_string(::getpid()) + ".xml");
   int clean = 0;
   for (std::string_view value :
        {"99999999999999999999999", "-99999999999999999999999", "1e-400",
@@ -267,27 +263,27 @@ TEST(NumericAttributeTest, HugeFiniteValuesThatLintCleanCompileAndRun) {
       ++clean;
       ASSERT_TRUE(checked.plan.has_value()) << what;
       BinaryWriteResult written = WriteBinaryPlan(*checked.plan, {});
-      ASSERT_TRUE(written.ok()) << what << ": " << written.error;
+      ASSERT_TRUE(written.ok()) << what << ": " << written.status().message();
       DiagnosticList list;
       std::optional<Plan> read =
-          ReadBinaryPlan(written.bytes, "hostile.bpl", list);
+          ReadBinaryPlan(written->bytes, "hostile.bpl", list);
       ASSERT_TRUE(read.has_value()) << what << "\n" << Summary(list.items());
-      EXPECT_EQ(WriteBinaryPlan(*read, {}).bytes, written.bytes) << what;
+      EXPECT_EQ(WriteBinaryPlan(*read, {})->bytes, written->bytes) << what;
       std::ostringstream dot;
       render::WriteDot(*read, render::RenderOptions{}, dot);
       EXPECT_FALSE(dot.str().empty()) << what;
-      // And a simulated run (status frames quantise the huge positions).
-      {
-        std::ofstream out(plan_path, std::ios::binary | std::ios::trunc);
-        out << WithValue(site, value);
-      }
-      cli::testing::CliRun sim = cli::testing::RunBiimaps(
-          {"sim", plan_path.string(), "--max-time", "100"});
-      EXPECT_EQ(sim.exit_code, 0) << what << "\n" << sim.err;
+      // And a simulated run (status frames quantise the huge positions),
+      // as `biimaps sim PLAN --max-time 100` runs it.
+      executor::sim::SimConfig config;
+      config.vehicles = static_cast<uint32_t>(checked.plan->fleet.size());
+      config.seed = 1;
+      config.max_time_s = 100;
+      std::string why;
+      EXPECT_TRUE(executor::sim::Simulate(*checked.plan, config, nullptr, &why))
+          << what << ": " << why;
     }
   }
   EXPECT_GT(clean, 0);
-  fs::remove(plan_path);
 }
 
 // The data files for the same: each fixes one error's exact text.
@@ -415,111 +411,6 @@ TEST(LargeInputTest, TwoHundredThousandSiblingGoals) {
   ASSERT_FALSE(refused.diagnostics.empty());
   EXPECT_EQ(refused.diagnostics[0].code, Code::kIdSpaceExhausted);
   EXPECT_LT(refused.seconds, kQuickSeconds);
-}
-
-// ------------------------------------------- through the executable
-
-struct LintRun {
-  std::string_view path;
-  int exit_code;
-  std::string_view code;  // expected in the output, e.g. "[BIM003]"
-};
-
-void PrintTo(const LintRun& r, std::ostream* out) { *out << r.path; }
-
-const LintRun kLintRuns[] = {
-    {"tests/data/hostile/billion-laughs.xml", 1, "[BIM003]"},
-    {"tests/data/hostile/xxe-file.xml", 1, "[BIM003]"},
-    {"tests/data/hostile/xxe-parameter-entity.xml", 1, "[BIM003]"},
-    {"tests/data/frontend/bim003-external-dtd.xml", 1, "[BIM003]"},
-    {"tests/data/hostile/schema-location-hint.xml", 0, ""},
-    {"tests/data/hostile/random-bytes.xml", 1, "[BIM001]"},
-    {"tests/data/hostile/nul-byte.xml", 1, "[BIM001]"},
-    {"tests/data/frontend/bim001-empty-file.xml", 1, "[BIM001]"},
-    {"tests/data/hostile/invalid-utf8.xml", 1, "[BIM001]"},
-    {"tests/data/hostile/two-roots.xml", 1, "[BIM001]"},
-    {"tests/data/hostile/nan-coordinate.xml", 1, "[BIM502]"},
-    {"tests/data/hostile/integer-beyond-64-bits.xml", 1, "[BIM002]"},
-    {"tests/data/hostile/format-beyond-64-bits.xml", 1, "[BIM005]"},
-    {"tests/data/hostile/negative-ids.xml", 1, "[BIM002]"},
-    {"tests/data/hostile/doctype-utf32le-no-bom.xml", 1, "[BIM003]"},
-    {"tests/data/hostile/doctype-utf32be-no-bom.xml", 1, "[BIM003]"},
-    {"tests/data/hostile/control-character-in-name.xml", 1, "[BIM002]"},
-    {"tests/data/hostile/id-space-32-bits.xml", 1, "[BIM102]"},
-    {"tests/data/hostile/terminal-escape-in-name.xml", 1, "[BIM101]"},
-    {"tests/data/hostile/terminal-escape-in-value.xml", 1, "[BIM002]"},
-};
-
-class LintExecutableTest : public ::testing::TestWithParam<LintRun> {};
-
-TEST_P(LintExecutableTest, ExitsWithItsCode) {
-  const LintRun& r = GetParam();
-  cli::testing::ChildResult child =
-      cli::testing::RunChild({"lint", std::string(r.path)});
-  ASSERT_TRUE(child.exited) << "signal " << child.signal << "\n" << child.out;
-  EXPECT_FALSE(child.timed_out);
-  EXPECT_EQ(child.exit_code, r.exit_code) << child.out;
-  if (r.exit_code == 0) {
-    EXPECT_EQ(child.out, "") << child.out;
-    return;
-  }
-  EXPECT_THAT(child.out, HasSubstr(r.code)) << child.out;
-  // Located: "PATH:LINE:COL: error: ..."
-  EXPECT_TRUE(std::regex_search(
-      child.out, std::regex(std::regex_replace(std::string(r.path),
-                                               std::regex(R"([.])"), R"(\.)") +
-                            R"(:[1-9][0-9]*:[1-9][0-9]*: error: )")))
-      << child.out;
-}
-
-std::string RunName(const ::testing::TestParamInfo<LintRun>& info) {
-  return testing::TestNameFromPath(info.param.path);
-}
-
-INSTANTIATE_TEST_SUITE_P(Corpus, LintExecutableTest,
-                         ::testing::ValuesIn(kLintRuns), RunName);
-
-// Binary plans through the executable: truncations, a flipped byte and
-// random bytes are each one BIM60x and exit 1.
-TEST(BinaryExecutableTest, DamagedBinariesExitOne) {
-  const std::string good =
-      ReadFile(SourcePath("tests/data/binary/small-named.bpl"));
-  ASSERT_GT(good.size(), 40u);
-  std::vector<std::pair<std::string, std::string>> cases;
-  for (size_t n :
-       {size_t{0}, size_t{3}, size_t{16}, good.size() / 2, good.size() - 1}) {
-    cases.emplace_back("first " + std::to_string(n) + " bytes",
-                       good.substr(0, n));
-  }
-  std::string flipped = good;
-  flipped[good.size() / 3] = static_cast<char>(flipped[good.size() / 3] ^ 0x10);
-  cases.emplace_back("one byte changed", flipped);
-  std::mt19937 rng(8);
-  std::string random = good.substr(0, 8);  // the magic, then noise
-  while (random.size() < 512) random += static_cast<char>(rng() & 0xFF);
-  cases.emplace_back("random bytes after the magic", random);
-
-  const fs::path dir = fs::temp_directory_path() /
-                       ("biimaps-hostile-bpl-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  for (const auto& [what, bytes] : cases) {
-    const std::string path = (dir / "damaged.bpl").string();
-    {
-      std::ofstream out(path, std::ios::binary | std::ios::trunc);
-      out << bytes;
-    }
-    for (const char* command : {"decompile", "inspect"}) {
-      cli::testing::ChildResult child = cli::testing::RunChild({command, path});
-      ASSERT_TRUE(child.exited) << what << ": signal " << child.signal;
-      EXPECT_EQ(child.exit_code, 1) << command << " " << what << "\n"
-                                    << child.out;
-      EXPECT_TRUE(std::regex_search(child.out,
-                                    std::regex(R"(error: .*\[BIM60[1-4]\])")))
-          << command << " " << what << "\n"
-          << child.out;
-    }
-  }
-  fs::remove_all(dir);
 }
 
 }  // namespace

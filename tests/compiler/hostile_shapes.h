@@ -1,9 +1,9 @@
 // Generators of the hostile shapes whose cost once grew with the square of
 // their size (docs/security.md, "What hardening found"), shared by
-// tests/schema/hostile_round2_test.cc (behaviour) and
+// tests/compiler/hostile_round2_test.cc (behaviour) and
 // bench/hostile_bench.cc (the x1/x2/x4 scaling family).
-#ifndef BIIMAPS_TESTS_SCHEMA_HOSTILE_SHAPES_H_
-#define BIIMAPS_TESTS_SCHEMA_HOSTILE_SHAPES_H_
+#ifndef BIIMAPS_TESTS_COMPILER_HOSTILE_SHAPES_H_
+#define BIIMAPS_TESTS_COMPILER_HOSTILE_SHAPES_H_
 
 #include <cstddef>
 #include <string>
@@ -62,4 +62,4 @@ inline std::string FleetPlan(size_t goals, size_t vehicles) {
 
 }  // namespace biimaps::testing
 
-#endif  // BIIMAPS_TESTS_SCHEMA_HOSTILE_SHAPES_H_
+#endif  // BIIMAPS_TESTS_COMPILER_HOSTILE_SHAPES_H_
