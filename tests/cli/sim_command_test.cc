@@ -322,32 +322,61 @@ TEST(SimCommandTest, ControlCharactersInNamesAreEscaped) {
 }
 
 // --trust: sim, sweep, study and estimate run a binary only when one of
-// the keys verifies its signature (tests/data/signed/README.md).
-std::string Signed(const std::string& name) {
+// the keys verifies its signature. The keys are the fixed test keys of
+// tests/data/signed/README.md; the plans are compiled here from kPlan.
+std::string KeyFile(const std::string& name) {
   return std::string(BIIMAPS_SOURCE_DIR) + "/tests/data/signed/" + name;
 }
 
-TEST(SimTrustTest, ASignedPlanByATrustedKeyRuns) {
-  Result r = Cli({"sim", Signed("signed.bpl"), "--trust", Signed("other.pub"),
-                  "--trust", Signed("fleet.pub")});
+class SimTrustTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(Cli({"compile", kPlan, "-o", Temp("unsigned.bpl")}).code, 0);
+    ASSERT_EQ(Cli({"compile", kPlan, "-o", Temp("signed.bpl"), "--sign",
+                   KeyFile("fleet.key")})
+                  .code,
+              0);
+    ASSERT_EQ(Cli({"compile", kPlan, "-o", Temp("other.bpl"), "--sign",
+                   KeyFile("other.key")})
+                  .code,
+              0);
+    std::string bytes = ReadFile(Temp("signed.bpl"));
+    std::string changed = bytes;
+    changed[40] = static_cast<char>(changed[40] ^ 0x01);
+    std::ofstream(Temp("tampered.bpl"), std::ios::binary) << changed;
+    std::ofstream(Temp("truncated.bpl"), std::ios::binary)
+        << bytes.substr(0, bytes.size() - 1);
+  }
+  void TearDown() override {
+    for (const char* name : {"unsigned.bpl", "signed.bpl", "other.bpl",
+                             "tampered.bpl", "truncated.bpl"}) {
+      std::filesystem::remove(Temp(name));
+    }
+  }
+};
+
+TEST_F(SimTrustTest, ASignedPlanByATrustedKeyRuns) {
+  Result r = Cli({"sim", Temp("signed.bpl"), "--trust", KeyFile("other.pub"),
+                  "--trust", KeyFile("fleet.pub")});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("efficiency"));
-  // Without --trust a binary runs signed or not, as before.
-  EXPECT_EQ(Cli({"sim", Signed("signed.bpl")}).code, 0);
-  EXPECT_EQ(Cli({"sim", Signed("unsigned.bpl")}).code, 0);
+  // The same run as the XML plan's.
+  EXPECT_EQ(r.out, Cli({"sim", kPlan}).out);
+  // Without --trust a binary runs signed or not.
+  EXPECT_EQ(Cli({"sim", Temp("signed.bpl")}).code, 0);
+  EXPECT_EQ(Cli({"sim", Temp("unsigned.bpl")}).code, 0);
 }
 
-TEST(SimTrustTest, UnsignedUntrustedAndChangedPlansAreRefused) {
+TEST_F(SimTrustTest, UnsignedUntrustedAndChangedPlansAreRefused) {
   struct Case {
     std::string file;
     std::string code;
   };
-  for (const Case& c :
-       std::vector<Case>{{"unsigned.bpl", "[BIM605]"},
-                         {"other-signer.bpl", "[BIM606]"},
-                         {"tampered.bpl", "[BIM607]"},
-                         {"truncated-signature.bpl", "[BIM608]"}}) {
-    Result r = Cli({"sim", Signed(c.file), "--trust", Signed("fleet.pub")});
+  for (const Case& c : std::vector<Case>{{"unsigned.bpl", "[BIM605]"},
+                                         {"other.bpl", "[BIM606]"},
+                                         {"tampered.bpl", "[BIM607]"},
+                                         {"truncated.bpl", "[BIM608]"}}) {
+    Result r = Cli({"sim", Temp(c.file), "--trust", KeyFile("fleet.pub")});
     EXPECT_EQ(r.code, 1) << c.file;
     EXPECT_THAT(r.err, HasSubstr(c.code)) << c.file;
     EXPECT_THAT(r.err, HasSubstr("has errors; not simulated")) << c.file;
@@ -355,34 +384,35 @@ TEST(SimTrustTest, UnsignedUntrustedAndChangedPlansAreRefused) {
   }
 }
 
-TEST(SimTrustTest, SweepStudyAndEstimateRequireTheSignatureToo) {
+TEST_F(SimTrustTest, SweepStudyAndEstimateRequireTheSignatureToo) {
   const std::vector<std::string> grid = {"--systems", "biimaps", "--vehicles",
                                          "2",         "--comm",  "1",
                                          "--trials",  "1"};
-  for (const std::string& command : {"sweep", "study", "estimate"}) {
-    std::vector<std::string> args = {command, Signed("unsigned.bpl"), "--trust",
-                                     Signed("fleet.pub")};
-    if (command != "estimate")
+  for (const std::string command : {"sweep", "study", "estimate"}) {
+    std::vector<std::string> args = {command, Temp("unsigned.bpl"), "--trust",
+                                     KeyFile("fleet.pub")};
+    if (command == "estimate") {
+      args.insert(args.end(), {"--trials", "1"});
+    } else {
       args.insert(args.end(), grid.begin(), grid.end());
+    }
     Result r = Cli(args);
     EXPECT_EQ(r.code, 1) << command << r.err;
     EXPECT_THAT(r.err, HasSubstr("[BIM605]")) << command;
-    args[1] = Signed("signed.bpl");
-    if (command == "estimate") args.insert(args.end(), {"--trials", "1"});
+    args[1] = Temp("signed.bpl");
     r = Cli(args);
     EXPECT_EQ(r.code, 0) << command << r.err;
   }
 }
 
-TEST(SimTrustTest, AnXmlPlanOrABadKeyFileIsAUsageError) {
-  Result r =
-      Cli({"sim", Signed("mission.xml"), "--trust", Signed("fleet.pub")});
+TEST_F(SimTrustTest, AnXmlPlanOrABadKeyFileIsAUsageError) {
+  Result r = Cli({"sim", kPlan, "--trust", KeyFile("fleet.pub")});
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr("--trust needs a signed binary plan (.bpl)"));
-  r = Cli({"sim", Signed("signed.bpl"), "--trust", Signed("fleet.key")});
+  r = Cli({"sim", Temp("signed.bpl"), "--trust", KeyFile("fleet.key")});
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr("is not a public key file"));
-  r = Cli({"sim", Signed("signed.bpl"), "--trust", Signed("none.pub")});
+  r = Cli({"sim", Temp("signed.bpl"), "--trust", KeyFile("none.pub")});
   EXPECT_EQ(r.code, 2);
   EXPECT_THAT(r.err, HasSubstr("cannot open"));
 }

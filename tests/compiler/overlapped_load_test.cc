@@ -43,7 +43,8 @@ std::string Loc(SourceLoc loc) {
 std::string Dump(const Plan& plan) {
   std::string out = WritePlanXml(plan);
   const BinaryWriteResult binary = WriteBinaryPlan(plan);
-  out += binary->bytes + binary.status().message() + "\n" + Loc(plan.loc);
+  out += (binary.ok() ? binary->bytes : binary.status().message()) + "\n" +
+         Loc(plan.loc);
   for (const Definition& d : plan.definitions) out += Loc(d.loc);
   for (const WorldVariable& v : plan.variables) out += Loc(v.loc);
   for (const Vehicle& v : plan.fleet) out += Loc(v.loc);
