@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   if (argc != 2) return 2;
   biimaps::DiagnosticList list;
   biimaps::LoadResult result = biimaps::schema::LoadPlan(argv[1], list);
-  if (result.io_error || !result.plan || list.HasErrors()) return 1;
+  if (!result.status.ok() || !result.plan || list.HasErrors()) return 1;
   std::cout << BIIMAPS_VERSION << ' ' << result.plan->goals.size() << " goals\n";
   return 0;
 }
