@@ -110,7 +110,8 @@ size_t FixFile(const std::string& path, const LintCommandOptions& options,
                const FileSettings& settings, const Io& io, FileResult& result) {
   std::string text;
   bool too_large = false;
-  if (ReadFileBytes(path, FrontEndLimits{}.max_file_bytes, text, too_large)) {
+  if (!ReadFileBytes(path, FrontEndLimits{}.max_file_bytes, text, too_large)
+           .ok()) {
     return 0;  // the lint has said why already
   }
   const std::vector<lint::Fix> fixes = lint::FixesFor(text, result.diagnostics);
@@ -125,9 +126,9 @@ size_t FixFile(const std::string& path, const LintCommandOptions& options,
     io.out << lint::UnifiedDiff(path, text, fixed);
     return fixes.size();
   }
-  if (auto error = WriteFileAtomically(path, fixed)) {
-    io.err << "error: " << error->message << '\n';
-    result.io_error = std::move(error);
+  if (Status written = WriteFileAtomically(path, fixed); !written.ok()) {
+    io.err << "error: " << written.message() << '\n';
+    result.status = std::move(written);
     return 0;
   }
   result = LintFile(path, settings.disabled, settings.deep);
@@ -152,7 +153,7 @@ FileEntry LintArgument(const std::string& arg,
     run.sources.Add(name, std::move(*source->text));
   } else {
     result = LintFile(arg, settings.disabled, settings.deep);
-    if (options.fix && !result.io_error) {
+    if (options.fix && result.status.ok()) {
       run.fixes += FixFile(arg, options, settings, io, result);
     }
   }
@@ -164,9 +165,9 @@ FileEntry LintArgument(const std::string& arg,
     run.werror_warnings = true;
   }
   FileEntry entry{name, std::nullopt, result.deep};
-  if (result.io_error) {
-    io.err << "error: " << result.io_error->message << '\n';
-    entry.io_error = result.io_error->message;
+  if (!result.status.ok()) {
+    io.err << "error: " << result.status.message() << '\n';
+    entry.io_error = result.status.message();
   }
   for (Diagnostic& d : result.diagnostics) {
     report.diagnostics.push_back(std::move(d));

@@ -35,8 +35,9 @@ const lint::Config* ProjectConfigs::Load(const std::string& path) {
   if (!fresh) return at->second ? &*at->second : nullptr;
   std::string text;
   bool too_large = false;
-  if (auto error = ReadFileBytes(path, kMaxConfigBytes, text, too_large)) {
-    io_errors_.push_back(error->message);
+  if (Status read = ReadFileBytes(path, kMaxConfigBytes, text, too_large);
+      !read.ok()) {
+    io_errors_.push_back(read.message());
   } else if (too_large) {
     io_errors_.push_back("'" + path + "' is not a biimaps.toml: over 1 MiB");
   } else {

@@ -11,6 +11,8 @@
 #include "cli/plan_input.h"
 #include "compiler/binary_reader.h"
 #include "compiler/diagnostic.h"
+#include "compiler/file_io.h"
+#include "compiler/plan_signature.h"
 #include "compiler/spelling.h"
 #include "compiler/xml_frontend.h"
 #include "lint/linter.h"
@@ -66,51 +68,48 @@ SimPlan Refuse(const std::string& path, std::vector<Diagnostic> diagnostics,
   return SimPlan{std::nullopt, kExitFindings};
 }
 
-// A plan read from standard input: binary or XML, as a file would be.
-SimPlan LoadStdinPlan(const PlanSource& source, const Io& io) {
-  const std::string& bytes = *source.text;
-  DiagnosticList list;
-  ErrorCounter counter(list);
-  std::optional<Plan> plan;
-  if (bytes.size() <= kMaxBinaryPlanBytes && LooksLikeBinaryPlan(bytes)) {
-    plan = ReadBinaryPlan(bytes, source.name, counter);
-  } else {
-    plan = ParsePlan(bytes, source.name, schema::ValidatingOptions(), counter);
-  }
-  if (plan && counter.errors() == 0) {
-    (void)lint::Lint(*plan, lint::LintOptions{}, counter);
-  }
-  if (!plan || counter.errors() > 0) {
-    return Refuse(source.name, list.Take(), io, &bytes);
-  }
-  return SimPlan{std::move(plan), kExitOk};
-}
-
 }  // namespace
 
-SimPlan LoadSimPlan(const std::string& path, const Io& io,
+SimPlan LoadSimPlan(const std::string& path,
+                    const std::vector<std::string>& trust, const Io& io,
                     const std::string& stdin_name) {
-  if (IsStdinArgument(path)) {
-    std::optional<PlanSource> source = OpenPlanArgument(path, stdin_name, io);
-    if (!source) return SimPlan{std::nullopt, kExitUsage};
-    return LoadStdinPlan(*source, io);
-  }
+  std::optional<std::vector<PublicKey>> trusted = ReadPublicKeyFiles(trust, io);
+  if (!trusted) return SimPlan{std::nullopt, kExitUsage};
+  // Read once, to tell a binary from XML by its magic; a binary is then
+  // checked from these bytes, an XML plan file read again by the front end.
+  std::optional<PlanSource> source = OpenPlanArgument(path, stdin_name, io);
+  if (!source) return SimPlan{std::nullopt, kExitUsage};
+  const std::string& name = source->name;
   std::string bytes;
   bool too_large = false;
-  if (auto error = ReadFileBytes(path, kMaxBinaryPlanBytes, bytes, too_large);
-      error && !too_large) {
-    io.err << "error: " << error->message << '\n';
+  if (source->text) {
+    bytes = *source->text;
+  } else if (Status read = ReadFileBytes(
+                 path, kMaxBinaryPlanBytes + kSignatureTrailerBytes, bytes,
+                 too_large);
+             !read.ok()) {
+    io.err << "error: " << read.message() << '\n';
+    return SimPlan{std::nullopt, kExitUsage};
+  }
+  const bool binary = !too_large &&
+                      bytes.size() <= kMaxBinaryPlanBytes + kSignatureTrailerBytes &&
+                      LooksLikeBinaryPlan(bytes);
+  if (!binary && !trusted->empty()) {
+    io.err << "error: --trust needs a signed binary plan (.bpl), and '" << name
+           << "' is not one\n";
     return SimPlan{std::nullopt, kExitUsage};
   }
   DiagnosticList list;
   ErrorCounter counter(list);
   std::optional<Plan> plan;
-  if (!too_large && LooksLikeBinaryPlan(bytes)) {
-    plan = ReadBinaryPlan(bytes, path, counter);
+  if (binary) {
+    plan = CheckBinaryPlanFile(std::move(bytes), name, *trusted, counter).plan;
+  } else if (source->text) {
+    plan = ParsePlan(*source->text, name, schema::ValidatingOptions(), counter);
   } else {
     LoadResult loaded = schema::LoadPlan(path, counter);
-    if (loaded.io_error) {
-      io.err << "error: " << loaded.io_error->message << '\n';
+    if (!loaded.status.ok()) {
+      io.err << "error: " << loaded.status.message() << '\n';
       return SimPlan{std::nullopt, kExitUsage};
     }
     plan = std::move(loaded.plan);
@@ -118,8 +117,77 @@ SimPlan LoadSimPlan(const std::string& path, const Io& io,
   if (plan && counter.errors() == 0) {
     (void)lint::Lint(*plan, lint::LintOptions{}, counter);
   }
-  if (!plan || counter.errors() > 0) return Refuse(path, list.Take(), io);
+  if (!plan || counter.errors() > 0) {
+    return Refuse(name, list.Take(), io,
+                  source->text ? &*source->text : nullptr);
+  }
   return SimPlan{std::move(plan), kExitOk};
+}
+
+void AddTrustOption(CLI::App& app, std::vector<std::string>& trust) {
+  app.add_option("--trust", trust,
+                 "require a binary plan signed by this Ed25519 public key "
+                 "(from `biimaps keygen`; repeat for several trusted keys): "
+                 "an XML, unsigned or wrongly signed plan is refused")
+      ->type_name("NAME.pub")
+      ->allow_extra_args(false);
+}
+
+namespace {
+
+const std::vector<std::string> kSystems = {"biimaps", "biimaps-2x", "stoplight",
+                                           "biimaps-opt"};
+
+}  // namespace
+
+void AddSystemOption(CLI::App& app, std::string& system) {
+  app.add_option("--system", system, "coordination system")
+      ->check(CLI::IsMember(kSystems))
+      ->capture_default_str();
+}
+
+void AddVehiclesOption(CLI::App& app, uint32_t& vehicles) {
+  app.add_option("--vehicles", vehicles,
+                 "take the first N vehicles of the plan's fleet (default: all)")
+      ->type_name("N");
+}
+
+void AddCommOption(CLI::App& app, double& comm) {
+  app.add_option("--comm", comm,
+                 "chance that each receiver hears each status frame")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str()
+      ->type_name("P");
+}
+
+void ApplyRunOptions(const std::string& system, uint32_t vehicles, double comm,
+                     const Plan& plan, executor::sim::SimConfig& config) {
+  config.system = *executor::sim::ParseSystem(system);
+  config.vehicles =
+      vehicles == 0 ? static_cast<uint32_t>(plan.fleet.size()) : vehicles;
+  config.comm = comm;
+}
+
+void AddGridOptions(CLI::App& app, std::vector<std::string>& systems,
+                    std::vector<uint32_t>& vehicles, std::vector<double>& comms,
+                    uint32_t& trials, const std::string& fleet,
+                    const std::string& cell) {
+  app.add_option("--systems", systems, "coordination systems to compare")
+      ->delimiter(',')
+      ->check(CLI::IsMember(kSystems))
+      ->capture_default_str();
+  app.add_option("--vehicles", vehicles,
+                 "fleet sizes (the first N vehicles of " + fleet + " fleet)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--comm", comms, "communication success levels")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--trials", trials, "trials per " + cell)
+      ->check(CLI::Range(1u, 1000000u))
+      ->capture_default_str();
 }
 
 void AddSimWorldOptions(CLI::App& app, SimWorldOptions& options) {
