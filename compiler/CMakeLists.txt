@@ -8,6 +8,7 @@ biimaps_library(biimaps_compiler
   effective_priority.cc
   file_io.cc
   fingerprint.cc
+  frame_auth.cc
   input_screen.cc
   plan_builder.cc
   plan_resolve.cc

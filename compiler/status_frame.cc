@@ -123,8 +123,11 @@ std::shared_ptr<std::vector<uint32_t>> SortedStaticIds(const Plan& plan) {
 }  // namespace
 
 std::optional<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
-                                                std::string* error) {
+                                                std::string* error,
+                                                uint32_t reserved_bytes) {
   FrameLayout l;
+  l.reserved_bytes_ =
+      std::min<uint32_t>(reserved_bytes, static_cast<uint32_t>(kMaxFrameBytes));
   l.vehicles_ = static_cast<uint32_t>(plan.fleet.size());
   if (plan.targets && l.vehicles_ > 0) {
     l.max_per_vehicle_ = plan.targets->max_per_vehicle;
@@ -140,7 +143,8 @@ std::optional<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
   }
   l.static_id_end_ = static_cast<uint32_t>(id_end);
   l.static_ids_ = SortedStaticIds(plan);
-  l.short_fp_ = ShortFingerprint(PlanFingerprint(plan));
+  l.fingerprint_ = PlanFingerprint(plan);
+  l.short_fp_ = ShortFingerprint(l.fingerprint_);
   l.sender_bits_ = IndexBits(std::max<uint32_t>(l.vehicles_, 1));
   l.id_bits_ = IndexBits(l.id_space_);
   l.k_bits_ = l.has_targets() ? IndexBits(l.max_per_vehicle_) : 0;
@@ -166,7 +170,7 @@ std::optional<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
       *error = fmt::format(
           "a status frame of {} bytes cannot hold one completion ({} bits) "
           "and one target ({} bits) beside its header",
-          kMaxFrameBytes, l.id_bits_, l.target_bits());
+          l.content_bytes(), l.id_bits_, l.target_bits());
     }
     return std::nullopt;
   }
@@ -178,7 +182,7 @@ std::optional<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
 // bound), then fit the entries in what is left.
 void FrameLayout::ComputeCounts() {
   uint32_t fixed = kFrameFingerprintBits + sender_bits_ + 1 + id_bits_;
-  uint32_t avail = fixed < kMaxFrameBits ? kMaxFrameBits - fixed : 0;
+  uint32_t avail = fixed < content_bits() ? content_bits() - fixed : 0;
   uint64_t c = std::min<uint64_t>(avail / id_bits_, id_space_);
   uint64_t t = has_targets()
                    ? std::min<uint64_t>(avail / target_bits(), max_per_vehicle_)
@@ -204,7 +208,7 @@ uint32_t FrameLayout::header_bits_max() const {
 
 uint32_t FrameLayout::item_budget_bits() const {
   uint32_t header = header_bits_max();
-  return header < kMaxFrameBits ? kMaxFrameBits - header : 0;
+  return header < content_bits() ? content_bits() - header : 0;
 }
 
 uint32_t FrameLayout::min_items_per_frame() const {
@@ -296,11 +300,11 @@ std::string FrameLayout::Validate(const StatusReport& r) const {
       return fmt::format("target k={} appears twice", t.k);
   }
   if (r.completed_ids.size() > max_completed_ ||
-      r.targets.size() > max_targets_ || BitsFor(r) > kMaxFrameBits) {
+      r.targets.size() > max_targets_ || BitsFor(r) > content_bits()) {
     return fmt::format(
         "{} completions and {} targets need {} bits; a frame "
         "has {}",
-        r.completed_ids.size(), r.targets.size(), BitsFor(r), kMaxFrameBits);
+        r.completed_ids.size(), r.targets.size(), BitsFor(r), content_bits());
   }
   return {};
 }
@@ -469,9 +473,9 @@ std::optional<StatusReport> DecodeFrame(std::span<const uint8_t> frame,
   StatusReport r;
   BitReader in(frame);
   bool ok = false;
-  if (frame.size() > kMaxFrameBytes) {
+  if (frame.size() > layout.content_bytes()) {
     why = fmt::format("frame of {} bytes is over the limit of {}", frame.size(),
-                      kMaxFrameBytes);
+                      layout.content_bytes());
   } else if (DecodeHeader(in, layout, r, why) &&
              DecodeEntries(in, layout, r, why)) {
     ok = true;

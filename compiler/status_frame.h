@@ -77,8 +77,12 @@ class FrameLayout {
   // Fails (nullopt, *error set when error != nullptr) only when even one
   // completion or one target cannot fit in a frame beside the header,
   // which needs an absurd plan (ids of ~200 bits); callers report it.
+  // `reserved_bytes` are kept out of the frame for a wrapper around it:
+  // keyed frames (compiler/frame_auth.h) reserve their tag and sequence
+  // number, so the content gets 32 - reserved_bytes bytes.
   static std::optional<FrameLayout> ForPlan(const Plan& plan,
-                                            std::string* error = nullptr);
+                                            std::string* error = nullptr,
+                                            uint32_t reserved_bytes = 0);
 
   // Field widths, in bits.
   [[nodiscard]] uint32_t sender_bits() const { return sender_bits_; }
@@ -113,6 +117,14 @@ class FrameLayout {
   // True for a static goal's id or an id inside some target block.
   [[nodiscard]] bool IsGoalId(uint32_t id) const;
   [[nodiscard]] uint16_t short_fingerprint() const { return short_fp_; }
+  // The whole plan fingerprint (keyed frames authenticate it).
+  [[nodiscard]] uint64_t fingerprint() const { return fingerprint_; }
+  // What ForPlan reserved, and the bytes and bits left for the content.
+  [[nodiscard]] uint32_t reserved_bytes() const { return reserved_bytes_; }
+  [[nodiscard]] uint32_t content_bytes() const {
+    return static_cast<uint32_t>(kMaxFrameBytes) - reserved_bytes_;
+  }
+  [[nodiscard]] uint32_t content_bits() const { return content_bytes() * 8; }
 
   // The position grid: axis 0, 1, 2 = x, y, z. Step in metres and the
   // box's lowest grid point, in steps.
@@ -153,6 +165,8 @@ class FrameLayout {
   uint32_t static_id_end_ = 0;
   std::shared_ptr<const std::vector<uint32_t>> static_ids_;  // sorted
   uint16_t short_fp_ = 0;
+  uint64_t fingerprint_ = 0;
+  uint32_t reserved_bytes_ = 0;
   uint32_t sender_bits_ = 0;
   uint32_t id_bits_ = 1;
   uint32_t k_bits_ = 0;
@@ -171,7 +185,8 @@ std::optional<std::vector<uint8_t>> EncodeFrame(const StatusReport& report,
 
 // Decodes a received frame. The input is hostile: every count, id, k and
 // grid value is checked; padding bits and any bytes after the content must
-// be zero; frames over 32 bytes are refused. nullopt, with *error (e.g.
+// be zero; frames over layout.content_bytes() (32 unless reserved) are
+// refused. nullopt, with *error (e.g.
 // "frame is for plan 0x1a2b, this plan is 0x9c0d"), on any problem.
 std::optional<StatusReport> DecodeFrame(std::span<const uint8_t> frame,
                                         const FrameLayout& layout,

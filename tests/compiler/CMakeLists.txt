@@ -16,6 +16,10 @@ biimaps_test(compiler_binary_test
 biimaps_test(compiler_plan_signature_test
   SOURCES plan_signature_test.cc
   LIBS biimaps_lint biimaps_schema biimaps_compiler)
+# Keyed status frames: fleet key file, tag, stamp, the receiver's gate.
+biimaps_test(compiler_frame_auth_test
+  SOURCES frame_auth_test.cc
+  LIBS biimaps_lint biimaps_schema biimaps_compiler)
 
 # Hostile and edge-case documents through the front end, and the paper's
 # Figure 2 plan.
