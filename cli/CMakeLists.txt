@@ -11,6 +11,7 @@
 # one by one again (cheaper when editing one command: the group
 # recompiles whole).
 set(BIIMAPS_CLI11_SOURCES
+  adversary_options.cc
   app.cc
   compile_command.cc
   decompile_command.cc

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/adversary_options.h"
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
 #include "cli/stoplight_script_io.h"
@@ -45,6 +46,7 @@ struct SimCommandOptions {
   SimWorldOptions world;
   std::string script;  // the stoplight script, docs/stoplight.md
   bool print_script = false;
+  AdversaryOptions adversary;  // --fleet-key, --spoof, --replay
 };
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
@@ -102,6 +104,7 @@ void PrintText(const Plan& plan, const SimConfig& c, const RunResult& run,
                      run.channel.max_frame_bytes);
   out << fmt::format("beliefs     {} predictions, {} rolled back\n",
                      run.predictions, run.rollbacks);
+  out << AdversaryText(c, run);
 }
 
 using Json = nlohmann::ordered_json;
@@ -144,6 +147,7 @@ void PrintJson(const Plan& plan, const SimConfig& c, const RunResult& run,
   doc["max_frame_bytes"] = run.channel.max_frame_bytes;
   doc["predictions"] = run.predictions;
   doc["rollbacks"] = run.rollbacks;
+  AddAdversaryJson(c, run, doc);
   out << doc.dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
 }
 
@@ -164,6 +168,7 @@ std::optional<SimConfig> ConfigFor(const SimCommandOptions& o, const Plan& plan,
     return std::nullopt;
   }
   if (!ApplySimWorldOptions(o.world, plan, c, io)) return std::nullopt;
+  if (!ApplyAdversaryOptions(o.adversary, c, io)) return std::nullopt;
   return c;
 }
 
@@ -234,12 +239,11 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
     return kExitFindings;
   }
   RunResult reference = *run;
-  if (c->system != executor::sim::System::kBiimaps || c->comm != 1.0) {
-    SimConfig same = *c;  // the same run, as biimaps at 100 % comms
-    same.system = executor::sim::System::kBiimaps;
-    same.comm = 1.0;
-    reference =
-        executor::sim::Simulate(plan, same, nullptr, &error).value_or(*run);
+  if (c->system != executor::sim::System::kBiimaps || c->comm != 1.0 ||
+      c->spoof > 0 || c->replay > 0) {
+    reference = executor::sim::Simulate(plan, executor::sim::ReferenceConfig(*c),
+                                        nullptr, &error)
+                    .value_or(*run);
   }
   // A reference that hit the time limit has no time to compare against.
   const std::optional<double> expected =
@@ -312,6 +316,7 @@ RunFn SetupSim(CLI::App& sub) {
                  "inject a leak on one vehicle (name or fleet index) at a time")
       ->type_name("VEHICLE@SECONDS");
   AddSimWorldOptions(sub, o->world);
+  AddAdversaryOptions(sub, o->adversary);
   sub.add_option("--script", o->script,
                  "run this stoplight script (docs/stoplight.md) instead of "
                  "the default rule's")

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/adversary_options.h"
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
 #include "cli/slurm_array.h"
@@ -55,6 +56,7 @@ struct SweepCommandOptions {
   uint32_t shards = 0;               // its task count
   SimWorldOptions world;             // applied to every run
   std::vector<std::string> scripts;  // stoplight scripts, docs/stoplight.md
+  AdversaryOptions adversary;        // --fleet-key, --spoof, --replay
 };
 
 std::optional<Shard> ParseShard(const std::string& text) {
@@ -174,6 +176,11 @@ std::vector<std::string> GridArgs(const SweepCommandOptions& o) {
   for (const std::string& m : o.world.messages) {
     args.push_back("--message=" + m);
   }
+  if (o.world.check_invariants) args.push_back("--check-invariants");
+  if (o.world.comm_restore >= 0) {
+    args.push_back(fmt::format("--comm-restore-at={}", o.world.comm_restore));
+  }
+  for (std::string& a : AdversaryArgs(o.adversary)) args.push_back(a);
   return args;
 }
 
@@ -235,7 +242,8 @@ int PrepareSweep(const SweepCommandOptions& o, PreparedSweep& p, const Io& io) {
   p.loaded = LoadSimPlan(o.plan, io);
   if (!p.loaded.plan) return p.loaded.exit_code;
   p.spec = SpecFor(o);
-  if (!ApplySimWorldOptions(o.world, *p.loaded.plan, p.spec.base, io)) {
+  if (!ApplySimWorldOptions(o.world, *p.loaded.plan, p.spec.base, io) ||
+      !ApplyAdversaryOptions(o.adversary, p.spec.base, io)) {
     return kExitUsage;
   }
   // Stoplight scripts, one per fleet size; other sizes run the default.
@@ -456,6 +464,7 @@ RunFn SetupSweep(CLI::App& sub) {
                  "draw --plot from this CSV instead of simulating")
       ->type_name("CSV");
   AddSimWorldOptions(sub, o->world);
+  AddAdversaryOptions(sub, o->adversary);
   sub.add_option("--script", o->scripts,
                  "stoplight script (docs/stoplight.md) for the fleet size it "
                  "scripts (repeatable); other sizes run the default rule's")

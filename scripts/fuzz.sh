@@ -18,8 +18,12 @@ run() {
   local dir=out/fuzz/$target
   local corpus=$dir/corpus log=$dir/log.txt
   mkdir -p "$corpus"
-  # Seeds: copied afresh so the repository's files are never modified.
+  # Seeds: copied afresh so the repository's files are never modified;
+  # the repository's corpus of the target first (tests/fuzz/corpus/).
   for f in "$@"; do cp -f "$f" "$corpus/seed-$(echo "$f" | tr '/' '_')"; done
+  if [ -d "tests/fuzz/corpus/$target" ]; then
+    cp -f "tests/fuzz/corpus/$target"/* "$corpus/" 2>/dev/null || true
+  fi
   echo "fuzz: $target for ${seconds}s"
   local status=0
   "$build/tests/fuzz/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \

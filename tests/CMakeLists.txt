@@ -27,9 +27,9 @@ add_subdirectory(report)
 add_subdirectory(cli)
 add_subdirectory(lsp)
 add_subdirectory(install)
-if(BIIMAPS_FUZZ)
-  add_subdirectory(fuzz)
-endif()
+# The libFuzzer targets (BIIMAPS_FUZZ=ON) and, in every build, the replay
+# of their corpora.
+add_subdirectory(fuzz)
 
 # The tables of docs/experiment.md come from scripts/experiment_tables.py.
 add_test(NAME experiment_tables

@@ -20,14 +20,16 @@ constexpr uint64_t Mix64(uint64_t x) {
   return x ^ (x >> 31);
 }
 
-// Independent streams of one run: mines, channel, motion noise, sonar;
-// and the draws of a generated plan (executor/sim/mcm_family.h).
+// Independent streams of one run: mines, channel, motion noise, sonar,
+// the adversary in modem range (executor/sim/acoustic_channel.h); and the
+// draws of a generated plan (executor/sim/mcm_family.h).
 enum class Stream : uint64_t {
   kMines = 1,
   kChannel = 2,
   kMotion = 3,
   kSonar = 4,
-  kPlanFamily = 5
+  kPlanFamily = 5,
+  kAdversary = 6
 };
 
 class Rng {

@@ -274,8 +274,10 @@ bool Simulation::Transmits(uint32_t v, uint64_t step) const {
 void Simulation::Broadcasts(uint64_t step, double t) {
   for (uint32_t v = 0; v < n_; ++v) {
     if (!Transmits(v, step)) continue;
-    const AcousticChannel::Delivery d = channel_.Broadcast(ctl_[v]->Status());
-    for (uint32_t r : d.receivers) ctl_[r]->Receive(d.report, d.whole, t);
+    for (const AcousticChannel::Delivery& d :
+         channel_.Broadcast(ctl_[v]->Status(), t)) {
+      for (uint32_t r : d.receivers) ctl_[r]->Receive(d.report, d.whole, t);
+    }
   }
 }
 
@@ -634,6 +636,9 @@ std::string CheckConfig(const Plan& plan, const SimConfig& c) {
     }
   }
   if (!(c.comm >= 0 && c.comm <= 1)) return "--comm must be in [0, 1]";
+  if (!(c.spoof >= 0 && c.spoof <= 1) || !(c.replay >= 0 && c.replay <= 1)) {
+    return "--spoof and --replay must be in [0, 1]";
+  }
   if (!(c.step_s > 0) || !(c.broadcast_period_s > 0) || !(c.max_time_s > 0) ||
       !(c.battery_hours > 0)) {
     return "step, broadcast period, time limit and battery must be positive";
@@ -657,6 +662,15 @@ std::string CheckConfig(const Plan& plan, const SimConfig& c) {
 
 }  // namespace
 
+SimConfig ReferenceConfig(const SimConfig& config) {
+  SimConfig same = config;
+  same.system = System::kBiimaps;
+  same.comm = 1.0;
+  same.spoof = 0;
+  same.replay = 0;
+  return same;
+}
+
 std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
                                   std::ostream* log, std::string* error) {
   return Simulate(plan, config, TimelineOptions{}, log, error);
@@ -670,8 +684,10 @@ std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
   std::string problem = CheckConfig(plan, c);
   std::optional<AcousticChannel> channel;
   if (problem.empty()) {
-    channel =
-        AcousticChannel::Create(plan, c.vehicles, c.comm, c.seed, &problem);
+    ChannelSecurity security{c.fleet_key, c.spoof, c.replay,
+                             c.broadcast_period_s, c.step_s};
+    channel = AcousticChannel::Create(plan, c.vehicles, c.comm, c.seed,
+                                      &problem, security);
   }
   if (!channel) {
     if (error != nullptr) *error = problem;

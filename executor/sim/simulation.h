@@ -81,7 +81,20 @@ struct SimConfig {
   // From this time on every frame gets through (comm 1); the invariants
   // then include convergence. Negative: never.
   double comm_restore_s = -1;
+  // Keyed status frames (compiler/frame_auth.h): every vehicle holds this
+  // fleet key; frames are then tagged and stamped, and receivers drop and
+  // count what does not verify, is stale, replayed or out of order.
+  std::optional<FleetKey> fleet_key;
+  // The adversary in modem range (ChannelSecurity, docs/security.md): per
+  // genuine frame, the chance of a forged frame and of a replayed one.
+  double spoof = 0;
+  double replay = 0;
 };
+
+// The run `config` is scored against: the same run as biimaps at 100 %
+// comms, without the adversary (the expected time is the honest one), with
+// the same fleet key.
+SimConfig ReferenceConfig(const SimConfig& config);
 
 // Ground truth of one run (docs/experiment.md, "The metrics"). The truth
 // is the plan evaluated on what happened: the goals vehicles completed,

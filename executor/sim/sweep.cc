@@ -48,17 +48,20 @@ SweepRow RowKey(const SweepSpec& spec, size_t i) {
   return row;
 }
 
-SimConfig ConfigOf(const SweepSpec& spec, const SweepRow& row) {
+// A reference run (the expected time) is honest: no adversary.
+SimConfig ConfigOf(const SweepSpec& spec, const SweepRow& row,
+                   bool reference) {
   SimConfig c = spec.base;
   c.system = row.system;
   c.vehicles = row.vehicles;
   c.comm = row.comm;
   c.seed = row.seed;
-  return c;
+  return reference ? ReferenceConfig(c) : c;
 }
 
 struct Task {
   SweepRow row;
+  bool reference = false;
   std::optional<RunResult> result;
   std::string error;
 };
@@ -71,8 +74,9 @@ void RunTasks(const Plan& plan, const SweepSpec& spec, std::vector<Task>& tasks,
   std::atomic<size_t> done{0};
   auto work = [&] {
     for (size_t i = next++; i < tasks.size(); i = next++) {
-      tasks[i].result = Simulate(plan, ConfigOf(spec, tasks[i].row), nullptr,
-                                 &tasks[i].error);
+      tasks[i].result =
+          Simulate(plan, ConfigOf(spec, tasks[i].row, tasks[i].reference),
+                   nullptr, &tasks[i].error);
       ++done;
     }
   };
@@ -94,23 +98,29 @@ void RunTasks(const Plan& plan, const SweepSpec& spec, std::vector<Task>& tasks,
 namespace {
 
 // The runs a shard needs, each configuration once.
+// With an adversary, a reference run differs from the grid's biimaps
+// run at 100 % comms; without one they are the same run, made once.
 class TaskList {
  public:
-  size_t Add(const SweepRow& row) {
-    auto [it, fresh] = index_.emplace(KeyOf(row), tasks.size());
-    if (fresh) tasks.push_back(Task{row, std::nullopt, ""});
+  explicit TaskList(bool adversary) : adversary_(adversary) {}
+  size_t Add(const SweepRow& row, bool reference = false) {
+    auto [it, fresh] =
+        index_.emplace(KeyOf(row, reference && adversary_), tasks.size());
+    if (fresh) tasks.push_back(Task{row, reference, std::nullopt, ""});
     return it->second;
   }
-  [[nodiscard]] const Task& Find(const SweepRow& row) const {
-    return tasks[index_.at(KeyOf(row))];
+  [[nodiscard]] const Task& Find(const SweepRow& row, bool reference) const {
+    return tasks[index_.at(KeyOf(row, reference && adversary_))];
   }
   std::vector<Task> tasks;
 
  private:
-  using Key = std::tuple<int, uint32_t, double, uint32_t>;
-  static Key KeyOf(const SweepRow& row) {
-    return {static_cast<int>(row.system), row.vehicles, row.comm, row.trial};
+  using Key = std::tuple<int, uint32_t, double, uint32_t, bool>;
+  static Key KeyOf(const SweepRow& row, bool honest) {
+    return {static_cast<int>(row.system), row.vehicles, row.comm, row.trial,
+            honest};
   }
+  bool adversary_;
   std::map<Key, size_t> index_;
 };
 
@@ -135,10 +145,10 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
   const auto [first, last] = ShardRange(spec, shard);
   std::set<uint32_t> sizes;
   for (size_t i = first; i < last; ++i) sizes.insert(RowKey(spec, i).vehicles);
-  TaskList list;
+  TaskList list(spec.base.spoof > 0 || spec.base.replay > 0);
   for (uint32_t n : sizes) {
     for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
-      list.Add(Reference(spec, n, trial));
+      list.Add(Reference(spec, n, trial), true);
     }
   }
   std::vector<size_t> row_tasks;
@@ -168,7 +178,8 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
     double sum = 0;
     uint32_t finished = 0;
     for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
-      const RunResult& ref = *list.Find(Reference(spec, n, trial)).result;
+      const RunResult& ref =
+          *list.Find(Reference(spec, n, trial), true).result;
       if (ref.timed_out) continue;
       sum += ref.time_s;
       ++finished;

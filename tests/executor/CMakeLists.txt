@@ -24,6 +24,12 @@ biimaps_test(sweep_test
   SOURCES sweep_test.cc
   LIBS biimaps_sim biimaps_schema)
 
+# Keyed frames against the simulated adversary: keyed it changes nothing,
+# unkeyed its forged completions cost efficiency.
+biimaps_test(adversary_test
+  SOURCES adversary_test.cc
+  LIBS biimaps_sim biimaps_schema)
+
 # The generated MCM family (every member through the real front end and
 # linter) and the study across plans.
 biimaps_test(mcm_family_test

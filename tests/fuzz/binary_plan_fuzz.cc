@@ -17,6 +17,8 @@
 #include "compiler/binary_writer.h"
 #include "compiler/diagnostic.h"
 
+// The replay driver (replay_main.cc) only runs inputs: no mutator.
+#ifndef BIIMAPS_FUZZ_REPLAY
 extern "C" size_t LLVMFuzzerMutate(uint8_t* data, size_t size, size_t max_size);
 
 namespace {
@@ -67,6 +69,7 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size,
   }
   return size;
 }
+#endif
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string_view bytes(reinterpret_cast<const char*>(data), size);
