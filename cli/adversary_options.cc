@@ -118,12 +118,10 @@ void AddAdversaryJson(const executor::sim::SimConfig& config,
   doc["spoofed_sent"] = c.spoofed_sent;
   doc["replayed_sent"] = c.replayed_sent;
   doc["adversary_merged"] = c.adversary_merged;
-  doc["dropped"] = {{"forged", c.gates.forged},
-                    {"replayed", c.gates.replayed},
-                    {"reordered", c.gates.reordered},
-                    {"stale", c.gates.stale},
-                    {"truncated", c.gates.truncated},
-                    {"malformed", c.gates.malformed}};
+  doc["dropped"] = {
+      {"forged", c.gates.forged},       {"replayed", c.gates.replayed},
+      {"reordered", c.gates.reordered}, {"stale", c.gates.stale},
+      {"truncated", c.gates.truncated}, {"malformed", c.gates.malformed}};
 }
 
 }  // namespace biimaps::cli

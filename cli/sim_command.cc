@@ -241,8 +241,8 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   RunResult reference = *run;
   if (c->system != executor::sim::System::kBiimaps || c->comm != 1.0 ||
       c->spoof > 0 || c->replay > 0) {
-    reference = executor::sim::Simulate(plan, executor::sim::ReferenceConfig(*c),
-                                        nullptr, &error)
+    reference = executor::sim::Simulate(
+                    plan, executor::sim::ReferenceConfig(*c), nullptr, &error)
                     .value_or(*run);
   }
   // A reference that hit the time limit has no time to compare against.

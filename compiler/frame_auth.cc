@@ -107,8 +107,7 @@ std::optional<FleetKey> ParseFleetKeyFile(std::string_view text,
   const size_t second_end = rest.find('\n');
   std::string_view second = rest.substr(0, second_end);
   if (second.ends_with('\r')) second.remove_suffix(1);
-  if (second_end != std::string_view::npos &&
-      second_end + 1 != rest.size()) {
+  if (second_end != std::string_view::npos && second_end + 1 != rest.size()) {
     return fail("line 3: nothing may follow the key");
   }
   std::array<uint8_t, kFleetKeyBytes> bytes{};
@@ -189,16 +188,15 @@ FrameCounters& FrameCounters::operator+=(const FrameCounters& other) {
 
 // ------------------------------------------------------------- sender
 
-std::vector<uint8_t> SealFrame(std::span<const uint8_t> content,
-                               uint32_t stamp, uint64_t plan_fingerprint,
-                               const FleetKey& key) {
+std::vector<uint8_t> SealFrame(std::span<const uint8_t> content, uint32_t stamp,
+                               uint64_t plan_fingerprint, const FleetKey& key) {
   std::vector<uint8_t> frame(kFrameTagBytes);
   for (int shift = 16; shift >= 0; shift -= 8) {
     frame.push_back(static_cast<uint8_t>(stamp >> shift));
   }
   frame.insert(frame.end(), content.begin(), content.end());
-  const auto tag = Tag(std::span(frame).subspan(kFrameTagBytes),
-                       plan_fingerprint, key);
+  const auto tag =
+      Tag(std::span(frame).subspan(kFrameTagBytes), plan_fingerprint, key);
   std::copy_n(tag.begin(), kFrameTagBytes, frame.begin());
   return frame;
 }
@@ -206,8 +204,7 @@ std::vector<uint8_t> SealFrame(std::span<const uint8_t> content,
 FrameSender::FrameSender(FrameLayout layout, std::optional<FleetKey> key)
     : encoder_(std::move(layout)), key_(std::move(key)) {}
 
-std::vector<uint8_t> FrameSender::Next(const StatusReport& full,
-                                       double now_s) {
+std::vector<uint8_t> FrameSender::Next(const StatusReport& full, double now_s) {
   if (!key_) return encoder_.Next(full);
   // Whole seconds of mission clock, one more than the last when the clock
   // has not moved on: no two frames of a sender share a stamp.
@@ -241,8 +238,8 @@ FrameVerdict FrameGate::Open(std::span<const uint8_t> frame, double now_s,
   } else {
     std::optional<StatusReport> decoded = DecodeFrame(frame, layout_, &reason);
     if (!decoded) {
-      verdict =
-          CutShort(reason) ? FrameVerdict::kTruncated : FrameVerdict::kMalformed;
+      verdict = CutShort(reason) ? FrameVerdict::kTruncated
+                                 : FrameVerdict::kMalformed;
     } else if (report != nullptr) {
       *report = std::move(*decoded);
     }

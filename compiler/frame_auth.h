@@ -138,9 +138,8 @@ class FrameSender {
 };
 
 // The tag and stamp around `content` (an encoded frame of a keyed layout).
-std::vector<uint8_t> SealFrame(std::span<const uint8_t> content,
-                               uint32_t stamp, uint64_t plan_fingerprint,
-                               const FleetKey& key);
+std::vector<uint8_t> SealFrame(std::span<const uint8_t> content, uint32_t stamp,
+                               uint64_t plan_fingerprint, const FleetKey& key);
 
 // One receiver. Unkeyed it only decodes (every decodable frame is
 // accepted: there is nothing to tell a forgery by); keyed it verifies,

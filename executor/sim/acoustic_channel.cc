@@ -98,8 +98,8 @@ std::vector<AcousticChannel::Delivery> AcousticChannel::Broadcast(
 // After each genuine frame: perhaps a forgery, perhaps a replay, then the
 // frame goes on the tape. The adversary draws from its own stream, so a
 // run's other draws are the same with and without it.
-void AcousticChannel::Adversary(const std::vector<uint8_t>& genuine,
-                                double now, std::vector<Delivery>& out) {
+void AcousticChannel::Adversary(const std::vector<uint8_t>& genuine, double now,
+                                std::vector<Delivery>& out) {
   if (security_.spoof > 0 && adversary_.Chance(security_.spoof)) {
     ++stats_.spoofed_sent;
     Inject(Forge(now), now, out);
@@ -112,8 +112,8 @@ void AcousticChannel::Adversary(const std::vector<uint8_t>& genuine,
     }
     if (old > 0) {
       const auto pick = std::min<size_t>(
-          old - 1, static_cast<size_t>(adversary_.Uniform() *
-                                       static_cast<double>(old)));
+          old - 1,
+          static_cast<size_t>(adversary_.Uniform() * static_cast<double>(old)));
       ++stats_.replayed_sent;
       Inject(tape_[pick].second, now, out);
     }
@@ -130,8 +130,7 @@ void AcousticChannel::Adversary(const std::vector<uint8_t>& genuine,
 std::vector<uint8_t> AcousticChannel::Forge(double now) {
   StatusReport claim;
   claim.sender_index = std::min<uint32_t>(
-      vehicles_ - 1,
-      static_cast<uint32_t>(adversary_.Uniform() * vehicles_));
+      vehicles_ - 1, static_cast<uint32_t>(adversary_.Uniform() * vehicles_));
   std::vector<uint32_t> ids = static_ids_;
   const size_t take = std::min<size_t>(ids.size(), layout_.max_completed());
   for (size_t i = 0; i < take; ++i) {  // a partial Fisher-Yates shuffle

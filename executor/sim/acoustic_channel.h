@@ -33,8 +33,8 @@ struct ChannelStats {
   // What the receivers' gates made of every frame they heard, the
   // adversary's included, summed over receivers.
   FrameCounters gates;
-  uint64_t spoofed_sent = 0;     // forged frames the adversary sent
-  uint64_t replayed_sent = 0;    // recorded frames it sent again
+  uint64_t spoofed_sent = 0;      // forged frames the adversary sent
+  uint64_t replayed_sent = 0;     // recorded frames it sent again
   uint64_t adversary_merged = 0;  // its frames a receiver accepted
 };
 

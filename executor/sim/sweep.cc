@@ -49,8 +49,7 @@ SweepRow RowKey(const SweepSpec& spec, size_t i) {
 }
 
 // A reference run (the expected time) is honest: no adversary.
-SimConfig ConfigOf(const SweepSpec& spec, const SweepRow& row,
-                   bool reference) {
+SimConfig ConfigOf(const SweepSpec& spec, const SweepRow& row, bool reference) {
   SimConfig c = spec.base;
   c.system = row.system;
   c.vehicles = row.vehicles;
@@ -178,8 +177,7 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
     double sum = 0;
     uint32_t finished = 0;
     for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
-      const RunResult& ref =
-          *list.Find(Reference(spec, n, trial), true).result;
+      const RunResult& ref = *list.Find(Reference(spec, n, trial), true).result;
       if (ref.timed_out) continue;
       sum += ref.time_s;
       ++finished;

@@ -73,3 +73,7 @@ biimaps_test(render_command_test
 biimaps_test(sim_command_test
   SOURCES sim_command_test.cc
   LIBS biimaps_cli)
+# Keyed frames and the adversary: keygen --fleet, sim and sweep options.
+biimaps_test(cli_adversary_test
+  SOURCES adversary_command_test.cc
+  LIBS biimaps_cli)

@@ -74,9 +74,9 @@ TEST(KeyedLayout, TheTagAndStampTakeSevenBytesFromTheContent) {
   const FrameLayout keyed = Keyed(plan);
   EXPECT_EQ(plain.content_bits(), 256u);
   EXPECT_EQ(keyed.content_bits(), 200u);
-  EXPECT_EQ(keyed.item_budget_bits() + 56, plain.item_budget_bits() +
-                                               (plain.header_bits_max() -
-                                                keyed.header_bits_max()));
+  EXPECT_EQ(keyed.item_budget_bits() + 56,
+            plain.item_budget_bits() +
+                (plain.header_bits_max() - keyed.header_bits_max()));
   EXPECT_EQ(plain.max_completed(), 37u);
   EXPECT_EQ(keyed.max_completed(), 28u);
   EXPECT_EQ(plain.max_targets(), 5u);
@@ -148,9 +148,9 @@ TEST(FrameGate, DropsForgedTamperedCutAndStaleFrames) {
   EXPECT_EQ(gate.Open(frame, 60, &got), FrameVerdict::kAccepted);
   // Content the key authenticates that does not decode: counted apart.
   const std::vector<uint8_t> junk = {0xff, 0xff, 0xff};
-  EXPECT_EQ(gate.Open(SealFrame(junk, 61, layout.fingerprint(), KeyOf(1)), 61,
-                      &got),
-            FrameVerdict::kMalformed);
+  EXPECT_EQ(
+      gate.Open(SealFrame(junk, 61, layout.fingerprint(), KeyOf(1)), 61, &got),
+      FrameVerdict::kMalformed);
   // Another plan's frames under the same key do not verify either.
   const FrameLayout other_layout = Keyed(LochEarn());
   ASSERT_NE(other_layout.fingerprint(), layout.fingerprint());

@@ -65,12 +65,13 @@ void Keyed(std::span<const uint8_t> frame, const biimaps::FrameLayout& layout) {
   biimaps::FrameGate gate(layout, key, {.max_age_s = 10, .max_ahead_s = 1});
   const std::vector<uint8_t> sealed =
       biimaps::SealFrame(frame, 100, layout.fingerprint(), key);
-  const bool decodes = !frame.empty() && frame.size() <= layout.content_bytes() &&
+  const bool decodes = !frame.empty() &&
+                       frame.size() <= layout.content_bytes() &&
                        biimaps::DecodeFrame(frame, layout).has_value();
   const biimaps::FrameVerdict first = gate.Open(sealed, 100, &report);
   if ((first == biimaps::FrameVerdict::kAccepted) != decodes) std::abort();
-  if (decodes && gate.Open(sealed, 100, &report) !=
-                     biimaps::FrameVerdict::kReplayed) {
+  if (decodes &&
+      gate.Open(sealed, 100, &report) != biimaps::FrameVerdict::kReplayed) {
     std::abort();
   }
 }
