@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace biimaps {
@@ -129,60 +130,38 @@ std::optional<FleetKey> ParseFleetKeyFile(std::string_view text,
   return key;
 }
 
+namespace {
+
+// By FrameVerdict, in its order: the name and the counter.
+struct VerdictRow {
+  std::string_view name;
+  uint64_t FrameCounters::*counter;
+};
+constexpr VerdictRow kVerdicts[] = {
+    {"accepted", &FrameCounters::accepted},
+    {"forged", &FrameCounters::forged},
+    {"truncated", &FrameCounters::truncated},
+    {"replayed", &FrameCounters::replayed},
+    {"reordered", &FrameCounters::reordered},
+    {"stale", &FrameCounters::stale},
+    {"malformed", &FrameCounters::malformed},
+};
+static_assert(std::size(kVerdicts) ==
+              static_cast<size_t>(FrameVerdict::kMalformed) + 1);
+
+}  // namespace
+
 std::string_view FrameVerdictName(FrameVerdict verdict) {
-  switch (verdict) {
-    case FrameVerdict::kAccepted:
-      return "accepted";
-    case FrameVerdict::kForged:
-      return "forged";
-    case FrameVerdict::kTruncated:
-      return "truncated";
-    case FrameVerdict::kReplayed:
-      return "replayed";
-    case FrameVerdict::kReordered:
-      return "reordered";
-    case FrameVerdict::kStale:
-      return "stale";
-    case FrameVerdict::kMalformed:
-      return "malformed";
-  }
-  return "malformed";
+  return kVerdicts[static_cast<size_t>(verdict)].name;
 }
 
 void FrameCounters::Count(FrameVerdict verdict) {
-  switch (verdict) {
-    case FrameVerdict::kAccepted:
-      ++accepted;
-      return;
-    case FrameVerdict::kForged:
-      ++forged;
-      return;
-    case FrameVerdict::kTruncated:
-      ++truncated;
-      return;
-    case FrameVerdict::kReplayed:
-      ++replayed;
-      return;
-    case FrameVerdict::kReordered:
-      ++reordered;
-      return;
-    case FrameVerdict::kStale:
-      ++stale;
-      return;
-    case FrameVerdict::kMalformed:
-      ++malformed;
-      return;
-  }
+  ++(this->*kVerdicts[static_cast<size_t>(verdict)].counter);
 }
 
 FrameCounters& FrameCounters::operator+=(const FrameCounters& other) {
-  accepted += other.accepted;
-  forged += other.forged;
-  truncated += other.truncated;
-  replayed += other.replayed;
-  reordered += other.reordered;
-  stale += other.stale;
-  malformed += other.malformed;
+  for (const VerdictRow& row : kVerdicts)
+    this->*row.counter += other.*row.counter;
   return *this;
 }
 

@@ -114,6 +114,11 @@ TEST(FrameGate, AcceptsWhatTheFleetSentOnceAndInOrder) {
   EXPECT_EQ(gate.Open(fourth, 106, &got), FrameVerdict::kAccepted);
   EXPECT_EQ(gate.Open(third, 106, &got, &why), FrameVerdict::kReordered);
   const FrameCounters& c = gate.counters();
+  EXPECT_EQ(FrameVerdictName(FrameVerdict::kReordered), "reordered");
+  EXPECT_EQ(FrameVerdictName(FrameVerdict::kMalformed), "malformed");
+  FrameCounters twice = c;
+  twice += c;
+  EXPECT_EQ(twice.replayed, 4u);
   EXPECT_EQ(c.accepted, 3u);
   EXPECT_EQ(c.replayed, 2u);
   EXPECT_EQ(c.reordered, 1u);
