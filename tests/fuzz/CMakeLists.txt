@@ -13,8 +13,9 @@
 set(BIIMAPS_FUZZ_TARGETS frontend_fuzz binary_plan_fuzz status_frame_fuzz
     blackboard_fuzz)
 
-function(biimaps_fuzz_libs target)
-  if(target STREQUAL "blackboard_fuzz")
+# The libraries of fuzz target `name`, linked into executable `target`.
+function(biimaps_fuzz_libs target name)
+  if(name STREQUAL "blackboard_fuzz")
     # Frame sequences into blackboards, with the executor's invariants.
     target_link_libraries(${target} PRIVATE biimaps_sim biimaps_schema)
   else()
@@ -22,7 +23,7 @@ function(biimaps_fuzz_libs target)
                           biimaps_compiler)
   endif()
   # Plans the front end and linter accept go on through render's DOT writer.
-  if(target STREQUAL "frontend_fuzz")
+  if(name STREQUAL "frontend_fuzz")
     target_link_libraries(${target} PRIVATE biimaps_render)
   endif()
 endfunction()
@@ -30,12 +31,12 @@ endfunction()
 foreach(target ${BIIMAPS_FUZZ_TARGETS})
   if(BIIMAPS_FUZZ)
     add_executable(${target} ${target}.cc)
-    biimaps_fuzz_libs(${target})
+    biimaps_fuzz_libs(${target} ${target})
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   endif()
   add_executable(${target}_replay ${target}.cc replay_main.cc)
-  biimaps_fuzz_libs(${target}_replay)
+  biimaps_fuzz_libs(${target}_replay ${target})
   target_compile_definitions(${target}_replay PRIVATE BIIMAPS_FUZZ_REPLAY)
   target_compile_options(${target}_replay PRIVATE ${BIIMAPS_WARNINGS})
   add_test(NAME fuzz_corpus_${target}
