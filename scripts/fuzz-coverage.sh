@@ -38,8 +38,10 @@ for t in "${targets[@]}"; do
   llvm-cov-14 export -summary-only "$build/tests/fuzz/${t}_replay" \
     -instr-profile="$dir/merged.profdata" >"$dir/summary.json"
   read -r all mine < <(python3 - "$dir/summary.json" "${focus[$t]}" <<'PY'
-import json, re, sys
+import json, os, re, sys
 files = json.load(open(sys.argv[1]))["data"][0]["files"]
+for f in files:  # build-relative when ccache rewrote the paths
+    f["filename"] = os.path.normpath(f["filename"])
 focus = re.compile("(^|/)(" + sys.argv[2] + ")$")
 def cover(chosen):
     n = sum(f["summary"]["lines"]["count"] for f in chosen)
