@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/adversary_options.h"
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
 #include "cli/stoplight_script_io.h"
@@ -49,6 +50,7 @@ struct SimCommandOptions {
   std::string script;  // the stoplight script, docs/stoplight.md
   bool print_script = false;
   std::vector<std::string> trust;  // --trust: public key files
+  AdversaryOptions adversary;  // --fleet-key, --spoof, --replay-attack
 };
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
@@ -106,6 +108,7 @@ void PrintText(const Plan& plan, const SimConfig& c, const RunResult& run,
                      run.channel.max_frame_bytes);
   out << fmt::format("beliefs     {} predictions, {} rolled back\n",
                      run.predictions, run.rollbacks);
+  out << AdversaryText(c, run);
 }
 
 using Json = nlohmann::ordered_json;
@@ -148,6 +151,7 @@ void PrintJson(const Plan& plan, const SimConfig& c, const RunResult& run,
   doc["max_frame_bytes"] = run.channel.max_frame_bytes;
   doc["predictions"] = run.predictions;
   doc["rollbacks"] = run.rollbacks;
+  AddAdversaryJson(c, run, doc);
   out << doc.dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
 }
 
@@ -169,6 +173,7 @@ std::optional<SimConfig> ConfigFor(const SimCommandOptions& o, const Plan& plan,
     return std::nullopt;
   }
   if (!ApplySimWorldOptions(o.world, plan, c, io)) return std::nullopt;
+  if (!ApplyAdversaryOptions(o.adversary, c, io)) return std::nullopt;
   return c;
 }
 
@@ -241,12 +246,11 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
     return kExitFindings;
   }
   RunResult reference = *run;
-  if (c->system != executor::sim::System::kBiimaps || c->comm != 1.0) {
-    SimConfig same = *c;  // the same run, as biimaps at 100 % comms
-    same.system = executor::sim::System::kBiimaps;
-    same.comm = 1.0;
-    reference =
-        executor::sim::Simulate(plan, same, nullptr, &error).value_or(*run);
+  if (c->system != executor::sim::System::kBiimaps || c->comm != 1.0 ||
+      c->spoof > 0 || c->replay > 0) {
+    reference = executor::sim::Simulate(
+                    plan, executor::sim::ReferenceConfig(*c), nullptr, &error)
+                    .value_or(*run);
   }
   // A reference that hit the time limit has no time to compare against.
   const std::optional<double> expected =
@@ -315,6 +319,7 @@ RunFn SetupSim(CLI::App& sub) {
       ->type_name("VEHICLE@SECONDS");
   AddSimWorldOptions(sub, o->world);
   AddTrustOption(sub, o->trust);
+  AddAdversaryOptions(sub, o->adversary);
   sub.add_option("--script", o->script,
                  "run this stoplight script (docs/stoplight.md) instead of "
                  "the default rule's")

@@ -81,3 +81,8 @@ biimaps_test(cli_hostile_test
   SOURCES hostile_cli_test.cc
   LIBS biimaps_cli)
 add_dependencies(cli_hostile_test biimaps)
+
+# Keyed frames and the adversary: keygen --fleet, sim and sweep options.
+biimaps_test(cli_adversary_test
+  SOURCES adversary_command_test.cc
+  LIBS biimaps_cli)
