@@ -49,6 +49,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc libcgraph)
 # Ed25519 plan signatures and frame MACs (compiler/plan_signature.h).
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+# Lat/lon <-> local metres (compiler/geodesy.h). Debian 12's
+# libgeographiclib-dev ships no CMake package config, only a
+# FindGeographicLib.cmake outside CMake's module path
+# (/usr/share/cmake/geographiclib) and a pkg-config file: pkg-config, like
+# libsodium.
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 
 # Warnings for our own code only (a switch over an enum that misses a
 # value is an error: per-kind code of compiler/operations.def does not
@@ -81,6 +87,7 @@ add_subdirectory(schema)
 add_subdirectory(lint)
 add_subdirectory(render)
 add_subdirectory(executor)
+add_subdirectory(gis)
 add_subdirectory(report)
 add_subdirectory(lsp)
 add_subdirectory(cli)

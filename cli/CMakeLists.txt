@@ -16,6 +16,7 @@ set(BIIMAPS_CLI11_SOURCES
   decompile_command.cc
   estimate_command.cc
   explain_command.cc
+  export_command.cc
   generate_command.cc
   inspect_command.cc
   keygen_command.cc
@@ -54,6 +55,7 @@ target_link_libraries(biimaps_cli PUBLIC
   biimaps_render
   biimaps_executor
   biimaps_sim
+  biimaps_gis
   biimaps_report
   biimaps_lsp
   nlohmann_json::nlohmann_json

@@ -20,6 +20,7 @@ RunFn SetupGenerate(CLI::App& sub);
 RunFn SetupLsp(CLI::App& sub);
 RunFn SetupKeygen(CLI::App& sub);
 RunFn SetupEstimate(CLI::App& sub);
+RunFn SetupExport(CLI::App& sub);
 
 namespace {
 constexpr std::array kCommands = {
@@ -30,6 +31,9 @@ constexpr std::array kCommands = {
     Command{"schema", "print the plan language's XSD", SetupSchema},
     Command{"render", "draw a plan as a diagram (DOT, SVG or PNG)",
             SetupRender},
+    Command{"export",
+            "export a plan's geometry for GIS tools (GeoJSON or KML, WGS84)",
+            SetupExport},
     Command{"compile", "compile a plan to a compact binary for vehicle upload",
             SetupCompile},
     Command{"decompile", "turn a binary plan back into canonical XML",

@@ -18,6 +18,7 @@
 
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
+#include "cli/sim_track_io.h"
 #include "cli/stoplight_script_io.h"
 #include "compiler/atomic_file.h"
 #include "executor/sim/simulation.h"
@@ -45,6 +46,7 @@ struct SimCommandOptions {
   SimWorldOptions world;
   std::string script;  // the stoplight script, docs/stoplight.md
   bool print_script = false;
+  std::string track;  // --track FILE.geojson
 };
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
@@ -164,6 +166,7 @@ std::optional<SimConfig> ConfigFor(const SimCommandOptions& o, const Plan& plan,
     return std::nullopt;
   }
   if (!ApplySimWorldOptions(o.world, plan, c, io)) return std::nullopt;
+  if (!o.track.empty()) c.track_period_s = kTrackPeriodS;
   return c;
 }
 
@@ -256,6 +259,7 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
       return kExitUsage;
     }
   }
+  if (int rc = WriteTrackFile(o.track, plan, *run, io)) return rc;
   const Scores scores = executor::sim::Score(*run, expected);
   if (o.format == "json") {
     PrintJson(plan, *c, *run, expected, scores, io.out);
@@ -318,6 +322,7 @@ RunFn SetupSim(CLI::App& sub) {
       ->type_name("FILE");
   sub.add_flag("--print-script", o->print_script,
                "print the stoplight script the run would use, and stop");
+  AddTrackOption(sub, o->track);
   return [o](const Io& io) { return RunSim(*o, io); };
 }
 

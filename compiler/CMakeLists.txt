@@ -8,8 +8,10 @@ biimaps_library(biimaps_compiler
   effective_priority.cc
   file_io.cc
   fingerprint.cc
+  geodesy.cc
   input_screen.cc
   plan_builder.cc
+  plan_geo.cc
   plan_resolve.cc
   plan.cc
   position_map.cc
@@ -25,7 +27,7 @@ biimaps_library(biimaps_compiler
   xml_writer.cc
 )
 target_link_libraries(biimaps_compiler PUBLIC fmt::fmt PRIVATE XercesC::XercesC tinyxml2::tinyxml2
-  PkgConfig::SODIUM)
+  PkgConfig::SODIUM PkgConfig::GEOGRAPHICLIB)
 
 # The docs' address in SARIF helpUri and the language server's links
 # (compiler/rule_help.h): where the Debian package installs them unless a

@@ -54,7 +54,8 @@ inline constexpr uint16_t kKnownFlags = kFlagNames;
   X(kTargets, 8, "targets")         /* present iff the plan has <targets> */   \
   X(kGoals, 9, "goals")             /* required */                             \
   X(kExpressions, 10, "expressions") /* required */                            \
-  X(kOperations, 11, "operations")   /* required */
+  X(kOperations, 11, "operations")   /* required */                            \
+  X(kGeo, 12, "geo")  /* present iff the plan has <geo-origin> */
 
 enum class Tag : uint8_t {
 #define BIIMAPS_BPL_TAG_ENUM(tag, number, name) tag = number,
@@ -94,6 +95,15 @@ enum class ConditionMode : uint8_t {
   kDefault = 1,   // the front end's default (no <condition> element)
   kExplicit = 2,  // a tree follows in the expressions section
 };
+// What a lat/lon point of the geo section belongs to (2 bits), by index:
+// a coordinate definition, a vehicle's start, a goal's operation position.
+enum class GeoPointOwner : uint8_t {
+  kDefinition = 0,
+  kVehicle = 1,
+  kOperation = 2
+};
+inline constexpr uint32_t kGeoOwnerBits = 2;
+
 // A coordinate operand (2 bits).
 enum class CoordMode : uint8_t { kValue = 0, kDefinition = 1, kTarget = 2 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <unordered_map>
 #include <unordered_set>
@@ -123,6 +124,8 @@ class Decoder {
   bool Node(Cursor& c, Expr& e, Logic logic, uint32_t& children);
   bool VarNode(Cursor& c, Expr& e, uint64_t at);
   bool OperationsSection();
+  bool GeoSection();
+  bool GeoPointEntry(Cursor& c);
   bool Operation(Cursor& c, biimaps::Operation& op);
   bool OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f);
   // The value shapes of operation fields.
@@ -832,6 +835,69 @@ bool Decoder::OperationsSection() {
   return Finish(c, Tag::kOperations);
 }
 
+// The origin and the lat/lon forms (docs/binary-format.md, "12: geo"). The
+// metres are already in the other sections; this puts back what the author
+// wrote. Order and duplicates are left to the canonical-form check.
+bool Decoder::GeoSection() {
+  const bool present =
+      std::any_of(info_->sections.begin(), info_->sections.end(),
+                  [](const BinarySection& s) { return s.tag == uint8_t(Tag::kGeo); });
+  if (!present) return true;
+  Cursor c = Open(Tag::kGeo);
+  const uint64_t at = c.offset();
+  GeoOrigin& o = plan_.geo_origin.emplace();
+  o.lat = std::bit_cast<double>(c.in.ReadLittleEndian(8));
+  o.lon = std::bit_cast<double>(c.in.ReadLittleEndian(8));
+  o.height = std::bit_cast<double>(c.in.ReadLittleEndian(8));
+  if (c.in.failed()) return Malformed(at, "section 'geo' is truncated");
+  if (!ValidLatitude(o.lat) || !ValidLongitude(o.lon) ||
+      !std::isfinite(o.height)) {
+    return Malformed(at, "the geo origin is not a valid WGS84 position");
+  }
+  uint64_t n = 0;
+  if (!Count(c, n, "lat/lon point")) return false;
+  for (uint64_t i = 0; i < n; ++i) {
+    if (!GeoPointEntry(c)) return false;
+  }
+  return Finish(c, Tag::kGeo);
+}
+
+bool Decoder::GeoPointEntry(Cursor& c) {
+  const uint64_t at = c.offset();
+  const uint64_t owner = c.in.Read(bpl::kGeoOwnerBits);
+  const uint64_t index = c.in.ReadVarint(32);
+  GeoPoint p;
+  p.lat = std::bit_cast<double>(c.in.ReadLittleEndian(8));
+  p.lon = std::bit_cast<double>(c.in.ReadLittleEndian(8));
+  if (c.in.failed()) return Malformed(at, "section 'geo' is truncated");
+  if (!ValidLatitude(p.lat) || !ValidLongitude(p.lon)) {
+    return Malformed(at, "a lat/lon point is not a valid WGS84 position");
+  }
+  std::optional<GeoPoint>* slot = nullptr;
+  using Owner = bpl::GeoPointOwner;
+  if (owner == uint64_t(Owner::kDefinition) &&
+      index < plan_.definitions.size() &&
+      plan_.definitions[index].kind == Definition::Kind::kCoordinate) {
+    slot = &plan_.definitions[index].geo;
+  } else if (owner == uint64_t(Owner::kVehicle) && index < plan_.fleet.size()) {
+    slot = &plan_.fleet[index].start_geo;
+  } else if (owner == uint64_t(Owner::kOperation) &&
+             index < plan_.goals.size()) {
+    auto& op = plan_.goals[index].operation;
+    if (op && op->position && !op->position->target &&
+        op->position->definition == kNone) {
+      slot = &op->position->geo;
+    }
+  }
+  if (slot == nullptr) {
+    return Malformed(at, fmt::format("lat/lon point {} of owner kind {} has "
+                                     "no coordinate to belong to",
+                                     index, owner));
+  }
+  *slot = p;
+  return true;
+}
+
 bool Decoder::Operation(Cursor& c, biimaps::Operation& op) {
   uint64_t at = c.offset();
   uint64_t kind = c.in.Read(bpl::kOpKindBits);
@@ -1129,7 +1195,7 @@ std::optional<Plan> Decoder::Body(const BinaryInfo& info) {
   bool ok = PlanSection() && SymbolsSection() && NumbersSection() &&
             DefinitionsSection() && WorldSection() && FleetSection() &&
             TargetsSection() && GoalsSection() && ExpressionsSection() &&
-            OperationsSection() && AllocateIds() &&
+            OperationsSection() && GeoSection() && AllocateIds() &&
             (info.has_names ? NamesSection() : (GenerateNames(), true));
   if (!ok) return std::nullopt;
   DefaultConditions();

@@ -10,6 +10,7 @@
 #include <system_error>
 #include <thread>
 #include <unordered_map>
+#include <tuple>
 #include <vector>
 
 #include "compiler/binary_format.h"
@@ -137,6 +138,7 @@ class Encoder {
   void GoalsSection(BitWriter& w);
   void ExpressionsSection(BitWriter& w);
   void OperationsSection(BitWriter& w);
+  void GeoSection(BitWriter& w);
   void Dependency(BitWriter& w, ExprIndex root);
   void Tree(BitWriter& w, ExprIndex root);
   void Node(BitWriter& w, const Expr& e);
@@ -233,6 +235,7 @@ void Encoder::Encode(BitWriter& body,
       if (tag == bpl::Tag::kWorld && !plan_.has_world) continue;
       if (tag == bpl::Tag::kFleet && !plan_.has_fleet) continue;
       if (tag == bpl::Tag::kTargets && !plan_.targets) continue;
+      if (tag == bpl::Tag::kGeo && !plan_.geo_origin) continue;
       const size_t start = body.bytes().size();
       Section(tag, body);
       sections.emplace_back(tag, body.bytes().size() - start);
@@ -396,6 +399,9 @@ void Encoder::Section(bpl::Tag tag, BitWriter& w) {
     case bpl::Tag::kOperations:
       OperationsSection(w);
       break;
+    case bpl::Tag::kGeo:
+      GeoSection(w);
+      break;
   }
   w.Align();
 }
@@ -520,6 +526,38 @@ void Encoder::FleetSection(BitWriter& w) {
     WNum(w, v.start.z);
     WCount(w, v.capabilities.size());
     for (const std::string& c : v.capabilities) WSym(w, c);
+  }
+}
+
+// The origin, then every point written as lat/lon, in owner then index
+// order (docs/binary-format.md, "12: geo"). Doubles in full (64 bits, not
+// from the number pool): the pool is what vehicles read, this section only
+// what the author wrote.
+void Encoder::GeoSection(BitWriter& w) {
+  const GeoOrigin& o = *plan_.geo_origin;
+  for (double d : {o.lat, o.lon, o.height})
+    w.WriteLittleEndian(std::bit_cast<uint64_t>(d), 8);
+  std::vector<std::tuple<bpl::GeoPointOwner, size_t, GeoPoint>> points;
+  for (size_t i = 0; i < plan_.definitions.size(); ++i) {
+    if (const auto& geo = plan_.definitions[i].geo)
+      points.emplace_back(bpl::GeoPointOwner::kDefinition, i, *geo);
+  }
+  for (size_t i = 0; i < plan_.fleet.size(); ++i) {
+    if (const auto& geo = plan_.fleet[i].start_geo)
+      points.emplace_back(bpl::GeoPointOwner::kVehicle, i, *geo);
+  }
+  for (size_t i = 0; i < plan_.goals.size(); ++i) {
+    const auto& op = plan_.goals[i].operation;
+    if (op && op->position && op->position->geo)
+      points.emplace_back(bpl::GeoPointOwner::kOperation, i,
+                          *op->position->geo);
+  }
+  w.WriteVarint(points.size());
+  for (const auto& [owner, index, p] : points) {
+    w.Write(static_cast<uint32_t>(owner), bpl::kGeoOwnerBits);
+    w.WriteVarint(index);
+    w.WriteLittleEndian(std::bit_cast<uint64_t>(p.lat), 8);
+    w.WriteLittleEndian(std::bit_cast<uint64_t>(p.lon), 8);
   }
 }
 

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "compiler/diagnostic.h"
+#include "compiler/geodesy.h"
 #include "compiler/source_loc.h"
 
 namespace biimaps {
@@ -41,12 +42,27 @@ struct Vec3 {
 
 // ---------------------------------------------------------------- values
 
+// The plan's anchor on the chart (<geo-origin>, docs/plan-language.md,
+// "Coordinates on the chart"): the local frame's origin in WGS84 and the
+// ellipsoidal height of the depth datum (z = 0).
+struct GeoOrigin {
+  double lat = 0;
+  double lon = 0;
+  double height = 0;
+  SourceLoc loc;
+};
+
+// A point written as lat/lon keeps what the author wrote in `geo` (so
+// writers give it back) next to the local metres in its Vec3, which is what
+// every analysis and the executor read.
+
 struct Definition {
   enum class Kind : uint8_t { kNumber, kCoordinate };
   Kind kind = Kind::kNumber;
   std::string name;
   double number = 0;  // kNumber
   Vec3 coordinate;    // kCoordinate
+  std::optional<GeoPoint> geo;  // kCoordinate written as lat/lon
   SourceLoc loc;
 };
 
@@ -61,6 +77,7 @@ struct Number {
 // (ref="target", or an inspect without a coordinate, inside the template).
 struct Coordinate {
   Vec3 value;
+  std::optional<GeoPoint> geo;  // written inline as lat/lon
   uint32_t definition = kNone;
   bool target = false;
   SourceLoc loc;
@@ -86,6 +103,7 @@ struct Vehicle {
   double speed = 0;                       // m/s
   std::vector<std::string> capabilities;  // as written, duplicates removed
   Vec3 start;
+  std::optional<GeoPoint> start_geo;  // start written as lat/lon
   SourceLoc loc;
 };
 
@@ -274,6 +292,7 @@ struct Plan {
   uint32_t format = 1;
   uint32_t id_bits = 16;
   SourceLoc loc;
+  std::optional<GeoOrigin> geo_origin;
 
   std::vector<Definition> definitions;
   bool has_world = false;

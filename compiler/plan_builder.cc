@@ -145,6 +145,10 @@ PlanBuilder::Status PlanBuilder::Impl::Dispatch(Ctx ctx, std::string_view name,
 PlanBuilder::Status PlanBuilder::Impl::StartInPlan(std::string_view name,
                                                    const Attributes& attrs,
                                                    const ElementSite& site) {
+  if (name == "geo-origin") {
+    StartGeoOrigin(attrs, site);
+    return Push(Ctx::kIgnore, site), Status::kContinue;
+  }
   if (name == "definitions")
     return Push(Ctx::kDefinitions, site), Status::kContinue;
   if (name == "world") {
@@ -230,9 +234,7 @@ void PlanBuilder::Impl::StartDefinition(std::string_view name,
     def.number = attrs.Double("value").value_or(0);
   } else if (name == "coordinate") {
     def.kind = Definition::Kind::kCoordinate;
-    def.coordinate = {attrs.Double("x").value_or(0),
-                      attrs.Double("y").value_or(0),
-                      attrs.Double("z").value_or(0)};
+    ReadPoint(name, attrs, site, /*tolerance=*/false, def.coordinate, def.geo);
   } else {
     return;
   }
@@ -298,8 +300,8 @@ void PlanBuilder::Impl::StartVehicle(const Attributes& attrs,
   v.name = attrs.String("name");
   v.id = static_cast<uint32_t>(attrs.Unsigned("id").value_or(0));
   v.speed = attrs.Double("speed").value_or(0);
-  v.start = {attrs.Double("x").value_or(0), attrs.Double("y").value_or(0),
-             attrs.Double("z").value_or(0)};
+  ReadPoint("vehicle", attrs, site, /*tolerance=*/false, v.start,
+            v.start_geo);
   v.loc = site.loc();
   std::string_view caps = attrs.Get("capabilities").value_or("");
   while (!caps.empty()) {
@@ -653,14 +655,19 @@ std::optional<Number> PlanBuilder::Impl::ParseNumber(std::string_view element,
 
 Coordinate PlanBuilder::Impl::ParseCoordinate(std::string_view element,
                                               const Attributes& attrs,
-                                              const ElementSite& site) {
+                                              const ElementSite& site,
+                                              bool tolerance) {
   Coordinate c;
   c.loc = site.loc();
   auto ref = attrs.Get("ref");
-  bool has_xyz = attrs.Get("x") || attrs.Get("y") || attrs.Get("z");
+  bool has_xyz = attrs.Get("x") || attrs.Get("y") || attrs.Get("z") ||
+                 attrs.Get("lat") || attrs.Get("lon");
   if (ref && has_xyz) {
     Later<Code::kAmbiguousOperand>(
-        c.loc, fmt::format("'{}' has both x/y/z and a ref", element));
+        c.loc, fmt::format("'{}' has both {} and a ref", element,
+                           attrs.Get("lat") || attrs.Get("lon")
+                               ? "lat/lon"
+                               : "x/y/z"));
     MarkUsed(*ref);
   } else if (ref && Trim(*ref) == "target") {
     c.target = true;
@@ -670,8 +677,7 @@ Coordinate PlanBuilder::Impl::ParseCoordinate(std::string_view element,
     if (c.definition != kNone)
       c.value = plan_.definitions[c.definition].coordinate;
   } else {
-    c.value = {attrs.Double("x").value_or(0), attrs.Double("y").value_or(0),
-               attrs.Double("z").value_or(0)};
+    ReadPoint(element, attrs, site, tolerance, c.value, c.geo);
   }
   return c;
 }
@@ -683,7 +689,8 @@ void PlanBuilder::Impl::StartOperand(std::string_view name,
   Push(Ctx::kIgnore, site);
   Operation& op = CurrentOp();
   if (name == "coordinate" || name == "origin") {
-    Coordinate c = ParseCoordinate(name, attrs, site);
+    Coordinate c =
+        ParseCoordinate(name, attrs, site, ctx == Ctx::kTolerance);
     if (ctx == Ctx::kTolerance) {
       op.position_tolerance = c;
     } else {

@@ -161,7 +161,18 @@ class PlanBuilder::Impl {
                                     const Attributes& attrs,
                                     const ElementSite& site);
   Coordinate ParseCoordinate(std::string_view element, const Attributes& attrs,
-                             const ElementSite& site);
+                             const ElementSite& site, bool tolerance);
+  // compiler/plan_geo.cc: <geo-origin>, and a point's x, y, z or lat, lon,
+  // z (converted to metres; `geo` keeps what was written). `tolerance`: an
+  // extent, which lat/lon cannot give (BIM113).
+  void StartGeoOrigin(const Attributes& attrs, const ElementSite& site);
+  void ReadPoint(std::string_view element, const Attributes& attrs,
+                 const ElementSite& site, bool tolerance, Vec3& out,
+                 std::optional<GeoPoint>& geo);
+  bool ReadLatLon(std::string_view element, const Attributes& attrs,
+                  const ElementSite& site, GeoPoint& out);
+  void CheckRadius(std::string_view element, const Vec3& at,
+                   const ElementSite& site);
   uint32_t ResolveDefinition(std::string_view ref, Definition::Kind want,
                              SourceLoc loc);
   // An operand that is wrong in another way still uses its definition: no
@@ -186,6 +197,7 @@ class PlanBuilder::Impl {
   std::unordered_map<std::string, uint32_t> definition_by_name_;
   std::unordered_map<std::string, uint32_t> variable_by_name_;
   std::vector<bool> definition_used_;
+  std::optional<GeoFrame> geo_frame_;  // set by a valid <geo-origin>
   bool seen_root_goal_ = false;
   uint64_t static_end_ = 0;  // S (docs/design.md, "Goal ids"), unclamped
 };

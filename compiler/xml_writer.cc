@@ -115,11 +115,18 @@ class XmlWriter {
   void Int(const char* name, int64_t value) {
     p_.PushAttribute(name, NumberText(value).c_str());
   }
-  void Xyz(const Vec3& v) {
-    Attr("x", v.x);
-    Attr("y", v.y);
+  // A point as written: lat/lon (with z) when the author gave it so.
+  void Xyz(const Vec3& v, const std::optional<GeoPoint>& geo = std::nullopt) {
+    if (geo) {
+      Attr("lat", geo->lat);
+      Attr("lon", geo->lon);
+    } else {
+      Attr("x", v.x);
+      Attr("y", v.y);
+    }
     Attr("z", v.z);
   }
+  void GeoOrigin();
   void Definitions();
   void World();
   void Fleet();
@@ -161,6 +168,7 @@ std::string XmlWriter::Run(std::string_view comment) {
   Attr("name", plan_.name);
   Int("format", plan_.format);
   Int("id-bits", plan_.id_bits);
+  GeoOrigin();
   Definitions();
   World();
   Fleet();
@@ -176,6 +184,15 @@ std::string XmlWriter::Run(std::string_view comment) {
   return p_.Take();
 }
 
+void XmlWriter::GeoOrigin() {
+  if (!plan_.geo_origin) return;
+  p_.OpenElement("geo-origin");
+  Attr("lat", plan_.geo_origin->lat);
+  Attr("lon", plan_.geo_origin->lon);
+  Attr("height", plan_.geo_origin->height);
+  p_.CloseElement();
+}
+
 void XmlWriter::Definitions() {
   if (plan_.definitions.empty()) return;
   p_.OpenElement("definitions");
@@ -186,7 +203,7 @@ void XmlWriter::Definitions() {
     if (number) {
       Attr("value", d.number);
     } else {
-      Xyz(d.coordinate);
+      Xyz(d.coordinate, d.geo);
     }
     p_.CloseElement();
   }
@@ -226,7 +243,7 @@ void XmlWriter::Fleet() {
     Attr("speed", v.speed);
     if (!v.capabilities.empty())
       Attr("capabilities", fmt::format("{}", fmt::join(v.capabilities, " ")));
-    Xyz(v.start);
+    Xyz(v.start, v.start_geo);
     p_.CloseElement();
   }
   p_.CloseElement();
@@ -458,7 +475,7 @@ void XmlWriter::Coord(const char* element, const Coordinate& c) {
                     ? plan_.definitions[c.definition].name
                     : std::string());
   } else {
-    Xyz(c.value);
+    Xyz(c.value, c.geo);
   }
   p_.CloseElement();
 }

@@ -125,6 +125,11 @@ class Simulation {
   void Flush();
   void Header();
   RunResult Tally(double end, bool timed_out);
+  // SimConfig::track_period_s: a sample per vehicle when step is on the
+  // period (and, from Tally, at the end).
+  void RecordTracks(uint64_t step, double t);
+  uint64_t track_steps_ = 0;  // the period in steps; 0: no tracks
+  std::vector<std::vector<TrackSample>> tracks_;
   [[nodiscard]] std::vector<uint32_t> TruthTimes() const;
   void CountGoals(RunResult& result) const;
   bool CheckStep(uint64_t step, double t);
@@ -512,6 +517,7 @@ RunResult Simulation::Run() {
       Act(v, t);
       CountAchievements(v);
     }
+    RecordTracks(step, t);
     if (!CheckStep(step, t)) return Tally(t, false);
     // Frames say what the senders just decided; receivers act on them at
     // their next step.
@@ -593,8 +599,28 @@ void Simulation::CountGoals(RunResult& result) const {
   }
 }
 
+void Simulation::RecordTracks(uint64_t step, double t) {
+  if (config_.track_period_s <= 0) return;
+  if (track_steps_ == 0) {
+    track_steps_ = std::max<uint64_t>(
+        1, static_cast<uint64_t>(
+               std::llround(config_.track_period_s / config_.step_s)));
+    tracks_.resize(n_);
+    for (uint32_t v = 0; v < n_; ++v)
+      tracks_[v].push_back({0, plan_.fleet[v].start});
+  }
+  // The step at t moved the vehicles to where they are at t + step.
+  if ((step + 1) % track_steps_ != 0) return;
+  for (uint32_t v = 0; v < n_; ++v)
+    tracks_[v].push_back({t + config_.step_s, bodies_[v].pos});
+}
+
 RunResult Simulation::Tally(double end, bool timed_out) {
+  for (uint32_t v = 0; v < tracks_.size(); ++v) {
+    if (tracks_[v].back().t_s < end) tracks_[v].push_back({end, bodies_[v].pos});
+  }
   RunResult result;
+  result.tracks = std::move(tracks_);
   result.time_s = end;
   result.timed_out = timed_out;
   result.invariant_violation = violation_;

@@ -81,6 +81,15 @@ struct SimConfig {
   // From this time on every frame gets through (comm 1); the invariants
   // then include convergence. Negative: never.
   double comm_restore_s = -1;
+  // Above 0: record every vehicle's position at mission time 0 and every
+  // this many seconds after, and at the end (RunResult::tracks).
+  double track_period_s = 0;
+};
+
+// Where a vehicle was at mission time t_s.
+struct TrackSample {
+  double t_s = 0;
+  Vec3 at;
 };
 
 // Ground truth of one run (docs/experiment.md, "The metrics"). The truth
@@ -114,6 +123,8 @@ struct RunResult {
   // step, vehicle and goal; empty when none.
   std::string invariant_violation;
   std::vector<VehicleWork> work;  // by fleet index, the run's vehicles
+  // By fleet index, when SimConfig::track_period_s > 0; times ascending.
+  std::vector<std::vector<TrackSample>> tracks;
   double r() const;  // achieved exactly once / achieved (1 when none)
   double m() const;  // achieved / goals (1 when none)
   double x() const;  // found / mines (1 when none)

@@ -73,3 +73,10 @@ biimaps_test(render_command_test
 biimaps_test(sim_command_test
   SOURCES sim_command_test.cc
   LIBS biimaps_cli)
+
+# biimaps export and sim --track, opened by GDAL's ogrinfo (gdal-bin).
+add_test(NAME cli_gis_export
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gis_export_test.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_gis_export PROPERTIES
+                     SKIP_REGULAR_EXPRESSION "SKIPPED: ogrinfo")

@@ -32,3 +32,8 @@ biimaps_test(compiler_effective_priority_test
 biimaps_test(compiler_xml_escape_test
   SOURCES xml_escape_test.cc
   LIBS biimaps_compiler)
+
+# compiler/geodesy.h against GeographicLib's CartConvert (geographiclib-tools).
+biimaps_test(compiler_geodesy_test
+  SOURCES geodesy_test.cc
+  LIBS biimaps_compiler)
