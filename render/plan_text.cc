@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <optional>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -15,15 +17,30 @@ std::string NumberText(double value) {
   return fmt::format("{}", value);
 }
 
+namespace {
+
+// "(x, y, z)", or as the author wrote it in a georeferenced plan:
+// "(56.3857962°N, 4.1995953°W, 3)".
+std::string PointText(const Vec3& v, const std::optional<GeoPoint>& geo) {
+  if (geo) {
+    return fmt::format("({}°{}, {}°{}, {})", NumberText(std::fabs(geo->lat)),
+                       geo->lat < 0 ? 'S' : 'N',
+                       NumberText(std::fabs(geo->lon)),
+                       geo->lon < 0 ? 'W' : 'E', NumberText(v.z));
+  }
+  return fmt::format("({}, {}, {})", NumberText(v.x), NumberText(v.y),
+                     NumberText(v.z));
+}
+
+}  // namespace
+
 std::string CoordinateText(const Plan& plan, const Coordinate& coordinate) {
   if (coordinate.target) return "target";
-  const Vec3& v = coordinate.value;
-  std::string xyz = fmt::format("({}, {}, {})", NumberText(v.x),
-                                NumberText(v.y), NumberText(v.z));
   if (coordinate.definition < plan.definitions.size()) {
-    return plan.definitions[coordinate.definition].name + " " + xyz;
+    const Definition& d = plan.definitions[coordinate.definition];
+    return d.name + " " + PointText(coordinate.value, d.geo);
   }
-  return xyz;
+  return PointText(coordinate.value, coordinate.geo);
 }
 
 namespace {

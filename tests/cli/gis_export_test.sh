@@ -76,7 +76,7 @@ grep -q "has no <geo-origin>" "$work/err" || fail "unclear error: $(cat "$work/e
 expect "shapes types" "$(types "$work/shapes.geojson")" \
   "POINT 3 LINESTRING 1 POLYGON 3"
 ring=$(ogrinfo -ro -al -geom=SUMMARY -where "kind = 'loiter-circle'" "$work/shapes.geojson")
-grep -q "POLYGON : 1 rings (65 points)" <<<"$ring" || fail "loiter circle: $ring"
+grep -q "POLYGON : 65 points" <<<"$ring" || fail "loiter circle: $ring"
 if "$bin" export "$plan" --origin 1,2 -o "$work/both.geojson" 2>/dev/null; then
   fail "--origin on a plan with its own origin was accepted"
 fi

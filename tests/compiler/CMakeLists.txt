@@ -37,3 +37,8 @@ biimaps_test(compiler_xml_escape_test
 biimaps_test(compiler_geodesy_test
   SOURCES geodesy_test.cc
   LIBS biimaps_compiler)
+
+# Georeferenced plans: front end, binary geo section, decompile.
+biimaps_test(compiler_geo_plan_test
+  SOURCES geo_plan_test.cc
+  LIBS biimaps_lint biimaps_schema biimaps_compiler)
