@@ -1,5 +1,5 @@
 // `biimaps export PLAN --format geojson|kml [-o FILE] [--origin LAT,LON]`:
-// the plan's geometry for GIS tools (docs/cli.md, "export"), from
+// the plan's geometry for GIS tools (docs/cli.md, "biimaps export"), from
 // gis/geo_export.h. Also the sim command's --track option.
 #include <CLI/CLI.hpp>
 #include <memory>

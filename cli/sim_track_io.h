@@ -1,5 +1,5 @@
-// `biimaps sim --track FILE.geojson` (docs/cli.md, "sim"): each vehicle's
-// track as GeoJSON, written by cli/export_command.cc through
+// `biimaps sim --track FILE.geojson` (docs/cli.md, "biimaps sim"): each
+// vehicle's track as GeoJSON, written by cli/export_command.cc through
 // gis/geo_export.h, so the sim command needs only these calls.
 #ifndef BIIMAPS_CLI_SIM_TRACK_IO_H_
 #define BIIMAPS_CLI_SIM_TRACK_IO_H_

@@ -55,7 +55,7 @@ inline constexpr uint16_t kKnownFlags = kFlagNames;
   X(kGoals, 9, "goals")             /* required */                             \
   X(kExpressions, 10, "expressions") /* required */                            \
   X(kOperations, 11, "operations")   /* required */                            \
-  X(kGeo, 12, "geo")  /* present iff the plan has <geo-origin> */
+  X(kGeo, 12, "geo")                 /* present iff the plan has <geo-origin> */
 
 enum class Tag : uint8_t {
 #define BIIMAPS_BPL_TAG_ENUM(tag, number, name) tag = number,

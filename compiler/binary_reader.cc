@@ -839,9 +839,9 @@ bool Decoder::OperationsSection() {
 // metres are already in the other sections; this puts back what the author
 // wrote. Order and duplicates are left to the canonical-form check.
 bool Decoder::GeoSection() {
-  const bool present =
-      std::any_of(info_->sections.begin(), info_->sections.end(),
-                  [](const BinarySection& s) { return s.tag == uint8_t(Tag::kGeo); });
+  const bool present = std::any_of(
+      info_->sections.begin(), info_->sections.end(),
+      [](const BinarySection& s) { return s.tag == uint8_t(Tag::kGeo); });
   if (!present) return true;
   Cursor c = Open(Tag::kGeo);
   const uint64_t at = c.offset();

@@ -60,8 +60,8 @@ struct Definition {
   enum class Kind : uint8_t { kNumber, kCoordinate };
   Kind kind = Kind::kNumber;
   std::string name;
-  double number = 0;  // kNumber
-  Vec3 coordinate;    // kCoordinate
+  double number = 0;            // kNumber
+  Vec3 coordinate;              // kCoordinate
   std::optional<GeoPoint> geo;  // kCoordinate written as lat/lon
   SourceLoc loc;
 };

@@ -300,8 +300,7 @@ void PlanBuilder::Impl::StartVehicle(const Attributes& attrs,
   v.name = attrs.String("name");
   v.id = static_cast<uint32_t>(attrs.Unsigned("id").value_or(0));
   v.speed = attrs.Double("speed").value_or(0);
-  ReadPoint("vehicle", attrs, site, /*tolerance=*/false, v.start,
-            v.start_geo);
+  ReadPoint("vehicle", attrs, site, /*tolerance=*/false, v.start, v.start_geo);
   v.loc = site.loc();
   std::string_view caps = attrs.Get("capabilities").value_or("");
   while (!caps.empty()) {
@@ -664,10 +663,9 @@ Coordinate PlanBuilder::Impl::ParseCoordinate(std::string_view element,
                  attrs.Get("lat") || attrs.Get("lon");
   if (ref && has_xyz) {
     Later<Code::kAmbiguousOperand>(
-        c.loc, fmt::format("'{}' has both {} and a ref", element,
-                           attrs.Get("lat") || attrs.Get("lon")
-                               ? "lat/lon"
-                               : "x/y/z"));
+        c.loc, fmt::format(
+                   "'{}' has both {} and a ref", element,
+                   attrs.Get("lat") || attrs.Get("lon") ? "lat/lon" : "x/y/z"));
     MarkUsed(*ref);
   } else if (ref && Trim(*ref) == "target") {
     c.target = true;
@@ -689,8 +687,7 @@ void PlanBuilder::Impl::StartOperand(std::string_view name,
   Push(Ctx::kIgnore, site);
   Operation& op = CurrentOp();
   if (name == "coordinate" || name == "origin") {
-    Coordinate c =
-        ParseCoordinate(name, attrs, site, ctx == Ctx::kTolerance);
+    Coordinate c = ParseCoordinate(name, attrs, site, ctx == Ctx::kTolerance);
     if (ctx == Ctx::kTolerance) {
       op.position_tolerance = c;
     } else {

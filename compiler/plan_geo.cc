@@ -68,8 +68,9 @@ void PlanBuilder::Impl::ReadPoint(std::string_view element,
   const SourceLoc at = site.AttributeLoc(has_lat ? "lat" : "lon");
   if (tolerance) {
     return Later<Code::kMixedCoordinateForms>(
-        at, "a tolerance is an extent in metres: give it as x/y/z, not "
-            "lat/lon");
+        at,
+        "a tolerance is an extent in metres: give it as x/y/z, not "
+        "lat/lon");
   }
   if (attrs.Get("x") || attrs.Get("y")) {
     return Later<Code::kMixedCoordinateForms>(

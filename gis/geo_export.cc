@@ -96,8 +96,8 @@ void GoalFeatures(const Plan& plan, GoalIndex g, std::vector<Feature>& out,
     case OpKind::kLoiter:
       out.push_back(Make(Feature::Kind::kPoint, "loiter", goal.name, {at}));
       if (op.radius && std::isfinite(*op.radius) && *op.radius > 0) {
-        out.push_back(Make(Feature::Kind::kPolygon, "loiter-circle",
-                           goal.name, Circle(at, *op.radius)));
+        out.push_back(Make(Feature::Kind::kPolygon, "loiter-circle", goal.name,
+                           Circle(at, *op.radius)));
         out.back().numbers.emplace_back("radius_m", *op.radius);
       }
       break;
@@ -203,9 +203,9 @@ std::string GeoJsonGeometry(const Feature& f, const GeoFrame& frame) {
 
 std::string GeoJson(const Plan& plan, const std::vector<Feature>& features,
                     const GeoFrame& frame) {
-  std::string out = fmt::format(
-      "{{\"type\":\"FeatureCollection\",\"name\":{},\"features\":[",
-      Json(plan.name));
+  std::string out =
+      fmt::format("{{\"type\":\"FeatureCollection\",\"name\":{},\"features\":[",
+                  Json(plan.name));
   for (size_t i = 0; i < features.size(); ++i) {
     const Feature& f = features[i];
     out += i == 0 ? "\n" : ",\n";
@@ -277,8 +277,8 @@ std::optional<GeoPoint> ParseLatLon(std::string_view text) {
   GeoPoint p;
   for (auto [part, out] : {std::pair{text.substr(0, comma), &p.lat},
                            std::pair{text.substr(comma + 1), &p.lon}}) {
-    auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(),
-                                     *out);
+    auto [end, ec] =
+        std::from_chars(part.data(), part.data() + part.size(), *out);
     if (ec != std::errc() || end != part.data() + part.size() || part.empty())
       return std::nullopt;
   }
@@ -307,8 +307,9 @@ std::optional<GeoFrame> ExportFrame(const Plan& plan,
     return std::nullopt;
   }
   if (!ValidLatitude(origin->lat) || !ValidLongitude(origin->lon)) {
-    *error = "--origin wants a latitude in -90..90 and a longitude in "
-             "-180..180";
+    *error =
+        "--origin wants a latitude in -90..90 and a longitude in "
+        "-180..180";
     return std::nullopt;
   }
   return GeoFrame(origin->lat, origin->lon, 0);
@@ -323,9 +324,9 @@ std::string ExportPlanGeometry(const Plan& plan, const GeoFrame& frame,
 
 std::string ExportTracks(const Plan& plan, const executor::sim::RunResult& run,
                          const GeoFrame& frame) {
-  std::string out = fmt::format(
-      "{{\"type\":\"FeatureCollection\",\"name\":{},\"features\":[",
-      Json(plan.name + " tracks"));
+  std::string out =
+      fmt::format("{{\"type\":\"FeatureCollection\",\"name\":{},\"features\":[",
+                  Json(plan.name + " tracks"));
   for (size_t v = 0; v < run.tracks.size(); ++v) {
     std::vector<executor::sim::TrackSample> track = run.tracks[v];
     // A LineString needs two positions: a vehicle that never moved has its

@@ -1,6 +1,6 @@
-// GIS exports (docs/cli.md, "export"): a plan's geometry, and a simulated
-// run's vehicle tracks, as RFC 7946 GeoJSON or KML 2.2 in WGS84, through
-// the plan's <geo-origin> (compiler/geodesy.h).
+// GIS exports (docs/cli.md, "biimaps export"): a plan's geometry, and a
+// simulated run's vehicle tracks, as RFC 7946 GeoJSON or KML 2.2 in WGS84,
+// through the plan's <geo-origin> (compiler/geodesy.h).
 //
 // On top of compiler/ and executor/: a lawnmower's track is the one the
 // executor's cost model flies (executor::PathOf), and tracks come from the

@@ -617,7 +617,8 @@ void Simulation::RecordTracks(uint64_t step, double t) {
 
 RunResult Simulation::Tally(double end, bool timed_out) {
   for (uint32_t v = 0; v < tracks_.size(); ++v) {
-    if (tracks_[v].back().t_s < end) tracks_[v].push_back({end, bodies_[v].pos});
+    if (tracks_[v].back().t_s < end)
+      tracks_[v].push_back({end, bodies_[v].pos});
   }
   RunResult result;
   result.tracks = std::move(tracks_);

@@ -71,10 +71,13 @@ TEST(GeoPlan, CompiledPlanGivesItsLatLonBack) {
   EXPECT_EQ(read->geo_origin->lat, 56.384);
   EXPECT_EQ(read->geo_origin->lon, -4.2);
   const std::string xml = WritePlanXml(*read);
-  EXPECT_THAT(xml, HasSubstr(R"(<geo-origin lat="56.384" lon="-4.2" height="0"/>)"));
-  EXPECT_THAT(xml, HasSubstr(R"(<origin lat="56.3857962" lon="-4.1995953" z="3"/>)"));
+  EXPECT_THAT(xml,
+              HasSubstr(R"(<geo-origin lat="56.384" lon="-4.2" height="0"/>)"));
+  EXPECT_THAT(
+      xml, HasSubstr(R"(<origin lat="56.3857962" lon="-4.1995953" z="3"/>)"));
   EXPECT_THAT(xml, HasSubstr(R"(lat="56.3838204" lon="-4.2004856" z="0")"));
-  EXPECT_THAT(xml, HasSubstr(R"(<coordinate name="homeTol" x="5" y="5" z="1"/>)"));
+  EXPECT_THAT(xml,
+              HasSubstr(R"(<coordinate name="homeTol" x="5" y="5" z="1"/>)"));
   // A plan without an origin has no geo section (its bytes are what they
   // were before the section existed).
   std::optional<Plan> local = LoadCleanPlan("plans/loch-earn.xml");
@@ -83,7 +86,8 @@ TEST(GeoPlan, CompiledPlanGivesItsLatLonBack) {
   DiagnosticList info_list;
   auto info = ReadBinaryInfo(plain.bytes, "local.bpl", info_list);
   ASSERT_TRUE(info);
-  for (const auto& s : info->sections) EXPECT_NE(s.tag, uint8_t(bpl::Tag::kGeo));
+  for (const auto& s : info->sections)
+    EXPECT_NE(s.tag, uint8_t(bpl::Tag::kGeo));
 }
 
 std::string FixCrc(std::string bytes) {

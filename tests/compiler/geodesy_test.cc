@@ -104,7 +104,8 @@ TEST(GeodesyTest, ToGeoAgreesWithCartConvertReverse) {
     ASSERT_EQ(local.size(), c.points.size()) << c.what;
     std::ostringstream back;
     back.precision(17);
-    for (const auto& v : local) back << v[0] << ' ' << v[1] << ' ' << v[2] << '\n';
+    for (const auto& v : local)
+      back << v[0] << ' ' << v[1] << ' ' << v[2] << '\n';
     auto expected = CartConvert("-r " + args.str(), back.str());
     ASSERT_EQ(expected.size(), c.points.size()) << c.what;
     GeoFrame frame(c.lat0, c.lon0, c.h0);
