@@ -13,6 +13,7 @@ set(BIIMAPS_PUBLIC_HEADERS
   compiler/effective_priority.h
   compiler/file_io.h
   compiler/fingerprint.h
+  compiler/geodesy.h
   compiler/operations.def
   compiler/plan.h
   compiler/plan_signature.h

@@ -127,12 +127,20 @@ void AreaFeatures(const Plan& plan, const std::vector<Vec3>& survey,
         std::isfinite(*op->range))
       range = std::max(range, *op->range);
   }
-  double x0 = hull[0].x, x1 = x0, y0 = hull[0].y, y1 = y0;
+  double x0 = hull[0].x;
+  double x1 = x0;
+  double y0 = hull[0].y;
+  double y1 = y0;
   for (const Vec3& p : hull) {
-    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
-    y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
   }
-  x0 -= range, x1 += range, y0 -= range, y1 += range;
+  x0 -= range;
+  x1 += range;
+  y0 -= range;
+  y1 += range;
   out.push_back(Make(Feature::Kind::kPolygon, "target-area",
                      plan.goals[plan.targets->root].name,
                      {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}}));
