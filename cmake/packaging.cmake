@@ -32,5 +32,5 @@ set(CPACK_DEBIAN_PACKAGE_SECTION devel)
 # packages of the same libraries, which the headers' users have anyway.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
-    "libxerces-c-dev, libtinyxml2-dev, libfmt-dev, libgraphviz-dev, nlohmann-json3-dev")
+    "libxerces-c-dev, libtinyxml2-dev, libfmt-dev, libgraphviz-dev, nlohmann-json3-dev, libgeographiclib-dev")
 include(CPack)
