@@ -20,6 +20,7 @@
 #include "cli/adversary_options.h"
 #include "cli/command.h"
 #include "cli/sim_plan_io.h"
+#include "cli/sim_track_io.h"
 #include "cli/stoplight_script_io.h"
 #include "compiler/atomic_file.h"
 #include "compiler/spelling.h"
@@ -51,6 +52,7 @@ struct SimCommandOptions {
   bool print_script = false;
   std::vector<std::string> trust;  // --trust: public key files
   AdversaryOptions adversary;  // --fleet-key, --spoof, --replay-attack
+  std::string track;  // --track FILE.geojson
 };
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
@@ -174,6 +176,7 @@ std::optional<SimConfig> ConfigFor(const SimCommandOptions& o, const Plan& plan,
   }
   if (!ApplySimWorldOptions(o.world, plan, c, io)) return std::nullopt;
   if (!ApplyAdversaryOptions(o.adversary, c, io)) return std::nullopt;
+  if (!o.track.empty()) c.track_period_s = kTrackPeriodS;
   return c;
 }
 
@@ -268,6 +271,7 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
       return kExitUsage;
     }
   }
+  if (int rc = WriteTrackFile(o.track, plan, *run, io)) return rc;
   const Scores scores = executor::sim::Score(*run, expected);
   if (o.format == "json") {
     PrintJson(plan, *c, *run, expected, scores, io.out);
@@ -326,6 +330,7 @@ RunFn SetupSim(CLI::App& sub) {
       ->type_name("FILE");
   sub.add_flag("--print-script", o->print_script,
                "print the stoplight script the run would use, and stop");
+  AddTrackOption(sub, o->track);
   return [o](const Io& io) { return RunSim(*o, io); };
 }
 

@@ -15,6 +15,7 @@ set(BIIMAPS_PUBLIC_HEADERS
   compiler/file_io.h
   compiler/fingerprint.h
   compiler/frame_auth.h
+  compiler/geodesy.h
   compiler/operations.def
   compiler/plan.h
   compiler/plan_signature.h
