@@ -55,6 +55,7 @@ target_link_libraries(biimaps_cli PUBLIC
   biimaps_executor
   biimaps_sim
   biimaps_report
+  biimaps_map
   biimaps_lsp
   nlohmann_json::nlohmann_json
 )

@@ -1,6 +1,7 @@
 // `biimaps render PLAN`: the plan as a diagram, DOT from render/'s writer,
-// SVG and PNG laid out in-process by Graphviz. A plan with errors (front
-// end or lint) is not drawn unless --lint asks for the diagram as a lint
+// SVG and PNG laid out in-process by Graphviz; with --view map, the plan's
+// geometry on a chart, SVG and PNG from map/. A plan with errors (front
+// end or lint) is not drawn unless --lint asks for the drawing as a lint
 // report, with the findings marked on their goals.
 #include <CLI/CLI.hpp>
 #include <memory>
@@ -13,6 +14,8 @@
 #include "cli/command.h"
 #include "compiler/atomic_file.h"
 #include "lint/linter.h"
+#include "map/map_view.h"
+#include "map/png.h"
 #include "render/dot_writer.h"
 #include "render/graphviz_renderer.h"
 #include "render/marks.h"
@@ -27,6 +30,8 @@ namespace {
 struct RenderCommandOptions {
   std::string file;
   std::string format = "dot";
+  const CLI::Option* format_option = nullptr;  // -T given?
+  std::string view = "tree";
   std::string output;
   std::string focus;
   uint32_t depth = 0;
@@ -94,20 +99,45 @@ std::optional<std::string> MakeDot(const RenderCommandOptions& options,
   return dot.str();
 }
 
-// Renders (for svg/png) and writes the output; returns the exit code.
-int Emit(const RenderCommandOptions& options, std::string dot, const Io& io) {
-  std::string bytes = std::move(dot);
-  if (options.format != "dot") {
-    const render::ImageFormat format = options.format == "png"
-                                           ? render::ImageFormat::kPng
-                                           : render::ImageFormat::kSvg;
-    std::string image;
-    if (auto error = render::RenderDot(bytes, format, image)) {
-      io.err << "error: " << error->message << '\n';
-      return kExitUsage;
-    }
-    bytes = std::move(image);
+// The tree view: DOT, or SVG/PNG laid out by Graphviz; nullopt after
+// printing why not.
+std::optional<std::string> DrawTree(const RenderCommandOptions& options,
+                                    const Checked& checked, const Io& io) {
+  std::optional<std::string> dot = MakeDot(options, checked, io);
+  if (!dot || options.format == "dot") return dot;
+  const render::ImageFormat format = options.format == "png"
+                                         ? render::ImageFormat::kPng
+                                         : render::ImageFormat::kSvg;
+  std::string image;
+  if (auto error = render::RenderDot(*dot, format, image)) {
+    io.err << "error: " << error->message << '\n';
+    return std::nullopt;
   }
+  return image;
+}
+
+// The map view (map/): SVG, or that SVG rasterised to PNG.
+std::optional<std::string> DrawMap(const RenderCommandOptions& options,
+                                   const Checked& checked, const Io& io) {
+  map::MapOptions view;
+  view.executable = !checked.errors;
+  if (options.lint) {
+    view.marks =
+        render::MarksFromDiagnostics(*checked.plan, checked.diagnostics);
+  }
+  std::string svg = map::WriteMapSvg(*checked.plan, view);
+  if (options.format == "svg") return svg;
+  std::string png;
+  if (auto error = map::SvgToPng(svg, png)) {
+    io.err << "error: " << error->message << '\n';
+    return std::nullopt;
+  }
+  return png;
+}
+
+// Writes the drawing to -o FILE or stdout; returns the exit code.
+int Emit(const RenderCommandOptions& options, const std::string& bytes,
+         const Io& io) {
   if (options.output.empty()) {
     io.out << bytes;
     io.out.flush();
@@ -120,7 +150,26 @@ int Emit(const RenderCommandOptions& options, std::string dot, const Io& io) {
   return kExitOk;
 }
 
-int RunRender(const RenderCommandOptions& options, const Io& io) {
+// --view map draws SVG (the default there) or PNG, and takes none of the
+// tree's options. False after printing why the options do not fit.
+bool CheckMapOptions(RenderCommandOptions& options, const Io& io) {
+  if (options.view != "map") return true;
+  if (options.format_option->count() == 0) options.format = "svg";
+  if (options.format == "dot") {
+    io.err << "error: --view map draws -T svg or -T png, not dot\n";
+    return false;
+  }
+  if (!options.focus.empty() || options.depth_option->count() > 0 ||
+      options.no_operations || options.rankdir != "TB") {
+    io.err << "error: --focus, --depth, --no-operations and --rankdir are "
+              "for the tree view\n";
+    return false;
+  }
+  return true;
+}
+
+int RunRender(RenderCommandOptions options, const Io& io) {
+  if (!CheckMapOptions(options, io)) return kExitUsage;
   if (options.format == "png" && options.output.empty()) {
     io.err << "error: PNG output needs -o FILE (it is binary)\n";
     return kExitUsage;
@@ -131,10 +180,12 @@ int RunRender(const RenderCommandOptions& options, const Io& io) {
     PrintDiagnostics(options.file, std::move(checked->diagnostics), io);
     return kExitFindings;
   }
-  std::optional<std::string> dot = MakeDot(options, *checked, io);
-  if (!dot) return kExitUsage;
+  std::optional<std::string> drawing = options.view == "map"
+                                           ? DrawMap(options, *checked, io)
+                                           : DrawTree(options, *checked, io);
+  if (!drawing) return kExitUsage;
   if (options.lint) PrintDiagnostics(options.file, checked->diagnostics, io);
-  const int code = Emit(options, std::move(*dot), io);
+  const int code = Emit(options, *drawing, io);
   if (code != kExitOk) return code;
   return checked->errors ? kExitFindings : kExitOk;
 }
@@ -146,10 +197,17 @@ RunFn SetupRender(CLI::App& sub) {
   sub.add_option("plan", options->file, "plan file (XML) to draw")
       ->required()
       ->type_name("PLAN");
-  sub.add_option("-T,--format", options->format,
-                 "output format: dot, svg or png (default dot)")
-      ->check(CLI::IsMember({"dot", "svg", "png"}))
-      ->type_name("FORMAT");
+  options->format_option =
+      sub.add_option("-T,--format", options->format,
+                     "output format: dot, svg or png (default dot; svg for "
+                     "--view map)")
+          ->check(CLI::IsMember({"dot", "svg", "png"}))
+          ->type_name("FORMAT");
+  sub.add_option("--view", options->view,
+                 "tree: the goal tree (default); map: the mission geometry "
+                 "on a chart in plan metres")
+      ->check(CLI::IsMember({"tree", "map"}))
+      ->type_name("VIEW");
   sub.add_option("-o,--output", options->output,
                  "write to FILE (replaced atomically) instead of stdout; "
                  "required for png")

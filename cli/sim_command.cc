@@ -21,6 +21,7 @@
 #include "cli/stoplight_script_io.h"
 #include "compiler/atomic_file.h"
 #include "executor/sim/simulation.h"
+#include "map/replay.h"
 #include "report/terminal.h"
 
 namespace biimaps::cli {
@@ -45,6 +46,7 @@ struct SimCommandOptions {
   SimWorldOptions world;
   std::string script;  // the stoplight script, docs/stoplight.md
   bool print_script = false;
+  std::string replay;  // FILE.svg or FILE.html (map/replay.h)
 };
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
@@ -256,6 +258,12 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
       return kExitUsage;
     }
   }
+  if (auto failure = o.replay.empty()
+                         ? std::nullopt
+                         : map::WriteReplayFile(plan, *c, o.replay)) {
+    io.err << "error: " << *failure << '\n';
+    return kExitUsage;
+  }
   const Scores scores = executor::sim::Score(*run, expected);
   if (o.format == "json") {
     PrintJson(plan, *c, *run, expected, scores, io.out);
@@ -318,6 +326,10 @@ RunFn SetupSim(CLI::App& sub) {
       ->type_name("FILE");
   sub.add_flag("--print-script", o->print_script,
                "print the stoplight script the run would use, and stop");
+  sub.add_option("--replay", o->replay,
+                 "draw the run on the plan's map: FILE.svg, or FILE.html "
+                 "with a time slider")
+      ->type_name("FILE");
   return [o](const Io& io) { return RunSim(*o, io); };
 }
 

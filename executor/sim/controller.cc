@@ -33,7 +33,7 @@ class BiimapsController : public Controller {
     if (out == nullptr) return;
     for (const Event& e : events) {
       out->push_back(
-          LogLine{e.time, agent_.self(), agent_.board().Describe(e)});
+          LogLine{e.time, agent_.self(), agent_.board().Describe(e), e});
     }
   }
 

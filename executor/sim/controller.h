@@ -22,6 +22,9 @@ struct LogLine {
   double time = 0;
   uint32_t vehicle = 0;
   std::string text;
+  // The blackboard event the text words, if it words one (for
+  // executor/sim/trace.h's sinks).
+  std::optional<Event> event;
 };
 
 class Controller {

@@ -15,6 +15,7 @@
 #include "executor/sim/random.h"
 #include "executor/sim/stoplight.h"
 #include "executor/sim/survey.h"
+#include "executor/sim/trace.h"
 
 namespace biimaps::executor::sim {
 
@@ -123,6 +124,7 @@ class Simulation {
   [[nodiscard]] bool IsStatusLine(const LogLine& line) const;
   [[nodiscard]] bool AllDone() const;
   void Flush();
+  void TracePositions(double t);
   void Header();
   RunResult Tally(double end, bool timed_out);
   [[nodiscard]] std::vector<uint32_t> TruthTimes() const;
@@ -202,6 +204,7 @@ Simulation::Simulation(const Plan& plan, const SimConfig& config,
   mines_ = PlaceMines(SurveySegments(ctl_[0]->board().graph()), config.mines,
                       config.mine_separation_m, mines_rng);
   found_.assign(mines_.size(), false);
+  if (config.trace != nullptr) config.trace->MinesPlaced(mines_);
   counted_.assign(n_, 0);
   for (Body& body : bodies_) body.tried.assign(mines_.size(), false);
   for (uint32_t i = 0; i < plan.variables.size(); ++i) {
@@ -249,7 +252,7 @@ bool Simulation::IsStatusLine(const LogLine& line) const {
 }
 
 void Simulation::Flush() {
-  if (!log_) {
+  if (!log_ && config_.trace == nullptr) {
     for (auto& c : ctl_) c->TakeLog(nullptr);
     pending_.clear();
     return;
@@ -259,7 +262,10 @@ void Simulation::Flush() {
       pending_.begin(), pending_.end(),
       [](const LogLine& a, const LogLine& b) { return a.time < b.time; });
   for (const LogLine& line : pending_) {
-    if (!status_texts_.empty() && IsStatusLine(line)) continue;
+    if (config_.trace != nullptr) {
+      config_.trace->Happened(line, ctl_[line.vehicle]->board());
+    }
+    if (!log_ || (!status_texts_.empty() && IsStatusLine(line))) continue;
     log_->Event(line.time, line.vehicle, line.text);
   }
   pending_.clear();
@@ -287,7 +293,8 @@ void Simulation::UpdateWorld(uint32_t v, double t) {
   if (config_.leak && config_.leak->vehicle == v && t >= config_.leak->time_s &&
       !body.leak) {
     body.leak = true;
-    pending_.push_back(LogLine{t, v, "leak detected"});
+    pending_.push_back(LogLine{t, v, "leak detected", std::nullopt});
+    if (config_.trace != nullptr) config_.trace->Leak(t, v);
   }
   for (uint32_t var : power_vars_) ctl_[v]->SetWorld(var, body.battery, t);
   for (uint32_t var : leak_vars_) ctl_[v]->SetWorld(var, body.leak ? 1 : 0, t);
@@ -297,8 +304,9 @@ void Simulation::UpdateWorld(uint32_t v, double t) {
   for (const MessageEvent& m : config_.messages) {
     if (m.time_s <= t && m.time_s > t - config_.step_s) {
       ctl_[v]->PostMessage(m.type, m.source, t);
-      pending_.push_back(LogLine{
-          t, v, fmt::format("message '{}' from '{}'", m.type, m.source)});
+      pending_.push_back(
+          LogLine{t, v, fmt::format("message '{}' from '{}'", m.type, m.source),
+                  std::nullopt});
     }
   }
 }
@@ -420,6 +428,7 @@ void Simulation::Found(uint32_t v, size_t mine, double t) {
   ctl_[v]->Discover(channel_.Quantise(mines_[mine]), t);
   if (found_[mine]) return;
   found_[mine] = true;
+  if (config_.trace != nullptr) config_.trace->MineFound(t, v, mine);
   const GoalGraph& graph = truth_.graph();
   for (uint32_t u = 0; u < truth_k_.size(); ++u) {
     if (!graph.ValidBlock(u, truth_k_[u])) continue;
@@ -497,8 +506,18 @@ bool Simulation::AllDone() const {
   return true;
 }
 
+// Where the vehicles are at time t, for the trace.
+void Simulation::TracePositions(double t) {
+  if (config_.trace == nullptr) return;
+  std::vector<Vec3> positions;
+  positions.reserve(bodies_.size());
+  for (const Body& body : bodies_) positions.push_back(body.pos);
+  config_.trace->Positions(t, positions);
+}
+
 RunResult Simulation::Run() {
   Header();
+  TracePositions(0);
   const auto last =
       static_cast<uint64_t>(std::ceil(config_.max_time_s / config_.step_s));
   for (uint64_t step = 0; step <= last; ++step) {
@@ -512,6 +531,7 @@ RunResult Simulation::Run() {
       Act(v, t);
       CountAchievements(v);
     }
+    TracePositions(t + config_.step_s);
     if (!CheckStep(step, t)) return Tally(t, false);
     // Frames say what the senders just decided; receivers act on them at
     // their next step.

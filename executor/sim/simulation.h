@@ -29,6 +29,7 @@ namespace biimaps::executor::sim {
 enum class System : uint8_t { kBiimaps, kBiimaps2x, kStoplight, kBiimapsOpt };
 
 struct StoplightScript;  // executor/sim/stoplight_script.h
+class SimTrace;          // executor/sim/trace.h
 
 // "biimaps", "biimaps-2x", "stoplight", "biimaps-opt".
 std::string_view SystemName(System system);
@@ -81,6 +82,9 @@ struct SimConfig {
   // From this time on every frame gets through (comm 1); the invariants
   // then include convergence. Negative: never.
   double comm_restore_s = -1;
+  // Told what happens as it happens (executor/sim/trace.h), for drawing
+  // the run; changes nothing in it. Must outlive the run.
+  SimTrace* trace = nullptr;
 };
 
 // Ground truth of one run (docs/experiment.md, "The metrics"). The truth

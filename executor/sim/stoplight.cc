@@ -84,11 +84,11 @@ class StoplightController : public Controller {
   // which things happened.
   void Say(double now, std::string text) {
     DrainEvents();
-    lines_.push_back(LogLine{now, self_, std::move(text)});
+    lines_.push_back(LogLine{now, self_, std::move(text), std::nullopt});
   }
   void DrainEvents() {
     for (const Event& e : board_.TakeEvents()) {
-      lines_.push_back(LogLine{e.time, self_, board_.Describe(e)});
+      lines_.push_back(LogLine{e.time, self_, board_.Describe(e), e});
     }
   }
 

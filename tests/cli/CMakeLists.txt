@@ -73,3 +73,6 @@ biimaps_test(render_command_test
 biimaps_test(sim_command_test
   SOURCES sim_command_test.cc
   LIBS biimaps_cli)
+biimaps_test(map_command_test
+  SOURCES map_command_test.cc
+  LIBS biimaps_cli)

@@ -64,8 +64,10 @@ inline std::string FirstDifference(const std::string& expected,
   }
 }
 
-inline void ExpectGolden(const std::string& name, const std::string& actual) {
-  const std::string path = "tests/render/golden/" + name;
+// `dir`: the golden directory, from the repository root.
+inline void ExpectGolden(const std::string& name, const std::string& actual,
+                         std::string_view dir = "tests/render/golden/") {
+  const std::string path = std::string(dir) + name;
   if (std::getenv("BIIMAPS_UPDATE_GOLDEN") != nullptr) {
     std::ofstream(path, std::ios::binary) << actual;
     return;

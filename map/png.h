@@ -1,0 +1,25 @@
+// SVG to PNG for the map view and replays: librsvg parses and draws the
+// SVG map/ wrote onto a cairo image surface at its own size, and cairo
+// encodes the PNG (docs/render.md, "The map view"). The same SVG gives
+// the same PNG bytes on the same librsvg, cairo and fonts.
+#ifndef BIIMAPS_MAP_PNG_H_
+#define BIIMAPS_MAP_PNG_H_
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace biimaps::map {
+
+struct PngError {
+  std::string message;  // which step failed and what the library said
+};
+
+// Rasterises `svg` at its width and height attributes (pixels) into PNG
+// bytes in `out` (replaced; empty on failure). Thread-compatible.
+[[nodiscard]] std::optional<PngError> SvgToPng(std::string_view svg,
+                                               std::string& out);
+
+}  // namespace biimaps::map
+
+#endif  // BIIMAPS_MAP_PNG_H_
