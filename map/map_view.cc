@@ -15,6 +15,7 @@ constexpr double kMapPx = 720;   // the map's longer side
 constexpr double kMargin = 20;   // around the map
 constexpr double kTitlePx = 36;  // the title line above it
 constexpr double kNotePx = 18;   // one note line under it
+constexpr double kMinPageWidthPx = 560;
 
 // The styles of every class map/ writes; docs/render.md, "The map view",
 // describes them in words. Colours are render/'s (render/dot_style.h).
@@ -177,9 +178,12 @@ std::string NiceLength(double metres) {
                         : fmt::format("{} m", metres);
 }
 
-// A bar about a fifth of the map wide, 1, 2 or 5 times a power of ten.
+// A bar about a fifth of the map's longer side (at most 0.6 of its
+// width), 1, 2 or 5 times a power of ten.
 std::string ScaleBar(const Projection& p) {
-  const double target = p.world().width() / 5;
+  const Box world = p.world();
+  const double target = std::min(std::max(world.width(), world.height()) / 5,
+                                 world.width() * 0.6);
   double length = std::pow(10.0, std::floor(std::log10(target)));
   for (double step : {2.0, 5.0}) {
     if (length * step <= target) length = std::floor(length * step);
@@ -254,7 +258,8 @@ MapLayer LabelLayer(const Plan& plan, const PlanGeometry& geometry,
 }
 
 std::string ComposeSvg(const Projection& p, const MapPage& page) {
-  const double width = p.width_px() + 2 * kMargin;
+  // Wide enough for the notes under a narrow map.
+  const double width = std::max(p.width_px() + 2 * kMargin, kMinPageWidthPx);
   const double notes_top = p.top() + p.height_px() + kNotePx + 4;
   const double height =
       notes_top + kNotePx * static_cast<double>(page.notes.size());

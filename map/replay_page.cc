@@ -262,7 +262,7 @@ std::string ReplayHtml(const Plan& plan, const Replay& replay,
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta "
       "charset=\"utf-8\">\n<title>{0}: replay</title>\n<style>body {{ "
       "font-family: DejaVu Sans, Helvetica, sans-serif; margin: 8px; }} "
-      "#controls {{ margin-bottom: 6px; }} #time {{ width: 600px; "
+      "#controls {{ margin-bottom: 6px; }} #time {{ width: 420px; "
       "}}</style>\n</head>\n<body>\n<div id=\"controls\"><label "
       "for=\"time\">time</label> <input type=\"range\" id=\"time\" min=\"0\" "
       "max=\"{1}\" step=\"any\" value=\"{1}\"> <output "

@@ -13,7 +13,7 @@
 # building first.
 #
 # What it checks: the libraries, the CLI and the tools (compiler/ schema/
-# lint/ render/ executor/ cli/ tools/), and through HeaderFilterRegex every
+# lint/ render/ executor/ map/ cli/ tools/), and through HeaderFilterRegex every
 # project header they include. Not the tests: they would more than double
 # the time (each includes GoogleTest, and clang-analyzer runs over every
 # test body), and the code a user runs is what the checks are for.
@@ -34,7 +34,7 @@ if [ $# -gt 0 ]; then
   files=("$@")
 else
   mapfile -t files < <(git ls-files 'compiler/*.cc' 'schema/*.cc' 'lint/*.cc' \
-    'render/*.cc' 'executor/*.cc' 'cli/*.cc' 'tools/*.cc')
+    'render/*.cc' 'executor/*.cc' 'map/*.cc' 'cli/*.cc' 'tools/*.cc')
 fi
 log=$build/clang-tidy.log
 status=0

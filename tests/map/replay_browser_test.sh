@@ -37,7 +37,7 @@ browse() {
 page="file://$tmp/replay.html"
 browse a --dump-dom "$page#t=0" >"$tmp/dom-0.html" 2>"$tmp/log-0.txt"
 browse b --dump-dom "$page#t=$end" >"$tmp/dom-end.html" 2>"$tmp/log-end.txt"
-browse c --screenshot="$tmp/shot.png" --window-size=800,980 \
+browse c --screenshot="$tmp/shot.png" --window-size=560,900 \
   --hide-scrollbars "$page#t=$end" >/dev/null 2>"$tmp/log-shot.txt"
 
 status=0

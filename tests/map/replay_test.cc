@@ -40,14 +40,19 @@ Replay Record(const Plan& plan, SimConfig c,
 
 TEST(ReplayTest, TheTraceChangesNothingInTheRun) {
   const Plan plan = render::testing::LoadOk("plans/loch-earn.xml");
-  SimConfig c = Config(plan);
-  std::ostringstream plain, traced;
-  std::string error;
-  ASSERT_TRUE(executor::sim::Simulate(plan, c, &plain, &error)) << error;
-  ReplayRecorder recorder(plan);
-  c.trace = &recorder;
-  ASSERT_TRUE(executor::sim::Simulate(plan, c, &traced, &error)) << error;
-  EXPECT_EQ(plain.str(), traced.str());
+  for (auto system :
+       {executor::sim::System::kBiimaps, executor::sim::System::kStoplight}) {
+    SimConfig c = Config(plan);
+    c.system = system;
+    std::ostringstream plain, traced;
+    std::string error;
+    ASSERT_TRUE(executor::sim::Simulate(plan, c, &plain, &error)) << error;
+    ReplayRecorder recorder(plan);
+    c.trace = &recorder;
+    ASSERT_TRUE(executor::sim::Simulate(plan, c, &traced, &error)) << error;
+    EXPECT_EQ(plain.str(), traced.str());
+    EXPECT_FALSE(recorder.replay().events.empty());
+  }
 }
 
 TEST(ReplayTest, RecordsTracksMinesAndEvents) {
