@@ -86,36 +86,29 @@ std::string WaypointShapes(const Projection& p, const GoalFeature& f) {
                    Num(p.X(at.x)), Num(p.Y(at.y)));
 }
 
-// The symbols of one goal's operation.
+// The symbols of one goal's operation. A feature's kind is one of the
+// four map/plan_geometry.cc's FeatureOf admits (its switch names every
+// kind), so a kind that is none of the other three is a waypoint.
 std::string FeatureShapes(const Projection& p, const GoalFeature& f) {
   const Vec3& at = f.track.front();
   const double x = p.X(at.x), y = p.Y(at.y);
-  switch (f.kind) {
-    case OpKind::kWaypoint:
-      return WaypointShapes(p, f);
-    case OpKind::kLawnmower:
-      return fmt::format(
-          "<polyline class=\"track\" points=\"{}\"/><circle class=\"start\" "
-          "cx=\"{}\" cy=\"{}\" r=\"3.5\"/>",
-          Points(p, f.track), Num(x), Num(y));
-    case OpKind::kLoiter:
-      return fmt::format(
-          "<circle class=\"loiter\" cx=\"{0}\" cy=\"{1}\" r=\"{2}\"/><circle "
-          "class=\"waypoint\" cx=\"{0}\" cy=\"{1}\" r=\"2\"/>",
-          Num(x), Num(y), Num(std::max(p.Length(f.radius), 3.0)));
-    case OpKind::kInspect:
-      return fmt::format(
-          "<path class=\"inspect\" d=\"M{} {}l5 5l-5 5l-5 -5z\"/>", Num(x),
-          Num(y - 5));
-    case OpKind::kSidescan:
-    case OpKind::kCamera:
-    case OpKind::kVideo:
-    case OpKind::kSurface:
-    case OpKind::kAbort:
-    case OpKind::kAction:
-      break;  // never a feature (map/plan_geometry.cc)
+  if (f.kind == OpKind::kLawnmower) {
+    return fmt::format(
+        "<polyline class=\"track\" points=\"{}\"/><circle class=\"start\" "
+        "cx=\"{}\" cy=\"{}\" r=\"3.5\"/>",
+        Points(p, f.track), Num(x), Num(y));
   }
-  return "";
+  if (f.kind == OpKind::kLoiter) {
+    return fmt::format(
+        "<circle class=\"loiter\" cx=\"{0}\" cy=\"{1}\" r=\"{2}\"/><circle "
+        "class=\"waypoint\" cx=\"{0}\" cy=\"{1}\" r=\"2\"/>",
+        Num(x), Num(y), Num(std::max(p.Length(f.radius), 3.0)));
+  }
+  if (f.kind == OpKind::kInspect) {
+    return fmt::format("<path class=\"inspect\" d=\"M{} {}l5 5l-5 5l-5 -5z\"/>",
+                       Num(x), Num(y - 5));
+  }
+  return WaypointShapes(p, f);
 }
 
 std::string GoalShapes(const Plan& plan, const PlanGeometry& geometry,
