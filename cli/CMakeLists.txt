@@ -61,6 +61,7 @@ target_link_libraries(biimaps_cli PUBLIC
   biimaps_sim
   biimaps_gis
   biimaps_report
+  biimaps_map
   biimaps_lsp
   nlohmann_json::nlohmann_json
 )

@@ -23,8 +23,8 @@ std::optional<FleetKey> ReadFleetKeyFile(const std::string& path,
   std::string why;
   std::optional<FleetKey> key;
   struct stat st {};
-  if (auto error = ReadFileBytes(path, 4096, text, too_large)) {
-    why = error->message;
+  if (Status read = ReadFileBytes(path, 4096, text, too_large); !read.ok()) {
+    why = read.message();
   } else if (too_large) {
     why = fmt::format("'{}' is not a fleet key file: over 4096 bytes", path);
   } else if (!(key = ParseFleetKeyFile(text, &why))) {

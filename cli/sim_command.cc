@@ -25,6 +25,7 @@
 #include "compiler/atomic_file.h"
 #include "compiler/spelling.h"
 #include "executor/sim/simulation.h"
+#include "map/replay.h"
 #include "report/terminal.h"
 
 namespace biimaps::cli {
@@ -53,6 +54,7 @@ struct SimCommandOptions {
   std::vector<std::string> trust;  // --trust: public key files
   AdversaryOptions adversary;  // --fleet-key, --spoof, --replay-attack
   std::string track;  // --track FILE.geojson
+  std::string replay;  // FILE.svg or FILE.html (map/replay.h)
 };
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.
@@ -272,6 +274,12 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
     }
   }
   if (int rc = WriteTrackFile(o.track, plan, *run, io)) return rc;
+  if (auto failure = o.replay.empty()
+                         ? std::nullopt
+                         : map::WriteReplayFile(plan, *c, o.replay)) {
+    io.err << "error: " << *failure << '\n';
+    return kExitUsage;
+  }
   const Scores scores = executor::sim::Score(*run, expected);
   if (o.format == "json") {
     PrintJson(plan, *c, *run, expected, scores, io.out);
@@ -331,6 +339,10 @@ RunFn SetupSim(CLI::App& sub) {
   sub.add_flag("--print-script", o->print_script,
                "print the stoplight script the run would use, and stop");
   AddTrackOption(sub, o->track);
+  sub.add_option("--replay", o->replay,
+                 "draw the run on the plan's map: FILE.svg, or FILE.html "
+                 "with a time slider")
+      ->type_name("FILE");
   return [o](const Io& io) { return RunSim(*o, io); };
 }
 

@@ -30,6 +30,7 @@ namespace biimaps::executor::sim {
 enum class System : uint8_t { kBiimaps, kBiimaps2x, kStoplight, kBiimapsOpt };
 
 struct StoplightScript;  // executor/sim/stoplight_script.h
+class SimTrace;          // executor/sim/trace.h
 
 // "biimaps", "biimaps-2x", "stoplight", "biimaps-opt".
 std::string_view SystemName(System system);
@@ -93,6 +94,9 @@ struct SimConfig {
   // Above 0: record every vehicle's position at mission time 0 and every
   // this many seconds after, and at the end (RunResult::tracks).
   double track_period_s = 0;
+  // Told what happens as it happens (executor/sim/trace.h), for drawing
+  // the run; changes nothing in it. Must outlive the run.
+  SimTrace* trace = nullptr;
 };
 
 // Where a vehicle was at mission time t_s.

@@ -93,3 +93,7 @@ add_test(NAME cli_gis_export
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_gis_export PROPERTIES
                      SKIP_REGULAR_EXPRESSION "SKIPPED: ogrinfo")
+
+biimaps_test(map_command_test
+  SOURCES map_command_test.cc
+  LIBS biimaps_cli)
