@@ -6,7 +6,15 @@
 //  - hover and definition requests on a goal reference.
 // Prints median, min and max of each, and the load average.
 //
-//   lsp_bench BIIMAPS PLAN [--edits N] [--requests N] [--gap MS]
+// With --ab, a paired comparison of edit times instead: two servers, A
+// started with --validate-every-edit (the schema check on every version)
+// and B as editors start it (the schema shortcut of lsp/schema_shortcut.h),
+// get the same edits, in alternating order (A first on even edits, B
+// first on odd ones), so both see the same load; it prints each one's
+// median and min-max, the median and min-max of the per-edit differences
+// A - B, and the load average before and after.
+//
+//   lsp_bench BIIMAPS PLAN [--edits N] [--requests N] [--gap MS] [--ab 1]
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -31,7 +39,7 @@ using Clock = std::chrono::steady_clock;
 
 class Server {
  public:
-  explicit Server(const std::string& binary) {
+  explicit Server(const std::string& binary, const char* flag = nullptr) {
     int in[2];
     int out[2];
     if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0) return;
@@ -39,7 +47,7 @@ class Server {
     if (pid_ == 0) {
       ::dup2(in[0], 0);
       ::dup2(out[1], 1);
-      ::execl(binary.c_str(), binary.c_str(), "lsp", nullptr);
+      ::execl(binary.c_str(), binary.c_str(), "lsp", flag, nullptr);
       ::_exit(127);
     }
     ::close(in[0]);
@@ -120,6 +128,99 @@ Json Position(uint32_t line, uint32_t column) {
   return {{"line", line}, {"character", column}};
 }
 
+const char* kUri = "file:///bench/plan.xml";
+
+std::string LoadAverage() {
+  std::ifstream load("/proc/loadavg");
+  std::string loadavg;
+  std::getline(load, loadavg);
+  return loadavg;
+}
+
+auto Published(int version) {
+  return [version](const Json& m) {
+    return m.value("method", "") == "textDocument/publishDiagnostics" &&
+           m["params"].value("version", -1) == version;
+  };
+}
+
+// Initialize, open `text` as version 1 and wait for its diagnostics.
+void OpenPlan(Server& server, const std::string& text) {
+  server.Send({{"jsonrpc", "2.0"},
+               {"id", 1},
+               {"method", "initialize"},
+               {"params", {{"capabilities", Json::object()}}}});
+  server.WaitFor([](const Json& m) { return m.contains("id"); });
+  server.Send({{"jsonrpc", "2.0"},
+               {"method", "textDocument/didOpen"},
+               {"params",
+                {{"textDocument",
+                  {{"uri", kUri},
+                   {"languageId", "xml"},
+                   {"version", 1},
+                   {"text", text}}}}}});
+  server.WaitFor(Published(1));
+}
+
+// One incremental edit (the character at line, column becomes `digit`)
+// to `version`; the time until that version's diagnostics arrive.
+double EditOnce(Server& server, int version, uint32_t line, uint32_t column,
+                const std::string& digit) {
+  auto start = Clock::now();
+  Json range = {{"start", Position(line, column)},
+                {"end", Position(line, column + 1)}};
+  Json change = {{"range", range}, {"text", digit}};
+  Json params = {{"textDocument", {{"uri", kUri}, {"version", version}}},
+                 {"contentChanges", Json::array({change})}};
+  server.Send({{"jsonrpc", "2.0"},
+               {"method", "textDocument/didChange"},
+               {"params", params}});
+  server.WaitFor(Published(version));
+  return Ms(Clock::now() - start);
+}
+
+void Stop(Server& server) {
+  server.Send({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}});
+  server.WaitFor(
+      [](const Json& m) { return m.contains("id") && m["id"] == 2; });
+  server.Send({{"jsonrpc", "2.0"}, {"method", "exit"}});
+}
+
+// The paired A/B run of --ab (see the top of the file).
+int PairedEdits(const char* binary, const std::string& text, int edits,
+                int gap_ms, uint32_t line, uint32_t column) {
+  std::printf("load average before: %s\n", LoadAverage().c_str());
+  Server a(binary, "--validate-every-edit");
+  Server b(binary);
+  OpenPlan(a, text);
+  OpenPlan(b, text);
+  std::vector<double> a_ms, b_ms, diff_ms;
+  for (int k = 0; k < edits; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(gap_ms));
+    const int version = k + 2;
+    const std::string digit = (k % 2 == 0) ? "6" : "5";
+    double ta = 0;
+    double tb = 0;
+    if (k % 2 == 0) {
+      ta = EditOnce(a, version, line, column, digit);
+      tb = EditOnce(b, version, line, column, digit);
+    } else {
+      tb = EditOnce(b, version, line, column, digit);
+      ta = EditOnce(a, version, line, column, digit);
+    }
+    a_ms.push_back(ta);
+    b_ms.push_back(tb);
+    diff_ms.push_back(ta - tb);
+  }
+  Report("A --validate-every-edit", a_ms);
+  Report("B schema shortcut", b_ms);
+  Report("A - B, per edit", diff_ms);
+  Stop(a);
+  Stop(b);
+  std::printf("load average after: %s\n", LoadAverage().c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -132,12 +233,14 @@ int main(int argc, char** argv) {
   int edits = 30;
   int requests = 100;
   int gap_ms = 150;
+  bool ab = false;
   for (int i = 3; i + 1 < argc; i += 2) {
     std::string flag = argv[i];
     int value = std::atoi(argv[i + 1]);
     if (flag == "--edits") edits = value;
     if (flag == "--requests") requests = value;
     if (flag == "--gap") gap_ms = value;
+    if (flag == "--ab") ab = value != 0;
   }
   std::ifstream file(argv[2]);
   std::stringstream slurp;
@@ -156,47 +259,18 @@ int main(int argc, char** argv) {
   }
   pcol += 10;  // the digit
   rcol += 18;  // inside the name
-  const std::string uri = "file:///bench/plan.xml";
+  if (ab) return PairedEdits(argv[1], text, edits, gap_ms, pline, pcol);
+  const std::string uri = kUri;
   Server server(argv[1]);
-  server.Send({{"jsonrpc", "2.0"},
-               {"id", 1},
-               {"method", "initialize"},
-               {"params", {{"capabilities", Json::object()}}}});
-  server.WaitFor([](const Json& m) { return m.contains("id"); });
   auto t0 = Clock::now();
-  server.Send({{"jsonrpc", "2.0"},
-               {"method", "textDocument/didOpen"},
-               {"params",
-                {{"textDocument",
-                  {{"uri", uri},
-                   {"languageId", "xml"},
-                   {"version", 1},
-                   {"text", text}}}}}});
-  auto published = [](int version) {
-    return [version](const Json& m) {
-      return m.value("method", "") == "textDocument/publishDiagnostics" &&
-             m["params"].value("version", -1) == version;
-    };
-  };
-  server.WaitFor(published(1));
+  OpenPlan(server, text);
   std::printf("open and first diagnostics: %.1f ms (%zu bytes, %zu lines)\n",
               Ms(Clock::now() - t0), text.size(), lines.size());
   std::vector<double> edit_ms;
   for (int k = 0; k < edits; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(gap_ms));
-    const int version = k + 2;
-    const std::string digit = (k % 2 == 0) ? "6" : "5";
-    auto start = Clock::now();
-    Json range = {{"start", Position(pline, pcol)},
-                  {"end", Position(pline, pcol + 1)}};
-    Json change = {{"range", range}, {"text", digit}};
-    Json params = {{"textDocument", {{"uri", uri}, {"version", version}}},
-                   {"contentChanges", Json::array({change})}};
-    server.Send({{"jsonrpc", "2.0"},
-                 {"method", "textDocument/didChange"},
-                 {"params", params}});
-    server.WaitFor(published(version));
-    edit_ms.push_back(Ms(Clock::now() - start));
+    edit_ms.push_back(
+        EditOnce(server, k + 2, pline, pcol, k % 2 == 0 ? "6" : "5"));
   }
   std::vector<double> hover_ms, definition_ms;
   int id = 10;
@@ -225,13 +299,7 @@ int main(int argc, char** argv) {
   Report("one-character edit -> diagnostics", edit_ms);
   Report("hover", hover_ms);
   Report("definition", definition_ms);
-  server.Send({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}});
-  server.WaitFor(
-      [](const Json& m) { return m.contains("id") && m["id"] == 2; });
-  server.Send({{"jsonrpc", "2.0"}, {"method", "exit"}});
-  std::ifstream load("/proc/loadavg");
-  std::string loadavg;
-  std::getline(load, loadavg);
-  std::printf("load average: %s\n", loadavg.c_str());
+  Stop(server);
+  std::printf("load average: %s\n", LoadAverage().c_str());
   return 0;
 }

@@ -33,7 +33,6 @@ biimaps_library(biimaps_cli
   ${BIIMAPS_CLI11_SOURCES}
   binary_plan_io.cc
   commands.cc
-  lint_pipeline.cc
   output_paths.cc
   sim_plan_io.cc
   slurm_array.cc

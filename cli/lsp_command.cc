@@ -17,6 +17,7 @@ struct LspCommandOptions {
       std::string("file://") + BIIMAPS_DOCS_DIR + "/diagnostics.md";
   unsigned deep_delay_ms = 400;
   bool no_deep = false;
+  bool validate_every_edit = false;
 };
 }  // namespace
 
@@ -33,12 +34,17 @@ RunFn SetupLsp(CLI::App& sub) {
       ->type_name("MS");
   sub.add_flag("--no-deep", options->no_deep,
                "do not run the deep check (BIM305)");
+  sub.add_flag("--validate-every-edit", options->validate_every_edit,
+               "run the schema check on every version, also after an edit "
+               "inside one attribute value that the server can prove valid "
+               "(for benchmarks)");
   return [options](const Io& io) {
     lsp::ServerOptions server_options;
     server_options.diagnostics_doc_url = options->docs_url;
     server_options.deep_delay =
         std::chrono::milliseconds(options->deep_delay_ms);
     server_options.deep_check = !options->no_deep;
+    server_options.schema_shortcut = !options->validate_every_edit;
     lsp::Server server(io.out, server_options);
     return server.Run(std::cin);
   };

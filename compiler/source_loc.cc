@@ -142,6 +142,8 @@ size_t LineMap::OffsetOf(SourceLoc loc) const {
   while (i < text_.size() && column < loc.column && text_[i] != '\n' &&
          text_[i] != '\r') {
     Utf8Step step = Utf8StepAt(text_, i);
+    // A column inside a surrogate pair stops at its character's start.
+    if (column + step.units > loc.column) break;
     column += step.units;
     i += step.bytes;
   }

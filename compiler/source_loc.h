@@ -46,7 +46,9 @@ class LineMap {
   explicit LineMap(std::string_view text);
 
   [[nodiscard]] SourceLoc LocOf(size_t offset) const;
-  // Byte offset of loc, clamped to the buffer.
+  // Byte offset of loc, clamped to the buffer; a column past the end of
+  // its line clamps to the line's end, one inside a character (the second
+  // unit of a surrogate pair) maps to that character's start.
   [[nodiscard]] size_t OffsetOf(SourceLoc loc) const;
   // The text of line `line` (1-based) without its line terminator; empty
   // when out of range.

@@ -1,13 +1,16 @@
 # The language server (docs/editors.md): on top of compiler/, schema/,
+# lint/ and executor/ (the deep check), like cli/, and not on cli/; the
+# lint chain is report/'s (lint_run.h), the same as `biimaps lint`'s.
 find_package(Threads REQUIRED)
-# lint/ and executor/ (the deep check), like cli/, and not on cli/.
 biimaps_library(biimaps_lsp
   analysis.cc
   document.cc
   features.cc
+  format.cc
   json_rpc.cc
   name_index.cc
   schema_model.cc
+  schema_shortcut.cc
   server.cc
   text_position.cc
   uri.cc
@@ -18,6 +21,7 @@ target_link_libraries(biimaps_lsp PUBLIC
   biimaps_schema
   biimaps_lint
   biimaps_executor
+  biimaps_report
   nlohmann_json::nlohmann_json
   Threads::Threads
 )

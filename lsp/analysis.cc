@@ -1,14 +1,10 @@
 #include "lsp/analysis.h"
 
 #include <algorithm>
-#include <future>
 #include <utility>
 
 #include "compiler/source_loc.h"
-#include "compiler/xml_frontend.h"
-#include "executor/explorer.h"
-#include "lint/linter.h"
-#include "schema/plan_schema.h"
+#include "report/lint_run.h"
 
 namespace biimaps::lsp {
 namespace {
@@ -48,42 +44,26 @@ void IndexGoals(Analysis& analysis) {
   }
 }
 
-// The front end, then the linter when it found no error.
-void Check(std::optional<Plan> plan, size_t errors, DiagnosticList& list,
-           Analysis& analysis) {
-  if (plan && errors == 0) {
-    lint::Lint(*plan, lint::LintOptions{}, list);
-    analysis.linted = true;
-  }
-  if (plan) analysis.plan = std::make_shared<const Plan>(std::move(*plan));
-}
-
 }  // namespace
 
-Analysis Analyze(std::string_view text, const std::string& path) {
+Analysis Analyze(std::string_view text, const std::string& path,
+                 bool known_schema_valid) {
   Analysis analysis;
-  const FrontEndOptions options = schema::ValidatingOptions();
-  std::future<bool> accepted = std::async(
-      std::launch::async, [&] { return SchemaAccepts(text, options); });
-  DiagnosticList list;
-  {
-    ErrorCounter counter(list);
-    std::optional<Plan> plan = BuildAccepted(text, path, options, counter);
-    Check(std::move(plan), counter.errors(), list, analysis);
-  }
+  // The lint chain of `biimaps lint` (report/lint_run.h), without the deep
+  // check, which the server runs later; the schema check overlaps the
+  // build at every size, as typing wants the answer soonest.
+  report::DeepCheckOptions no_deep;
+  no_deep.enabled = false;
+  report::XmlLintOptions how;
+  how.overlap_min_bytes = 0;
+  how.known_valid = known_schema_valid;
+  report::FileResult linted = report::LintXml(text, path, {}, no_deep, how);
+  analysis.diagnostics = std::move(linted.diagnostics);
+  analysis.plan = std::move(linted.plan);
+  analysis.linted = linted.linted;
   analysis.outline = ScanOutline(text);
   analysis.names = IndexNames(analysis.outline);
   analysis.locations = std::make_unique<LineMap>(text);
-  if (!accepted.get()) {
-    // BuildAccepted means nothing on a document the schema rejects.
-    list = DiagnosticList();
-    analysis.plan.reset();
-    analysis.linted = false;
-    ErrorCounter counter(list);
-    std::optional<Plan> plan = ParsePlan(text, path, options, counter);
-    Check(std::move(plan), counter.errors(), list, analysis);
-  }
-  analysis.diagnostics = list.Take();
   IndexGoals(analysis);
   return analysis;
 }
@@ -98,17 +78,7 @@ bool WantsDeepCheck(const Analysis& analysis) {
 }
 
 std::vector<Diagnostic> DeepCheck(const Plan& plan) {
-  std::vector<Diagnostic> out;
-  const executor::ExploreResult explored = executor::Explore(plan);
-  for (const executor::Deadlock& d : explored.deadlocks) {
-    const std::vector<Code>& quiet = plan.goals[d.blame].suppressed;
-    if (std::find(quiet.begin(), quiet.end(), Code::kLockDeadlock) !=
-        quiet.end()) {
-      continue;
-    }
-    out.push_back(executor::DeadlockDiagnostic(plan, d));
-  }
-  return out;
+  return report::DeepCheck(plan, {}).diagnostics;
 }
 
 ByteRange ExtentAt(std::string_view text, size_t begin) {

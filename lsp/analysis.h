@@ -1,9 +1,9 @@
 // What the editor features know about one version of a document: the
-// diagnostics of the real front end and linter (the same chain as
-// `biimaps lint`: front end with the embedded schema, then the linter when
-// the front end found no error), the plan when the front end built one,
-// and the tolerant outline of the text. The deep check (BIM305) is
-// separate, because it is slow: the server runs it on a worker thread.
+// diagnostics of the real front end and linter (the chain of
+// `biimaps lint`, report/lint_run.h: front end with the embedded schema,
+// then the linter when the front end found no error), the plan when the front
+// end built one, and the tolerant outline of the text. The deep check (BIM305)
+// is separate, because it is slow: the server runs it on a worker thread.
 #ifndef BIIMAPS_LSP_ANALYSIS_H_
 #define BIIMAPS_LSP_ANALYSIS_H_
 
@@ -40,21 +40,21 @@ struct Analysis {
   mutable std::unique_ptr<EffectivePriority> priority;
 };
 
-// Runs the front end and the linter on `text`; `path` is the name the
-// diagnostics carry. `text` must outlive the result (see locations). As
-// `biimaps lint` does with big files (compiler/xml_frontend.h,
-// LoadPlanFileThen), a second thread checks the text against the schema
-// while this one builds the plan without it, lints it and scans the
-// outline; when the schema rejects the text, the reference parse runs
-// instead, so the diagnostics are always those of ParsePlan.
-[[nodiscard]] Analysis Analyze(std::string_view text, const std::string& path);
+// Runs the front end and the linter on `text`: report::LintXml
+// (report/lint_run.h), the chain `biimaps lint` runs, without its deep
+// check, with the schema check on a second thread at every size; `path`
+// is the name the diagnostics carry. `text` must outlive the result (see
+// locations). `known_schema_valid`: the caller knows the text is valid
+// against the schema (lsp/schema_shortcut.h), which is then not checked.
+[[nodiscard]] Analysis Analyze(std::string_view text, const std::string& path,
+                               bool known_schema_valid = false);
 
 // Whether the deep check applies: a linted plan with a fleet and no
 // error among `diagnostics`.
 [[nodiscard]] bool WantsDeepCheck(const Analysis& analysis);
 
 // The deep check's BIM305 findings on a linted plan, leaving out those on
-// goals that suppress BIM305 (as `biimaps lint` does).
+// goals that suppress BIM305: report::DeepCheck, as `biimaps lint` runs it.
 [[nodiscard]] std::vector<Diagnostic> DeepCheck(const Plan& plan);
 
 // The byte range a diagnostic's location stands for in `text`: from '<'

@@ -8,7 +8,10 @@
 
 #include "compiler/rule_help.h"
 #include "compiler/source_loc.h"
+#include "compiler/xml_escape.h"
+#include "lsp/format.h"
 #include "lsp/schema_model.h"
+#include "lsp/uri.h"
 
 namespace biimaps::lsp {
 namespace {
@@ -229,12 +232,12 @@ Json RangeJson(Range r) {
   return {{"start", PositionJson(r.start)}, {"end", PositionJson(r.end)}};
 }
 
-std::string RuleAnchor(Code code) {
-  std::string anchor = CodeName(code) + "-" + std::string(RuleOf(code).slug);
-  for (char& ch : anchor) {
-    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  }
-  return anchor;
+std::string RuleLink(Code code, const std::string& doc_url) {
+  // RuleDocsUri (compiler/rule_help.h) is the one place anchors are made;
+  // a page given here replaces only the part before '#'.
+  std::string uri = RuleDocsUri(code);
+  if (doc_url.empty()) return uri;
+  return doc_url + uri.substr(uri.find('#'));
 }
 
 Json DiagnosticJson(const Diagnostic& d, const Document& document,
@@ -265,9 +268,7 @@ Json DiagnosticJson(const Diagnostic& d, const Document& document,
               {"code", CodeName(d.code)},
               {"source", "biimaps"},
               {"message", message}};
-  if (!doc_url.empty()) {
-    out["codeDescription"] = {{"href", doc_url + "#" + RuleAnchor(d.code)}};
-  }
+  out["codeDescription"] = {{"href", RuleLink(d.code, doc_url)}};
   if (!related.empty()) out["relatedInformation"] = std::move(related);
   return out;
 }
@@ -304,7 +305,9 @@ Json References(const FeatureContext& c, const Json& params) {
     with_declaration = params["context"].value("includeDeclaration", true);
   }
   Json out = Json::array();
+  size_t done = 0;
   for (const NameSite* s : c.analysis.names.Sites(site->kind, site->name)) {
+    if (done++ % 1024 == 0) c.cancel.Check();
     if (s->declaration && !with_declaration) continue;
     out.push_back(LocationOf(c, *s));
   }
@@ -340,11 +343,25 @@ Json Rename(const FeatureContext& c, const Json& params) {
                     NameKindText(site.kind), new_name));
   }
   Json edits = Json::array();
+  size_t done = 0;
   for (const NameSite* s : c.analysis.names.Sites(site.kind, site.name)) {
+    if (done++ % 1024 == 0) c.cancel.Check();
     edits.push_back({{"range", RangeOfBytes(c, s->begin, s->end)},
-                     {"newText", EscapeXmlAttribute(new_name)}});
+                     {"newText", EscapeXml(new_name)}});
   }
   return {{"changes", {{c.document.uri(), std::move(edits)}}}};
+}
+
+Json Formatting(const FeatureContext& c, const Json& /*params*/) {
+  // The client's tabSize and insertSpaces are not asked: the layout is
+  // the canonical one, so every editor formats a plan the same way.
+  const std::string& text = c.document.text();
+  FormatResult formatted =
+      FormatPlan(text, PathOfUri(c.document.uri()), c.cancel);
+  if (!formatted.text) throw RequestError(kRequestFailed, formatted.error);
+  if (*formatted.text == text) return Json::array();
+  return Json::array({Json{{"range", RangeOfBytes(c, 0, text.size())},
+                           {"newText", std::move(*formatted.text)}}});
 }
 
 Json DocumentSymbols(const FeatureContext& c) {
@@ -354,6 +371,7 @@ Json DocumentSymbols(const FeatureContext& c) {
   std::vector<Json> built(outline.elements.size());
   std::vector<bool> is_symbol(outline.elements.size(), false);
   for (size_t i = 0; i < outline.elements.size(); ++i) {
+    if (i % 1024 == 0) c.cancel.Check();
     const XmlElement& e = outline.elements[i];
     const XmlAttribute* name = e.Find("name");
     int kind = 0;
@@ -612,9 +630,8 @@ std::optional<Json> FixFor(const FeatureContext& c, const Diagnostic& d,
     std::string name = Suggestion(d.help);
     const XmlAttribute* a = AttributeAt(outline, offset);
     if (name.empty() || a == nullptr) return std::nullopt;
-    return QuickFix(
-        c, "Change to '" + name + "'",
-        TextEdit(c, a->value_begin, a->value_end, EscapeXmlAttribute(name)));
+    return QuickFix(c, "Change to '" + name + "'",
+                    TextEdit(c, a->value_begin, a->value_end, EscapeXml(name)));
   }
   uint32_t e = outline.ElementAt(offset);
   if (e == kNoElement || outline.elements[e].begin != offset) {
@@ -643,7 +660,7 @@ std::optional<Json> FixFor(const FeatureContext& c, const Diagnostic& d,
     line_begin = line_begin == std::string::npos ? 0 : line_begin + 1;
     std::string indent(element.begin - line_begin, ' ');
     std::string skeleton = "\n" + indent + "  <constraint><var name=\"" +
-                           (vars.empty() ? "" : EscapeXmlAttribute(vars[0])) +
+                           (vars.empty() ? "" : EscapeXml(vars[0])) +
                            "\" op=\"eq\" value=\"true\"/></constraint>";
     return QuickFix(c, "Add a <constraint> skeleton",
                     TextEdit(c, at, at, skeleton));

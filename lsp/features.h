@@ -11,6 +11,7 @@
 
 #include "compiler/diagnostic.h"
 #include "lsp/analysis.h"
+#include "lsp/cancel.h"
 #include "lsp/document.h"
 #include "lsp/json_rpc.h"
 #include "lsp/text_position.h"
@@ -23,6 +24,9 @@ struct FeatureContext {
   PositionEncoding encoding;
   // What was last published, deep check included (hover explains them).
   const std::vector<Diagnostic>& diagnostics;
+  // The request's cancellation: the features that loop over a whole
+  // document (references, rename, symbols, formatting) check it.
+  CancelToken cancel;
 };
 
 // Thrown by a feature for a request it must refuse (rename onto a name
@@ -51,17 +55,25 @@ struct RequestError : std::runtime_error {
 [[nodiscard]] Json CodeActions(const FeatureContext& context,
                                const Json& params);
 
+// textDocument/formatting: one edit replacing the whole text with
+// FormatPlan's (lsp/format.h), none when it is formatted already; a
+// document FormatPlan refuses is answered with RequestFailed.
+[[nodiscard]] Json Formatting(const FeatureContext& context,
+                              const Json& params);
+
 // The LSP Diagnostic for `d` (range end derived from the text, notes as
-// relatedInformation, codeDescription linking `doc_url`'s section).
+// relatedInformation, codeDescription linking the rule's section: see
+// RuleLink).
 // `locations` maps the diagnostics' SourceLocs over the document's text.
 [[nodiscard]] Json DiagnosticJson(const Diagnostic& d, const Document& document,
                                   const LineMap& locations,
                                   PositionEncoding encoding,
                                   const std::string& doc_url);
 
-// "bim101-duplicate-goal-name": the heading anchor of the rule's section of
-// docs/diagnostics.md.
-[[nodiscard]] std::string RuleAnchor(Code code);
+// Where a diagnostic's codeDescription links: RuleDocsUri(code)
+// (compiler/rule_help.h, as SARIF's helpUri), or, when `doc_url` is not
+// empty, that URL with RuleDocsUri's anchor ("#bim101-duplicate-goal-name").
+[[nodiscard]] std::string RuleLink(Code code, const std::string& doc_url);
 
 // LSP Position <-> JSON.
 [[nodiscard]] Position PositionFromJson(const Json& json);

@@ -1,5 +1,6 @@
 #include "lsp/server.h"
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -14,9 +15,11 @@
 #include <vector>
 
 #include "lsp/analysis.h"
+#include "lsp/cancel.h"
 #include "lsp/document.h"
 #include "lsp/features.h"
 #include "lsp/json_rpc.h"
+#include "lsp/schema_shortcut.h"
 #include "lsp/uri.h"
 
 namespace biimaps::lsp {
@@ -47,6 +50,11 @@ struct SharedQueue {
   std::condition_variable ready;
   std::deque<Incoming> items;
   std::set<std::string> cancelled;  // ids (dumped JSON) of $/cancelRequest
+  // The request the main thread is running (its id, dumped), and whether
+  // its cancellation has arrived since it started: the token its features
+  // read (lsp/cancel.h).
+  std::string running;
+  std::atomic<bool> running_cancelled{false};
   bool reader_done = false;
 
   void Push(Incoming item) {
@@ -64,6 +72,8 @@ struct OpenDocument {
   bool dirty = true;
   uint64_t generation = 0;
   std::vector<Diagnostic> published;  // front end + linter + deep
+  // The text `analysis` is of (kept only with options.schema_shortcut).
+  std::string analysed_text;
 };
 
 class ServerState {
@@ -86,6 +96,8 @@ class ServerState {
   bool HandleMessage(const Json& message);
   void HandleRequest(const Json& id, const std::string& method,
                      const Json& params);
+  void RunRequest(const Json& id, const std::string& method,
+                  const Json& params);
   void HandleNotification(const std::string& method, const Json& params);
   Json Dispatch(const std::string& method, const Json& params);
   Json Initialize(const Json& params);
@@ -183,7 +195,12 @@ void ServerState::StartReader(std::istream& in) {
       if (m.is_object() && m.value("method", "") == "$/cancelRequest" &&
           m.contains("params") && m["params"].is_object() &&
           m["params"].contains("id")) {
-        queue->cancelled.insert(IdKey(m["params"]["id"]));
+        std::string key = IdKey(m["params"]["id"]);
+        if (key == queue->running) {
+          queue->running_cancelled.store(true, std::memory_order_relaxed);
+        } else {
+          queue->cancelled.insert(std::move(key));
+        }
       }
       queue->items.push_back(std::move(item));
       queue->ready.notify_all();
@@ -324,11 +341,23 @@ void ServerState::HandleRequest(const Json& id, const std::string& method,
   {
     std::lock_guard lock(queue_->mutex);
     cancelled = queue_->cancelled.erase(IdKey(id)) > 0;
+    queue_->running = cancelled ? std::string() : IdKey(id);
+    queue_->running_cancelled.store(false, std::memory_order_relaxed);
   }
   if (cancelled) {
     RespondError(id, kRequestCancelled, "cancelled");
     return;
   }
+  if (options_.on_request_start) {
+    options_.on_request_start(id, CancelToken(&queue_->running_cancelled));
+  }
+  RunRequest(id, method, params);
+  std::lock_guard lock(queue_->mutex);
+  queue_->running.clear();
+}
+
+void ServerState::RunRequest(const Json& id, const std::string& method,
+                             const Json& params) {
   if (method == "initialize") {
     if (initialized_) {
       RespondError(id, kInvalidRequest, "initialize was already sent");
@@ -347,6 +376,8 @@ void ServerState::HandleRequest(const Json& id, const std::string& method,
   }
   try {
     Respond(id, Dispatch(method, params));
+  } catch (const Cancelled&) {
+    RespondError(id, kRequestCancelled, "cancelled while running");
   } catch (const RequestError& e) {
     RespondError(id, e.code, e.what());
   } catch (const Json::exception& e) {
@@ -372,6 +403,7 @@ Json ServerState::Dispatch(const std::string& method, const Json& params) {
       {"textDocument/documentSymbol",
        [](const FeatureContext& c, const Json&) { return DocumentSymbols(c); }},
       {"textDocument/codeAction", CodeActions},
+      {"textDocument/formatting", Formatting},
   };
   auto it = kFeatures.find(method);
   if (it == kFeatures.end()) {
@@ -380,7 +412,8 @@ Json ServerState::Dispatch(const std::string& method, const Json& params) {
   OpenDocument& open = Find(params);
   if (open.dirty) AnalyseDirty();
   FeatureContext context{*open.document, open.analysis, encoding_,
-                         open.published};
+                         open.published,
+                         CancelToken(&queue_->running_cancelled)};
   return it->second(context, params);
 }
 
@@ -403,6 +436,7 @@ Json ServerState::Initialize(const Json& params) {
        {{"triggerCharacters", {"<", " ", "\""}}, {"resolveProvider", false}}},
       {"documentSymbolProvider", true},
       {"codeActionProvider", {{"codeActionKinds", {"quickfix"}}}},
+      {"documentFormattingProvider", true},
   };
   return {{"capabilities", capabilities},
           {"serverInfo", {{"name", "biimaps"}, {"version", BIIMAPS_VERSION}}}};
@@ -478,7 +512,15 @@ void ServerState::AnalyseDirty() {
   for (auto& [uri, open] : documents_) {
     if (!open.dirty) continue;
     open.dirty = false;
-    open.analysis = Analyze(open.document->text(), PathOfUri(uri));
+    const std::string& text = open.document->text();
+    // The last version was valid against the schema when its front end
+    // found no error; then an edit inside one attribute value may not
+    // need the schema pass (lsp/schema_shortcut.h).
+    const bool known_valid =
+        options_.schema_shortcut && open.analysis.linted &&
+        KnownSchemaValid(open.analysed_text, open.analysis.outline, text);
+    open.analysis = Analyze(text, PathOfUri(uri), known_valid);
+    if (options_.schema_shortcut) open.analysed_text = text;
     open.generation = next_generation_++;
     open.published = open.analysis.diagnostics;
     Publish(uri, open);

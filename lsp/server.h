@@ -3,7 +3,9 @@
 //
 // Threads: a reader turns frames into a queue (and notes $/cancelRequest at
 // once, so a request still queued when its cancellation arrives is
-// answered with RequestCancelled instead of being run); the caller's
+// answered with RequestCancelled instead of being run, and one running
+// sees its token cancelled, lsp/cancel.h, and ends with the same answer
+// at its next check); the caller's
 // thread handles the queue in order and is the only one that writes; a
 // worker runs the deep check (BIM305) on the newest linted version of a
 // document once edits have paused for deep_delay, and hands the findings
@@ -15,9 +17,13 @@
 #define BIIMAPS_LSP_SERVER_H_
 
 #include <chrono>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
+
+#include "lsp/cancel.h"
+#include "lsp/json_rpc.h"
 
 namespace biimaps::lsp {
 
@@ -25,9 +31,19 @@ struct ServerOptions {
   // How long edits must pause before the deep check starts.
   std::chrono::milliseconds deep_delay{400};
   bool deep_check = true;
+  // Skip the schema pass after an edit inside one attribute value that
+  // lsp/schema_shortcut.h proves valid; off: validate every version (what
+  // benchmarks compare against).
+  bool schema_shortcut = true;
   // The page codeDescription.href links, with "#bim101-duplicate-goal-name"
-  // appended: docs/diagnostics.md, wherever it is served.
+  // appended: docs/diagnostics.md, wherever it is served; empty: where
+  // RuleDocsUri says (compiler/rule_help.h, the installed docs).
   std::string diagnostics_doc_url;
+  // Called on the serving thread as each request starts to run, with its
+  // id and cancellation token; empty in use. A seam for the tests, which
+  // need a request to be running when its $/cancelRequest arrives.
+  std::function<void(const Json& id, const CancelToken& cancel)>
+      on_request_start;
 };
 
 class ServerState;

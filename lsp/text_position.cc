@@ -2,76 +2,64 @@
 
 #include <algorithm>
 
-#include "compiler/source_loc.h"
-
 namespace biimaps::lsp {
 namespace {
 
-// Units one character takes in `encoding` (Utf8StepAt decides where
-// characters start, so a stray byte counts as one of each).
-uint32_t UnitsOf(Utf8Step step, PositionEncoding encoding) {
-  return encoding == PositionEncoding::kUtf8 ? static_cast<uint32_t>(step.bytes)
-                                             : step.units;
+bool IsContinuation(char c) {
+  return (static_cast<unsigned char>(c) & 0xC0) == 0x80;
 }
 
 }  // namespace
 
-LineIndex::LineIndex(std::string_view text) : text_(text) {
-  starts_.push_back(0);
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      starts_.push_back(i + 1);
-    } else if (text[i] == '\r') {
-      if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
-      starts_.push_back(i + 1);
-    }
-  }
-}
+// The UTF-16 arithmetic is LineMap's (compiler/source_loc.h), the one the
+// front end's columns come from; only UTF-8 positions, which are bytes,
+// are counted here.
+LineIndex::LineIndex(std::string_view text) : text_(text), map_(text) {}
 
 size_t LineIndex::LineStart(uint32_t line) const {
-  if (line >= starts_.size()) return text_.size();
-  return starts_[line];
+  if (line >= line_count()) return text_.size();
+  return static_cast<size_t>(map_.Line(line + 1).data() - text_.data());
 }
 
 size_t LineIndex::LineContentEnd(uint32_t line) const {
-  if (line >= starts_.size()) return text_.size();
-  size_t end = line + 1 < starts_.size() ? starts_[line + 1] : text_.size();
-  while (end > starts_[line] &&
-         (text_[end - 1] == '\n' || text_[end - 1] == '\r')) {
-    --end;
+  if (line >= line_count()) return text_.size();
+  return LineStart(line) + map_.Line(line + 1).size();
+}
+
+// Back from `offset` to the start of the character that holds it (as
+// Utf8StepAt reads characters), not before `floor`.
+size_t LineIndex::CharacterStart(size_t floor, size_t offset) const {
+  size_t lead = offset;
+  while (lead > floor && offset - lead < 3 && lead < text_.size() &&
+         IsContinuation(text_[lead])) {
+    --lead;
   }
-  return end;
+  if (lead < offset && lead + Utf8StepAt(text_, lead).bytes > offset) {
+    return lead;
+  }
+  return offset;
 }
 
 size_t LineIndex::OffsetOf(Position position, PositionEncoding encoding) const {
-  if (position.line >= starts_.size()) return text_.size();
-  size_t i = starts_[position.line];
-  const size_t end = LineContentEnd(position.line);
-  uint32_t column = 0;
-  while (i < end) {
-    Utf8Step step = Utf8StepAt(text_.substr(0, end), i);
-    uint32_t units = UnitsOf(step, encoding);
-    if (column + units > position.character) break;
-    column += units;
-    i += step.bytes;
+  if (position.line >= line_count()) return text_.size();
+  if (encoding == PositionEncoding::kUtf16) {
+    return map_.OffsetOf(SourceLoc{position.line + 1, position.character + 1});
   }
-  return i;
+  const size_t begin = LineStart(position.line);
+  const size_t end = LineContentEnd(position.line);
+  return CharacterStart(
+      begin, begin + std::min<size_t>(position.character, end - begin));
 }
 
 Position LineIndex::PositionOf(size_t offset, PositionEncoding encoding) const {
   offset = std::min(offset, text_.size());
-  auto it = std::upper_bound(starts_.begin(), starts_.end(), offset);
-  const auto line = static_cast<uint32_t>(it - starts_.begin() - 1);
-  size_t i = starts_[line];
-  const size_t end = std::min(offset, LineContentEnd(line));
-  Position position{line, 0};
-  while (i < end) {
-    Utf8Step step = Utf8StepAt(text_, i);
-    if (i + step.bytes > end) break;
-    position.character += UnitsOf(step, encoding);
-    i += step.bytes;
+  const uint32_t line = map_.LocOf(offset).line - 1;
+  const size_t begin = LineStart(line);
+  offset = CharacterStart(begin, std::min(offset, LineContentEnd(line)));
+  if (encoding == PositionEncoding::kUtf8) {
+    return {line, static_cast<uint32_t>(offset - begin)};
   }
-  return position;
+  return {line, map_.LocOf(offset).column - 1};
 }
 
 Range LineIndex::RangeOf(size_t begin, size_t end,

@@ -8,7 +8,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
-#include <vector>
+
+#include "compiler/source_loc.h"
 
 namespace biimaps::lsp {
 
@@ -26,8 +27,9 @@ struct Range {
   friend bool operator==(const Range&, const Range&) = default;
 };
 
-// Line starts of one text; the text must outlive it. Conversions cost
-// O(log lines + length of the line).
+// Positions of one text, on its LineMap (compiler/source_loc.h): the text
+// must outlive it. Conversions cost what LineMap's do (O(log lines), plus
+// a bounded walk on lines that are not all ASCII).
 class LineIndex {
  public:
   explicit LineIndex(std::string_view text);
@@ -43,17 +45,17 @@ class LineIndex {
                                     PositionEncoding encoding) const;
   [[nodiscard]] Range RangeOf(size_t begin, size_t end,
                               PositionEncoding encoding) const;
-  [[nodiscard]] uint32_t line_count() const {
-    return static_cast<uint32_t>(starts_.size());
-  }
+  [[nodiscard]] uint32_t line_count() const { return map_.line_count(); }
   // Byte offset of the first byte of `line` (0-based), clamped.
   [[nodiscard]] size_t LineStart(uint32_t line) const;
   // Byte offset just past `line`'s content (before its terminator).
   [[nodiscard]] size_t LineContentEnd(uint32_t line) const;
 
  private:
+  [[nodiscard]] size_t CharacterStart(size_t floor, size_t offset) const;
+
   std::string_view text_;
-  std::vector<size_t> starts_;
+  LineMap map_;
 };
 
 }  // namespace biimaps::lsp

@@ -237,24 +237,4 @@ std::string DecodeXmlText(std::string_view raw) {
   return out;
 }
 
-std::string EscapeXmlAttribute(std::string_view value) {
-  std::string out;
-  for (char c : value) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace biimaps::lsp

@@ -55,8 +55,6 @@ struct XmlOutline {
 // Decodes the five predefined entities and character references; anything
 // else is kept as written.
 [[nodiscard]] std::string DecodeXmlText(std::string_view raw);
-// Escapes for an attribute value in double quotes.
-[[nodiscard]] std::string EscapeXmlAttribute(std::string_view value);
 
 }  // namespace biimaps::lsp
 

@@ -189,20 +189,30 @@ TEST(PipeTest, AnEditSupersedesAPendingDeepCheck) {
   server.Send(Notification(
       "textDocument/didChange",
       {{"textDocument", {{"uri", uri}, {"version", 2}}},
-       {"contentChanges", {{{"text", text + "<!-- edited -->\n"}}}}}));
+       {"contentChanges",
+        Json::array({Json{{"text", text + "<!-- edited -->\n"}}})}}));
+  // Every publication until version 2's BIM305, within a bound (not a
+  // count of messages or a pause between them, which depend on the load).
   std::vector<Json> published;
-  while (true) {
-    Json m = server.Wait(5, IsDiagnostics);
+  auto deep_of_2 = [](const Json& p) {
+    return p["version"] == 2 && p.dump().find("BIM305") != std::string::npos;
+  };
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (published.empty() || !deep_of_2(published.back())) {
+    const double left = std::chrono::duration<double>(
+                            deadline - std::chrono::steady_clock::now())
+                            .count();
+    Json m = left > 0 ? server.Wait(left, IsDiagnostics) : Json();
     if (m.is_null()) break;
     published.push_back(m["params"]);
-    if (published.size() == 3) break;
   }
   // Version 2's fast diagnostics, then its BIM305 (version 1's may have
   // been analysed too, if the edit was read after it; never its BIM305).
+  ASSERT_FALSE(published.empty());
+  ASSERT_TRUE(deep_of_2(published.back())) << published.back().dump();
   ASSERT_GE(published.size(), 2u);
-  const Json& last = published.back();
-  EXPECT_EQ(last["version"], 2);
-  EXPECT_NE(last.dump().find("BIM305"), std::string::npos);
+  EXPECT_EQ(published[published.size() - 2]["version"], 2);
   for (const Json& p : published) {
     if (p["version"] == 1) {
       EXPECT_EQ(p.dump().find("BIM305"), std::string::npos);

@@ -6,9 +6,9 @@
 #include <sstream>
 #include <string>
 
+#include "compiler/rule_help.h"
 #include "lsp/features.h"
 #include "tests/lsp/lsp_test_util.h"
-#include "tests/sanitizer/sanitized.h"
 
 namespace biimaps::lsp {
 namespace {
@@ -207,16 +207,37 @@ TEST(DiagnosticsTest, EveryAnchorIsAHeadingOfTheDiagnosticsPage) {
     std::string heading =
         "### " + CodeName(rule.code) + " " + std::string(rule.slug) + "\n";
     ASSERT_NE(page.str().find(heading), std::string::npos) << heading;
-    std::string anchor = RuleAnchor(rule.code);
+    std::string link = RuleLink(rule.code, "https://example.org/d.md");
+    ASSERT_EQ(link.substr(0, 25), "https://example.org/d.md#") << link;
+    std::string anchor = link.substr(25);
     EXPECT_EQ(anchor.find(' '), std::string::npos);
     EXPECT_EQ(anchor.substr(0, 3), "bim");
+    // The same anchor as SARIF's helpUri.
+    EXPECT_EQ(RuleLink(rule.code, ""), RuleDocsUri(rule.code));
   }
 }
 
-Json Change(int version, Json changes) {
+// The changes are a vector, not a Json: `Json x = {edit}` with one Json
+// element is an array under GCC but a copy of `edit` under Clang (nlohmann's
+// brace-initialisation differs between the two), and contentChanges must be
+// an array whatever compiles the test.
+Json Change(int version, const std::vector<Json>& changes) {
   return Notification("textDocument/didChange",
                       {{"textDocument", {{"uri", kUri}, {"version", version}}},
-                       {"contentChanges", std::move(changes)}});
+                       {"contentChanges", Json(changes)}});
+}
+
+// Messages the server logged (window/logMessage): a change it could not
+// apply is logged and dropped, which would make the checks below read the
+// diagnostics of the version before.
+std::vector<std::string> Logged(const Session& s) {
+  std::vector<std::string> out;
+  for (const Json& m : s.messages) {
+    if (m.value("method", "") == "window/logMessage") {
+      out.push_back(m["params"]["message"]);
+    }
+  }
+  return out;
 }
 
 Json Edit(uint32_t line, uint32_t from, uint32_t to, const std::string& text) {
@@ -227,11 +248,6 @@ Json Edit(uint32_t line, uint32_t from, uint32_t to, const std::string& text) {
 }
 
 TEST(SyncTest, IncrementalAndFullChangesAndSave) {
-  // Under ASan these read a diagnostics publication of an earlier version
-  // (the server publishes when idle): a timing fault in the test, to be
-  // fixed; skipped there until then.
-  if (biimaps::testing::kSanitized)
-    GTEST_SKIP() << "timing-dependent under the sanitizers";
   // Line 13 is `      <dependency ref="Survey"/>`: the name is at 23..29.
   Session s = Serve(
       {Initialize(), Open(kUri, kPlan),
@@ -240,12 +256,14 @@ TEST(SyncTest, IncrementalAndFullChangesAndSave) {
        Request(3, "textDocument/documentSymbol", Doc()),
        Change(3, {Edit(13, 23, 27, "Surv"), Edit(13, 27, 27, "ey")}),
        Request(4, "textDocument/documentSymbol", Doc()),
-       Change(4, {{{"text", "<plan name=\"x\""}}}),
+       Change(4, {Json{{"text", "<plan name=\"x\""}}}),
        Request(5, "textDocument/documentSymbol", Doc()),
        Notification("textDocument/didSave", Doc()),
        Request(6, "textDocument/documentSymbol", Doc()),
        Notification("textDocument/didClose", Doc()),
        Request(7, "textDocument/documentSymbol", Doc()), Shutdown(), Exit()});
+  EXPECT_TRUE(Logged(s).empty()) << Logged(s)[0];
+  EXPECT_EQ(s.PublishedBefore(2)["version"], 1);
   EXPECT_EQ(Codes(s.PublishedBefore(2)),
             (std::vector<std::string>{"BIM107", "BIM301"}));
   // BIM103 is a front-end error: the linter (BIM301) does not run.
@@ -256,7 +274,9 @@ TEST(SyncTest, IncrementalAndFullChangesAndSave) {
             (std::vector<std::string>{"BIM107", "BIM301"}));
   EXPECT_EQ(s.PublishedBefore(4)["version"], 3);
   EXPECT_EQ(Codes(s.PublishedBefore(5)), (std::vector<std::string>{"BIM001"}));
+  EXPECT_EQ(s.PublishedBefore(5)["version"], 4);
   EXPECT_EQ(Codes(s.PublishedBefore(6)), (std::vector<std::string>{"BIM001"}));
+  EXPECT_EQ(s.PublishedBefore(6)["version"], 4);
   EXPECT_TRUE(s.PublishedBefore(7)["diagnostics"].empty());  // closed
   // Each version was analysed once, the saved one again.
   EXPECT_EQ(s.Published().size(), 6u);
@@ -264,11 +284,6 @@ TEST(SyncTest, IncrementalAndFullChangesAndSave) {
 }
 
 TEST(SyncTest, Utf16PositionsOnNonAsciiText) {
-  // Under ASan these read a diagnostics publication of an earlier version
-  // (the server publishes when idle): a timing fault in the test, to be
-  // fixed; skipped there until then.
-  if (biimaps::testing::kSanitized)
-    GTEST_SKIP() << "timing-dependent under the sanitizers";
   std::string text = kPlan;
   // "Ünïcode 🐟" before the reference on the same line moves the columns:
   // the fish takes two UTF-16 units and four bytes.
@@ -279,6 +294,8 @@ TEST(SyncTest, Utf16PositionsOnNonAsciiText) {
                      Change(2, {Edit(13, 23 + shift, 29 + shift, "Nope")}),
                      At(3, "textDocument/definition", kUri, 13, 24 + shift),
                      Shutdown(), Exit()});
+  ASSERT_TRUE(Logged(s).empty()) << Logged(s)[0];
+  ASSERT_EQ(s.PublishedBefore(3)["version"], 2);
   Json d = s.PublishedBefore(3)["diagnostics"][1];
   EXPECT_EQ(d["code"], "BIM103");
   EXPECT_EQ(d["range"], RangeJson({{13, 18 + shift}, {13, 28 + shift}}));
@@ -290,6 +307,8 @@ TEST(SyncTest, Utf16PositionsOnNonAsciiText) {
              Change(2, {Edit(13, 23 + bytes, 29 + bytes, "Nope")}),
              Request(3, "textDocument/documentSymbol", Doc()), Shutdown(),
              Exit()});
+  ASSERT_TRUE(Logged(s).empty()) << Logged(s)[0];
+  ASSERT_EQ(s.PublishedBefore(3)["version"], 2);
   EXPECT_EQ(s.PublishedBefore(3)["diagnostics"][1]["range"],
             RangeJson({{13, 18 + bytes}, {13, 28 + bytes}}));
 }
@@ -371,7 +390,8 @@ TEST(NavigationTest, DefinitionReferencesRename) {
        At(3, "textDocument/definition", kUri, 15, 54),
        At(4, "textDocument/references", kUri, 9, 18),
        At(5, "textDocument/references", kUri, 9, 18, no_decl),
-       At(6, "textDocument/rename", kUri, 13, 26, {{"newName", "Sweep & Map"}}),
+       At(6, "textDocument/rename", kUri, 13, 26,
+          {{"newName", "Sweep & Map>"}}),
        At(7, "textDocument/rename", kUri, 13, 26, {{"newName", "Return"}}),
        At(8, "textDocument/prepareRename", kUri, 14, 30),
        At(9, "textDocument/prepareRename", kUri, 0, 1),
@@ -386,7 +406,8 @@ TEST(NavigationTest, DefinitionReferencesRename) {
             RangeJson({{13, 23}, {13, 29}}));
   Json edits = s.Response(6)["result"]["changes"][kUri];
   ASSERT_EQ(edits.size(), 2u);
-  EXPECT_EQ(edits[0]["newText"], "Sweep &amp; Map");
+  // Escaped as every writer escapes (compiler/xml_escape.h): '>' too.
+  EXPECT_EQ(edits[0]["newText"], "Sweep &amp; Map&gt;");
   EXPECT_EQ(edits[0]["range"], RangeJson({{9, 16}, {9, 22}}));
   EXPECT_EQ(edits[1]["range"], RangeJson({{13, 23}, {13, 29}}));
   Json clash = s.Response(7)["error"];

@@ -130,7 +130,6 @@ TEST(OutlineTest, ReadsElementsAttributesAndBrokenTags) {
 
 TEST(OutlineTest, EscapesAndDecodes) {
   EXPECT_EQ(DecodeXmlText("a&lt;b&#x41;&#66;&bogus;&"), "a<bAB&bogus;&");
-  EXPECT_EQ(EscapeXmlAttribute("a\"<&b"), "a&quot;&lt;&amp;b");
 }
 
 TEST(SchemaModelTest, ChildrenAttributesValuesAndDocs) {

@@ -1,0 +1,96 @@
+#include "lsp/schema_shortcut.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace biimaps::lsp {
+namespace {
+
+// XSD whiteSpace="collapse" on a value with no tab, newline or carriage
+// return (those are refused before): leading and trailing spaces go;
+// inner spaces stay, and no integer or boolean allows them.
+std::string_view Collapse(std::string_view value) {
+  const size_t begin = value.find_first_not_of(' ');
+  if (begin == std::string_view::npos) return {};
+  return value.substr(begin, value.find_last_not_of(' ') + 1 - begin);
+}
+
+// xs:integer ([-+]?[0-9]+) with minInclusive 1, maxInclusive 10.
+bool IsPriority(std::string_view value) {
+  value = Collapse(value);
+  if (!value.empty() && value[0] == '-') return false;  // at most 0
+  if (!value.empty() && value[0] == '+') value.remove_prefix(1);
+  if (value.empty() || !std::all_of(value.begin(), value.end(), [](char c) {
+        return c >= '0' && c <= '9';
+      })) {
+    return false;
+  }
+  value.remove_prefix(std::min(value.find_first_not_of('0'), value.size()));
+  return value == "1" || value == "2" || value == "3" || value == "4" ||
+         value == "5" || value == "6" || value == "7" || value == "8" ||
+         value == "9" || value == "10";
+}
+
+// xs:boolean: true, false, 1, 0.
+bool IsBoolean(std::string_view value) {
+  value = Collapse(value);
+  return value == "true" || value == "false" || value == "1" || value == "0";
+}
+
+// What may be typed inside a value without changing the document's
+// structure or needing the XML parser to decode it.
+bool IsPlainValue(std::string_view value) {
+  return std::none_of(value.begin(), value.end(), [](char c) {
+    return c == '<' || c == '&' || c == '"' || c == '\'' ||
+           static_cast<unsigned char>(c) < 0x20;
+  });
+}
+
+}  // namespace
+
+std::optional<bool> DecideAttributeValue(std::string_view element,
+                                         std::string_view attribute,
+                                         std::string_view value) {
+  if (attribute == "priority" && (element == "goal" || element == "targets")) {
+    return IsPriority(value);
+  }
+  if (element == "goal" &&
+      (attribute == "floating" || attribute == "execution-lock" ||
+       attribute == "completion-lock")) {
+    return IsBoolean(value);
+  }
+  return std::nullopt;
+}
+
+bool KnownSchemaValid(std::string_view old_text, const XmlOutline& old_outline,
+                      std::string_view text) {
+  // The changed region: [prefix, old_text.size() - suffix) of the old text
+  // became [prefix, text.size() - suffix) of the new.
+  const size_t shorter = std::min(old_text.size(), text.size());
+  size_t prefix = 0;
+  while (prefix < shorter && old_text[prefix] == text[prefix]) ++prefix;
+  if (prefix == shorter && old_text.size() == text.size()) return true;
+  size_t suffix = 0;
+  while (suffix < shorter - prefix && old_text[old_text.size() - 1 - suffix] ==
+                                          text[text.size() - 1 - suffix]) {
+    ++suffix;
+  }
+  const size_t old_end = old_text.size() - suffix;
+  const uint32_t e = old_outline.ElementAt(prefix);
+  if (e == kNoElement) return false;
+  const XmlElement& element = old_outline.elements[e];
+  if (!element.tag_closed) return false;
+  for (const XmlAttribute& a : element.attributes) {
+    if (!a.has_value || prefix < a.value_begin || old_end > a.value_end) {
+      continue;
+    }
+    const size_t new_end = a.value_end - old_text.size() + text.size();
+    const std::string_view value =
+        text.substr(a.value_begin, new_end - a.value_begin);
+    if (!IsPlainValue(value)) return false;
+    return DecideAttributeValue(element.name, a.name, value).value_or(false);
+  }
+  return false;
+}
+
+}  // namespace biimaps::lsp
