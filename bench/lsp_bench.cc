@@ -250,10 +250,16 @@ int main(int argc, char** argv) {
   std::istringstream split(text);
   for (std::string l; std::getline(split, l);) lines.push_back(l);
   uint32_t pline = 0, pcol = 0, rline = 0, rcol = 0;
-  if (!Find(lines, "priority=\"", 0, pline, pcol) ||
-      !Find(lines, "<dependency ref=\"", 0, rline, rcol)) {
+  // A one-digit priority, so that toggling it between 5 and 6 keeps the
+  // plan valid (the template's priority="10" would become an invalid 60).
+  bool found = false;
+  for (size_t from = 0; !found && Find(lines, "priority=\"", from, pline, pcol);
+       from = pline + 1) {
+    found = pcol + 11 < lines[pline].size() && lines[pline][pcol + 11] == '"';
+  }
+  if (!found || !Find(lines, "<dependency ref=\"", 0, rline, rcol)) {
     std::fprintf(stderr,
-                 "lsp_bench: the plan needs a priority attribute "
+                 "lsp_bench: the plan needs a one-digit priority attribute "
                  "and a <dependency ref=\"...\">\n");
     return 2;
   }
