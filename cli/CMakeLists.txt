@@ -37,7 +37,6 @@ biimaps_library(biimaps_cli
   binary_plan_io.cc
   commands.cc
   lint_config.cc
-  lint_pipeline.cc
   output_paths.cc
   sim_plan_io.cc
   slurm_array.cc

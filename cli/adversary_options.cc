@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "cli/adversary_options.h"
 
 #include <fmt/format.h>

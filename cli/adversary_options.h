@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The options of keyed status frames and of the simulated adversary, for
 // `biimaps sim` and `biimaps sweep` (docs/security.md,
 // "The adversary in the simulator"): --fleet-key FILE (from `biimaps keygen

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps export PLAN --format geojson|kml [-o FILE] [--origin LAT,LON]`:
 // the plan's geometry for GIS tools (docs/cli.md, "biimaps export"), from
 // gis/geo_export.h. Also the sim command's --track option.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps sim --track FILE.geojson` (docs/cli.md, "biimaps sim"): each
 // vehicle's track as GeoJSON, written by cli/export_command.cc through
 // gis/geo_export.h, so the sim command needs only these calls.

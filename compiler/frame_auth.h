@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Keyed status frames: a truncated MAC and a per-sender time stamp inside
 // the 32-byte frame, so that a modem in range without the fleet key can
 // neither forge a frame nor replay an old one (docs/binary-format.md,

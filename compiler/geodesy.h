@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Geodesy for georeferenced plans (docs/plan-language.md, "Coordinates on
 // the chart"): the plan's local frame in metres (x east, y north, z depth
 // below the depth datum) tied to WGS84 at the plan's <geo-origin>.

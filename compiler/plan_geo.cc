@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plan builder's part for points on the chart: <geo-origin>, and x/y
 // or lat/lon on every point (docs/plan-language.md, "Coordinates on the
 // chart"). A lat/lon point is converted to local metres here, as soon as it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How a library call says that the environment failed it: a file could
 // not be read or written, Graphviz could not render, a plan could not be
 // encoded, a key file is not one, an option's value is unusable. Kept apart

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GIS exports (docs/cli.md, "biimaps export"): a plan's geometry, and a
 // simulated run's vehicle tracks, as RFC 7946 GeoJSON or KML 2.2 in WGS84,
 // through the plan's <geo-origin> (compiler/geodesy.h).

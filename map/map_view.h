@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps render PLAN --view map`: the plan's geometry on a chart in plan
 // metres (x east, y north; docs/render.md, "The map view"), as SVG whose
 // bytes depend only on the plan and the options. A map is a stack of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "map/plan_geometry.h"
 
 #include "executor/cost_model.h"

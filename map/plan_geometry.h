@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What of a plan has a place on the chart, in plan metres (x east, y
 // north): each goal's operation where it has a position (waypoints with
 // their tolerance boxes, lawnmower tracks as the executor's cost model

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SVG to PNG for the map view and replays: librsvg parses and draws the
 // SVG map/ wrote onto a cairo image surface at its own size, and cairo
 // encodes the PNG (docs/render.md, "The map view"). The same SVG gives

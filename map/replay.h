@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps sim ... --replay FILE.svg|FILE.html`: a picture of one
 // simulated run on the plan's map (docs/executor.md, "Replays"): each
 // vehicle's track in its own colour, the mines placed and found, targets

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The replay's picture: the plan's map with the run's layers on top; the
 // HTML form wraps the same SVG with a slider and a script that shows the
 // run up to the slider's time (the URL fragment #t=SECONDS sets the

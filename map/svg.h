@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SVG that map/ writes, built by hand so its bytes are fixed: numbers
 // with two decimals (never "-0.00"), text escaped through compiler/
 // xml_escape.h, and a projection from plan metres (x east, y north) to

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Line coverage of each fuzz target on its corpus (tests/fuzz/corpus/TARGET/),
 # measured with clang's source-based coverage: a clang-14 build with
 # -fprofile-instr-generate -fcoverage-mapping of the replay executables

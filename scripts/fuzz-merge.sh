@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Folds a fuzzing campaign's finds into the repository's corpora:
 # for each target, libFuzzer's -merge=1 from tests/fuzz/corpus/TARGET/ and
 # out/fuzz/TARGET/corpus (scripts/fuzz.sh) into a fresh directory, which

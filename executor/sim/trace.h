@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a simulated run did, as it happens, for whoever draws it (map/'s
 // replays, docs/executor.md, "Replays"): the mines placed, where every
 // vehicle is after each step, the mines found, leaks, and every event of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Keyed frames and the adversary through the command line: keygen
 // --fleet, sim and sweep with --fleet-key, --spoof and --replay-attack, the
 // counters in the text and JSON reports, key files refused with exit 2,

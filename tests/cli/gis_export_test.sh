@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # biimaps export and sim --track against a real GIS client: GDAL's ogrinfo
 # (gdal-bin) opens every exported file (GeoJSON and KML) and reports the
 # expected feature counts and geometry types; the same input gives the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The hostile corpus through the real `biimaps` executable (a child
 // process, exit status checked; docs/security.md): the corpus files, damaged
 // binaries, control characters that must not reach the terminal, an id at

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `biimaps render --view map` and `biimaps sim --replay`, run in-process:
 // the files they write are map/'s output, bad input gets located
 // diagnostics and no file, and the options that do not fit are refused.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Keyed status frames (compiler/frame_auth.h): the fleet key file, the
 // bit budget, and a receiver's gate against every kind of frame it must
 // drop: forged, tampered, cut short, replayed, out of order, stale.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Georeferenced plans through the front end and the binary format
 // (docs/plan-language.md, "Coordinates on the chart"; docs/binary-format.md,
 // "12: geo"): plans/loch-earn-geo.xml is plans/loch-earn.xml in lat/lon, a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // compiler/geodesy.h against GeographicLib's own CartConvert tool (the
 // geographiclib-tools package): the same LocalCartesian conversion, run as
 // a separate program on the same points, must agree to the millimetre both

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // compiler/status.h: the one type for failures of the environment, and
 // the file functions that return it.
 #include "compiler/status.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The adversary in modem range (executor/sim/acoustic_channel.h) against
 // keyed and unkeyed frames: keyed, a sweep with forged and replayed frames
 // is the sweep without them, byte for byte, and every adversary frame is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fuzz targets' entry points outside libFuzzer: replays every file of
 // the given corpus directories (and files) through LLVMFuzzerTestOneInput,
 // in name order, so the normal build and suite run each target's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The map view: golden SVGs of the example plans, what each layer holds,
 // lint findings drawn as the tree view draws them, and the overlay hook.
 #include "map/map_view.h"

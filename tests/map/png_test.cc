@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PNG through librsvg and cairo: a real PNG of the SVG's size, the same
 // bytes every time, and a located failure for SVG it cannot read.
 #include "map/png.h"

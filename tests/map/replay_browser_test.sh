@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The HTML replay (docs/executor.md, "Replays") in a real browser:
 # Debian's headless chromium loads the file `biimaps sim --replay` wrote,
 # its script runs without an error on the console, the page shows a

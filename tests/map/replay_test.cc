@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Replays: the trace changes nothing in a run, the recorder keeps what
 // the run did (positions where motion changes, mines, events), and the
 // SVG and HTML draw it.
