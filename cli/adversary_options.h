@@ -2,7 +2,8 @@
 // The options of keyed status frames and of the simulated adversary, for
 // `biimaps sim` and `biimaps sweep` (docs/security.md,
 // "The adversary in the simulator"): --fleet-key FILE (from `biimaps keygen
-// --fleet`), --spoof RATE and --replay-attack RATE. One binding for both commands.
+// --fleet`), --spoof RATE and --replay-attack RATE. One binding for both
+// commands.
 #ifndef BIIMAPS_CLI_ADVERSARY_OPTIONS_H_
 #define BIIMAPS_CLI_ADVERSARY_OPTIONS_H_
 

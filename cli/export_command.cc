@@ -29,8 +29,8 @@ int WriteExport(const std::string& path, const std::string& text,
     io.out << text;
     return kExitOk;
   }
-  if (auto failure = WriteFileAtomically(path, text)) {
-    io.err << "error: " << failure->message << '\n';
+  if (Status written = WriteFileAtomically(path, text); !written.ok()) {
+    io.err << "error: " << written.message() << '\n';
     return kExitUsage;
   }
   return kExitOk;
@@ -52,7 +52,7 @@ std::optional<GeoFrame> FrameForExport(const Plan& plan,
 }
 
 int RunExport(const ExportCommandOptions& o, const Io& io) {
-  SimPlan loaded = LoadSimPlan(o.plan, io);
+  SimPlan loaded = LoadSimPlan(o.plan, {}, io);
   if (!loaded.plan) return loaded.exit_code;
   std::optional<GeoFrame> frame = FrameForExport(*loaded.plan, o.origin, io);
   if (!frame) return kExitUsage;

@@ -53,8 +53,9 @@ int RunFleetKeygen(const KeygenCommandOptions& options, const Io& io) {
   const std::string path = options.output + ".fleet";
   if (!MayWriteKey(path, options.force, io)) return kExitUsage;
   const FleetKey key = GenerateFleetKey();
-  if (auto error = WriteSecretFileAtomically(path, FormatFleetKeyFile(key))) {
-    io.err << "error: " << error->message << '\n';
+  if (Status written = WriteSecretFileAtomically(path, FormatFleetKeyFile(key));
+      !written.ok()) {
+    io.err << "error: " << written.message() << '\n';
     return kExitUsage;
   }
   io.out << fmt::format("{}: fleet key {}\n", report::EscapeControls(path),

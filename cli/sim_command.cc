@@ -52,9 +52,9 @@ struct SimCommandOptions {
   std::string script;  // the stoplight script, docs/stoplight.md
   bool print_script = false;
   std::vector<std::string> trust;  // --trust: public key files
-  AdversaryOptions adversary;  // --fleet-key, --spoof, --replay-attack
-  std::string track;  // --track FILE.geojson
-  std::string replay;  // FILE.svg or FILE.html (map/replay.h)
+  AdversaryOptions adversary;      // --fleet-key, --spoof, --replay-attack
+  std::string track;               // --track FILE.geojson
+  std::string replay;              // FILE.svg or FILE.html (map/replay.h)
 };
 
 // "Nessie III@600" or "2@600": the vehicle by name or fleet index.

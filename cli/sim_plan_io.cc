@@ -91,9 +91,10 @@ SimPlan LoadSimPlan(const std::string& path,
     io.err << "error: " << read.message() << '\n';
     return SimPlan{std::nullopt, kExitUsage};
   }
-  const bool binary = !too_large &&
-                      bytes.size() <= kMaxBinaryPlanBytes + kSignatureTrailerBytes &&
-                      LooksLikeBinaryPlan(bytes);
+  const bool binary =
+      !too_large &&
+      bytes.size() <= kMaxBinaryPlanBytes + kSignatureTrailerBytes &&
+      LooksLikeBinaryPlan(bytes);
   if (!binary && !trusted->empty()) {
     io.err << "error: --trust needs a signed binary plan (.bpl), and '" << name
            << "' is not one\n";

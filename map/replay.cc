@@ -127,9 +127,10 @@ std::optional<std::string> WriteReplayFile(const Plan& plan,
   std::stable_sort(
       replay.events.begin(), replay.events.end(),
       [](const ReplayEvent& a, const ReplayEvent& b) { return a.t < b.t; });
-  if (auto failure =
-          WriteFileAtomically(path, WriteReplay(plan, replay, *format))) {
-    return failure->message;
+  if (Status written =
+          WriteFileAtomically(path, WriteReplay(plan, replay, *format));
+      !written.ok()) {
+    return written.message();
   }
   return std::nullopt;
 }

@@ -212,10 +212,10 @@ TEST_F(AdversaryCommandTest, TheSlurmTasksCheckWhatTheSweepChecks) {
 }
 
 TEST_F(AdversaryCommandTest, SweepWithTheInvariantCheckRunsClean) {
-  const Result r =
-      Cli({"sweep", kPlan, "--systems", "biimaps,biimaps-2x", "--vehicles",
-           "2,3", "--comm", "1.0,0.3", "--trials", "2", "--check-invariants",
-           "--comm-restore-at", "900", "--spoof", "0.3", "--replay-attack", "0.3"});
+  const Result r = Cli({"sweep", kPlan, "--systems", "biimaps,biimaps-2x",
+                        "--vehicles", "2,3", "--comm", "1.0,0.3", "--trials",
+                        "2", "--check-invariants", "--comm-restore-at", "900",
+                        "--spoof", "0.3", "--replay-attack", "0.3"});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 17);
 }

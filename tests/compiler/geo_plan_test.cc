@@ -64,9 +64,9 @@ TEST(GeoPlan, CompiledPlanGivesItsLatLonBack) {
   std::optional<Plan> geo = LoadCleanPlan("plans/loch-earn-geo.xml");
   ASSERT_TRUE(geo);
   BinaryWriteResult bpl = WriteBinaryPlan(*geo);
-  ASSERT_TRUE(bpl.ok()) << bpl.error;
+  ASSERT_TRUE(bpl.ok()) << bpl.status().message();
   DiagnosticList list;
-  std::optional<Plan> read = ReadBinaryPlan(bpl.bytes, "geo.bpl", list);
+  std::optional<Plan> read = ReadBinaryPlan(bpl->bytes, "geo.bpl", list);
   ASSERT_TRUE(read);
   ASSERT_TRUE(read->geo_origin);
   EXPECT_EQ(read->geo_origin->lat, 56.384);
@@ -85,7 +85,7 @@ TEST(GeoPlan, CompiledPlanGivesItsLatLonBack) {
   ASSERT_TRUE(local);
   BinaryWriteResult plain = WriteBinaryPlan(*local);
   DiagnosticList info_list;
-  auto info = ReadBinaryInfo(plain.bytes, "local.bpl", info_list);
+  auto info = ReadBinaryInfo(plain->bytes, "local.bpl", info_list);
   ASSERT_TRUE(info);
   for (const auto& s : info->sections)
     EXPECT_NE(s.tag, uint8_t(bpl::Tag::kGeo));
@@ -105,7 +105,7 @@ std::string FixCrc(std::string bytes) {
 TEST(GeoPlan, DamagedGeoSectionIsRefusedOrExact) {
   std::optional<Plan> geo = LoadCleanPlan("plans/loch-earn-geo.xml");
   ASSERT_TRUE(geo);
-  const std::string good = WriteBinaryPlan(*geo).bytes;
+  const std::string good = WriteBinaryPlan(*geo)->bytes;
   DiagnosticList info_list;
   auto info = ReadBinaryInfo(good, "geo.bpl", info_list);
   ASSERT_TRUE(info);
@@ -127,7 +127,7 @@ TEST(GeoPlan, DamagedGeoSectionIsRefusedOrExact) {
             << "byte " << at << ": " << list.items()[0].message;
         continue;
       }
-      EXPECT_EQ(WriteBinaryPlan(*plan).bytes, bytes) << "byte " << at;
+      EXPECT_EQ(WriteBinaryPlan(*plan)->bytes, bytes) << "byte " << at;
     }
   }
   EXPECT_GT(refused, 0);
@@ -138,7 +138,7 @@ TEST(GeoPlan, OldReaderRuleUnknownTagIsRefused) {
   // unknown sections.
   std::optional<Plan> geo = LoadCleanPlan("plans/loch-earn-geo.xml");
   ASSERT_TRUE(geo);
-  std::string bytes = WriteBinaryPlan(*geo).bytes;
+  std::string bytes = WriteBinaryPlan(*geo)->bytes;
   DiagnosticList info_list;
   auto info = ReadBinaryInfo(bytes, "geo.bpl", info_list);
   ASSERT_TRUE(info);

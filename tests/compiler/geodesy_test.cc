@@ -6,6 +6,7 @@
 #include "compiler/geodesy.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -29,7 +30,9 @@ bool HaveCartConvert() {
 // per line.
 std::vector<std::array<double, 3>> CartConvert(const std::string& args,
                                                const std::string& input) {
-  const std::string in_path = ::testing::TempDir() + "/cartconvert-in.txt";
+  // One file per test process: CTest runs the tests of this file at once.
+  const std::string in_path = ::testing::TempDir() + "/cartconvert-in-" +
+                              std::to_string(::getpid()) + ".txt";
   std::ofstream(in_path) << input;
   const std::string command =
       "CartConvert " + args + " -p 9 < '" + in_path + "'";
