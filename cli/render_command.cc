@@ -153,8 +153,8 @@ std::optional<std::string> DrawMap(const RenderCommandOptions& options,
   std::string svg = map::WriteMapSvg(*checked.plan, view);
   if (options.format == "svg") return svg;
   std::string png;
-  if (auto error = map::SvgToPng(svg, png)) {
-    io.err << "error: " << error->message << '\n';
+  if (Status error = map::SvgToPng(svg, png); !error.ok()) {
+    io.err << "error: " << error.message() << '\n';
     return std::nullopt;
   }
   return png;

@@ -5,6 +5,7 @@
 # render/ (which goal a lint finding belongs to); used by cli/.
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 biimaps_library(biimaps_map
+  graticule.cc
   map_view.cc
   plan_geometry.cc
   png.cc

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "compiler/geodesy.h"
 #include "compiler/xml_escape.h"
+#include "map/graticule.h"
 #include "render/marks.h"
 
 namespace biimaps::map {
@@ -321,11 +323,20 @@ std::string WriteMapSvg(const Plan& plan, const MapOptions& options) {
   MapPage page;
   page.title = plan.name.empty() ? "plan map" : plan.name;
   page.layers = PlanLayers(plan, geometry, marks);
+  if (const std::optional<GeoOrigin>& o = plan.geo_origin) {
+    // Under everything else: the chart's grid.
+    page.layers.insert(page.layers.begin(),
+                       GraticuleLayer(GeoFrame(o->lat, o->lon, o->height)));
+  }
   for (const MapLayer& overlay : options.overlays)
     page.layers.push_back(overlay);
   page.layers.push_back(LabelLayer(plan, geometry, marks));
   page.notes.push_back(
-      "plan metres: x east, y north; tracks as the executor flies them");
+      plan.geo_origin
+          ? "plan metres from the <geo-origin>, x east, y north, with the "
+            "WGS84 lat/lon grid; tracks as the executor flies them"
+          : "plan metres: x east, y north; tracks as the executor flies "
+            "them");
   if (marks) {
     for (std::string& note : FindingNotes(plan, geometry, *marks)) {
       page.notes.push_back(std::move(note));

@@ -27,17 +27,17 @@ cairo_status_t AppendBytes(void* closure, const unsigned char* data,
   return CAIRO_STATUS_SUCCESS;
 }
 
-std::optional<PngError> Failed(std::string what, GError* error) {
+Status Failed(std::string what, GError* error = nullptr) {
   if (error != nullptr) {
     what += std::string(": ") + error->message;
     g_error_free(error);
   }
-  return PngError{std::move(what)};
+  return Status(StatusCode::kRenderError, std::move(what));
 }
 
 }  // namespace
 
-std::optional<PngError> SvgToPng(std::string_view svg, std::string& out) {
+Status SvgToPng(std::string_view svg, std::string& out) {
   out.clear();
   GError* error = nullptr;
   std::unique_ptr<RsvgHandle, GObjectUnref> handle(rsvg_handle_new_from_data(
@@ -47,7 +47,7 @@ std::optional<PngError> SvgToPng(std::string_view svg, std::string& out) {
   if (!rsvg_handle_get_intrinsic_size_in_pixels(handle.get(), &width,
                                                 &height) ||
       !(width >= 1 && height >= 1 && width <= 32768 && height <= 32768)) {
-    return PngError{"the SVG has no usable pixel size"};
+    return Failed("the SVG has no usable pixel size");
   }
   const int w = static_cast<int>(std::ceil(width));
   const int h = static_cast<int>(std::ceil(height));
@@ -62,9 +62,9 @@ std::optional<PngError> SvgToPng(std::string_view svg, std::string& out) {
   if (cairo_surface_write_to_png_stream(surface.get(), AppendBytes, &out) !=
       CAIRO_STATUS_SUCCESS) {
     out.clear();
-    return PngError{"cairo could not encode the PNG"};
+    return Failed("cairo could not encode the PNG");
   }
-  return std::nullopt;
+  return {};
 }
 
 }  // namespace biimaps::map

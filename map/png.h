@@ -6,20 +6,18 @@
 #ifndef BIIMAPS_MAP_PNG_H_
 #define BIIMAPS_MAP_PNG_H_
 
-#include <optional>
 #include <string>
 #include <string_view>
 
+#include "compiler/status.h"
+
 namespace biimaps::map {
 
-struct PngError {
-  std::string message;  // which step failed and what the library said
-};
-
 // Rasterises `svg` at its width and height attributes (pixels) into PNG
-// bytes in `out` (replaced; empty on failure). Thread-compatible.
-[[nodiscard]] std::optional<PngError> SvgToPng(std::string_view svg,
-                                               std::string& out);
+// bytes in `out` (replaced; empty on failure). The failure is a
+// kRenderError saying which step failed and what the library said.
+// Thread-compatible.
+Status SvgToPng(std::string_view svg, std::string& out);
 
 }  // namespace biimaps::map
 

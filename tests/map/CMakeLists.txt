@@ -2,7 +2,7 @@
 # tested in tests/cli/map_command_test.cc). Golden SVGs of the example
 # plans are in golden/ (BIIMAPS_UPDATE_GOLDEN=1 rewrites them).
 biimaps_test(map_unit_test
-  SOURCES map_view_test.cc png_test.cc replay_test.cc
+  SOURCES graticule_test.cc map_view_test.cc png_test.cc replay_test.cc
   LIBS biimaps_map biimaps_schema biimaps_lint tinyxml2::tinyxml2)
 
 # The HTML replay in a real browser: headless chromium loads it, runs its

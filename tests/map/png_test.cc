@@ -44,28 +44,29 @@ TEST(PngTest, TheMapAsPngAtItsOwnSize) {
   const auto width = static_cast<uint32_t>(std::stod(svg.substr(w)) + 0.999);
   const auto height = static_cast<uint32_t>(std::stod(svg.substr(h)) + 0.999);
   std::string png;
-  ASSERT_EQ(SvgToPng(svg, png), std::nullopt);
+  ASSERT_TRUE(SvgToPng(svg, png).ok());
   ExpectPng(png, width, height);
   std::string again;
-  ASSERT_EQ(SvgToPng(svg, again), std::nullopt);
+  ASSERT_TRUE(SvgToPng(svg, again).ok());
   EXPECT_TRUE(png == again) << "two renderings of one SVG differ";
 }
 
 TEST(PngTest, SvgItCannotReadIsAnError) {
   std::string png = "left over";
-  const std::optional<PngError> error = SvgToPng("<svg><unclosed", png);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_THAT(error->message, HasSubstr("librsvg could not read the SVG"));
+  const Status error = SvgToPng("<svg><unclosed", png);
+  ASSERT_FALSE(error.ok());
+  EXPECT_EQ(error.code(), StatusCode::kRenderError);
+  EXPECT_THAT(error.message(), HasSubstr("librsvg could not read the SVG"));
   EXPECT_TRUE(png.empty());
 }
 
 TEST(PngTest, SvgWithoutASizeIsAnError) {
   std::string png;
-  const std::optional<PngError> error = SvgToPng(
+  const Status error = SvgToPng(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"0\" height=\"0\"/>",
       png);
-  ASSERT_TRUE(error.has_value());
-  EXPECT_THAT(error->message, HasSubstr("no usable pixel size"));
+  ASSERT_FALSE(error.ok());
+  EXPECT_THAT(error.message(), HasSubstr("no usable pixel size"));
 }
 
 }  // namespace
