@@ -151,7 +151,17 @@ std::vector<Fix> FixesFor(std::string_view xml,
   std::vector<Fix> fixes;
   for (const Diagnostic& d : diagnostics) {
     if (!d.loc.valid() || d.loc.line > lines.line_count()) continue;
-    const size_t at = lines.OffsetOf(d.loc);
+    size_t at = lines.OffsetOf(d.loc);
+    // A finding on an attribute (BIM103 is reported at its ref="..."):
+    // the fix starts from the tag the attribute is in.
+    if (at < xml.size() && xml[at] != '<') {
+      const size_t open = xml.rfind('<', at);
+      const size_t close = xml.rfind('>', at);
+      at = open != std::string_view::npos &&
+                   (close == std::string_view::npos || close < open)
+               ? open
+               : std::string_view::npos;
+    }
     if (at >= xml.size() || xml[at] != '<') continue;
     std::optional<Fix> fix;
     if (d.code == Code::kUnknownGoal) fix = FixUnknownGoal(xml, at, d);

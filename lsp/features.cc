@@ -10,6 +10,7 @@
 #include "compiler/rule_help.h"
 #include "compiler/source_loc.h"
 #include "compiler/xml_escape.h"
+#include "lint/fixes.h"
 #include "lsp/format.h"
 #include "lsp/schema_model.h"
 #include "lsp/uri.h"
@@ -604,30 +605,30 @@ const XmlAttribute* AttributeAt(const XmlOutline& outline, size_t offset) {
   return nullptr;
 }
 
-// [begin, end) of the element at `offset` ('<'), widened to whole lines
-// when nothing else shares them.
-ByteRange ElementLines(const std::string& text, const XmlElement& e) {
-  size_t begin = e.begin;
-  size_t end = e.end;
-  size_t line_begin = text.rfind('\n', begin == 0 ? 0 : begin - 1);
-  line_begin = line_begin == std::string::npos ? 0 : line_begin + 1;
-  size_t line_end = text.find('\n', end);
-  bool blank_before = text.find_first_not_of(" \t", line_begin) == begin;
-  size_t after = text.find_first_not_of(" \t\r", end);
-  bool blank_after = after == line_end || after == std::string::npos;
-  if (blank_before && blank_after) {
-    return {line_begin,
-            line_end == std::string::npos ? text.size() : line_end + 1};
+// The fixes `biimaps lint --fix` applies (lint/fixes.h), as a code action:
+// the same edits, so the editor and the command line never disagree.
+std::optional<Json> LintFix(const FeatureContext& c, const Diagnostic& d,
+                            std::string title) {
+  const std::vector<lint::Fix> fixes =
+      lint::FixesFor(c.document.text(), std::span<const Diagnostic>(&d, 1));
+  if (fixes.empty() || fixes[0].edits.empty()) return std::nullopt;
+  Json edits = Json::array();
+  for (const lint::TextEdit& e : fixes[0].edits) {
+    edits.push_back(TextEdit(c, e.begin, e.end, e.replacement));
   }
-  return {begin, end};
+  if (title.empty())
+    title = "Change to '" + fixes[0].edits[0].replacement + "'";
+  Json action = QuickFix(c, title, Json());
+  action["edit"]["changes"][c.document.uri()] = std::move(edits);
+  return action;
 }
 
 std::optional<Json> FixFor(const FeatureContext& c, const Diagnostic& d,
                            size_t offset) {
   const XmlOutline& outline = c.analysis.outline;
   const std::string& text = c.document.text();
-  if (d.code == Code::kUnknownGoal || d.code == Code::kBadDefinitionRef ||
-      d.code == Code::kBadWorldVariable) {
+  if (d.code == Code::kUnknownGoal) return LintFix(c, d, "");
+  if (d.code == Code::kBadDefinitionRef || d.code == Code::kBadWorldVariable) {
     std::string name = Suggestion(d.help);
     const XmlAttribute* a = AttributeAt(outline, offset);
     if (name.empty() || a == nullptr) return std::nullopt;
@@ -640,12 +641,10 @@ std::optional<Json> FixFor(const FeatureContext& c, const Diagnostic& d,
   }
   const XmlElement& element = outline.elements[e];
   if (d.code == Code::kUnusedDefinition) {
-    ByteRange r = ElementLines(text, element);
     const XmlAttribute* name = element.Find("name");
-    return QuickFix(c,
-                    "Remove the unused definition '" +
-                        (name != nullptr ? name->value : element.name) + "'",
-                    TextEdit(c, r.begin, r.end, ""));
+    return LintFix(c, d,
+                   "Remove the unused definition '" +
+                       (name != nullptr ? name->value : element.name) + "'");
   }
   if (d.code == Code::kFloatingWithoutConstraint && element.tag_closed) {
     // After the last <dependency>: the schema's order puts constraints next.

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "compiler/diagnostic.h"
+#include "compiler/xml_frontend.h"
 #include "lint/fixes.h"
+#include "schema/plan_schema.h"
 #include "tests/cli/cli_test_util.h"
 #include "tests/test_files.h"
 
@@ -331,6 +333,26 @@ TEST(FixTest, LibraryEditsAndDiff) {
       MakeDiagnostic<Code::kUnusedDefinition>("f.xml", SourceLoc{2, 3}, "y");
   const std::vector<Diagnostic> stale_found = {stale};
   EXPECT_TRUE(lint::FixesFor(xml, stale_found).empty());
+}
+
+// BIM103 is reported at the ref="..." attribute, not at its tag: the fix
+// still finds the tag (a <dependency ref> as well as a <completed ref>).
+TEST(FixTest, UnknownGoalReportedAtItsAttribute) {
+  const std::string xml =
+      "<plan name=\"t\" format=\"1\">\n  <goal name=\"Mission\">\n"
+      "    <goal name=\"Survey\"><operation><surface/></operation></goal>\n"
+      "    <goal name=\"Return\">\n      <dependency ref=\"Survy\"/>\n"
+      "      <operation><surface/></operation>\n    </goal>\n  </goal>\n"
+      "</plan>\n";
+  DiagnosticList list;
+  (void)ParsePlan(xml, "f.xml", schema::ValidatingOptions(), list);
+  std::vector<Diagnostic> found = list.Take();
+  ASSERT_EQ(found.size(), 1u);
+  ASSERT_EQ(found[0].code, Code::kUnknownGoal);
+  std::vector<lint::Fix> fixes = lint::FixesFor(xml, found);
+  ASSERT_EQ(fixes.size(), 1u);
+  EXPECT_EQ(lint::ApplyFixes(xml, fixes).find("ref=\"Survey\""),
+            xml.find("ref=\"Survy\""));
 }
 
 }  // namespace
