@@ -84,7 +84,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     biimaps::ReadBinaryPlan(bytes, "fuzz.bpl", again, &info);
     biimaps::BinaryWriteOptions options;
     options.strip_names = !info.has_names;
-    if (biimaps::WriteBinaryPlan(*plan, options)->bytes != bytes) std::abort();
+    const biimaps::BinaryWriteResult rewritten =
+        biimaps::WriteBinaryPlan(*plan, options);
+    if (!rewritten.ok() || rewritten->bytes != bytes) std::abort();
   }
   return 0;
 }

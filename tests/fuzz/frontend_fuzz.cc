@@ -49,8 +49,12 @@ std::string Loc(biimaps::SourceLoc loc) {
 // What a plan holds, for comparing two builds of it: every name and
 // value, and where each goal and expression is.
 std::string Content(const biimaps::Plan& plan) {
+  // A plan the format cannot hold (an encode error) compares by the
+  // error: the bytes are there only when the encoding succeeded.
+  const biimaps::BinaryWriteResult encoded = biimaps::WriteBinaryPlan(plan);
   std::string out =
-      biimaps::WritePlanXml(plan) + biimaps::WriteBinaryPlan(plan)->bytes;
+      biimaps::WritePlanXml(plan) +
+      (encoded.ok() ? encoded->bytes : encoded.status().message());
   for (const biimaps::Goal& g : plan.goals) {
     out += Loc(g.loc) + Loc(g.id_loc) + Loc(g.suppress_loc);
   }
@@ -99,8 +103,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   biimaps::DiagnosticList again;
   auto read = biimaps::ReadBinaryPlan(written->bytes, "fuzz.bpl", again);
   if (!read || again.HasErrors()) std::abort();
-  if (biimaps::WriteBinaryPlan(*read, {})->bytes != written->bytes)
-    std::abort();
+  const biimaps::BinaryWriteResult rewritten =
+      biimaps::WriteBinaryPlan(*read, {});
+  if (!rewritten.ok() || rewritten->bytes != written->bytes) std::abort();
   if (biimaps::WritePlanXml(*read).empty()) std::abort();
   std::ostringstream dot;
   biimaps::render::WriteDot(*plan, biimaps::render::RenderOptions{}, dot);
