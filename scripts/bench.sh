@@ -4,11 +4,15 @@
 # the numbers). One command:
 #
 #   bash scripts/bench.sh [--sizes "1000 10000 100000 1000000"] [--runs N]
-#                         [--quick] [--no-build]
+#                         [--pairs K] [--quick] [--targets] [--no-build]
 #
 #   --sizes   goal counts of the generated plans (tools/plangen, seed 1)
 #   --runs    hyperfine runs per command (default 5; 2 for files > 50 MB)
-#   --quick   sizes 1000 10000, 3 runs: a smoke test of the script
+#   --pairs   A/B pairs per ratio of the targets table (default 5)
+#   --quick   sizes 1000 10000, 3 runs and 3 pairs, the targets
+#             table one size down: a smoke test of the script
+#   --targets only the targets table (docs/performance.md, "Against the
+#             targets"): scripts/bench_targets.py on plans of 1k-1M goals
 #   --no-build  use the binaries already in the build directory
 # Environment: BIIMAPS_BENCH_BUILD_DIR (default build/bench), a Release
 # build with BIIMAPS_BUILD_BENCHMARKS=ON.
@@ -27,19 +31,27 @@
 #     render -T dot at every size; one sim run and the 900-run sweep on
 #     plans/mcm-4auv.xml;
 #  3. wall, user and system time and peak memory of each command once more
-#     with GNU time (/usr/bin/time).
-# out/bench/results.md collects them in tables; the raw JSON sits beside it.
+#     with GNU time (/usr/bin/time);
+#  4. the targets table: each comparison as paired A/B ratios from one run
+#     (scripts/bench_targets.py says how), with the load before and after.
+# out/bench/results.md collects them in tables (the targets table first);
+# the raw JSON sits beside it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 sizes="1000 10000 100000 1000000"
 runs=5
+pairs=5
+quick=""
+targets_only=0
 build_it=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --sizes) sizes="$2"; shift 2 ;;
     --runs) runs="$2"; shift 2 ;;
-    --quick) sizes="1000 10000"; runs=3; shift ;;
+    --pairs) pairs="$2"; shift 2 ;;
+    --quick) sizes="1000 10000"; runs=3; quick="--quick"; shift ;;
+    --targets) targets_only=1; shift ;;
     --no-build) build_it=0; shift ;;
     *) echo "bench: unknown option $1 (see the head of scripts/bench.sh)" >&2; exit 2 ;;
   esac
@@ -52,7 +64,7 @@ mkdir -p "$out/plans"
 if [ "$build_it" = 1 ]; then
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBIIMAPS_BUILD_TESTS=OFF \
     -DBIIMAPS_BUILD_BENCHMARKS=ON >/dev/null
-  cmake --build "$build" -j"$(nproc)" --target biimaps plangen pipeline_bench hostile_bench
+  cmake --build "$build" -j"$(nproc)" --target biimaps plangen xsdcheck pipeline_bench hostile_bench
 fi
 bin=$build/cli/biimaps
 xsd=schema/biimaps.xsd
@@ -68,7 +80,26 @@ mcm=plans/mcm-4auv.xml
   echo "hyperfine: $(hyperfine --version)"
 } > "$out/machine.txt"
 
-# The generated plans, regenerated when plangen changed.
+# The generated plans, regenerated when plangen changed. The targets table
+# needs 1k, 10k, 100k and 1M (one size less with --quick).
+if [ "$targets_only" = 1 ]; then sizes=""; fi
+target_sizes="1000 10000 100000 1000000"
+[ -n "$quick" ] && target_sizes="1000 10000 100000"
+for n in $target_sizes; do
+  f=$out/plans/plan-$n.xml
+  if [ ! -f "$f" ] || [ "$build/tools/plangen" -nt "$f" ]; then
+    "$build/tools/plangen" --goals "$n" --seed 1 -o "$f"
+  fi
+done
+targets() {
+  python3 scripts/bench_targets.py --build "$build" --out "$out" --pairs "$pairs" $quick
+}
+if [ "$targets_only" = 1 ]; then
+  targets
+  echo "load at end: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$out/machine.txt"
+  cat "$out/targets.md"
+  exit 0
+fi
 plans=()
 for n in $sizes; do
   f=$out/plans/plan-$n.xml
@@ -142,6 +173,7 @@ hyperfine --warmup 1 --runs "$runs" --export-json "$out/commands-mcm.json" \
 mcm_bytes=$(stat -c %s "$mcm")
 gnu_time "biimaps sim (1 run)" mcm "$mcm_bytes" "${sim[@]}"
 gnu_time "biimaps sweep (900 runs)" mcm "$mcm_bytes" "${sweep[@]}"
+targets
 echo "load at end: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$out/machine.txt"
 
 python3 - "$out" <<'PY'
@@ -171,6 +203,8 @@ def key(k):
 lines = []
 with open(os.path.join(out, "machine.txt")) as f:
     lines += ["```", f.read().rstrip(), "```", ""]
+with open(os.path.join(out, "targets.md")) as f:
+    lines += [f.read().rstrip(), ""]
 lines += ["## Whole commands (hyperfine mean of the runs; peak memory from GNU time)", "",
           "| goals | file | command | wall (s) | user (s) | sys (s) | peak RSS (MB) | RSS / file |",
           "|---:|---:|---|---:|---:|---:|---:|---:|"]

@@ -9,7 +9,7 @@ PACKAGES="build-essential libtomlplusplus-dev cmake ninja-build pkg-config git c
 # Optional groups: --bench adds what scripts/bench.sh uses.
 for arg in "$@"; do
   case "$arg" in
-    --bench) PACKAGES="$PACKAGES hyperfine time" ;;
+    --bench) PACKAGES="$PACKAGES hyperfine time xz-utils zstd gzip" ;;
     *) echo "install-deps: unknown option $arg" >&2; exit 2 ;;
   esac
 done
