@@ -8,7 +8,7 @@
 #include <ostream>
 
 #include "cli/slurm_array.h"
-#include "compiler/file_io.h"
+#include "compiler/key_file.h"
 #include "report/terminal.h"
 
 namespace biimaps::cli {
@@ -19,23 +19,23 @@ namespace {
 // (keygen writes it 0600): a key others could read is no secret.
 std::optional<FleetKey> ReadFleetKeyFile(const std::string& path,
                                          const Io& io) {
-  std::string text;
-  bool too_large = false;
   std::string why;
   std::optional<FleetKey> key;
   struct stat st {};
-  if (Status read = ReadFileBytes(path, 4096, text, too_large); !read.ok()) {
-    why = read.message();
-  } else if (too_large) {
-    why = fmt::format("'{}' is not a fleet key file: over 4096 bytes", path);
-  } else if (!(key = ParseFleetKeyFile(text, &why))) {
-    why = fmt::format("'{}' is not a fleet key file: {}", path, why);
+  StatusOr<std::string> text = ReadKeyFileText(path, "fleet");
+  if (!text.ok()) {
+    why = text.status().message();
+  } else if (StatusOr<FleetKey> parsed = ParseFleetKeyFile(*text);
+             !parsed.ok()) {
+    why = fmt::format("'{}' is not a fleet key file: {}", path,
+                      parsed.status().message());
   } else if (::stat(path.c_str(), &st) == 0 && (st.st_mode & 077) != 0) {
     why = fmt::format(
         "'{}' may be read by other users (mode {:04o}): a fleet key must be "
         "private (chmod 600)",
         path, st.st_mode & 07777);
-    key.reset();
+  } else {
+    key = *parsed;
   }
   if (!key) io.err << "error: " << report::EscapeControls(why) << '\n';
   return key;

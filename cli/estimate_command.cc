@@ -124,10 +124,10 @@ int RunEstimate(const EstimateCommandOptions& o, const Io& io) {
   spec.seed = o.seed;
   ApplyRunOptions(o.system, o.vehicles, o.comm, plan, spec.base);
   if (!ApplySimWorldOptions(o.world, plan, spec.base, io)) return kExitUsage;
-  std::string error;
-  const auto estimate = executor::sim::EstimateMission(plan, spec, &error);
-  if (!estimate) {
-    io.err << "error: cannot estimate '" << o.plan << "': " << error << '\n';
+  const auto estimate = executor::sim::EstimateMission(plan, spec);
+  if (!estimate.ok()) {
+    io.err << "error: cannot estimate '" << o.plan
+           << "': " << estimate.status().message() << '\n';
     return kExitUsage;
   }
   if (o.format == "json") {

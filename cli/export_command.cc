@@ -45,10 +45,12 @@ std::optional<GeoFrame> FrameForExport(const Plan& plan,
            << origin_text << "'\n";
     return std::nullopt;
   }
-  std::string error;
-  std::optional<GeoFrame> frame = gis::ExportFrame(plan, origin, &error);
-  if (!frame) io.err << "error: " << error << '\n';
-  return frame;
+  StatusOr<GeoFrame> frame = gis::ExportFrame(plan, origin);
+  if (!frame.ok()) {
+    io.err << "error: " << frame.status().message() << '\n';
+    return std::nullopt;
+  }
+  return *frame;
 }
 
 int RunExport(const ExportCommandOptions& o, const Io& io) {

@@ -145,10 +145,10 @@ int RunInspect(const InspectCommandOptions& options, const Io& io) {
   PrintSignature(*file, trusted->size(), io.out);
   PrintPlan(*file->plan, io.out);
   if (!options.frames) return kExitOk;
-  std::string error;
-  std::optional<FrameLayout> layout = FrameLayout::ForPlan(*file->plan, &error);
-  if (!layout) {
-    io.err << "error: no status frame layout for this plan: " << error << '\n';
+  StatusOr<FrameLayout> layout = FrameLayout::ForPlan(*file->plan);
+  if (!layout.ok()) {
+    io.err << "error: no status frame layout for this plan: "
+           << layout.status().message() << '\n';
     return kExitFindings;
   }
   PrintFrames(*file->plan, *layout, io.out);

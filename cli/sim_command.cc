@@ -236,13 +236,12 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
     }
   }
   std::ostringstream log;
-  std::string error;
-  std::optional<RunResult> run = executor::sim::Simulate(
-      plan, *c, *timeline, o.log.empty() ? nullptr : &log, &error);
-  if (!run) {
+  StatusOr<RunResult> run = executor::sim::Simulate(
+      plan, *c, *timeline, o.log.empty() ? nullptr : &log);
+  if (!run.ok()) {
     io.err << "error: cannot simulate '"
            << (IsStdinArgument(o.plan) ? o.stdin_name : o.plan)
-           << "': " << error << '\n';
+           << "': " << run.status().message() << '\n';
     return kExitUsage;
   }
   if (!run->invariant_violation.empty()) {
@@ -254,7 +253,7 @@ int RunSim(const SimCommandOptions& o, const Io& io) {
   if (c->system != executor::sim::System::kBiimaps || c->comm != 1.0 ||
       c->spoof > 0 || c->replay > 0) {
     reference = executor::sim::Simulate(
-                    plan, executor::sim::ReferenceConfig(*c), nullptr, &error)
+                    plan, executor::sim::ReferenceConfig(*c), nullptr)
                     .value_or(*run);
   }
   // A reference that hit the time limit has no time to compare against.

@@ -350,11 +350,12 @@ int RunStudyShard(const StudyCommandOptions& o,
   std::vector<sim::StudyPlan> slice(
       std::make_move_iterator(plans.begin() + header.first),
       std::make_move_iterator(plans.begin() + header.last));
-  std::string error;
   auto result = sim::RunStudyPlans(slice, StudySpecOf(o), header.first, o.jobs,
-                                   StudyProgressOf(io), &error);
+                                   StudyProgressOf(io));
   if (io.tty) io.err << '\n';
-  if (!result) return StudyUsage("cannot simulate " + error, io);
+  if (!result.ok()) {
+    return StudyUsage("cannot simulate " + result.status().message(), io);
+  }
   const std::string part = sim::StudyPartText(header, *result);
   if (o.output.empty()) {
     io.out << part;
@@ -376,10 +377,9 @@ int MergeStudy(const StudyCommandOptions& o, const Io& io) {
     parts.push_back(std::move(part));
   }
   StudyCommandOptions merged = o;
-  std::string error;
-  auto result = sim::MergeStudyParts(parts, &merged.trials, &error);
-  if (!result) {
-    io.err << "error: " << error << "; nothing written\n";
+  auto result = sim::MergeStudyParts(parts, &merged.trials);
+  if (!result.ok()) {
+    io.err << "error: " << result.status().message() << "; nothing written\n";
     return kExitFindings;
   }
   result->cells = sim::SummariseStudy(result->rows);
@@ -443,11 +443,12 @@ int RunStudyCommand(const StudyCommandOptions& o, const Io& io) {
     return EmitStudySlurm(o, plans.size(), identity, io);
   }
   if (o.sharded) return RunStudyShard(o, plans, identity, io);
-  std::string error;
   auto result =
-      sim::RunStudy(plans, StudySpecOf(o), o.jobs, StudyProgressOf(io), &error);
+      sim::RunStudy(plans, StudySpecOf(o), o.jobs, StudyProgressOf(io));
   if (io.tty) io.err << '\n';
-  if (!result) return StudyUsage("cannot simulate " + error, io);
+  if (!result.ok()) {
+    return StudyUsage("cannot simulate " + result.status().message(), io);
+  }
   return WriteStudy(o, *result, io);
 }
 
@@ -470,8 +471,10 @@ std::vector<std::string> StudyReplay(const CLI::App& app) {
     if (opt->get_lnames().empty()) continue;  // -h
     const std::string& name = opt->get_lnames().front();
     if (std::count(kSkip.begin(), kSkip.end(), name) != 0) continue;
+    // A key file is a path: the tasks run from another directory.
+    const bool path = name == "trust";
     for (const std::string& r : opt->results()) {
-      args.push_back("--" + name + "=" + r);
+      args.push_back("--" + name + "=" + (path ? AbsolutePath(r) : r));
     }
   }
   return args;

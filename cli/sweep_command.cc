@@ -107,11 +107,10 @@ int PlotFromCsv(const SweepCommandOptions& o, const Io& io) {
     io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }
-  std::string problem;
   size_t undefined = 0;
-  auto points = executor::sim::ParseSweepCsv(csv, &problem, &undefined);
-  if (!points) {
-    io.err << "error: " << o.from << ": " << problem << '\n';
+  auto points = executor::sim::ParseSweepCsv(csv, &undefined);
+  if (!points.ok()) {
+    io.err << "error: " << o.from << ": " << points.status().message() << '\n';
     return kExitFindings;
   }
   if (undefined > 0) {
@@ -299,12 +298,12 @@ int SimulateSweep(const SweepCommandOptions& o, const Io& io) {
       DrawProgress(done, total, io.err);
     };
   }
-  std::string error;
-  auto rows = executor::sim::RunSweep(*p.loaded.plan, p.spec, *shard, o.jobs,
-                                      progress, &error);
+  auto rows =
+      executor::sim::RunSweep(*p.loaded.plan, p.spec, *shard, o.jobs, progress);
   if (io.tty) io.err << '\n';
-  if (!rows) {
-    io.err << "error: cannot simulate '" << o.plan << "': " << error << '\n';
+  if (!rows.ok()) {
+    io.err << "error: cannot simulate '" << o.plan
+           << "': " << rows.status().message() << '\n';
     return kExitUsage;
   }
   ReportLimits(executor::sim::Summarize(*rows), o.world.max_time, io);
@@ -325,11 +324,9 @@ int MergeParts(const SweepCommandOptions& o, const Io& io) {
     }
     parts.push_back(std::move(part));
   }
-  std::string problem;
-  const std::optional<std::string> csv =
-      executor::sim::MergeSweepParts(parts, &problem);
-  if (!csv) {
-    io.err << "error: " << problem << "; nothing written\n";
+  const StatusOr<std::string> csv = executor::sim::MergeSweepParts(parts);
+  if (!csv.ok()) {
+    io.err << "error: " << csv.status().message() << "; nothing written\n";
     return kExitFindings;
   }
   if (o.output.empty()) {
@@ -338,9 +335,9 @@ int MergeParts(const SweepCommandOptions& o, const Io& io) {
     return rc;
   }
   if (o.plot.empty()) return kExitOk;
-  auto points = executor::sim::ParseSweepCsv(*csv, &problem);
-  if (!points) {
-    io.err << "error: merged CSV: " << problem << '\n';
+  auto points = executor::sim::ParseSweepCsv(*csv);
+  if (!points.ok()) {
+    io.err << "error: merged CSV: " << points.status().message() << '\n';
     return kExitFindings;
   }
   return WriteOut(o.plot,
@@ -362,6 +359,10 @@ int EmitSlurm(const SweepCommandOptions& o, const Io& io) {
   for (const std::string& arg : GridArgs(o)) spec.command.push_back(arg);
   for (const std::string& script : o.scripts) {
     spec.command.insert(spec.command.end(), {"--script", AbsolutePath(script)});
+  }
+  // A task loads the plan as this command did: against the same keys.
+  for (const std::string& key : o.trust) {
+    spec.command.insert(spec.command.end(), {"--trust", AbsolutePath(key)});
   }
   const size_t rows = executor::sim::RowCount(p.spec);
   for (uint32_t i = 0; i < o.shards; ++i) {

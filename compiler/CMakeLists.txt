@@ -9,6 +9,7 @@ biimaps_library(biimaps_compiler
   file_io.cc
   fingerprint.cc
   frame_auth.cc
+  key_file.cc
   geodesy.cc
   input_screen.cc
   plan_builder.cc

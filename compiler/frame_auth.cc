@@ -9,6 +9,8 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "compiler/key_file.h"
+
 namespace biimaps {
 namespace {
 
@@ -29,13 +31,6 @@ void EnsureSodium() {
 
 const unsigned char* Bytes(std::string_view s) {
   return reinterpret_cast<const unsigned char*>(s.data());
-}
-
-int HexValue(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
 }
 
 // The keyed BLAKE2b tag of a frame's stamp and content.
@@ -81,50 +76,26 @@ std::string FleetKeyId(const FleetKey& key) {
   std::array<uint8_t, kHashBytes> h{};
   crypto_generichash(h.data(), h.size(), Bytes(kIdDomain), kIdDomain.size(),
                      key.bytes().data(), key.bytes().size());
-  std::string out;
-  for (size_t i = 0; i < 8; ++i) out += fmt::format("{:02x}", h[i]);
-  return out;
+  return HexEncode(std::span<const uint8_t>(h.data(), 8));
 }
 
 std::string FormatFleetKeyFile(const FleetKey& key) {
-  std::string out = std::string(kKeyHeader) + "\n";
-  for (uint8_t b : key.bytes()) out += fmt::format("{:02x}", b);
-  return out + "\n";
+  return FormatKeyFile(kKeyHeader, key.bytes());
 }
 
-std::optional<FleetKey> ParseFleetKeyFile(std::string_view text,
-                                          std::string* error) {
-  auto fail = [&](std::string why) {
-    if (error != nullptr) *error = std::move(why);
-    return std::nullopt;
-  };
-  const size_t first_end = text.find('\n');
-  std::string_view first = text.substr(0, first_end);
-  if (first.ends_with('\r')) first.remove_suffix(1);
-  if (first != kKeyHeader) {
-    return fail(fmt::format("line 1: expected '{}'", kKeyHeader));
+StatusOr<FleetKey> ParseFleetKeyFile(std::string_view text) {
+  // Header first, then anything after the key, then the key itself: the
+  // first problem a reader of the file would meet.
+  const std::vector<std::string_view> lines = KeyFileLines(text);
+  if (lines.empty() || lines[0] != kKeyHeader) {
+    return BadKeyFile(fmt::format("line 1: expected '{}'", kKeyHeader));
   }
-  std::string_view rest =
-      first_end == std::string_view::npos ? "" : text.substr(first_end + 1);
-  const size_t second_end = rest.find('\n');
-  std::string_view second = rest.substr(0, second_end);
-  if (second.ends_with('\r')) second.remove_suffix(1);
-  if (second_end != std::string_view::npos && second_end + 1 != rest.size()) {
-    return fail("line 3: nothing may follow the key");
-  }
+  if (lines.size() > 2) return BadKeyFile("line 3: nothing may follow the key");
   std::array<uint8_t, kFleetKeyBytes> bytes{};
-  if (second.size() != 2 * kFleetKeyBytes) {
-    return fail(
+  if (!HexDecode(lines.size() == 2 ? lines[1] : "", bytes)) {
+    sodium_memzero(bytes.data(), bytes.size());
+    return BadKeyFile(
         fmt::format("line 2: expected {} hex digits", 2 * kFleetKeyBytes));
-  }
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    const int hi = HexValue(second[2 * i]);
-    const int lo = HexValue(second[2 * i + 1]);
-    if (hi < 0 || lo < 0) {
-      return fail(
-          fmt::format("line 2: expected {} hex digits", 2 * kFleetKeyBytes));
-    }
-    bytes[i] = static_cast<uint8_t>(hi * 16 + lo);
   }
   FleetKey key(bytes);
   sodium_memzero(bytes.data(), bytes.size());
@@ -216,8 +187,9 @@ FrameVerdict FrameGate::Open(std::span<const uint8_t> frame, double now_s,
   if (key_) {
     verdict = OpenKeyed(frame, now_s, report, reason);
   } else {
-    std::optional<StatusReport> decoded = DecodeFrame(frame, layout_, &reason);
-    if (!decoded) {
+    StatusOr<StatusReport> decoded = DecodeFrame(frame, layout_);
+    if (!decoded.ok()) {
+      reason = decoded.status().message();
       verdict = CutShort(reason) ? FrameVerdict::kTruncated
                                  : FrameVerdict::kMalformed;
     } else if (report != nullptr) {
@@ -248,17 +220,19 @@ FrameVerdict FrameGate::OpenKeyed(std::span<const uint8_t> frame, double now_s,
   if (sodium_memcmp(tag.data(), frame.data(), kFrameTagBytes) != 0) {
     // Nothing of the frame is believed; the content is read only to tell
     // a frame cut short from any other forgery, for the counters.
-    std::string cut;
-    const bool short_frame =
-        !DecodeFrame(content, layout_, &cut) && CutShort(cut);
+    const StatusOr<StatusReport> read = DecodeFrame(content, layout_);
+    const bool short_frame = !read.ok() && CutShort(read.status().message());
     why = short_frame ? "the tag does not verify: the frame is cut short"
                       : "the tag does not verify (no fleet key, or another)";
     return short_frame ? FrameVerdict::kTruncated : FrameVerdict::kForged;
   }
   const uint32_t stamp = uint32_t{stamped[0]} << 16 |
                          uint32_t{stamped[1]} << 8 | uint32_t{stamped[2]};
-  std::optional<StatusReport> decoded = DecodeFrame(content, layout_, &why);
-  if (!decoded) return FrameVerdict::kMalformed;
+  StatusOr<StatusReport> decoded = DecodeFrame(content, layout_);
+  if (!decoded.ok()) {
+    why = decoded.status().message();
+    return FrameVerdict::kMalformed;
+  }
   const double age = now_s - static_cast<double>(stamp);
   if (!(age <= freshness_.max_age_s && -age <= freshness_.max_ahead_s)) {
     why = fmt::format("stamp {} s is outside the window at {:.0f} s", stamp,

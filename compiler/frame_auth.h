@@ -6,7 +6,7 @@
 //
 //   keyed frame = tag (4 bytes) | stamp (3 bytes, big-endian) |
 //                 content (at most 25 bytes: an ordinary frame of the
-//                 layout FrameLayout::ForPlan(plan, error,
+//                 layout FrameLayout::ForPlan(plan,
 //                 kKeyedFrameOverheadBytes) gives)
 //   tag   = the first 4 bytes of keyed BLAKE2b-128 (libsodium's
 //           crypto_generichash, the fleet key as its key) over
@@ -22,7 +22,7 @@
 // drops is counted by why (FrameCounters).
 //
 // Typical use (one per vehicle):
-//   FrameLayout layout = *FrameLayout::ForPlan(plan, &e, key ? 7 : 0);
+//   FrameLayout layout = FrameLayout::ForPlan(plan, key ? 7 : 0).value();
 //   FrameSender sender(layout, key);
 //   FrameGate gate(layout, key, {.max_age_s = period});
 //   bytes = sender.Next(board.OwnStatus(), now);            // broadcast
@@ -40,6 +40,7 @@
 #include <string_view>
 #include <vector>
 
+#include "compiler/status.h"
 #include "compiler/status_frame.h"
 
 namespace biimaps {
@@ -77,11 +78,10 @@ std::string FleetKeyId(const FleetKey& key);
 
 // The key file: two lines, "biimaps-fleet-key 1" and the key as 64
 // lower-case hex digits, each ending with "\n" (docs/binary-format.md,
-// "Keyed frames"). nullopt, with *error ("line 2: expected 64 hex
-// digits"), when `text` is not such a file.
+// "Keyed frames"; the format of compiler/key_file.h). kBadFormat, saying
+// where ("line 2: expected 64 hex digits"), when `text` is not such a file.
 std::string FormatFleetKeyFile(const FleetKey& key);
-std::optional<FleetKey> ParseFleetKeyFile(std::string_view text,
-                                          std::string* error);
+StatusOr<FleetKey> ParseFleetKeyFile(std::string_view text);
 
 // Why a receiver dropped a frame, or that it accepted it.
 enum class FrameVerdict : uint8_t {

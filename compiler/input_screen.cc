@@ -181,11 +181,19 @@ std::optional<SourceLoc> FindDoctype(std::string_view xml) {
   std::string narrow;
   if (layout.step > 1) narrow = NarrowUnits(xml, layout);
   std::string_view p = layout.step > 1 ? std::string_view(narrow) : xml;
-  size_t at = p.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
-  while (at < p.size()) {
-    at = p.find_first_not_of(" \t\r\n", at);
-    if (at == std::string_view::npos) return std::nullopt;
-    std::string_view rest = p.substr(at);
+  const size_t at = SkipXmlProlog(p);
+  if (at == std::string_view::npos || p.substr(at, 9) != "<!DOCTYPE") {
+    return std::nullopt;
+  }
+  return LineMap(p).LocOf(at);
+}
+
+size_t SkipXmlProlog(std::string_view xml) {
+  size_t at = xml.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  while (true) {
+    at = xml.find_first_not_of(" \t\r\n", at);
+    if (at == std::string_view::npos) return at;
+    std::string_view rest = xml.substr(at);
     size_t end = std::string_view::npos;
     if (rest.substr(0, 4) == "<!--") {
       end = rest.find("-->", 4);
@@ -193,13 +201,12 @@ std::optional<SourceLoc> FindDoctype(std::string_view xml) {
     } else if (rest.substr(0, 2) == "<?") {
       end = rest.find("?>", 2);
       if (end != std::string_view::npos) end += 2;
-    } else if (rest.substr(0, 9) == "<!DOCTYPE") {
-      return LineMap(p).LocOf(at);
+    } else {
+      return at;
     }
-    if (end == std::string_view::npos) return std::nullopt;
+    if (end == std::string_view::npos) return end;
     at += end;
   }
-  return std::nullopt;
 }
 
 bool PrecheckDocument(std::string_view xml, const std::string& file,

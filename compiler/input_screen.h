@@ -39,6 +39,15 @@ void AppendUtf16AsUtf8(const char16_t* s, size_t n, std::string& out);
 // DOCTYPE starts, if there is one.
 [[nodiscard]] std::optional<SourceLoc> FindDoctype(std::string_view xml);
 
+// Skips the part of a byte-oriented (UTF-8 or narrowed) prolog that can
+// come before a DOCTYPE or the root: a UTF-8 BOM, white space, comments
+// and processing instructions (the XML declaration among them). Returns
+// the offset of what follows them (a DOCTYPE, the root, anything else),
+// or npos when the text ends first or a comment or processing instruction
+// is not closed. FindDoctype and plan discovery (compiler/plan_files.h)
+// both read the prolog with it.
+[[nodiscard]] size_t SkipXmlProlog(std::string_view xml);
+
 // What is refused before any parse: too large, empty, a DOCTYPE. False
 // when it reported one of them.
 // `what` completes "the document is empty: ".

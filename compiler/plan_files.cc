@@ -9,6 +9,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "compiler/input_screen.h"
+
 namespace biimaps {
 namespace fs = std::filesystem;
 
@@ -21,29 +23,6 @@ bool Matches(const std::string& glob, const std::string& text, int flags) {
 bool Hidden(const fs::path& name) {
   const std::string text = name.string();
   return !text.empty() && text[0] == '.';
-}
-
-// The part of the prolog before the root: where it ends, or npos when
-// this look cannot tell.
-size_t SkipProlog(std::string_view xml) {
-  size_t at = xml.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
-  while (true) {
-    at = xml.find_first_not_of(" \t\r\n", at);
-    if (at == std::string_view::npos) return at;
-    std::string_view rest = xml.substr(at);
-    size_t end = std::string_view::npos;
-    if (rest.substr(0, 4) == "<!--") {
-      end = rest.find("-->", 4);
-      if (end != std::string_view::npos) end += 3;
-    } else if (rest.substr(0, 2) == "<?") {
-      end = rest.find("?>", 2);
-      if (end != std::string_view::npos) end += 2;
-    } else {
-      return at;
-    }
-    if (end == std::string_view::npos) return end;
-    at += end;
-  }
 }
 
 bool NameChar(char c) {
@@ -104,7 +83,7 @@ PlanFiles FindPlanFiles(const std::string& dir,
 }
 
 std::optional<std::string> RootElementName(std::string_view xml) {
-  const size_t at = SkipProlog(xml);
+  const size_t at = SkipXmlProlog(xml);
   if (at == std::string_view::npos || xml[at] != '<' || at + 1 >= xml.size() ||
       xml[at + 1] == '!') {
     return std::nullopt;

@@ -11,6 +11,7 @@
 
 #include "compiler/binary_format.h"
 #include "compiler/file_io.h"
+#include "compiler/key_file.h"
 
 namespace biimaps {
 namespace {
@@ -36,58 +37,19 @@ const unsigned char* Bytes(std::string_view s) {
   return reinterpret_cast<const unsigned char*>(s.data());
 }
 
-std::string Hex(std::span<const uint8_t> bytes) {
-  std::string out;
-  for (uint8_t b : bytes) out += fmt::format("{:02x}", b);
-  return out;
-}
-
-int HexValue(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
-Status BadKeyFile(std::string message) {
-  return {StatusCode::kBadFormat, std::move(message)};
-}
-
-// The two lines of a key file, each without its line break ("\n" or
-// "\r\n"); the last line break may be missing. nullopt on anything else.
-StatusOr<std::array<std::string_view, 2>> TwoLines(std::string_view text) {
-  std::vector<std::string_view> lines;
-  while (!text.empty()) {
-    size_t end = text.find('\n');
-    std::string_view line = text.substr(0, end);
-    if (line.ends_with('\r')) line.remove_suffix(1);
-    lines.push_back(line);
-    text = end == std::string_view::npos ? "" : text.substr(end + 1);
-  }
+// A key file's 32 bytes, after its header line.
+StatusOr<std::array<uint8_t, 32>> ParseKeyFile(std::string_view text,
+                                               std::string_view header) {
+  const std::vector<std::string_view> lines = KeyFileLines(text);
   if (lines.size() != 2) {
     return BadKeyFile(
         fmt::format("expected 2 lines, the file has {}", lines.size()));
   }
-  return std::array<std::string_view, 2>{lines[0], lines[1]};
-}
-
-// A key file's 32 bytes, after its header line.
-StatusOr<std::array<uint8_t, 32>> ParseKeyFile(std::string_view text,
-                                               std::string_view header) {
-  auto lines = TwoLines(text);
-  if (!lines.ok()) return lines.status();
-  if ((*lines)[0] != header)
+  if (lines[0] != header)
     return BadKeyFile(fmt::format("line 1: expected '{}'", header));
-  std::string_view hex = (*lines)[1];
   std::array<uint8_t, 32> out{};
-  bool good = hex.size() == 2 * out.size();
-  for (size_t i = 0; good && i < out.size(); ++i) {
-    int hi = HexValue(hex[2 * i]);
-    int lo = HexValue(hex[2 * i + 1]);
-    good = hi >= 0 && lo >= 0;
-    out[i] = static_cast<uint8_t>(hi << 4 | lo);
-  }
-  if (!good) return BadKeyFile("line 2: expected 64 hex digits");
+  if (!HexDecode(lines[1], out))
+    return BadKeyFile("line 2: expected 64 hex digits");
   return out;
 }
 
@@ -148,7 +110,7 @@ std::optional<Trailer> ParseTrailer(std::string_view bytes, uint32_t offset,
 }
 
 std::string KeyIdOf(std::string_view id) {
-  return Hex({reinterpret_cast<const uint8_t*>(id.data()), id.size()});
+  return HexEncode({reinterpret_cast<const uint8_t*>(id.data()), id.size()});
 }
 
 // True when one of `trusted` verifies the trailer's signature over every
@@ -213,15 +175,15 @@ SecretKey GenerateSecretKey() {
 }
 
 std::string KeyId(const PublicKey& key) {
-  return Hex(std::span<const uint8_t>(key.data(), 8));
+  return HexEncode(std::span<const uint8_t>(key.data(), 8));
 }
 
 std::string FormatSecretKeyFile(const SecretKey& key) {
-  return fmt::format("{}\n{}\n", kSecretHeader, Hex(key.seed()));
+  return FormatKeyFile(kSecretHeader, key.seed());
 }
 
 std::string FormatPublicKeyFile(const PublicKey& key) {
-  return fmt::format("{}\n{}\n", kPublicHeader, Hex(key));
+  return FormatKeyFile(kPublicHeader, key);
 }
 
 StatusOr<SecretKey> ParseSecretKeyFile(std::string_view text) {
@@ -238,22 +200,6 @@ StatusOr<PublicKey> ParsePublicKeyFile(std::string_view text) {
 
 namespace {
 
-// The text of a key file, or why not; `kind` is "secret" or "public".
-StatusOr<std::string> KeyFileText(const std::string& path,
-                                  std::string_view kind) {
-  std::string text;
-  bool too_large = false;
-  if (Status read = ReadFileBytes(path, kMaxKeyFileBytes, text, too_large);
-      !read.ok()) {
-    return read;
-  }
-  if (too_large) {
-    return BadKeyFile(fmt::format("'{}' is not a {} key file: over {} bytes",
-                                  path, kind, kMaxKeyFileBytes));
-  }
-  return text;
-}
-
 // `parsed`, or its failure with the file named.
 template <typename Key>
 StatusOr<Key> Named(StatusOr<Key> parsed, const std::string& path,
@@ -266,7 +212,7 @@ StatusOr<Key> Named(StatusOr<Key> parsed, const std::string& path,
 }  // namespace
 
 StatusOr<SecretKey> LoadSecretKeyFile(const std::string& path) {
-  StatusOr<std::string> text = KeyFileText(path, "secret");
+  StatusOr<std::string> text = ReadKeyFileText(path, "secret");
   if (!text.ok()) return text.status();
   StatusOr<SecretKey> key = Named(ParseSecretKeyFile(*text), path, "secret");
   sodium_memzero(text->data(), text->size());
@@ -274,7 +220,7 @@ StatusOr<SecretKey> LoadSecretKeyFile(const std::string& path) {
 }
 
 StatusOr<PublicKey> LoadPublicKeyFile(const std::string& path) {
-  StatusOr<std::string> text = KeyFileText(path, "public");
+  StatusOr<std::string> text = ReadKeyFileText(path, "public");
   if (!text.ok()) return text.status();
   return Named(ParsePublicKeyFile(*text), path, "public");
 }

@@ -33,6 +33,7 @@
 
 #include "compiler/binary_reader.h"
 #include "compiler/diagnostic.h"
+#include "compiler/key_file.h"
 #include "compiler/plan.h"
 #include "compiler/status.h"
 
@@ -91,11 +92,11 @@ std::string FormatPublicKeyFile(const PublicKey& key);
 StatusOr<SecretKey> ParseSecretKeyFile(std::string_view text);
 StatusOr<PublicKey> ParsePublicKeyFile(std::string_view text);
 
-// Reads and parses the key file at `path` (at most kMaxKeyFileBytes):
+// Reads and parses the key file at `path` (at most kMaxKeyFileBytes,
+// compiler/key_file.h):
 // kIoError when it cannot be read, else kBadFormat naming the file and
 // the problem ("'k.pub' is not a public key file: line 1: expected ...").
 // A secret key's text is never echoed, only where it failed to parse.
-inline constexpr uint64_t kMaxKeyFileBytes = 4096;
 StatusOr<SecretKey> LoadSecretKeyFile(const std::string& path);
 StatusOr<PublicKey> LoadPublicKeyFile(const std::string& path);
 

@@ -16,6 +16,8 @@
 #define BIIMAPS_COMPILER_STATUS_H_
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <utility>
@@ -55,7 +57,21 @@ inline Status IoFailure(std::string message) {
   return {StatusCode::kIoError, std::move(message)};
 }
 
+[[noreturn]] inline void StatusOrHasNoValue(const Status& status) {
+  std::fprintf(stderr, "biimaps: read the value of a failed StatusOr: %s\n",
+               status.message().c_str());
+  std::abort();
+}
+
 // A value, or the Status that says why there is none.
+//
+// Reading the value of a failed result is a bug in the caller, never a
+// way to learn anything: value(), operator* and operator-> check ok() in
+// every build (the check is one compare) and, when there is no value,
+// print the status' message to stderr and abort(). So a forgotten ok()
+// check fails loudly at the read, under any build type and any sanitizer,
+// instead of reading bytes that are not there. Check ok() first, or use
+// value_or().
 template <typename T>
 class [[nodiscard]] StatusOr {
  public:
@@ -66,18 +82,34 @@ class [[nodiscard]] StatusOr {
   StatusOr(Status status) : status_(std::move(status)) {}
 
   [[nodiscard]] bool ok() const { return value_.has_value(); }
+  // Ok (an empty message) when there is a value.
   [[nodiscard]] const Status& status() const { return status_; }
 
-  // REQUIRES: ok().
-  [[nodiscard]] T& value() & { return *value_; }
-  [[nodiscard]] const T& value() const& { return *value_; }
-  [[nodiscard]] T&& value() && { return *std::move(value_); }
-  T& operator*() & { return *value_; }
-  const T& operator*() const& { return *value_; }
-  T* operator->() { return &*value_; }
-  const T* operator->() const { return &*value_; }
+  // REQUIRES: ok(); checked (see above).
+  [[nodiscard]] T& value() & { return Checked(); }
+  [[nodiscard]] const T& value() const& { return Checked(); }
+  [[nodiscard]] T&& value() && { return std::move(Checked()); }
+  T& operator*() & { return Checked(); }
+  const T& operator*() const& { return Checked(); }
+  T&& operator*() && { return std::move(Checked()); }
+  T* operator->() { return &Checked(); }
+  const T* operator->() const { return &Checked(); }
+  // The value, or `fallback` when there is none (never aborts).
+  template <typename U>
+  [[nodiscard]] T value_or(U&& fallback) const& {
+    return ok() ? *value_ : static_cast<T>(std::forward<U>(fallback));
+  }
 
  private:
+  T& Checked() {
+    if (!value_) StatusOrHasNoValue(status_);
+    return *value_;
+  }
+  const T& Checked() const {
+    if (!value_) StatusOrHasNoValue(status_);
+    return *value_;
+  }
+
   Status status_;
   std::optional<T> value_;
 };

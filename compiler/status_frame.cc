@@ -123,9 +123,8 @@ std::shared_ptr<std::vector<uint32_t>> SortedStaticIds(const Plan& plan) {
 
 }  // namespace
 
-std::optional<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
-                                                std::string* error,
-                                                uint32_t reserved_bytes) {
+StatusOr<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
+                                           uint32_t reserved_bytes) {
   FrameLayout l;
   l.reserved_bytes_ =
       std::min<uint32_t>(reserved_bytes, static_cast<uint32_t>(kMaxFrameBytes));
@@ -138,9 +137,9 @@ std::optional<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
   l.id_space_ =
       id_end + uint64_t{l.vehicles_} * l.max_per_vehicle_ * l.template_goals_;
   if (l.id_space_ > UINT32_MAX) {
-    if (error)
-      *error = fmt::format("id space of {} ids exceeds 32 bits", l.id_space_);
-    return std::nullopt;
+    return Status(
+        StatusCode::kEncodeError,
+        fmt::format("id space of {} ids exceeds 32 bits", l.id_space_));
   }
   l.static_id_end_ = static_cast<uint32_t>(id_end);
   l.static_ids_ = SortedStaticIds(plan);
@@ -167,13 +166,12 @@ std::optional<FrameLayout> FrameLayout::ForPlan(const Plan& plan,
   }
   l.ComputeCounts();
   if (l.max_completed_ == 0 || (l.has_targets() && l.max_targets_ == 0)) {
-    if (error) {
-      *error = fmt::format(
-          "a status frame of {} bytes cannot hold one completion ({} bits) "
-          "and one target ({} bits) beside its header",
-          l.content_bytes(), l.id_bits_, l.target_bits());
-    }
-    return std::nullopt;
+    return Status(
+        StatusCode::kEncodeError,
+        fmt::format(
+            "a status frame of {} bytes cannot hold one completion ({} bits) "
+            "and one target ({} bits) beside its header",
+            l.content_bytes(), l.id_bits_, l.target_bits()));
   }
   return l;
 }
@@ -346,9 +344,8 @@ std::vector<FrameField> FrameLayout::Fields() const {
 
 // -------------------------------------------------------------- codec
 
-std::optional<std::vector<uint8_t>> EncodeFrame(const StatusReport& report,
-                                                const FrameLayout& layout,
-                                                std::string* error) {
+StatusOr<std::vector<uint8_t>> EncodeFrame(const StatusReport& report,
+                                           const FrameLayout& layout) {
   StatusReport r = report;
   std::sort(r.completed_ids.begin(), r.completed_ids.end());
   std::sort(r.targets.begin(), r.targets.end(),
@@ -356,8 +353,7 @@ std::optional<std::vector<uint8_t>> EncodeFrame(const StatusReport& report,
               return a.k < b.k;
             });
   if (std::string why = layout.Validate(r); !why.empty()) {
-    if (error) *error = std::move(why);
-    return std::nullopt;
+    return Status(StatusCode::kEncodeError, std::move(why));
   }
   BitWriter w;
   w.Write(layout.short_fingerprint(), kFrameFingerprintBits);
@@ -381,7 +377,7 @@ std::optional<std::vector<uint8_t>> EncodeFrame(const StatusReport& report,
 
 namespace {
 
-// Reads the entries after the header; false (with *error) on any problem.
+// Reads the entries after the header; false (with `why` set) on any problem.
 bool DecodeEntries(BitReader& in, const FrameLayout& layout, StatusReport& r,
                    std::string& why) {
   uint64_t count = in.Read(layout.completed_count_bits());
@@ -467,9 +463,8 @@ bool DecodeHeader(BitReader& in, const FrameLayout& layout, StatusReport& r,
 
 }  // namespace
 
-std::optional<StatusReport> DecodeFrame(std::span<const uint8_t> frame,
-                                        const FrameLayout& layout,
-                                        std::string* error) {
+StatusOr<StatusReport> DecodeFrame(std::span<const uint8_t> frame,
+                                   const FrameLayout& layout) {
   std::string why;
   StatusReport r;
   BitReader in(frame);
@@ -483,10 +478,7 @@ std::optional<StatusReport> DecodeFrame(std::span<const uint8_t> frame,
     while (ok && !in.at_end()) ok = in.Read(1) == 0;
     if (!ok) why = "non-zero bits after the frame's content";
   }
-  if (!ok) {
-    if (error) *error = std::move(why);
-    return std::nullopt;
-  }
+  if (!ok) return Status(StatusCode::kBadFormat, std::move(why));
   return r;
 }
 
@@ -547,8 +539,8 @@ std::vector<uint8_t> FrameEncoder::Next(const StatusReport& full) {
     }
   }
   ++frame_;
-  std::optional<std::vector<uint8_t>> bytes = EncodeFrame(frame, layout_);
-  if (!bytes) return {};
+  StatusOr<std::vector<uint8_t>> bytes = EncodeFrame(frame, layout_);
+  if (!bytes.ok()) return {};
   std::sort(frame.completed_ids.begin(), frame.completed_ids.end());
   std::sort(frame.targets.begin(), frame.targets.end(),
             [](const ReportedTarget& a, const ReportedTarget& b) {

@@ -11,10 +11,10 @@
 // packed MSB-first, zero-padded to a whole byte.
 //
 // Typical use (executor):
-//   auto layout = FrameLayout::ForPlan(plan, &error);   // once per plan
-//   FrameEncoder encoder(*layout);                      // one per sender
+//   StatusOr<FrameLayout> layout = FrameLayout::ForPlan(plan);  // once per
+//   plan FrameEncoder encoder(*layout);                      // one per sender
 //   std::vector<uint8_t> frame = encoder.Next(full);    // every broadcast
-//   std::optional<StatusReport> got = DecodeFrame(frame, *layout, &error);
+//   StatusOr<StatusReport> got = DecodeFrame(frame, *layout);
 #ifndef BIIMAPS_COMPILER_STATUS_FRAME_H_
 #define BIIMAPS_COMPILER_STATUS_FRAME_H_
 
@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "compiler/plan.h"
+#include "compiler/status.h"
 
 namespace biimaps {
 
@@ -75,15 +76,14 @@ struct FrameField {
 // The bit widths of every field for one plan. Cheap to copy.
 class FrameLayout {
  public:
-  // Fails (nullopt, *error set when error != nullptr) only when even one
+  // Fails (kEncodeError, its message saying why) only when even one
   // completion or one target cannot fit in a frame beside the header,
   // which needs an absurd plan (ids of ~200 bits); callers report it.
   // `reserved_bytes` are kept out of the frame for a wrapper around it:
   // keyed frames (compiler/frame_auth.h) reserve their tag and sequence
   // number, so the content gets 32 - reserved_bytes bytes.
-  static std::optional<FrameLayout> ForPlan(const Plan& plan,
-                                            std::string* error = nullptr,
-                                            uint32_t reserved_bytes = 0);
+  static StatusOr<FrameLayout> ForPlan(const Plan& plan,
+                                       uint32_t reserved_bytes = 0);
 
   // Field widths, in bits.
   [[nodiscard]] uint32_t sender_bits() const { return sender_bits_; }
@@ -178,20 +178,18 @@ class FrameLayout {
   uint32_t max_targets_ = 0;
 };
 
-// Encodes exactly `report` (positions are quantised). nullopt, with *error,
-// when FrameLayout::Validate refuses it.
-std::optional<std::vector<uint8_t>> EncodeFrame(const StatusReport& report,
-                                                const FrameLayout& layout,
-                                                std::string* error = nullptr);
+// Encodes exactly `report` (positions are quantised). kEncodeError, with
+// FrameLayout::Validate's reason as its message, when Validate refuses it.
+StatusOr<std::vector<uint8_t>> EncodeFrame(const StatusReport& report,
+                                           const FrameLayout& layout);
 
 // Decodes a received frame. The input is hostile: every count, id, k and
 // grid value is checked; padding bits and any bytes after the content must
 // be zero; frames over layout.content_bytes() (32 unless reserved) are
-// refused. nullopt, with *error (e.g.
+// refused. kBadFormat, its message saying what is wrong (e.g.
 // "frame is for plan 0x1a2b, this plan is 0x9c0d"), on any problem.
-std::optional<StatusReport> DecodeFrame(std::span<const uint8_t> frame,
-                                        const FrameLayout& layout,
-                                        std::string* error = nullptr);
+StatusOr<StatusReport> DecodeFrame(std::span<const uint8_t> frame,
+                                   const FrameLayout& layout);
 
 // One sender's encoder. When the whole report does not fit in a frame it
 // rotates, least recently sent first: an item (a completion or a target)

@@ -294,32 +294,32 @@ std::optional<GeoPoint> ParseLatLon(std::string_view text) {
   return p;
 }
 
-std::optional<GeoFrame> ExportFrame(const Plan& plan,
-                                    const std::optional<GeoPoint>& origin,
-                                    std::string* error) {
+StatusOr<GeoFrame> ExportFrame(const Plan& plan,
+                               const std::optional<GeoPoint>& origin) {
   if (plan.geo_origin && origin) {
-    *error = fmt::format(
-        "plan '{}' has its own <geo-origin>; --origin is for plans without "
-        "one",
-        plan.name);
-    return std::nullopt;
+    return Status(
+        StatusCode::kInvalidArgument,
+        fmt::format(
+            "plan '{}' has its own <geo-origin>; --origin is for plans without "
+            "one",
+            plan.name));
   }
   if (plan.geo_origin) {
     const GeoOrigin& o = *plan.geo_origin;
     return GeoFrame(o.lat, o.lon, o.height);
   }
   if (!origin) {
-    *error = fmt::format(
-        "plan '{}' has no <geo-origin> (docs/plan-language.md, \"Coordinates "
-        "on the chart\"): add one, or give --origin LAT,LON",
-        plan.name);
-    return std::nullopt;
+    return Status(
+        StatusCode::kInvalidArgument,
+        fmt::format("plan '{}' has no <geo-origin> (docs/plan-language.md, "
+                    "\"Coordinates "
+                    "on the chart\"): add one, or give --origin LAT,LON",
+                    plan.name));
   }
   if (!ValidLatitude(origin->lat) || !ValidLongitude(origin->lon)) {
-    *error =
-        "--origin wants a latitude in -90..90 and a longitude in "
-        "-180..180";
-    return std::nullopt;
+    return Status(StatusCode::kInvalidArgument,
+                  "--origin wants a latitude in -90..90 and a longitude in "
+                  "-180..180");
   }
   return GeoFrame(origin->lat, origin->lon, 0);
 }

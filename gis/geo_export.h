@@ -18,6 +18,7 @@
 
 #include "compiler/geodesy.h"
 #include "compiler/plan.h"
+#include "compiler/status.h"
 #include "executor/sim/simulation.h"
 
 namespace biimaps::gis {
@@ -31,12 +32,12 @@ enum class GisFormat { kGeoJson, kKml };
 inline constexpr int kCircleSegments = 64;
 
 // The frame to export `plan` in: its <geo-origin>, or `origin` (lat, lon on
-// the ellipsoid, height 0) for a plan without one. nullopt with *error when
-// the plan has no origin and none is given, when both are (the plan's
-// lat/lon were written against its own), or when `origin` is out of range.
-[[nodiscard]] std::optional<GeoFrame> ExportFrame(
-    const Plan& plan, const std::optional<GeoPoint>& origin,
-    std::string* error);
+// the ellipsoid, height 0) for a plan without one. kInvalidArgument, its
+// message saying why, when the plan has no origin and none is given, when
+// both are (the plan's lat/lon were written against its own), or when
+// `origin` is out of range.
+StatusOr<GeoFrame> ExportFrame(const Plan& plan,
+                               const std::optional<GeoPoint>& origin);
 
 // "LAT,LON" in decimal degrees (the --origin option); nullopt when it is
 // not two numbers separated by a comma.

@@ -121,8 +121,11 @@ std::optional<std::string> WriteReplayFile(const Plan& plan,
   if (!format) return "--replay: '" + path + "' is neither .svg nor .html";
   ReplayRecorder recorder(plan);
   config.trace = &recorder;
-  std::string error;
-  if (!executor::sim::Simulate(plan, config, nullptr, &error)) return error;
+  if (StatusOr<executor::sim::RunResult> run =
+          executor::sim::Simulate(plan, config, nullptr);
+      !run.ok()) {
+    return run.status().message();
+  }
   Replay replay = recorder.replay();
   std::stable_sort(
       replay.events.begin(), replay.events.end(),

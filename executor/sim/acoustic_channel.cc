@@ -12,12 +12,12 @@ constexpr size_t kTapeFrames = 256;
 
 }  // namespace
 
-std::optional<AcousticChannel> AcousticChannel::Create(
+StatusOr<AcousticChannel> AcousticChannel::Create(
     const Plan& plan, uint32_t vehicles, double success, uint64_t seed,
-    std::string* error, const ChannelSecurity& security) {
-  std::optional<FrameLayout> layout = FrameLayout::ForPlan(
-      plan, error, security.key ? kKeyedFrameOverheadBytes : 0);
-  if (!layout) return std::nullopt;
+    const ChannelSecurity& security) {
+  StatusOr<FrameLayout> layout =
+      FrameLayout::ForPlan(plan, security.key ? kKeyedFrameOverheadBytes : 0);
+  if (!layout.ok()) return layout.status();
   return AcousticChannel(plan, std::move(*layout), vehicles, success, seed,
                          security);
 }

@@ -20,6 +20,7 @@
 
 #include "compiler/frame_auth.h"
 #include "compiler/plan.h"
+#include "compiler/status.h"
 #include "compiler/status_frame.h"
 #include "executor/sim/random.h"
 
@@ -55,10 +56,10 @@ struct ChannelSecurity {
 
 class AcousticChannel {
  public:
-  // nullopt, with *error, when no frame layout fits the plan.
-  static std::optional<AcousticChannel> Create(
-      const Plan& plan, uint32_t vehicles, double success, uint64_t seed,
-      std::string* error, const ChannelSecurity& security = {});
+  // FrameLayout::ForPlan's failure when no frame layout fits the plan.
+  static StatusOr<AcousticChannel> Create(const Plan& plan, uint32_t vehicles,
+                                          double success, uint64_t seed,
+                                          const ChannelSecurity& security = {});
 
   // Positions as frames carry them: a sender names its own targets after
   // this so every receiver agrees on the name.

@@ -33,12 +33,10 @@ void Record(const RunResult& run, Samples& s) {
 
 }  // namespace
 
-std::optional<MissionEstimate> EstimateMission(const Plan& plan,
-                                               const EstimateSpec& spec,
-                                               std::string* error) {
+StatusOr<MissionEstimate> EstimateMission(const Plan& plan,
+                                          const EstimateSpec& spec) {
   if (spec.trials == 0) {
-    if (error != nullptr) *error = "at least one trial is needed";
-    return std::nullopt;
+    return Status(StatusCode::kInvalidArgument, "at least one trial is needed");
   }
   const uint32_t n = spec.base.vehicles == 0
                          ? static_cast<uint32_t>(plan.fleet.size())
@@ -49,8 +47,8 @@ std::optional<MissionEstimate> EstimateMission(const Plan& plan,
     SimConfig c = spec.base;
     c.vehicles = n;
     c.seed = TrialSeed(spec.seed, trial);
-    const std::optional<RunResult> run = Simulate(plan, c, nullptr, error);
-    if (!run) return std::nullopt;
+    const StatusOr<RunResult> run = Simulate(plan, c, nullptr);
+    if (!run.ok()) return run.status();
     Record(*run, s);
     out.min_time_s =
         trial == 1 ? run->time_s : std::min(out.min_time_s, run->time_s);

@@ -44,11 +44,10 @@ struct MissionEstimate {
   std::vector<VehicleEstimate> vehicles;  // the run's fleet, in order
 };
 
-// The estimate; nullopt, with *error, when the plan cannot be simulated
-// with this configuration (Simulate's reasons) or trials is 0.
-std::optional<MissionEstimate> EstimateMission(const Plan& plan,
-                                               const EstimateSpec& spec,
-                                               std::string* error);
+// The estimate; Simulate's failure when the plan cannot be simulated with
+// this configuration, kInvalidArgument when trials is 0.
+StatusOr<MissionEstimate> EstimateMission(const Plan& plan,
+                                          const EstimateSpec& spec);
 
 }  // namespace biimaps::executor::sim
 

@@ -719,28 +719,24 @@ SimConfig ReferenceConfig(const SimConfig& config) {
   return same;
 }
 
-std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
-                                  std::ostream* log, std::string* error) {
-  return Simulate(plan, config, TimelineOptions{}, log, error);
+StatusOr<RunResult> Simulate(const Plan& plan, const SimConfig& config,
+                             std::ostream* log) {
+  return Simulate(plan, config, TimelineOptions{}, log);
 }
 
-std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
-                                  const TimelineOptions& timeline,
-                                  std::ostream* log, std::string* error) {
+StatusOr<RunResult> Simulate(const Plan& plan, const SimConfig& config,
+                             const TimelineOptions& timeline,
+                             std::ostream* log) {
   SimConfig c = config;
   if (c.vehicles == 0) c.vehicles = static_cast<uint32_t>(plan.fleet.size());
-  std::string problem = CheckConfig(plan, c);
-  std::optional<AcousticChannel> channel;
-  if (problem.empty()) {
-    ChannelSecurity security{c.fleet_key, c.spoof, c.replay,
-                             c.broadcast_period_s, c.step_s};
-    channel = AcousticChannel::Create(plan, c.vehicles, c.comm, c.seed,
-                                      &problem, security);
+  if (std::string problem = CheckConfig(plan, c); !problem.empty()) {
+    return Status(StatusCode::kInvalidArgument, std::move(problem));
   }
-  if (!channel) {
-    if (error != nullptr) *error = problem;
-    return std::nullopt;
-  }
+  ChannelSecurity security{c.fleet_key, c.spoof, c.replay,
+                           c.broadcast_period_s, c.step_s};
+  StatusOr<AcousticChannel> channel =
+      AcousticChannel::Create(plan, c.vehicles, c.comm, c.seed, security);
+  if (!channel.ok()) return channel.status();
   Simulation sim(plan, c, std::move(*channel), timeline, log);
   return sim.Run();
 }

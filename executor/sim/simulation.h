@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "compiler/plan.h"
+#include "compiler/status.h"
 #include "executor/sim/acoustic_channel.h"
 #include "executor/sim/survey.h"
 #include "executor/sim/timeline.h"
@@ -143,20 +144,22 @@ struct RunResult {
   std::vector<VehicleWork> work;  // by fleet index, the run's vehicles
   // By fleet index, when SimConfig::track_period_s > 0; times ascending.
   std::vector<std::vector<TrackSample>> tracks;
-  double r() const;  // achieved exactly once / achieved (1 when none)
-  double m() const;  // achieved / goals (1 when none)
-  double x() const;  // found / mines (1 when none)
+  // achieved exactly once / achieved (1 when none)
+  [[nodiscard]] double r() const;
+  [[nodiscard]] double m() const;  // achieved / goals (1 when none)
+  [[nodiscard]] double x() const;  // found / mines (1 when none)
 };
 
-// nullopt, with *error, when the plan cannot be simulated: no fleet,
-// vehicles out of range, a vehicle without positive speed, a bad config
-// value, or no status-frame layout. With `log`, writes the timeline in
-// `timeline`'s format (the default: one line per event).
-std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
-                                  std::ostream* log, std::string* error);
-std::optional<RunResult> Simulate(const Plan& plan, const SimConfig& config,
-                                  const TimelineOptions& timeline,
-                                  std::ostream* log, std::string* error);
+// kInvalidArgument, its message saying why, when the plan cannot be
+// simulated: no fleet, vehicles out of range, a vehicle without positive
+// speed, a bad config value; kEncodeError when no status-frame layout fits
+// the plan. With `log`, writes the timeline in `timeline`'s format (the
+// default: one line per event).
+StatusOr<RunResult> Simulate(const Plan& plan, const SimConfig& config,
+                             std::ostream* log);
+StatusOr<RunResult> Simulate(const Plan& plan, const SimConfig& config,
+                             const TimelineOptions& timeline,
+                             std::ostream* log);
 
 // The paper's efficiency: t = expected / mission time, e = 100 t r m x.
 // t and e are undefined (nullopt) when there is no expected time (no

@@ -41,11 +41,10 @@ ClusteredMean ClusteredMeanCi(
   return out;
 }
 
-std::optional<StudyResult> RunStudyPlans(const std::vector<StudyPlan>& plans,
-                                         const StudySpec& spec,
-                                         size_t first_index, unsigned jobs,
-                                         const StudyProgress& progress,
-                                         std::string* error) {
+StatusOr<StudyResult> RunStudyPlans(const std::vector<StudyPlan>& plans,
+                                    const StudySpec& spec, size_t first_index,
+                                    unsigned jobs,
+                                    const StudyProgress& progress) {
   StudyResult result;
   for (size_t i = 0; i < plans.size(); ++i) {
     SweepSpec sweep;
@@ -61,11 +60,11 @@ std::optional<StudyResult> RunStudyPlans(const std::vector<StudyPlan>& plans,
         progress(i, plans.size(), done, total);
       };
     }
-    std::string problem;
-    auto rows = RunSweep(plans[i].plan, sweep, Shard{}, jobs, step, &problem);
-    if (!rows) {
-      if (error != nullptr) *error = plans[i].label + ": " + problem;
-      return std::nullopt;
+    StatusOr<std::vector<SweepRow>> rows =
+        RunSweep(plans[i].plan, sweep, Shard{}, jobs, step);
+    if (!rows.ok()) {
+      return Status(rows.status().code(),
+                    plans[i].label + ": " + rows.status().message());
     }
     result.labels.push_back(plans[i].label);
     result.rows.push_back(std::move(*rows));
@@ -73,12 +72,11 @@ std::optional<StudyResult> RunStudyPlans(const std::vector<StudyPlan>& plans,
   return result;
 }
 
-std::optional<StudyResult> RunStudy(const std::vector<StudyPlan>& plans,
-                                    const StudySpec& spec, unsigned jobs,
-                                    const StudyProgress& progress,
-                                    std::string* error) {
-  auto result = RunStudyPlans(plans, spec, 0, jobs, progress, error);
-  if (result) result->cells = SummariseStudy(result->rows);
+StatusOr<StudyResult> RunStudy(const std::vector<StudyPlan>& plans,
+                               const StudySpec& spec, unsigned jobs,
+                               const StudyProgress& progress) {
+  StatusOr<StudyResult> result = RunStudyPlans(plans, spec, 0, jobs, progress);
+  if (result.ok()) result->cells = SummariseStudy(result->rows);
   return result;
 }
 

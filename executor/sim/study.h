@@ -92,22 +92,21 @@ struct StudyResult {
 using StudyProgress =
     std::function<void(size_t plan, size_t plans, size_t done, size_t total)>;
 
-// Sweeps every plan in turn on `jobs` threads (0: one per core). nullopt,
-// with *error naming the plan, when a run cannot be set up.
-std::optional<StudyResult> RunStudy(const std::vector<StudyPlan>& plans,
-                                    const StudySpec& spec, unsigned jobs,
-                                    const StudyProgress& progress,
-                                    std::string* error);
+// Sweeps every plan in turn on `jobs` threads (0: one per core). RunSweep's
+// failure, its message prefixed with the plan's label ("a.xml: ..."), when
+// a run cannot be set up.
+StatusOr<StudyResult> RunStudy(const std::vector<StudyPlan>& plans,
+                               const StudySpec& spec, unsigned jobs,
+                               const StudyProgress& progress);
 
 // Sweeps plans[i] with PlanSweepSeed(spec.seed, first_index + i): the
 // plans first_index... of a larger study, as one shard of it runs them.
 // The labels and rows of the result; its cells are empty (summarise the
 // whole study's rows with SummariseStudy).
-std::optional<StudyResult> RunStudyPlans(const std::vector<StudyPlan>& plans,
-                                         const StudySpec& spec,
-                                         size_t first_index, unsigned jobs,
-                                         const StudyProgress& progress,
-                                         std::string* error);
+StatusOr<StudyResult> RunStudyPlans(const std::vector<StudyPlan>& plans,
+                                    const StudySpec& spec, size_t first_index,
+                                    unsigned jobs,
+                                    const StudyProgress& progress);
 
 // The cells of per-plan sweep rows (every plan swept over the same grid).
 std::vector<StudyCell> SummariseStudy(

@@ -9,6 +9,11 @@
 namespace biimaps::executor::sim {
 namespace {
 
+// Every refusal of a set of parts.
+Status BadParts(std::string message) {
+  return {StatusCode::kBadFormat, std::move(message)};
+}
+
 constexpr std::string_view kStudyPartPrefix = "# biimaps study part ";
 
 template <typename T>
@@ -121,8 +126,8 @@ std::optional<std::string_view> NextLine(std::string_view& body, bool* cut) {
 
 // Part `part`'s plans into `result`: exactly last - first plans of `rows`
 // rows each, and nothing after them.
-bool ReadPlans(const SweepPart& part, const StudyPartHeader& h,
-               std::string_view body, StudyResult& result, std::string* error) {
+Status ReadPlans(const SweepPart& part, const StudyPartHeader& h,
+                 std::string_view body, StudyResult& result) {
   const std::string where =
       fmt::format("{}: shard {}/{}", part.name, h.shard.index, h.shard.count);
   const size_t want = h.last - h.first;
@@ -130,9 +135,8 @@ bool ReadPlans(const SweepPart& part, const StudyPartHeader& h,
   for (size_t p = 0; p < want; ++p) {
     const auto line = NextLine(body, &cut);
     if (!line || line->substr(0, 5) != "plan ") {
-      *error = fmt::format("{} is truncated: {} of {} plans{}", where, p, want,
-                           line ? ", then not a plan line" : "");
-      return false;
+      return BadParts(fmt::format("{} is truncated: {} of {} plans{}", where, p,
+                                  want, line ? ", then not a plan line" : ""));
     }
     result.labels.push_back(UnescapeLabel(line->substr(5)));
     result.rows.emplace_back();
@@ -140,50 +144,45 @@ bool ReadPlans(const SweepPart& part, const StudyPartHeader& h,
       const auto row_line = NextLine(body, &cut);
       const auto row = row_line ? ParseExactRow(*row_line) : std::nullopt;
       if (row_line && !row) {
-        *error = fmt::format(
-            "{}: plan {} ('{}'), row {} is not a study row: "
-            "'{}'",
-            where, h.first + p, result.labels.back(), r + 1,
-            row_line->substr(0, 80));
-        return false;
+        return BadParts(
+            fmt::format("{}: plan {} ('{}'), row {} is not a study row: "
+                        "'{}'",
+                        where, h.first + p, result.labels.back(), r + 1,
+                        row_line->substr(0, 80)));
       }
       if (!row) {
-        *error =
+        return BadParts(
             fmt::format("{} is truncated: plan {} ('{}') has {} of {} rows{}",
                         where, h.first + p, result.labels.back(), r, h.rows,
-                        cut ? ", then a cut row" : "");
-        return false;
+                        cut ? ", then a cut row" : ""));
       }
       result.rows.back().push_back(*row);
     }
   }
   if (!body.empty()) {
-    *error = where + " has more than its " + std::to_string(want) + " plans";
-    return false;
+    return BadParts(where + " has more than its " + std::to_string(want) +
+                    " plans");
   }
-  return true;
+  return {};
 }
 
-std::optional<StudyPartHeader> HeaderOf(const SweepPart& part,
-                                        std::string* error) {
+StatusOr<StudyPartHeader> HeaderOf(const SweepPart& part) {
   const size_t end = part.bytes.find('\n');
   const auto h =
       end == std::string::npos
           ? std::nullopt
           : ParseStudyPartLine(std::string_view(part.bytes).substr(0, end));
   if (!h) {
-    *error = part.name + ":1: not a study part (it should start with '" +
-             std::string(kStudyPartPrefix) +
-             "I/N ...', as `biimaps study --shard I/N` writes it)";
-    return std::nullopt;
+    return BadParts(part.name + ":1: not a study part (it should start with '" +
+                    std::string(kStudyPartPrefix) +
+                    "I/N ...', as `biimaps study --shard I/N` writes it)");
   }
   if (ShardRows(h->plans, h->shard) != std::pair{h->first, h->last}) {
-    *error = fmt::format("{}:1: shard {}/{} cannot hold plans {}-{} of {}",
-                         part.name, h->shard.index, h->shard.count, h->first,
-                         h->last, h->plans);
-    return std::nullopt;
+    return BadParts(fmt::format(
+        "{}:1: shard {}/{} cannot hold plans {}-{} of {}", part.name,
+        h->shard.index, h->shard.count, h->first, h->last, h->plans));
   }
-  return h;
+  return *h;
 }
 
 bool SameStudy(const StudyPartHeader& a, const StudyPartHeader& b) {
@@ -249,48 +248,45 @@ std::string StudyPartText(const StudyPartHeader& header,
   return text;
 }
 
-std::optional<StudyResult> MergeStudyParts(const std::vector<SweepPart>& parts,
-                                           uint32_t* trials,
-                                           std::string* error) {
+StatusOr<StudyResult> MergeStudyParts(const std::vector<SweepPart>& parts,
+                                      uint32_t* trials) {
   if (parts.empty()) {
-    *error = "no parts to merge";
-    return std::nullopt;
+    return BadParts("no parts to merge");
   }
   std::map<uint32_t, ShardEntry> by_shard;
   for (const SweepPart& part : parts) {
-    const auto h = HeaderOf(part, error);
-    if (!h) return std::nullopt;
+    const StatusOr<StudyPartHeader> h = HeaderOf(part);
+    if (!h.ok()) return h.status();
     const auto [first, study] =
         by_shard.empty() ? ShardEntry{&part, *h} : by_shard.begin()->second;
     if (!SameStudy(*h, study)) {
-      *error = fmt::format(
+      return BadParts(fmt::format(
           "{}: shard {}/{} is of another study than {} ({} shards of {} plans "
           "x {} rows, grid {:016x}; here {} shards of {} plans x {} rows, "
           "grid {:016x}): different plans, grid, seed or world",
           part.name, h->shard.index, h->shard.count, first->name,
           study.shard.count, study.plans, study.rows, study.grid,
-          h->shard.count, h->plans, h->rows, h->grid);
-      return std::nullopt;
+          h->shard.count, h->plans, h->rows, h->grid));
     }
     auto [it, added] = by_shard.try_emplace(h->shard.index, &part, *h);
     if (!added) {
-      *error =
-          fmt::format("shard {}/{} is given twice: {} and {}", h->shard.index,
-                      h->shard.count, it->second.first->name, part.name);
-      return std::nullopt;
+      return BadParts(fmt::format("shard {}/{} is given twice: {} and {}",
+                                  h->shard.index, h->shard.count,
+                                  it->second.first->name, part.name));
     }
   }
   const StudyPartHeader study = by_shard.begin()->second.second;
   if (by_shard.size() != study.shard.count) {
-    *error = MissingShards(by_shard, study);
-    return std::nullopt;
+    return BadParts(MissingShards(by_shard, study));
   }
   StudyResult result;
   for (const auto& [index, entry] : by_shard) {
     const auto& [part, h] = entry;
     const std::string_view body =
         std::string_view(part->bytes).substr(part->bytes.find('\n') + 1);
-    if (!ReadPlans(*part, h, body, result, error)) return std::nullopt;
+    if (Status read = ReadPlans(*part, h, body, result); !read.ok()) {
+      return read;
+    }
   }
   *trials = study.trials;
   return result;

@@ -46,12 +46,11 @@ std::string StudyPartText(const StudyPartHeader& header,
                           const StudyResult& result);
 
 // The labels and rows of every plan of the parts (in any order), in plan
-// order, with *trials set from them; the cells are left empty. nullopt
-// with *error naming the file and the shard when the parts are not every
+// order, with *trials set from them; the cells are left empty. kBadFormat
+// naming the file and the shard when the parts are not every
 // shard of one study exactly once, complete (MergeSweepParts' checks).
-std::optional<StudyResult> MergeStudyParts(const std::vector<SweepPart>& parts,
-                                           uint32_t* trials,
-                                           std::string* error);
+StatusOr<StudyResult> MergeStudyParts(const std::vector<SweepPart>& parts,
+                                      uint32_t* trials);
 
 }  // namespace biimaps::executor::sim
 

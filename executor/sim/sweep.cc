@@ -62,8 +62,8 @@ SimConfig ConfigOf(const SweepSpec& spec, const SweepRow& row, bool reference) {
 struct Task {
   SweepRow row;
   bool reference = false;
-  std::optional<RunResult> result;
-  std::string error;
+  // Unset until the task ran.
+  std::optional<StatusOr<RunResult>> result;
 };
 
 // Runs every task on `jobs` threads; each task's result lands in its own
@@ -74,9 +74,8 @@ void RunTasks(const Plan& plan, const SweepSpec& spec, std::vector<Task>& tasks,
   std::atomic<size_t> done{0};
   auto work = [&] {
     for (size_t i = next++; i < tasks.size(); i = next++) {
-      tasks[i].result =
-          Simulate(plan, ConfigOf(spec, tasks[i].row, tasks[i].reference),
-                   nullptr, &tasks[i].error);
+      tasks[i].result = Simulate(
+          plan, ConfigOf(spec, tasks[i].row, tasks[i].reference), nullptr);
       ++done;
     }
   };
@@ -106,7 +105,7 @@ class TaskList {
   size_t Add(const SweepRow& row, bool reference = false) {
     auto [it, fresh] =
         index_.emplace(KeyOf(row, reference && adversary_), tasks.size());
-    if (fresh) tasks.push_back(Task{row, reference, std::nullopt, ""});
+    if (fresh) tasks.push_back(Task{row, reference, std::nullopt});
     return it->second;
   }
   [[nodiscard]] const Task& Find(const SweepRow& row, bool reference) const {
@@ -137,11 +136,10 @@ SweepRow Reference(const SweepSpec& spec, uint32_t vehicles, uint32_t trial) {
 
 }  // namespace
 
-std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
-                                              const SweepSpec& spec,
-                                              Shard shard, unsigned jobs,
-                                              const SweepProgress& progress,
-                                              std::string* error) {
+StatusOr<std::vector<SweepRow>> RunSweep(const Plan& plan,
+                                         const SweepSpec& spec, Shard shard,
+                                         unsigned jobs,
+                                         const SweepProgress& progress) {
   const auto [first, last] = ShardRange(spec, shard);
   std::set<uint32_t> sizes;
   for (size_t i = first; i < last; ++i) sizes.insert(RowKey(spec, i).vehicles);
@@ -157,18 +155,15 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
   }
   RunTasks(plan, spec, list.tasks, jobs, progress);
   for (const Task& task : list.tasks) {
-    if (!task.result) {
-      if (error != nullptr) *error = task.error;
-      return std::nullopt;
-    }
-    if (!task.result->invariant_violation.empty()) {
-      if (error != nullptr) {
-        *error = fmt::format(
-            "{} with {} vehicles, comm {}, trial {} (seed {}): {}",
-            SystemName(task.row.system), task.row.vehicles, task.row.comm,
-            task.row.trial, task.row.seed, task.result->invariant_violation);
-      }
-      return std::nullopt;
+    const StatusOr<RunResult>& result = task.result.value();
+    if (!result.ok()) return result.status();
+    if (!result->invariant_violation.empty()) {
+      return Status(
+          StatusCode::kInvalidArgument,
+          fmt::format("{} with {} vehicles, comm {}, trial {} (seed {}): {}",
+                      SystemName(task.row.system), task.row.vehicles,
+                      task.row.comm, task.row.trial, task.row.seed,
+                      result->invariant_violation));
     }
   }
   // The expected time: the mean over the reference runs that finished (a
@@ -178,7 +173,8 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
     double sum = 0;
     uint32_t finished = 0;
     for (uint32_t trial = 1; trial <= spec.trials; ++trial) {
-      const RunResult& ref = *list.Find(Reference(spec, n, trial), true).result;
+      const RunResult& ref =
+          list.Find(Reference(spec, n, trial), true).result->value();
       if (ref.timed_out) continue;
       sum += ref.time_s;
       ++finished;
@@ -189,7 +185,7 @@ std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
   rows.reserve(row_tasks.size());
   for (size_t t : row_tasks) {
     SweepRow row = list.tasks[t].row;
-    row.run = *list.tasks[t].result;
+    row.run = list.tasks[t].result->value();
     row.expected_time_s = expected[row.vehicles];
     row.scores = Score(row.run, row.expected_time_s);
     rows.push_back(row);
@@ -271,9 +267,8 @@ bool ParseNumber(std::string_view text, T& value) {
 
 }  // namespace
 
-std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
-                                                          std::string* error,
-                                                          size_t* undefined) {
+StatusOr<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
+                                                     size_t* undefined) {
   std::vector<EfficiencyPoint> points;
   if (undefined != nullptr) *undefined = 0;
   size_t line_no = 0;
@@ -298,11 +293,9 @@ std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(std::string_view csv,
         (!e.empty() &&
          (!ParseNumber(e, p.efficiency) || !std::isfinite(p.efficiency))) ||
         (e.empty() && f.size() == 11)) {
-      if (error != nullptr) {
-        *error =
-            fmt::format("line {}: not a row of '{}'", line_no, kSweepCsvHeader);
-      }
-      return std::nullopt;
+      return Status(
+          StatusCode::kBadFormat,
+          fmt::format("line {}: not a row of '{}'", line_no, kSweepCsvHeader));
     }
     if (e.empty()) {  // efficiency undefined: not a point
       if (undefined != nullptr) ++*undefined;

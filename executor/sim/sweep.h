@@ -62,13 +62,13 @@ std::pair<size_t, size_t> ShardRange(const SweepSpec& spec, Shard shard);
 // Called from the calling thread while the sweep runs.
 using SweepProgress = std::function<void(size_t done, size_t total)>;
 
-// Runs the shard's rows on `jobs` threads (0: one per core). nullopt, with
-// *error, when a run cannot be set up (vehicles out of range, ...).
-std::optional<std::vector<SweepRow>> RunSweep(const Plan& plan,
-                                              const SweepSpec& spec,
-                                              Shard shard, unsigned jobs,
-                                              const SweepProgress& progress,
-                                              std::string* error);
+// Runs the shard's rows on `jobs` threads (0: one per core). Simulate's
+// failure when a run cannot be set up (vehicles out of range, ...);
+// kInvalidArgument naming the run when one breaks an invariant.
+StatusOr<std::vector<SweepRow>> RunSweep(const Plan& plan,
+                                         const SweepSpec& spec, Shard shard,
+                                         unsigned jobs,
+                                         const SweepProgress& progress);
 
 inline constexpr std::string_view kSweepCsvHeader =
     "system,vehicles,comm,trial,seed,time_s,timed_out,t,r,m,x,efficiency";
@@ -87,9 +87,9 @@ struct EfficiencyPoint {
 // shards and '#' lines, such as the line of a part, skipped; rows of the layout
 // before timed_out, 11 fields, are read too). Rows whose efficiency is
 // undefined (empty) give no point; *undefined, when given, counts them.
-// nullopt, with *error naming the line, on a bad row.
-std::optional<std::vector<EfficiencyPoint>> ParseSweepCsv(
-    std::string_view csv, std::string* error, size_t* undefined = nullptr);
+// kBadFormat, its message naming the line, on a bad row.
+StatusOr<std::vector<EfficiencyPoint>> ParseSweepCsv(
+    std::string_view csv, size_t* undefined = nullptr);
 // The rows' points, efficiency rounded as the CSV prints it; rows whose
 // efficiency is undefined give none.
 std::vector<EfficiencyPoint> PointsOf(const std::vector<SweepRow>& rows);

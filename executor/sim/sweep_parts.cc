@@ -38,20 +38,24 @@ bool TakeLiteral(std::string_view& text, std::string_view literal) {
   return true;
 }
 
+// Every refusal of a set of parts.
+Status BadParts(std::string message) {
+  return {StatusCode::kBadFormat, std::move(message)};
+}
+
 std::string ShardName(const PartHeader& h) {
   return fmt::format("shard {}/{}", h.shard.index, h.shard.count);
 }
 
 // The rows of a part after its line: the header (shard 0 only), then
 // exactly last - first complete rows of the CSV's field count.
-bool CheckBody(const SweepPart& part, const PartHeader& h,
-               std::string_view body, std::string* error) {
+Status CheckBody(const SweepPart& part, const PartHeader& h,
+                 std::string_view body) {
   const std::string where = part.name + ": " + ShardName(h);
   if (h.shard.index == 0) {
     const std::string header = std::string(kSweepCsvHeader) + '\n';
     if (body.substr(0, header.size()) != header) {
-      *error = where + " does not start with the CSV header";
-      return false;
+      return BadParts(where + " does not start with the CSV header");
     }
     body.remove_prefix(header.size());
   }
@@ -62,53 +66,49 @@ bool CheckBody(const SweepPart& part, const PartHeader& h,
   while (!body.empty()) {
     const size_t end = body.find('\n');
     if (end == std::string_view::npos) {
-      *error = fmt::format("{} is truncated: {} of {} rows, then a cut row",
-                           where, rows, want);
-      return false;
+      return BadParts(fmt::format(
+          "{} is truncated: {} of {} rows, then a cut row", where, rows, want));
     }
     const std::string_view row = body.substr(0, end);
     if (row == kSweepCsvHeader) {
-      *error = fmt::format("{}: the CSV header where row {} belongs", where,
-                           rows + 1);
-      return false;
+      return BadParts(fmt::format("{}: the CSV header where row {} belongs",
+                                  where, rows + 1));
     }
     if (std::count(row.begin(), row.end(), ',') != fields) {
-      *error = fmt::format("{}: row {} is not a sweep row: '{}'", where,
-                           rows + 1, row.substr(0, 80));
-      return false;
+      return BadParts(fmt::format("{}: row {} is not a sweep row: '{}'", where,
+                                  rows + 1, row.substr(0, 80)));
     }
     ++rows;
     body.remove_prefix(end + 1);
   }
   if (rows != want) {
-    *error = rows < want ? fmt::format("{} is truncated: {} of {} rows", where,
-                                       rows, want)
-                         : fmt::format("{} has too many rows: {}, not {}",
-                                       where, rows, want);
-    return false;
+    return BadParts(
+        rows < want
+            ? fmt::format("{} is truncated: {} of {} rows", where, rows, want)
+            : fmt::format("{} has too many rows: {}, not {}", where, rows,
+                          want));
   }
-  return true;
+  return {};
 }
 
 // A part's header, checked against its own shard arithmetic.
-std::optional<PartHeader> HeaderOf(const SweepPart& part, std::string* error) {
+StatusOr<PartHeader> HeaderOf(const SweepPart& part) {
   const size_t end = part.bytes.find('\n');
   const std::optional<PartHeader> h = ParsePartLine(
       std::string_view(part.bytes)
           .substr(0, end == std::string::npos ? part.bytes.size() : end));
   if (!h || end == std::string::npos) {
-    *error = part.name + ":1: not a sweep part (it should start with '" +
-             std::string(kPartPrefix) +
-             "I/N ...', as `biimaps sweep "
-             "--shard I/N` writes it)";
-    return std::nullopt;
+    return BadParts(part.name + ":1: not a sweep part (it should start with '" +
+                    std::string(kPartPrefix) +
+                    "I/N ...', as `biimaps sweep "
+                    "--shard I/N` writes it)");
   }
   if (ShardRows(h->rows, h->shard) != std::pair{h->first, h->last}) {
-    *error = fmt::format("{}:1: {} cannot hold rows {}-{} of {}", part.name,
-                         ShardName(*h), h->first, h->last, h->rows);
-    return std::nullopt;
+    return BadParts(fmt::format("{}:1: {} cannot hold rows {}-{} of {}",
+                                part.name, ShardName(*h), h->first, h->last,
+                                h->rows));
   }
-  return h;
+  return *h;
 }
 
 // "shards 1/4 (rows 6-12 of 24), 3/4 (rows 18-24 of 24) are missing".
@@ -150,48 +150,45 @@ std::optional<PartHeader> ParsePartLine(std::string_view line) {
   return h;
 }
 
-std::optional<std::string> MergeSweepParts(const std::vector<SweepPart>& parts,
-                                           std::string* error) {
+StatusOr<std::string> MergeSweepParts(const std::vector<SweepPart>& parts) {
   if (parts.empty()) {
-    *error = "no parts to merge";
-    return std::nullopt;
+    return BadParts("no parts to merge");
   }
   std::map<uint32_t, std::pair<const SweepPart*, PartHeader>> by_shard;
   const SweepPart* first = nullptr;
   PartHeader sweep;
   for (const SweepPart& part : parts) {
-    const std::optional<PartHeader> h = HeaderOf(part, error);
-    if (!h) return std::nullopt;
+    const StatusOr<PartHeader> h = HeaderOf(part);
+    if (!h.ok()) return h.status();
     if (first == nullptr) {
       first = &part;
       sweep = *h;
     } else if (h->grid != sweep.grid || h->shard.count != sweep.shard.count ||
                h->rows != sweep.rows) {
-      *error = fmt::format(
+      return BadParts(fmt::format(
           "{}: {} is of another sweep than {} ({} shards of {} rows, grid "
           "{:016x}; here {} shards of {} rows, grid {:016x}): a different "
           "plan, grid, seed or world",
           part.name, ShardName(*h), first->name, sweep.shard.count, sweep.rows,
-          sweep.grid, h->shard.count, h->rows, h->grid);
-      return std::nullopt;
+          sweep.grid, h->shard.count, h->rows, h->grid));
     }
     auto [it, added] = by_shard.try_emplace(h->shard.index, &part, *h);
     if (!added) {
-      *error = fmt::format("{} is given twice: {} and {}", ShardName(*h),
-                           it->second.first->name, part.name);
-      return std::nullopt;
+      return BadParts(fmt::format("{} is given twice: {} and {}", ShardName(*h),
+                                  it->second.first->name, part.name));
     }
   }
   if (by_shard.size() != sweep.shard.count) {
-    *error = MissingShards(by_shard, sweep);
-    return std::nullopt;
+    return BadParts(MissingShards(by_shard, sweep));
   }
   std::string merged;
   for (const auto& [index, entry] : by_shard) {
     const auto& [part, h] = entry;
     const std::string_view body =
         std::string_view(part->bytes).substr(part->bytes.find('\n') + 1);
-    if (!CheckBody(*part, h, body, error)) return std::nullopt;
+    if (Status checked = CheckBody(*part, h, body); !checked.ok()) {
+      return checked;
+    }
     merged += body;
   }
   return merged;

@@ -50,15 +50,14 @@ struct SweepPart {
   std::string bytes;
 };
 
-// The merged CSV of `parts` (in any order), or nullopt with *error when
+// The merged CSV of `parts` (in any order), or kBadFormat when
 // they are not every shard of one sweep exactly once, complete: a file
 // that is not a part, parts of different sweeps (grid, shard count or
 // row count), a shard given twice or missing, or a part whose rows are
 // not the rows its line announces (truncated, extended, a header where
 // none belongs or none where one does). The message names the file and
 // the shard.
-std::optional<std::string> MergeSweepParts(const std::vector<SweepPart>& parts,
-                                           std::string* error);
+StatusOr<std::string> MergeSweepParts(const std::vector<SweepPart>& parts);
 
 }  // namespace biimaps::executor::sim
 

@@ -67,9 +67,8 @@ TEST(EstimateCommandTest, JsonIntervalIsTheTIntervalOfTheSeededRuns) {
     c.vehicles = 2;
     c.comm = 0.5;
     c.seed = executor::sim::TrialSeed(3, k);
-    std::string error;
-    const auto run = executor::sim::Simulate(*plan, c, nullptr, &error);
-    ASSERT_TRUE(run) << error;
+    const auto run = executor::sim::Simulate(*plan, c, nullptr);
+    ASSERT_TRUE(run.ok()) << run.status().message();
     times.push_back(run->time_s);
     nessie_goals += run->work[1].goals;
   }

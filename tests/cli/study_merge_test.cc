@@ -5,6 +5,7 @@
 // plans and a directory of plans, labels with '%'), a bad set of parts is
 // refused naming the shard with nothing written, and the Slurm scripts
 // expect the very part lines the shards write.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -21,6 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::biimaps::testing::ReadFile;
 using testing::CliRun;
+using ::testing::HasSubstr;
 using testing::RunBiimaps;
 
 const std::vector<std::string> kGrid = {
@@ -151,6 +153,24 @@ TEST_F(StudyMergeTest, SlurmScriptsExpectThePartsTheShardsWrite) {
                        "/chart.svg --runs-csv " + Path("runs.csv") + "\n"),
             std::string::npos)
       << merge;
+}
+
+// The tasks of a study of signed plans trust the keys the study trusts,
+// by absolute path (they run from another directory).
+TEST_F(StudyMergeTest, SlurmTasksTrustTheKeysTheStudyTrusts) {
+  ASSERT_EQ(RunBiimaps({"keygen", "-o", Path("my key")}).exit_code, 0);
+  const CliRun signed_plan =
+      RunBiimaps({"compile", "plans/mcm-4auv.xml", "-o", Path("mcm.bpl"),
+                  "--sign", Path("my key.key")});
+  ASSERT_EQ(signed_plan.exit_code, 0) << signed_plan.err;
+  const std::string key =
+      fs::relative(Path("my key.pub"), fs::current_path()).string();
+  ASSERT_FALSE(fs::path(key).is_absolute());
+  const CliRun run = Study({Path("mcm.bpl")}, {"--trust", key, "--emit-slurm",
+                                               Path("array"), "--shards", "2"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(ReadFile(Path("array/task.sbatch")),
+              HasSubstr(" '--trust=" + Path("my key.pub") + "'"));
 }
 
 TEST_F(StudyMergeTest, ModesAreUsageErrorsWhenMixed) {

@@ -6,6 +6,7 @@
 // another grid), and the Slurm scripts are deterministic and expect the
 // very part lines the shards write. tests/scripts/slurm_test.sh runs the
 // scripts on a real Slurm.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,6 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::biimaps::testing::ReadFile;
 using testing::CliRun;
+using ::testing::HasSubstr;
 using testing::RunBiimaps;
 
 const std::vector<std::string> kSweep = {"sweep",      "plans/mcm-4auv.xml",
@@ -206,6 +208,32 @@ TEST_F(SweepMergeTest, SlurmScriptsAreDeterministicAndExpectTheParts) {
   EXPECT_NE(first[2].find("sbatch --parsable \"${after[@]}\" \"$@\" "
                           "\"$dir/merge.sbatch\""),
             std::string::npos);
+}
+
+// A sweep of a signed plan: each task checks the signature against the keys
+// the sweep was given, by absolute path, quoted like every other path.
+TEST_F(SweepMergeTest, SlurmTasksTrustTheKeysTheSweepTrusts) {
+  ASSERT_EQ(RunBiimaps({"keygen", "-o", Path("my key")}).exit_code, 0);
+  CliRun run = RunBiimaps({"compile", "plans/mcm-4auv.xml", "-o",
+                           Path("mcm.bpl"), "--sign", Path("my key.key")});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string key =
+      fs::relative(Path("my key.pub"), fs::current_path()).string();
+  ASSERT_FALSE(fs::path(key).is_absolute());
+  std::vector<std::string> args = kSweep;
+  args[1] = Path("mcm.bpl");
+  args.insert(args.end(),
+              {"--trust", key, "--emit-slurm", Path("array"), "--shards", "2"});
+  run = RunBiimaps(args);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string task = ReadFile(Path("array/task.sbatch"));
+  EXPECT_THAT(task, HasSubstr(" --trust '" + Path("my key.pub") +
+                              "' --jobs \"${SLURM_CPUS_PER_TASK:-1}\""));
+  // What the task runs, run here: the signature checks out.
+  run = RunBiimaps({"sweep", Path("mcm.bpl"), "--vehicles", "2", "--comm", "1",
+                    "--trials", "1", "--trust", Path("my key.pub"), "--shard",
+                    "0/2", "-o", Path("part.csv")});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
 }
 
 TEST_F(SweepMergeTest, ModesAreUsageErrorsWhenMixed) {

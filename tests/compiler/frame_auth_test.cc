@@ -32,7 +32,7 @@ Plan SmallPlan() {
 Plan LochEarn() { return *testing::LoadCleanPlan("plans/loch-earn.xml"); }
 
 FrameLayout Keyed(const Plan& plan) {
-  return *FrameLayout::ForPlan(plan, nullptr, kKeyedFrameOverheadBytes);
+  return FrameLayout::ForPlan(plan, kKeyedFrameOverheadBytes).value();
 }
 
 // Vehicle 0 reports two completions.
@@ -47,24 +47,32 @@ TEST(FleetKeyFile, RoundTripsAndRefusesWhatIsNotOne) {
   const FleetKey key = KeyOf(7);
   const std::string text = FormatFleetKeyFile(key);
   EXPECT_EQ(text.substr(0, 20), "biimaps-fleet-key 1\n");
-  std::string error;
-  std::optional<FleetKey> back = ParseFleetKeyFile(text, &error);
-  ASSERT_TRUE(back) << error;
+  StatusOr<FleetKey> back = ParseFleetKeyFile(text);
+  ASSERT_TRUE(back.ok()) << back.status().message();
   EXPECT_EQ(back->bytes(), key.bytes());
   EXPECT_EQ(FleetKeyId(*back), FleetKeyId(key));
   EXPECT_EQ(FleetKeyId(key).size(), 16u);
   EXPECT_NE(FleetKeyId(key), FleetKeyId(KeyOf(8)));
 
-  EXPECT_FALSE(ParseFleetKeyFile("biimaps-ed25519-secret-key 1\n", &error));
-  EXPECT_EQ(error, "line 1: expected 'biimaps-fleet-key 1'");
-  EXPECT_FALSE(ParseFleetKeyFile(text.substr(0, text.size() - 3), &error));
-  EXPECT_EQ(error, "line 2: expected 64 hex digits");
+  auto error = [](std::string_view file) {
+    StatusOr<FleetKey> key = ParseFleetKeyFile(file);
+    EXPECT_FALSE(key.ok());
+    EXPECT_EQ(key.status().code(), StatusCode::kBadFormat);
+    return key.status().message();
+  };
+  EXPECT_EQ(error("biimaps-ed25519-secret-key 1\n"),
+            "line 1: expected 'biimaps-fleet-key 1'");
+  EXPECT_EQ(error(""), "line 1: expected 'biimaps-fleet-key 1'");
+  EXPECT_EQ(error(text.substr(0, text.size() - 3)),
+            "line 2: expected 64 hex digits");
+  EXPECT_EQ(error(text.substr(0, 20)), "line 2: expected 64 hex digits");
   std::string bad = text;
   bad[25] = 'g';
-  EXPECT_FALSE(ParseFleetKeyFile(bad, &error));
-  EXPECT_EQ(error, "line 2: expected 64 hex digits");
-  EXPECT_FALSE(ParseFleetKeyFile(text + "more\n", &error));
-  EXPECT_EQ(error, "line 3: nothing may follow the key");
+  EXPECT_EQ(error(bad), "line 2: expected 64 hex digits");
+  EXPECT_EQ(error(text + "more\n"), "line 3: nothing may follow the key");
+  EXPECT_EQ(error(text + "\n"), "line 3: nothing may follow the key");
+  EXPECT_TRUE(ParseFleetKeyFile(text.substr(0, text.size() - 1)).ok())
+      << "the last line break may be missing";
   EXPECT_NE(GenerateFleetKey().bytes(), GenerateFleetKey().bytes());
 }
 
@@ -94,8 +102,8 @@ TEST(FrameGate, AcceptsWhatTheFleetSentOnceAndInOrder) {
   FrameSender sender(layout, KeyOf(1));
   FrameGate gate(layout, KeyOf(1), {.max_age_s = 10, .max_ahead_s = 1});
   const std::vector<uint8_t> first = sender.Next(Report(), 100.4);
-  ASSERT_EQ(first.size(),
-            kKeyedFrameOverheadBytes + EncodeFrame(Report(), layout)->size());
+  ASSERT_EQ(first.size(), kKeyedFrameOverheadBytes +
+                              EncodeFrame(Report(), layout).value().size());
   EXPECT_EQ(first[4], 0);  // the stamp: 100 s, big-endian
   EXPECT_EQ(first[6], 100);
   StatusReport got;

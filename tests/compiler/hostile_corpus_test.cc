@@ -279,9 +279,9 @@ TEST(NumericAttributeTest, HugeFiniteValuesThatLintCleanCompileAndRun) {
       config.vehicles = static_cast<uint32_t>(checked.plan->fleet.size());
       config.seed = 1;
       config.max_time_s = 100;
-      std::string why;
-      EXPECT_TRUE(executor::sim::Simulate(*checked.plan, config, nullptr, &why))
-          << what << ": " << why;
+      const StatusOr<executor::sim::RunResult> run =
+          executor::sim::Simulate(*checked.plan, config, nullptr);
+      EXPECT_TRUE(run.ok()) << what << ": " << run.status().message();
     }
   }
   EXPECT_GT(clean, 0);

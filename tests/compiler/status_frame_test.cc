@@ -21,10 +21,9 @@ namespace biimaps {
 namespace {
 
 FrameLayout LayoutOf(const Plan& plan) {
-  std::string error;
-  std::optional<FrameLayout> layout = FrameLayout::ForPlan(plan, &error);
-  EXPECT_TRUE(layout) << error;
-  return *layout;
+  StatusOr<FrameLayout> layout = FrameLayout::ForPlan(plan);
+  EXPECT_TRUE(layout.ok()) << layout.status().message();
+  return layout.value();
 }
 
 Plan SmallPlan() {
@@ -85,11 +84,11 @@ TEST(FrameCodec, GoldenBits) {
   want.Add(123 + 700, 11);  // x = 12.3
   want.Add(-50 + 600, 12);  // y = -5
   want.Add(21 + 500, 10);   // z = 2.1
-  std::optional<std::vector<uint8_t>> frame = EncodeFrame(r, l);
-  ASSERT_TRUE(frame);
+  StatusOr<std::vector<uint8_t>> frame = EncodeFrame(r, l);
+  ASSERT_TRUE(frame.ok());
   EXPECT_EQ(*frame, want.Bytes());
-  std::optional<StatusReport> got = DecodeFrame(*frame, l);
-  ASSERT_TRUE(got);
+  StatusOr<StatusReport> got = DecodeFrame(*frame, l);
+  ASSERT_TRUE(got.ok());
   StatusReport expected{1, 2, {1, 3}, {{2, {12.3, -5, 2.1}}}};
   EXPECT_EQ(*got, expected);
   EXPECT_EQ(TargetGoalName("Target", got->targets[0].position),
@@ -181,8 +180,8 @@ TEST(FrameCodec, RandomStatesOfEveryPlanFitAndDecodeEqual) {
     std::mt19937_64 rng(plans);
     for (int i = 0; i < 500; ++i) {
       StatusReport r = RandomReport(l, ids, rng);
-      std::optional<std::vector<uint8_t>> frame = EncodeFrame(r, l);
-      ASSERT_TRUE(frame);
+      StatusOr<std::vector<uint8_t>> frame = EncodeFrame(r, l);
+      ASSERT_TRUE(frame.ok());
       EXPECT_LE(frame->size(), kMaxFrameBytes);
       EXPECT_LE(frame->size(), l.WorstCaseBytes());
       std::sort(r.completed_ids.begin(), r.completed_ids.end());
@@ -191,7 +190,9 @@ TEST(FrameCodec, RandomStatesOfEveryPlanFitAndDecodeEqual) {
                   return a.k < b.k;
                 });
       for (ReportedTarget& t : r.targets) t.position = l.Quantise(t.position);
-      EXPECT_EQ(DecodeFrame(*frame, l), r);
+      StatusOr<StatusReport> got = DecodeFrame(*frame, l);
+      ASSERT_TRUE(got.ok()) << got.status().message();
+      EXPECT_EQ(*got, r);
     }
   }
   EXPECT_GE(plans, 4);
@@ -199,15 +200,18 @@ TEST(FrameCodec, RandomStatesOfEveryPlanFitAndDecodeEqual) {
 
 TEST(FrameCodec, RefusesWhatDoesNotFitOrIsNotOfThePlan) {
   FrameLayout l = LayoutOf(SmallPlan());
-  std::string error;
-  EXPECT_FALSE(EncodeFrame({2, {}, {}, {}}, l, &error));
-  EXPECT_EQ(error, "sender index 2 is not a vehicle of this plan (2 vehicles)");
-  EXPECT_FALSE(EncodeFrame({0, 12, {}, {}}, l, &error));
-  EXPECT_EQ(error, "current goal id 12 is not a goal of this plan");
-  EXPECT_FALSE(EncodeFrame({0, {}, {1, 1}, {}}, l, &error));
-  EXPECT_EQ(error, "completed id 1 appears twice");
-  EXPECT_FALSE(EncodeFrame({0, {}, {}, {{4, {}}}}, l, &error));
-  EXPECT_EQ(error, "target k=4 is outside max-per-vehicle=4");
+  auto error = [&](const StatusReport& r) {
+    StatusOr<std::vector<uint8_t>> frame = EncodeFrame(r, l);
+    EXPECT_FALSE(frame.ok());
+    return frame.status().message();
+  };
+  EXPECT_EQ(error({2, {}, {}, {}}),
+            "sender index 2 is not a vehicle of this plan (2 vehicles)");
+  EXPECT_EQ(error({0, 12, {}, {}}),
+            "current goal id 12 is not a goal of this plan");
+  EXPECT_EQ(error({0, {}, {1, 1}, {}}), "completed id 1 appears twice");
+  EXPECT_EQ(error({0, {}, {}, {{4, {}}}}),
+            "target k=4 is outside max-per-vehicle=4");
   // The small plan has only 12 ids: everything always fits. A bigger one:
   testing::Parsed four = testing::ParseText(FourVehiclePlan());
   ASSERT_TRUE(four.plan);
@@ -215,13 +219,14 @@ TEST(FrameCodec, RefusesWhatDoesNotFitOrIsNotOfThePlan) {
   StatusReport big{0, 1, {}, {}};
   for (uint32_t id = 0; id <= big_layout.max_completed(); ++id)
     big.completed_ids.push_back(id);
-  EXPECT_FALSE(EncodeFrame(big, big_layout, &error));
+  StatusOr<std::vector<uint8_t>> too_big = EncodeFrame(big, big_layout);
+  EXPECT_FALSE(too_big.ok());
   EXPECT_EQ(
-      error,
+      too_big.status().message(),
       fmt::format("{} completions and 0 targets need {} bits; a frame has 256",
                   big.completed_ids.size(), big_layout.BitsFor(big)));
   big.completed_ids.pop_back();
-  EXPECT_TRUE(EncodeFrame(big, big_layout, &error));
+  EXPECT_TRUE(EncodeFrame(big, big_layout).ok());
 }
 
 // Every truncation fails; random bytes never crash, and whatever decodes
@@ -229,18 +234,19 @@ TEST(FrameCodec, RefusesWhatDoesNotFitOrIsNotOfThePlan) {
 TEST(FrameDecoder, HostileInput) {
   FrameLayout l = LayoutOf(SmallPlan());
   std::vector<uint8_t> frame =
-      *EncodeFrame({1, 2, {1, 3}, {{2, {1, 2, 3}}}}, l);
+      EncodeFrame({1, 2, {1, 3}, {{2, {1, 2, 3}}}}, l).value();
   for (size_t n = 0; n < frame.size(); ++n) {
-    EXPECT_FALSE(DecodeFrame(std::span(frame).first(n), l)) << n;
+    EXPECT_FALSE(DecodeFrame(std::span(frame).first(n), l).ok()) << n;
   }
   std::vector<uint8_t> padded = frame;
   padded.resize(kMaxFrameBytes, 0);
-  EXPECT_TRUE(DecodeFrame(padded, l))
+  EXPECT_TRUE(DecodeFrame(padded, l).ok())
       << "zero bytes after the content are padding";
   padded.push_back(0);
-  std::string error;
-  EXPECT_FALSE(DecodeFrame(padded, l, &error));
-  EXPECT_EQ(error, "frame of 33 bytes is over the limit of 32");
+  StatusOr<StatusReport> over = DecodeFrame(padded, l);
+  EXPECT_FALSE(over.ok());
+  EXPECT_EQ(over.status().message(),
+            "frame of 33 bytes is over the limit of 32");
   std::mt19937_64 rng(7);
   int decoded = 0;
   for (int i = 0; i < 200000; ++i) {
@@ -251,11 +257,11 @@ TEST(FrameDecoder, HostileInput) {
       bytes[0] = static_cast<uint8_t>(l.short_fingerprint() >> 8);
       bytes[1] = static_cast<uint8_t>(l.short_fingerprint());
     }
-    std::optional<StatusReport> r = DecodeFrame(bytes, l);
-    if (!r) continue;
+    StatusOr<StatusReport> r = DecodeFrame(bytes, l);
+    if (!r.ok()) continue;
     ++decoded;
     EXPECT_EQ(l.Validate(*r), "");
-    std::vector<uint8_t> again = *EncodeFrame(*r, l);
+    std::vector<uint8_t> again = EncodeFrame(*r, l).value();
     again.resize(bytes.size(), 0);
     EXPECT_EQ(again, bytes);
   }
@@ -265,11 +271,11 @@ TEST(FrameDecoder, HostileInput) {
 
 TEST(FrameDecoder, WrongPlan) {
   FrameLayout l = LayoutOf(SmallPlan());
-  std::vector<uint8_t> frame = *EncodeFrame({0, {}, {}, {}}, l);
+  std::vector<uint8_t> frame = EncodeFrame({0, {}, {}, {}}, l).value();
   frame[0] ^= 0x80;
-  std::string error;
-  EXPECT_FALSE(DecodeFrame(frame, l, &error));
-  EXPECT_EQ(error,
+  StatusOr<StatusReport> wrong = DecodeFrame(frame, l);
+  EXPECT_FALSE(wrong.ok());
+  EXPECT_EQ(wrong.status().message(),
             fmt::format("frame is for plan 0x{:04x}, this plan is 0x{:04x}",
                         l.short_fingerprint() ^ 0x8000, l.short_fingerprint()));
 }
@@ -292,8 +298,8 @@ TEST(FrameEncoder, RotationCoversEverythingEachRound) {
   for (int f = 0; f < 40; ++f) {
     std::vector<uint8_t> frame = encoder.Next(full);
     ASSERT_LE(frame.size(), kMaxFrameBytes);
-    std::optional<StatusReport> got = DecodeFrame(frame, l);
-    ASSERT_TRUE(got);
+    StatusOr<StatusReport> got = DecodeFrame(frame, l);
+    ASSERT_TRUE(got.ok());
     EXPECT_EQ(*got, encoder.last());
     std::set<std::pair<int, uint32_t>> s;
     for (uint32_t id : got->completed_ids) s.insert({0, id});
@@ -366,8 +372,8 @@ TEST(FrameEncoder, EverythingReachesEveryReceiverUnderHalfLoss) {
         ASSERT_LE(frame.size(), kMaxFrameBytes);
         for (uint32_t to = 0; to < kVehicles; ++to) {
           if (to == v || rng() % 2 == 0) continue;  // lost
-          std::optional<StatusReport> got = DecodeFrame(frame, l);
-          ASSERT_TRUE(got);
+          StatusOr<StatusReport> got = DecodeFrame(frame, l);
+          ASSERT_TRUE(got.ok());
           for (uint32_t id : got->completed_ids) {
             auto key = std::make_tuple(0, id, v);
             if (known[key].insert(to).second)

@@ -44,6 +44,23 @@ TEST(StatusTest, StatusOrHoldsAValueOrTheFailure) {
   EXPECT_EQ(*taken, 7);
 }
 
+// Reading a failed result's value is never silent: every accessor checks,
+// in every build, and aborts saying what the failure was.
+TEST(StatusTest, ReadingAFailedStatusOrAbortsWithItsMessage) {
+  const StatusOr<std::string> failed =
+      Status(StatusCode::kBadFormat, "line 2: expected 64 hex digits");
+  const char* kSays =
+      "read the value of a failed StatusOr: line 2: expected 64 hex digits";
+  EXPECT_DEATH((void)failed.value(), kSays);
+  EXPECT_DEATH((void)*failed, kSays);
+  EXPECT_DEATH((void)failed->size(), kSays);
+  StatusOr<std::string> moved = failed;
+  EXPECT_DEATH((void)std::move(moved).value(), kSays);
+  EXPECT_EQ(failed.value_or("fallback"), "fallback");
+  const StatusOr<std::string> good = std::string("bytes");
+  EXPECT_EQ(good.value_or("fallback"), "bytes");
+}
+
 TEST(StatusTest, ReadFileBytesSaysWhyItCannotRead) {
   std::string out = "stale";
   bool too_large = true;

@@ -11,15 +11,12 @@
 #include "executor/sim/sweep.h"
 #include "tests/test_files.h"
 #include "tests/test_plan_parse.h"
+#include "tests/test_plans.h"
 
 namespace biimaps::executor::sim {
 namespace {
 
-const Plan& Mcm() {
-  static const Plan plan = ::biimaps::testing::LoadOk(
-      ::biimaps::testing::SourcePath("plans/mcm-4auv.xml"));
-  return plan;
-}
+using ::biimaps::testing::Mcm;
 
 FleetKey TestKey() {
   std::array<uint8_t, kFleetKeyBytes> bytes{};
@@ -43,9 +40,8 @@ SweepSpec Spec(bool keyed, double spoof, double replay) {
 }
 
 std::vector<SweepRow> Sweep(const SweepSpec& spec) {
-  std::string error;
-  auto rows = RunSweep(Mcm(), spec, {}, 2, nullptr, &error);
-  EXPECT_TRUE(rows) << error;
+  auto rows = RunSweep(Mcm(), spec, {}, 2, nullptr);
+  EXPECT_TRUE(rows.ok()) << rows.status().message();
   return rows.value_or(std::vector<SweepRow>{});
 }
 

@@ -376,9 +376,8 @@ sim::RunResult DryRun(const Plan& plan, double comm, uint64_t seed) {
   c.seed = seed;
   c.mines = 2;
   c.max_time_s = 4 * 3600;
-  std::string error;
-  std::optional<sim::RunResult> r = sim::Simulate(plan, c, nullptr, &error);
-  EXPECT_TRUE(r) << error;
+  StatusOr<sim::RunResult> r = sim::Simulate(plan, c, nullptr);
+  EXPECT_TRUE(r.ok()) << r.status().message();
   return r.value_or(sim::RunResult{});
 }
 

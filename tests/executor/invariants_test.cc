@@ -112,9 +112,8 @@ TEST(InvariantTest, GeneratedPlansKeepEveryInvariantUnderRandomLoss) {
       c.check_invariants = true;
       // Half the runs get every frame through after a lossy start.
       if (trial % 2 == 1) c.comm_restore_s = draw.Uniform(0.0, 900.0);
-      std::string error;
-      std::optional<RunResult> run = Simulate(plan, c, nullptr, &error);
-      ASSERT_TRUE(run) << error;
+      StatusOr<RunResult> run = Simulate(plan, c, nullptr);
+      ASSERT_TRUE(run.ok()) << run.status().message();
       EXPECT_EQ(run->invariant_violation, "")
           << FamilyMemberName(21, member) << " comm " << c.comm << " seed "
           << c.seed;
@@ -137,9 +136,8 @@ TEST(InvariantTest, ExamplePlansKeepEveryInvariant) {
       c.seed = 7;
       c.check_invariants = true;
       c.comm_restore_s = comm < 1 ? 1200 : -1;
-      std::string error;
-      std::optional<RunResult> run = Simulate(*loaded.plan, c, nullptr, &error);
-      ASSERT_TRUE(run) << error;
+      StatusOr<RunResult> run = Simulate(*loaded.plan, c, nullptr);
+      ASSERT_TRUE(run.ok()) << run.status().message();
       EXPECT_EQ(run->invariant_violation, "") << path << " comm " << comm;
     }
   }

@@ -207,10 +207,8 @@ TEST(McmFamilyTest, MinesLieInTheLegsLanesAndRunsAchieveEveryGoal) {
       config.system = system;
       config.vehicles = 2 + i % 3;
       config.seed = i;
-      std::string error;
-      const std::optional<RunResult> run =
-          Simulate(plan, config, nullptr, &error);
-      ASSERT_TRUE(run) << error;
+      const StatusOr<RunResult> run = Simulate(plan, config, nullptr);
+      ASSERT_TRUE(run.ok()) << run.status().message();
       EXPECT_FALSE(run->timed_out) << SystemName(system);
       EXPECT_EQ(run->achieved, run->goals) << SystemName(system);
     }

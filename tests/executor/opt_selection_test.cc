@@ -257,10 +257,10 @@ TEST(MissionCostSelectionTest, SimulatedRunsAreDeterministicAndComplete) {
   for (uint32_t n : {2u, 3u, 4u}) {
     for (double comm : {1.0, 0.1}) {
       std::ostringstream a, b;
-      std::string error;
-      const auto x = sim::Simulate(plan, OptConfig(n, comm, 5), &a, &error);
-      const auto y = sim::Simulate(plan, OptConfig(n, comm, 5), &b, &error);
-      ASSERT_TRUE(x && y) << error;
+      const auto x = sim::Simulate(plan, OptConfig(n, comm, 5), &a);
+      const auto y = sim::Simulate(plan, OptConfig(n, comm, 5), &b);
+      ASSERT_TRUE(x.ok()) << x.status().message();
+      ASSERT_TRUE(y.ok()) << y.status().message();
       EXPECT_EQ(a.str(), b.str());
       EXPECT_EQ(x->time_s, y->time_s);
       EXPECT_FALSE(x->timed_out);

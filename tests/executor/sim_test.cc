@@ -17,6 +17,7 @@
 #include "schema/plan_schema.h"
 #include "tests/executor/test_plan.h"
 #include "tests/test_files.h"
+#include "tests/test_plans.h"
 
 using ::testing::HasSubstr;
 
@@ -29,18 +30,13 @@ std::string Repo(const std::string& path) {
   return std::string(BIIMAPS_SOURCE_DIR) + "/" + path;
 }
 
-const Plan& Mcm() {
-  static const Plan plan =
-      ::biimaps::testing::LoadOk(Repo("plans/mcm-4auv.xml"));
-  return plan;
-}
+using ::biimaps::testing::Mcm;
 
 RunResult RunSim(const Plan& plan, const SimConfig& c,
                  std::string* log = nullptr) {
   std::ostringstream out;
-  std::string error;
-  std::optional<RunResult> r = Simulate(plan, c, log ? &out : nullptr, &error);
-  EXPECT_TRUE(r) << error;
+  StatusOr<RunResult> r = Simulate(plan, c, log ? &out : nullptr);
+  EXPECT_TRUE(r.ok()) << r.status().message();
   if (log != nullptr) *log = out.str();
   return r.value_or(RunResult{});
 }
@@ -246,9 +242,8 @@ TEST(SimTest, StatusLinesCanBeLeftOut) {
   TimelineOptions options;
   options.status_lines = false;
   std::ostringstream out;
-  std::string error;
-  ASSERT_TRUE(Simulate(Mcm(), Config(System::kBiimaps, 2, 0.5, 7), options,
-                       &out, &error));
+  ASSERT_TRUE(
+      Simulate(Mcm(), Config(System::kBiimaps, 2, 0.5, 7), options, &out).ok());
   std::istringstream golden(
       ReadFile(Repo("tests/data/executor/mcm-2auv-comm50-seed7.log")));
   std::string expected, line;
@@ -365,19 +360,18 @@ TEST(SimTest, ALeakTakesOneVehicleOutAndBiimapsCoversItsWork) {
 }
 
 TEST(SimTest, ConfigurationErrorsAreReportedNotCrashed) {
-  std::string error;
   SimConfig c = Config(System::kBiimaps, 5, 1.0, 1);
-  EXPECT_FALSE(Simulate(Mcm(), c, nullptr, &error));
-  EXPECT_EQ(error, "--vehicles must be 1..4 (the plan's fleet)");
+  EXPECT_EQ(Simulate(Mcm(), c, nullptr).status().message(),
+            "--vehicles must be 1..4 (the plan's fleet)");
   c.vehicles = 2;
   c.comm = 1.5;
-  EXPECT_FALSE(Simulate(Mcm(), c, nullptr, &error));
-  EXPECT_EQ(error, "--comm must be in [0, 1]");
+  EXPECT_EQ(Simulate(Mcm(), c, nullptr).status().message(),
+            "--comm must be in [0, 1]");
   Plan no_fleet =
       testing::ParseClean("<plan name=\"n\" format=\"1\"><goal name=\"M\">" +
                           testing::Waypoint("W", 1, 1) + "</goal></plan>");
-  EXPECT_FALSE(Simulate(no_fleet, SimConfig{}, nullptr, &error));
-  EXPECT_EQ(error, "the plan has no fleet to simulate");
+  EXPECT_EQ(Simulate(no_fleet, SimConfig{}, nullptr).status().message(),
+            "the plan has no fleet to simulate");
 }
 
 // The stoplight scripts are tested in stoplight_test.cc.
@@ -441,9 +435,7 @@ TEST(SurveyTest, TheSidescanCurveHasANadirGapAPlateauAndAFallOff) {
 TEST(SimTest, ABadSidescanModelIsRefused) {
   SimConfig c = Config(System::kBiimaps, 2, 1.0, 1);
   c.sidescan.nadir_fraction = 0.8;  // beyond the plateau's end
-  std::string error;
-  EXPECT_FALSE(Simulate(Mcm(), c, nullptr, &error));
-  EXPECT_EQ(error,
+  EXPECT_EQ(Simulate(Mcm(), c, nullptr).status().message(),
             "the sidescan model needs 0 <= nadir <= plateau end <= 1 and a "
             "probability in [0, 1]");
 }

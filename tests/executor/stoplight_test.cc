@@ -17,6 +17,7 @@
 #include "schema/plan_schema.h"
 #include "schema/stoplight_schema.h"
 #include "tests/executor/test_plan.h"
+#include "tests/test_plans.h"
 
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -30,10 +31,7 @@ std::string Repo(const std::string& path) {
   return std::string(BIIMAPS_SOURCE_DIR) + "/" + path;
 }
 
-const Plan& Mcm() {
-  static const Plan plan = LoadOk(Repo("plans/mcm-4auv.xml"));
-  return plan;
-}
+using ::biimaps::testing::Mcm;
 const Plan& Identical() {
   static const Plan plan =
       LoadOk(Repo("tests/data/executor/mcm-4identical-8legs.xml"));
@@ -165,9 +163,8 @@ TEST(StoplightScriptTest, TheExampleScriptIsWhatRuns) {
   c.seed = 3;
   c.stoplight_scripts = &given;
   std::ostringstream log;
-  std::string error;
-  std::optional<RunResult> run = Simulate(Mcm(), c, &log, &error);
-  ASSERT_TRUE(run) << error;
+  StatusOr<RunResult> run = Simulate(Mcm(), c, &log);
+  ASSERT_TRUE(run.ok()) << run.status().message();
   EXPECT_EQ(run->achieved, run->goals);
   EXPECT_THAT(log.str(),
               HasSubstr("REMUS 1: waiting at stoplight before Leg 4"));
@@ -175,7 +172,7 @@ TEST(StoplightScriptTest, TheExampleScriptIsWhatRuns) {
   // The default rule's script has no such point.
   c.stoplight_scripts = nullptr;
   std::ostringstream plain;
-  ASSERT_TRUE(Simulate(Mcm(), c, &plain, &error));
+  ASSERT_TRUE(Simulate(Mcm(), c, &plain).ok());
   EXPECT_THAT(plain.str(), Not(HasSubstr("stoplight before")));
 }
 
@@ -198,9 +195,8 @@ TEST(StoplightRunTest, ALockStoplightWaitsToHearEveryVehicleAfterReachingIt) {
     c.comm = comm;
     c.seed = 2;
     std::ostringstream out;
-    std::string error;
-    std::optional<RunResult> run = Simulate(Locked(), c, &out, &error);
-    ASSERT_TRUE(run) << error;
+    StatusOr<RunResult> run = Simulate(Locked(), c, &out);
+    ASSERT_TRUE(run.ok()) << run.status().message();
     const std::string log = out.str();
     SCOPED_TRACE(log);
     const double wait =

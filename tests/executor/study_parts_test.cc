@@ -57,10 +57,10 @@ SweepPart Part(uint32_t index, uint32_t count, uint64_t grid = 7) {
 }
 
 std::string MergeError(const std::vector<SweepPart>& parts) {
-  std::string error;
   uint32_t trials = 0;
-  EXPECT_EQ(MergeStudyParts(parts, &trials, &error), std::nullopt);
-  return error;
+  const StatusOr<StudyResult> merged = MergeStudyParts(parts, &trials);
+  EXPECT_FALSE(merged.ok());
+  return merged.status().message();
 }
 
 TEST(StudyPartsTest, ThePartLineRoundTrips) {
@@ -81,10 +81,9 @@ TEST(StudyPartsTest, RowsAndLabelsReadBackExactly) {
   for (uint32_t count : {1u, 2u, 5u, 8u}) {
     std::vector<SweepPart> parts;
     for (uint32_t i = count; i-- > 0;) parts.push_back(Part(i, count));
-    std::string error;
     uint32_t trials = 0;
-    const auto merged = MergeStudyParts(parts, &trials, &error);
-    ASSERT_TRUE(merged.has_value()) << error;
+    const auto merged = MergeStudyParts(parts, &trials);
+    ASSERT_TRUE(merged.ok()) << merged.status().message();
     EXPECT_EQ(trials, 4u);
     EXPECT_EQ(merged->labels, kLabels);
     const StudyResult whole = Study(0, kLabels.size(), kLabels);

@@ -16,6 +16,7 @@
 #include "schema/plan_schema.h"
 
 using ::testing::HasSubstr;
+using ::testing::StartsWith;
 
 namespace biimaps::executor::sim {
 namespace {
@@ -210,11 +211,10 @@ StudySpec TinySpec() {
 
 TEST(StudyTest, ThreePlansTheSameBytesWhateverTheThreadCount) {
   const std::vector<StudyPlan> plans = TinyPlans();
-  std::string error;
-  auto one = RunStudy(plans, TinySpec(), 1, nullptr, &error);
-  ASSERT_TRUE(one) << error;
-  auto two = RunStudy(plans, TinySpec(), 2, nullptr, &error);
-  ASSERT_TRUE(two) << error;
+  auto one = RunStudy(plans, TinySpec(), 1, nullptr);
+  ASSERT_TRUE(one.ok()) << one.status().message();
+  auto two = RunStudy(plans, TinySpec(), 2, nullptr);
+  ASSERT_TRUE(two.ok()) << two.status().message();
   EXPECT_EQ(StudySummaryCsv(one->cells), StudySummaryCsv(two->cells));
   EXPECT_EQ(StudyRunsCsv(*one), StudyRunsCsv(*two));
   EXPECT_EQ(StudyTable(one->cells), StudyTable(two->cells));
@@ -232,9 +232,8 @@ TEST(StudyTest, ThreePlansTheSameBytesWhateverTheThreadCount) {
 
 TEST(StudyTest, EachPlanIsItsOwnSweepWithItsOwnSeed) {
   const std::vector<StudyPlan> plans = TinyPlans();
-  std::string error;
-  auto study = RunStudy(plans, TinySpec(), 2, nullptr, &error);
-  ASSERT_TRUE(study) << error;
+  auto study = RunStudy(plans, TinySpec(), 2, nullptr);
+  ASSERT_TRUE(study.ok()) << study.status().message();
   for (size_t i = 0; i < plans.size(); ++i) {
     SweepSpec sweep;
     sweep.systems = TinySpec().systems;
@@ -242,8 +241,8 @@ TEST(StudyTest, EachPlanIsItsOwnSweepWithItsOwnSeed) {
     sweep.comms = TinySpec().comms;
     sweep.trials = TinySpec().trials;
     sweep.seed = PlanSweepSeed(TinySpec().seed, i);
-    auto rows = RunSweep(plans[i].plan, sweep, {}, 2, nullptr, &error);
-    ASSERT_TRUE(rows) << error;
+    auto rows = RunSweep(plans[i].plan, sweep, {}, 2, nullptr);
+    ASSERT_TRUE(rows.ok()) << rows.status().message();
     std::string expected, actual;
     for (const SweepRow& r : *rows) expected += SweepCsvLine(r);
     for (const SweepRow& r : study->rows[i]) actual += SweepCsvLine(r);
@@ -257,9 +256,9 @@ TEST(StudyTest, AFleetSizeAPlanDoesNotHaveIsAnErrorNamingThePlan) {
   std::vector<StudyPlan> plans = TinyPlans();
   StudySpec spec = TinySpec();
   spec.vehicles = {9};
-  std::string error;
-  EXPECT_FALSE(RunStudy(plans, spec, 1, nullptr, &error));
-  EXPECT_EQ(error.rfind("mcm-5-000: ", 0), 0u) << error;
+  const StatusOr<StudyResult> study = RunStudy(plans, spec, 1, nullptr);
+  ASSERT_FALSE(study.ok());
+  EXPECT_THAT(study.status().message(), StartsWith("mcm-5-000: "));
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ void BM_OneRun(benchmark::State& state) {
   uint64_t seed = 1;
   for (auto _ : state) {
     c.seed = seed++;
-    std::optional<RunResult> r = Simulate(Mcm(), c, nullptr, nullptr);
+    StatusOr<RunResult> r = Simulate(Mcm(), c, nullptr);
     simulated += r->time_s;
   }
   state.counters["sim_s_per_s"] =
@@ -48,7 +48,7 @@ void BM_PaperSweep(benchmark::State& state) {
   spec.trials = 10;
   for (auto _ : state) {
     auto rows = RunSweep(Mcm(), spec, {}, static_cast<unsigned>(state.range(0)),
-                         nullptr, nullptr);
+                         nullptr);
     benchmark::DoNotOptimize(rows);
   }
 }

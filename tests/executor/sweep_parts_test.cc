@@ -39,9 +39,9 @@ SweepPart Part(uint32_t index, uint32_t count, size_t rows,
 }
 
 std::string MergeError(const std::vector<SweepPart>& parts) {
-  std::string error;
-  EXPECT_EQ(MergeSweepParts(parts, &error), std::nullopt);
-  return error;
+  const StatusOr<std::string> merged = MergeSweepParts(parts);
+  EXPECT_FALSE(merged.ok());
+  return merged.status().message();
 }
 
 TEST(SweepPartsTest, ThePartLineRoundTrips) {
@@ -77,11 +77,12 @@ TEST(SweepPartsTest, FingerprintsDifferAndAreStable) {
 }
 
 TEST(SweepPartsTest, PartsInAnyOrderMergeToTheWhole) {
-  std::string error;
   for (uint32_t count : {1u, 2u, 3u, 7u, 20u}) {  // 20 > rows: empty shards
     std::vector<SweepPart> parts;
     for (uint32_t i = count; i-- > 0;) parts.push_back(Part(i, count, 13));
-    EXPECT_EQ(MergeSweepParts(parts, &error), Whole(13)) << count << error;
+    const StatusOr<std::string> merged = MergeSweepParts(parts);
+    ASSERT_TRUE(merged.ok()) << count << merged.status().message();
+    EXPECT_EQ(*merged, Whole(13)) << count;
   }
 }
 

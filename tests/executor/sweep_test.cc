@@ -12,17 +12,14 @@
 #include "schema/plan_schema.h"
 #include "tests/test_files.h"
 #include "tests/test_plan_parse.h"
+#include "tests/test_plans.h"
 
 using ::testing::HasSubstr;
 
 namespace biimaps::executor::sim {
 namespace {
 
-const Plan& Mcm() {
-  static const Plan plan = ::biimaps::testing::LoadOk(
-      ::biimaps::testing::SourcePath("plans/mcm-4auv.xml"));
-  return plan;
-}
+using ::biimaps::testing::Mcm;
 
 SweepSpec Small() {
   SweepSpec spec;
@@ -41,10 +38,9 @@ std::string Csv(const std::vector<SweepRow>& rows) {
 }
 
 std::string RunCsv(const SweepSpec& spec, Shard shard, unsigned jobs) {
-  std::string error;
-  auto rows = RunSweep(Mcm(), spec, shard, jobs, nullptr, &error);
-  EXPECT_TRUE(rows) << error;
-  return rows ? Csv(*rows) : "";
+  auto rows = RunSweep(Mcm(), spec, shard, jobs, nullptr);
+  EXPECT_TRUE(rows.ok()) << rows.status().message();
+  return rows.ok() ? Csv(*rows) : "";
 }
 
 TEST(SweepTest, TheSameBytesWhateverTheThreadCount) {
@@ -64,8 +60,7 @@ TEST(SweepTest, ShardsConcatenateToTheWholeSweep) {
 }
 
 TEST(SweepTest, RowsComeInAFixedOrderWithSharedTrialSeeds) {
-  std::string error;
-  auto rows = RunSweep(Mcm(), Small(), {}, 2, nullptr, &error);
+  auto rows = RunSweep(Mcm(), Small(), {}, 2, nullptr);
   ASSERT_TRUE(rows);
   const SweepRow& first = rows->front();
   EXPECT_EQ(first.system, System::kBiimaps);
@@ -106,29 +101,25 @@ TEST(SweepTest, CsvLinesAreFixedPrecisionAndParseBack) {
   const std::string undefined = SweepCsvLine(late);
   EXPECT_EQ(undefined,
             "biimaps-2x,3,0.30,7,123,21600.0,1,,1.0000,0.4000,1.0000,\n");
-  std::string error;
   auto points =
       ParseSweepCsv(std::string(kSweepCsvHeader) + "\n" + line +
-                        std::string(kSweepCsvHeader) + "\n" + line + undefined,
-                    &error);
-  ASSERT_TRUE(points) << error;
+                    std::string(kSweepCsvHeader) + "\n" + line + undefined);
+  ASSERT_TRUE(points.ok()) << points.status().message();
   ASSERT_EQ(points->size(), 2u);  // the undefined row is no point
   EXPECT_EQ((*points)[0].system, "biimaps-2x");
   EXPECT_EQ((*points)[0].efficiency, 92.59);
   // The layout before timed_out still reads.
   points = ParseSweepCsv(
       "system,vehicles,comm,trial,seed,time_s,t,r,m,x,efficiency\n"
-      "stoplight,2,0.50,1,9,3000.0,0.9000,1.0000,1.0000,1.0000,90.00\n",
-      &error);
-  ASSERT_TRUE(points) << error;
+      "stoplight,2,0.50,1,9,3000.0,0.9000,1.0000,1.0000,1.0000,90.00\n");
+  ASSERT_TRUE(points.ok()) << points.status().message();
   ASSERT_EQ(points->size(), 1u);
   EXPECT_EQ((*points)[0].efficiency, 90);
   for (const char* bad :
        {"biimaps,3,x\n", "biimaps,3,0.30,7,123,1.0,2,0.9,1,1,1,90\n",
         "biimaps,3,0.30,7,123,1.0,0,0.9,1,1,1,nan\n",
         "biimaps,3,0.30,7,123,1.0,0.9,1,1,1,\n"}) {
-    EXPECT_FALSE(ParseSweepCsv(bad, &error)) << bad;
-    EXPECT_EQ(error,
+    EXPECT_EQ(ParseSweepCsv(bad).status().message(),
               "line 1: not a row of "
               "'system,vehicles,comm,trial,seed,time_s,timed_out,t,r,m,x,"
               "efficiency'");
@@ -144,9 +135,8 @@ TEST(SweepTest, TimedOutRunsAreFlaggedAndNeverOnTime) {
   spec.trials = 8;
   spec.seed = 3;
   spec.base.max_time_s = 2850;
-  std::string error;
-  auto rows = RunSweep(Mcm(), spec, {}, 2, nullptr, &error);
-  ASSERT_TRUE(rows) << error;
+  auto rows = RunSweep(Mcm(), spec, {}, 2, nullptr);
+  ASSERT_TRUE(rows.ok()) << rows.status().message();
   double sum = 0;
   uint32_t finished = 0;
   for (int i = 0; i < 8; ++i) {  // biimaps at 100 %: the reference runs
@@ -189,9 +179,8 @@ TEST(SweepTest, ACellWhoseReferenceRunsAllTimedOutHasNoTime) {
   spec.comms = {1.0, 0.5};
   spec.trials = 2;
   spec.base.max_time_s = 900;  // the wall survey waits for visibility
-  std::string error;
-  auto rows = RunSweep(harbour, spec, {}, 2, nullptr, &error);
-  ASSERT_TRUE(rows) << error;
+  auto rows = RunSweep(harbour, spec, {}, 2, nullptr);
+  ASSERT_TRUE(rows.ok()) << rows.status().message();
   for (const SweepRow& row : *rows) {
     EXPECT_TRUE(row.run.timed_out);
     EXPECT_FALSE(row.expected_time_s);
@@ -206,8 +195,8 @@ TEST(SweepTest, ACellWhoseReferenceRunsAllTimedOutHasNoTime) {
   // Given the world, the same sweep finishes and is scored.
   spec.base.world.push_back({FindVariable(harbour, "visibility"), 12});
   spec.base.messages.push_back({"hull-clear", "cad-cac", 0});
-  rows = RunSweep(harbour, spec, {}, 2, nullptr, &error);
-  ASSERT_TRUE(rows) << error;
+  rows = RunSweep(harbour, spec, {}, 2, nullptr);
+  ASSERT_TRUE(rows.ok()) << rows.status().message();
   for (const SweepRow& row : *rows) {
     EXPECT_FALSE(row.run.timed_out);
     EXPECT_TRUE(row.scores.efficiency);

@@ -70,9 +70,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::span<const uint8_t> frame(data + at + 2, length);
     at += 2 + length;
     now += 1 + (control >> 4);
-    std::optional<biimaps::StatusReport> report =
+    biimaps::StatusOr<biimaps::StatusReport> report =
         biimaps::DecodeFrame(frame, layout);
-    if (report) {
+    if (report.ok()) {
       for (Agent& agent : agents) {
         if (agent.self() != report->sender_index)
           agent.Receive(*report, now, (control & 1) != 0);

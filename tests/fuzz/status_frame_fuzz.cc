@@ -42,8 +42,8 @@ const std::vector<biimaps::FrameLayout>& Layouts() {
         auto plan = biimaps::ParsePlan(
             xml, "seed.xml", biimaps::schema::ValidatingOptions(), list);
         if (!plan || list.HasErrors()) std::abort();
-        auto layout = biimaps::FrameLayout::ForPlan(*plan, nullptr, reserved);
-        if (!layout) std::abort();
+        auto layout = biimaps::FrameLayout::ForPlan(*plan, reserved);
+        if (!layout.ok()) std::abort();
         out.push_back(*layout);
       }
     }
@@ -68,7 +68,7 @@ void Keyed(std::span<const uint8_t> frame, const biimaps::FrameLayout& layout) {
       biimaps::SealFrame(frame, 100, layout.fingerprint(), key);
   const bool decodes = !frame.empty() &&
                        frame.size() <= layout.content_bytes() &&
-                       biimaps::DecodeFrame(frame, layout).has_value();
+                       biimaps::DecodeFrame(frame, layout).ok();
   const biimaps::FrameVerdict first = gate.Open(sealed, 100, &report);
   if ((first == biimaps::FrameVerdict::kAccepted) != decodes) std::abort();
   if (decodes &&
@@ -86,14 +86,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const biimaps::FrameLayout& layout = layouts[data[0] % plans];
   std::span<const uint8_t> frame(data + 1, size - 1);
   Keyed(frame, layouts[plans + data[0] % plans]);
-  std::string error;
-  auto report = biimaps::DecodeFrame(frame, layout, &error);
-  if (!report) {
-    if (error.empty()) std::abort();  // a refusal always says why
+  auto report = biimaps::DecodeFrame(frame, layout);
+  if (!report.ok()) {
+    // a refusal always says why
+    if (report.status().message().empty()) std::abort();
     return 0;
   }
-  auto again = biimaps::EncodeFrame(*report, layout, &error);
-  if (!again) std::abort();
-  if (biimaps::DecodeFrame(*again, layout) != report) std::abort();
+  auto again = biimaps::EncodeFrame(*report, layout);
+  if (!again.ok()) std::abort();
+  auto back = biimaps::DecodeFrame(*again, layout);
+  if (!back.ok() || *back != *report) std::abort();
   return 0;
 }

@@ -32,10 +32,9 @@ Replay Record(const Plan& plan, SimConfig c,
               executor::sim::RunResult* result = nullptr) {
   ReplayRecorder recorder(plan);
   c.trace = &recorder;
-  std::string error;
-  auto run = executor::sim::Simulate(plan, c, nullptr, &error);
-  EXPECT_TRUE(run.has_value()) << error;
-  if (run && result) *result = *run;
+  auto run = executor::sim::Simulate(plan, c, nullptr);
+  EXPECT_TRUE(run.ok()) << run.status().message();
+  if (run.ok() && result) *result = *run;
   return recorder.replay();
 }
 
@@ -46,11 +45,10 @@ TEST(ReplayTest, TheTraceChangesNothingInTheRun) {
     SimConfig c = Config(plan);
     c.system = system;
     std::ostringstream plain, traced;
-    std::string error;
-    ASSERT_TRUE(executor::sim::Simulate(plan, c, &plain, &error)) << error;
+    ASSERT_TRUE(executor::sim::Simulate(plan, c, &plain).ok());
     ReplayRecorder recorder(plan);
     c.trace = &recorder;
-    ASSERT_TRUE(executor::sim::Simulate(plan, c, &traced, &error)) << error;
+    ASSERT_TRUE(executor::sim::Simulate(plan, c, &traced).ok());
     EXPECT_EQ(plain.str(), traced.str());
     EXPECT_FALSE(recorder.replay().events.empty());
   }

@@ -42,11 +42,10 @@ int main(int argc, char** argv) {
   biimaps::executor::sim::SimConfig config;
   config.vehicles = 2;
   config.seed = 1;
-  std::string error;
-  std::optional<biimaps::executor::sim::RunResult> run =
-      biimaps::executor::sim::Simulate(plan, config, nullptr, &error);
-  if (!run) {
-    std::cerr << error << '\n';
+  biimaps::StatusOr<biimaps::executor::sim::RunResult> run =
+      biimaps::executor::sim::Simulate(plan, config, nullptr);
+  if (!run.ok()) {
+    std::cerr << run.status().message() << '\n';
     return 1;
   }
   std::cout << plan.goals.size() << " goals, " << list.items().size()
