@@ -42,6 +42,7 @@ void Deep(benchmark::State& state) {
   const fs::path path = fs::temp_directory_path() /
                         ("biimaps-bench-deep-" + std::to_string(::getpid()));
   std::ofstream(path) << biimaps::testing::DeepPlan(depth);
+  // NOLINTNEXTLINE(clang-analyzer-deadcode.DeadStores): `_` only counts
   for (auto _ : state) {
     NullSink sink;
     benchmark::DoNotOptimize(biimaps::LoadPlanFileThen(
@@ -54,6 +55,7 @@ void Deep(benchmark::State& state) {
 void Attributes(benchmark::State& state) {
   const std::string xml =
       biimaps::testing::ManyAttributesPlan(static_cast<size_t>(state.range(0)));
+  // NOLINTNEXTLINE(clang-analyzer-deadcode.DeadStores): `_` only counts
   for (auto _ : state) {
     NullSink sink;
     benchmark::DoNotOptimize(biimaps::ParsePlan(
@@ -74,6 +76,7 @@ void OneLine(benchmark::State& state) {
         biimaps::MakeDiagnostic<biimaps::Code::kSchemaViolation>(
             "p.xml", lines.LocOf(at), "x"));
   }
+  // NOLINTNEXTLINE(clang-analyzer-deadcode.DeadStores): `_` only counts
   for (auto _ : state) {
     biimaps::report::SourceCache sources;
     sources.Add("p.xml", xml);
@@ -88,6 +91,7 @@ void Fleet(benchmark::State& state) {
   const std::optional<biimaps::Plan> plan = biimaps::ParsePlan(
       biimaps::testing::FleetPlan(3, static_cast<size_t>(state.range(0))),
       "fleet.xml", biimaps::schema::ValidatingOptions(), sink);
+  // NOLINTNEXTLINE(clang-analyzer-deadcode.DeadStores): `_` only counts
   for (auto _ : state) {
     benchmark::DoNotOptimize(biimaps::executor::Explore(*plan));
   }

@@ -18,13 +18,13 @@
 //   lsp_bench BIIMAPS PLAN [--edits N] [--requests N] [--gap MS] [--ab 1]
 #include <fcntl.h>
 #include <poll.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -222,9 +222,7 @@ int PairedEdits(const char* binary, const std::string& text, int edits,
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: lsp_bench BIIMAPS PLAN [--edits N] "
@@ -309,4 +307,17 @@ int main(int argc, char** argv) {
   Stop(server);
   std::printf("load average: %s\n", LoadAverage().c_str());
   return 0;
+}
+
+}  // namespace
+
+// What throws (a bad number in an option, a failed pipe) ends the run
+// with its message and exit 1.
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lsp_bench: %s\n", e.what());
+    return 1;
+  }
 }

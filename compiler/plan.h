@@ -157,7 +157,7 @@ struct Expr {
 // fields: one row each in compiler/operations.def.
 enum class OpKind : uint8_t {
 #define BIIMAPS_OPERATION(kind, element, number, op_class, caps, fields) \
-  kind = number,
+  kind = (number),
 #include "compiler/operations.def"
 #undef BIIMAPS_OPERATION
 };

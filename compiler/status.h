@@ -101,11 +101,11 @@ class [[nodiscard]] StatusOr {
   }
 
  private:
-  T& Checked() {
+  [[nodiscard]] T& Checked() {
     if (!value_) StatusOrHasNoValue(status_);
     return *value_;
   }
-  const T& Checked() const {
+  [[nodiscard]] const T& Checked() const {
     if (!value_) StatusOrHasNoValue(status_);
     return *value_;
   }

@@ -9,12 +9,16 @@
 #      libFuzzer coverage; every fuzz target for a bounded time
 #      (BIIMAPS_FUZZ_SECONDS, default 45);
 #   3. the whole suite again in the sanitizer build.
-# The gcc build compiles biimaps' own code with -Werror (BIIMAPS_WERROR);
-# the clang build does not yet: its warnings on all of the code have not
-# been cleaned. BIIMAPS_TIDY=1 runs clang-tidy (scripts/tidy.sh) beside
-# the stages, at the lowest CPU priority, so it takes only the cores the
-# stages leave idle, and its findings fail the run at the end; it is off
-# by default until the whole tree is clean under it.
+# Both builds compile biimaps' own code with -Werror (BIIMAPS_WERROR);
+# third-party headers come from system include directories, where neither
+# compiler warns.
+# clang-tidy (scripts/tidy.sh) runs beside the stages, at the lowest CPU
+# priority, so it takes only the cores the stages leave idle; its findings
+# fail the run at the end. It checks only the files whose content key
+# (scripts/tidy_keys.py: the file, every repository header it includes,
+# .clang-tidy, the flags) is not in scripts/tidy-verified.txt, the keys of
+# a run that found them clean: on a change, the changed files and every
+# file that includes a changed header. BIIMAPS_TIDY=0 leaves it out.
 # BIIMAPS_SANITIZE_STAGE=0 skips stages 2 and 3 (for a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,7 +33,7 @@ jobs=$(nproc)
 build=${BIIMAPS_BUILD_DIR:-build/test}
 
 tidy_log=$(mktemp)
-if [ "${BIIMAPS_TIDY:-0}" = 1 ]; then
+if [ "${BIIMAPS_TIDY:-1}" = 1 ]; then
   stage "clang-tidy, in the background (nice 19)"
   # Its own session, so that an early exit stops it and every clang-tidy
   # it started.
@@ -38,7 +42,7 @@ if [ "${BIIMAPS_TIDY:-0}" = 1 ]; then
   tidy_pid=$!
   trap 'kill -- -"$tidy_pid" 2>/dev/null || true' EXIT
 else
-  echo "clang-tidy: not run (BIIMAPS_TIDY=1 runs it)" >"$tidy_log"
+  echo "clang-tidy: not run (BIIMAPS_TIDY=0)" >"$tidy_log"
   tidy_pid=
 fi
 
@@ -60,7 +64,8 @@ if [ "${BIIMAPS_SANITIZE_STAGE:-1}" = 1 ]; then
   # and cheaper to compile and link than -O2 -g. Debug keeps assertions on.
   CC=clang CXX=clang++ cmake -S . -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" \
-    -DBIIMAPS_BUILD_TESTS=ON -DBIIMAPS_SANITIZE=address,undefined -DBIIMAPS_FUZZ=ON
+    -DBIIMAPS_BUILD_TESTS=ON -DBIIMAPS_SANITIZE=address,undefined -DBIIMAPS_FUZZ=ON \
+    -DBIIMAPS_WERROR=ON
   cmake --build "$san" -j"$jobs"
   export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp

@@ -52,6 +52,11 @@ if(NOT BIIMAPS_SANITIZE)
                    ${PROJECT_SOURCE_DIR})
 endif()
 
+# The content keys by which scripts/tidy.sh skips files known clean.
+add_test(NAME tidy_keys
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tidy_keys_test.sh
+                 ${PROJECT_SOURCE_DIR})
+
 # The Slurm recipe of docs/experiment.md against a throwaway single-node
 # Slurm (slurm-wlm and munge from scripts/install-deps.sh); skipped, with
 # a message, only when those are not installed.

@@ -35,10 +35,10 @@ inline std::string ManyAttributesPlan(size_t count) {
 // `count` sibling goals on one line, each with an unknown attribute; the
 // line holds non-ASCII names, so columns are not bytes.
 inline std::string OneLinePlan(size_t count) {
-  std::string xml = "<plan name=\"p\" format=\"1\"><goal name=\"root\">";
+  std::string xml = R"(<plan name="p" format="1"><goal name="root">)";
   for (size_t i = 0; i < count; ++i) {
     xml += "<goal name=\"\xC3\xA9t\xC3\xA9" + std::to_string(i) +
-           "\" bogus=\"1\"/>";
+           R"(" bogus="1"/>)";
   }
   xml += "</goal></plan>\n";
   return xml;
