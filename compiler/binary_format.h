@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The binary plan format (.bpl), version 1: constants and tags shared by
+// The binary plan format (.bpl), version 2 (version 1 is still read):
+// constants and tags shared by
 // the writer, the reader and `biimaps inspect`. The layout, byte by byte
 // and bit by bit, is docs/binary-format.md. The numbers below are written
 // to disk and must never change meaning; a retired tag stays as a comment.
@@ -13,6 +14,9 @@
 #define BIIMAPS_COMPILER_BINARY_FORMAT_H_
 
 #include <array>
+#include <bit>
+#include <charconv>
+#include <optional>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
@@ -24,7 +28,11 @@ namespace biimaps::bpl {
 // catch text-mode transfers, as PNG's signature does.
 inline constexpr std::array<uint8_t, 8> kMagic = {0x89, 'B',  'P',  'L',
                                                   '\r', '\n', 0x1A, '\n'};
-inline constexpr uint16_t kVersion = 1;
+// What the writer writes. The reader also reads every version from
+// kOldestVersion on (docs/binary-format.md, "Versions"): vehicles in the
+// field hold version-1 uploads.
+inline constexpr uint16_t kVersion = 2;
+inline constexpr uint16_t kOldestVersion = 1;
 
 // Byte offsets of the fixed header.
 inline constexpr size_t kVersionOffset = 8;
@@ -179,6 +187,18 @@ struct Widths {
 };
 inline constexpr uint32_t kWidthCount = 7;
 
+// Version 2's model-based codes (docs/binary-format.md, "Version 2").
+// Operation shapes (kind and presence bits) are coded by their place in a
+// move-to-front list of at most this many recent shapes.
+inline constexpr uint32_t kShapeListSize = 8;
+// A name's numeric suffix: at most this many trailing decimal digits.
+inline constexpr uint32_t kNameNumberDigits = 9;
+// Decimal pool entries: m * 10^q with m below 10^17 (the longest
+// shortest-round-trip spelling of a double) and q in this range.
+inline constexpr int32_t kMinDecimalExponent = -400;
+inline constexpr int32_t kMaxDecimalExponent = 400;
+inline constexpr uint64_t kMaxDecimalMantissa = 100'000'000'000'000'000ull;
+
 // Widths fixed by the format.
 inline constexpr uint32_t kWidthFieldBits = 5;   // a width w is stored as w-1
 inline constexpr uint32_t kIdBitsFieldBits = 5;  // id-bits stored as n-1
@@ -288,6 +308,91 @@ constexpr uint32_t ValueBits(uint64_t v) {
   uint32_t bits = 1;
   while (bits < 64 && (v >> bits) != 0) ++bits;
   return bits;
+}
+
+// A double as its shortest decimal spelling, +-mantissa * 10^exponent
+// (std::to_chars, which round-trips), for version 2's number pool.
+struct Decimal {
+  bool negative = false;
+  uint64_t mantissa = 0;
+  int32_t exponent = 0;
+};
+// The value a decimal spells (correctly rounded, std::from_chars);
+// nullopt when it is out of range or the mantissa or exponent is outside
+// the format's limits.
+inline std::optional<double> FromDecimal(const Decimal& d) {
+  if (d.mantissa >= kMaxDecimalMantissa || d.exponent < kMinDecimalExponent ||
+      d.exponent > kMaxDecimalExponent) {
+    return std::nullopt;
+  }
+  char buf[48];
+  char* const last = buf + sizeof buf;
+  char* p = buf;
+  if (d.negative) *p++ = '-';
+  auto m = std::to_chars(p, last - 8, d.mantissa);  // 20 digits at most
+  if (m.ec != std::errc()) return std::nullopt;
+  p = m.ptr;
+  *p++ = 'e';
+  auto q = std::to_chars(p, last, d.exponent);  // 11 characters at most
+  if (q.ec != std::errc()) return std::nullopt;
+  p = q.ptr;
+  double v = 0;
+  auto [end, ec] = std::from_chars(buf, p, v, std::chars_format::scientific);
+  if (ec != std::errc() || end != p) return std::nullopt;
+  return v;
+}
+// The shortest decimal of `v`; nullopt for NaN and the infinities, and
+// for any value whose decimal would not give its bits back.
+inline std::optional<Decimal> ToDecimal(double v) {
+  char buf[40];
+  auto [end, ec] =
+      std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  if (ec != std::errc()) return std::nullopt;
+  Decimal d;
+  const char* p = buf;
+  if (p < end && *p == '-') {
+    d.negative = true;
+    ++p;
+  }
+  int digits = 0;
+  for (; p < end && *p != 'e'; ++p) {
+    if (*p == '.') continue;
+    if (*p < '0' || *p > '9') return std::nullopt;  // inf, nan
+    d.mantissa = d.mantissa * 10 + static_cast<uint64_t>(*p - '0');
+    ++digits;
+  }
+  if (p == end || digits == 0 || digits > 17) return std::nullopt;
+  int exponent = 0;
+  const char* e = p + 1;
+  if (e < end && *e == '+') ++e;
+  if (std::from_chars(e, end, exponent).ec != std::errc()) return std::nullopt;
+  d.exponent = exponent - (digits - 1);
+  std::optional<double> back = FromDecimal(d);
+  if (!back || std::bit_cast<uint64_t>(*back) != std::bit_cast<uint64_t>(v))
+    return std::nullopt;
+  return d;
+}
+
+// A name split for version 2's names section: the stem and the numeric
+// suffix (at most kNameNumberDigits trailing digits, without leading
+// zeros unless it is "0"); has_number false when the name ends in no digit.
+struct NameParts {
+  std::string_view stem;
+  bool has_number = false;
+  uint32_t number = 0;
+};
+constexpr NameParts SplitName(std::string_view s) {
+  size_t j = s.size();
+  while (j > 0 && s.size() - j < kNameNumberDigits && s[j - 1] >= '0' &&
+         s[j - 1] <= '9') {
+    --j;
+  }
+  if (j == s.size()) return {s, false, 0};
+  while (j + 1 < s.size() && s[j] == '0') ++j;
+  NameParts parts{s.substr(0, j), true, 0};
+  for (size_t i = j; i < s.size(); ++i)
+    parts.number = parts.number * 10 + static_cast<uint32_t>(s[i] - '0');
+  return parts;
 }
 
 }  // namespace biimaps::bpl

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -131,6 +132,8 @@ class Decoder {
   bool EnableBits(Cursor& c, std::string& out);
   bool Params(Cursor& c, std::vector<ActionParam>& out);
   bool Coord(Cursor& c, Coordinate& out);
+  bool CoordByMode(Cursor& c, bpl::CoordMode mode, uint64_t at,
+                   Coordinate& out);
   bool Num(Cursor& c, biimaps::Number& out);
   bool NamesSection();
   void GenerateNames();
@@ -138,10 +141,30 @@ class Decoder {
   void DefaultConditions();
   bool Canonical(const BinaryInfo& info);
 
+  // Version 2's pieces (docs/binary-format.md, "Version 2").
+  bool NumbersV2(Cursor& c);
+  bool GoalFlagsV2(Cursor& c, Goal& g);
+  bool GoalRef(Cursor& c, GoalIndex owner, GoalIndex& out);
+  bool OperationV2(Cursor& c, GoalIndex g);
+  bool CoordV2(Cursor& c, Coordinate& out, bpl::OpField f);
+  void CopyField(biimaps::Operation& op, const biimaps::Operation& from,
+                 bpl::OpField f);
+  bool NamesV2(Cursor& c, uint64_t n);
+
   std::string_view bytes_;
   const std::string& file_;
   DiagnosticSink& sink_;
   bool failed_ = false;
+  bool v2_ = true;
+  // Version 2's operation shapes, most recent first, each with the goal
+  // of its last operation, and the coordinate columns (the writer's).
+  struct OpShape {
+    uint32_t kind = 0;
+    uint32_t present = 0;
+    GoalIndex last = 0;
+  };
+  std::vector<OpShape> shapes_;
+  std::array<uint64_t, 6> column_{};
   const BinaryInfo* info_ = nullptr;
   Plan plan_;
   bpl::Widths widths_;
@@ -188,12 +211,12 @@ std::optional<BinaryInfo> Decoder::Info() {
   BinaryInfo info;
   info.version =
       static_cast<uint16_t>(LittleEndian(bytes_, bpl::kVersionOffset, 2));
-  if (info.version != bpl::kVersion) {
+  if (info.version < bpl::kOldestVersion || info.version > bpl::kVersion) {
     sink_.Report(MakeDiagnostic<Code::kNotABinaryPlan>(
         file_, SourceLoc{},
-        fmt::format(
-            "unsupported binary version {} (this biimaps reads version {})",
-            info.version, bpl::kVersion),
+        fmt::format("unsupported binary version {} (this biimaps reads "
+                    "versions {} to {})",
+                    info.version, bpl::kOldestVersion, bpl::kVersion),
         bpl::kVersionOffset));
     return std::nullopt;
   }
@@ -321,7 +344,9 @@ bool Decoder::Finish(Cursor& c, Tag tag) {
 bool Decoder::Count(Cursor& c, uint64_t& n, std::string_view what,
                     uint32_t width) {
   uint64_t at = c.offset();
-  n = width == 0 ? c.in.ReadVarint(32) : c.in.Read(width);
+  n = width == 0 ? c.in.ReadVarint(32)
+      : v2_      ? c.in.ReadExpGolomb(32)
+                 : c.in.Read(width);
   if (c.in.failed())
     return Malformed(at, fmt::format("truncated {} count", what));
   if (n > c.in.remaining_bits()) {
@@ -414,6 +439,7 @@ bool Decoder::SymbolsSection() {
 
 bool Decoder::NumbersSection() {
   Cursor c = Open(Tag::kNumbers);
+  if (v2_) return NumbersV2(c) && Finish(c, Tag::kNumbers);
   uint64_t at = c.offset();
   uint64_t n32 = c.in.ReadVarint(32);
   uint64_t n64 = c.in.ReadVarint(32);
@@ -428,6 +454,46 @@ bool Decoder::NumbersSection() {
     numbers_.push_back(std::bit_cast<double>(c.in.ReadLittleEndian(8)));
   }
   return Finish(c, Tag::kNumbers);
+}
+
+// Version 2's pool (the writer's NumbersV2): each entry takes at least
+// one bit, so the count is bounded by the bits that remain.
+bool Decoder::NumbersV2(Cursor& c) {
+  uint64_t n = 0;
+  if (!Count(c, n, "number")) return false;
+  numbers_.reserve(static_cast<size_t>(n));
+  std::optional<bpl::Decimal> prev;
+  for (uint64_t i = 0; i < n; ++i) {
+    const uint64_t at = c.offset();
+    std::optional<bpl::Decimal> d;
+    if (c.in.ReadBool()) {
+      if (!prev) return Malformed(at, "a number continues no decimal");
+      const uint64_t delta = c.in.ReadExpGolomb(60);
+      if (c.in.failed() ||
+          delta >= bpl::kMaxDecimalMantissa - prev->mantissa - 1) {
+        return Malformed(at, "a decimal number is out of range");
+      }
+      d = *prev;
+      d->mantissa += delta + 1;
+    } else if (c.in.ReadBool()) {
+      d.emplace();
+      d->negative = c.in.ReadBool();
+      const int64_t q = c.in.ReadSignedExpGolomb(12);
+      d->mantissa = c.in.ReadExpGolomb(60);
+      if (c.in.failed()) return Malformed(at, "truncated number");
+      d->exponent = static_cast<int32_t>(q);  // |q| < 2^12
+    } else {
+      numbers_.push_back(std::bit_cast<double>(c.in.ReadLittleEndian(8)));
+      if (c.in.failed()) return Malformed(at, "truncated number");
+      prev.reset();
+      continue;
+    }
+    std::optional<double> v = bpl::FromDecimal(*d);
+    if (!v) return Malformed(at, "a decimal number is out of range");
+    numbers_.push_back(*v);
+    prev = d;
+  }
+  return true;
 }
 
 bool Decoder::DefinitionsSection() {
@@ -564,17 +630,33 @@ bool Decoder::GoalRecord(Cursor& c, GoalIndex i,
   // Built in place (a Goal is large); on failure the plan is dropped.
   Goal& g = plan_.goals.emplace_back();
   uint64_t at = c.offset();
-  uint64_t children = c.in.Read(widths_.count);
+  uint64_t children = v2_ ? c.in.ReadExpGolomb(32) : c.in.Read(widths_.count);
   uint64_t priority = c.in.Read(bpl::kPriorityBits);
-  g.floating = c.in.ReadBool();
-  g.execution_lock = c.in.ReadBool();
-  g.completion_lock = c.in.ReadBool();
-  g.explicit_id = c.in.ReadBool();
-  if (g.explicit_id) g.id = static_cast<uint32_t>(c.in.Read(plan_.id_bits));
-  uint64_t deps = c.in.Read(widths_.count);
-  uint64_t constraints = c.in.Read(widths_.count);
-  auto mode = static_cast<uint8_t>(c.in.Read(2));
-  bool has_op = c.in.ReadBool();
+  uint64_t deps = 0;
+  uint64_t constraints = 0;
+  uint8_t mode = 0;
+  bool has_op = false;
+  if (v2_) {
+    if (!GoalFlagsV2(c, g)) return false;
+    deps = c.in.ReadExpGolomb(32);
+    constraints = c.in.ReadExpGolomb(32);
+    // The condition mode follows from `floating` and one bit.
+    const bool explicit_condition = c.in.ReadBool();
+    mode = uint8_t(explicit_condition ? bpl::ConditionMode::kExplicit
+                   : g.floating       ? bpl::ConditionMode::kNone
+                                      : bpl::ConditionMode::kDefault);
+    has_op = c.in.ReadBool();
+  } else {
+    g.floating = c.in.ReadBool();
+    g.execution_lock = c.in.ReadBool();
+    g.completion_lock = c.in.ReadBool();
+    g.explicit_id = c.in.ReadBool();
+    if (g.explicit_id) g.id = static_cast<uint32_t>(c.in.Read(plan_.id_bits));
+    deps = c.in.Read(widths_.count);
+    constraints = c.in.Read(widths_.count);
+    mode = static_cast<uint8_t>(c.in.Read(2));
+    has_op = c.in.ReadBool();
+  }
   uint64_t suppressed = 0;
   if (!Count(c, suppressed, "suppressed code", widths_.count)) return false;
   for (uint64_t k = 0; k < suppressed; ++k) {
@@ -611,6 +693,22 @@ bool Decoder::GoalRecord(Cursor& c, GoalIndex i,
   counts.push_back(static_cast<uint32_t>(constraints));
   condition_mode_.push_back(mode);
   has_op_.push_back(has_op);
+  return true;
+}
+
+// Version 2's flags: 0 for none, or 1 and the four flags (and an
+// explicit id).
+bool Decoder::GoalFlagsV2(Cursor& c, Goal& g) {
+  if (!c.in.ReadBool()) return true;
+  g.floating = c.in.ReadBool();
+  g.execution_lock = c.in.ReadBool();
+  g.completion_lock = c.in.ReadBool();
+  g.explicit_id = c.in.ReadBool();
+  if (g.explicit_id) g.id = static_cast<uint32_t>(c.in.Read(plan_.id_bits));
+  if (c.in.ok() && !g.floating && !g.execution_lock && !g.completion_lock &&
+      !g.explicit_id) {
+    return Malformed(c, "a goal's flags are announced but all clear");
+  }
   return true;
 }
 
@@ -655,7 +753,8 @@ bool Decoder::GoalsSection() {
   // min_bits), so that a count the bytes cannot back reserves nothing
   // large, and a real plan's goals are never moved as the vector grows.
   const uint64_t min_bits =
-      4 * uint64_t{widths_.count} + bpl::kPriorityBits + 7;
+      v2_ ? bpl::kPriorityBits + 7  // 4 one-bit counts, flags, mode, op
+          : 4 * uint64_t{widths_.count} + bpl::kPriorityBits + 7;
   const auto room = static_cast<size_t>(
       std::min<uint64_t>(goal_count_, c.in.remaining_bits() / min_bits));
   plan_.goals.reserve(room);
@@ -718,9 +817,25 @@ bool Decoder::Dependency(Cursor& c, GoalIndex owner, ExprIndex& root) {
   e.kind = ExprKind::kCompleted;
   e.owner = owner;
   e.implicit = true;
-  if (!Index(c, widths_.goal, goal_count_, e.goal, "goal")) return false;
+  if (!GoalRef(c, owner, e.goal)) return false;
   root = static_cast<ExprIndex>(plan_.exprs.size());
   plan_.exprs.push_back(std::move(e));
+  return true;
+}
+
+// A goal reference: version 1 a Wg-bit index, version 2 the signed
+// distance from the owner (the writer's GoalRef).
+bool Decoder::GoalRef(Cursor& c, GoalIndex owner, GoalIndex& out) {
+  if (!v2_) return Index(c, widths_.goal, goal_count_, out, "goal");
+  const uint64_t at = c.offset();
+  const int64_t delta = c.in.ReadSignedExpGolomb(33);
+  if (c.in.failed()) return Malformed(at, "truncated goal reference");
+  const int64_t goal = int64_t{owner} + delta;
+  if (goal < 0 || static_cast<uint64_t>(goal) >= goal_count_) {
+    return Malformed(at, fmt::format("goal {} is out of range ({} of them)",
+                                     goal, goal_count_));
+  }
+  out = static_cast<GoalIndex>(goal);
   return true;
 }
 
@@ -760,8 +875,7 @@ bool Decoder::Node(Cursor& c, Expr& e, Logic logic, uint32_t& children) {
   switch (e.kind) {
     case ExprKind::kCompleted:
       e.is_this = c.in.ReadBool();
-      if (!e.is_this)
-        return Index(c, widths_.goal, goal_count_, e.goal, "goal");
+      if (!e.is_this) return GoalRef(c, e.owner, e.goal);
       if (logic != Logic::kCondition || !IsLeaf(plan_.goals[e.owner])) {
         return Malformed(at,
                          "'completed this' outside a leaf goal's condition");
@@ -779,7 +893,8 @@ bool Decoder::Node(Cursor& c, Expr& e, Logic logic, uint32_t& children) {
       return true;
     }
     case ExprKind::kAtLeast:
-      e.n = static_cast<uint32_t>(c.in.Read(widths_.count));
+      e.n = static_cast<uint32_t>(v2_ ? c.in.ReadExpGolomb(32)
+                                      : c.in.Read(widths_.count));
       [[fallthrough]];
     case ExprKind::kAnd:
     case ExprKind::kOr:
@@ -825,7 +940,10 @@ bool Decoder::OperationsSection() {
   Cursor c = Open(Tag::kOperations);
   for (GoalIndex i = 0; i < goal_count_; ++i) {
     if (!has_op_[i]) continue;
-    if (!Operation(c, plan_.goals[i].operation.emplace())) return false;
+    if (v2_ ? !OperationV2(c, i)
+            : !Operation(c, plan_.goals[i].operation.emplace())) {
+      return false;
+    }
   }
   return Finish(c, Tag::kOperations);
 }
@@ -915,6 +1033,138 @@ bool Decoder::Operation(Cursor& c, biimaps::Operation& op) {
   return c.in.ok() || Malformed(at, "truncated operation");
 }
 
+// Version 2 (the writer's OperationV2): the shape by its place in the
+// list of recent shapes, then per present field a copy of the template's
+// or the value.
+bool Decoder::OperationV2(Cursor& c, GoalIndex g) {
+  const uint64_t at = c.offset();
+  const uint64_t pos = c.in.ReadExpGolomb(8);
+  if (c.in.failed() || pos > shapes_.size()) {
+    return Malformed(at, fmt::format("operation shape {} is unknown", pos));
+  }
+  biimaps::Operation& op = plan_.goals[g].operation.emplace();
+  const biimaps::Operation* tmpl = nullptr;
+  if (pos == shapes_.size()) {
+    const uint64_t kind = c.in.Read(bpl::kOpKindBits);
+    if (c.in.failed() || kind >= bpl::kOpFieldsByKind.size()) {
+      return Malformed(at, fmt::format("operation kind {} is unknown", kind));
+    }
+    const uint32_t allowed = bpl::kOpFieldsByKind[kind];
+    uint32_t present = 0;
+    for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+      if (((allowed >> f) & 1) && c.in.ReadBool()) present |= 1u << f;
+    }
+    for (const OpShape& s : shapes_) {
+      if (s.kind == kind && s.present == present)
+        return Malformed(at, "a new operation shape repeats a listed one");
+    }
+    if (shapes_.size() == bpl::kShapeListSize) shapes_.pop_back();
+    shapes_.insert(shapes_.begin(),
+                   OpShape{static_cast<uint32_t>(kind), present, g});
+  } else {
+    tmpl = &*plan_.goals[shapes_[pos].last].operation;
+    std::rotate(shapes_.begin(), shapes_.begin() + static_cast<long>(pos),
+                shapes_.begin() + static_cast<long>(pos) + 1);
+    shapes_.front().last = g;
+  }
+  op.kind = static_cast<OpKind>(shapes_.front().kind);
+  const uint32_t present = shapes_.front().present;
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (((present >> f) & 1) == 0) continue;
+    const auto field = static_cast<bpl::OpField>(f);
+    if (tmpl && field != bpl::OpField::kParams && c.in.ReadBool()) {
+      CopyField(op, *tmpl, field);
+      continue;
+    }
+    const bool ok = field == bpl::OpField::kPosition
+                        ? CoordV2(c, op.position.emplace(), field)
+                    : field == bpl::OpField::kPositionTolerance
+                        ? CoordV2(c, op.position_tolerance.emplace(), field)
+                        : OpField(c, op, field);
+    if (!ok) return false;
+  }
+  return c.in.ok() || Malformed(at, "truncated operation");
+}
+
+// Field f of `from` into `op` (a template's field: the shapes agree).
+void Decoder::CopyField(biimaps::Operation& op, const biimaps::Operation& from,
+                        bpl::OpField f) {
+  using F = bpl::OpField;
+  switch (f) {
+    case F::kPosition:
+      op.position = from.position;
+      return;
+    case F::kHeading:
+      op.heading = from.heading;
+      return;
+    case F::kSpeed:
+      op.speed = from.speed;
+      return;
+    case F::kPositionTolerance:
+      op.position_tolerance = from.position_tolerance;
+      return;
+    case F::kHeadingTolerance:
+      op.heading_tolerance = from.heading_tolerance;
+      return;
+    case F::kEnable:
+      op.enable = from.enable;
+      return;
+    case F::kAbsolute:
+      op.absolute = from.absolute;
+      return;
+    case F::kLocal:
+      op.local = from.local;
+      return;
+    case F::kMode:
+      op.mode = from.mode;
+      return;
+    case F::kLegs:
+      op.legs = from.legs;
+      return;
+    case F::kLegLength:
+      op.leg_length = from.leg_length;
+      return;
+    case F::kSpacing:
+      op.spacing = from.spacing;
+      return;
+    case F::kDuration:
+      op.duration = from.duration;
+      return;
+    case F::kRadius:
+      op.radius = from.radius;
+      return;
+    case F::kRange:
+      op.range = from.range;
+      return;
+    case F::kActionType:
+      op.action_type = from.action_type;
+      return;
+    case F::kCapability:
+      op.capability = from.capability;
+      return;
+    case F::kParams:
+      return;  // never copied (the writer's OperationV2)
+  }
+}
+
+// Version 2's coordinate (the writer's CoordV2).
+bool Decoder::CoordV2(Cursor& c, Coordinate& out, bpl::OpField f) {
+  const uint64_t at = c.offset();
+  const auto mode = static_cast<bpl::CoordMode>(c.in.Read(2));
+  if (mode != bpl::CoordMode::kValue) return CoordByMode(c, mode, at, out);
+  const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
+  double* values[3] = {&out.value.x, &out.value.y, &out.value.z};
+  for (size_t k = 0; k < 3; ++k) {
+    if (c.in.ReadBool()) {
+      *values[k] = std::bit_cast<double>(column_[base + k]);
+    } else if (!Number(c, *values[k])) {
+      return false;
+    }
+    column_[base + k] = std::bit_cast<uint64_t>(*values[k]);
+  }
+  return c.in.ok() || Malformed(at, "truncated coordinate");
+}
+
 bool Decoder::OptionalNumber(Cursor& c, std::optional<double>& out) {
   double v = 0;
   if (!Number(c, v)) return false;
@@ -979,10 +1229,12 @@ bool Decoder::OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f) {
       op.local = c.in.ReadBool();
       return true;
     case F::kMode:
-      op.mode = static_cast<uint32_t>(c.in.ReadVarint(32));
+      op.mode = static_cast<uint32_t>(v2_ ? c.in.ReadExpGolomb(32)
+                                          : c.in.ReadVarint(32));
       return true;
     case F::kLegs:
-      op.legs = static_cast<uint32_t>(c.in.ReadVarint(32));
+      op.legs = static_cast<uint32_t>(v2_ ? c.in.ReadExpGolomb(32)
+                                          : c.in.ReadVarint(32));
       return true;
     case F::kLegLength:
       return Number(c, op.leg_length);
@@ -1007,6 +1259,11 @@ bool Decoder::OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f) {
 bool Decoder::Coord(Cursor& c, Coordinate& out) {
   uint64_t at = c.offset();
   auto mode = static_cast<bpl::CoordMode>(c.in.Read(2));
+  return CoordByMode(c, mode, at, out);
+}
+
+bool Decoder::CoordByMode(Cursor& c, bpl::CoordMode mode, uint64_t at,
+                          Coordinate& out) {
   switch (mode) {
     case bpl::CoordMode::kValue:
       return Number(c, out.value.x) && Number(c, out.value.y) &&
@@ -1053,18 +1310,22 @@ bool Decoder::NamesSection() {
       1 + plan_.definitions.size() + plan_.fleet.size() + goal_count_;
   if (n != want)
     return Malformed(c, fmt::format("{} names for {} named things", n, want));
-  if (!String(c, plan_.name, true)) return false;
+  if (v2_) {
+    if (!NamesV2(c, n)) return false;
+  } else if (!String(c, plan_.name, true)) {
+    return false;
+  }
   for (Definition& d : plan_.definitions) {
-    if (!String(c, d.name, true)) return false;
+    if (!v2_ && !String(c, d.name, true)) return false;
   }
   for (Vehicle& v : plan_.fleet) {
-    if (!String(c, v.name, true)) return false;
+    if (!v2_ && !String(c, v.name, true)) return false;
   }
   GoalNameSet goal_names(plan_.goals);
   for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
     Goal& g = plan_.goals[i];
     uint64_t at = c.offset();
-    if (!String(c, g.name, true)) return false;
+    if (!v2_ && !String(c, g.name, true)) return false;
     if (!goal_names.Insert(i)) {
       return Malformed(at, fmt::format("two goals are named '{}'", g.name));
     }
@@ -1083,6 +1344,51 @@ bool Decoder::NamesSection() {
     }
   }
   return Finish(c, Tag::kNames);
+}
+
+// Version 2's names (the writer's NamesV2), all n of them, into the plan,
+// its definitions, vehicles and goals. A name is built from the previous
+// one and at most its own bytes, and is at most 1024 characters (IsName),
+// so nothing grows beyond what the bits back.
+bool Decoder::NamesV2(Cursor& c, uint64_t n) {
+  std::string prev;
+  for (uint64_t i = 0; i < n; ++i) {
+    const uint64_t at = c.offset();
+    std::string name;
+    if (c.in.ReadBool()) {
+      const bpl::NameParts parts = bpl::SplitName(prev);
+      const int64_t delta = c.in.ReadSignedExpGolomb(32);
+      const int64_t number = int64_t{parts.number} + delta + 1;
+      if (c.in.failed() || i == 0 || !parts.has_number || number < 0 ||
+          number >= 1'000'000'000) {
+        return Malformed(at, "a numbered name continues no numbered name");
+      }
+      name = fmt::format("{}{}", parts.stem, number);
+    } else {
+      const uint64_t shared = c.in.ReadExpGolomb(32);
+      const uint64_t rest = c.in.ReadExpGolomb(32);
+      if (c.in.failed() || shared > prev.size() ||
+          rest > c.in.remaining_bits() / 8) {
+        return Malformed(at, "a name runs past the end of its section");
+      }
+      name = prev.substr(0, shared) + c.in.ReadBytes(rest);
+    }
+    if (!bpl::IsName(name)) {
+      return Malformed(at,
+                       "a name is empty, blank, too long or not clean UTF-8");
+    }
+    std::string* slot = i == 0 ? &plan_.name
+                        : i <= plan_.definitions.size()
+                            ? &plan_.definitions[i - 1].name
+                        : i <= plan_.definitions.size() + plan_.fleet.size()
+                            ? &plan_.fleet[i - 1 - plan_.definitions.size()].name
+                            : &plan_.goals[i - 1 - plan_.definitions.size() -
+                                           plan_.fleet.size()]
+                                   .name;
+    *slot = name;
+    prev = std::move(name);
+  }
+  return true;
 }
 
 // Stable names for a stripped binary (binary_reader.h).
@@ -1158,8 +1464,8 @@ void Decoder::DefaultConditions() {
 // Every accepted binary is the writer's own output for the plan it holds,
 // so decompile and recompile give it back byte for byte.
 bool Decoder::Canonical(const BinaryInfo& info) {
-  BinaryWriteResult again =
-      WriteBinaryPlan(plan_, {.strip_names = !info.has_names});
+  BinaryWriteResult again = internal::WriteBinaryPlanVersion(
+      plan_, {.strip_names = !info.has_names}, info.version);
   // The writer hashes the plan as it encodes it; only a plan it cannot
   // encode needs hashing here (the fingerprint is checked first).
   const uint64_t fingerprint =
@@ -1187,6 +1493,7 @@ bool Decoder::Canonical(const BinaryInfo& info) {
 
 std::optional<Plan> Decoder::Body(const BinaryInfo& info) {
   info_ = &info;
+  v2_ = info.version >= 2;
   bool ok = PlanSection() && SymbolsSection() && NumbersSection() &&
             DefinitionsSection() && WorldSection() && FleetSection() &&
             TargetsSection() && GoalsSection() && ExpressionsSection() &&

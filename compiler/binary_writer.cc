@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <bit>
 #include <cfloat>
 #include <cmath>
@@ -111,8 +113,9 @@ class NumberTable {
 // sized to them. One code path for both, so the tables always match.
 class Encoder {
  public:
-  Encoder(const Plan& plan, const BinaryWriteOptions& options)
-      : plan_(plan), options_(options) {}
+  Encoder(const Plan& plan, const BinaryWriteOptions& options,
+          uint16_t version)
+      : plan_(plan), options_(options), v2_(version >= 2), version_(version) {}
 
   BinaryWriteResult Run();
 
@@ -158,9 +161,32 @@ class Encoder {
     if (error_.empty()) error_ = std::move(message);
   }
 
+  // Version 2's pieces (docs/binary-format.md, "Version 2").
+  void NamesV2(BitWriter& w);
+  void NumbersV2(BitWriter& w);
+  void GoalRef(BitWriter& w, GoalIndex goal);
+  void OperationV2(BitWriter& w, GoalIndex g);
+  bool SameField(const biimaps::Operation& a, const biimaps::Operation& b,
+                 bpl::OpField f) const;
+  void CoordV2(BitWriter& w, const Coordinate& c, bpl::OpField f);
+
   const Plan& plan_;
   BinaryWriteOptions options_;
+  bool v2_ = true;
+  uint16_t version_ = bpl::kVersion;
   bool collecting_ = true;
+  // Version 2: the goal whose expressions are being written (goal
+  // references are deltas from it), the recent operation shapes (kind,
+  // presence bits) with the goal of the last operation of each, most
+  // recent first, and the last value of each coordinate column.
+  GoalIndex owner_ = 0;
+  struct OpShape {
+    uint32_t kind = 0;
+    uint32_t present = 0;
+    GoalIndex last = 0;
+  };
+  std::vector<OpShape> shapes_;
+  std::array<uint64_t, 6> column_{};
   // Symbols point into plan_'s strings. The first pass fills the map; the
   // second numbers them in sorted order.
   std::unordered_map<std::string_view, uint32_t> symbols_;
@@ -249,7 +275,7 @@ BinaryWriteResult Encoder::Assemble(
     table.WriteVarint(size);
   }
   BitWriter fixed;
-  fixed.WriteLittleEndian(bpl::kVersion, 2);
+  fixed.WriteLittleEndian(version_, 2);
   fixed.WriteLittleEndian(options_.strip_names ? 0 : bpl::kFlagNames, 2);
   fixed.WriteLittleEndian(result.fingerprint, 8);
   const uint64_t length = bpl::kMagic.size() + 16 + table.bytes().size() +
@@ -341,7 +367,8 @@ void Encoder::Finalise() {
   std::vector<uint64_t> numbers = numbers_.Keys();
   std::sort(numbers.begin(), numbers.end());
   for (uint64_t bits : numbers) {
-    (IsFloat32Exact(std::bit_cast<double>(bits)) ? pool32_ : pool64_)
+    // Version 2 keeps one list (NumbersV2).
+    (v2_ || IsFloat32Exact(std::bit_cast<double>(bits)) ? pool32_ : pool64_)
         .push_back(bits);
   }
   i = 0;
@@ -423,7 +450,19 @@ void Encoder::WNum(BitWriter& w, double v) {
 void Encoder::WCount(BitWriter& w, uint64_t n) {
   if (n > UINT32_MAX) return Fail("a list is longer than 2^32 entries");
   max_count_ = std::max(max_count_, n);
-  if (!collecting_) w.Write(n, widths_.count);
+  if (collecting_) return;
+  if (v2_) return w.WriteExpGolomb(n);
+  w.Write(n, widths_.count);
+}
+
+// Version 2: a goal reference in an expression as the signed distance
+// from the goal that owns the expression (most point at siblings and
+// children, a few goals away).
+void Encoder::GoalRef(BitWriter& w, GoalIndex goal) {
+  if (!v2_) return WIndex(w, goal, plan_.goals.size(), widths_.goal, "goal");
+  if (goal >= plan_.goals.size()) return Fail("unresolved reference to a goal");
+  if (!collecting_)
+    w.WriteSignedExpGolomb(int64_t{goal} - int64_t{owner_});
 }
 
 void Encoder::WIndex(BitWriter& w, uint64_t i, uint64_t size, uint32_t bits,
@@ -447,6 +486,7 @@ void Encoder::PlanSection(BitWriter& w) {
 }
 
 void Encoder::NamesSection(BitWriter& w) {
+  if (v2_) return NamesV2(w);
   auto name = [&](const std::string& s) {
     if (!bpl::IsName(s)) {
       Fail(fmt::format(
@@ -454,6 +494,44 @@ void Encoder::NamesSection(BitWriter& w) {
     }
     w.WriteVarint(s.size());
     w.WriteBytes(s);
+  };
+  w.WriteVarint(1 + plan_.definitions.size() + plan_.fleet.size() +
+                plan_.goals.size());
+  name(plan_.name);
+  for (const Definition& d : plan_.definitions) name(d.name);
+  for (const Vehicle& v : plan_.fleet) name(v.name);
+  for (const Goal& g : plan_.goals) name(g.name);
+}
+
+// Version 2: each name against the one before it. 1 and the difference
+// of the numeric suffixes when the stems agree ("G4.17" after "G4.16":
+// 2 bits); otherwise 0, the length of the prefix shared with the previous
+// name, and the rest as a string.
+void Encoder::NamesV2(BitWriter& w) {
+  std::string_view prev;
+  auto name = [&](const std::string& s) {
+    if (!bpl::IsName(s)) {
+      Fail(fmt::format(
+          "the name '{}' is blank, too long, or holds a control character", s));
+    }
+    const bpl::NameParts a = bpl::SplitName(prev);
+    const bpl::NameParts b = bpl::SplitName(s);
+    const bool numbered = !prev.empty() && a.has_number && b.has_number &&
+                          a.stem == b.stem;
+    w.WriteBool(numbered);
+    if (numbered) {
+      w.WriteSignedExpGolomb(int64_t{b.number} - int64_t{a.number} - 1);
+    } else {
+      size_t shared = 0;
+      while (shared < prev.size() && shared < s.size() &&
+             prev[shared] == s[shared]) {
+        ++shared;
+      }
+      w.WriteExpGolomb(shared);
+      w.WriteExpGolomb(s.size() - shared);
+      w.WriteBytes(std::string_view(s).substr(shared));
+    }
+    prev = s;
   };
   w.WriteVarint(1 + plan_.definitions.size() + plan_.fleet.size() +
                 plan_.goals.size());
@@ -472,6 +550,7 @@ void Encoder::SymbolsSection(BitWriter& w) {
 }
 
 void Encoder::NumbersSection(BitWriter& w) {
+  if (v2_) return NumbersV2(w);
   w.WriteVarint(pool32_.size());
   w.WriteVarint(pool64_.size());
   for (uint64_t bits : pool32_) {
@@ -479,6 +558,49 @@ void Encoder::NumbersSection(BitWriter& w) {
     w.WriteLittleEndian(std::bit_cast<uint32_t>(f), 4);
   }
   for (uint64_t bits : pool64_) w.WriteLittleEndian(bits, 8);
+}
+
+// Version 2: one list in bit-pattern order. An entry whose shortest
+// decimal is +-m*10^q continues the previous decimal entry when it has its
+// sign and can be written at its scale Q: "1", then m*10^(q-Q) minus the
+// previous mantissa minus 1 (values ascend, so mantissas do). Otherwise
+// "01", the sign, q and m; values without a decimal (NaN, infinities)
+// "00" and their 64 bits.
+void Encoder::NumbersV2(BitWriter& w) {
+  w.WriteVarint(pool32_.size());
+  std::optional<bpl::Decimal> prev;
+  for (uint64_t bits : pool32_) {
+    std::optional<bpl::Decimal> d = bpl::ToDecimal(std::bit_cast<double>(bits));
+    if (d && prev && d->negative == prev->negative &&
+        d->exponent >= prev->exponent &&
+        d->exponent - prev->exponent <= 17) {
+      uint64_t m = d->mantissa;
+      for (int32_t k = prev->exponent; k < d->exponent && m < UINT64_MAX / 10;
+           ++k) {
+        m *= 10;
+      }
+      if (m < bpl::kMaxDecimalMantissa && m > prev->mantissa &&
+          bpl::FromDecimal({d->negative, m, prev->exponent}) ==
+              std::optional<double>(std::bit_cast<double>(bits)) &&
+          std::bit_cast<uint64_t>(
+              *bpl::FromDecimal({d->negative, m, prev->exponent})) == bits) {
+        w.Write(1, 1);
+        w.WriteExpGolomb(m - prev->mantissa - 1);
+        prev->mantissa = m;
+        continue;
+      }
+    }
+    if (d) {
+      w.Write(1, 2);
+      w.WriteBool(d->negative);
+      w.WriteSignedExpGolomb(d->exponent);
+      w.WriteExpGolomb(d->mantissa);
+    } else {
+      w.Write(0, 2);
+      w.WriteLittleEndian(bits, 8);
+    }
+    prev = d;
+  }
 }
 
 void Encoder::DefinitionsSection(BitWriter& w) {
@@ -565,6 +687,32 @@ void Encoder::GoalsSection(BitWriter& w) {
     const Goal& g = plan_.goals[i];
     WCount(w, g.children.size());
     w.Write(static_cast<uint32_t>(g.priority), bpl::kPriorityBits);
+    if (v2_) {
+      // One bit for the common case of no flag and no explicit id; the
+      // condition mode follows from `floating` (none or default), so one
+      // bit says whether it is explicit.
+      const bool flags = g.floating || g.execution_lock || g.completion_lock ||
+                         g.explicit_id;
+      w.WriteBool(flags);
+      if (flags) {
+        w.WriteBool(g.floating);
+        w.WriteBool(g.execution_lock);
+        w.WriteBool(g.completion_lock);
+        w.WriteBool(g.explicit_id);
+        if (g.explicit_id) w.Write(g.id, plan_.id_bits);
+      }
+      WCount(w, g.dependencies.size());
+      WCount(w, g.constraints.size());
+      w.WriteBool(g.condition != kNone && !default_condition_[i]);
+      w.WriteBool(g.operation.has_value());
+      WCount(w, g.suppressed.size());
+      for (Code c : g.suppressed) {
+        if (static_cast<uint32_t>(c) > 999)
+          Fail("a suppressed code is above 999");
+        w.Write(static_cast<uint32_t>(c), bpl::kCodeBits);
+      }
+      continue;
+    }
     w.WriteBool(g.floating);
     w.WriteBool(g.execution_lock);
     w.WriteBool(g.completion_lock);
@@ -590,6 +738,7 @@ void Encoder::GoalsSection(BitWriter& w) {
 void Encoder::ExpressionsSection(BitWriter& w) {
   for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
     const Goal& g = plan_.goals[i];
+    owner_ = i;
     for (ExprIndex e : g.dependencies) Dependency(w, e);
     for (ExprIndex e : g.constraints) Tree(w, e);
     if (g.condition != kNone && !default_condition_[i]) {
@@ -599,8 +748,15 @@ void Encoder::ExpressionsSection(BitWriter& w) {
 }
 
 void Encoder::OperationsSection(BitWriter& w) {
-  for (const Goal& g : plan_.goals) {
-    if (g.operation) Operation(w, *g.operation);
+  shapes_.clear();
+  column_.fill(0);
+  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+    if (!plan_.goals[i].operation) continue;
+    if (v2_) {
+      OperationV2(w, i);
+    } else {
+      Operation(w, *plan_.goals[i].operation);
+    }
   }
 }
 
@@ -614,7 +770,7 @@ void Encoder::Dependency(BitWriter& w, ExprIndex root) {
                    e.children.empty();
   w.WriteBool(shorthand);
   if (!shorthand) return Tree(w, root);
-  WIndex(w, e.goal, plan_.goals.size(), widths_.goal, "goal");
+  GoalRef(w, e.goal);
 }
 
 // Pre-order, iteratively; children must come after their parent (plan.h).
@@ -641,8 +797,7 @@ void Encoder::Node(BitWriter& w, const Expr& e) {
   switch (e.kind) {
     case ExprKind::kCompleted:
       w.WriteBool(e.is_this);
-      if (!e.is_this)
-        WIndex(w, e.goal, plan_.goals.size(), widths_.goal, "goal");
+      if (!e.is_this) GoalRef(w, e.goal);
       want_children = 0;
       break;
     case ExprKind::kMessage:
@@ -778,9 +933,9 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
     case F::kLocal:
       return w.WriteBool(*op.local);
     case F::kMode:
-      return w.WriteVarint(*op.mode);
+      return v2_ ? w.WriteExpGolomb(*op.mode) : w.WriteVarint(*op.mode);
     case F::kLegs:
-      return w.WriteVarint(op.legs);
+      return v2_ ? w.WriteExpGolomb(op.legs) : w.WriteVarint(op.legs);
     case F::kLegLength:
       return WNum(w, op.leg_length);
     case F::kSpacing:
@@ -802,6 +957,141 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
         WSym(w, p.value);
       }
       return;
+  }
+}
+
+// Version 2: the operation's shape (kind and presence bits) by its place
+// in the list of recent shapes, or "new" (the list's size) and the shape;
+// then per present field 1 when it equals that field of the last
+// operation of the same shape (its template), else 0 and the value.
+// Params are always written: a copied list would cost one bit for any
+// number of entries.
+void Encoder::OperationV2(BitWriter& w, GoalIndex g) {
+  const biimaps::Operation& op = *plan_.goals[g].operation;
+  const auto kind = static_cast<uint32_t>(op.kind);
+  if (kind >= bpl::kOpFieldsByKind.size()) return Fail("unknown operation kind");
+  const uint32_t allowed = bpl::kOpFieldsByKind[kind];
+  uint32_t present = 0;
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (HasField(op, static_cast<bpl::OpField>(f))) present |= 1u << f;
+  }
+  if (uint32_t stray = present & ~allowed) {
+    return Fail(fmt::format("a {} operation cannot hold field {}",
+                            OpKindName(op.kind), std::countr_zero(stray)));
+  }
+  size_t pos = 0;
+  while (pos < shapes_.size() &&
+         (shapes_[pos].kind != kind || shapes_[pos].present != present)) {
+    ++pos;
+  }
+  w.WriteExpGolomb(pos);
+  const biimaps::Operation* tmpl = nullptr;
+  if (pos == shapes_.size()) {
+    w.Write(kind, bpl::kOpKindBits);
+    for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+      if ((allowed >> f) & 1) w.WriteBool((present >> f) & 1);
+    }
+    if (shapes_.size() == bpl::kShapeListSize) shapes_.pop_back();
+    shapes_.insert(shapes_.begin(), OpShape{kind, present, g});
+  } else {
+    tmpl = &*plan_.goals[shapes_[pos].last].operation;
+    std::rotate(shapes_.begin(), shapes_.begin() + static_cast<long>(pos),
+                shapes_.begin() + static_cast<long>(pos) + 1);
+    shapes_.front().last = g;
+  }
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (((present >> f) & 1) == 0) continue;
+    const auto field = static_cast<bpl::OpField>(f);
+    if (tmpl && field != bpl::OpField::kParams) {
+      const bool same = SameField(op, *tmpl, field);
+      w.WriteBool(same);
+      if (same) continue;
+    }
+    if (field == bpl::OpField::kPosition) {
+      CoordV2(w, *op.position, field);
+    } else if (field == bpl::OpField::kPositionTolerance) {
+      CoordV2(w, *op.position_tolerance, field);
+    } else {
+      OpField(w, op, field);
+    }
+  }
+}
+
+// Field f of a and b encode alike (geo, in its own section, aside).
+bool Encoder::SameField(const biimaps::Operation& a,
+                        const biimaps::Operation& b, bpl::OpField f) const {
+  using F = bpl::OpField;
+  auto bits = [](double d) { return std::bit_cast<uint64_t>(d); };
+  auto coord = [&](const Coordinate& x, const Coordinate& y) {
+    return x.target == y.target && x.definition == y.definition &&
+           (x.target || x.definition != kNone ||
+            (bits(x.value.x) == bits(y.value.x) &&
+             bits(x.value.y) == bits(y.value.y) &&
+             bits(x.value.z) == bits(y.value.z)));
+  };
+  auto num = [&](const Number& x, const Number& y) {
+    return x.definition == y.definition &&
+           (x.definition != kNone || bits(x.value) == bits(y.value));
+  };
+  auto opt = [&](const std::optional<double>& x,
+                 const std::optional<double>& y) {
+    return bits(*x) == bits(*y);
+  };
+  switch (f) {
+    case F::kPosition:
+      return coord(*a.position, *b.position);
+    case F::kHeading:
+      return num(*a.heading, *b.heading);
+    case F::kSpeed:
+      return num(*a.speed, *b.speed);
+    case F::kPositionTolerance:
+      return coord(*a.position_tolerance, *b.position_tolerance);
+    case F::kHeadingTolerance:
+      return num(*a.heading_tolerance, *b.heading_tolerance);
+    case F::kEnable:
+      return a.enable == b.enable;
+    case F::kAbsolute:
+      return a.absolute == b.absolute;
+    case F::kLocal:
+      return a.local == b.local;
+    case F::kMode:
+      return a.mode == b.mode;
+    case F::kLegs:
+      return a.legs == b.legs;
+    case F::kLegLength:
+      return bits(a.leg_length) == bits(b.leg_length);
+    case F::kSpacing:
+      return bits(a.spacing) == bits(b.spacing);
+    case F::kDuration:
+      return opt(a.duration, b.duration);
+    case F::kRadius:
+      return opt(a.radius, b.radius);
+    case F::kRange:
+      return opt(a.range, b.range);
+    case F::kActionType:
+      return a.action_type == b.action_type;
+    case F::kCapability:
+      return a.capability == b.capability;
+    case F::kParams:
+      return false;
+  }
+  return false;
+}
+
+// Version 2: a coordinate's mode as in version 1; a value's components
+// each 1 when equal to the last value written in that column (the
+// position's or the tolerance's x, y or z), else 0 and the number.
+void Encoder::CoordV2(BitWriter& w, const Coordinate& c, bpl::OpField f) {
+  if (c.target || c.definition != kNone) return Coord(w, c);
+  w.Write(static_cast<uint32_t>(bpl::CoordMode::kValue), 2);
+  const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
+  const double values[3] = {c.value.x, c.value.y, c.value.z};
+  for (size_t k = 0; k < 3; ++k) {
+    const auto bits = std::bit_cast<uint64_t>(values[k]);
+    const bool same = bits == column_[base + k];
+    w.WriteBool(same);
+    if (!same) WNum(w, values[k]);
+    column_[base + k] = bits;
   }
 }
 
@@ -864,7 +1154,15 @@ bool IsDefaultCondition(const Plan& plan, GoalIndex g) {
 
 BinaryWriteResult WriteBinaryPlan(const Plan& plan,
                                   const BinaryWriteOptions& options) {
-  return Encoder(plan, options).Run();
+  return Encoder(plan, options, bpl::kVersion).Run();
 }
+
+namespace internal {
+BinaryWriteResult WriteBinaryPlanVersion(const Plan& plan,
+                                         const BinaryWriteOptions& options,
+                                         uint16_t version) {
+  return Encoder(plan, options, version).Run();
+}
+}  // namespace internal
 
 }  // namespace biimaps

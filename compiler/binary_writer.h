@@ -35,6 +35,14 @@ using BinaryWriteResult = StatusOr<EncodedPlan>;
 [[nodiscard]] BinaryWriteResult WriteBinaryPlan(
     const Plan& plan, const BinaryWriteOptions& options = {});
 
+namespace internal {
+// `plan` in format `version` (bpl::kOldestVersion .. bpl::kVersion). Only
+// for the reader's canonical-form check of a file of an older version:
+// every writer of plans writes bpl::kVersion (WriteBinaryPlan).
+[[nodiscard]] BinaryWriteResult WriteBinaryPlanVersion(
+    const Plan& plan, const BinaryWriteOptions& options, uint16_t version);
+}  // namespace internal
+
 // True when goal `g`'s condition is the default the front end made up for
 // a goal without <condition> (Expr::implicit, and shaped as the default:
 // leaf -> completed this; else the and of the non-floating sub-goals).

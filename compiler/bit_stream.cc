@@ -45,6 +45,29 @@ uint64_t BitReader::ReadVarint(uint32_t max_bits) {
   return failed_ ? 0 : value;
 }
 
+uint64_t BitReader::ReadExpGolomb(uint32_t max_bits) {
+  // value + 1 has at most max_bits + 1 bits, so at most max_bits zeros
+  // come before its leading 1.
+  uint32_t zeros = 0;
+  while (!failed_ && Read(1) == 0) {
+    if (++zeros > max_bits) failed_ = true;
+  }
+  if (failed_) return 0;
+  const uint64_t v = (uint64_t{1} << zeros) | Read(zeros);
+  if (failed_ || v - 1 >= (uint64_t{1} << max_bits)) {
+    failed_ = true;
+    return 0;
+  }
+  return v - 1;
+}
+
+int64_t BitReader::ReadSignedExpGolomb(uint32_t max_bits) {
+  const uint64_t z = ReadExpGolomb(max_bits + 1);
+  if (failed_) return 0;
+  return (z & 1) ? -static_cast<int64_t>(z >> 1) - 1
+                 : static_cast<int64_t>(z >> 1);
+}
+
 std::string BitReader::ReadBytes(uint64_t n) {
   if (failed_ || n > remaining_bits() / 8) {
     failed_ = true;

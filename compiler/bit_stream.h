@@ -5,6 +5,7 @@
 #ifndef BIIMAPS_COMPILER_BIT_STREAM_H_
 #define BIIMAPS_COMPILER_BIT_STREAM_H_
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -41,6 +42,22 @@ class BitWriter {
   void WriteBool(bool value) { Write(value ? 1 : 0, 1); }
   // Unsigned LEB128 in whole 8-bit groups, minimal length.
   void WriteVarint(uint64_t value);
+  // Exp-Golomb of order 0 (value + 1 in binary, after as many zero bits
+  // as it has bits after its leading 1): 0 -> "1", 1 -> "010", 2 -> "011",
+  // 3 -> "00100". Small values in few bits, one spelling per value.
+  // REQUIRES: value < 2^63.
+  void WriteExpGolomb(uint64_t value) {
+    const uint64_t v = value + 1;
+    const auto bits = static_cast<uint32_t>(64 - std::countl_zero(v));
+    Write(0, bits - 1);
+    Write(v, bits);
+  }
+  // A signed value as Exp-Golomb of its zigzag form (0, -1, 1, -2, ... ->
+  // 0, 1, 2, 3, ...). REQUIRES: |value| < 2^62.
+  void WriteSignedExpGolomb(int64_t value) {
+    WriteExpGolomb(value < 0 ? (uint64_t(-(value + 1)) << 1) | 1
+                             : uint64_t(value) << 1);
+  }
   // The bytes of `text`, each as an 8-bit field.
   void WriteBytes(std::string_view text);
   // Little-endian bytes of a 32- or 64-bit pattern.
@@ -98,6 +115,12 @@ class BitReader {
   // LEB128 of at most `max_bits` significant bits. Fails (sticky) on a
   // value that does not fit or a non-minimal encoding.
   uint64_t ReadVarint(uint32_t max_bits = 32);
+  // Exp-Golomb (BitWriter::WriteExpGolomb) of a value below 2^max_bits
+  // (max_bits <= 62). Fails (sticky) on more leading zeros than such a
+  // value has, so a hostile run of zeros costs at most max_bits reads.
+  uint64_t ReadExpGolomb(uint32_t max_bits = 32);
+  // The signed form (BitWriter::WriteSignedExpGolomb), |value| < 2^max_bits.
+  int64_t ReadSignedExpGolomb(uint32_t max_bits = 32);
   // `n` bytes as a string. REQUIRES: n <= remaining_bits() / 8 (checked:
   // fails otherwise, returning "").
   std::string ReadBytes(uint64_t n);
