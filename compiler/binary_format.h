@@ -16,10 +16,10 @@
 #include <array>
 #include <bit>
 #include <charconv>
-#include <optional>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
+#include <optional>
 #include <string_view>
 
 namespace biimaps::bpl {

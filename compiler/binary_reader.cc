@@ -1377,14 +1377,14 @@ bool Decoder::NamesV2(Cursor& c, uint64_t n) {
       return Malformed(at,
                        "a name is empty, blank, too long or not clean UTF-8");
     }
-    std::string* slot = i == 0 ? &plan_.name
-                        : i <= plan_.definitions.size()
-                            ? &plan_.definitions[i - 1].name
-                        : i <= plan_.definitions.size() + plan_.fleet.size()
-                            ? &plan_.fleet[i - 1 - plan_.definitions.size()].name
-                            : &plan_.goals[i - 1 - plan_.definitions.size() -
-                                           plan_.fleet.size()]
-                                   .name;
+    std::string* slot =
+        i == 0                          ? &plan_.name
+        : i <= plan_.definitions.size() ? &plan_.definitions[i - 1].name
+        : i <= plan_.definitions.size() + plan_.fleet.size()
+            ? &plan_.fleet[i - 1 - plan_.definitions.size()].name
+            : &plan_
+                   .goals[i - 1 - plan_.definitions.size() - plan_.fleet.size()]
+                   .name;
     *slot = name;
     prev = std::move(name);
   }

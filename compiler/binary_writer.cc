@@ -5,10 +5,10 @@
 
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <bit>
 #include <cfloat>
 #include <cmath>
+#include <optional>
 #include <string_view>
 #include <system_error>
 #include <thread>
@@ -113,8 +113,7 @@ class NumberTable {
 // sized to them. One code path for both, so the tables always match.
 class Encoder {
  public:
-  Encoder(const Plan& plan, const BinaryWriteOptions& options,
-          uint16_t version)
+  Encoder(const Plan& plan, const BinaryWriteOptions& options, uint16_t version)
       : plan_(plan), options_(options), v2_(version >= 2), version_(version) {}
 
   BinaryWriteResult Run();
@@ -461,8 +460,7 @@ void Encoder::WCount(BitWriter& w, uint64_t n) {
 void Encoder::GoalRef(BitWriter& w, GoalIndex goal) {
   if (!v2_) return WIndex(w, goal, plan_.goals.size(), widths_.goal, "goal");
   if (goal >= plan_.goals.size()) return Fail("unresolved reference to a goal");
-  if (!collecting_)
-    w.WriteSignedExpGolomb(int64_t{goal} - int64_t{owner_});
+  if (!collecting_) w.WriteSignedExpGolomb(int64_t{goal} - int64_t{owner_});
 }
 
 void Encoder::WIndex(BitWriter& w, uint64_t i, uint64_t size, uint32_t bits,
@@ -516,8 +514,8 @@ void Encoder::NamesV2(BitWriter& w) {
     }
     const bpl::NameParts a = bpl::SplitName(prev);
     const bpl::NameParts b = bpl::SplitName(s);
-    const bool numbered = !prev.empty() && a.has_number && b.has_number &&
-                          a.stem == b.stem;
+    const bool numbered =
+        !prev.empty() && a.has_number && b.has_number && a.stem == b.stem;
     w.WriteBool(numbered);
     if (numbered) {
       w.WriteSignedExpGolomb(int64_t{b.number} - int64_t{a.number} - 1);
@@ -572,8 +570,7 @@ void Encoder::NumbersV2(BitWriter& w) {
   for (uint64_t bits : pool32_) {
     std::optional<bpl::Decimal> d = bpl::ToDecimal(std::bit_cast<double>(bits));
     if (d && prev && d->negative == prev->negative &&
-        d->exponent >= prev->exponent &&
-        d->exponent - prev->exponent <= 17) {
+        d->exponent >= prev->exponent && d->exponent - prev->exponent <= 17) {
       uint64_t m = d->mantissa;
       for (int32_t k = prev->exponent; k < d->exponent && m < UINT64_MAX / 10;
            ++k) {
@@ -691,8 +688,8 @@ void Encoder::GoalsSection(BitWriter& w) {
       // One bit for the common case of no flag and no explicit id; the
       // condition mode follows from `floating` (none or default), so one
       // bit says whether it is explicit.
-      const bool flags = g.floating || g.execution_lock || g.completion_lock ||
-                         g.explicit_id;
+      const bool flags =
+          g.floating || g.execution_lock || g.completion_lock || g.explicit_id;
       w.WriteBool(flags);
       if (flags) {
         w.WriteBool(g.floating);
@@ -969,7 +966,8 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
 void Encoder::OperationV2(BitWriter& w, GoalIndex g) {
   const biimaps::Operation& op = *plan_.goals[g].operation;
   const auto kind = static_cast<uint32_t>(op.kind);
-  if (kind >= bpl::kOpFieldsByKind.size()) return Fail("unknown operation kind");
+  if (kind >= bpl::kOpFieldsByKind.size())
+    return Fail("unknown operation kind");
   const uint32_t allowed = bpl::kOpFieldsByKind[kind];
   uint32_t present = 0;
   for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {

@@ -2,7 +2,10 @@
 // The bit writer and reader under the binary format and the status frame.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "compiler/binary_format.h"
 #include "compiler/bit_stream.h"
@@ -154,6 +157,76 @@ TEST(BinaryFormat, Crc32MatchesTheBytewiseDefinition) {
     }
   }
   static_assert(bpl::Crc32("123456789") == 0xCBF43926u);
+}
+
+TEST(BitStream, ExpGolombCodesAndBounds) {
+  BitWriter w;
+  w.WriteExpGolomb(0);  // 1
+  w.WriteExpGolomb(1);  // 010
+  w.WriteExpGolomb(2);  // 011
+  w.WriteExpGolomb(3);  // 00100
+  w.Align();
+  EXPECT_EQ(w.str(), std::string("\xa6\x40", 2));
+  std::mt19937_64 rng(3);
+  BitWriter many;
+  std::vector<int64_t> values;
+  for (int i = 0; i < 2000; ++i) {
+    const int64_t v = static_cast<int64_t>(rng() >> (rng() % 64)) >> 2;
+    values.push_back(i % 2 ? -v : v);
+    many.WriteSignedExpGolomb(values.back());
+  }
+  const std::string many_bytes = many.str();
+  BitReader in(many_bytes);
+  for (int64_t v : values) EXPECT_EQ(in.ReadSignedExpGolomb(62), v);
+  EXPECT_TRUE(in.ok());
+  // A run of zeros longer than the bound fails after the bound, and a
+  // value at or over 2^max_bits fails.
+  std::string zeros(64, '\0');
+  BitReader z(zeros);
+  EXPECT_EQ(z.ReadExpGolomb(32), 0u);
+  EXPECT_TRUE(z.failed());
+  BitWriter big;
+  big.WriteExpGolomb(uint64_t{1} << 32);
+  big.WriteExpGolomb((uint64_t{1} << 32) - 1);
+  const std::string big_bytes = big.str();
+  BitReader b(big_bytes);
+  EXPECT_EQ(b.ReadExpGolomb(33), uint64_t{1} << 32);
+  EXPECT_EQ(b.ReadExpGolomb(32), (uint64_t{1} << 32) - 1);
+  EXPECT_TRUE(b.ok());
+  BitReader b2(big_bytes);
+  EXPECT_EQ(b2.ReadExpGolomb(32), 0u);
+  EXPECT_TRUE(b2.failed());
+}
+
+TEST(BinaryFormat, DecimalsGiveTheirBitsBack) {
+  for (double d : {0.0, -0.0, 0.1, 1.5, 1999.9, -40.0, 1e20, 5e-324,
+                   1.7976931348623157e308, 123456.789}) {
+    std::optional<bpl::Decimal> dec = bpl::ToDecimal(d);
+    ASSERT_TRUE(dec) << d;
+    std::optional<double> back = bpl::FromDecimal(*dec);
+    ASSERT_TRUE(back) << d;
+    EXPECT_EQ(std::bit_cast<uint64_t>(*back), std::bit_cast<uint64_t>(d));
+  }
+  EXPECT_EQ(bpl::ToDecimal(1999.9)->mantissa, 19999u);
+  EXPECT_EQ(bpl::ToDecimal(1999.9)->exponent, -1);
+  EXPECT_EQ(bpl::ToDecimal(2000.0)->mantissa, 2u);
+  EXPECT_EQ(bpl::ToDecimal(2000.0)->exponent, 3);
+  EXPECT_FALSE(bpl::ToDecimal(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(bpl::ToDecimal(std::numeric_limits<double>::quiet_NaN()));
+  EXPECT_FALSE(bpl::FromDecimal({false, 1, 400}));  // out of range
+  EXPECT_FALSE(bpl::FromDecimal({false, bpl::kMaxDecimalMantissa, 0}));
+}
+
+TEST(BinaryFormat, NamesSplitIntoStemAndNumber) {
+  EXPECT_EQ(bpl::SplitName("G4.17").stem, "G4.");
+  EXPECT_EQ(bpl::SplitName("G4.17").number, 17u);
+  EXPECT_FALSE(bpl::SplitName("Mission").has_number);
+  EXPECT_EQ(bpl::SplitName("wp007").stem, "wp00");
+  EXPECT_EQ(bpl::SplitName("wp007").number, 7u);
+  EXPECT_EQ(bpl::SplitName("a000").stem, "a00");
+  EXPECT_EQ(bpl::SplitName("a000").number, 0u);
+  EXPECT_EQ(bpl::SplitName("x12345678901").stem, "x12");
+  EXPECT_EQ(bpl::SplitName("x12345678901").number, 345678901u);
 }
 
 }  // namespace

@@ -87,7 +87,7 @@ TEST(BinaryGolden, HeaderFieldsOfTheSmallPlan) {
   DiagnosticList list;
   std::optional<BinaryInfo> info = ReadBinaryInfo(bytes, "small.bpl", list);
   ASSERT_TRUE(info);
-  EXPECT_EQ(info->version, 1);
+  EXPECT_EQ(info->version, 2);
   EXPECT_TRUE(info->has_names);
   EXPECT_EQ(info->length, bytes.size());
   EXPECT_EQ(FingerprintHex(info->fingerprint), "0x0eec1ea7b0c4e75a");
@@ -97,6 +97,43 @@ TEST(BinaryGolden, HeaderFieldsOfTheSmallPlan) {
   EXPECT_EQ(tags,
             "plan names symbols numbers definitions world fleet targets goals "
             "expressions operations ");
+}
+
+// Version-1 files, as biimaps wrote them before version 2, still read
+// (vehicles in the field hold them): the same plan as the version-2
+// golden, names and all, which re-encodes to the version-2 bytes.
+TEST(BinaryGolden, VersionOneFilesStillReadAsTheSamePlan) {
+  for (bool strip : {false, true}) {
+    SCOPED_TRACE(strip ? "stripped" : "named");
+    const std::string v1 =
+        ReadFile(strip ? "tests/data/binary/small-v1-stripped.bpl"
+                       : "tests/data/binary/small-v1-named.bpl");
+    const std::string v2 =
+        ReadFile(strip ? "tests/data/binary/small-stripped.bpl"
+                       : "tests/data/binary/small-named.bpl");
+    DiagnosticList list;
+    BinaryInfo info1;
+    BinaryInfo info2;
+    std::optional<Plan> old_plan = ReadBinaryPlan(v1, "v1.bpl", list, &info1);
+    std::optional<Plan> new_plan = ReadBinaryPlan(v2, "v2.bpl", list, &info2);
+    ASSERT_TRUE(old_plan && new_plan);
+    EXPECT_TRUE(list.items().empty());
+    EXPECT_EQ(info1.version, 1);
+    EXPECT_EQ(info2.version, 2);
+    EXPECT_EQ(info1.fingerprint, info2.fingerprint);
+    BinaryWriteResult again =
+        WriteBinaryPlan(*old_plan, {.strip_names = strip});
+    ASSERT_TRUE(again.ok());
+    EXPECT_EQ(again->bytes, v2);
+    std::vector<std::string> names1;
+    std::vector<std::string> names2;
+    for (const Goal& g : old_plan->goals) names1.push_back(g.name);
+    for (const Goal& g : new_plan->goals) names2.push_back(g.name);
+    EXPECT_EQ(names1, names2);
+    EXPECT_EQ(old_plan->name, new_plan->name);
+    // Version 1 is smaller by nothing: version 2 is the smaller file.
+    EXPECT_LT(v2.size(), v1.size());
+  }
 }
 
 TEST(BinaryGolden, Crc32OfTheCheckString) {

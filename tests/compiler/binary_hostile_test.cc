@@ -30,6 +30,24 @@ const std::string& Small(bool stripped) {
   return stripped ? bare : named;
 }
 
+// The version-1 golden (the reader still reads version 1).
+const std::string& SmallV1() {
+  static const std::string named =
+      ReadFile("tests/data/binary/small-v1-named.bpl");
+  return named;
+}
+
+// What the writer gives for `plan` in the version of `bytes` (the reader
+// checks a file against the encoding of its own version).
+std::string Reencoded(const Plan& plan, bool stripped,
+                      const std::string& bytes) {
+  const auto version =
+      static_cast<uint16_t>(bpl::LittleEndian(bytes, bpl::kVersionOffset, 2));
+  BinaryWriteResult r = internal::WriteBinaryPlanVersion(
+      plan, {.strip_names = stripped}, version);
+  return r.ok() ? r->bytes : r.status().message();
+}
+
 // Reads `bytes`; when refused, exactly one diagnostic of a binary code
 // with "byte N" in its message. Returns whether a plan came back.
 bool ReadChecked(const std::string& bytes, const std::string& what) {
@@ -57,14 +75,25 @@ std::string FixCrc(std::string bytes) {
   return bytes;
 }
 
+// The goldens every sweep below runs over: version 2 named and stripped,
+// and the version-1 named file.
+struct Golden {
+  const std::string* bytes;
+  bool stripped;
+};
+std::vector<Golden> Goldens() {
+  return {{&Small(false), false}, {&Small(true), true}, {&SmallV1(), false}};
+}
+
 TEST(BinaryHostile, TheSmallBinariesRead) {
   EXPECT_TRUE(ReadChecked(Small(false), "named"));
   EXPECT_TRUE(ReadChecked(Small(true), "stripped"));
+  EXPECT_TRUE(ReadChecked(SmallV1(), "version 1"));
 }
 
 TEST(BinaryHostile, EveryTruncationIsRefused) {
-  for (bool stripped : {false, true}) {
-    const std::string& bytes = Small(stripped);
+  for (const Golden& golden : Goldens()) {
+    const std::string& bytes = *golden.bytes;
     for (size_t n = 0; n < bytes.size(); ++n) {
       EXPECT_FALSE(
           ReadChecked(bytes.substr(0, n), fmt::format("first {} bytes", n)));
@@ -73,8 +102,8 @@ TEST(BinaryHostile, EveryTruncationIsRefused) {
 }
 
 TEST(BinaryHostile, EverySingleByteChangeIsRefused) {
-  for (bool stripped : {false, true}) {
-    std::string bytes = Small(stripped);
+  for (const Golden& golden : Goldens()) {
+    std::string bytes = *golden.bytes;
     for (size_t at = 0; at < bytes.size(); ++at) {
       const char original = bytes[at];
       for (int v = 0; v < 256; ++v) {
@@ -97,8 +126,9 @@ TEST(BinaryHostile, ChangesBehindAValidChecksum) {
   // Under the sanitizers (53 s in full) every position still gets 0x00,
   // 0xFF and each single-bit flip, plus every 16th value.
   const int stride = biimaps::testing::SanitizedStride(16);
-  for (bool stripped : {false, true}) {
-    const std::string& small = Small(stripped);
+  for (const Golden& golden : Goldens()) {
+    const std::string& small = *golden.bytes;
+    const bool stripped = golden.stripped;
     for (size_t at = bpl::kFixedHeaderSize; at + 4 < small.size(); ++at) {
       for (int v = 0; v < 256; ++v) {
         std::string bytes = small;
@@ -118,9 +148,7 @@ TEST(BinaryHostile, ChangesBehindAValidChecksum) {
           continue;
         }
         ++accepted;
-        EXPECT_EQ(WriteBinaryPlan(*plan, {.strip_names = stripped})->bytes,
-                  bytes)
-            << what;
+        EXPECT_EQ(Reencoded(*plan, stripped, bytes), bytes) << what;
       }
     }
   }
@@ -139,7 +167,7 @@ TEST(BinaryHostile, RandomBytes) {
     // section parsers see the noise and not only the magic check.
     if (i % 2 == 0 && bytes.size() >= 29) {
       std::copy(bpl::kMagic.begin(), bpl::kMagic.end(), bytes.begin());
-      bytes[8] = 1;
+      bytes[8] = static_cast<char>(1 + (i / 2) % 2);  // both versions
       bytes[9] = 0;
       for (int k = 0; k < 4; ++k)
         bytes[20 + k] = static_cast<char>(bytes.size() >> (8 * k));
@@ -184,14 +212,14 @@ TEST(BinaryHostile, ExactMessages) {
             "0a 1a 0a) at byte 0");
   EXPECT_EQ(list.items()[1].code, Code::kNotABinaryPlan);
   EXPECT_EQ(list.items()[2].message,
-            "malformed binary plan at byte 20: truncated: the header says 241 "
+            "malformed binary plan at byte 20: truncated: the header says 208 "
             "bytes, the "
             "file has 30");
   EXPECT_EQ(
       list.items()[3].message,
-      fmt::format("checksum mismatch: the file says 0xfe85e78e, its bytes give "
-                  "0x{:08x} (checksum at byte 237)",
-                  bpl::Crc32(std::string_view(bytes).substr(0, 237))));
+      fmt::format("checksum mismatch: the file says 0xf86adbf4, its bytes give "
+                  "0x{:08x} (checksum at byte 204)",
+                  bpl::Crc32(std::string_view(bytes).substr(0, 204))));
 }
 
 }  // namespace

@@ -180,8 +180,8 @@ TEST(BinaryWriter, RefusesWhatTheFormatCannotHold) {
 }
 
 // The number pool is canonical whatever order the numbers are used in:
-// float32-exact patterns first, each part in ascending bit-pattern order,
-// no duplicates. Thousands of numbers, so the writer's table grows.
+// ascending bit-pattern order, no duplicates. Thousands of numbers, so the
+// writer's table grows.
 TEST(BinaryWriter, NumberPoolIsSortedAndDistinct) {
   std::optional<Plan> base = LoadCleanPlan("tests/data/binary/small.xml");
   ASSERT_TRUE(base);
@@ -206,32 +206,41 @@ TEST(BinaryWriter, NumberPoolIsSortedAndDistinct) {
     if (s.tag == static_cast<uint8_t>(bpl::Tag::kNumbers)) numbers = &s;
   }
   ASSERT_NE(numbers, nullptr);
+  // Version 2's pool (docs/binary-format.md, "4: numbers"): a count,
+  // then entries that continue the previous decimal, start a decimal, or
+  // hold 64 raw bits.
   BitReader in(
       std::string_view(r->bytes).substr(numbers->offset, numbers->size));
-  const uint64_t n32 = in.ReadVarint();
-  const uint64_t n64 = in.ReadVarint();
+  const uint64_t n = in.ReadVarint();
   std::vector<uint64_t> pool;
-  for (uint64_t i = 0; i < n32; ++i) {
-    auto f =
-        std::bit_cast<float>(static_cast<uint32_t>(in.ReadLittleEndian(4)));
-    pool.push_back(std::bit_cast<uint64_t>(static_cast<double>(f)));
+  std::optional<bpl::Decimal> prev;
+  int continued = 0;
+  for (uint64_t i = 0; i < n && in.ok(); ++i) {
+    if (in.ReadBool()) {
+      ASSERT_TRUE(prev);
+      prev->mantissa += in.ReadExpGolomb(60) + 1;
+      ++continued;
+    } else if (in.ReadBool()) {
+      prev.emplace();
+      prev->negative = in.ReadBool();
+      prev->exponent = static_cast<int32_t>(in.ReadSignedExpGolomb(12));
+      prev->mantissa = in.ReadExpGolomb(60);
+    } else {
+      pool.push_back(in.ReadLittleEndian(8));
+      prev.reset();
+      continue;
+    }
+    std::optional<double> v = bpl::FromDecimal(*prev);
+    ASSERT_TRUE(v);
+    pool.push_back(std::bit_cast<uint64_t>(*v));
   }
-  for (uint64_t i = 0; i < n64; ++i) pool.push_back(in.ReadLittleEndian(8));
+  in.AlignZero();
   ASSERT_TRUE(in.ok());
   EXPECT_TRUE(in.at_end());
-  EXPECT_GT(n32, 1000u);
-  EXPECT_GT(n64, 1000u);
+  EXPECT_GT(n, 2000u);
+  EXPECT_GT(continued, 1000);  // most entries cost a few bits
   for (size_t i = 1; i < pool.size(); ++i) {
-    if (i == n32) continue;  // where the float64 part starts again
     EXPECT_LT(pool[i - 1], pool[i]) << "at " << i;
-  }
-  for (uint64_t i = 0; i < n32; ++i) {
-    double d = std::bit_cast<double>(pool[i]);
-    EXPECT_EQ(static_cast<double>(static_cast<float>(d)), d);
-  }
-  for (uint64_t i = n32; i < pool.size(); ++i) {
-    double d = std::bit_cast<double>(pool[i]);
-    EXPECT_NE(static_cast<double>(static_cast<float>(d)), d);
   }
   std::set<uint64_t> in_pool(pool.begin(), pool.end());
   EXPECT_EQ(in_pool.size(), pool.size());

@@ -58,7 +58,11 @@ TEST(BinaryRuleHelp, BadExamplesGiveTheirCodeAndGoodOnesCompile) {
         testing::ParseCleanPlan(std::string(help.good_example), good_list);
     ASSERT_TRUE(good);
     EXPECT_TRUE(good_list.items().empty());
-    BinaryWriteResult written = WriteBinaryPlan(*good, {.strip_names = true});
+    // The examples are version-1 files (compiled before version 2): the
+    // reader still reads them and gives each its code, so they are compared
+    // with the version-1 encoding of the good example.
+    BinaryWriteResult written =
+        internal::WriteBinaryPlanVersion(*good, {.strip_names = true}, 1);
     ASSERT_TRUE(written.ok());
     if (help.code == Code::kChecksumMismatch ||
         help.code == Code::kFingerprintMismatch) {
