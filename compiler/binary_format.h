@@ -191,6 +191,12 @@ inline constexpr uint32_t kWidthCount = 7;
 // Operation shapes (kind and presence bits) are coded by their place in a
 // move-to-front list of at most this many recent shapes.
 inline constexpr uint32_t kShapeListSize = 8;
+// Numbers of an operation field, or compared with a world variable, are
+// coded by their place among that column's most recent distinct values.
+inline constexpr size_t kNumberCacheSize = 16;
+// A goal reference in an expression: the zigzag of its distance from the
+// owning goal as Exp-Golomb of order 3 (these low bits written plainly).
+inline constexpr uint32_t kGoalRefLowBits = 3;
 // A name's numeric suffix: at most this many trailing decimal digits.
 inline constexpr uint32_t kNameNumberDigits = 9;
 // Decimal pool entries: m * 10^q with m below 10^17 (the longest

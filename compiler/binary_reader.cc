@@ -143,7 +143,10 @@ class Decoder {
 
   // Version 2's pieces (docs/binary-format.md, "Version 2").
   bool NumbersV2(Cursor& c);
-  bool GoalFlagsV2(Cursor& c, Goal& g);
+  bool GoalV2(Cursor& c, Goal& g, bool leaf, uint64_t& deps,
+              uint64_t& constraints, uint8_t& mode, bool& has_op);
+  bool CachedNumber(Cursor& c, size_t column, double& out);
+  bool FieldV2(Cursor& c, biimaps::Operation& op, bpl::OpField field);
   bool GoalRef(Cursor& c, GoalIndex owner, GoalIndex& out);
   bool OperationV2(Cursor& c, GoalIndex g);
   bool CoordV2(Cursor& c, Coordinate& out, bpl::OpField f);
@@ -165,6 +168,9 @@ class Decoder {
   };
   std::vector<OpShape> shapes_;
   std::array<uint64_t, 6> column_{};
+  // Per number column, its recent distinct values (the writer's).
+  std::vector<std::vector<uint64_t>> caches_;
+  bool ordinary_ = false;  // the goal record being read is ordinary
   const BinaryInfo* info_ = nullptr;
   Plan plan_;
   bpl::Widths widths_;
@@ -637,15 +643,8 @@ bool Decoder::GoalRecord(Cursor& c, GoalIndex i,
   uint8_t mode = 0;
   bool has_op = false;
   if (v2_) {
-    if (!GoalFlagsV2(c, g)) return false;
-    deps = c.in.ReadExpGolomb(32);
-    constraints = c.in.ReadExpGolomb(32);
-    // The condition mode follows from `floating` and one bit.
-    const bool explicit_condition = c.in.ReadBool();
-    mode = uint8_t(explicit_condition ? bpl::ConditionMode::kExplicit
-                   : g.floating       ? bpl::ConditionMode::kNone
-                                      : bpl::ConditionMode::kDefault);
-    has_op = c.in.ReadBool();
+    if (!GoalV2(c, g, children == 0, deps, constraints, mode, has_op))
+      return false;
   } else {
     g.floating = c.in.ReadBool();
     g.execution_lock = c.in.ReadBool();
@@ -658,7 +657,10 @@ bool Decoder::GoalRecord(Cursor& c, GoalIndex i,
     has_op = c.in.ReadBool();
   }
   uint64_t suppressed = 0;
-  if (!Count(c, suppressed, "suppressed code", widths_.count)) return false;
+  if (!(v2_ && ordinary_) &&
+      !Count(c, suppressed, "suppressed code", widths_.count)) {
+    return false;
+  }
   for (uint64_t k = 0; k < suppressed; ++k) {
     auto code = static_cast<uint32_t>(c.in.Read(bpl::kCodeBits));
     if (c.in.ok() && !IsCode(code)) {
@@ -696,19 +698,52 @@ bool Decoder::GoalRecord(Cursor& c, GoalIndex i,
   return true;
 }
 
-// Version 2's flags: 0 for none, or 1 and the four flags (and an
-// explicit id).
-bool Decoder::GoalFlagsV2(Cursor& c, Goal& g) {
-  if (!c.in.ReadBool()) return true;
+// Version 2's record after the sub-goal count and priority (the
+// writer's GoalV2); the suppressed codes follow unless it is ordinary.
+bool Decoder::GoalV2(Cursor& c, Goal& g, bool leaf, uint64_t& deps,
+                     uint64_t& constraints, uint8_t& mode, bool& has_op) {
+  ordinary_ = c.in.ReadBool();
+  deps = c.in.ReadExpGolomb(32);
+  constraints = c.in.ReadExpGolomb(32);
+  if (ordinary_) {
+    mode = uint8_t(bpl::ConditionMode::kDefault);
+    has_op = leaf;
+    return true;
+  }
   g.floating = c.in.ReadBool();
   g.execution_lock = c.in.ReadBool();
   g.completion_lock = c.in.ReadBool();
   g.explicit_id = c.in.ReadBool();
   if (g.explicit_id) g.id = static_cast<uint32_t>(c.in.Read(plan_.id_bits));
-  if (c.in.ok() && !g.floating && !g.execution_lock && !g.completion_lock &&
-      !g.explicit_id) {
-    return Malformed(c, "a goal's flags are announced but all clear");
+  // The condition mode follows from `floating` and one bit.
+  const bool explicit_condition = c.in.ReadBool();
+  mode = uint8_t(explicit_condition ? bpl::ConditionMode::kExplicit
+                 : g.floating       ? bpl::ConditionMode::kNone
+                                    : bpl::ConditionMode::kDefault);
+  has_op = c.in.ReadBool();
+  return true;
+}
+
+// Version 2's cached number (the writer's CachedNum).
+bool Decoder::CachedNumber(Cursor& c, size_t column, double& out) {
+  std::vector<uint64_t>& cache = caches_[column];
+  const uint64_t at = c.offset();
+  if (c.in.ReadBool()) {
+    const uint64_t pos = c.in.ReadExpGolomb(8);
+    if (c.in.failed() || pos >= cache.size()) {
+      return Malformed(at, fmt::format("cached number {} is not there", pos));
+    }
+    out = std::bit_cast<double>(cache[pos]);
+    std::rotate(cache.begin(), cache.begin() + static_cast<long>(pos),
+                cache.begin() + static_cast<long>(pos) + 1);
+    return true;
   }
+  if (!Number(c, out)) return false;
+  const auto bits = std::bit_cast<uint64_t>(out);
+  if (std::find(cache.begin(), cache.end(), bits) != cache.end())
+    return Malformed(at, "a number is written out but was cached");
+  if (cache.size() == bpl::kNumberCacheSize) cache.pop_back();
+  cache.insert(cache.begin(), bits);
   return true;
 }
 
@@ -753,7 +788,7 @@ bool Decoder::GoalsSection() {
   // min_bits), so that a count the bytes cannot back reserves nothing
   // large, and a real plan's goals are never moved as the vector grows.
   const uint64_t min_bits =
-      v2_ ? bpl::kPriorityBits + 7  // 4 one-bit counts, flags, mode, op
+      v2_ ? bpl::kPriorityBits + 4  // three one-bit codes and a bit
           : 4 * uint64_t{widths_.count} + bpl::kPriorityBits + 7;
   const auto room = static_cast<size_t>(
       std::min<uint64_t>(goal_count_, c.in.remaining_bits() / min_bits));
@@ -794,6 +829,7 @@ bool Decoder::GoalsSection() {
 
 bool Decoder::ExpressionsSection() {
   Cursor c = Open(Tag::kExpressions);
+  caches_.assign(bpl::kOpFieldCount + plan_.variables.size(), {});
   for (GoalIndex i = 0; i < goal_count_; ++i) {
     Goal& g = plan_.goals[i];
     for (ExprIndex& root : g.dependencies) {
@@ -828,8 +864,12 @@ bool Decoder::Dependency(Cursor& c, GoalIndex owner, ExprIndex& root) {
 bool Decoder::GoalRef(Cursor& c, GoalIndex owner, GoalIndex& out) {
   if (!v2_) return Index(c, widths_.goal, goal_count_, out, "goal");
   const uint64_t at = c.offset();
-  const int64_t delta = c.in.ReadSignedExpGolomb(33);
+  const uint64_t high = c.in.ReadExpGolomb(31);
+  const uint64_t z =
+      (high << bpl::kGoalRefLowBits) | c.in.Read(bpl::kGoalRefLowBits);
   if (c.in.failed()) return Malformed(at, "truncated goal reference");
+  const int64_t delta = (z & 1) ? -static_cast<int64_t>(z >> 1) - 1
+                                : static_cast<int64_t>(z >> 1);
   const int64_t goal = int64_t{owner} + delta;
   if (goal < 0 || static_cast<uint64_t>(goal) >= goal_count_) {
     return Malformed(at, fmt::format("goal {} is out of range ({} of them)",
@@ -917,7 +957,10 @@ bool Decoder::VarNode(Cursor& c, Expr& e, uint64_t at) {
     return false;
   }
   uint64_t op = c.in.Read(bpl::kCompareOpBits);
-  if (!Number(c, e.value)) return false;
+  if (v2_ ? !CachedNumber(c, bpl::kOpFieldCount + e.variable, e.value)
+          : !Number(c, e.value)) {
+    return false;
+  }
   if (op > static_cast<uint64_t>(CompareOp::kGe)) {
     return Malformed(at, fmt::format("comparison {} is unknown", op));
   }
@@ -938,6 +981,7 @@ bool Decoder::VarNode(Cursor& c, Expr& e, uint64_t at) {
 
 bool Decoder::OperationsSection() {
   Cursor c = Open(Tag::kOperations);
+  caches_.assign(bpl::kOpFieldCount, {});
   for (GoalIndex i = 0; i < goal_count_; ++i) {
     if (!has_op_[i]) continue;
     if (v2_ ? !OperationV2(c, i)
@@ -1076,14 +1120,55 @@ bool Decoder::OperationV2(Cursor& c, GoalIndex g) {
       CopyField(op, *tmpl, field);
       continue;
     }
-    const bool ok = field == bpl::OpField::kPosition
-                        ? CoordV2(c, op.position.emplace(), field)
-                    : field == bpl::OpField::kPositionTolerance
-                        ? CoordV2(c, op.position_tolerance.emplace(), field)
-                        : OpField(c, op, field);
-    if (!ok) return false;
+    if (!FieldV2(c, op, field)) return false;
   }
   return c.in.ok() || Malformed(at, "truncated operation");
+}
+
+// Version 2's field values (the writer's NumberFieldV2).
+bool Decoder::FieldV2(Cursor& c, biimaps::Operation& op, bpl::OpField field) {
+  using F = bpl::OpField;
+  const auto column = static_cast<size_t>(field);
+  auto operand = [&](std::optional<biimaps::Number>& out) {
+    out.emplace();
+    const uint64_t at = c.offset();
+    if (!c.in.ReadBool()) return CachedNumber(c, column, out->value);
+    if (!Index(c, widths_.definition, plan_.definitions.size(), out->definition,
+               "definition")) {
+      return false;
+    }
+    if (plan_.definitions[out->definition].kind != Definition::Kind::kNumber)
+      return Malformed(at, "a number refers to a coordinate definition");
+    out->value = plan_.definitions[out->definition].number;
+    return true;
+  };
+  auto optional = [&](std::optional<double>& out) {
+    return CachedNumber(c, column, out.emplace());
+  };
+  switch (field) {
+    case F::kPosition:
+      return CoordV2(c, op.position.emplace(), field);
+    case F::kPositionTolerance:
+      return CoordV2(c, op.position_tolerance.emplace(), field);
+    case F::kHeading:
+      return operand(op.heading);
+    case F::kSpeed:
+      return operand(op.speed);
+    case F::kHeadingTolerance:
+      return operand(op.heading_tolerance);
+    case F::kLegLength:
+      return CachedNumber(c, column, op.leg_length);
+    case F::kSpacing:
+      return CachedNumber(c, column, op.spacing);
+    case F::kDuration:
+      return optional(op.duration);
+    case F::kRadius:
+      return optional(op.radius);
+    case F::kRange:
+      return optional(op.range);
+    default:
+      return OpField(c, op, field);
+  }
 }
 
 // Field f of `from` into `op` (a template's field: the shapes agree).
@@ -1150,8 +1235,11 @@ void Decoder::CopyField(biimaps::Operation& op, const biimaps::Operation& from,
 // Version 2's coordinate (the writer's CoordV2).
 bool Decoder::CoordV2(Cursor& c, Coordinate& out, bpl::OpField f) {
   const uint64_t at = c.offset();
-  const auto mode = static_cast<bpl::CoordMode>(c.in.Read(2));
-  if (mode != bpl::CoordMode::kValue) return CoordByMode(c, mode, at, out);
+  if (!c.in.ReadBool()) {  // 00 a definition, 01 the target
+    const auto mode =
+        c.in.ReadBool() ? bpl::CoordMode::kTarget : bpl::CoordMode::kDefinition;
+    return CoordByMode(c, mode, at, out);
+  }
   const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
   double* values[3] = {&out.value.x, &out.value.y, &out.value.z};
   for (size_t k = 0; k < 3; ++k) {

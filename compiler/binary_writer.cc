@@ -168,6 +168,10 @@ class Encoder {
   bool SameField(const biimaps::Operation& a, const biimaps::Operation& b,
                  bpl::OpField f) const;
   void CoordV2(BitWriter& w, const Coordinate& c, bpl::OpField f);
+  void NumberFieldV2(BitWriter& w, const biimaps::Operation& op,
+                     bpl::OpField field);
+  void GoalV2(BitWriter& w, GoalIndex i);
+  void CachedNum(BitWriter& w, size_t column, double v);
 
   const Plan& plan_;
   BinaryWriteOptions options_;
@@ -186,6 +190,9 @@ class Encoder {
   };
   std::vector<OpShape> shapes_;
   std::array<uint64_t, 6> column_{};
+  // Per number column, its recent distinct values (bit patterns), most
+  // recent first (CachedNum).
+  std::vector<std::vector<uint64_t>> caches_;
   // Symbols point into plan_'s strings. The first pass fills the map; the
   // second numbers them in sorted order.
   std::unordered_map<std::string_view, uint32_t> symbols_;
@@ -460,7 +467,13 @@ void Encoder::WCount(BitWriter& w, uint64_t n) {
 void Encoder::GoalRef(BitWriter& w, GoalIndex goal) {
   if (!v2_) return WIndex(w, goal, plan_.goals.size(), widths_.goal, "goal");
   if (goal >= plan_.goals.size()) return Fail("unresolved reference to a goal");
-  if (!collecting_) w.WriteSignedExpGolomb(int64_t{goal} - int64_t{owner_});
+  if (collecting_) return;
+  // Zigzag, then Exp-Golomb of order 3: distances up to a few dozen goals
+  // (siblings, a group's leaves) take 4 to 8 bits.
+  const int64_t d = int64_t{goal} - int64_t{owner_};
+  const uint64_t z = d < 0 ? (uint64_t(-(d + 1)) << 1) | 1 : uint64_t(d) << 1;
+  w.WriteExpGolomb(z >> bpl::kGoalRefLowBits);
+  w.Write(z, bpl::kGoalRefLowBits);
 }
 
 void Encoder::WIndex(BitWriter& w, uint64_t i, uint64_t size, uint32_t bits,
@@ -685,29 +698,7 @@ void Encoder::GoalsSection(BitWriter& w) {
     WCount(w, g.children.size());
     w.Write(static_cast<uint32_t>(g.priority), bpl::kPriorityBits);
     if (v2_) {
-      // One bit for the common case of no flag and no explicit id; the
-      // condition mode follows from `floating` (none or default), so one
-      // bit says whether it is explicit.
-      const bool flags =
-          g.floating || g.execution_lock || g.completion_lock || g.explicit_id;
-      w.WriteBool(flags);
-      if (flags) {
-        w.WriteBool(g.floating);
-        w.WriteBool(g.execution_lock);
-        w.WriteBool(g.completion_lock);
-        w.WriteBool(g.explicit_id);
-        if (g.explicit_id) w.Write(g.id, plan_.id_bits);
-      }
-      WCount(w, g.dependencies.size());
-      WCount(w, g.constraints.size());
-      w.WriteBool(g.condition != kNone && !default_condition_[i]);
-      w.WriteBool(g.operation.has_value());
-      WCount(w, g.suppressed.size());
-      for (Code c : g.suppressed) {
-        if (static_cast<uint32_t>(c) > 999)
-          Fail("a suppressed code is above 999");
-        w.Write(static_cast<uint32_t>(c), bpl::kCodeBits);
-      }
+      GoalV2(w, i);
       continue;
     }
     w.WriteBool(g.floating);
@@ -732,7 +723,57 @@ void Encoder::GoalsSection(BitWriter& w) {
   }
 }
 
+// Version 2's goal record after the sub-goal count and priority: 1 for an
+// ordinary goal -- no flag, no explicit id, nothing suppressed, the
+// default condition (none for a floating goal), an operation exactly when
+// it is a leaf -- then the dependency and constraint counts; otherwise 0,
+// the counts, and each of those fields.
+void Encoder::GoalV2(BitWriter& w, GoalIndex i) {
+  const Goal& g = plan_.goals[i];
+  const bool explicit_condition =
+      g.condition != kNone && !default_condition_[i];
+  const bool ordinary = !g.floating && !g.execution_lock &&
+                        !g.completion_lock && !g.explicit_id &&
+                        g.suppressed.empty() && !explicit_condition &&
+                        g.operation.has_value() == g.children.empty();
+  w.WriteBool(ordinary);
+  WCount(w, g.dependencies.size());
+  WCount(w, g.constraints.size());
+  if (ordinary) return;
+  w.WriteBool(g.floating);
+  w.WriteBool(g.execution_lock);
+  w.WriteBool(g.completion_lock);
+  w.WriteBool(g.explicit_id);
+  if (g.explicit_id) w.Write(g.id, plan_.id_bits);
+  w.WriteBool(explicit_condition);
+  w.WriteBool(g.operation.has_value());
+  WCount(w, g.suppressed.size());
+  for (Code c : g.suppressed) {
+    if (static_cast<uint32_t>(c) > 999) Fail("a suppressed code is above 999");
+    w.Write(static_cast<uint32_t>(c), bpl::kCodeBits);
+  }
+}
+
+// Version 2: a number of a column (an operation field, or the values
+// compared with one world variable) as 1 and its place among the column's
+// kNumberCacheSize most recent distinct values, or 0 and its pool index.
+void Encoder::CachedNum(BitWriter& w, size_t column, double v) {
+  std::vector<uint64_t>& cache = caches_[column];
+  const auto bits = std::bit_cast<uint64_t>(v);
+  auto it = std::find(cache.begin(), cache.end(), bits);
+  w.WriteBool(it != cache.end());
+  if (it != cache.end()) {
+    w.WriteExpGolomb(static_cast<uint64_t>(it - cache.begin()));
+    std::rotate(cache.begin(), it, it + 1);
+    return;
+  }
+  WNum(w, v);
+  if (cache.size() == bpl::kNumberCacheSize) cache.pop_back();
+  cache.insert(cache.begin(), bits);
+}
+
 void Encoder::ExpressionsSection(BitWriter& w) {
+  caches_.assign(bpl::kOpFieldCount + plan_.variables.size(), {});
   for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
     const Goal& g = plan_.goals[i];
     owner_ = i;
@@ -745,6 +786,7 @@ void Encoder::ExpressionsSection(BitWriter& w) {
 }
 
 void Encoder::OperationsSection(BitWriter& w) {
+  caches_.assign(bpl::kOpFieldCount, {});
   shapes_.clear();
   column_.fill(0);
   for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
@@ -817,7 +859,11 @@ void Encoder::Node(BitWriter& w, const Expr& e) {
       WIndex(w, e.variable, plan_.variables.size(), widths_.variable,
              "world variable");
       w.Write(static_cast<uint32_t>(e.op), bpl::kCompareOpBits);
-      WNum(w, e.value);
+      if (v2_ && e.variable < plan_.variables.size()) {
+        CachedNum(w, bpl::kOpFieldCount + e.variable, e.value);
+      } else {
+        WNum(w, e.value);
+      }
       want_children = 0;
       break;
   }
@@ -1005,13 +1051,44 @@ void Encoder::OperationV2(BitWriter& w, GoalIndex g) {
       w.WriteBool(same);
       if (same) continue;
     }
-    if (field == bpl::OpField::kPosition) {
-      CoordV2(w, *op.position, field);
-    } else if (field == bpl::OpField::kPositionTolerance) {
-      CoordV2(w, *op.position_tolerance, field);
-    } else {
-      OpField(w, op, field);
-    }
+    NumberFieldV2(w, op, field);
+  }
+}
+
+// Version 2's field values: coordinates by column, numbers through the
+// field's cache, the rest as in version 1.
+void Encoder::NumberFieldV2(BitWriter& w, const biimaps::Operation& op,
+                            bpl::OpField field) {
+  using F = bpl::OpField;
+  const auto column = static_cast<size_t>(field);
+  auto operand = [&](const Number& n) {
+    if (n.definition != kNone) return Num(w, n);
+    w.WriteBool(false);
+    CachedNum(w, column, n.value);
+  };
+  switch (field) {
+    case F::kPosition:
+      return CoordV2(w, *op.position, field);
+    case F::kPositionTolerance:
+      return CoordV2(w, *op.position_tolerance, field);
+    case F::kHeading:
+      return operand(*op.heading);
+    case F::kSpeed:
+      return operand(*op.speed);
+    case F::kHeadingTolerance:
+      return operand(*op.heading_tolerance);
+    case F::kLegLength:
+      return CachedNum(w, column, op.leg_length);
+    case F::kSpacing:
+      return CachedNum(w, column, op.spacing);
+    case F::kDuration:
+      return CachedNum(w, column, *op.duration);
+    case F::kRadius:
+      return CachedNum(w, column, *op.radius);
+    case F::kRange:
+      return CachedNum(w, column, *op.range);
+    default:
+      return OpField(w, op, field);
   }
 }
 
@@ -1076,12 +1153,23 @@ bool Encoder::SameField(const biimaps::Operation& a,
   return false;
 }
 
-// Version 2: a coordinate's mode as in version 1; a value's components
+// Version 2: a coordinate's mode (value first); a value's components
 // each 1 when equal to the last value written in that column (the
 // position's or the tolerance's x, y or z), else 0 and the number.
 void Encoder::CoordV2(BitWriter& w, const Coordinate& c, bpl::OpField f) {
-  if (c.target || c.definition != kNone) return Coord(w, c);
-  w.Write(static_cast<uint32_t>(bpl::CoordMode::kValue), 2);
+  // 1 a value; 00 a definition, then its index; 01 the target.
+  w.WriteBool(!c.target && c.definition == kNone);
+  if (c.target || c.definition != kNone) {
+    w.WriteBool(c.target);
+    if (c.target) return;
+    WIndex(w, c.definition, plan_.definitions.size(), widths_.definition,
+           "definition");
+    if (c.definition < plan_.definitions.size() &&
+        plan_.definitions[c.definition].kind != Definition::Kind::kCoordinate) {
+      Fail("a coordinate refers to a number definition");
+    }
+    return;
+  }
   const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
   const double values[3] = {c.value.x, c.value.y, c.value.z};
   for (size_t k = 0; k < 3; ++k) {

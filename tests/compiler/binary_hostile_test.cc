@@ -217,7 +217,7 @@ TEST(BinaryHostile, ExactMessages) {
             "file has 30");
   EXPECT_EQ(
       list.items()[3].message,
-      fmt::format("checksum mismatch: the file says 0xf86adbf4, its bytes give "
+      fmt::format("checksum mismatch: the file says 0xad4564e2, its bytes give "
                   "0x{:08x} (checksum at byte 204)",
                   bpl::Crc32(std::string_view(bytes).substr(0, 204))));
 }
