@@ -187,7 +187,8 @@ struct Widths {
 };
 inline constexpr uint32_t kWidthCount = 7;
 
-// Version 2's model-based codes (docs/binary-format.md, "Version 2").
+// Version 2's model-based codes (docs/binary-format.md,
+// "Version 2: what plans repeat").
 // Operation shapes (kind and presence bits) are coded by their place in a
 // move-to-front list of at most this many recent shapes.
 inline constexpr uint32_t kShapeListSize = 8;

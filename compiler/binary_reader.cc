@@ -141,7 +141,8 @@ class Decoder {
   void DefaultConditions();
   bool Canonical(const BinaryInfo& info);
 
-  // Version 2's pieces (docs/binary-format.md, "Version 2").
+  // Version 2's pieces (docs/binary-format.md,
+  // "Version 2: what plans repeat").
   bool NumbersV2(Cursor& c);
   bool GoalV2(Cursor& c, Goal& g, bool leaf, uint64_t& deps,
               uint64_t& constraints, uint8_t& mode, bool& has_op);

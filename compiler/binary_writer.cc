@@ -160,7 +160,8 @@ class Encoder {
     if (error_.empty()) error_ = std::move(message);
   }
 
-  // Version 2's pieces (docs/binary-format.md, "Version 2").
+  // Version 2's pieces (docs/binary-format.md,
+  // "Version 2: what plans repeat").
   void NamesV2(BitWriter& w);
   void NumbersV2(BitWriter& w);
   void GoalRef(BitWriter& w, GoalIndex goal);
@@ -574,42 +575,59 @@ void Encoder::NumbersSection(BitWriter& w) {
 // Version 2: one list in bit-pattern order. An entry whose shortest
 // decimal is +-m*10^q continues the previous decimal entry when it has its
 // sign and can be written at its scale Q: "1", then m*10^(q-Q) minus the
-// previous mantissa minus 1 (values ascend, so mantissas do). Otherwise
-// "01", the sign, q and m; values without a decimal (NaN, infinities)
-// "00" and their 64 bits.
+// previous mantissa minus 1 (values ascend, so mantissas do); or "01", the
+// sign, q and m; or "00" and the 64 bits (NaN, the infinities, and values
+// whose decimal is longer, such as metres converted from lat/lon). The
+// writer takes the shortest, the earlier on a tie.
 void Encoder::NumbersV2(BitWriter& w) {
   w.WriteVarint(pool32_.size());
+  // Bits of an Exp-Golomb code, and of a zigzagged one.
+  auto eg = [](uint64_t v) {
+    return 2 * static_cast<uint64_t>(std::bit_width(v + 1)) - 1;
+  };
+  auto seg = [&](int64_t v) {
+    return eg(v < 0 ? (uint64_t(-(v + 1)) << 1) | 1 : uint64_t(v) << 1);
+  };
   std::optional<bpl::Decimal> prev;
   for (uint64_t bits : pool32_) {
-    std::optional<bpl::Decimal> d = bpl::ToDecimal(std::bit_cast<double>(bits));
+    const auto value = std::bit_cast<double>(bits);
+    std::optional<bpl::Decimal> d = bpl::ToDecimal(value);
+    // The cheapest of the three spellings, in this order on a tie:
+    // continuing, a new decimal, the raw bits.
+    const uint64_t raw_cost = 2 + 64;
+    const uint64_t new_cost =
+        d ? 3 + seg(d->exponent) + eg(d->mantissa) : UINT64_MAX;
+    uint64_t m = 0;
+    uint64_t continue_cost = UINT64_MAX;
     if (d && prev && d->negative == prev->negative &&
         d->exponent >= prev->exponent && d->exponent - prev->exponent <= 17) {
-      uint64_t m = d->mantissa;
+      m = d->mantissa;
       for (int32_t k = prev->exponent; k < d->exponent && m < UINT64_MAX / 10;
            ++k) {
         m *= 10;
       }
-      if (m < bpl::kMaxDecimalMantissa && m > prev->mantissa &&
-          bpl::FromDecimal({d->negative, m, prev->exponent}) ==
-              std::optional<double>(std::bit_cast<double>(bits)) &&
-          std::bit_cast<uint64_t>(
-              *bpl::FromDecimal({d->negative, m, prev->exponent})) == bits) {
-        w.Write(1, 1);
-        w.WriteExpGolomb(m - prev->mantissa - 1);
-        prev->mantissa = m;
-        continue;
+      std::optional<double> back =
+          bpl::FromDecimal({d->negative, m, prev->exponent});
+      if (m < bpl::kMaxDecimalMantissa && m > prev->mantissa && back &&
+          std::bit_cast<uint64_t>(*back) == bits) {
+        continue_cost = 1 + eg(m - prev->mantissa - 1);
       }
     }
-    if (d) {
+    if (continue_cost <= new_cost && continue_cost <= raw_cost) {
+      w.Write(1, 1);
+      w.WriteExpGolomb(m - prev->mantissa - 1);
+      prev->mantissa = m;
+    } else if (new_cost <= raw_cost) {
       w.Write(1, 2);
       w.WriteBool(d->negative);
       w.WriteSignedExpGolomb(d->exponent);
       w.WriteExpGolomb(d->mantissa);
+      prev = d;
     } else {
       w.Write(0, 2);
       w.WriteLittleEndian(bits, 8);
+      prev.reset();
     }
-    prev = d;
   }
 }
 

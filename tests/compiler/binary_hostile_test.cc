@@ -212,14 +212,14 @@ TEST(BinaryHostile, ExactMessages) {
             "0a 1a 0a) at byte 0");
   EXPECT_EQ(list.items()[1].code, Code::kNotABinaryPlan);
   EXPECT_EQ(list.items()[2].message,
-            "malformed binary plan at byte 20: truncated: the header says 208 "
+            "malformed binary plan at byte 20: truncated: the header says 204 "
             "bytes, the "
             "file has 30");
   EXPECT_EQ(
       list.items()[3].message,
-      fmt::format("checksum mismatch: the file says 0xad4564e2, its bytes give "
-                  "0x{:08x} (checksum at byte 204)",
-                  bpl::Crc32(std::string_view(bytes).substr(0, 204))));
+      fmt::format("checksum mismatch: the file says 0xfd971b45, its bytes give "
+                  "0x{:08x} (checksum at byte 200)",
+                  bpl::Crc32(std::string_view(bytes).substr(0, 200))));
 }
 
 }  // namespace

@@ -277,5 +277,34 @@ TEST(BinarySize, LochEarnStrippedIsAtMostHalfOfGzip9) {
   EXPECT_LE(2 * static_cast<long>(stripped->bytes.size()), gzip_bytes);
 }
 
+// Version 2 is never larger than version 1, named or stripped, for every
+// example plan (the georeferenced one included: its metres converted from
+// lat/lon have long decimals and go to the pool as raw bits).
+TEST(BinarySize, VersionTwoIsNoLargerThanVersionOne) {
+  for (const char* path :
+       {"plans/figure2-waypoint.xml", "plans/harbour-inspection.xml",
+        "plans/loch-earn.xml", "plans/loch-earn-geo.xml", "plans/mcm-4auv.xml",
+        "plans/minefield-crossing.xml", "tests/data/binary/small.xml"}) {
+    std::optional<Plan> plan = LoadCleanPlan(path);
+    ASSERT_TRUE(plan) << path;
+    for (bool strip : {false, true}) {
+      BinaryWriteResult v1 =
+          internal::WriteBinaryPlanVersion(*plan, {.strip_names = strip}, 1);
+      BinaryWriteResult v2 = WriteBinaryPlan(*plan, {.strip_names = strip});
+      ASSERT_TRUE(v1.ok() && v2.ok()) << path;
+      EXPECT_LE(v2->bytes.size(), v1->bytes.size()) << path << " " << strip;
+      // Both read back, each as its own version, to the same fingerprint.
+      DiagnosticList list;
+      BinaryInfo i1;
+      BinaryInfo i2;
+      ASSERT_TRUE(ReadBinaryPlan(v1->bytes, "v1.bpl", list, &i1)) << path;
+      ASSERT_TRUE(ReadBinaryPlan(v2->bytes, "v2.bpl", list, &i2)) << path;
+      EXPECT_EQ(i1.version, 1);
+      EXPECT_EQ(i2.version, 2);
+      EXPECT_EQ(i1.fingerprint, i2.fingerprint);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace biimaps
