@@ -4,9 +4,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cfloat>
 #include <cmath>
+#include <optional>
 #include <string_view>
 #include <system_error>
 #include <thread>
@@ -111,8 +113,8 @@ class NumberTable {
 // sized to them. One code path for both, so the tables always match.
 class Encoder {
  public:
-  Encoder(const Plan& plan, const BinaryWriteOptions& options)
-      : plan_(plan), options_(options) {}
+  Encoder(const Plan& plan, const BinaryWriteOptions& options, uint16_t version)
+      : plan_(plan), options_(options), v2_(version >= 2), version_(version) {}
 
   BinaryWriteResult Run();
 
@@ -158,9 +160,40 @@ class Encoder {
     if (error_.empty()) error_ = std::move(message);
   }
 
+  // Version 2's pieces (docs/binary-format.md,
+  // "Version 2: what plans repeat").
+  void NamesV2(BitWriter& w);
+  void NumbersV2(BitWriter& w);
+  void GoalRef(BitWriter& w, GoalIndex goal);
+  void OperationV2(BitWriter& w, GoalIndex g);
+  bool SameField(const biimaps::Operation& a, const biimaps::Operation& b,
+                 bpl::OpField f) const;
+  void CoordV2(BitWriter& w, const Coordinate& c, bpl::OpField f);
+  void NumberFieldV2(BitWriter& w, const biimaps::Operation& op,
+                     bpl::OpField field);
+  void GoalV2(BitWriter& w, GoalIndex i);
+  void CachedNum(BitWriter& w, size_t column, double v);
+
   const Plan& plan_;
   BinaryWriteOptions options_;
+  bool v2_ = true;
+  uint16_t version_ = bpl::kVersion;
   bool collecting_ = true;
+  // Version 2: the goal whose expressions are being written (goal
+  // references are deltas from it), the recent operation shapes (kind,
+  // presence bits) with the goal of the last operation of each, most
+  // recent first, and the last value of each coordinate column.
+  GoalIndex owner_ = 0;
+  struct OpShape {
+    uint32_t kind = 0;
+    uint32_t present = 0;
+    GoalIndex last = 0;
+  };
+  std::vector<OpShape> shapes_;
+  std::array<uint64_t, 6> column_{};
+  // Per number column, its recent distinct values (bit patterns), most
+  // recent first (CachedNum).
+  std::vector<std::vector<uint64_t>> caches_;
   // Symbols point into plan_'s strings. The first pass fills the map; the
   // second numbers them in sorted order.
   std::unordered_map<std::string_view, uint32_t> symbols_;
@@ -249,7 +282,7 @@ BinaryWriteResult Encoder::Assemble(
     table.WriteVarint(size);
   }
   BitWriter fixed;
-  fixed.WriteLittleEndian(bpl::kVersion, 2);
+  fixed.WriteLittleEndian(version_, 2);
   fixed.WriteLittleEndian(options_.strip_names ? 0 : bpl::kFlagNames, 2);
   fixed.WriteLittleEndian(result.fingerprint, 8);
   const uint64_t length = bpl::kMagic.size() + 16 + table.bytes().size() +
@@ -341,7 +374,8 @@ void Encoder::Finalise() {
   std::vector<uint64_t> numbers = numbers_.Keys();
   std::sort(numbers.begin(), numbers.end());
   for (uint64_t bits : numbers) {
-    (IsFloat32Exact(std::bit_cast<double>(bits)) ? pool32_ : pool64_)
+    // Version 2 keeps one list (NumbersV2).
+    (v2_ || IsFloat32Exact(std::bit_cast<double>(bits)) ? pool32_ : pool64_)
         .push_back(bits);
   }
   i = 0;
@@ -423,7 +457,24 @@ void Encoder::WNum(BitWriter& w, double v) {
 void Encoder::WCount(BitWriter& w, uint64_t n) {
   if (n > UINT32_MAX) return Fail("a list is longer than 2^32 entries");
   max_count_ = std::max(max_count_, n);
-  if (!collecting_) w.Write(n, widths_.count);
+  if (collecting_) return;
+  if (v2_) return w.WriteExpGolomb(n);
+  w.Write(n, widths_.count);
+}
+
+// Version 2: a goal reference in an expression as the signed distance
+// from the goal that owns the expression (most point at siblings and
+// children, a few goals away).
+void Encoder::GoalRef(BitWriter& w, GoalIndex goal) {
+  if (!v2_) return WIndex(w, goal, plan_.goals.size(), widths_.goal, "goal");
+  if (goal >= plan_.goals.size()) return Fail("unresolved reference to a goal");
+  if (collecting_) return;
+  // Zigzag, then Exp-Golomb of order 3: distances up to a few dozen goals
+  // (siblings, a group's leaves) take 4 to 8 bits.
+  const int64_t d = int64_t{goal} - int64_t{owner_};
+  const uint64_t z = d < 0 ? (uint64_t(-(d + 1)) << 1) | 1 : uint64_t(d) << 1;
+  w.WriteExpGolomb(z >> bpl::kGoalRefLowBits);
+  w.Write(z, bpl::kGoalRefLowBits);
 }
 
 void Encoder::WIndex(BitWriter& w, uint64_t i, uint64_t size, uint32_t bits,
@@ -447,6 +498,7 @@ void Encoder::PlanSection(BitWriter& w) {
 }
 
 void Encoder::NamesSection(BitWriter& w) {
+  if (v2_) return NamesV2(w);
   auto name = [&](const std::string& s) {
     if (!bpl::IsName(s)) {
       Fail(fmt::format(
@@ -454,6 +506,44 @@ void Encoder::NamesSection(BitWriter& w) {
     }
     w.WriteVarint(s.size());
     w.WriteBytes(s);
+  };
+  w.WriteVarint(1 + plan_.definitions.size() + plan_.fleet.size() +
+                plan_.goals.size());
+  name(plan_.name);
+  for (const Definition& d : plan_.definitions) name(d.name);
+  for (const Vehicle& v : plan_.fleet) name(v.name);
+  for (const Goal& g : plan_.goals) name(g.name);
+}
+
+// Version 2: each name against the one before it. 1 and the difference
+// of the numeric suffixes when the stems agree ("G4.17" after "G4.16":
+// 2 bits); otherwise 0, the length of the prefix shared with the previous
+// name, and the rest as a string.
+void Encoder::NamesV2(BitWriter& w) {
+  std::string_view prev;
+  auto name = [&](const std::string& s) {
+    if (!bpl::IsName(s)) {
+      Fail(fmt::format(
+          "the name '{}' is blank, too long, or holds a control character", s));
+    }
+    const bpl::NameParts a = bpl::SplitName(prev);
+    const bpl::NameParts b = bpl::SplitName(s);
+    const bool numbered =
+        !prev.empty() && a.has_number && b.has_number && a.stem == b.stem;
+    w.WriteBool(numbered);
+    if (numbered) {
+      w.WriteSignedExpGolomb(int64_t{b.number} - int64_t{a.number} - 1);
+    } else {
+      size_t shared = 0;
+      while (shared < prev.size() && shared < s.size() &&
+             prev[shared] == s[shared]) {
+        ++shared;
+      }
+      w.WriteExpGolomb(shared);
+      w.WriteExpGolomb(s.size() - shared);
+      w.WriteBytes(std::string_view(s).substr(shared));
+    }
+    prev = s;
   };
   w.WriteVarint(1 + plan_.definitions.size() + plan_.fleet.size() +
                 plan_.goals.size());
@@ -472,6 +562,7 @@ void Encoder::SymbolsSection(BitWriter& w) {
 }
 
 void Encoder::NumbersSection(BitWriter& w) {
+  if (v2_) return NumbersV2(w);
   w.WriteVarint(pool32_.size());
   w.WriteVarint(pool64_.size());
   for (uint64_t bits : pool32_) {
@@ -479,6 +570,65 @@ void Encoder::NumbersSection(BitWriter& w) {
     w.WriteLittleEndian(std::bit_cast<uint32_t>(f), 4);
   }
   for (uint64_t bits : pool64_) w.WriteLittleEndian(bits, 8);
+}
+
+// Version 2: one list in bit-pattern order. An entry whose shortest
+// decimal is +-m*10^q continues the previous decimal entry when it has its
+// sign and can be written at its scale Q: "1", then m*10^(q-Q) minus the
+// previous mantissa minus 1 (values ascend, so mantissas do); or "01", the
+// sign, q and m; or "00" and the 64 bits (NaN, the infinities, and values
+// whose decimal is longer, such as metres converted from lat/lon). The
+// writer takes the shortest, the earlier on a tie.
+void Encoder::NumbersV2(BitWriter& w) {
+  w.WriteVarint(pool32_.size());
+  // Bits of an Exp-Golomb code, and of a zigzagged one.
+  auto eg = [](uint64_t v) {
+    return 2 * static_cast<uint64_t>(std::bit_width(v + 1)) - 1;
+  };
+  auto seg = [&](int64_t v) {
+    return eg(v < 0 ? (uint64_t(-(v + 1)) << 1) | 1 : uint64_t(v) << 1);
+  };
+  std::optional<bpl::Decimal> prev;
+  for (uint64_t bits : pool32_) {
+    const auto value = std::bit_cast<double>(bits);
+    std::optional<bpl::Decimal> d = bpl::ToDecimal(value);
+    // The cheapest of the three spellings, in this order on a tie:
+    // continuing, a new decimal, the raw bits.
+    const uint64_t raw_cost = 2 + 64;
+    const uint64_t new_cost =
+        d ? 3 + seg(d->exponent) + eg(d->mantissa) : UINT64_MAX;
+    uint64_t m = 0;
+    uint64_t continue_cost = UINT64_MAX;
+    if (d && prev && d->negative == prev->negative &&
+        d->exponent >= prev->exponent && d->exponent - prev->exponent <= 17) {
+      m = d->mantissa;
+      for (int32_t k = prev->exponent; k < d->exponent && m < UINT64_MAX / 10;
+           ++k) {
+        m *= 10;
+      }
+      std::optional<double> back =
+          bpl::FromDecimal({d->negative, m, prev->exponent});
+      if (m < bpl::kMaxDecimalMantissa && m > prev->mantissa && back &&
+          std::bit_cast<uint64_t>(*back) == bits) {
+        continue_cost = 1 + eg(m - prev->mantissa - 1);
+      }
+    }
+    if (continue_cost <= new_cost && continue_cost <= raw_cost) {
+      w.Write(1, 1);
+      w.WriteExpGolomb(m - prev->mantissa - 1);
+      prev->mantissa = m;
+    } else if (new_cost <= raw_cost) {
+      w.Write(1, 2);
+      w.WriteBool(d->negative);
+      w.WriteSignedExpGolomb(d->exponent);
+      w.WriteExpGolomb(d->mantissa);
+      prev = d;
+    } else {
+      w.Write(0, 2);
+      w.WriteLittleEndian(bits, 8);
+      prev.reset();
+    }
+  }
 }
 
 void Encoder::DefinitionsSection(BitWriter& w) {
@@ -565,6 +715,10 @@ void Encoder::GoalsSection(BitWriter& w) {
     const Goal& g = plan_.goals[i];
     WCount(w, g.children.size());
     w.Write(static_cast<uint32_t>(g.priority), bpl::kPriorityBits);
+    if (v2_) {
+      GoalV2(w, i);
+      continue;
+    }
     w.WriteBool(g.floating);
     w.WriteBool(g.execution_lock);
     w.WriteBool(g.completion_lock);
@@ -587,9 +741,60 @@ void Encoder::GoalsSection(BitWriter& w) {
   }
 }
 
+// Version 2's goal record after the sub-goal count and priority: 1 for an
+// ordinary goal -- no flag, no explicit id, nothing suppressed, the
+// default condition (none for a floating goal), an operation exactly when
+// it is a leaf -- then the dependency and constraint counts; otherwise 0,
+// the counts, and each of those fields.
+void Encoder::GoalV2(BitWriter& w, GoalIndex i) {
+  const Goal& g = plan_.goals[i];
+  const bool explicit_condition =
+      g.condition != kNone && !default_condition_[i];
+  const bool ordinary = !g.floating && !g.execution_lock &&
+                        !g.completion_lock && !g.explicit_id &&
+                        g.suppressed.empty() && !explicit_condition &&
+                        g.operation.has_value() == g.children.empty();
+  w.WriteBool(ordinary);
+  WCount(w, g.dependencies.size());
+  WCount(w, g.constraints.size());
+  if (ordinary) return;
+  w.WriteBool(g.floating);
+  w.WriteBool(g.execution_lock);
+  w.WriteBool(g.completion_lock);
+  w.WriteBool(g.explicit_id);
+  if (g.explicit_id) w.Write(g.id, plan_.id_bits);
+  w.WriteBool(explicit_condition);
+  w.WriteBool(g.operation.has_value());
+  WCount(w, g.suppressed.size());
+  for (Code c : g.suppressed) {
+    if (static_cast<uint32_t>(c) > 999) Fail("a suppressed code is above 999");
+    w.Write(static_cast<uint32_t>(c), bpl::kCodeBits);
+  }
+}
+
+// Version 2: a number of a column (an operation field, or the values
+// compared with one world variable) as 1 and its place among the column's
+// kNumberCacheSize most recent distinct values, or 0 and its pool index.
+void Encoder::CachedNum(BitWriter& w, size_t column, double v) {
+  std::vector<uint64_t>& cache = caches_[column];
+  const auto bits = std::bit_cast<uint64_t>(v);
+  auto it = std::find(cache.begin(), cache.end(), bits);
+  w.WriteBool(it != cache.end());
+  if (it != cache.end()) {
+    w.WriteExpGolomb(static_cast<uint64_t>(it - cache.begin()));
+    std::rotate(cache.begin(), it, it + 1);
+    return;
+  }
+  WNum(w, v);
+  if (cache.size() == bpl::kNumberCacheSize) cache.pop_back();
+  cache.insert(cache.begin(), bits);
+}
+
 void Encoder::ExpressionsSection(BitWriter& w) {
+  caches_.assign(bpl::kOpFieldCount + plan_.variables.size(), {});
   for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
     const Goal& g = plan_.goals[i];
+    owner_ = i;
     for (ExprIndex e : g.dependencies) Dependency(w, e);
     for (ExprIndex e : g.constraints) Tree(w, e);
     if (g.condition != kNone && !default_condition_[i]) {
@@ -599,8 +804,16 @@ void Encoder::ExpressionsSection(BitWriter& w) {
 }
 
 void Encoder::OperationsSection(BitWriter& w) {
-  for (const Goal& g : plan_.goals) {
-    if (g.operation) Operation(w, *g.operation);
+  caches_.assign(bpl::kOpFieldCount, {});
+  shapes_.clear();
+  column_.fill(0);
+  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+    if (!plan_.goals[i].operation) continue;
+    if (v2_) {
+      OperationV2(w, i);
+    } else {
+      Operation(w, *plan_.goals[i].operation);
+    }
   }
 }
 
@@ -614,7 +827,7 @@ void Encoder::Dependency(BitWriter& w, ExprIndex root) {
                    e.children.empty();
   w.WriteBool(shorthand);
   if (!shorthand) return Tree(w, root);
-  WIndex(w, e.goal, plan_.goals.size(), widths_.goal, "goal");
+  GoalRef(w, e.goal);
 }
 
 // Pre-order, iteratively; children must come after their parent (plan.h).
@@ -641,8 +854,7 @@ void Encoder::Node(BitWriter& w, const Expr& e) {
   switch (e.kind) {
     case ExprKind::kCompleted:
       w.WriteBool(e.is_this);
-      if (!e.is_this)
-        WIndex(w, e.goal, plan_.goals.size(), widths_.goal, "goal");
+      if (!e.is_this) GoalRef(w, e.goal);
       want_children = 0;
       break;
     case ExprKind::kMessage:
@@ -665,7 +877,11 @@ void Encoder::Node(BitWriter& w, const Expr& e) {
       WIndex(w, e.variable, plan_.variables.size(), widths_.variable,
              "world variable");
       w.Write(static_cast<uint32_t>(e.op), bpl::kCompareOpBits);
-      WNum(w, e.value);
+      if (v2_ && e.variable < plan_.variables.size()) {
+        CachedNum(w, bpl::kOpFieldCount + e.variable, e.value);
+      } else {
+        WNum(w, e.value);
+      }
       want_children = 0;
       break;
   }
@@ -778,9 +994,9 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
     case F::kLocal:
       return w.WriteBool(*op.local);
     case F::kMode:
-      return w.WriteVarint(*op.mode);
+      return v2_ ? w.WriteExpGolomb(*op.mode) : w.WriteVarint(*op.mode);
     case F::kLegs:
-      return w.WriteVarint(op.legs);
+      return v2_ ? w.WriteExpGolomb(op.legs) : w.WriteVarint(op.legs);
     case F::kLegLength:
       return WNum(w, op.leg_length);
     case F::kSpacing:
@@ -802,6 +1018,184 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
         WSym(w, p.value);
       }
       return;
+  }
+}
+
+// Version 2: the operation's shape (kind and presence bits) by its place
+// in the list of recent shapes, or "new" (the list's size) and the shape;
+// then per present field 1 when it equals that field of the last
+// operation of the same shape (its template), else 0 and the value.
+// Params are always written: a copied list would cost one bit for any
+// number of entries.
+void Encoder::OperationV2(BitWriter& w, GoalIndex g) {
+  const biimaps::Operation& op = *plan_.goals[g].operation;
+  const auto kind = static_cast<uint32_t>(op.kind);
+  if (kind >= bpl::kOpFieldsByKind.size())
+    return Fail("unknown operation kind");
+  const uint32_t allowed = bpl::kOpFieldsByKind[kind];
+  uint32_t present = 0;
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (HasField(op, static_cast<bpl::OpField>(f))) present |= 1u << f;
+  }
+  if (uint32_t stray = present & ~allowed) {
+    return Fail(fmt::format("a {} operation cannot hold field {}",
+                            OpKindName(op.kind), std::countr_zero(stray)));
+  }
+  size_t pos = 0;
+  while (pos < shapes_.size() &&
+         (shapes_[pos].kind != kind || shapes_[pos].present != present)) {
+    ++pos;
+  }
+  w.WriteExpGolomb(pos);
+  const biimaps::Operation* tmpl = nullptr;
+  if (pos == shapes_.size()) {
+    w.Write(kind, bpl::kOpKindBits);
+    for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+      if ((allowed >> f) & 1) w.WriteBool((present >> f) & 1);
+    }
+    if (shapes_.size() == bpl::kShapeListSize) shapes_.pop_back();
+    shapes_.insert(shapes_.begin(), OpShape{kind, present, g});
+  } else {
+    tmpl = &*plan_.goals[shapes_[pos].last].operation;
+    std::rotate(shapes_.begin(), shapes_.begin() + static_cast<long>(pos),
+                shapes_.begin() + static_cast<long>(pos) + 1);
+    shapes_.front().last = g;
+  }
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (((present >> f) & 1) == 0) continue;
+    const auto field = static_cast<bpl::OpField>(f);
+    if (tmpl && field != bpl::OpField::kParams) {
+      const bool same = SameField(op, *tmpl, field);
+      w.WriteBool(same);
+      if (same) continue;
+    }
+    NumberFieldV2(w, op, field);
+  }
+}
+
+// Version 2's field values: coordinates by column, numbers through the
+// field's cache, the rest as in version 1.
+void Encoder::NumberFieldV2(BitWriter& w, const biimaps::Operation& op,
+                            bpl::OpField field) {
+  using F = bpl::OpField;
+  const auto column = static_cast<size_t>(field);
+  auto operand = [&](const Number& n) {
+    if (n.definition != kNone) return Num(w, n);
+    w.WriteBool(false);
+    CachedNum(w, column, n.value);
+  };
+  switch (field) {
+    case F::kPosition:
+      return CoordV2(w, *op.position, field);
+    case F::kPositionTolerance:
+      return CoordV2(w, *op.position_tolerance, field);
+    case F::kHeading:
+      return operand(*op.heading);
+    case F::kSpeed:
+      return operand(*op.speed);
+    case F::kHeadingTolerance:
+      return operand(*op.heading_tolerance);
+    case F::kLegLength:
+      return CachedNum(w, column, op.leg_length);
+    case F::kSpacing:
+      return CachedNum(w, column, op.spacing);
+    case F::kDuration:
+      return CachedNum(w, column, *op.duration);
+    case F::kRadius:
+      return CachedNum(w, column, *op.radius);
+    case F::kRange:
+      return CachedNum(w, column, *op.range);
+    default:
+      return OpField(w, op, field);
+  }
+}
+
+// Field f of a and b encode alike (geo, in its own section, aside).
+bool Encoder::SameField(const biimaps::Operation& a,
+                        const biimaps::Operation& b, bpl::OpField f) const {
+  using F = bpl::OpField;
+  auto bits = [](double d) { return std::bit_cast<uint64_t>(d); };
+  auto coord = [&](const Coordinate& x, const Coordinate& y) {
+    return x.target == y.target && x.definition == y.definition &&
+           (x.target || x.definition != kNone ||
+            (bits(x.value.x) == bits(y.value.x) &&
+             bits(x.value.y) == bits(y.value.y) &&
+             bits(x.value.z) == bits(y.value.z)));
+  };
+  auto num = [&](const Number& x, const Number& y) {
+    return x.definition == y.definition &&
+           (x.definition != kNone || bits(x.value) == bits(y.value));
+  };
+  auto opt = [&](const std::optional<double>& x,
+                 const std::optional<double>& y) {
+    return bits(*x) == bits(*y);
+  };
+  switch (f) {
+    case F::kPosition:
+      return coord(*a.position, *b.position);
+    case F::kHeading:
+      return num(*a.heading, *b.heading);
+    case F::kSpeed:
+      return num(*a.speed, *b.speed);
+    case F::kPositionTolerance:
+      return coord(*a.position_tolerance, *b.position_tolerance);
+    case F::kHeadingTolerance:
+      return num(*a.heading_tolerance, *b.heading_tolerance);
+    case F::kEnable:
+      return a.enable == b.enable;
+    case F::kAbsolute:
+      return a.absolute == b.absolute;
+    case F::kLocal:
+      return a.local == b.local;
+    case F::kMode:
+      return a.mode == b.mode;
+    case F::kLegs:
+      return a.legs == b.legs;
+    case F::kLegLength:
+      return bits(a.leg_length) == bits(b.leg_length);
+    case F::kSpacing:
+      return bits(a.spacing) == bits(b.spacing);
+    case F::kDuration:
+      return opt(a.duration, b.duration);
+    case F::kRadius:
+      return opt(a.radius, b.radius);
+    case F::kRange:
+      return opt(a.range, b.range);
+    case F::kActionType:
+      return a.action_type == b.action_type;
+    case F::kCapability:
+      return a.capability == b.capability;
+    case F::kParams:
+      return false;
+  }
+  return false;
+}
+
+// Version 2: a coordinate's mode (value first); a value's components
+// each 1 when equal to the last value written in that column (the
+// position's or the tolerance's x, y or z), else 0 and the number.
+void Encoder::CoordV2(BitWriter& w, const Coordinate& c, bpl::OpField f) {
+  // 1 a value; 00 a definition, then its index; 01 the target.
+  w.WriteBool(!c.target && c.definition == kNone);
+  if (c.target || c.definition != kNone) {
+    w.WriteBool(c.target);
+    if (c.target) return;
+    WIndex(w, c.definition, plan_.definitions.size(), widths_.definition,
+           "definition");
+    if (c.definition < plan_.definitions.size() &&
+        plan_.definitions[c.definition].kind != Definition::Kind::kCoordinate) {
+      Fail("a coordinate refers to a number definition");
+    }
+    return;
+  }
+  const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
+  const double values[3] = {c.value.x, c.value.y, c.value.z};
+  for (size_t k = 0; k < 3; ++k) {
+    const auto bits = std::bit_cast<uint64_t>(values[k]);
+    const bool same = bits == column_[base + k];
+    w.WriteBool(same);
+    if (!same) WNum(w, values[k]);
+    column_[base + k] = bits;
   }
 }
 
@@ -864,7 +1258,15 @@ bool IsDefaultCondition(const Plan& plan, GoalIndex g) {
 
 BinaryWriteResult WriteBinaryPlan(const Plan& plan,
                                   const BinaryWriteOptions& options) {
-  return Encoder(plan, options).Run();
+  return Encoder(plan, options, bpl::kVersion).Run();
 }
+
+namespace internal {
+BinaryWriteResult WriteBinaryPlanVersion(const Plan& plan,
+                                         const BinaryWriteOptions& options,
+                                         uint16_t version) {
+  return Encoder(plan, options, version).Run();
+}
+}  // namespace internal
 
 }  // namespace biimaps
