@@ -11,7 +11,7 @@
 namespace biimaps::executor {
 
 Blackboard::Blackboard(const Plan& plan, BlackboardOptions options)
-    : state_(plan), options_(options) {
+    : state_(plan, options.evaluation), options_(options) {
   const auto fleet = static_cast<uint32_t>(plan.fleet.size());
   if (options_.vehicles == 0 || options_.vehicles > fleet) {
     options_.vehicles = fleet;

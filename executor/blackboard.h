@@ -64,6 +64,10 @@ struct BlackboardOptions {
   // time; kMissionCost, the least predicted time to finish the remaining
   // work (executor/opt_selection.h). The rules are the same for both.
   SelectionPolicy selection = SelectionPolicy::kGreedy;
+  // How the goal state re-evaluates on a world change or a message
+  // (executor/goal_state.h): only what the change can flip, or, as the
+  // reference the tests compare with, every reader.
+  EvaluationMode evaluation = EvaluationMode::kDirty;
 };
 
 // Something the blackboard did; Blackboard::Describe words it as the

@@ -39,11 +39,13 @@ uint64_t KeyOf(const Node& n) {
 
 }  // namespace
 
-GoalState::GoalState(const Plan& plan) : graph_(plan) {
+GoalState::GoalState(const Plan& plan, EvaluationMode mode)
+    : graph_(plan), mode_(mode) {
   world_.reserve(plan.variables.size());
   for (const WorldVariable& v : plan.variables)
     world_.push_back(InitialValue(v));
   var_watchers_.assign(plan.variables.size(), {});
+  var_index_.assign(plan.variables.size(), {});
   slots_.assign(plan.exprs.size(), Slot{});
   InitNodes(0, graph_.size());
   std::vector<ExprIndex> statics;
@@ -88,6 +90,7 @@ void GoalState::Watch(SlotIndex s) {
     var_watchers_[e.variable].push_back(s);
   } else if (e.kind == ExprKind::kMessage) {
     message_slots_.push_back(s);
+    message_by_type_[e.text].push_back(s);
   }
 }
 
@@ -298,19 +301,72 @@ void GoalState::Refresh(NodeIndex n) {
   ++version_;
 }
 
+// A comparison's value at the old and at the new value of its variable is
+// the same unless its constant lies between the two (inclusive), or one of
+// them is NaN; and every watched slot holds the value of its comparison at
+// the old value (each was evaluated when watched and at every change that
+// could flip it since). So the comparisons outside [min, max] would be
+// re-evaluated to what they hold, without effect: leaving them out of the
+// queue changes nothing else, and the rest keep their relative order.
+std::vector<SlotIndex> GoalState::VarDirty(uint32_t variable, double from,
+                                           double to) {
+  const std::vector<SlotIndex>& watchers = var_watchers_[variable];
+  if (std::isnan(from) || std::isnan(to)) return watchers;
+  ThresholdIndex& index = var_index_[variable];
+  if (index.indexed != watchers.size()) {
+    const Plan& plan = graph_.plan();
+    index.entries.clear();
+    for (uint32_t i = 0; i < watchers.size(); ++i) {
+      const double c = plan.exprs[graph_.ExprOf(watchers[i])].value;
+      if (!std::isnan(c)) index.entries.emplace_back(c, i);
+    }
+    std::sort(index.entries.begin(), index.entries.end());
+    index.indexed = watchers.size();
+  }
+  const auto& entries = index.entries;
+  const auto first =
+      std::lower_bound(entries.begin(), entries.end(),
+                       std::pair<double, uint32_t>{std::min(from, to), 0});
+  const auto last = std::upper_bound(
+      first, entries.end(),
+      std::pair<double, uint32_t>{std::max(from, to), UINT32_MAX});
+  std::vector<uint32_t> positions;
+  positions.reserve(static_cast<size_t>(last - first));
+  for (auto it = first; it != last; ++it) positions.push_back(it->second);
+  std::sort(positions.begin(), positions.end());
+  std::vector<SlotIndex> dirty;
+  dirty.reserve(positions.size());
+  for (uint32_t i : positions) dirty.push_back(watchers[i]);
+  return dirty;
+}
+
 void GoalState::SetWorld(uint32_t variable, double value) {
   if (variable >= world_.size() || world_[variable] == value) return;
   if (std::isnan(value) && std::isnan(world_[variable])) return;
+  const double before = world_[variable];
   world_[variable] = value;
-  for (uint8_t layer = 0; layer < 2; ++layer) {
-    PushAll(var_watchers_[variable], layer);
+  if (mode_ == EvaluationMode::kFull) {
+    for (uint8_t layer = 0; layer < 2; ++layer) {
+      PushAll(var_watchers_[variable], layer);
+    }
+  } else {
+    const std::vector<SlotIndex> dirty = VarDirty(variable, before, value);
+    for (uint8_t layer = 0; layer < 2; ++layer) PushAll(dirty, layer);
   }
   Run();
 }
 
+// Only a condition on this type can change: Received(text, source) of any
+// other type reads none of the pairs added.
 void GoalState::PostMessage(std::string_view type, std::string_view source) {
   if (!messages_.emplace(std::string(type), std::string(source)).second) return;
-  for (uint8_t layer = 0; layer < 2; ++layer) PushAll(message_slots_, layer);
+  const std::vector<SlotIndex>* readers = &message_slots_;
+  if (mode_ == EvaluationMode::kDirty) {
+    const auto it = message_by_type_.find(type);
+    if (it == message_by_type_.end()) return;
+    readers = &it->second;
+  }
+  for (uint8_t layer = 0; layer < 2; ++layer) PushAll(*readers, layer);
   Run();
 }
 

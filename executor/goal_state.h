@@ -13,11 +13,22 @@
 // Two layers are evaluated side by side: kBelieved counts predicted
 // completions as complete, kConfirmed only reported ones. A goal is
 // predicted when it is complete in the first and not in the second.
+//
+// Dirty sets (docs/executor.md, "Incremental evaluation"): an input
+// re-evaluates only the expression leaves that read it and whose value it
+// can change. A world variable's comparisons are indexed by their constant,
+// so a change from a to b re-evaluates only those whose constant lies in
+// [min(a, b), max(a, b)]; a message re-evaluates only the conditions on its
+// type. The others would evaluate to the value they hold, so skipping them
+// changes nothing, not even the order of what does change.
+// EvaluationMode::kFull re-evaluates every reader of a changed input (the
+// reference the dirty-set path is tested against).
 #ifndef BIIMAPS_EXECUTOR_GOAL_STATE_H_
 #define BIIMAPS_EXECUTOR_GOAL_STATE_H_
 
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <set>
 #include <string>
 #include <string_view>
@@ -34,6 +45,11 @@ enum Layer : uint8_t { kBelieved = 0, kConfirmed = 1 };
 // status report or an own completion (confirmed) or a prediction.
 enum class Assertion : uint8_t { kNone, kPredicted, kConfirmed };
 
+// Which readers of a changed world variable or a new message are
+// re-evaluated: kDirty only those the change can flip, kFull all of them.
+// Both give the same states, flips and versions, in the same order.
+enum class EvaluationMode : uint8_t { kDirty, kFull };
+
 // Available leaves, best first: highest effective priority (Node::rank,
 // the high 32 bits of the key), then lowest id. Selection scans this and
 // breaks ties of rank by cost.
@@ -44,7 +60,8 @@ class GoalState {
  public:
   // REQUIRES: as GoalGraph. World variables start at their `initial`
   // value, else 0 clamped into [min, max].
-  explicit GoalState(const Plan& plan);
+  explicit GoalState(const Plan& plan,
+                     EvaluationMode mode = EvaluationMode::kDirty);
 
   [[nodiscard]] const GoalGraph& graph() const { return graph_; }
 
@@ -103,8 +120,16 @@ class GoalState {
   std::vector<std::pair<NodeIndex, bool>> TakeFlips();
   // Increases whenever completion, availability or the world changes.
   [[nodiscard]] uint64_t version() const { return version_; }
+  [[nodiscard]] EvaluationMode mode() const { return mode_; }
 
  private:
+  // A world variable's comparisons by constant: (constant, position in
+  // var_watchers_), sorted; rebuilt when watchers were added. Comparisons
+  // with a NaN constant never change value and are left out.
+  struct ThresholdIndex {
+    std::vector<std::pair<double, uint32_t>> entries;
+    size_t indexed = 0;  // watchers covered by entries
+  };
   struct Slot {
     uint32_t count[2] = {0, 0};
     bool value[2] = {false, false};
@@ -130,6 +155,9 @@ class GoalState {
   void Reconsider(NodeIndex first, NodeIndex end);
   void Refresh(NodeIndex n);
   void PushAll(const std::vector<SlotIndex>& slots, uint8_t layer);
+  // The watchers of `variable` a change from `from` to `to` can flip, in
+  // var_watchers_ order.
+  std::vector<SlotIndex> VarDirty(uint32_t variable, double from, double to);
 
   GoalGraph graph_;
   std::vector<double> world_;
@@ -139,6 +167,10 @@ class GoalState {
   std::vector<std::vector<SlotIndex>> this_watchers_;        // by node
   std::vector<std::vector<SlotIndex>> var_watchers_;         // by variable
   std::vector<SlotIndex> message_slots_;
+  std::vector<ThresholdIndex> var_index_;  // by variable
+  // message_slots_ by message type, each in message_slots_ order.
+  std::map<std::string, std::vector<SlotIndex>, std::less<>> message_by_type_;
+  EvaluationMode mode_;
   std::vector<bool> op_done_;
   std::vector<Assertion> asserted_;
   std::vector<bool> cond_[2];

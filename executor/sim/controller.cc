@@ -44,12 +44,10 @@ class BiimapsController : public Controller {
 
 }  // namespace
 
-std::unique_ptr<Controller> MakeBiimapsController(const Plan& plan,
-                                                  uint32_t self,
-                                                  uint32_t vehicles,
-                                                  double prediction_factor,
-                                                  double broadcast_period_s,
-                                                  SelectionPolicy policy) {
+std::unique_ptr<Controller> MakeBiimapsController(
+    const Plan& plan, uint32_t self, uint32_t vehicles,
+    double prediction_factor, double broadcast_period_s, SelectionPolicy policy,
+    EvaluationMode evaluation) {
   BlackboardOptions options;
   options.broadcast_period_s = broadcast_period_s;
   options.same_target_radius_m = kSameContactMetres;
@@ -58,6 +56,7 @@ std::unique_ptr<Controller> MakeBiimapsController(const Plan& plan,
   options.predict = true;
   options.prediction_factor = prediction_factor;
   options.selection = policy;
+  options.evaluation = evaluation;
   return std::make_unique<BiimapsController>(plan, options);
 }
 

@@ -61,11 +61,13 @@ class Controller {
 };
 
 // The BIIMAPS executor with prediction at `prediction_factor`, knowing
-// that vehicles broadcast every `broadcast_period_s`, selecting by `policy`.
+// that vehicles broadcast every `broadcast_period_s`, selecting by `policy`,
+// its goal state evaluating by `evaluation`.
 std::unique_ptr<Controller> MakeBiimapsController(
     const Plan& plan, uint32_t self, uint32_t vehicles,
     double prediction_factor, double broadcast_period_s,
-    SelectionPolicy policy = SelectionPolicy::kGreedy);
+    SelectionPolicy policy = SelectionPolicy::kGreedy,
+    EvaluationMode evaluation = EvaluationMode::kDirty);
 
 }  // namespace biimaps::executor::sim
 

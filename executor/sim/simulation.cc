@@ -176,7 +176,7 @@ Simulation::Simulation(const Plan& plan, const SimConfig& config,
       n_(config.vehicles),
       motion_(config.seed, Stream::kMotion),
       sonar_(config.seed, Stream::kSonar),
-      truth_(plan) {
+      truth_(plan, config.evaluation) {
   if (log != nullptr) {
     log_.emplace(timeline, FleetNames(plan, n_), config.max_time_s, *log);
   }
@@ -194,13 +194,15 @@ Simulation::Simulation(const Plan& plan, const SimConfig& config,
     }
   }
   for (uint32_t v = 0; v < n_; ++v) {
-    ctl_.push_back(config.system == System::kStoplight
-                       ? MakeStoplightController(plan, v, n_, script_)
-                       : MakeBiimapsController(
-                             plan, v, n_, factor, config.broadcast_period_s,
-                             config.system == System::kBiimapsOpt
-                                 ? SelectionPolicy::kMissionCost
-                                 : SelectionPolicy::kGreedy));
+    ctl_.push_back(
+        config.system == System::kStoplight
+            ? MakeStoplightController(plan, v, n_, script_, config.evaluation)
+            : MakeBiimapsController(plan, v, n_, factor,
+                                    config.broadcast_period_s,
+                                    config.system == System::kBiimapsOpt
+                                        ? SelectionPolicy::kMissionCost
+                                        : SelectionPolicy::kGreedy,
+                                    config.evaluation));
     Body body;
     body.pos = plan.fleet[v].start;
     body.speed = plan.fleet[v].speed;

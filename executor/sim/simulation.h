@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "compiler/plan.h"
+#include "executor/goal_state.h"
 #include "executor/sim/acoustic_channel.h"
 #include "executor/sim/survey.h"
 #include "executor/sim/timeline.h"
@@ -97,6 +98,10 @@ struct SimConfig {
   // Told what happens as it happens (executor/sim/trace.h), for drawing
   // the run; changes nothing in it. Must outlive the run.
   SimTrace* trace = nullptr;
+  // How every board and the truth re-evaluate (BlackboardOptions::
+  // evaluation); kFull exists so tests can check that kDirty gives the
+  // same runs, byte for byte.
+  EvaluationMode evaluation = EvaluationMode::kDirty;
 };
 
 // Where a vehicle was at mission time t_s.

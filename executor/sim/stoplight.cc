@@ -14,12 +14,13 @@ namespace {
 class StoplightController : public Controller {
  public:
   StoplightController(const Plan& plan, uint32_t self, uint32_t vehicles,
-                      const StoplightScript& script)
+                      const StoplightScript& script, EvaluationMode evaluation)
       : board_(plan,
                BlackboardOptions{.self = self,
                                  .vehicles = vehicles,
                                  .predict = false,
-                                 .same_target_radius_m = kSameContactMetres}),
+                                 .same_target_radius_m = kSameContactMetres,
+                                 .evaluation = evaluation}),
         script_(script),
         steps_(script.vehicles[self].steps),
         role_(script.vehicles[self].role),
@@ -272,8 +273,9 @@ void StoplightController::TakeLog(std::vector<LogLine>* out) {
 
 std::unique_ptr<Controller> MakeStoplightController(
     const Plan& plan, uint32_t self, uint32_t vehicles,
-    const StoplightScript& script) {
-  return std::make_unique<StoplightController>(plan, self, vehicles, script);
+    const StoplightScript& script, EvaluationMode evaluation) {
+  return std::make_unique<StoplightController>(plan, self, vehicles, script,
+                                               evaluation);
 }
 
 }  // namespace biimaps::executor::sim

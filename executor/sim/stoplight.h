@@ -31,10 +31,11 @@
 namespace biimaps::executor::sim {
 
 // REQUIRES: script scripts exactly `vehicles` vehicles and outlives the
-// controller.
+// controller. `evaluation` as BlackboardOptions::evaluation.
 std::unique_ptr<Controller> MakeStoplightController(
     const Plan& plan, uint32_t self, uint32_t vehicles,
-    const StoplightScript& script);
+    const StoplightScript& script,
+    EvaluationMode evaluation = EvaluationMode::kDirty);
 
 }  // namespace biimaps::executor::sim
 

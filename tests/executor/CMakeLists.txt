@@ -65,3 +65,9 @@ if(BIIMAPS_BUILD_BENCHMARKS)
   target_compile_definitions(sweep_benchmark PRIVATE
     BIIMAPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The dirty-set evaluation against full evaluation: goal states after
+# every input, and whole simulated runs byte for byte.
+biimaps_test(dirty_set_test
+  SOURCES dirty_set_test.cc
+  LIBS biimaps_sim biimaps_schema)
