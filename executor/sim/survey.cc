@@ -63,26 +63,43 @@ double DetectionProbability(const SidescanModel& model, double lateral_m,
 
 namespace {
 
-// Half the across-track distance from s to the nearest other segment that
-// runs parallel to it (within about 3 degrees) beside it (their along-track
-// extents overlap by a quarter of the shorter), or nullopt when none does: the
-// half-width of s's lane.
+// A segment's direction, worked out once: HalfLane compares every pair.
+struct Direction {
+  double dx = 0;
+  double dy = 0;
+  double len = 0;
+};
+
+std::vector<Direction> Directions(const std::vector<Segment>& segments) {
+  std::vector<Direction> out;
+  out.reserve(segments.size());
+  for (const Segment& s : segments) {
+    const double dx = s.b.x - s.a.x;
+    const double dy = s.b.y - s.a.y;
+    out.push_back(Direction{dx, dy, std::hypot(dx, dy)});
+  }
+  return out;
+}
+
+// Half the across-track distance from segment i to the nearest other
+// segment that runs parallel to it (within about 3 degrees) beside it
+// (their along-track extents overlap by a quarter of the shorter), or
+// nullopt when none does: the half-width of i's lane.
 std::optional<double> HalfLane(const std::vector<Segment>& segments,
-                               const Segment& s) {
-  const double dx = s.b.x - s.a.x;
-  const double dy = s.b.y - s.a.y;
-  const double len = std::hypot(dx, dy);
+                               const std::vector<Direction>& dirs, size_t i) {
+  const Segment& s = segments[i];
+  const double len = dirs[i].len;
   if (!(len > 0)) return std::nullopt;
-  const double ux = dx / len;
-  const double uy = dy / len;
+  const double ux = dirs[i].dx / len;
+  const double uy = dirs[i].dy / len;
   std::optional<double> best;
-  for (const Segment& o : segments) {
-    const double ox = o.b.x - o.a.x;
-    const double oy = o.b.y - o.a.y;
-    const double olen = std::hypot(ox, oy);
-    if (&o == &s || !(olen > 0) || std::abs(ux * oy - uy * ox) > 0.05 * olen) {
+  for (size_t j = 0; j < segments.size(); ++j) {
+    const Direction& od = dirs[j];
+    if (j == i || !(od.len > 0) ||
+        std::abs(ux * od.dy - uy * od.dx) > 0.05 * od.len) {
       continue;
     }
+    const Segment& o = segments[j];
     // o's ends in s's frame: along-track t, across-track d.
     const double ta = (o.a.x - s.a.x) * ux + (o.a.y - s.a.y) * uy;
     const double tb = (o.b.x - s.a.x) * ux + (o.b.y - s.a.y) * uy;
@@ -91,7 +108,7 @@ std::optional<double> HalfLane(const std::vector<Segment>& segments,
     // one (the hops of a lawnmower only touch end to end).
     const double overlap =
         std::min(std::max(ta, tb), len) - std::max(std::min(ta, tb), 0.0);
-    const bool beside = overlap > 0.25 * std::min(len, olen);
+    const bool beside = overlap > 0.25 * std::min(len, od.len);
     if (beside && d > 1e-6 && (!best || d < *best)) best = d;
   }
   if (best) *best /= 2;
@@ -118,8 +135,9 @@ std::optional<Area> OperatingArea(const std::vector<Segment>& segments) {
   // their ends; a survey of lone tracks answers for their whole swaths.
   std::vector<std::optional<double>> half(segments.size());
   bool any_lane = false;
+  const std::vector<Direction> dirs = Directions(segments);
   for (size_t i = 0; i < segments.size(); ++i) {
-    half[i] = HalfLane(segments, segments[i]);
+    half[i] = HalfLane(segments, dirs, i);
     any_lane = any_lane || half[i].has_value();
   }
   for (size_t i = 0; i < segments.size(); ++i) {
