@@ -36,6 +36,7 @@ biimaps_library(biimaps_cli
   ${BIIMAPS_CLI11_SOURCES}
   binary_plan_io.cc
   commands.cc
+  draw_module_loader.cc
   lint_config.cc
   output_paths.cc
   sim_plan_io.cc
@@ -64,8 +65,47 @@ target_link_libraries(biimaps_cli PUBLIC
   biimaps_lsp
   nlohmann_json::nlohmann_json
 )
+target_link_libraries(biimaps_cli PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(biimaps_cli PRIVATE
   BIIMAPS_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+
+# The drawing module (cli/draw_module_abi.h): Graphviz for SVG and PNG of
+# the tree, librsvg and cairo for PNG of the map, in a shared module that
+# `biimaps render` loads with dlopen, so the other commands start without
+# those libraries and the ~70 they pull in (docs/performance.md,
+# "Start-up"). Installed in <libdir>/biimaps; the executables find it at
+# the same path relative to themselves, and the build tree puts it at
+# that path relative to cli/, so both trees work unchanged.
+file(RELATIVE_PATH BIIMAPS_DRAW_MODULE_DIR_RELATIVE
+     "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}/biimaps")
+set(BIIMAPS_DRAW_MODULE_RELATIVE
+    "${BIIMAPS_DRAW_MODULE_DIR_RELATIVE}/biimaps_draw.so")
+cmake_path(ABSOLUTE_PATH BIIMAPS_DRAW_MODULE_DIR_RELATIVE
+           BASE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" NORMALIZE
+           OUTPUT_VARIABLE BIIMAPS_DRAW_MODULE_BUILD_DIR)
+target_compile_definitions(biimaps_cli PRIVATE
+  BIIMAPS_DRAW_MODULE_RELATIVE="${BIIMAPS_DRAW_MODULE_RELATIVE}")
+add_library(biimaps_draw MODULE draw_module.cc)
+target_link_libraries(biimaps_draw PRIVATE biimaps_render biimaps_map)
+target_include_directories(biimaps_draw PRIVATE
+  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_compile_options(biimaps_draw PRIVATE ${BIIMAPS_WARNINGS})
+# Only biimaps_draw_api is exported; the static libraries' symbols stay
+# inside the module.
+target_link_options(biimaps_draw PRIVATE LINKER:--exclude-libs,ALL)
+if(NOT BIIMAPS_SANITIZE AND NOT BIIMAPS_FUZZ)
+  # A sanitizer's runtime lives in the executable: the module leaves its
+  # symbols undefined there.
+  target_link_options(biimaps_draw PRIVATE LINKER:--no-undefined)
+endif()
+set_target_properties(biimaps_draw PROPERTIES
+  PREFIX ""
+  OUTPUT_NAME biimaps_draw
+  SUFFIX ".so"
+  CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY "${BIIMAPS_DRAW_MODULE_BUILD_DIR}")
+install(TARGETS biimaps_draw
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/biimaps)
 
 # One main, three installed names. A fixed-command executable behaves as
 # `biimaps <command> ARGS...`.
@@ -78,6 +118,12 @@ target_compile_definitions(biimaps-compile PRIVATE
 foreach(exe biimaps biimaps-lint biimaps-compile)
   target_link_libraries(${exe} PRIVATE biimaps_cli)
   target_compile_options(${exe} PRIVATE ${BIIMAPS_WARNINGS})
+  # The static libraries name Graphviz, librsvg and cairo for their
+  # drawing code, which only the module calls: --as-needed leaves those
+  # libraries out of the executables (tests/cli/startup_libs_test.sh
+  # checks their NEEDED entries).
+  target_link_options(${exe} PRIVATE LINKER:--as-needed)
+  add_dependencies(${exe} biimaps_draw)
 endforeach()
 install(TARGETS biimaps biimaps-lint biimaps-compile
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // `biimaps render PLAN`: the plan as a diagram, DOT from render/'s writer,
-// SVG and PNG laid out in-process by Graphviz; with --view map, the plan's
-// geometry on a chart, SVG and PNG from map/. A plan with errors (front
+// SVG and PNG laid out in-process by Graphviz in the drawing module
+// (cli/draw_module.h); with --view map, the plan's geometry on a chart,
+// SVG from map/ and PNG from librsvg in the module. A plan with errors (front
 // end or lint) is not drawn unless --lint asks for the drawing as a lint
 // report, with the findings marked on their goals.
 #include <CLI/CLI.hpp>
@@ -13,15 +14,15 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/draw_module.h"
 #include "cli/plan_input.h"
 #include "compiler/atomic_file.h"
 #include "compiler/spelling.h"
 #include "lint/linter.h"
 #include "map/map_view.h"
-#include "map/png.h"
 #include "render/dot_writer.h"
-#include "render/graphviz_renderer.h"
 #include "render/marks.h"
+#include "render/plan_view.h"
 #include "report/diagnostic_printer.h"
 #include "report/lint_report.h"
 #include "report/source_cache.h"
@@ -44,6 +45,8 @@ struct RenderCommandOptions {
   std::string focus;
   uint32_t depth = 0;
   const CLI::Option* depth_option = nullptr;  // depth given?
+  uint32_t max_nodes = render::kDefaultMaxNodes;
+  const CLI::Option* max_nodes_option = nullptr;  // --max-nodes given?
   bool no_operations = false;
   std::string rankdir = "TB";
   bool lint = false;
@@ -55,6 +58,7 @@ struct Checked {
   std::optional<Plan> plan;
   std::vector<Diagnostic> diagnostics;  // sorted
   bool errors = false;
+  std::vector<Diagnostic> drawing_notes;  // what drawing it said (BIM9xx)
 };
 
 // Front end, then (on a plan it accepted) the linter, as `biimaps lint`
@@ -80,8 +84,11 @@ std::optional<Checked> LoadAndLint(const RenderCommandOptions& options,
   if (loaded.plan && counter.errors() == 0) {
     (void)lint::Lint(*loaded.plan, lint::LintOptions{}, counter);
   }
-  Checked checked{std::move(*source), std::move(loaded.plan), list.Take(),
-                  counter.errors() > 0};
+  Checked checked{std::move(*source),
+                  std::move(loaded.plan),
+                  list.Take(),
+                  counter.errors() > 0,
+                  {}};
   SortDiagnostics(checked.diagnostics);
   return checked;
 }
@@ -98,7 +105,7 @@ void PrintDiagnostics(const PlanSource& source, std::vector<Diagnostic> d,
 
 // The DOT, or nullopt after printing why the options do not fit the plan.
 std::optional<std::string> MakeDot(const RenderCommandOptions& options,
-                                   const Checked& checked, const Io& io) {
+                                   Checked& checked, const Io& io) {
   const Plan& plan = *checked.plan;
   render::RenderOptions render;
   if (!options.focus.empty()) {
@@ -119,6 +126,9 @@ std::optional<std::string> MakeDot(const RenderCommandOptions& options,
   if (options.lint) {
     render.marks = render::MarksFromDiagnostics(plan, checked.diagnostics);
   }
+  DiagnosticList notes;
+  render::FoldToBudget(plan, options.max_nodes, render, notes);
+  checked.drawing_notes = notes.Take();
   std::ostringstream dot;
   render::WriteDot(plan, render, dot);
   return dot.str();
@@ -127,14 +137,13 @@ std::optional<std::string> MakeDot(const RenderCommandOptions& options,
 // The tree view: DOT, or SVG/PNG laid out by Graphviz; nullopt after
 // printing why not.
 std::optional<std::string> DrawTree(const RenderCommandOptions& options,
-                                    const Checked& checked, const Io& io) {
+                                    Checked& checked, const Io& io) {
   std::optional<std::string> dot = MakeDot(options, checked, io);
   if (!dot || options.format == "dot") return dot;
-  const render::ImageFormat format = options.format == "png"
-                                         ? render::ImageFormat::kPng
-                                         : render::ImageFormat::kSvg;
   std::string image;
-  if (Status error = render::RenderDot(*dot, format, image); !error.ok()) {
+  if (Status error =
+          RenderDotInModule(*dot, /*png=*/options.format == "png", image);
+      !error.ok()) {
     io.err << "error: " << error.message() << '\n';
     return std::nullopt;
   }
@@ -153,7 +162,7 @@ std::optional<std::string> DrawMap(const RenderCommandOptions& options,
   std::string svg = map::WriteMapSvg(*checked.plan, view);
   if (options.format == "svg") return svg;
   std::string png;
-  if (Status error = map::SvgToPng(svg, png); !error.ok()) {
+  if (Status error = SvgToPngInModule(svg, png); !error.ok()) {
     io.err << "error: " << error.message() << '\n';
     return std::nullopt;
   }
@@ -185,9 +194,10 @@ bool CheckMapOptions(RenderCommandOptions& options, const Io& io) {
     return false;
   }
   if (!options.focus.empty() || options.depth_option->count() > 0 ||
-      options.no_operations || options.rankdir != "TB") {
-    io.err << "error: --focus, --depth, --no-operations and --rankdir are "
-              "for the tree view\n";
+      options.max_nodes_option->count() > 0 || options.no_operations ||
+      options.rankdir != "TB") {
+    io.err << "error: --focus, --depth, --max-nodes, --no-operations and "
+              "--rankdir are for the tree view\n";
     return false;
   }
   return true;
@@ -209,7 +219,14 @@ int RunRender(RenderCommandOptions options, const Io& io) {
                                            ? DrawMap(options, *checked, io)
                                            : DrawTree(options, *checked, io);
   if (!drawing) return kExitUsage;
-  if (options.lint) PrintDiagnostics(checked->source, checked->diagnostics, io);
+  std::vector<Diagnostic> printed = checked->drawing_notes;
+  if (options.lint) {
+    printed.insert(printed.end(), checked->diagnostics.begin(),
+                   checked->diagnostics.end());
+    SortDiagnostics(printed);
+  }
+  if (options.lint || !printed.empty())
+    PrintDiagnostics(checked->source, printed, io);
   const int code = Emit(options, *drawing, io);
   if (code != kExitOk) return code;
   return checked->errors ? kExitFindings : kExitOk;
@@ -247,6 +264,15 @@ RunFn SetupRender(CLI::App& sub) {
                      "fold goals more than N levels below the root into one "
                      "node per subtree")
           ->check(CLI::Range(0u, 1000000u))
+          ->type_name("N");
+  options->max_nodes_option =
+      sub.add_option("--max-nodes", options->max_nodes,
+                     "fold a plan of more goals than N, when neither --focus "
+                     "nor --depth is given, at the deepest level that draws "
+                     "at most N goal nodes (default " +
+                         std::to_string(render::kDefaultMaxNodes) +
+                         "; 0: never fold)")
+          ->check(CLI::Range(0u, 100000000u))
           ->type_name("N");
   sub.add_flag("--no-operations", options->no_operations,
                "leave out the goals' operations");

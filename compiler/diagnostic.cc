@@ -53,6 +53,8 @@ std::string_view PhaseName(Phase phase) {
       return "script";
     case Phase::kConfig:
       return "config";
+    case Phase::kRender:
+      return "render";
   }
   return "lint";
 }

@@ -35,13 +35,15 @@ enum class Phase : uint8_t {
   kBinary,    // the binary plan reader: BIM6xx
   kScript,    // the stoplight script check: BIM7xx
   kConfig,    // the project configuration, biimaps.toml: BIM8xx
+  kRender,    // the drawings of `biimaps render`: BIM9xx
 };
 
 inline constexpr Phase kAllPhases[] = {
-    Phase::kDocument, Phase::kNames,  Phase::kLint,  Phase::kDeep,
-    Phase::kBinary,   Phase::kScript, Phase::kConfig};
+    Phase::kDocument, Phase::kNames,  Phase::kLint,   Phase::kDeep,
+    Phase::kBinary,   Phase::kScript, Phase::kConfig, Phase::kRender};
 
-// "document", "names", "lint", "deep", "binary", "script", "config".
+// "document", "names", "lint", "deep", "binary", "script", "config",
+// "render".
 std::string_view PhaseName(Phase phase);
 
 enum class Code : uint16_t {

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <optional>
+#include <utility>
 
 namespace biimaps::render {
 namespace {
@@ -62,6 +63,51 @@ void AddContext(const Plan& plan, GoalIndex focus, PlanView& view) {
   }
 }
 
+// Goals per level below the drawn roots (the plan's root and the
+// template's), and how many of them have sub-goals: a fold at a level
+// turns each of those into one group node. Same walk as ShowSubtree.
+struct Levels {
+  std::vector<size_t> goals;
+  std::vector<size_t> parents;
+};
+
+Levels CountLevels(const Plan& plan) {
+  Levels levels;
+  const size_t n = plan.goals.size();
+  if (n == 0) return levels;
+  std::vector<std::pair<GoalIndex, uint32_t>> stack{{0, 0}};
+  if (plan.targets && plan.targets->root < n && plan.targets->root != 0) {
+    stack.emplace_back(plan.targets->root, 0);
+  }
+  while (!stack.empty()) {
+    const auto [goal, level] = stack.back();
+    stack.pop_back();
+    if (levels.goals.size() <= level) {
+      levels.goals.resize(level + 1);
+      levels.parents.resize(level + 1);
+    }
+    ++levels.goals[level];
+    bool parent = false;
+    for (GoalIndex child : plan.goals[goal].children) {
+      if (child > goal && child < n) {
+        stack.emplace_back(child, level + 1);
+        parent = true;
+      }
+    }
+    if (parent) ++levels.parents[level];
+  }
+  return levels;
+}
+
+size_t NodesAt(const Levels& levels, std::optional<uint32_t> depth) {
+  size_t nodes = 0;
+  for (size_t d = 0; d < levels.goals.size() && (!depth || d <= *depth); ++d) {
+    nodes += levels.goals[d];
+  }
+  if (depth && *depth < levels.parents.size()) nodes += levels.parents[*depth];
+  return nodes;
+}
+
 }  // namespace
 
 PlanView BuildView(const Plan& plan, const RenderOptions& options) {
@@ -82,6 +128,43 @@ PlanView BuildView(const Plan& plan, const RenderOptions& options) {
     ShowSubtree(plan, plan.targets->root, options.depth, view);
   }
   return view;
+}
+
+size_t GoalNodes(const Plan& plan, std::optional<uint32_t> depth) {
+  return NodesAt(CountLevels(plan), depth);
+}
+
+std::optional<uint32_t> DepthWithin(const Plan& plan, uint32_t max_nodes) {
+  if (max_nodes == 0) return std::nullopt;
+  const Levels levels = CountLevels(plan);
+  if (NodesAt(levels, std::nullopt) <= max_nodes) return std::nullopt;
+  // Folding deeper never draws fewer nodes (each group becomes its goal's
+  // sub-goals, at least one), so the first depth over budget ends it.
+  uint32_t depth = 0;
+  while (depth + 1 < levels.goals.size() &&
+         NodesAt(levels, depth + 1) <= max_nodes) {
+    ++depth;
+  }
+  return depth;
+}
+
+bool FoldToBudget(const Plan& plan, uint32_t max_nodes, RenderOptions& options,
+                  DiagnosticSink& sink) {
+  if (options.focus != kNone || options.depth || plan.goals.empty()) {
+    return false;
+  }
+  const std::optional<uint32_t> depth = DepthWithin(plan, max_nodes);
+  if (!depth) return false;
+  options.depth = depth;
+  options.auto_folded = true;
+  Diagnostic note = MakeDiagnostic<Code::kDrawingFolded>(
+      plan.file, plan.goals[0].loc, plan.goals.size(), max_nodes, *depth,
+      GoalNodes(plan, depth));
+  note.help =
+      "--depth N or --focus GOAL choose what to draw; --max-nodes 0 draws "
+      "every goal";
+  sink.Report(std::move(note));
+  return true;
 }
 
 std::string NodeId(const PlanView& view, GoalIndex g) {

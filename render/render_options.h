@@ -30,6 +30,11 @@ struct Marks {
   std::vector<Mark> plan;  // findings that belong to no goal
 };
 
+// The node budget of a drawing of the whole plan: above it FoldToBudget
+// (plan_view.h) folds the tree (docs/render.md, "Big plans", says how it
+// was chosen). `biimaps render --max-nodes` overrides it.
+inline constexpr uint32_t kDefaultMaxNodes = 1000;
+
 struct RenderOptions {
   // Draw only this goal's subtree, its ancestors, and the goals that its
   // subtree's dependencies touch (either way). Default: the whole plan.
@@ -38,6 +43,9 @@ struct RenderOptions {
   // target template's root, or the focus goal) are folded into one node
   // per subtree that says how many goals it holds. Default: no folding.
   std::optional<uint32_t> depth;
+  // `depth` was chosen by FoldToBudget (plan_view.h) to keep a big plan
+  // readable, not asked for; the title block says so.
+  bool auto_folded = false;
   bool operations = true;  // show each goal's operation
   RankDir rankdir = RankDir::kTopToBottom;
   bool legend = true;

@@ -117,7 +117,15 @@ std::string InfoLines(const Plan& plan, const RenderOptions& options,
         WrappedHtml("focus: " + plan.goals[options.focus].name, kInfoWidth), 9,
         style::kMuted));
   }
-  if (options.depth) {
+  if (options.depth && options.auto_folded) {
+    rows += LeftRow(Font(
+        WrappedHtml(fmt::format("folded below depth {} to stay readable (a "
+                                "big plan; --depth, --focus or --max-nodes 0 "
+                                "choose)",
+                                *options.depth),
+                    kInfoWidth),
+        9, style::kMuted));
+  } else if (options.depth) {
     rows += LeftRow(
         Font(fmt::format("folded below depth {} (--depth)", *options.depth), 9,
              style::kMuted));

@@ -37,6 +37,8 @@ std::string_view BlockTitle(int hundred) {
       return "Stoplight scripts";
     case 8:
       return "Project configuration";
+    case 9:
+      return "Drawings";
     default:
       return "Other";
   }
@@ -67,6 +69,8 @@ std::string_view PhaseDescription(Phase phase) {
     case Phase::kConfig:
       return "the project configuration reader (`biimaps lint`, on the "
              "biimaps.toml it finds or `--config` names)";
+    case Phase::kRender:
+      return "the diagram writer (`biimaps render`, the tree view)";
   }
   return "";
 }

@@ -11,7 +11,11 @@ function(biimaps_test name)
                         GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     BIIMAPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    BIIMAPS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    BIIMAPS_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    BIIMAPS_DRAW_MODULE_FILE="$<TARGET_FILE:biimaps_draw>")
+  # Commands run in-process find the drawing module by this path
+  # (tests/cli/cli_test_util.h), not beside the test executable.
+  add_dependencies(${name} biimaps_draw)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_MODE PRE_TEST

@@ -97,3 +97,10 @@ set_tests_properties(cli_gis_export PROPERTIES
 biimaps_test(map_command_test
   SOURCES map_command_test.cc
   LIBS biimaps_cli)
+
+# The executables load no drawing library (Graphviz, librsvg, cairo) until
+# `render` writes SVG or PNG through the drawing module; a missing module
+# is a located error.
+add_test(NAME cli_startup_libs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_libs_test.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

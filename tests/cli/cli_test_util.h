@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "tests/cli/draw_module_env.h"
 
 namespace biimaps::cli::testing {
 

@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/draw_module.h"
+#include "tests/cli/draw_module_env.h"
 #include "tests/render/render_test_util.h"
 #include "tests/render/svg_check.h"
 
@@ -141,6 +144,72 @@ TEST_F(RenderCommandTest, ViewOptions) {
   EXPECT_THAT(run.out, HasSubstr("focus: Return"));
   EXPECT_THAT(run.out, HasSubstr("folded below depth 1"));
   EXPECT_THAT(run.out, Not(HasSubstr("waypoint dock (-5, 0, 0)</FONT>")));
+}
+
+// A plan of more goals than --max-nodes is folded, with a note that says
+// how; what the user asks for (--depth, --focus, --max-nodes 0) wins.
+TEST_F(RenderCommandTest, BigPlanIsFoldedWithANote) {
+  CliRun run = Biimaps({"render", kFeatures, "--max-nodes", "10"});
+  EXPECT_EQ(run.exit_code, kExitOk) << run.err;
+  EXPECT_THAT(run.err, HasSubstr(std::string(kFeatures) + ":"));
+  EXPECT_THAT(run.err, HasSubstr("note: the plan has 11 goals, more than "
+                                 "--max-nodes 10 allows in one drawing: "
+                                 "drawn folded below depth 1 (9 nodes) "
+                                 "[BIM901]"));
+  EXPECT_THAT(run.err, HasSubstr("--focus GOAL"));
+  EXPECT_THAT(run.out, HasSubstr("folded below depth 1 to stay readable"));
+  EXPECT_THAT(run.out, HasSubstr("c1 ["));  // Survey's legs, one group
+  for (std::vector<std::string> chosen :
+       {std::vector<std::string>{"--depth", "2"},
+        {"--focus", "Survey"},
+        {"--max-nodes", "0"},
+        {"--max-nodes", "11"}}) {
+    std::vector<std::string> args = {"render", kFeatures, "--max-nodes", "3"};
+    if (chosen[0] == "--max-nodes") args.resize(2);
+    args.insert(args.end(), chosen.begin(), chosen.end());
+    CliRun asked = Biimaps(args);
+    EXPECT_EQ(asked.exit_code, kExitOk) << asked.err;
+    EXPECT_EQ(asked.err, "") << chosen[0];
+    EXPECT_THAT(asked.out, Not(HasSubstr("to stay readable"))) << chosen[0];
+  }
+  EXPECT_EQ(Biimaps({"render", kFeatures, "--max-nodes", "11"}).out,
+            Biimaps({"render", kFeatures}).out);
+}
+
+TEST_F(RenderCommandTest, MaxNodesIsForTheTree) {
+  CliRun run = Biimaps({"render", kFeatures, "--view", "map", "--max-nodes",
+                        "5", "-o", Path("map.svg")});
+  EXPECT_EQ(run.exit_code, kExitUsage);
+  EXPECT_THAT(run.err, HasSubstr("--max-nodes"));
+  EXPECT_FALSE(fs::exists(Path("map.svg")));
+}
+
+// Without the drawing module SVG and PNG fail with its path (exit 2, no
+// file); DOT never needs it.
+TEST_F(RenderCommandTest, MissingDrawModuleIsNamed) {
+  const std::string saved = DrawModulePath();
+  const std::string absent = Path("no-such/biimaps_draw.so");
+  ::setenv("BIIMAPS_DRAW_MODULE", absent.c_str(), 1);
+  CliRun svg = Biimaps({"render", kFeatures, "-T", "svg", "-o", Path("a.svg")});
+  CliRun png = Biimaps(
+      {"render", kFeatures, "--view", "map", "-T", "png", "-o", Path("a.png")});
+  CliRun dot = Biimaps({"render", kFeatures});
+  ::setenv("BIIMAPS_DRAW_MODULE", saved.c_str(), 1);
+  EXPECT_EQ(svg.exit_code, kExitUsage);
+  EXPECT_THAT(svg.err, HasSubstr("cannot load the drawing module " + absent));
+  EXPECT_FALSE(fs::exists(Path("a.svg")));
+  EXPECT_EQ(png.exit_code, kExitUsage);
+  EXPECT_THAT(png.err, HasSubstr(absent));
+  EXPECT_FALSE(fs::exists(Path("a.png")));
+  EXPECT_EQ(dot.exit_code, kExitOk) << dot.err;
+  // A shared library that is not a drawing module is refused too.
+  const char* zlib = "/lib/x86_64-linux-gnu/libz.so.1";  // xerces needs it
+  if (!fs::exists(zlib)) GTEST_SKIP() << "no " << zlib;
+  ::setenv("BIIMAPS_DRAW_MODULE", zlib, 1);
+  CliRun other = Biimaps({"render", kFeatures, "-T", "svg"});
+  ::setenv("BIIMAPS_DRAW_MODULE", saved.c_str(), 1);
+  EXPECT_EQ(other.exit_code, kExitUsage);
+  EXPECT_THAT(other.err, HasSubstr("is not a biimaps drawing module"));
 }
 
 TEST_F(RenderCommandTest, UnknownFocusGoal) {

@@ -19,6 +19,7 @@
 #include "compiler/rule_help.h"
 #include "compiler/xml_frontend.h"
 #include "lint/config.h"
+#include "render/plan_view.h"
 #include "report/diagnostic_printer.h"
 #include "schema/plan_schema.h"
 #include "tests/cli/pending_codes.h"
@@ -117,6 +118,49 @@ FileResult LintWithScript(const std::string& plan_xml,
   return result;
 }
 
+// Drawing rules (phase "render") name the options their example is drawn
+// with in a first comment, `<!-- render: max-nodes 8, depth 1 -->` (an
+// XML comment cannot hold "--"); this draws it as `biimaps render` does
+// (FoldToBudget on the plan the front end built) and returns what that
+// reported.
+std::vector<Diagnostic> RenderExample(std::string_view example) {
+  const std::string marker = "<!-- render:";
+  const size_t head = example.find(marker);
+  const size_t tail = example.find("-->", head);
+  EXPECT_NE(head, std::string_view::npos) << "no " << marker << " comment";
+  if (head == std::string_view::npos || tail == std::string_view::npos) {
+    return {};
+  }
+  std::string options_text(
+      example.substr(head + marker.size(), tail - head - marker.size()));
+  std::replace(options_text.begin(), options_text.end(), ',', ' ');
+  std::istringstream words(options_text);
+  uint32_t max_nodes = render::kDefaultMaxNodes;
+  render::RenderOptions options;
+  for (std::string word; words >> word;) {
+    uint32_t value = 0;
+    EXPECT_TRUE(words >> value) << word << " needs a number";
+    if (word == "max-nodes") {
+      max_nodes = value;
+    } else if (word == "depth") {
+      options.depth = value;
+    } else {
+      ADD_FAILURE() << "unknown option in the example: " << word;
+    }
+  }
+  DiagnosticList list;
+  std::optional<Plan> plan =
+      ParsePlan(example, "plan.xml", schema::ValidatingOptions(), list);
+  EXPECT_TRUE(plan.has_value());
+  if (plan) render::FoldToBudget(*plan, max_nodes, options, list);
+  return list.Take();
+}
+
+bool HasCode(const std::vector<Diagnostic>& diagnostics, Code code) {
+  return std::any_of(diagnostics.begin(), diagnostics.end(),
+                     [code](const Diagnostic& d) { return d.code == code; });
+}
+
 class RuleHelpExampleTest : public ::testing::TestWithParam<RuleHelp> {
  protected:
   void SetUp() override {
@@ -176,7 +220,19 @@ TEST_P(RuleHelpExampleTest, BadExampleProducesItsCode) {
         << Describe(result, "script.xml", script->second);
     return;
   }
+  if (phase == Phase::kRender) {
+    EXPECT_TRUE(HasCode(RenderExample(bad), help.code))
+        << "the bad example of " << CodeName(help.code)
+        << " is drawn without it";
+  }
   FileResult result = LintXml(bad, "bad.xml", {});
+  if (phase == Phase::kRender) {
+    EXPECT_TRUE(result.diagnostics.empty())
+        << "the bad example of " << CodeName(help.code)
+        << " should be a clean plan, drawn too big:\n"
+        << Describe(result, "bad.xml", bad);
+    return;
+  }
   EXPECT_TRUE(Produces(result, help.code))
       << "the bad example of " << CodeName(help.code)
       << " in compiler/rule_help.def does not produce it; it gives:\n"
@@ -202,6 +258,11 @@ TEST_P(RuleHelpExampleTest, GoodExampleLintsClean) {
         << " in compiler/rule_help.def is not clean:\n"
         << Describe(result, "script.xml", script->second);
     return;
+  }
+  if (RuleOf(help.code).phase == Phase::kRender) {
+    EXPECT_TRUE(RenderExample(help.good_example).empty())
+        << "the good example of " << CodeName(help.code)
+        << " reports something when drawn";
   }
   FileResult result = LintXml(help.good_example, "good.xml", {});
   EXPECT_TRUE(result.linted);

@@ -28,16 +28,22 @@ field() { dpkg-deb -f "$deb" "$1"; }
 # checks it independently. What those libraries need in turn, their own
 # packages depend on.
 depends=$(field Depends)
-needed=$(objdump -p "$build/cli/biimaps" | awk '$1 == "NEEDED" {print $2}')
-for name in $needed; do
-  lib=$(ldd "$build/cli/biimaps" | awk -v n="$name" '$1 == n {print $3}')
-  case "$name" in ld-linux*) continue ;; esac  # the dynamic loader, part of libc6
-  [ -n "$lib" ] || fail "ldd does not resolve $name"
-  owner=$(dpkg -S "$(readlink -f "$lib")" 2>/dev/null | head -1 | cut -d: -f1) || true
-  [ -n "$owner" ] || owner=$(dpkg -S "$lib" 2>/dev/null | head -1 | cut -d: -f1) || true
-  [ -n "$owner" ] || continue
-  case "$owner" in libc6|libgcc-s1|libstdc++6) continue ;; esac  # named with versions below
-  grep -qE "(^|, )$owner( |,|$)" <<<"$depends" || fail "Depends lacks $owner (for $lib): $depends"
+# The executable, and the drawing module that `render` loads (Graphviz,
+# librsvg, cairo: cli/draw_module.h).
+module=$(find "$build" -name biimaps_draw.so -path '*/biimaps/*' | head -1)
+[ -n "$module" ] || fail "no biimaps_draw.so in $build"
+for elf in "$build/cli/biimaps" "$module"; do
+  needed=$(objdump -p "$elf" | awk '$1 == "NEEDED" {print $2}')
+  for name in $needed; do
+    lib=$(ldd "$elf" | awk -v n="$name" '$1 == n {print $3}')
+    case "$name" in ld-linux*) continue ;; esac  # the dynamic loader, part of libc6
+    [ -n "$lib" ] || fail "ldd does not resolve $name"
+    owner=$(dpkg -S "$(readlink -f "$lib")" 2>/dev/null | head -1 | cut -d: -f1) || true
+    [ -n "$owner" ] || owner=$(dpkg -S "$lib" 2>/dev/null | head -1 | cut -d: -f1) || true
+    [ -n "$owner" ] || continue
+    case "$owner" in libc6|libgcc-s1|libstdc++6) continue ;; esac  # named with versions below
+    grep -qE "(^|, )$owner( |,|$)" <<<"$depends" || fail "Depends lacks $owner (for $lib): $depends"
+  done
 done
 grep -q "libc6" <<<"$depends" || fail "Depends lacks libc6: $depends"
 
@@ -50,7 +56,8 @@ for f in ./usr/bin/biimaps ./usr/bin/biimaps-lint ./usr/bin/biimaps-compile \
          ./usr/share/biimaps/biimaps.xsd ./usr/include/biimaps/version.h \
          ./usr/include/biimaps/compiler/plan.h \
          ./usr/lib/cmake/biimaps/biimapsConfig.cmake ./usr/lib/pkgconfig/biimaps.pc \
-         ./usr/share/doc/biimaps/copyright ./usr/share/doc/biimaps/diagnostics.md; do
+         ./usr/share/doc/biimaps/copyright ./usr/share/doc/biimaps/diagnostics.md \
+         ./usr/lib/biimaps/biimaps_draw.so; do
   grep -qx "$f" <<<"$contents" || fail "the package lacks $f"
 done
 
@@ -68,6 +75,9 @@ grep -qx /usr/bin/biimaps-lint <<<"$listed" || fail "dpkg -L lacks biimaps-lint"
 
 "$root/usr/bin/biimaps-lint" "$src/plans/figure2-waypoint.xml" || fail "installed biimaps-lint failed"
 [ "$("$root/usr/bin/biimaps" --version)" = "biimaps $version" ] || fail "installed --version"
+env -u BIIMAPS_DRAW_MODULE "$root/usr/bin/biimaps" render "$src/plans/figure2-waypoint.xml" -T svg \
+  -o "$scratch/plan.svg" || fail "installed biimaps render -T svg failed"
+grep -q '<svg' "$scratch/plan.svg" || fail "installed render -T svg wrote no SVG"
 if "$root/usr/bin/biimaps" lint "$src/tests/data/lint/bim201-deadlock-cycle.xml" >/dev/null; then
   fail "installed biimaps lint passed a plan with a cycle"
 fi

@@ -9,8 +9,10 @@ build=$2
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
+libdir=$(sed -n 's/^CMAKE_INSTALL_LIBDIR:PATH=//p' "$build/CMakeCache.txt")
 for f in bin/biimaps bin/biimaps-lint bin/biimaps-compile share/biimaps/biimaps.xsd \
-         include/biimaps/compiler/plan.h lib/cmake/biimaps/biimapsConfig.cmake; do
+         include/biimaps/compiler/plan.h lib/cmake/biimaps/biimapsConfig.cmake \
+         "${libdir:-lib}/biimaps/biimaps_draw.so"; do
   [ -e "$scratch/prefix/$f" ] || { echo "not installed: $f"; exit 1; }
 done
 cmp "$src/schema/biimaps.xsd" "$scratch/prefix/share/biimaps/biimaps.xsd"
@@ -42,4 +44,7 @@ want="$goals goals, $results findings, $bytes bytes, sarif $results, sim $time s
 /usr/bin/python3 "$src/tests/cli/validate_sarif.py" "$src/tests/data/sarif/sarif-schema-2.1.0.json" \
   "$scratch/consumer.sarif" || { echo "the consumer's SARIF is not valid"; exit 1; }
 "$scratch/prefix/bin/biimaps-lint" "$src/plans/figure2-waypoint.xml"
+# The installed executable finds the installed drawing module by itself.
+env -u BIIMAPS_DRAW_MODULE "$bin" render "$src/plans/figure2-waypoint.xml" -T svg -o "$scratch/plan.svg"
+grep -q '<svg' "$scratch/plan.svg" || { echo "installed render -T svg wrote no SVG"; exit 1; }
 echo "install test: ok"

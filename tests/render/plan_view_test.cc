@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "render/plan_view.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +84,70 @@ TEST_F(PlanViewTest, DependencyGoalsInExpressionOrder) {
   std::vector<GoalIndex> goals = DependencyGoals(plan_, G("Return"));
   EXPECT_EQ(goals, (std::vector<GoalIndex>{G("Survey"), G("Leg B")}));
   EXPECT_TRUE(DependencyGoals(plan_, G("Leg A")).empty());
+}
+
+// features.xml by level: Mission and Target (both with sub-goals); six
+// goals below them, one (Survey) with sub-goals; three legs.
+TEST_F(PlanViewTest, GoalNodesCountsDrawnGoalsAndGroups) {
+  EXPECT_EQ(GoalNodes(plan_, std::nullopt), plan_.goals.size());
+  EXPECT_EQ(GoalNodes(plan_, 0), 4u);
+  EXPECT_EQ(GoalNodes(plan_, 1), 9u);
+  EXPECT_EQ(GoalNodes(plan_, 2), 11u);
+  // The same count as the view: goals drawn plus one node per group.
+  for (uint32_t depth = 0; depth < 3; ++depth) {
+    RenderOptions options;
+    options.depth = depth;
+    PlanView view = BuildView(plan_, options);
+    size_t nodes = Named(view, Role::kGoal).size();
+    for (uint32_t folded : view.folded) nodes += folded > 0 ? 1 : 0;
+    EXPECT_EQ(GoalNodes(plan_, depth), nodes) << depth;
+  }
+}
+
+TEST_F(PlanViewTest, DepthWithinIsTheDeepestFoldThatFits) {
+  EXPECT_EQ(DepthWithin(plan_, 0), std::nullopt);  // no budget
+  EXPECT_EQ(DepthWithin(plan_, 11), std::nullopt);
+  EXPECT_EQ(DepthWithin(plan_, 10), 1u);
+  EXPECT_EQ(DepthWithin(plan_, 9), 1u);
+  EXPECT_EQ(DepthWithin(plan_, 8), 0u);
+  EXPECT_EQ(DepthWithin(plan_, 1), 0u);  // nothing smaller to draw
+}
+
+TEST_F(PlanViewTest, FoldToBudgetFoldsAndSaysSo) {
+  RenderOptions options;
+  DiagnosticList list;
+  EXPECT_TRUE(FoldToBudget(plan_, 10, options, list));
+  EXPECT_EQ(options.depth, 1u);
+  EXPECT_TRUE(options.auto_folded);
+  ASSERT_EQ(list.items().size(), 1u);
+  const Diagnostic& note = list.items()[0];
+  EXPECT_EQ(note.code, Code::kDrawingFolded);
+  EXPECT_EQ(note.severity, Severity::kNote);
+  EXPECT_EQ(note.file, plan_.file);
+  EXPECT_EQ(note.loc.line, plan_.goals[0].loc.line);
+  EXPECT_EQ(note.message,
+            "the plan has 11 goals, more than --max-nodes 10 allows in one "
+            "drawing: drawn folded below depth 1 (9 nodes)");
+  EXPECT_THAT(note.help, ::testing::HasSubstr("--max-nodes 0"));
+}
+
+TEST_F(PlanViewTest, WhatTheUserAskedForWins) {
+  DiagnosticList list;
+  RenderOptions fits;
+  EXPECT_FALSE(FoldToBudget(plan_, 11, fits, list));
+  EXPECT_EQ(fits.depth, std::nullopt);
+  RenderOptions depth;
+  depth.depth = 2;
+  EXPECT_FALSE(FoldToBudget(plan_, 3, depth, list));
+  EXPECT_EQ(depth.depth, 2u);
+  RenderOptions focus;
+  focus.focus = G("Survey");
+  EXPECT_FALSE(FoldToBudget(plan_, 3, focus, list));
+  EXPECT_EQ(focus.depth, std::nullopt);
+  RenderOptions unlimited;
+  EXPECT_FALSE(FoldToBudget(plan_, 0, unlimited, list));
+  EXPECT_FALSE(unlimited.auto_folded);
+  EXPECT_TRUE(list.items().empty());
 }
 
 // Children must have larger indices (plan.h); a plan that breaks that
