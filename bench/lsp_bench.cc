@@ -8,14 +8,16 @@
 // Prints median, min and max of each, and the load average.
 //
 // With --ab, a paired comparison of edit times instead: two servers, A
-// started with --validate-every-edit (the schema check on every version)
-// and B as editors start it (the schema shortcut of lsp/schema_shortcut.h),
-// get the same edits, in alternating order (A first on even edits, B
+// started with the flag --a names (default --no-incremental: every version
+// analysed from scratch, lsp/incremental.h off; --validate-every-edit: the
+// schema check on every version too) and B as editors start it, get the
+// same edits, in alternating order (A first on even edits, B
 // first on odd ones), so both see the same load; it prints each one's
 // median and min-max, the median and min-max of the per-edit differences
 // A - B, and the load average before and after.
 //
 //   lsp_bench BIIMAPS PLAN [--edits N] [--requests N] [--gap MS] [--ab 1]
+//             [--a FLAG]
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -188,10 +190,11 @@ void Stop(Server& server) {
 }
 
 // The paired A/B run of --ab (see the top of the file).
-int PairedEdits(const char* binary, const std::string& text, int edits,
-                int gap_ms, uint32_t line, uint32_t column) {
+int PairedEdits(const char* binary, const std::string& a_flag,
+                const std::string& text, int edits, int gap_ms, uint32_t line,
+                uint32_t column) {
   std::printf("load average before: %s\n", LoadAverage().c_str());
-  Server a(binary, "--validate-every-edit");
+  Server a(binary, a_flag.c_str());
   Server b(binary);
   OpenPlan(a, text);
   OpenPlan(b, text);
@@ -213,8 +216,8 @@ int PairedEdits(const char* binary, const std::string& text, int edits,
     b_ms.push_back(tb);
     diff_ms.push_back(ta - tb);
   }
-  Report("A --validate-every-edit", a_ms);
-  Report("B schema shortcut", b_ms);
+  Report(("A " + a_flag).c_str(), a_ms);
+  Report("B default", b_ms);
   Report("A - B, per edit", diff_ms);
   Stop(a);
   Stop(b);
@@ -228,15 +231,17 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: lsp_bench BIIMAPS PLAN [--edits N] "
-                 "[--requests N] [--gap MS]\n");
+                 "[--requests N] [--gap MS] [--ab 1] [--a FLAG]\n");
     return 2;
   }
   int edits = 30;
   int requests = 100;
   int gap_ms = 150;
   bool ab = false;
+  std::string a_flag = "--no-incremental";
   for (int i = 3; i + 1 < argc; i += 2) {
     std::string flag = argv[i];
+    if (flag == "--a") a_flag = argv[i + 1];
     int value = std::atoi(argv[i + 1]);
     if (flag == "--edits") edits = value;
     if (flag == "--requests") requests = value;
@@ -266,7 +271,9 @@ int main(int argc, char** argv) {
   }
   pcol += 10;  // the digit
   rcol += 18;  // inside the name
-  if (ab) return PairedEdits(argv[1], text, edits, gap_ms, pline, pcol);
+  if (ab) {
+    return PairedEdits(argv[1], a_flag, text, edits, gap_ms, pline, pcol);
+  }
   const std::string uri = kUri;
   Server server(argv[1]);
   auto t0 = Clock::now();

@@ -19,6 +19,7 @@ struct LspCommandOptions {
   unsigned deep_delay_ms = 400;
   bool no_deep = false;
   bool validate_every_edit = false;
+  bool no_incremental = false;
 };
 }  // namespace
 
@@ -39,6 +40,9 @@ RunFn SetupLsp(CLI::App& sub) {
                "run the schema check on every version, also after an edit "
                "inside one attribute value that the server can prove valid "
                "(for benchmarks)");
+  sub.add_flag("--no-incremental", options->no_incremental,
+               "analyse every version from scratch, without carrying the "
+               "last version's outline over (for benchmarks)");
   return [options](const Io& io) {
     lsp::ServerOptions server_options;
     server_options.diagnostics_doc_url = options->docs_url;
@@ -46,6 +50,7 @@ RunFn SetupLsp(CLI::App& sub) {
         std::chrono::milliseconds(options->deep_delay_ms);
     server_options.deep_check = !options->no_deep;
     server_options.schema_shortcut = !options->validate_every_edit;
+    server_options.incremental = !options->no_incremental;
     lsp::Server server(io.out, server_options);
     return server.Run(std::cin);
   };

@@ -7,6 +7,7 @@ biimaps_library(biimaps_lsp
   document.cc
   features.cc
   format.cc
+  incremental.cc
   json_rpc.cc
   name_index.cc
   schema_model.cc

@@ -5,6 +5,8 @@
 #include <utility>
 
 #include "compiler/source_loc.h"
+#include "lsp/incremental.h"
+#include "lsp/schema_shortcut.h"
 #include "report/lint_run.h"
 
 namespace biimaps::lsp {
@@ -45,10 +47,10 @@ void IndexGoals(Analysis& analysis) {
   }
 }
 
-}  // namespace
-
-Analysis Analyze(std::string_view text, const std::string& path,
-                 bool known_schema_valid) {
+// The front end and the linter (the part every version runs), and the
+// line map.
+Analysis LintText(std::string_view text, const std::string& path,
+                  const AnalyzeOptions& options) {
   Analysis analysis;
   // The lint chain of `biimaps lint` (report/lint_run.h), without the deep
   // check, which the server runs later; the schema check overlaps the
@@ -57,14 +59,71 @@ Analysis Analyze(std::string_view text, const std::string& path,
   no_deep.enabled = false;
   report::XmlLintOptions how;
   how.overlap_min_bytes = 0;
-  how.known_valid = known_schema_valid;
+  how.known_valid = options.known_schema_valid;
   report::FileResult linted = report::LintXml(text, path, {}, no_deep, how);
   analysis.diagnostics = std::move(linted.diagnostics);
   analysis.plan = std::move(linted.plan);
   analysis.linted = linted.linted;
+  analysis.locations =
+      options.lines ? options.lines : std::make_shared<const LineMap>(text);
+  return analysis;
+}
+
+// The outline and names of `text` into `analysis`, from `previous` (of
+// the text before `edit`) when lsp/incremental.h allows.
+void CarryOutline(Analysis previous, std::string_view text,
+                  const TextEdit& edit,
+                  const std::optional<ValueEdit>& value_edit,
+                  Analysis& analysis) {
+  if (edit.empty()) {
+    analysis.outline = std::move(previous.outline);
+    analysis.names = std::move(previous.names);
+  } else if (value_edit) {
+    analysis.outline = std::move(previous.outline);
+    PatchOutline(analysis.outline, *value_edit);
+    if (EditsNames(analysis.outline, *value_edit)) {
+      analysis.names = IndexNames(analysis.outline);
+    } else {
+      analysis.names = std::move(previous.names);
+      analysis.names.Shift(value_edit->old_value_end,
+                           static_cast<ptrdiff_t>(edit.new_end) -
+                               static_cast<ptrdiff_t>(edit.old_end));
+    }
+  } else {
+    analysis.outline = ScanOutline(text);
+    analysis.names = IndexNames(analysis.outline);
+    return;
+  }
+  analysis.outline_reused = true;
+}
+
+}  // namespace
+
+Analysis Analyze(std::string_view text, const std::string& path,
+                 const AnalyzeOptions& options) {
+  Analysis analysis = LintText(text, path, options);
   analysis.outline = ScanOutline(text);
   analysis.names = IndexNames(analysis.outline);
-  analysis.locations = std::make_unique<LineMap>(text);
+  IndexGoals(analysis);
+  return analysis;
+}
+
+Analysis Reanalyze(Analysis previous, std::string_view old_text,
+                   std::string_view text, const std::string& path,
+                   const AnalyzeOptions& options, bool schema_shortcut) {
+  const TextEdit edit = Difference(old_text, text);
+  const std::optional<ValueEdit> value_edit =
+      FindValueEdit(old_text, previous.outline, text, edit);
+  AnalyzeOptions how = options;
+  // The last version was valid against the schema when its front end
+  // found no error (linted); an edit inside one attribute value may then
+  // not need the schema pass (lsp/schema_shortcut.h).
+  if (schema_shortcut && previous.linted && (edit.empty() || value_edit)) {
+    how.known_schema_valid = how.known_schema_valid || edit.empty() ||
+                             KnownSchemaValid(previous.outline, *value_edit);
+  }
+  Analysis analysis = LintText(text, path, how);
+  CarryOutline(std::move(previous), text, edit, value_edit, analysis);
   IndexGoals(analysis);
   return analysis;
 }

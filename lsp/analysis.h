@@ -36,19 +36,43 @@ struct Analysis {
   std::unordered_map<size_t, GoalIndex> goal_at;
   // SourceLoc <-> byte offset over the analysed text (valid while that
   // text is unchanged: the server re-analyses before any feature runs).
-  std::unique_ptr<LineMap> locations;
+  // Shared with the document's LineIndex when the caller passes it.
+  std::shared_ptr<const LineMap> locations;
+  // Reanalyze carried the outline over from the last version instead of
+  // scanning the text again (what the tests check it does).
+  bool outline_reused = false;
   // Built on first use (hover).
   mutable std::unique_ptr<EffectivePriority> priority;
+};
+
+struct AnalyzeOptions {
+  // The caller knows the text is valid against the schema
+  // (lsp/schema_shortcut.h), which is then not checked.
+  bool known_schema_valid = false;
+  // The LineMap of the text, when the caller has one (the document's);
+  // else one is built.
+  std::shared_ptr<const LineMap> lines;
 };
 
 // Runs the front end and the linter on `text`: report::LintXml
 // (report/lint_run.h), the chain `biimaps lint` runs, without its deep
 // check, with the schema check on a second thread at every size; `path`
 // is the name the diagnostics carry. `text` must outlive the result (see
-// locations). `known_schema_valid`: the caller knows the text is valid
-// against the schema (lsp/schema_shortcut.h), which is then not checked.
+// locations).
 [[nodiscard]] Analysis Analyze(std::string_view text, const std::string& path,
-                               bool known_schema_valid = false);
+                               const AnalyzeOptions& options = {});
+
+// The analysis of `text` after an edit of `old_text`, whose analysis (with
+// the same path) was `previous`: equal to Analyze(text, path, options) in
+// every field but outline_reused, built with what `previous` allows
+// (docs/editors.md, "Edit speed"): the schema check is skipped when
+// lsp/schema_shortcut.h proves the verdict unchanged (and
+// `schema_shortcut`), the outline and the name index are carried over
+// when lsp/incremental.h can. The front end and the linter always run.
+[[nodiscard]] Analysis Reanalyze(Analysis previous, std::string_view old_text,
+                                 std::string_view text, const std::string& path,
+                                 const AnalyzeOptions& options,
+                                 bool schema_shortcut = true);
 
 // Whether the deep check applies: a linted plan with a fleet and no
 // error among `diagnostics`.

@@ -48,6 +48,14 @@ const XmlAttribute* Classify(const XmlOutline& outline, const XmlElement& e,
 
 }  // namespace
 
+void NameIndex::Shift(size_t from, ptrdiff_t delta) {
+  for (NameSite& site : sites_) {
+    if (site.begin >= from)
+      site.begin = static_cast<size_t>(site.begin + delta);
+    if (site.end >= from) site.end = static_cast<size_t>(site.end + delta);
+  }
+}
+
 const NameSite* NameIndex::At(size_t offset) const {
   // Sites are in document order and do not overlap.
   auto it = std::upper_bound(

@@ -43,6 +43,10 @@ class NameIndex {
   // The declared names of a kind, in document order, without repeats.
   [[nodiscard]] std::vector<std::string> Declared(NameKind kind) const;
   [[nodiscard]] const std::vector<NameSite>& sites() const { return sites_; }
+  // Moves every offset at or past `from` by `delta`: the index of a text
+  // where one attribute value that is no name or ref (lsp/incremental.h)
+  // ending at `from` changed length by `delta`.
+  void Shift(size_t from, ptrdiff_t delta);
 
  private:
   friend NameIndex IndexNames(const XmlOutline& outline);

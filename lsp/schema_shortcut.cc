@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
 
 namespace biimaps::lsp {
 namespace {
@@ -63,35 +64,23 @@ std::optional<bool> DecideAttributeValue(std::string_view element,
   return std::nullopt;
 }
 
+bool KnownSchemaValid(const XmlOutline& old_outline,
+                      const ValueEdit& value_edit) {
+  const XmlElement& element = old_outline.elements[value_edit.element];
+  if (!element.tag_closed || !IsPlainValue(value_edit.value)) return false;
+  return DecideAttributeValue(element.name,
+                              element.attributes[value_edit.attribute].name,
+                              value_edit.value)
+      .value_or(false);
+}
+
 bool KnownSchemaValid(std::string_view old_text, const XmlOutline& old_outline,
                       std::string_view text) {
-  // The changed region: [prefix, old_text.size() - suffix) of the old text
-  // became [prefix, text.size() - suffix) of the new.
-  const size_t shorter = std::min(old_text.size(), text.size());
-  size_t prefix = 0;
-  while (prefix < shorter && old_text[prefix] == text[prefix]) ++prefix;
-  if (prefix == shorter && old_text.size() == text.size()) return true;
-  size_t suffix = 0;
-  while (suffix < shorter - prefix && old_text[old_text.size() - 1 - suffix] ==
-                                          text[text.size() - 1 - suffix]) {
-    ++suffix;
-  }
-  const size_t old_end = old_text.size() - suffix;
-  const uint32_t e = old_outline.ElementAt(prefix);
-  if (e == kNoElement) return false;
-  const XmlElement& element = old_outline.elements[e];
-  if (!element.tag_closed) return false;
-  for (const XmlAttribute& a : element.attributes) {
-    if (!a.has_value || prefix < a.value_begin || old_end > a.value_end) {
-      continue;
-    }
-    const size_t new_end = a.value_end - old_text.size() + text.size();
-    const std::string_view value =
-        text.substr(a.value_begin, new_end - a.value_begin);
-    if (!IsPlainValue(value)) return false;
-    return DecideAttributeValue(element.name, a.name, value).value_or(false);
-  }
-  return false;
+  const TextEdit edit = Difference(old_text, text);
+  if (edit.empty()) return true;
+  const std::optional<ValueEdit> value_edit =
+      FindValueEdit(old_text, old_outline, text, edit);
+  return value_edit && KnownSchemaValid(old_outline, *value_edit);
 }
 
 }  // namespace biimaps::lsp

@@ -23,6 +23,7 @@
 #include <optional>
 #include <string_view>
 
+#include "lsp/incremental.h"
 #include "lsp/xml_outline.h"
 
 namespace biimaps::lsp {
@@ -43,6 +44,9 @@ namespace biimaps::lsp {
 [[nodiscard]] bool KnownSchemaValid(std::string_view old_text,
                                     const XmlOutline& old_outline,
                                     std::string_view text);
+// The same for the value edit FindValueEdit (lsp/incremental.h) found.
+[[nodiscard]] bool KnownSchemaValid(const XmlOutline& old_outline,
+                                    const ValueEdit& value_edit);
 
 }  // namespace biimaps::lsp
 

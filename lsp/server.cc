@@ -73,7 +73,7 @@ struct OpenDocument {
   bool dirty = true;
   uint64_t generation = 0;
   std::vector<Diagnostic> published;  // front end + linter + deep
-  // The text `analysis` is of (kept only with options.schema_shortcut).
+  // The text `analysis` is of: what the next version is compared with.
   std::string analysed_text;
 };
 
@@ -514,14 +514,22 @@ void ServerState::AnalyseDirty() {
     if (!open.dirty) continue;
     open.dirty = false;
     const std::string& text = open.document->text();
-    // The last version was valid against the schema when its front end
-    // found no error; then an edit inside one attribute value may not
-    // need the schema pass (lsp/schema_shortcut.h).
-    const bool known_valid =
-        options_.schema_shortcut && open.analysis.linted &&
-        KnownSchemaValid(open.analysed_text, open.analysis.outline, text);
-    open.analysis = Analyze(text, PathOfUri(uri), known_valid);
-    if (options_.schema_shortcut) open.analysed_text = text;
+    if (options_.incremental) {
+      AnalyzeOptions how;
+      how.lines = open.document->lines().map();
+      open.analysis =
+          Reanalyze(std::move(open.analysis), open.analysed_text, text,
+                    PathOfUri(uri), how, options_.schema_shortcut);
+    } else {
+      // Every version from scratch, but for the schema shortcut
+      // (lsp/schema_shortcut.h), as before lsp/incremental.h.
+      AnalyzeOptions how;
+      how.known_schema_valid =
+          options_.schema_shortcut && open.analysis.linted &&
+          KnownSchemaValid(open.analysed_text, open.analysis.outline, text);
+      open.analysis = Analyze(text, PathOfUri(uri), how);
+    }
+    open.analysed_text = text;
     open.generation = next_generation_++;
     open.published = open.analysis.diagnostics;
     Publish(uri, open);
@@ -538,8 +546,10 @@ void ServerState::AnalyseDirty() {
 void ServerState::DeepResult(Incoming& item) {
   auto it = documents_.find(item.uri);
   if (it == documents_.end() || it->second.generation != item.generation ||
-      item.deep.empty()) {
-    return;  // superseded by an edit, closed, or nothing found
+      it->second.dirty || item.deep.empty()) {
+    // Superseded by an edit (analysed or not yet: the analysis's line map
+    // is then of the old text), closed, or nothing found.
+    return;
   }
   OpenDocument& open = it->second;
   for (Diagnostic& d : item.deep) open.published.push_back(std::move(d));

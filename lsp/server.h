@@ -36,6 +36,11 @@ struct ServerOptions {
   // lsp/schema_shortcut.h proves valid; off: validate every version (what
   // benchmarks compare against).
   bool schema_shortcut = true;
+  // Carry the outline and the name index of the last version over to the
+  // next when lsp/incremental.h can, and share the document's line map;
+  // off: analyse every version from scratch (what benchmarks compare
+  // against).
+  bool incremental = true;
   // The page codeDescription.href links, with "#bim101-duplicate-goal-name"
   // appended: docs/diagnostics.md, wherever it is served; empty: where
   // RuleDocsUri says (compiler/rule_help.h, the installed docs).

@@ -15,16 +15,17 @@ bool IsContinuation(char c) {
 // The UTF-16 arithmetic is LineMap's (compiler/source_loc.h), the one the
 // front end's columns come from; only UTF-8 positions, which are bytes,
 // are counted here.
-LineIndex::LineIndex(std::string_view text) : text_(text), map_(text) {}
+LineIndex::LineIndex(std::string_view text)
+    : text_(text), map_(std::make_shared<const LineMap>(text)) {}
 
 size_t LineIndex::LineStart(uint32_t line) const {
   if (line >= line_count()) return text_.size();
-  return static_cast<size_t>(map_.Line(line + 1).data() - text_.data());
+  return static_cast<size_t>(map_->Line(line + 1).data() - text_.data());
 }
 
 size_t LineIndex::LineContentEnd(uint32_t line) const {
   if (line >= line_count()) return text_.size();
-  return LineStart(line) + map_.Line(line + 1).size();
+  return LineStart(line) + map_->Line(line + 1).size();
 }
 
 // Back from `offset` to the start of the character that holds it (as
@@ -44,7 +45,7 @@ size_t LineIndex::CharacterStart(size_t floor, size_t offset) const {
 size_t LineIndex::OffsetOf(Position position, PositionEncoding encoding) const {
   if (position.line >= line_count()) return text_.size();
   if (encoding == PositionEncoding::kUtf16) {
-    return map_.OffsetOf(SourceLoc{position.line + 1, position.character + 1});
+    return map_->OffsetOf(SourceLoc{position.line + 1, position.character + 1});
   }
   const size_t begin = LineStart(position.line);
   const size_t end = LineContentEnd(position.line);
@@ -54,13 +55,13 @@ size_t LineIndex::OffsetOf(Position position, PositionEncoding encoding) const {
 
 Position LineIndex::PositionOf(size_t offset, PositionEncoding encoding) const {
   offset = std::min(offset, text_.size());
-  const uint32_t line = map_.LocOf(offset).line - 1;
+  const uint32_t line = map_->LocOf(offset).line - 1;
   const size_t begin = LineStart(line);
   offset = CharacterStart(begin, std::min(offset, LineContentEnd(line)));
   if (encoding == PositionEncoding::kUtf8) {
     return {line, static_cast<uint32_t>(offset - begin)};
   }
-  return {line, map_.LocOf(offset).column - 1};
+  return {line, map_->LocOf(offset).column - 1};
 }
 
 Range LineIndex::RangeOf(size_t begin, size_t end,

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string_view>
 
 #include "compiler/source_loc.h"
@@ -29,8 +30,10 @@ struct Range {
 };
 
 // Positions of one text, on its LineMap (compiler/source_loc.h): the text
-// must outlive it. Conversions cost what LineMap's do (O(log lines), plus
-// a bounded walk on lines that are not all ASCII).
+// must outlive it, and the map (shared: the analysis of the same text maps
+// its diagnostics' SourceLocs with it instead of building a second one).
+// Conversions cost what LineMap's do (O(log lines), plus a bounded walk on
+// lines that are not all ASCII).
 class LineIndex {
  public:
   explicit LineIndex(std::string_view text);
@@ -46,7 +49,10 @@ class LineIndex {
                                     PositionEncoding encoding) const;
   [[nodiscard]] Range RangeOf(size_t begin, size_t end,
                               PositionEncoding encoding) const;
-  [[nodiscard]] uint32_t line_count() const { return map_.line_count(); }
+  [[nodiscard]] uint32_t line_count() const { return map_->line_count(); }
+  // The text's LineMap, for as long as the caller holds it (valid while
+  // the text is unchanged).
+  [[nodiscard]] std::shared_ptr<const LineMap> map() const { return map_; }
   // Byte offset of the first byte of `line` (0-based), clamped.
   [[nodiscard]] size_t LineStart(uint32_t line) const;
   // Byte offset just past `line`'s content (before its terminator).
@@ -56,7 +62,7 @@ class LineIndex {
   [[nodiscard]] size_t CharacterStart(size_t floor, size_t offset) const;
 
   std::string_view text_;
-  LineMap map_;
+  std::shared_ptr<const LineMap> map_;
 };
 
 }  // namespace biimaps::lsp
