@@ -631,6 +631,11 @@ class Search {
       // Checking the states left after the budget ran out costs a rebuild
       // each: at most as much work again, then the rest stay unchecked.
       if (exhausted_ && work_ >= 2 * options_.work_budget) break;
+      if (options_.stop != nullptr &&
+          options_.stop->load(std::memory_order_relaxed)) {
+        result.stopped = true;
+        break;
+      }
       Build(id);
       const std::vector<Move> moves = fleet_.Moves();
       if (moves.empty()) {
@@ -642,7 +647,7 @@ class Search {
       }
       if (!exhausted_) Expand(id, moves, result);  // else only checked above
     }
-    result.complete = !exhausted_;
+    result.complete = !exhausted_ && !result.stopped;
     result.states = entries_.size();
   }
 

@@ -46,6 +46,7 @@
 #ifndef BIIMAPS_EXECUTOR_EXPLORER_H_
 #define BIIMAPS_EXECUTOR_EXPLORER_H_
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -81,6 +82,10 @@ struct ExploreOptions {
   uint32_t targets_per_vehicle = 1;  // discoveries per vehicle (<= M)
   uint64_t work_budget = kDeepWorkBudget;  // goal-copies, see above
   uint64_t size_limit = kDeepSizeLimit;    // FleetSize, see above
+  // When set, read before each state: once true, the search ends there
+  // (a caller that no longer wants the answer, the language server after
+  // a newer edit). Must outlive the call.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // One move of the abstract fleet.
@@ -110,6 +115,7 @@ struct ExploreResult {
   bool complete = false;      // every reachable state was explored
   bool work_limited = false;  // stopped by the work budget, not the states
   bool too_large = false;     // not explored: FleetSize > size_limit
+  bool stopped = false;       // ended by options.stop; not complete
   uint64_t states = 0;        // distinct states reached
   uint64_t transitions = 0;   // moves tried
   uint32_t depth = 0;         // longest shortest-path in moves

@@ -137,8 +137,14 @@ bool WantsDeepCheck(const Analysis& analysis) {
       [](const Diagnostic& d) { return d.severity == Severity::kError; });
 }
 
-std::vector<Diagnostic> DeepCheck(const Plan& plan) {
-  return report::DeepCheck(plan, {}).diagnostics;
+DeepOutcome DeepCheck(const Plan& plan, const std::atomic<bool>* stop) {
+  report::DeepCheckOptions options;
+  options.stop = stop;
+  report::DeepResult result = report::DeepCheck(plan, {}, options);
+  DeepOutcome out;
+  out.stopped = result.summary && result.summary->stopped;
+  out.diagnostics = std::move(result.diagnostics);
+  return out;
 }
 
 ByteRange ExtentAt(std::string_view text, size_t begin) {

@@ -8,6 +8,7 @@
 #ifndef BIIMAPS_LSP_ANALYSIS_H_
 #define BIIMAPS_LSP_ANALYSIS_H_
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -80,7 +81,15 @@ struct AnalyzeOptions {
 
 // The deep check's BIM305 findings on a linted plan, leaving out those on
 // goals that suppress BIM305: report::DeepCheck, as `biimaps lint` runs it.
-[[nodiscard]] std::vector<Diagnostic> DeepCheck(const Plan& plan);
+// `stop` (may be null): once true, the explorer ends early
+// (executor::ExploreOptions::stop); the findings are then partial and
+// `stopped` says so.
+struct DeepOutcome {
+  std::vector<Diagnostic> diagnostics;
+  bool stopped = false;
+};
+[[nodiscard]] DeepOutcome DeepCheck(const Plan& plan,
+                                    const std::atomic<bool>* stop = nullptr);
 
 // The byte range a diagnostic's location stands for in `text`: from '<'
 // to the end of the element name, an attribute from its name to its

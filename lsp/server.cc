@@ -92,6 +92,10 @@ class ServerState {
   void StartWorker();
   void StopWorker();
   void WorkerLoop();
+  void RunDeepJob(const DeepJob& job);
+  // Stops the deep check running on `uri`, if one is: a newer version
+  // supersedes it, or the document closed.
+  void StopDeepCheck(const std::string& uri);
   Incoming Pop();
   bool Handle(Incoming& item);  // false: stop serving
   bool HandleMessage(const Json& message);
@@ -128,6 +132,11 @@ class ServerState {
   std::condition_variable job_ready_;
   std::optional<DeepJob> job_;
   bool stop_worker_ = false;
+  // The document whose deep check runs (empty: none), and that check's
+  // stop flag (executor::ExploreOptions::stop); both under job_mutex_,
+  // the flag also read by the explorer.
+  std::string running_deep_uri_;
+  std::atomic<bool> deep_stop_{false};
 };
 
 namespace {
@@ -217,6 +226,7 @@ void ServerState::StopWorker() {
   {
     std::lock_guard lock(job_mutex_);
     stop_worker_ = true;
+    deep_stop_.store(true);  // a running check ends at its next state
   }
   job_ready_.notify_all();
   if (worker_.joinable()) worker_.join();
@@ -238,19 +248,38 @@ void ServerState::WorkerLoop() {
     if (replaced) continue;
     DeepJob job = std::move(*job_);
     job_.reset();
+    running_deep_uri_ = job.uri;
+    deep_stop_.store(false);
     lock.unlock();
-    Incoming result;
-    result.kind = Incoming::Kind::kDeepResult;
-    result.uri = job.uri;
-    result.generation = job.generation;
-    try {
-      result.deep = DeepCheck(*job.plan);
-    } catch (const std::exception&) {
-      // Out of memory in the explorer: the fast diagnostics stand.
-    }
-    queue_->Push(std::move(result));
+    RunDeepJob(job);
     lock.lock();
+    running_deep_uri_.clear();
   }
+}
+
+void ServerState::RunDeepJob(const DeepJob& job) {
+  if (options_.on_deep_start) options_.on_deep_start(job.uri, deep_stop_);
+  Incoming result;
+  result.kind = Incoming::Kind::kDeepResult;
+  result.uri = job.uri;
+  result.generation = job.generation;
+  bool stopped = false;
+  try {
+    DeepOutcome outcome = DeepCheck(*job.plan, &deep_stop_);
+    stopped = outcome.stopped;
+    result.deep = std::move(outcome.diagnostics);
+  } catch (const std::exception&) {
+    // Out of memory in the explorer: the fast diagnostics stand.
+  }
+  if (options_.on_deep_end) options_.on_deep_end(job.uri, stopped);
+  // A stopped check's findings are partial, and of a version already
+  // superseded: nothing to hand back.
+  if (!stopped) queue_->Push(std::move(result));
+}
+
+void ServerState::StopDeepCheck(const std::string& uri) {
+  std::lock_guard lock(job_mutex_);
+  if (running_deep_uri_ == uri) deep_stop_.store(true);
 }
 
 Incoming ServerState::Pop() {
@@ -489,11 +518,13 @@ void ServerState::DidChange(const Json& params) {
     open.document->SetVersion(item["version"].get<int64_t>());
   }
   open.dirty = true;
+  StopDeepCheck(open.document->uri());
 }
 
 void ServerState::DidClose(const Json& params) {
   std::string uri = params.at("textDocument").at("uri").get<std::string>();
   if (documents_.erase(uri) == 0) return;
+  StopDeepCheck(uri);
   // Clear what the editor shows for a closed file.
   Send({{"jsonrpc", "2.0"},
         {"method", "textDocument/publishDiagnostics"},
@@ -513,6 +544,7 @@ void ServerState::AnalyseDirty() {
   for (auto& [uri, open] : documents_) {
     if (!open.dirty) continue;
     open.dirty = false;
+    StopDeepCheck(uri);  // of the version this one supersedes
     const std::string& text = open.document->text();
     if (options_.incremental) {
       AnalyzeOptions how;

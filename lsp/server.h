@@ -11,12 +11,15 @@
 // worker runs the deep check (BIM305) on the newest linted version of a
 // document once edits have paused for deep_delay, and hands the findings
 // back through the queue, where they are dropped if the document changed
-// meanwhile. Diagnostics of the front end and the linter are published
-// as soon as no further message is waiting, so a burst of edits is
-// analysed once.
+// meanwhile; a check still running when a newer version of its document
+// is analysed (or the document closes, or the server exits) is stopped at
+// its next state (executor::ExploreOptions::stop). Diagnostics of the front end
+// and the linter are published as soon as no further message is waiting, so a
+// burst of edits is analysed once.
 #ifndef BIIMAPS_LSP_SERVER_H_
 #define BIIMAPS_LSP_SERVER_H_
 
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <iosfwd>
@@ -50,6 +53,13 @@ struct ServerOptions {
   // need a request to be running when its $/cancelRequest arrives.
   std::function<void(const Json& id, const CancelToken& cancel)>
       on_request_start;
+  // Called on the worker's thread as a deep check starts, with its
+  // document and stop flag, and as it ends, with whether it was stopped
+  // (a newer version of the document or its close stops it; a stopped
+  // check's findings are dropped). Empty in use; seams for the tests.
+  std::function<void(const std::string& uri, const std::atomic<bool>& stop)>
+      on_deep_start;
+  std::function<void(const std::string& uri, bool stopped)> on_deep_end;
 };
 
 class ServerState;

@@ -27,6 +27,7 @@ struct DeepCheckSummary {
   uint64_t budget = 0;            // the state budget it ran with
   bool work_limited = false;      // kBudgetExhausted: by the work budget (size)
   bool too_large = false;         // kSkipped: FleetSize above the limit
+  bool stopped = false;           // kBudgetExhausted: DeepCheckOptions::stop
   uint64_t size = 0;              // executor::FleetSize (when too_large)
   size_t deadlocks = 0;           // BIM305 findings (reported or suppressed)
   size_t suppressed = 0;          // of those, silenced by suppress attributes

@@ -48,6 +48,7 @@ void Judge(const Plan& plan, const lint::Filter& filter,
                        ? DeepCheckSummary::Status::kComplete
                        : DeepCheckSummary::Status::kBudgetExhausted;
   summary.work_limited = explored.work_limited;
+  summary.stopped = explored.stopped;
   summary.states = explored.states;
   summary.transitions = explored.transitions;
   summary.depth = explored.depth;
@@ -85,6 +86,7 @@ DeepResult RunDeepCheck(const Plan& plan, const lint::Filter& filter,
   }
   executor::ExploreOptions options;
   options.state_budget = deep.budget;
+  options.stop = deep.stop;
   const auto start = std::chrono::steady_clock::now();
   const executor::ExploreResult explored = executor::Explore(plan, options);
   if (deep.timing) {

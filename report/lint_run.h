@@ -13,6 +13,7 @@
 #ifndef BIIMAPS_REPORT_LINT_RUN_H_
 #define BIIMAPS_REPORT_LINT_RUN_H_
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -34,6 +35,9 @@ struct DeepCheckOptions {
   bool enabled = true;                             // --no-deep turns it off
   uint64_t budget = executor::kDefaultDeepBudget;  // distinct states
   bool timing = false;  // --deep-stats: measure the wall-clock time
+  // executor::ExploreOptions::stop: once true, the search ends (the summary
+  // then says stopped, and its findings are partial).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // What linting one file gave.

@@ -80,45 +80,6 @@ Json References(int id) {
   return At(id, "textDocument/references", kUri, 2, 20);
 }
 
-// The server's input, written while it serves: reads block until more is
-// added or it is closed.
-class Feed : public std::streambuf {
- public:
-  void Add(const std::vector<Json>& messages) {
-    {
-      std::lock_guard lock(mutex_);
-      data_ += testing::Framed(messages);
-    }
-    more_.notify_all();
-  }
-  void Close() {
-    {
-      std::lock_guard lock(mutex_);
-      closed_ = true;
-    }
-    more_.notify_all();
-  }
-
- protected:
-  int_type underflow() override {
-    std::unique_lock lock(mutex_);
-    more_.wait(lock, [this] { return read_ < data_.size() || closed_; });
-    if (read_ >= data_.size()) return traits_type::eof();
-    chunk_ = data_.substr(read_);  // only the reading thread touches chunk_
-    read_ = data_.size();
-    setg(chunk_.data(), chunk_.data(), chunk_.data() + chunk_.size());
-    return traits_type::to_int_type(chunk_[0]);
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable more_;
-  std::string data_;
-  size_t read_ = 0;
-  bool closed_ = false;
-  std::string chunk_;
-};
-
 // Waits, bounded, until `cancel` is cancelled.
 void AwaitCancel(const CancelToken& cancel) {
   const auto deadline =
@@ -132,7 +93,7 @@ TEST(CancelTest, ARunningRequestEndsWithRequestCancelled) {
   // The cancellations of requests 3 and 4 are sent only once each has
   // started to run (from the server's own request-start seam), and each
   // waits for its cancellation to be read: they are running when it comes.
-  Feed feed;
+  testing::Feed feed;
   ServerOptions options;
   options.deep_check = false;
   options.on_request_start = [&feed](const Json& id,

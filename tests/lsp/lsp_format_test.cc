@@ -86,7 +86,7 @@ std::vector<std::string> Findings(const std::string& text) {
   };
   for (const Diagnostic& d : a.diagnostics) add(d);
   if (WantsDeepCheck(a)) {
-    for (const Diagnostic& d : DeepCheck(*a.plan)) add(d);
+    for (const Diagnostic& d : DeepCheck(*a.plan).diagnostics) add(d);
   }
   std::sort(out.begin(), out.end());
   return out;

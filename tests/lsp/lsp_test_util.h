@@ -4,7 +4,10 @@
 #ifndef BIIMAPS_TESTS_LSP_LSP_TEST_UTIL_H_
 #define BIIMAPS_TESTS_LSP_LSP_TEST_UTIL_H_
 
+#include <condition_variable>
+#include <mutex>
 #include <sstream>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -119,6 +122,46 @@ inline Session Serve(const std::vector<Json>& messages,
                      ServerOptions options = {}) {
   return ServeRaw(Framed(messages), options);
 }
+
+// The server's input, written while it serves: reads block until more is
+// added or it is closed (for tests that must send a message only once the
+// server is in a given state).
+class Feed : public std::streambuf {
+ public:
+  void Add(const std::vector<Json>& messages) {
+    {
+      std::lock_guard lock(mutex_);
+      data_ += Framed(messages);
+    }
+    more_.notify_all();
+  }
+  void Close() {
+    {
+      std::lock_guard lock(mutex_);
+      closed_ = true;
+    }
+    more_.notify_all();
+  }
+
+ protected:
+  int_type underflow() override {
+    std::unique_lock lock(mutex_);
+    more_.wait(lock, [this] { return read_ < data_.size() || closed_; });
+    if (read_ >= data_.size()) return traits_type::eof();
+    chunk_ = data_.substr(read_);  // only the reading thread touches chunk_
+    read_ = data_.size();
+    setg(chunk_.data(), chunk_.data(), chunk_.data() + chunk_.size());
+    return traits_type::to_int_type(chunk_[0]);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable more_;
+  std::string data_;
+  size_t read_ = 0;
+  bool closed_ = false;
+  std::string chunk_;  // only the reading thread touches it
+};
 
 }  // namespace biimaps::lsp::testing
 
