@@ -20,6 +20,7 @@ struct LspCommandOptions {
   bool no_deep = false;
   bool validate_every_edit = false;
   bool no_incremental = false;
+  bool no_config = false;
 };
 }  // namespace
 
@@ -43,6 +44,8 @@ RunFn SetupLsp(CLI::App& sub) {
   sub.add_flag("--no-incremental", options->no_incremental,
                "analyse every version from scratch, without carrying the "
                "last version's outline over (for benchmarks)");
+  sub.add_flag("--no-config", options->no_config,
+               "do not apply biimaps.toml files (docs/configuration.md)");
   return [options](const Io& io) {
     lsp::ServerOptions server_options;
     server_options.diagnostics_doc_url = options->docs_url;
@@ -51,6 +54,7 @@ RunFn SetupLsp(CLI::App& sub) {
     server_options.deep_check = !options->no_deep;
     server_options.schema_shortcut = !options->validate_every_edit;
     server_options.incremental = !options->no_incremental;
+    server_options.project_config = !options->no_config;
     lsp::Server server(io.out, server_options);
     return server.Run(std::cin);
   };

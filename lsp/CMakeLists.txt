@@ -10,6 +10,7 @@ biimaps_library(biimaps_lsp
   incremental.cc
   json_rpc.cc
   name_index.cc
+  project_config.cc
   schema_model.cc
   schema_shortcut.cc
   server.cc
@@ -21,6 +22,7 @@ target_link_libraries(biimaps_lsp PUBLIC
   biimaps_compiler
   biimaps_schema
   biimaps_lint
+  biimaps_config
   biimaps_executor
   biimaps_report
   nlohmann_json::nlohmann_json

@@ -60,7 +60,8 @@ Analysis LintText(std::string_view text, const std::string& path,
   report::XmlLintOptions how;
   how.overlap_min_bytes = 0;
   how.known_valid = options.known_schema_valid;
-  report::FileResult linted = report::LintXml(text, path, {}, no_deep, how);
+  report::FileResult linted =
+      report::LintXml(text, path, options.disabled, no_deep, how);
   analysis.diagnostics = std::move(linted.diagnostics);
   analysis.plan = std::move(linted.plan);
   analysis.linted = linted.linted;
@@ -137,10 +138,12 @@ bool WantsDeepCheck(const Analysis& analysis) {
       [](const Diagnostic& d) { return d.severity == Severity::kError; });
 }
 
-DeepOutcome DeepCheck(const Plan& plan, const std::atomic<bool>* stop) {
+DeepOutcome DeepCheck(const Plan& plan, const DeepSettings& settings) {
   report::DeepCheckOptions options;
-  options.stop = stop;
-  report::DeepResult result = report::DeepCheck(plan, {}, options);
+  options.budget = settings.budget;
+  options.stop = settings.stop;
+  report::DeepResult result =
+      report::DeepCheck(plan, settings.disabled, options);
   DeepOutcome out;
   out.stopped = result.summary && result.summary->stopped;
   out.diagnostics = std::move(result.diagnostics);

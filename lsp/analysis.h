@@ -20,6 +20,7 @@
 #include "compiler/effective_priority.h"
 #include "compiler/plan.h"
 #include "compiler/source_loc.h"
+#include "executor/explorer.h"
 #include "lsp/name_index.h"
 #include "lsp/xml_outline.h"
 
@@ -53,6 +54,8 @@ struct AnalyzeOptions {
   // The LineMap of the text, when the caller has one (the document's);
   // else one is built.
   std::shared_ptr<const LineMap> lines;
+  // Codes dropped wherever they come from (biimaps.toml's `disable`).
+  std::vector<Code> disabled;
 };
 
 // Runs the front end and the linter on `text`: report::LintXml
@@ -84,12 +87,17 @@ struct AnalyzeOptions {
 // `stop` (may be null): once true, the explorer ends early
 // (executor::ExploreOptions::stop); the findings are then partial and
 // `stopped` says so.
+struct DeepSettings {
+  std::vector<Code> disabled;                      // biimaps.toml's `disable`
+  uint64_t budget = executor::kDefaultDeepBudget;  // `deep-budget`
+  const std::atomic<bool>* stop = nullptr;
+};
 struct DeepOutcome {
   std::vector<Diagnostic> diagnostics;
   bool stopped = false;
 };
 [[nodiscard]] DeepOutcome DeepCheck(const Plan& plan,
-                                    const std::atomic<bool>* stop = nullptr);
+                                    const DeepSettings& settings = {});
 
 // The byte range a diagnostic's location stands for in `text`: from '<'
 // to the end of the element name, an attribute from its name to its

@@ -15,11 +15,13 @@
 #include <utility>
 #include <vector>
 
+#include "compiler/file_io.h"
 #include "lsp/analysis.h"
 #include "lsp/cancel.h"
 #include "lsp/document.h"
 #include "lsp/features.h"
 #include "lsp/json_rpc.h"
+#include "lsp/project_config.h"
 #include "lsp/schema_shortcut.h"
 #include "lsp/uri.h"
 
@@ -41,6 +43,8 @@ struct DeepJob {
   std::string uri;
   uint64_t generation = 0;
   std::shared_ptr<const Plan> plan;
+  std::vector<Code> disabled;  // biimaps.toml's, as for the analysis
+  uint64_t budget = executor::kDefaultDeepBudget;
 };
 
 // What the reader, the worker and the main thread share. Held by
@@ -75,6 +79,8 @@ struct OpenDocument {
   std::vector<Diagnostic> published;  // front end + linter + deep
   // The text `analysis` is of: what the next version is compared with.
   std::string analysed_text;
+  // What biimaps.toml set for `analysis` (lsp/project_config.h).
+  PlanSettings settings;
 };
 
 class ServerState {
@@ -110,6 +116,13 @@ class ServerState {
   void DidChange(const Json& params);
   void DidClose(const Json& params);
   void AnalyseDirty();
+  void AnalysePlan(const std::string& path, OpenDocument& open);
+  // A biimaps.toml open in the editor: its own BIM801-803 findings.
+  void AnalyseConfig(const std::string& uri, const std::string& path,
+                     OpenDocument& open);
+  // The problems of the biimaps.toml files read for plans (and not open).
+  void PublishConfigProblems();
+  void ConfigChanged();
   void Publish(const std::string& uri, OpenDocument& open);
   void DeepResult(Incoming& item);
   OpenDocument& Find(const Json& params);
@@ -125,6 +138,8 @@ class ServerState {
   bool shutdown_ = false;
   int exit_code_ = 1;
   std::map<std::string, OpenDocument> documents_;
+  ProjectConfigs configs_;
+  bool watch_files_ = false;  // the client registers file watchers for us
   uint64_t next_generation_ = 1;
   // The worker's slot: the newest job replaces one not yet started.
   std::thread worker_;
@@ -170,6 +185,18 @@ bool OffersUtf8(const Json& params) {
     if (e.is_string() && e.get<std::string>() == "utf-8") return true;
   }
   return false;
+}
+
+// Whether the client can register file watchers when asked
+// (workspace.didChangeWatchedFiles.dynamicRegistration).
+bool WatchesFiles(const Json& params) {
+  const Json* at = &params;
+  for (const char* key :
+       {"capabilities", "workspace", "didChangeWatchedFiles"}) {
+    if (!at->is_object() || !at->contains(key)) return false;
+    at = &(*at)[key];
+  }
+  return at->is_object() && at->value("dynamicRegistration", false) == true;
 }
 
 }  // namespace
@@ -265,7 +292,11 @@ void ServerState::RunDeepJob(const DeepJob& job) {
   result.generation = job.generation;
   bool stopped = false;
   try {
-    DeepOutcome outcome = DeepCheck(*job.plan, &deep_stop_);
+    DeepSettings settings;
+    settings.disabled = job.disabled;
+    settings.budget = job.budget;
+    settings.stop = &deep_stop_;
+    DeepOutcome outcome = DeepCheck(*job.plan, settings);
     stopped = outcome.stopped;
     result.deep = std::move(outcome.diagnostics);
   } catch (const std::exception&) {
@@ -449,6 +480,7 @@ Json ServerState::Dispatch(const std::string& method, const Json& params) {
 
 Json ServerState::Initialize(const Json& params) {
   initialized_ = true;
+  watch_files_ = WatchesFiles(params);
   encoding_ =
       OffersUtf8(params) ? PositionEncoding::kUtf8 : PositionEncoding::kUtf16;
   Json capabilities = {
@@ -485,6 +517,21 @@ void ServerState::HandleNotification(const std::string& method,
     } else if (method == "textDocument/didSave") {
       OpenDocument& open = Find(params);
       open.dirty = true;  // re-check at once, deep check included
+      if (IsConfigPath(PathOfUri(open.document->uri()))) ConfigChanged();
+    } else if (method == "workspace/didChangeWatchedFiles") {
+      ConfigChanged();
+    } else if (method == "initialized" && watch_files_) {
+      // Ask to hear of every biimaps.toml that changes on disk.
+      Json watcher = {{"globPattern", "**/biimaps.toml"}};
+      Send({{"jsonrpc", "2.0"},
+            {"id", "biimaps-watch-config"},
+            {"method", "client/registerCapability"},
+            {"params",
+             {{"registrations",
+               Json::array({{{"id", "biimaps-watch-config"},
+                             {"method", "workspace/didChangeWatchedFiles"},
+                             {"registerOptions",
+                              {{"watchers", Json::array({watcher})}}}}})}}}});
     }
     // initialized, $/cancelRequest (seen by the reader), $/setTrace and
     // unknown notifications need nothing.
@@ -521,6 +568,11 @@ void ServerState::DidChange(const Json& params) {
   StopDeepCheck(open.document->uri());
 }
 
+void ServerState::ConfigChanged() {
+  configs_.Forget();
+  for (auto& [uri, open] : documents_) open.dirty = true;
+}
+
 void ServerState::DidClose(const Json& params) {
   std::string uri = params.at("textDocument").at("uri").get<std::string>();
   if (documents_.erase(uri) == 0) return;
@@ -545,33 +597,83 @@ void ServerState::AnalyseDirty() {
     if (!open.dirty) continue;
     open.dirty = false;
     StopDeepCheck(uri);  // of the version this one supersedes
-    const std::string& text = open.document->text();
-    if (options_.incremental) {
-      AnalyzeOptions how;
-      how.lines = open.document->lines().map();
-      open.analysis =
-          Reanalyze(std::move(open.analysis), open.analysed_text, text,
-                    PathOfUri(uri), how, options_.schema_shortcut);
-    } else {
-      // Every version from scratch, but for the schema shortcut
-      // (lsp/schema_shortcut.h), as before lsp/incremental.h.
-      AnalyzeOptions how;
-      how.known_schema_valid =
-          options_.schema_shortcut && open.analysis.linted &&
-          KnownSchemaValid(open.analysed_text, open.analysis.outline, text);
-      open.analysis = Analyze(text, PathOfUri(uri), how);
+    const std::string path = PathOfUri(uri);
+    if (IsConfigPath(path)) {
+      AnalyseConfig(uri, path, open);
+      continue;
     }
-    open.analysed_text = text;
+    open.settings =
+        options_.project_config ? configs_.For(path) : PlanSettings{};
+    AnalysePlan(path, open);
     open.generation = next_generation_++;
     open.published = open.analysis.diagnostics;
     Publish(uri, open);
-    if (options_.deep_check && WantsDeepCheck(open.analysis)) {
+    if (options_.deep_check && open.settings.deep &&
+        WantsDeepCheck(open.analysis)) {
       {
         std::lock_guard lock(job_mutex_);
-        job_ = DeepJob{uri, open.generation, open.analysis.plan};
+        job_ = DeepJob{uri, open.generation, open.analysis.plan,
+                       open.settings.disabled, open.settings.deep_budget};
       }
       job_ready_.notify_all();
     }
+  }
+  PublishConfigProblems();
+}
+
+void ServerState::AnalysePlan(const std::string& path, OpenDocument& open) {
+  const std::string& text = open.document->text();
+  AnalyzeOptions how;
+  how.disabled = open.settings.disabled;
+  if (options_.incremental) {
+    how.lines = open.document->lines().map();
+    open.analysis = Reanalyze(std::move(open.analysis), open.analysed_text,
+                              text, path, how, options_.schema_shortcut);
+  } else {
+    // Every version from scratch, but for the schema shortcut
+    // (lsp/schema_shortcut.h), as before lsp/incremental.h.
+    how.known_schema_valid =
+        options_.schema_shortcut && open.analysis.linted &&
+        KnownSchemaValid(open.analysed_text, open.analysis.outline, text);
+    open.analysis = Analyze(text, path, how);
+  }
+  open.analysed_text = text;
+}
+
+void ServerState::AnalyseConfig(const std::string& uri, const std::string& path,
+                                OpenDocument& open) {
+  // The editor's text, saved or not; the plans go by the file on disk,
+  // as `biimaps lint` would.
+  open.analysis = Analysis{};
+  open.analysis.locations = open.document->lines().map();
+  open.analysed_text = open.document->text();
+  open.generation = next_generation_++;
+  open.published = CheckConfigText(open.document->text(), path);
+  Publish(uri, open);
+}
+
+void ServerState::PublishConfigProblems() {
+  for (ConfigProblems& problems : configs_.TakeChanged()) {
+    const std::string uri = UriOfPath(problems.path);
+    if (documents_.count(uri) > 0) continue;  // the open text's stand
+    std::string text;
+    bool too_large = false;
+    (void)ReadFileBytes(problems.path, uint64_t{1} << 20, text, too_large);
+    const Document document(uri, text, 0);
+    Json diagnostics = Json::array();
+    for (const Diagnostic& d : problems.diagnostics) {
+      diagnostics.push_back(DiagnosticJson(d, document, *document.lines().map(),
+                                           encoding_,
+                                           options_.diagnostics_doc_url));
+    }
+    Send({{"jsonrpc", "2.0"},
+          {"method", "textDocument/publishDiagnostics"},
+          {"params", {{"uri", uri}, {"diagnostics", std::move(diagnostics)}}}});
+  }
+  for (const std::string& error : configs_.TakeErrors()) {
+    Send({{"jsonrpc", "2.0"},
+          {"method", "window/logMessage"},
+          {"params", {{"type", 1}, {"message", "biimaps: " + error}}}});
   }
 }
 
@@ -591,6 +693,11 @@ void ServerState::DeepResult(Incoming& item) {
 void ServerState::Publish(const std::string& uri, OpenDocument& open) {
   std::vector<Diagnostic> sorted = open.published;
   SortDiagnostics(sorted);
+  if (open.settings.werror) {  // biimaps.toml: warnings fail the plan
+    for (Diagnostic& d : sorted) {
+      if (d.severity == Severity::kWarning) d.severity = Severity::kError;
+    }
+  }
   Json diagnostics = Json::array();
   for (const Diagnostic& d : sorted) {
     diagnostics.push_back(DiagnosticJson(d, *open.document,

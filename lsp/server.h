@@ -44,6 +44,9 @@ struct ServerOptions {
   // off: analyse every version from scratch (what benchmarks compare
   // against).
   bool incremental = true;
+  // Apply the nearest biimaps.toml above each plan (lsp/project_config.h);
+  // off: the defaults for every plan (--no-config).
+  bool project_config = true;
   // The page codeDescription.href links, with "#bim101-duplicate-goal-name"
   // appended: docs/diagnostics.md, wherever it is served; empty: where
   // RuleDocsUri says (compiler/rule_help.h, the installed docs).

@@ -35,4 +35,22 @@ std::string PathOfUri(std::string_view uri) {
   return path;
 }
 
+std::string UriOfPath(std::string_view path) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string uri = "file://";
+  for (char c : path) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') ||
+        (u >= '0' && u <= '9') || c == '-' || c == '.' || c == '_' ||
+        c == '~' || c == '/') {
+      uri += c;
+    } else {
+      uri += '%';
+      uri += kHex[u >> 4];
+      uri += kHex[u & 15];
+    }
+  }
+  return uri;
+}
+
 }  // namespace biimaps::lsp

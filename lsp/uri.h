@@ -12,6 +12,10 @@ namespace biimaps::lsp {
 // as it is (a client may name unsaved buffers "untitled:1").
 [[nodiscard]] std::string PathOfUri(std::string_view uri);
 
+// "/tmp/a b.xml" -> "file:///tmp/a%20b.xml" (an absolute path; bytes other
+// than letters, digits and -._~/ are percent-encoded).
+[[nodiscard]] std::string UriOfPath(std::string_view path);
+
 }  // namespace biimaps::lsp
 
 #endif  // BIIMAPS_LSP_URI_H_
