@@ -15,11 +15,13 @@
 #include <utility>
 #include <vector>
 
+#include "compiler/file_io.h"
 #include "lsp/analysis.h"
 #include "lsp/cancel.h"
 #include "lsp/document.h"
 #include "lsp/features.h"
 #include "lsp/json_rpc.h"
+#include "lsp/project_config.h"
 #include "lsp/schema_shortcut.h"
 #include "lsp/uri.h"
 
@@ -41,6 +43,8 @@ struct DeepJob {
   std::string uri;
   uint64_t generation = 0;
   std::shared_ptr<const Plan> plan;
+  std::vector<Code> disabled;  // biimaps.toml's, as for the analysis
+  uint64_t budget = executor::kDefaultDeepBudget;
 };
 
 // What the reader, the worker and the main thread share. Held by
@@ -73,8 +77,10 @@ struct OpenDocument {
   bool dirty = true;
   uint64_t generation = 0;
   std::vector<Diagnostic> published;  // front end + linter + deep
-  // The text `analysis` is of (kept only with options.schema_shortcut).
+  // The text `analysis` is of: what the next version is compared with.
   std::string analysed_text;
+  // What biimaps.toml set for `analysis` (lsp/project_config.h).
+  PlanSettings settings;
 };
 
 class ServerState {
@@ -92,6 +98,10 @@ class ServerState {
   void StartWorker();
   void StopWorker();
   void WorkerLoop();
+  void RunDeepJob(const DeepJob& job);
+  // Stops the deep check running on `uri`, if one is: a newer version
+  // supersedes it, or the document closed.
+  void StopDeepCheck(const std::string& uri);
   Incoming Pop();
   bool Handle(Incoming& item);  // false: stop serving
   bool HandleMessage(const Json& message);
@@ -106,6 +116,13 @@ class ServerState {
   void DidChange(const Json& params);
   void DidClose(const Json& params);
   void AnalyseDirty();
+  void AnalysePlan(const std::string& path, OpenDocument& open);
+  // A biimaps.toml open in the editor: its own BIM801-803 findings.
+  void AnalyseConfig(const std::string& uri, const std::string& path,
+                     OpenDocument& open);
+  // The problems of the biimaps.toml files read for plans (and not open).
+  void PublishConfigProblems();
+  void ConfigChanged();
   void Publish(const std::string& uri, OpenDocument& open);
   void DeepResult(Incoming& item);
   OpenDocument& Find(const Json& params);
@@ -121,6 +138,8 @@ class ServerState {
   bool shutdown_ = false;
   int exit_code_ = 1;
   std::map<std::string, OpenDocument> documents_;
+  ProjectConfigs configs_;
+  bool watch_files_ = false;  // the client registers file watchers for us
   uint64_t next_generation_ = 1;
   // The worker's slot: the newest job replaces one not yet started.
   std::thread worker_;
@@ -128,6 +147,11 @@ class ServerState {
   std::condition_variable job_ready_;
   std::optional<DeepJob> job_;
   bool stop_worker_ = false;
+  // The document whose deep check runs (empty: none), and that check's
+  // stop flag (executor::ExploreOptions::stop); both under job_mutex_,
+  // the flag also read by the explorer.
+  std::string running_deep_uri_;
+  std::atomic<bool> deep_stop_{false};
 };
 
 namespace {
@@ -161,6 +185,18 @@ bool OffersUtf8(const Json& params) {
     if (e.is_string() && e.get<std::string>() == "utf-8") return true;
   }
   return false;
+}
+
+// Whether the client can register file watchers when asked
+// (workspace.didChangeWatchedFiles.dynamicRegistration).
+bool WatchesFiles(const Json& params) {
+  const Json* at = &params;
+  for (const char* key :
+       {"capabilities", "workspace", "didChangeWatchedFiles"}) {
+    if (!at->is_object() || !at->contains(key)) return false;
+    at = &(*at)[key];
+  }
+  return at->is_object() && at->value("dynamicRegistration", false) == true;
 }
 
 }  // namespace
@@ -217,6 +253,7 @@ void ServerState::StopWorker() {
   {
     std::lock_guard lock(job_mutex_);
     stop_worker_ = true;
+    deep_stop_.store(true);  // a running check ends at its next state
   }
   job_ready_.notify_all();
   if (worker_.joinable()) worker_.join();
@@ -238,19 +275,42 @@ void ServerState::WorkerLoop() {
     if (replaced) continue;
     DeepJob job = std::move(*job_);
     job_.reset();
+    running_deep_uri_ = job.uri;
+    deep_stop_.store(false);
     lock.unlock();
-    Incoming result;
-    result.kind = Incoming::Kind::kDeepResult;
-    result.uri = job.uri;
-    result.generation = job.generation;
-    try {
-      result.deep = DeepCheck(*job.plan);
-    } catch (const std::exception&) {
-      // Out of memory in the explorer: the fast diagnostics stand.
-    }
-    queue_->Push(std::move(result));
+    RunDeepJob(job);
     lock.lock();
+    running_deep_uri_.clear();
   }
+}
+
+void ServerState::RunDeepJob(const DeepJob& job) {
+  if (options_.on_deep_start) options_.on_deep_start(job.uri, deep_stop_);
+  Incoming result;
+  result.kind = Incoming::Kind::kDeepResult;
+  result.uri = job.uri;
+  result.generation = job.generation;
+  bool stopped = false;
+  try {
+    DeepSettings settings;
+    settings.disabled = job.disabled;
+    settings.budget = job.budget;
+    settings.stop = &deep_stop_;
+    DeepOutcome outcome = DeepCheck(*job.plan, settings);
+    stopped = outcome.stopped;
+    result.deep = std::move(outcome.diagnostics);
+  } catch (const std::exception&) {
+    // Out of memory in the explorer: the fast diagnostics stand.
+  }
+  if (options_.on_deep_end) options_.on_deep_end(job.uri, stopped);
+  // A stopped check's findings are partial, and of a version already
+  // superseded: nothing to hand back.
+  if (!stopped) queue_->Push(std::move(result));
+}
+
+void ServerState::StopDeepCheck(const std::string& uri) {
+  std::lock_guard lock(job_mutex_);
+  if (running_deep_uri_ == uri) deep_stop_.store(true);
 }
 
 Incoming ServerState::Pop() {
@@ -420,6 +480,7 @@ Json ServerState::Dispatch(const std::string& method, const Json& params) {
 
 Json ServerState::Initialize(const Json& params) {
   initialized_ = true;
+  watch_files_ = WatchesFiles(params);
   encoding_ =
       OffersUtf8(params) ? PositionEncoding::kUtf8 : PositionEncoding::kUtf16;
   Json capabilities = {
@@ -456,6 +517,21 @@ void ServerState::HandleNotification(const std::string& method,
     } else if (method == "textDocument/didSave") {
       OpenDocument& open = Find(params);
       open.dirty = true;  // re-check at once, deep check included
+      if (IsConfigPath(PathOfUri(open.document->uri()))) ConfigChanged();
+    } else if (method == "workspace/didChangeWatchedFiles") {
+      ConfigChanged();
+    } else if (method == "initialized" && watch_files_) {
+      // Ask to hear of every biimaps.toml that changes on disk.
+      Json watcher = {{"globPattern", "**/biimaps.toml"}};
+      Send({{"jsonrpc", "2.0"},
+            {"id", "biimaps-watch-config"},
+            {"method", "client/registerCapability"},
+            {"params",
+             {{"registrations",
+               Json::array({{{"id", "biimaps-watch-config"},
+                             {"method", "workspace/didChangeWatchedFiles"},
+                             {"registerOptions",
+                              {{"watchers", Json::array({watcher})}}}}})}}}});
     }
     // initialized, $/cancelRequest (seen by the reader), $/setTrace and
     // unknown notifications need nothing.
@@ -489,11 +565,18 @@ void ServerState::DidChange(const Json& params) {
     open.document->SetVersion(item["version"].get<int64_t>());
   }
   open.dirty = true;
+  StopDeepCheck(open.document->uri());
+}
+
+void ServerState::ConfigChanged() {
+  configs_.Forget();
+  for (auto& [uri, open] : documents_) open.dirty = true;
 }
 
 void ServerState::DidClose(const Json& params) {
   std::string uri = params.at("textDocument").at("uri").get<std::string>();
   if (documents_.erase(uri) == 0) return;
+  StopDeepCheck(uri);
   // Clear what the editor shows for a closed file.
   Send({{"jsonrpc", "2.0"},
         {"method", "textDocument/publishDiagnostics"},
@@ -513,33 +596,94 @@ void ServerState::AnalyseDirty() {
   for (auto& [uri, open] : documents_) {
     if (!open.dirty) continue;
     open.dirty = false;
-    const std::string& text = open.document->text();
-    // The last version was valid against the schema when its front end
-    // found no error; then an edit inside one attribute value may not
-    // need the schema pass (lsp/schema_shortcut.h).
-    const bool known_valid =
-        options_.schema_shortcut && open.analysis.linted &&
-        KnownSchemaValid(open.analysed_text, open.analysis.outline, text);
-    open.analysis = Analyze(text, PathOfUri(uri), known_valid);
-    if (options_.schema_shortcut) open.analysed_text = text;
+    StopDeepCheck(uri);  // of the version this one supersedes
+    const std::string path = PathOfUri(uri);
+    if (IsConfigPath(path)) {
+      AnalyseConfig(uri, path, open);
+      continue;
+    }
+    open.settings =
+        options_.project_config ? configs_.For(path) : PlanSettings{};
+    AnalysePlan(path, open);
     open.generation = next_generation_++;
     open.published = open.analysis.diagnostics;
     Publish(uri, open);
-    if (options_.deep_check && WantsDeepCheck(open.analysis)) {
+    if (options_.deep_check && open.settings.deep &&
+        WantsDeepCheck(open.analysis)) {
       {
         std::lock_guard lock(job_mutex_);
-        job_ = DeepJob{uri, open.generation, open.analysis.plan};
+        job_ = DeepJob{uri, open.generation, open.analysis.plan,
+                       open.settings.disabled, open.settings.deep_budget};
       }
       job_ready_.notify_all();
     }
+  }
+  PublishConfigProblems();
+}
+
+void ServerState::AnalysePlan(const std::string& path, OpenDocument& open) {
+  const std::string& text = open.document->text();
+  AnalyzeOptions how;
+  how.disabled = open.settings.disabled;
+  if (options_.incremental) {
+    how.lines = open.document->lines().map();
+    open.analysis = Reanalyze(std::move(open.analysis), open.analysed_text,
+                              text, path, how, options_.schema_shortcut);
+  } else {
+    // Every version from scratch, but for the schema shortcut
+    // (lsp/schema_shortcut.h), as before lsp/incremental.h.
+    how.known_schema_valid =
+        options_.schema_shortcut && open.analysis.linted &&
+        KnownSchemaValid(open.analysed_text, open.analysis.outline, text);
+    open.analysis = Analyze(text, path, how);
+  }
+  open.analysed_text = text;
+}
+
+void ServerState::AnalyseConfig(const std::string& uri, const std::string& path,
+                                OpenDocument& open) {
+  // The editor's text, saved or not; the plans go by the file on disk,
+  // as `biimaps lint` would.
+  open.analysis = Analysis{};
+  open.analysis.locations = open.document->lines().map();
+  open.analysed_text = open.document->text();
+  open.generation = next_generation_++;
+  open.published = CheckConfigText(open.document->text(), path);
+  Publish(uri, open);
+}
+
+void ServerState::PublishConfigProblems() {
+  for (ConfigProblems& problems : configs_.TakeChanged()) {
+    const std::string uri = UriOfPath(problems.path);
+    if (documents_.count(uri) > 0) continue;  // the open text's stand
+    std::string text;
+    bool too_large = false;
+    (void)ReadFileBytes(problems.path, uint64_t{1} << 20, text, too_large);
+    const Document document(uri, text, 0);
+    Json diagnostics = Json::array();
+    for (const Diagnostic& d : problems.diagnostics) {
+      diagnostics.push_back(DiagnosticJson(d, document, *document.lines().map(),
+                                           encoding_,
+                                           options_.diagnostics_doc_url));
+    }
+    Send({{"jsonrpc", "2.0"},
+          {"method", "textDocument/publishDiagnostics"},
+          {"params", {{"uri", uri}, {"diagnostics", std::move(diagnostics)}}}});
+  }
+  for (const std::string& error : configs_.TakeErrors()) {
+    Send({{"jsonrpc", "2.0"},
+          {"method", "window/logMessage"},
+          {"params", {{"type", 1}, {"message", "biimaps: " + error}}}});
   }
 }
 
 void ServerState::DeepResult(Incoming& item) {
   auto it = documents_.find(item.uri);
   if (it == documents_.end() || it->second.generation != item.generation ||
-      item.deep.empty()) {
-    return;  // superseded by an edit, closed, or nothing found
+      it->second.dirty || item.deep.empty()) {
+    // Superseded by an edit (analysed or not yet: the analysis's line map
+    // is then of the old text), closed, or nothing found.
+    return;
   }
   OpenDocument& open = it->second;
   for (Diagnostic& d : item.deep) open.published.push_back(std::move(d));
@@ -549,6 +693,11 @@ void ServerState::DeepResult(Incoming& item) {
 void ServerState::Publish(const std::string& uri, OpenDocument& open) {
   std::vector<Diagnostic> sorted = open.published;
   SortDiagnostics(sorted);
+  if (open.settings.werror) {  // biimaps.toml: warnings fail the plan
+    for (Diagnostic& d : sorted) {
+      if (d.severity == Severity::kWarning) d.severity = Severity::kError;
+    }
+  }
   Json diagnostics = Json::array();
   for (const Diagnostic& d : sorted) {
     diagnostics.push_back(DiagnosticJson(d, *open.document,
