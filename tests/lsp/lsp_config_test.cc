@@ -136,8 +136,23 @@ TEST_F(ConfigTest, ABrokenFileIsReportedOnItsOwnUri) {
 }
 
 TEST_F(ConfigTest, AnOpenConfigFileGetsItsOwnFindings) {
+  // And every request on it gets an answer (nothing there, or an error for
+  // formatting), not a plan's.
+  const Json at = {{"textDocument", {{"uri", toml_uri_}}},
+                   {"position", {{"line", 0}, {"character", 2}}}};
+  Json action = {{"textDocument", {{"uri", toml_uri_}}},
+                 {"range",
+                  {{"start", {{"line", 0}, {"character", 0}}},
+                   {"end", {{"line", 1}, {"character", 0}}}}},
+                 {"context", {{"diagnostics", Json::array()}}}};
   Session s = Serve({Initialize(), Open(toml_uri_, "werror = 3\n", 4),
                      Request(2, "textDocument/documentSymbol",
+                             {{"textDocument", {{"uri", toml_uri_}}}}),
+                     Request(3, "textDocument/hover", at),
+                     Request(4, "textDocument/completion", at),
+                     Request(5, "textDocument/definition", at),
+                     Request(6, "textDocument/codeAction", action),
+                     Request(7, "textDocument/formatting",
                              {{"textDocument", {{"uri", toml_uri_}}}}),
                      Request(99, "shutdown"), Notification("exit")});
   std::vector<Json> toml = TomlPublished(s);
@@ -145,6 +160,14 @@ TEST_F(ConfigTest, AnOpenConfigFileGetsItsOwnFindings) {
   EXPECT_EQ(toml[0]["version"], 4);
   ASSERT_EQ(toml[0]["diagnostics"].size(), 1u);
   EXPECT_EQ(toml[0]["diagnostics"][0]["code"], "BIM803");
+  for (int id = 2; id <= 7; ++id) {
+    const Json r = s.Response(id);
+    EXPECT_TRUE(r.contains("result") || r.contains("error")) << id;
+    if (r.contains("error")) {
+      EXPECT_NE(r["error"]["code"], kInternalError) << id;
+    }
+  }
+  EXPECT_EQ(s.exit_code, 0);
 }
 
 TEST_F(ConfigTest, TheFileIsReadAgainWhenItChanges) {
