@@ -76,12 +76,12 @@ void FreeBytes(BiimapsDrawBytes* bytes) {
   bytes->size = 0;
 }
 
-constexpr BiimapsDrawApi kApi{BIIMAPS_DRAW_ABI_VERSION, BIIMAPS_VERSION,
+constexpr BiimapsDrawApi kApi{kBiimapsDrawAbiVersion, BIIMAPS_VERSION,
                               &RenderDot, &SvgToPng, &FreeBytes};
 
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) const BiimapsDrawApi*
-biimaps_draw_api(void) {
+biimaps_draw_api() {
   return &kApi;
 }

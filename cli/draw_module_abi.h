@@ -9,13 +9,16 @@
 #ifndef BIIMAPS_CLI_DRAW_MODULE_ABI_H_
 #define BIIMAPS_CLI_DRAW_MODULE_ABI_H_
 
-#include <stddef.h>
-#include <stdint.h>
-
-extern "C" {
+#include <cstddef>
+#include <cstdint>
 
 // Bumped whenever a field of BiimapsDrawApi changes.
-#define BIIMAPS_DRAW_ABI_VERSION 1u
+inline constexpr uint32_t kBiimapsDrawAbiVersion = 1;
+
+// The module's one exported symbol, biimaps_draw_api below.
+inline constexpr const char* kBiimapsDrawEntry = "biimaps_draw_api";
+
+extern "C" {
 
 // Bytes the module allocated; give them back with free_bytes.
 struct BiimapsDrawBytes {
@@ -24,7 +27,7 @@ struct BiimapsDrawBytes {
 };
 
 struct BiimapsDrawApi {
-  uint32_t abi_version;         // BIIMAPS_DRAW_ABI_VERSION of the module
+  uint32_t abi_version;         // kBiimapsDrawAbiVersion of the module
   const char* biimaps_version;  // BIIMAPS_VERSION it was built with
   // DOT laid out by Graphviz's dot engine and rendered as format 0 (SVG)
   // or 1 (PNG). Returns 0 with the image in *out, or non-zero with the
@@ -36,9 +39,7 @@ struct BiimapsDrawApi {
   void (*free_bytes)(BiimapsDrawBytes* bytes);
 };
 
-// The module's one exported symbol.
-#define BIIMAPS_DRAW_ENTRY "biimaps_draw_api"
-const BiimapsDrawApi* biimaps_draw_api(void);
+const BiimapsDrawApi* biimaps_draw_api();
 }
 
 #endif  // BIIMAPS_CLI_DRAW_MODULE_ABI_H_

@@ -37,15 +37,15 @@ Loaded Open(const std::string& path) {
                          (why != nullptr ? why : "unknown error")};
   }
   using Entry = const BiimapsDrawApi* (*)();
-  auto entry = reinterpret_cast<Entry>(dlsym(handle, BIIMAPS_DRAW_ENTRY));
+  auto entry = reinterpret_cast<Entry>(dlsym(handle, kBiimapsDrawEntry));
   const BiimapsDrawApi* api = entry != nullptr ? entry() : nullptr;
   if (api == nullptr) {
     dlclose(handle);
     return {nullptr, "cannot use " + path +
                          ": it is not a biimaps drawing module (no " +
-                         BIIMAPS_DRAW_ENTRY + ")"};
+                         kBiimapsDrawEntry + ")"};
   }
-  if (api->abi_version != BIIMAPS_DRAW_ABI_VERSION ||
+  if (api->abi_version != kBiimapsDrawAbiVersion ||
       api->biimaps_version == nullptr ||
       std::strcmp(api->biimaps_version, BIIMAPS_VERSION) != 0) {
     std::string other =
