@@ -73,11 +73,14 @@ target_compile_definitions(biimaps_cli PRIVATE
 # the tree, librsvg and cairo for PNG of the map, in a shared module that
 # `biimaps render` loads with dlopen, so the other commands start without
 # those libraries and the ~70 they pull in (docs/performance.md,
-# "Start-up"). Installed in <libdir>/biimaps; the executables find it at
+# "Start-up"). Installed in <libdir>/biimaps/modules (a directory of its
+# own: CPack's Debian generator adds an ldconfig postinst for any shared
+# object in /usr/lib or a directory right below it, which a private
+# module does not need); the executables find it at
 # the same path relative to themselves, and the build tree puts it at
 # that path relative to cli/, so both trees work unchanged.
 file(RELATIVE_PATH BIIMAPS_DRAW_MODULE_DIR_RELATIVE
-     "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}/biimaps")
+     "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_FULL_LIBDIR}/biimaps/modules")
 set(BIIMAPS_DRAW_MODULE_RELATIVE
     "${BIIMAPS_DRAW_MODULE_DIR_RELATIVE}/biimaps_draw.so")
 cmake_path(ABSOLUTE_PATH BIIMAPS_DRAW_MODULE_DIR_RELATIVE
@@ -105,7 +108,7 @@ set_target_properties(biimaps_draw PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY "${BIIMAPS_DRAW_MODULE_BUILD_DIR}")
 install(TARGETS biimaps_draw
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/biimaps)
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/biimaps/modules)
 
 # One main, three installed names. A fixed-command executable behaves as
 # `biimaps <command> ARGS...`.

@@ -14,7 +14,7 @@
 namespace biimaps::cli {
 
 // Where the module is looked for: $BIIMAPS_DRAW_MODULE when it is set and
-// not empty, else biimaps_draw.so in <libdir>/biimaps as installed,
+// not empty, else biimaps_draw.so in <libdir>/biimaps/modules as installed,
 // found relative to the running executable (the build tree has the same
 // layout). "" when the executable's own path cannot be read.
 std::string DrawModulePath();

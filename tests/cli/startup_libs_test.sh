@@ -14,7 +14,7 @@ for exe in biimaps biimaps-lint biimaps-compile; do
   needed=$(objdump -p "$build/cli/$exe" | awk '$1 == "NEEDED" {print $2}')
   if grep -E "$drawing" <<<"$needed"; then fail "$exe links a drawing library"; fi
 done
-module=$(find "$build" -name biimaps_draw.so -path '*/biimaps/*' | head -1)
+module=$(find "$build" -name biimaps_draw.so -path '*/biimaps/modules/*' | head -1)
 [ -n "$module" ] || fail "no biimaps_draw.so in $build"
 module_needed=$(objdump -p "$module" | awk '$1 == "NEEDED" {print $2}')
 grep -q '^libgvc' <<<"$module_needed" || fail "the module does not link Graphviz"

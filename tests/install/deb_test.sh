@@ -30,7 +30,7 @@ field() { dpkg-deb -f "$deb" "$1"; }
 depends=$(field Depends)
 # The executable, and the drawing module that `render` loads (Graphviz,
 # librsvg, cairo: cli/draw_module.h).
-module=$(find "$build" -name biimaps_draw.so -path '*/biimaps/*' | head -1)
+module=$(find "$build" -name biimaps_draw.so -path '*/biimaps/modules/*' | head -1)
 [ -n "$module" ] || fail "no biimaps_draw.so in $build"
 for elf in "$build/cli/biimaps" "$module"; do
   needed=$(objdump -p "$elf" | awk '$1 == "NEEDED" {print $2}')
@@ -57,7 +57,7 @@ for f in ./usr/bin/biimaps ./usr/bin/biimaps-lint ./usr/bin/biimaps-compile \
          ./usr/include/biimaps/compiler/plan.h \
          ./usr/lib/cmake/biimaps/biimapsConfig.cmake ./usr/lib/pkgconfig/biimaps.pc \
          ./usr/share/doc/biimaps/copyright ./usr/share/doc/biimaps/diagnostics.md \
-         ./usr/lib/biimaps/biimaps_draw.so; do
+         ./usr/lib/biimaps/modules/biimaps_draw.so; do
   grep -qx "$f" <<<"$contents" || fail "the package lacks $f"
 done
 

@@ -12,7 +12,7 @@ cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
 libdir=$(sed -n 's/^CMAKE_INSTALL_LIBDIR:PATH=//p' "$build/CMakeCache.txt")
 for f in bin/biimaps bin/biimaps-lint bin/biimaps-compile share/biimaps/biimaps.xsd \
          include/biimaps/compiler/plan.h lib/cmake/biimaps/biimapsConfig.cmake \
-         "${libdir:-lib}/biimaps/biimaps_draw.so"; do
+         "${libdir:-lib}/biimaps/modules/biimaps_draw.so"; do
   [ -e "$scratch/prefix/$f" ] || { echo "not installed: $f"; exit 1; }
 done
 cmp "$src/schema/biimaps.xsd" "$scratch/prefix/share/biimaps/biimaps.xsd"
