@@ -84,8 +84,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     biimaps::ReadBinaryPlan(bytes, "fuzz.bpl", again, &info);
     biimaps::BinaryWriteOptions options;
     options.strip_names = !info.has_names;
+    // In the file's own version: version-1 files still read, and are
+    // checked against the version-1 encoding.
     const biimaps::BinaryWriteResult rewritten =
-        biimaps::WriteBinaryPlan(*plan, options);
+        biimaps::internal::WriteBinaryPlanVersion(*plan, options, info.version);
     if (!rewritten.ok() || rewritten->bytes != bytes) std::abort();
   }
   return 0;
