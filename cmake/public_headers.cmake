@@ -16,6 +16,7 @@ set(BIIMAPS_PUBLIC_HEADERS
   compiler/fingerprint.h
   compiler/frame_auth.h
   compiler/geodesy.h
+  compiler/key_file.h
   compiler/operations.def
   compiler/plan.h
   compiler/plan_signature.h

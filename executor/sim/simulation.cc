@@ -732,8 +732,8 @@ StatusOr<RunResult> Simulate(const Plan& plan, const SimConfig& config,
   if (std::string problem = CheckConfig(plan, c); !problem.empty()) {
     return Status(StatusCode::kInvalidArgument, std::move(problem));
   }
-  ChannelSecurity security{c.fleet_key, c.spoof, c.replay,
-                           c.broadcast_period_s, c.step_s};
+  ChannelSecurity security{c.fleet_key, c.spoof, c.replay, c.broadcast_period_s,
+                           c.step_s};
   StatusOr<AcousticChannel> channel =
       AcousticChannel::Create(plan, c.vehicles, c.comm, c.seed, security);
   if (!channel.ok()) return channel.status();

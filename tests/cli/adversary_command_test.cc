@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,9 +24,9 @@ using ::testing::Not;
 namespace biimaps::cli {
 namespace {
 
-using ::biimaps::testing::CliRun;
+using ::biimaps::cli::testing::CliRun;
+using ::biimaps::cli::testing::RunBiimaps;
 using ::biimaps::testing::ReadFile;
-using ::biimaps::testing::RunBiimaps;
 
 const std::string kPlan =
     std::string(BIIMAPS_SOURCE_DIR) + "/plans/mcm-4auv.xml";

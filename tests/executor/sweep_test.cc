@@ -61,7 +61,7 @@ TEST(SweepTest, ShardsConcatenateToTheWholeSweep) {
 
 TEST(SweepTest, RowsComeInAFixedOrderWithSharedTrialSeeds) {
   auto rows = RunSweep(Mcm(), Small(), {}, 2, nullptr);
-  ASSERT_TRUE(rows);
+  ASSERT_TRUE(rows.ok()) << rows.status().message();
   const SweepRow& first = rows->front();
   EXPECT_EQ(first.system, System::kBiimaps);
   EXPECT_EQ(first.vehicles, 2u);
