@@ -6,6 +6,8 @@
 // configures it (compiler/xerces_reader.cc), grammar loaded from a file.
 //
 //   xsdcheck SCHEMA.xsd PLAN.xml     exit 0: valid; 1: invalid; 2: usage/IO
+#include <cstdio>
+#include <memory>
 #include <xercesc/framework/LocalFileInputSource.hpp>
 #include <xercesc/sax/SAXParseException.hpp>
 #include <xercesc/sax2/DefaultHandler.hpp>
@@ -13,9 +15,6 @@
 #include <xercesc/sax2/XMLReaderFactory.hpp>
 #include <xercesc/util/PlatformUtils.hpp>
 #include <xercesc/util/XMLString.hpp>
-
-#include <cstdio>
-#include <memory>
 
 namespace xc = xercesc;
 

@@ -155,11 +155,9 @@ using sim::System;
 std::string Timeline(const Plan& plan, SimConfig config, EvaluationMode mode) {
   config.evaluation = mode;
   std::ostringstream log;
-  std::string error;
-  const std::optional<sim::RunResult> run =
-      Simulate(plan, config, &log, &error);
-  EXPECT_TRUE(run) << error;
-  if (!run) return error;
+  const StatusOr<sim::RunResult> run = Simulate(plan, config, &log);
+  EXPECT_TRUE(run.ok()) << run.status().message();
+  if (!run.ok()) return std::string(run.status().message());
   return log.str() + "\ngoals " + std::to_string(run->goals) + " achieved " +
          std::to_string(run->achieved) + " redundant " +
          std::to_string(run->redundant) + " rollbacks " +
