@@ -13,6 +13,7 @@
 #ifndef BIIMAPS_COMPILER_BINARY_FORMAT_H_
 #define BIIMAPS_COMPILER_BINARY_FORMAT_H_
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <charconv>
@@ -21,6 +22,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace biimaps::bpl {
 
@@ -198,6 +200,76 @@ inline constexpr size_t kNumberCacheSize = 16;
 // A goal reference in an expression: the zigzag of its distance from the
 // owning goal as Exp-Golomb of order 3 (these low bits written plainly).
 inline constexpr uint32_t kGoalRefLowBits = 3;
+
+// The move-to-front list of recent operation shapes, which the writer and
+// the reader update in step: a shape is coded by its place in the list,
+// and a listed shape's last operation is the template of the next.
+class ShapeList {
+ public:
+  // The place of (kind, present); size() when it is not listed.
+  [[nodiscard]] size_t Find(uint32_t kind, uint32_t present) const {
+    size_t pos = 0;
+    while (pos < shapes_.size() &&
+           (shapes_[pos].kind != kind || shapes_[pos].present != present)) {
+      ++pos;
+    }
+    return pos;
+  }
+  [[nodiscard]] size_t size() const { return shapes_.size(); }
+  // A new shape at the front, with goal `g`'s operation as its last; the
+  // oldest shape leaves a full list.
+  void Add(uint32_t kind, uint32_t present, uint32_t g) {
+    if (shapes_.size() == kShapeListSize) shapes_.pop_back();
+    shapes_.insert(shapes_.begin(), Shape{kind, present, g});
+  }
+  // Moves the shape at `pos` (< size()) to the front with goal `g` as its
+  // last operation; returns the goal of the operation that was its last.
+  uint32_t Use(size_t pos, uint32_t g) {
+    const uint32_t last = shapes_[pos].last;
+    std::rotate(shapes_.begin(), shapes_.begin() + static_cast<long>(pos),
+                shapes_.begin() + static_cast<long>(pos) + 1);
+    shapes_.front().last = g;
+    return last;
+  }
+  [[nodiscard]] uint32_t front_kind() const { return shapes_.front().kind; }
+  [[nodiscard]] uint32_t front_present() const {
+    return shapes_.front().present;
+  }
+
+ private:
+  struct Shape {
+    uint32_t kind = 0;
+    uint32_t present = 0;
+    uint32_t last = 0;  // the goal of its last operation
+  };
+  std::vector<Shape> shapes_;
+};
+
+// A column's most recent distinct numbers (bit patterns), most recent
+// first, kept in step by the writer and the reader.
+class NumberCache {
+ public:
+  // The place of `bits`; size() when it is not cached.
+  [[nodiscard]] size_t Find(uint64_t bits) const {
+    return static_cast<size_t>(std::find(values_.begin(), values_.end(), bits) -
+                               values_.begin());
+  }
+  [[nodiscard]] size_t size() const { return values_.size(); }
+  // Moves the number at `pos` (< size()) to the front and returns it.
+  uint64_t Use(size_t pos) {
+    std::rotate(values_.begin(), values_.begin() + static_cast<long>(pos),
+                values_.begin() + static_cast<long>(pos) + 1);
+    return values_.front();
+  }
+  // A number not cached, at the front; the oldest leaves a full cache.
+  void Add(uint64_t bits) {
+    if (values_.size() == kNumberCacheSize) values_.pop_back();
+    values_.insert(values_.begin(), bits);
+  }
+
+ private:
+  std::vector<uint64_t> values_;
+};
 // A name's numeric suffix: at most this many trailing decimal digits.
 inline constexpr uint32_t kNameNumberDigits = 9;
 // Decimal pool entries: m * 10^q with m below 10^17 (the longest

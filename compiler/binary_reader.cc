@@ -162,15 +162,10 @@ class Decoder {
   bool v2_ = true;
   // Version 2's operation shapes, most recent first, each with the goal
   // of its last operation, and the coordinate columns (the writer's).
-  struct OpShape {
-    uint32_t kind = 0;
-    uint32_t present = 0;
-    GoalIndex last = 0;
-  };
-  std::vector<OpShape> shapes_;
+  bpl::ShapeList shapes_;
   std::array<uint64_t, 6> column_{};
   // Per number column, its recent distinct values (the writer's).
-  std::vector<std::vector<uint64_t>> caches_;
+  std::vector<bpl::NumberCache> caches_;
   bool ordinary_ = false;  // the goal record being read is ordinary
   const BinaryInfo* info_ = nullptr;
   Plan plan_;
@@ -727,24 +722,21 @@ bool Decoder::GoalV2(Cursor& c, Goal& g, bool leaf, uint64_t& deps,
 
 // Version 2's cached number (the writer's CachedNum).
 bool Decoder::CachedNumber(Cursor& c, size_t column, double& out) {
-  std::vector<uint64_t>& cache = caches_[column];
+  bpl::NumberCache& cache = caches_[column];
   const uint64_t at = c.offset();
   if (c.in.ReadBool()) {
     const uint64_t pos = c.in.ReadExpGolomb(8);
     if (c.in.failed() || pos >= cache.size()) {
       return Malformed(at, fmt::format("cached number {} is not there", pos));
     }
-    out = std::bit_cast<double>(cache[pos]);
-    std::rotate(cache.begin(), cache.begin() + static_cast<long>(pos),
-                cache.begin() + static_cast<long>(pos) + 1);
+    out = std::bit_cast<double>(cache.Use(pos));
     return true;
   }
   if (!Number(c, out)) return false;
   const auto bits = std::bit_cast<uint64_t>(out);
-  if (std::find(cache.begin(), cache.end(), bits) != cache.end())
+  if (cache.Find(bits) != cache.size())
     return Malformed(at, "a number is written out but was cached");
-  if (cache.size() == bpl::kNumberCacheSize) cache.pop_back();
-  cache.insert(cache.begin(), bits);
+  cache.Add(bits);
   return true;
 }
 
@@ -1099,21 +1091,14 @@ bool Decoder::OperationV2(Cursor& c, GoalIndex g) {
     for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
       if (((allowed >> f) & 1) && c.in.ReadBool()) present |= 1u << f;
     }
-    for (const OpShape& s : shapes_) {
-      if (s.kind == kind && s.present == present)
-        return Malformed(at, "a new operation shape repeats a listed one");
-    }
-    if (shapes_.size() == bpl::kShapeListSize) shapes_.pop_back();
-    shapes_.insert(shapes_.begin(),
-                   OpShape{static_cast<uint32_t>(kind), present, g});
+    if (shapes_.Find(static_cast<uint32_t>(kind), present) != shapes_.size())
+      return Malformed(at, "a new operation shape repeats a listed one");
+    shapes_.Add(static_cast<uint32_t>(kind), present, g);
   } else {
-    tmpl = &*plan_.goals[shapes_[pos].last].operation;
-    std::rotate(shapes_.begin(), shapes_.begin() + static_cast<long>(pos),
-                shapes_.begin() + static_cast<long>(pos) + 1);
-    shapes_.front().last = g;
+    tmpl = &*plan_.goals[shapes_.Use(pos, g)].operation;
   }
-  op.kind = static_cast<OpKind>(shapes_.front().kind);
-  const uint32_t present = shapes_.front().present;
+  op.kind = static_cast<OpKind>(shapes_.front_kind());
+  const uint32_t present = shapes_.front_present();
   for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
     if (((present >> f) & 1) == 0) continue;
     const auto field = static_cast<bpl::OpField>(f);

@@ -163,6 +163,8 @@ class Encoder {
   // Version 2's pieces (docs/binary-format.md,
   // "Version 2: what plans repeat").
   void NamesV2(BitWriter& w);
+  template <typename Write>
+  void EachName(BitWriter& w, Write write);
   void NumbersV2(BitWriter& w);
   void GoalRef(BitWriter& w, GoalIndex goal);
   void OperationV2(BitWriter& w, GoalIndex g);
@@ -184,16 +186,10 @@ class Encoder {
   // presence bits) with the goal of the last operation of each, most
   // recent first, and the last value of each coordinate column.
   GoalIndex owner_ = 0;
-  struct OpShape {
-    uint32_t kind = 0;
-    uint32_t present = 0;
-    GoalIndex last = 0;
-  };
-  std::vector<OpShape> shapes_;
+  bpl::ShapeList shapes_;
   std::array<uint64_t, 6> column_{};
-  // Per number column, its recent distinct values (bit patterns), most
-  // recent first (CachedNum).
-  std::vector<std::vector<uint64_t>> caches_;
+  // Per number column, its recent distinct values (CachedNum).
+  std::vector<bpl::NumberCache> caches_;
   // Symbols point into plan_'s strings. The first pass fills the map; the
   // second numbers them in sorted order.
   std::unordered_map<std::string_view, uint32_t> symbols_;
@@ -497,15 +493,16 @@ void Encoder::PlanSection(BitWriter& w) {
   w.WriteVarint(plan_.goals.size() - plan_.static_goal_count);
 }
 
-void Encoder::NamesSection(BitWriter& w) {
-  if (v2_) return NamesV2(w);
+// Every name in section order (the plan's, the definitions', the
+// vehicles', the goals'), each checked, written by `write`.
+template <typename Write>
+void Encoder::EachName(BitWriter& w, Write write) {
   auto name = [&](const std::string& s) {
     if (!bpl::IsName(s)) {
       Fail(fmt::format(
           "the name '{}' is blank, too long, or holds a control character", s));
     }
-    w.WriteVarint(s.size());
-    w.WriteBytes(s);
+    write(s);
   };
   w.WriteVarint(1 + plan_.definitions.size() + plan_.fleet.size() +
                 plan_.goals.size());
@@ -515,17 +512,21 @@ void Encoder::NamesSection(BitWriter& w) {
   for (const Goal& g : plan_.goals) name(g.name);
 }
 
+void Encoder::NamesSection(BitWriter& w) {
+  if (v2_) return NamesV2(w);
+  EachName(w, [&](const std::string& s) {
+    w.WriteVarint(s.size());
+    w.WriteBytes(s);
+  });
+}
+
 // Version 2: each name against the one before it. 1 and the difference
 // of the numeric suffixes when the stems agree ("G4.17" after "G4.16":
 // 2 bits); otherwise 0, the length of the prefix shared with the previous
 // name, and the rest as a string.
 void Encoder::NamesV2(BitWriter& w) {
   std::string_view prev;
-  auto name = [&](const std::string& s) {
-    if (!bpl::IsName(s)) {
-      Fail(fmt::format(
-          "the name '{}' is blank, too long, or holds a control character", s));
-    }
+  EachName(w, [&](const std::string& s) {
     const bpl::NameParts a = bpl::SplitName(prev);
     const bpl::NameParts b = bpl::SplitName(s);
     const bool numbered =
@@ -544,13 +545,7 @@ void Encoder::NamesV2(BitWriter& w) {
       w.WriteBytes(std::string_view(s).substr(shared));
     }
     prev = s;
-  };
-  w.WriteVarint(1 + plan_.definitions.size() + plan_.fleet.size() +
-                plan_.goals.size());
-  name(plan_.name);
-  for (const Definition& d : plan_.definitions) name(d.name);
-  for (const Vehicle& v : plan_.fleet) name(v.name);
-  for (const Goal& g : plan_.goals) name(g.name);
+  });
 }
 
 void Encoder::SymbolsSection(BitWriter& w) {
@@ -776,18 +771,17 @@ void Encoder::GoalV2(BitWriter& w, GoalIndex i) {
 // compared with one world variable) as 1 and its place among the column's
 // kNumberCacheSize most recent distinct values, or 0 and its pool index.
 void Encoder::CachedNum(BitWriter& w, size_t column, double v) {
-  std::vector<uint64_t>& cache = caches_[column];
+  bpl::NumberCache& cache = caches_[column];
   const auto bits = std::bit_cast<uint64_t>(v);
-  auto it = std::find(cache.begin(), cache.end(), bits);
-  w.WriteBool(it != cache.end());
-  if (it != cache.end()) {
-    w.WriteExpGolomb(static_cast<uint64_t>(it - cache.begin()));
-    std::rotate(cache.begin(), it, it + 1);
+  const size_t pos = cache.Find(bits);
+  w.WriteBool(pos != cache.size());
+  if (pos != cache.size()) {
+    w.WriteExpGolomb(pos);
+    cache.Use(pos);
     return;
   }
   WNum(w, v);
-  if (cache.size() == bpl::kNumberCacheSize) cache.pop_back();
-  cache.insert(cache.begin(), bits);
+  cache.Add(bits);
 }
 
 void Encoder::ExpressionsSection(BitWriter& w) {
@@ -805,7 +799,7 @@ void Encoder::ExpressionsSection(BitWriter& w) {
 
 void Encoder::OperationsSection(BitWriter& w) {
   caches_.assign(bpl::kOpFieldCount, {});
-  shapes_.clear();
+  shapes_ = {};
   column_.fill(0);
   for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
     if (!plan_.goals[i].operation) continue;
@@ -1041,11 +1035,7 @@ void Encoder::OperationV2(BitWriter& w, GoalIndex g) {
     return Fail(fmt::format("a {} operation cannot hold field {}",
                             OpKindName(op.kind), std::countr_zero(stray)));
   }
-  size_t pos = 0;
-  while (pos < shapes_.size() &&
-         (shapes_[pos].kind != kind || shapes_[pos].present != present)) {
-    ++pos;
-  }
+  const size_t pos = shapes_.Find(kind, present);
   w.WriteExpGolomb(pos);
   const biimaps::Operation* tmpl = nullptr;
   if (pos == shapes_.size()) {
@@ -1053,13 +1043,9 @@ void Encoder::OperationV2(BitWriter& w, GoalIndex g) {
     for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
       if ((allowed >> f) & 1) w.WriteBool((present >> f) & 1);
     }
-    if (shapes_.size() == bpl::kShapeListSize) shapes_.pop_back();
-    shapes_.insert(shapes_.begin(), OpShape{kind, present, g});
+    shapes_.Add(kind, present, g);
   } else {
-    tmpl = &*plan_.goals[shapes_[pos].last].operation;
-    std::rotate(shapes_.begin(), shapes_.begin() + static_cast<long>(pos),
-                shapes_.begin() + static_cast<long>(pos) + 1);
-    shapes_.front().last = g;
+    tmpl = &*plan_.goals[shapes_.Use(pos, g)].operation;
   }
   for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
     if (((present >> f) & 1) == 0) continue;
