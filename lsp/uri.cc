@@ -1,17 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "lsp/uri.h"
 
+#include "compiler/hex.h"
+
 namespace biimaps::lsp {
-namespace {
-
-int HexValue(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
-}  // namespace
 
 std::string PathOfUri(std::string_view uri) {
   constexpr std::string_view kScheme = "file://";
@@ -22,8 +14,8 @@ std::string PathOfUri(std::string_view uri) {
   std::string path;
   for (size_t i = 0; i < rest.size(); ++i) {
     if (rest[i] == '%' && i + 2 < rest.size()) {
-      int hi = HexValue(rest[i + 1]);
-      int lo = HexValue(rest[i + 2]);
+      int hi = HexDigitValue(rest[i + 1]);
+      int lo = HexDigitValue(rest[i + 2]);
       if (hi >= 0 && lo >= 0) {
         path += static_cast<char>(hi * 16 + lo);
         i += 2;
