@@ -14,10 +14,12 @@
 // same edits, in alternating order (A first on even edits, B
 // first on odd ones), so both see the same load; it prints each one's
 // median and min-max, the median and min-max of the per-edit differences
-// A - B, and the load average before and after.
+// A - B, and the load average before and after. --a-binary PATH starts A
+// from another build of biimaps (the one before a change: old against new
+// in one run), and --a none starts A without a flag.
 //
 //   lsp_bench BIIMAPS PLAN [--edits N] [--requests N] [--gap MS] [--ab 1]
-//             [--a FLAG]
+//             [--a FLAG] [--a-binary PATH]
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/wait.h>
@@ -190,11 +192,12 @@ void Stop(Server& server) {
 }
 
 // The paired A/B run of --ab (see the top of the file).
-int PairedEdits(const char* binary, const std::string& a_flag,
-                const std::string& text, int edits, int gap_ms, uint32_t line,
-                uint32_t column) {
+int PairedEdits(const char* binary, const std::string& a_binary,
+                const std::string& a_flag, const std::string& text, int edits,
+                int gap_ms, uint32_t line, uint32_t column) {
   std::printf("load average before: %s\n", LoadAverage().c_str());
-  Server a(binary, a_flag.c_str());
+  Server a(a_binary.empty() ? binary : a_binary,
+           a_flag == "none" ? nullptr : a_flag.c_str());
   Server b(binary);
   OpenPlan(a, text);
   OpenPlan(b, text);
@@ -216,7 +219,7 @@ int PairedEdits(const char* binary, const std::string& a_flag,
     b_ms.push_back(tb);
     diff_ms.push_back(ta - tb);
   }
-  Report(("A " + a_flag).c_str(), a_ms);
+  Report(("A " + a_binary + " " + a_flag).c_str(), a_ms);
   Report("B default", b_ms);
   Report("A - B, per edit", diff_ms);
   Stop(a);
@@ -229,7 +232,8 @@ int Run(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: lsp_bench BIIMAPS PLAN [--edits N] "
-                 "[--requests N] [--gap MS] [--ab 1] [--a FLAG]\n");
+                 "[--requests N] [--gap MS] [--ab 1] [--a FLAG] "
+                 "[--a-binary PATH]\n");
     return 2;
   }
   int edits = 30;
@@ -237,9 +241,11 @@ int Run(int argc, char** argv) {
   int gap_ms = 150;
   bool ab = false;
   std::string a_flag = "--no-incremental";
+  std::string a_binary;
   for (int i = 3; i + 1 < argc; i += 2) {
     std::string flag = argv[i];
     if (flag == "--a") a_flag = argv[i + 1];
+    if (flag == "--a-binary") a_binary = argv[i + 1];
     int value = std::atoi(argv[i + 1]);
     if (flag == "--edits") edits = value;
     if (flag == "--requests") requests = value;
@@ -270,7 +276,8 @@ int Run(int argc, char** argv) {
   pcol += 10;  // the digit
   rcol += 18;  // inside the name
   if (ab) {
-    return PairedEdits(argv[1], a_flag, text, edits, gap_ms, pline, pcol);
+    return PairedEdits(argv[1], a_binary, a_flag, text, edits, gap_ms, pline,
+                       pcol);
   }
   const std::string uri = kUri;
   Server server(argv[1]);

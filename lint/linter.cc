@@ -44,6 +44,16 @@ constexpr std::array kChecks = {
     Check{"operations", kOperationCodes, RunOperationRules},
 };
 
+// Of kChecks, those that read Goal::priority: "floating-goals" ranks
+// shadowing goals by effective priority (BIM404). See linter.h.
+constexpr std::array<std::string_view, 1> kReadPriority = {"floating-goals"};
+
+bool Selected(const Check& check, const LintOptions& options) {
+  return options.only.empty() ||
+         std::find(options.only.begin(), options.only.end(), check.name) !=
+             options.only.end();
+}
+
 bool AllDisabled(const Check& check, const Reporter& reporter) {
   return std::all_of(check.codes.begin(), check.codes.end(),
                      [&](Code code) { return reporter.Disabled(code); });
@@ -84,6 +94,10 @@ const CycleAnalysis& LintContext::cycles() const {
 
 std::span<const Check> AllChecks() { return kChecks; }
 
+std::span<const std::string_view> ChecksReadingPriority() {
+  return kReadPriority;
+}
+
 LintSummary Lint(const Plan& plan, const LintOptions& options,
                  DiagnosticSink& sink) {
   Reporter reporter(plan, options.disabled, sink);
@@ -91,7 +105,7 @@ LintSummary Lint(const Plan& plan, const LintOptions& options,
   if (plan.goals.empty()) return summary;
   LintContext context(plan);
   for (const Check& check : kChecks) {
-    if (AllDisabled(check, reporter)) continue;
+    if (!Selected(check, options) || AllDisabled(check, reporter)) continue;
     check.run(context, reporter);
   }
   summary.suppressed = reporter.suppressed();

@@ -5,6 +5,8 @@
 #define BIIMAPS_LINT_LINTER_H_
 
 #include <cstddef>
+#include <span>
+#include <string_view>
 #include <vector>
 
 #include "compiler/diagnostic.h"
@@ -14,6 +16,10 @@ namespace biimaps::lint {
 
 struct LintOptions {
   std::vector<Code> disabled;  // --disable: never reported, not counted
+  // When not empty, only the checks of these names (lint/check.h) run, in
+  // table order: the language server re-runs those an edit can affect
+  // (lsp/plan_patch.h).
+  std::vector<std::string_view> only;
 };
 
 struct LintSummary {
@@ -32,6 +38,15 @@ struct LintSummary {
 // (kNone) is skipped, never dereferenced.
 LintSummary Lint(const Plan& plan, const LintOptions& options,
                  DiagnosticSink& sink);
+
+// The names of the checks whose findings can depend on Goal::priority
+// (directly or through compiler/effective_priority.h); every other check's
+// findings are the same for two plans that differ only in goals'
+// priorities. A check that starts reading priorities must be listed here:
+// the language server keeps the other checks' findings over a priority
+// edit (lsp/plan_patch.h), and tests/lsp/lsp_plan_patch_test.cc compares
+// that with a full run.
+std::span<const std::string_view> ChecksReadingPriority();
 
 }  // namespace biimaps::lint
 

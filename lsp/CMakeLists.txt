@@ -10,6 +10,7 @@ biimaps_library(biimaps_lsp
   incremental.cc
   json_rpc.cc
   name_index.cc
+  plan_patch.cc
   project_config.cc
   schema_model.cc
   schema_shortcut.cc

@@ -6,6 +6,7 @@
 
 #include "compiler/source_loc.h"
 #include "lsp/incremental.h"
+#include "lsp/plan_patch.h"
 #include "lsp/schema_shortcut.h"
 #include "report/lint_run.h"
 
@@ -65,6 +66,7 @@ Analysis LintText(std::string_view text, const std::string& path,
   analysis.diagnostics = std::move(linted.diagnostics);
   analysis.plan = std::move(linted.plan);
   analysis.linted = linted.linted;
+  analysis.disabled = options.disabled;
   analysis.locations =
       options.lines ? options.lines : std::make_shared<const LineMap>(text);
   return analysis;
@@ -98,6 +100,36 @@ void CarryOutline(Analysis previous, std::string_view text,
   analysis.outline_reused = true;
 }
 
+// The analysis of `text` when `value_edit` is a priority edit that
+// lsp/plan_patch.h can absorb into `previous` (whose schema verdict the
+// caller knows carries over); else nullopt, and `previous` is untouched.
+std::optional<Analysis> PatchPriority(Analysis& previous, std::string_view text,
+                                      const TextEdit& edit,
+                                      const ValueEdit& value_edit,
+                                      const AnalyzeOptions& options) {
+  if (!previous.linted || !previous.plan ||
+      previous.disabled != options.disabled) {
+    return std::nullopt;
+  }
+  const std::optional<PriorityEdit> priority = FindPriorityEdit(
+      previous.outline, value_edit, previous.goal_at, *previous.plan);
+  if (!priority) return std::nullopt;
+  std::optional<PatchedPlan> patched = PatchPlan(
+      *previous.plan, previous.diagnostics, options.disabled, *priority);
+  if (!patched) return std::nullopt;
+  Analysis analysis;
+  analysis.diagnostics = std::move(patched->diagnostics);
+  analysis.plan = std::move(patched->plan);
+  analysis.linted = true;
+  analysis.disabled = options.disabled;
+  analysis.locations =
+      options.lines ? options.lines : std::make_shared<const LineMap>(text);
+  analysis.goal_at = std::move(previous.goal_at);  // no byte moved
+  analysis.plan_patched = true;
+  CarryOutline(std::move(previous), text, edit, value_edit, analysis);
+  return analysis;
+}
+
 }  // namespace
 
 Analysis Analyze(std::string_view text, const std::string& path,
@@ -122,6 +154,11 @@ Analysis Reanalyze(Analysis previous, std::string_view old_text,
   if (schema_shortcut && previous.linted && (edit.empty() || value_edit)) {
     how.known_schema_valid = how.known_schema_valid || edit.empty() ||
                              KnownSchemaValid(previous.outline, *value_edit);
+  }
+  if (how.known_schema_valid && value_edit && options.patch_plan) {
+    std::optional<Analysis> patched =
+        PatchPriority(previous, text, edit, *value_edit, options);
+    if (patched) return std::move(*patched);
   }
   Analysis analysis = LintText(text, path, how);
   CarryOutline(std::move(previous), text, edit, value_edit, analysis);

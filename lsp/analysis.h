@@ -43,6 +43,11 @@ struct Analysis {
   // Reanalyze carried the outline over from the last version instead of
   // scanning the text again (what the tests check it does).
   bool outline_reused = false;
+  // Reanalyze patched the last version's plan and re-ran only the lint
+  // checks the edit can affect (lsp/plan_patch.h).
+  bool plan_patched = false;
+  // The codes the analysis dropped (AnalyzeOptions::disabled).
+  std::vector<Code> disabled;
   // Built on first use (hover).
   mutable std::unique_ptr<EffectivePriority> priority;
 };
@@ -56,6 +61,8 @@ struct AnalyzeOptions {
   std::shared_ptr<const LineMap> lines;
   // Codes dropped wherever they come from (biimaps.toml's `disable`).
   std::vector<Code> disabled;
+  // Reanalyze may patch the last version's plan (lsp/plan_patch.h).
+  bool patch_plan = true;
 };
 
 // Runs the front end and the linter on `text`: report::LintXml
@@ -72,7 +79,10 @@ struct AnalyzeOptions {
 // (docs/editors.md, "Edit speed"): the schema check is skipped when
 // lsp/schema_shortcut.h proves the verdict unchanged (and
 // `schema_shortcut`), the outline and the name index are carried over
-// when lsp/incremental.h can. The front end and the linter always run.
+// when lsp/incremental.h can, and for a priority edit that
+// lsp/plan_patch.h can absorb (and options.patch_plan) the plan is the
+// last one patched and only the lint checks that read priorities run;
+// otherwise the front end and the whole linter run.
 [[nodiscard]] Analysis Reanalyze(Analysis previous, std::string_view old_text,
                                  std::string_view text, const std::string& path,
                                  const AnalyzeOptions& options,
