@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace biimaps {
@@ -40,25 +42,51 @@ Utf8Step Utf8StepAt(std::string_view s, size_t i) {
   return {n, units};
 }
 
+namespace {
+
+// Whether text[begin, end) is all ASCII, eight bytes at a time (the
+// language server builds a map of a multi-megabyte text on every edit).
+bool AllAscii(std::string_view text, size_t begin, size_t end) {
+  size_t i = begin;
+  for (; i + 8 <= end; i += 8) {
+    uint64_t word = 0;
+    std::memcpy(&word, text.data() + i, sizeof word);
+    if ((word & 0x8080808080808080ULL) != 0) return false;
+  }
+  for (; i < end; ++i) {
+    if ((text[i] & 0x80) != 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 LineMap::LineMap(std::string_view text) : text_(text) {
   starts_.push_back(0);
-  for (size_t i = 0; i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      starts_.push_back(i + 1);
-    } else if (text[i] == '\r') {
-      if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+  if (text.find('\r') == std::string_view::npos) {
+    // Only "\n" ends lines: memchr finds them.
+    for (size_t i = text.find('\n'); i != std::string_view::npos;
+         i = text.find('\n', i + 1)) {
       starts_.push_back(i + 1);
     }
+  } else {
+    for (size_t i = 0; i < text.size(); ++i) {
+      if (text[i] == '\n') {
+        starts_.push_back(i + 1);
+      } else if (text[i] == '\r') {
+        if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+        starts_.push_back(i + 1);
+      }
+    }
   }
-  ascii_.resize(starts_.size());
+  const bool all_ascii = AllAscii(text, 0, text.size());
+  ascii_.assign(starts_.size(), all_ascii);
+  if (all_ascii) return;
   for (size_t line = 0; line < starts_.size(); ++line) {
     const size_t begin = starts_[line];
     const size_t end =
         line + 1 < starts_.size() ? starts_[line + 1] : text.size();
-    ascii_[line] =
-        std::all_of(text.begin() + static_cast<std::ptrdiff_t>(begin),
-                    text.begin() + static_cast<std::ptrdiff_t>(end),
-                    [](char c) { return (c & 0x80) == 0; });
+    ascii_[line] = AllAscii(text, begin, end);
     if (!ascii_[line] && end - begin > kStride) AddCheckpoints(begin, end);
   }
 }

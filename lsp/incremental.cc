@@ -2,6 +2,7 @@
 #include "lsp/incremental.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace biimaps::lsp {
 namespace {
@@ -16,12 +17,27 @@ void Shift(size_t& offset, size_t from, ptrdiff_t delta) {
 
 TextEdit Difference(std::string_view old_text, std::string_view text) {
   const size_t shorter = std::min(old_text.size(), text.size());
-  const auto mismatch =
-      std::mismatch(old_text.begin(), old_text.begin() + shorter, text.begin());
-  const auto prefix = static_cast<size_t>(mismatch.first - old_text.begin());
+  // Block by block with memcmp first (the texts are megabytes and differ
+  // in a few bytes), then byte by byte inside the block that differs.
+  constexpr size_t kBlock = 4096;
+  size_t prefix = 0;
+  while (prefix + kBlock <= shorter &&
+         std::memcmp(old_text.data() + prefix, text.data() + prefix, kBlock) ==
+             0) {
+    prefix += kBlock;
+  }
+  while (prefix < shorter && old_text[prefix] == text[prefix]) ++prefix;
+  const size_t most = shorter - prefix;  // the suffix may not overlap it
+  const char* old_end = old_text.data() + old_text.size();
+  const char* new_end = text.data() + text.size();
   size_t suffix = 0;
-  while (suffix < shorter - prefix && old_text[old_text.size() - 1 - suffix] ==
-                                          text[text.size() - 1 - suffix]) {
+  while (suffix + kBlock <= most &&
+         std::memcmp(old_end - suffix - kBlock, new_end - suffix - kBlock,
+                     kBlock) == 0) {
+    suffix += kBlock;
+  }
+  while (suffix < most && old_end[-1 - static_cast<ptrdiff_t>(suffix)] ==
+                              new_end[-1 - static_cast<ptrdiff_t>(suffix)]) {
     ++suffix;
   }
   return {prefix, old_text.size() - suffix, text.size() - suffix};

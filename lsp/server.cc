@@ -604,6 +604,10 @@ void ServerState::AnalyseDirty() {
     }
     open.settings =
         options_.project_config ? configs_.For(path) : PlanSettings{};
+    // The last version's plan is freed at the end of this iteration, once
+    // the new diagnostics are out: freeing a big plan takes milliseconds
+    // the editor need not wait for.
+    const std::shared_ptr<const Plan> superseded = open.analysis.plan;
     AnalysePlan(path, open);
     open.generation = next_generation_++;
     open.published = open.analysis.diagnostics;

@@ -5,6 +5,7 @@
 
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "lsp/document.h"
 #include "lsp/json_rpc.h"
@@ -83,6 +84,41 @@ TEST(PositionTest, Utf16AndUtf8Columns) {
       EXPECT_EQ(lines.OffsetOf(lines.PositionOf(offset, e), e), offset)
           << offset;
     }
+  }
+}
+
+// The line map every edit builds (compiler/source_loc.h) against a
+// character-by-character count, on texts that take each of its paths:
+// "\n" only or "\r" too, all ASCII or not, lines longer than a checkpoint
+// stride.
+TEST(PositionTest, LineMapMatchesACountOfEveryCharacter) {
+  const std::string long_line(300, 'x');
+  const std::vector<std::string> texts = {
+      "ab\ncd\n\nefghijklmnop\n",
+      "a\xC3\xA9b\n" + long_line + "\xF0\x9F\x98\x80" + long_line + "\nz",
+      "a\r\nb\rc\n\xC3\xA9" + long_line + "\xC3\xA9\r\n",
+      long_line + "\n" + long_line,
+  };
+  for (const std::string& text : texts) {
+    const LineMap map(text);
+    uint32_t line = 1;
+    uint32_t column = 1;
+    for (size_t i = 0; i < text.size();) {
+      EXPECT_EQ(map.LocOf(i), (SourceLoc{line, column})) << i;
+      EXPECT_EQ(map.OffsetOf(SourceLoc{line, column}), i) << i;
+      const bool crlf =
+          text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n';
+      if (text[i] == '\n' || text[i] == '\r') {
+        i += crlf ? 2 : 1;
+        ++line;
+        column = 1;
+        continue;
+      }
+      const Utf8Step step = Utf8StepAt(text, i);
+      i += step.bytes;
+      column += step.units;
+    }
+    EXPECT_EQ(map.line_count(), line);
   }
 }
 
