@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // lsp_bench: a scripted client for `biimaps lsp` (docs/performance.md,
 // "Language server"). It opens PLAN, then times, over real pipes:
-//  - one-character edits (incremental didChange of a priority digit, one
-//    every --gap ms, as a typist would) until the publishDiagnostics of
-//    that version arrives;
+//  - one-character edits (incremental didChange, one every --gap ms, as a
+//    typist would) until the publishDiagnostics of that version arrives.
+//    --edit priority (the default) types over a goal's one-digit priority
+//    (toggled with 6, or 5 if it is 6), which the server patches into the last
+//    plan (lsp/plan_patch.h); --edit coordinate types over the first digit of
+//    an operation's x coordinate, which takes the general path: the plan
+//    rebuilt and every check run (docs/editors.md, "Edit speed");
 //  - hover and definition requests on a goal reference.
 // Prints median, min and max of each, and the load average.
 //
@@ -19,7 +23,7 @@
 // in one run), and --a none starts A without a flag.
 //
 //   lsp_bench BIIMAPS PLAN [--edits N] [--requests N] [--gap MS] [--ab 1]
-//             [--a FLAG] [--a-binary PATH]
+//             [--a FLAG] [--a-binary PATH] [--edit priority|coordinate]
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/wait.h>
@@ -192,9 +196,19 @@ void Stop(Server& server) {
 }
 
 // The paired A/B run of --ab (see the top of the file).
+// Where the edits type, and the two characters they alternate between.
+struct EditSpot {
+  uint32_t line = 0;
+  uint32_t column = 0;
+  std::string first;   // typed on even edits
+  std::string second;  // typed on odd edits: the character as written
+};
+
 int PairedEdits(const char* binary, const std::string& a_binary,
                 const std::string& a_flag, const std::string& text, int edits,
-                int gap_ms, uint32_t line, uint32_t column) {
+                int gap_ms, const EditSpot& spot) {
+  const uint32_t line = spot.line;
+  const uint32_t column = spot.column;
   std::printf("load average before: %s\n", LoadAverage().c_str());
   Server a(a_binary.empty() ? binary : a_binary,
            a_flag == "none" ? nullptr : a_flag.c_str());
@@ -205,7 +219,7 @@ int PairedEdits(const char* binary, const std::string& a_binary,
   for (int k = 0; k < edits; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(gap_ms));
     const int version = k + 2;
-    const std::string digit = (k % 2 == 0) ? "6" : "5";
+    const std::string& digit = (k % 2 == 0) ? spot.first : spot.second;
     double ta = 0;
     double tb = 0;
     if (k % 2 == 0) {
@@ -228,12 +242,37 @@ int PairedEdits(const char* binary, const std::string& a_binary,
   return 0;
 }
 
+// The edit spot of --edit: a one-digit priority, so that toggling it
+// between 5 and 6 keeps the plan valid (the template's priority="10" would
+// become an invalid 60); or the first digit of an inline coordinate's x,
+// toggled with its neighbour digit (any digit keeps the number valid).
+bool FindEditSpot(const std::vector<std::string>& lines, bool priority,
+                  EditSpot& spot) {
+  const char* needle = priority ? "priority=\"" : "<coordinate x=\"";
+  const uint32_t skip = priority ? 10 : 15;
+  for (size_t from = 0; Find(lines, needle, from, spot.line, spot.column);
+       from = spot.line + 1) {
+    const std::string& l = lines[spot.line];
+    const size_t at = spot.column + skip;
+    if (at + 1 >= l.size() || l[at] < '0' || l[at] > '9') continue;
+    if (priority && l[at + 1] != '"') continue;
+    spot.column = static_cast<uint32_t>(at);
+    spot.second = std::string(1, l[at]);
+    spot.first =
+        priority
+            ? (l[at] == '6' ? "5" : "6")
+            : std::string(1, static_cast<char>(l[at] == '9' ? '8' : l[at] + 1));
+    return true;
+  }
+  return false;
+}
+
 int Run(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: lsp_bench BIIMAPS PLAN [--edits N] "
                  "[--requests N] [--gap MS] [--ab 1] [--a FLAG] "
-                 "[--a-binary PATH]\n");
+                 "[--a-binary PATH] [--edit priority|coordinate]\n");
     return 2;
   }
   int edits = 30;
@@ -242,10 +281,12 @@ int Run(int argc, char** argv) {
   bool ab = false;
   std::string a_flag = "--no-incremental";
   std::string a_binary;
+  std::string edit_kind = "priority";
   for (int i = 3; i + 1 < argc; i += 2) {
     std::string flag = argv[i];
     if (flag == "--a") a_flag = argv[i + 1];
     if (flag == "--a-binary") a_binary = argv[i + 1];
+    if (flag == "--edit") edit_kind = argv[i + 1];
     int value = std::atoi(argv[i + 1]);
     if (flag == "--edits") edits = value;
     if (flag == "--requests") requests = value;
@@ -259,25 +300,27 @@ int Run(int argc, char** argv) {
   std::vector<std::string> lines;
   std::istringstream split(text);
   for (std::string l; std::getline(split, l);) lines.push_back(l);
-  uint32_t pline = 0, pcol = 0, rline = 0, rcol = 0;
-  // A one-digit priority, so that toggling it between 5 and 6 keeps the
-  // plan valid (the template's priority="10" would become an invalid 60).
-  bool found = false;
-  for (size_t from = 0; !found && Find(lines, "priority=\"", from, pline, pcol);
-       from = pline + 1) {
-    found = pcol + 11 < lines[pline].size() && lines[pline][pcol + 11] == '"';
-  }
-  if (!found || !Find(lines, "<dependency ref=\"", 0, rline, rcol)) {
-    std::fprintf(stderr,
-                 "lsp_bench: the plan needs a one-digit priority attribute "
-                 "and a <dependency ref=\"...\">\n");
+  EditSpot spot;
+  if (edit_kind != "priority" && edit_kind != "coordinate") {
+    std::fprintf(stderr, "lsp_bench: --edit takes priority or coordinate\n");
     return 2;
   }
-  pcol += 10;  // the digit
+  if (!FindEditSpot(lines, edit_kind == "priority", spot)) {
+    std::fprintf(stderr,
+                 "lsp_bench: the plan needs a one-digit priority attribute "
+                 "(--edit priority) or a <coordinate x=\"D...\"> with a "
+                 "digit first (--edit coordinate)\n");
+    return 2;
+  }
+  uint32_t rline = 0, rcol = 0;
+  if (!Find(lines, "<dependency ref=\"", 0, rline, rcol)) {
+    std::fprintf(stderr,
+                 "lsp_bench: the plan needs a <dependency ref=\"...\">\n");
+    return 2;
+  }
   rcol += 18;  // inside the name
   if (ab) {
-    return PairedEdits(argv[1], a_binary, a_flag, text, edits, gap_ms, pline,
-                       pcol);
+    return PairedEdits(argv[1], a_binary, a_flag, text, edits, gap_ms, spot);
   }
   const std::string uri = kUri;
   Server server(argv[1]);
@@ -288,8 +331,8 @@ int Run(int argc, char** argv) {
   std::vector<double> edit_ms;
   for (int k = 0; k < edits; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(gap_ms));
-    edit_ms.push_back(
-        EditOnce(server, k + 2, pline, pcol, k % 2 == 0 ? "6" : "5"));
+    edit_ms.push_back(EditOnce(server, k + 2, spot.line, spot.column,
+                               k % 2 == 0 ? spot.first : spot.second));
   }
   std::vector<double> hover_ms, definition_ms;
   int id = 10;

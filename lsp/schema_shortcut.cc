@@ -39,6 +39,30 @@ bool IsBoolean(std::string_view value) {
   return value == "true" || value == "false" || value == "1" || value == "0";
 }
 
+// The simple forms of xs:double: an optional sign, then digits with an
+// optional fraction ("12", "-0.5", "3.", ".25"), at most 30 digits so the
+// value is far inside the type's range. True only for those; false for
+// everything else, valid or not ("1e3", "INF", "NaN" and the rest go to the
+// schema).
+bool IsPlainDouble(std::string_view value) {
+  value = Collapse(value);
+  if (!value.empty() && (value[0] == '-' || value[0] == '+')) {
+    value.remove_prefix(1);
+  }
+  size_t digits = 0;
+  bool dot = false;
+  for (char c : value) {
+    if (c == '.' && !dot) {
+      dot = true;
+    } else if (c >= '0' && c <= '9') {
+      ++digits;
+    } else {
+      return false;
+    }
+  }
+  return digits >= 1 && digits <= 30;
+}
+
 // What may be typed inside a value without changing the document's
 // structure or needing the XML parser to decode it.
 bool IsPlainValue(std::string_view value) {
@@ -49,6 +73,13 @@ bool IsPlainValue(std::string_view value) {
 }
 
 }  // namespace
+
+bool IsDoubleAttribute(std::string_view attribute) {
+  for (std::string_view name : kDoubleAttributes) {
+    if (attribute == name) return true;
+  }
+  return false;
+}
 
 std::optional<bool> DecideAttributeValue(std::string_view element,
                                          std::string_view attribute,
@@ -61,6 +92,7 @@ std::optional<bool> DecideAttributeValue(std::string_view element,
        attribute == "completion-lock")) {
     return IsBoolean(value);
   }
+  if (IsDoubleAttribute(attribute) && IsPlainDouble(value)) return true;
   return std::nullopt;
 }
 

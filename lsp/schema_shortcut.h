@@ -28,11 +28,25 @@
 
 namespace biimaps::lsp {
 
+// The attributes whose every declaration in schema/biimaps.xsd has type
+// xs:double or a restriction of it without facets (Latitude, Longitude),
+// on whatever element they appear: the numbers typed most (coordinates,
+// speeds, durations). tests/lsp/lsp_edit_speed_test.cc reads the XSD to
+// check that this still holds.
+inline constexpr std::string_view kDoubleAttributes[] = {
+    "x",          "y",       "z",      "lat",   "lon",
+    "duration",   "speed",   "radius", "range", "heading",
+    "leg-length", "spacing", "min",    "max",   "height"};
+[[nodiscard]] bool IsDoubleAttribute(std::string_view attribute);
+
 // Whether `value` (as written between the quotes, with no entity or
 // character reference) is valid for the XSD type of `attribute` on
 // `element`, for the attributes whose type this decides: priority on goal
 // and targets (Priority: xs:integer 1..10) and floating, execution-lock,
-// completion-lock on goal (xs:boolean). nullopt for every other attribute.
+// completion-lock on goal (xs:boolean), decided both ways; and the
+// kDoubleAttributes, decided valid for the plain decimal forms only
+// ("12", "-0.5", ".25", "3."). nullopt for every other attribute and
+// value: the schema decides it.
 [[nodiscard]] std::optional<bool> DecideAttributeValue(
     std::string_view element, std::string_view attribute,
     std::string_view value);

@@ -6,6 +6,9 @@
 // business: bench/lsp_bench.cc.)
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -112,6 +115,118 @@ TEST(SchemaShortcutTest, DecidesEveryValueAsXercesDoes) {
   // Undecided: the schema runs.
   EXPECT_FALSE(DecideAttributeValue("goal", "name", "x").has_value());
   EXPECT_FALSE(DecideAttributeValue("vehicle", "priority", "5").has_value());
+}
+
+std::string ReadPlan(const std::string& name) {
+  std::ifstream in(std::string(BIIMAPS_SOURCE_DIR) + "/plans/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The number attributes are decided where their form is plain and left to
+// the schema otherwise; where decided, as xerces decides. Each is tried in
+// a real plan that has it, its first occurrence replaced.
+TEST(SchemaShortcutTest, DecidesPlainNumbersAsXercesDoes) {
+  const FrontEndOptions options = schema::ValidatingOptions();
+  const std::vector<std::pair<std::string, std::string>> where = {
+      {"x", "figure2-waypoint.xml"},
+      {"y", "figure2-waypoint.xml"},
+      {"z", "figure2-waypoint.xml"},
+      {"lat", "loch-earn-geo.xml"},
+      {"lon", "loch-earn-geo.xml"},
+      {"height", "loch-earn-geo.xml"},
+      {"duration", "harbour-inspection.xml"},
+      {"speed", "harbour-inspection.xml"},
+      {"radius", "harbour-inspection.xml"},
+      {"min", "harbour-inspection.xml"},
+      {"max", "harbour-inspection.xml"},
+      {"range", "figure2-waypoint.xml"},
+      {"heading", "figure2-waypoint.xml"},
+      {"leg-length", "figure2-waypoint.xml"},
+      {"spacing", "figure2-waypoint.xml"}};
+  ASSERT_EQ(where.size(), std::size(kDoubleAttributes));
+  const std::vector<std::string> plain = {
+      "12",  "-0.5", ".25", "3.",       "+7",
+      " 4 ", "0",    "-0",  "00012.50", std::string(30, '9')};
+  const std::vector<std::string> other = {"1e3",
+                                          "1E-2",
+                                          "INF",
+                                          "-INF",
+                                          "+INF",
+                                          "NaN",
+                                          "",
+                                          " ",
+                                          ".",
+                                          "-",
+                                          "+",
+                                          "1.2.3",
+                                          "1,5",
+                                          "0x10",
+                                          "12a",
+                                          "- 1",
+                                          "1 2",
+                                          "\xEF\xBC\x91",
+                                          std::string(31, '9')};
+  for (const auto& [attribute, file] : where) {
+    ASSERT_TRUE(IsDoubleAttribute(attribute)) << attribute;
+    const std::string text = ReadPlan(file);
+    const std::string key = " " + attribute + "=\"";
+    const size_t begin = text.find(key);
+    ASSERT_NE(begin, std::string::npos) << attribute << " in " << file;
+    const size_t value_at = begin + key.size();
+    const size_t end = text.find('"', value_at);
+    ASSERT_TRUE(SchemaAccepts(text, options)) << file;
+    auto with = [&](const std::string& v) {
+      std::string edited = text;
+      edited.replace(value_at, end - value_at, v);
+      return edited;
+    };
+    for (const std::string& v : plain) {
+      EXPECT_EQ(DecideAttributeValue("any", attribute, v), true)
+          << attribute << "=\"" << v << "\"";
+      EXPECT_TRUE(SchemaAccepts(with(v), options))
+          << attribute << "=\"" << v << "\" in " << file;
+    }
+    for (const std::string& v : other) {
+      const std::optional<bool> decided =
+          DecideAttributeValue("any", attribute, v);
+      EXPECT_FALSE(decided.has_value()) << attribute << "=\"" << v << "\"";
+    }
+  }
+  EXPECT_FALSE(DecideAttributeValue("var", "value", "1").has_value());
+}
+
+// kDoubleAttributes holds only names that schema/biimaps.xsd declares as
+// xs:double (or Latitude/Longitude, restrictions of it without facets)
+// everywhere: a new declaration of one of them with another type fails
+// here.
+TEST(SchemaShortcutTest, TheNumberAttributesAreDoublesInTheSchema) {
+  const std::string xsd(schema::PlanSchema());
+  for (std::string_view name : kDoubleAttributes) {
+    const std::string key = "<xs:attribute name=\"" + std::string(name) + "\"";
+    size_t count = 0;
+    for (size_t at = xsd.find(key); at != std::string::npos;
+         at = xsd.find(key, at + 1)) {
+      ++count;
+      const std::string declaration = xsd.substr(at, xsd.find('>', at) - at);
+      EXPECT_TRUE(declaration.find("type=\"xs:double\"") != std::string::npos ||
+                  declaration.find("type=\"Latitude\"") != std::string::npos ||
+                  declaration.find("type=\"Longitude\"") != std::string::npos)
+          << declaration;
+    }
+    EXPECT_GT(count, 0u) << name;
+  }
+  for (const char* type : {"Latitude", "Longitude"}) {
+    const size_t at =
+        xsd.find("<xs:simpleType name=\"" + std::string(type) + "\">");
+    ASSERT_NE(at, std::string::npos) << type;
+    const size_t end = xsd.find("</xs:simpleType>", at);
+    const std::string body = xsd.substr(at, end - at);
+    EXPECT_NE(body.find("<xs:restriction base=\"xs:double\"/>"),
+              std::string::npos)
+        << body;
+  }
 }
 
 TEST(SchemaShortcutTest, AppliesOnlyToAnEditInsideOneDecidedValue) {
