@@ -111,14 +111,7 @@ TEST(CancelTest, ARunningRequestEndsWithRequestCancelled) {
     }
   };
   feed.Add({Initialize(), Open(kUri, BigPlan()), References(2), References(3)});
-  std::istream in(&feed);
-  std::ostringstream out;
-  Session s;
-  {
-    Server server(out, options);
-    s.exit_code = server.Run(in);
-  }
-  s.messages = testing::ParseFrames(out.str());
+  const Session s = testing::ServeFeed(feed, options);
   EXPECT_EQ(s.Response(2)["result"].size(), kGoals + 1u);
   for (int id : {3, 4}) {
     EXPECT_EQ(s.Response(id)["error"]["code"], kRequestCancelled) << id;

@@ -108,14 +108,7 @@ TEST(DeepStopTest, ANewerVersionStopsTheRunningCheck) {
     feed.Close();
   };
   feed.Add({Initialize(), Open(kUri, v1)});
-  std::istream in(&feed);
-  std::ostringstream out;
-  Session s;
-  {
-    Server server(out, options);
-    s.exit_code = server.Run(in);
-  }
-  s.messages = testing::ParseFrames(out.str());
+  const Session s = testing::ServeFeed(feed, options);
   ASSERT_EQ(ends.size(), 1u);  // v2 has an error: no second check
   EXPECT_TRUE(ends[0]);        // the superseded check did not complete
   // What the editor is left with is the new text's diagnostics, as a

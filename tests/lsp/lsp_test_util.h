@@ -163,6 +163,21 @@ class Feed : public std::streambuf {
   std::string chunk_;  // only the reading thread touches it
 };
 
+// Runs the server with `options` as given (the deep check too, unless they
+// turn it off) over what `feed` is given while it serves, until the feed
+// is closed or the client says exit.
+inline Session ServeFeed(Feed& feed, const ServerOptions& options) {
+  std::istream in(&feed);
+  std::ostringstream out;
+  Session session;
+  {
+    Server server(out, options);
+    session.exit_code = server.Run(in);
+  }
+  session.messages = ParseFrames(out.str());
+  return session;
+}
+
 }  // namespace biimaps::lsp::testing
 
 #endif  // BIIMAPS_TESTS_LSP_LSP_TEST_UTIL_H_
