@@ -12,6 +12,7 @@
 #define BIIMAPS_EXECUTOR_AGENT_H_
 
 #include <optional>
+#include <utility>
 
 #include "executor/blackboard.h"
 
@@ -20,6 +21,9 @@ namespace biimaps::executor {
 class Agent {
  public:
   Agent(const Plan& plan, BlackboardOptions options) : board_(plan, options) {}
+  // Starts from a copy of a fresh goal state (Blackboard's REQUIRES).
+  Agent(GoalState initial, BlackboardOptions options)
+      : board_(std::move(initial), options) {}
 
   [[nodiscard]] Blackboard& board() { return board_; }
   [[nodiscard]] const Blackboard& board() const { return board_; }

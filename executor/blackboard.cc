@@ -7,11 +7,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace biimaps::executor {
 
 Blackboard::Blackboard(const Plan& plan, BlackboardOptions options)
-    : state_(plan, options.evaluation), options_(options) {
+    : Blackboard(GoalState(plan, options.evaluation), options) {}
+
+Blackboard::Blackboard(GoalState initial, BlackboardOptions options)
+    : state_(std::move(initial)), options_(options) {
+  options_.evaluation = state_.mode();
+  const Plan& plan = state_.graph().plan();
   const auto fleet = static_cast<uint32_t>(plan.fleet.size());
   if (options_.vehicles == 0 || options_.vehicles > fleet) {
     options_.vehicles = fleet;

@@ -103,6 +103,12 @@ class Blackboard {
   // REQUIRES: plan as GoalGraph requires, options.self < vehicles <=
   // plan.fleet.size() (vehicles 0 means all). The plan must outlive it.
   Blackboard(const Plan& plan, BlackboardOptions options);
+  // The same board, starting from `initial` instead of building its goal
+  // state: REQUIRES initial is a GoalState of the plan (built or copied)
+  // that has had no input yet. Its mode is the board's evaluation mode
+  // (options.evaluation is ignored). Boards that would each build the same
+  // state (the simulator's) build it once and copy it.
+  Blackboard(GoalState initial, BlackboardOptions options);
 
   [[nodiscard]] const GoalState& state() const { return state_; }
   [[nodiscard]] const GoalGraph& graph() const { return state_.graph(); }

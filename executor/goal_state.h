@@ -62,6 +62,16 @@ class GoalState {
   // value, else 0 clamped into [min, max].
   explicit GoalState(const Plan& plan,
                      EvaluationMode mode = EvaluationMode::kDirty);
+  // Copies are independent states that go on exactly as the original
+  // would from here. A copy of a fresh state is the same as a fresh one,
+  // and much cheaper to make than building the graph and evaluating every
+  // slot again: the simulator builds one per run and copies it into every
+  // board and the truth (docs/executor.md, "Incremental evaluation").
+  GoalState(const GoalState&) = default;
+  GoalState& operator=(const GoalState&) = default;
+  GoalState(GoalState&&) noexcept = default;
+  GoalState& operator=(GoalState&&) noexcept = default;
+  ~GoalState() = default;
 
   [[nodiscard]] const GoalGraph& graph() const { return graph_; }
 

@@ -8,8 +8,8 @@ namespace {
 
 class BiimapsController : public Controller {
  public:
-  BiimapsController(const Plan& plan, BlackboardOptions options)
-      : agent_(plan, options) {}
+  BiimapsController(const GoalState& initial, BlackboardOptions options)
+      : agent_(initial, options) {}
 
   const Blackboard& board() const override { return agent_.board(); }
   Blackboard& mutable_board() override { return agent_.board(); }
@@ -44,10 +44,12 @@ class BiimapsController : public Controller {
 
 }  // namespace
 
-std::unique_ptr<Controller> MakeBiimapsController(
-    const Plan& plan, uint32_t self, uint32_t vehicles,
-    double prediction_factor, double broadcast_period_s, SelectionPolicy policy,
-    EvaluationMode evaluation) {
+std::unique_ptr<Controller> MakeBiimapsController(const GoalState& initial,
+                                                  uint32_t self,
+                                                  uint32_t vehicles,
+                                                  double prediction_factor,
+                                                  double broadcast_period_s,
+                                                  SelectionPolicy policy) {
   BlackboardOptions options;
   options.broadcast_period_s = broadcast_period_s;
   options.same_target_radius_m = kSameContactMetres;
@@ -56,8 +58,8 @@ std::unique_ptr<Controller> MakeBiimapsController(
   options.predict = true;
   options.prediction_factor = prediction_factor;
   options.selection = policy;
-  options.evaluation = evaluation;
-  return std::make_unique<BiimapsController>(plan, options);
+  options.evaluation = initial.mode();
+  return std::make_unique<BiimapsController>(initial, options);
 }
 
 }  // namespace biimaps::executor::sim

@@ -61,13 +61,13 @@ class Controller {
 };
 
 // The BIIMAPS executor with prediction at `prediction_factor`, knowing
-// that vehicles broadcast every `broadcast_period_s`, selecting by `policy`,
-// its goal state evaluating by `evaluation`.
+// that vehicles broadcast every `broadcast_period_s`, selecting by `policy`.
+// Its board starts from a copy of `initial`, a goal state of the plan that
+// has had no input yet (Blackboard's REQUIRES), evaluating in its mode.
 std::unique_ptr<Controller> MakeBiimapsController(
-    const Plan& plan, uint32_t self, uint32_t vehicles,
+    const GoalState& initial, uint32_t self, uint32_t vehicles,
     double prediction_factor, double broadcast_period_s,
-    SelectionPolicy policy = SelectionPolicy::kGreedy,
-    EvaluationMode evaluation = EvaluationMode::kDirty);
+    SelectionPolicy policy = SelectionPolicy::kGreedy);
 
 }  // namespace biimaps::executor::sim
 

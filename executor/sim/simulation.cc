@@ -193,16 +193,17 @@ Simulation::Simulation(const Plan& plan, const SimConfig& config,
       }
     }
   }
+  // Every board starts from the state the truth was built with: the graph
+  // and the first evaluation of every slot are made once, not once per
+  // vehicle. truth_ has had no input yet (the --world values come below).
   for (uint32_t v = 0; v < n_; ++v) {
-    ctl_.push_back(
-        config.system == System::kStoplight
-            ? MakeStoplightController(plan, v, n_, script_, config.evaluation)
-            : MakeBiimapsController(plan, v, n_, factor,
-                                    config.broadcast_period_s,
-                                    config.system == System::kBiimapsOpt
-                                        ? SelectionPolicy::kMissionCost
-                                        : SelectionPolicy::kGreedy,
-                                    config.evaluation));
+    ctl_.push_back(config.system == System::kStoplight
+                       ? MakeStoplightController(truth_, v, n_, script_)
+                       : MakeBiimapsController(
+                             truth_, v, n_, factor, config.broadcast_period_s,
+                             config.system == System::kBiimapsOpt
+                                 ? SelectionPolicy::kMissionCost
+                                 : SelectionPolicy::kGreedy));
     Body body;
     body.pos = plan.fleet[v].start;
     body.speed = plan.fleet[v].speed;

@@ -13,14 +13,14 @@ namespace {
 
 class StoplightController : public Controller {
  public:
-  StoplightController(const Plan& plan, uint32_t self, uint32_t vehicles,
-                      const StoplightScript& script, EvaluationMode evaluation)
-      : board_(plan,
+  StoplightController(const GoalState& initial, uint32_t self,
+                      uint32_t vehicles, const StoplightScript& script)
+      : board_(initial,
                BlackboardOptions{.self = self,
                                  .vehicles = vehicles,
                                  .predict = false,
                                  .same_target_radius_m = kSameContactMetres,
-                                 .evaluation = evaluation}),
+                                 .evaluation = initial.mode()}),
         script_(script),
         steps_(script.vehicles[self].steps),
         role_(script.vehicles[self].role),
@@ -272,10 +272,9 @@ void StoplightController::TakeLog(std::vector<LogLine>* out) {
 }  // namespace
 
 std::unique_ptr<Controller> MakeStoplightController(
-    const Plan& plan, uint32_t self, uint32_t vehicles,
-    const StoplightScript& script, EvaluationMode evaluation) {
-  return std::make_unique<StoplightController>(plan, self, vehicles, script,
-                                               evaluation);
+    const GoalState& initial, uint32_t self, uint32_t vehicles,
+    const StoplightScript& script) {
+  return std::make_unique<StoplightController>(initial, self, vehicles, script);
 }
 
 }  // namespace biimaps::executor::sim

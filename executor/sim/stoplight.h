@@ -31,11 +31,12 @@
 namespace biimaps::executor::sim {
 
 // REQUIRES: script scripts exactly `vehicles` vehicles and outlives the
-// controller. `evaluation` as BlackboardOptions::evaluation.
+// controller; `initial` is a goal state of the plan that has had no input
+// yet (Blackboard's REQUIRES). The board starts from a copy of it and
+// evaluates in its mode.
 std::unique_ptr<Controller> MakeStoplightController(
-    const Plan& plan, uint32_t self, uint32_t vehicles,
-    const StoplightScript& script,
-    EvaluationMode evaluation = EvaluationMode::kDirty);
+    const GoalState& initial, uint32_t self, uint32_t vehicles,
+    const StoplightScript& script);
 
 }  // namespace biimaps::executor::sim
 

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <utility>
 
 #include "executor/cost_model.h"
 
@@ -63,7 +65,7 @@ double DetectionProbability(const SidescanModel& model, double lateral_m,
 
 namespace {
 
-// A segment's direction, worked out once: HalfLane compares every pair.
+// A segment's direction, worked out once.
 struct Direction {
   double dx = 0;
   double dy = 0;
@@ -81,41 +83,195 @@ std::vector<Direction> Directions(const std::vector<Segment>& segments) {
   return out;
 }
 
-// Half the across-track distance from segment i to the nearest other
-// segment that runs parallel to it (within about 3 degrees) beside it
-// (their along-track extents overlap by a quarter of the shorter), or
-// nullopt when none does: the half-width of i's lane.
-std::optional<double> HalfLane(const std::vector<Segment>& segments,
-                               const std::vector<Direction>& dirs, size_t i) {
-  const Segment& s = segments[i];
+// Segment i with its unit direction: what every candidate is measured
+// against. REQUIRES: dirs[i].len > 0.
+struct Lane {
+  const Segment* s;
+  double len;
+  double ux;
+  double uy;
+};
+
+Lane LaneOf(const std::vector<Segment>& segments,
+            const std::vector<Direction>& dirs, size_t i) {
   const double len = dirs[i].len;
-  if (!(len > 0)) return std::nullopt;
-  const double ux = dirs[i].dx / len;
-  const double uy = dirs[i].dy / len;
-  std::optional<double> best;
-  for (size_t j = 0; j < segments.size(); ++j) {
-    const Direction& od = dirs[j];
-    if (j == i || !(od.len > 0) ||
-        std::abs(ux * od.dy - uy * od.dx) > 0.05 * od.len) {
-      continue;
-    }
-    const Segment& o = segments[j];
-    // o's ends in s's frame: along-track t, across-track d.
-    const double ta = (o.a.x - s.a.x) * ux + (o.a.y - s.a.y) * uy;
-    const double tb = (o.b.x - s.a.x) * ux + (o.b.y - s.a.y) * uy;
-    const double d = std::abs((o.a.x - s.a.x) * uy - (o.a.y - s.a.y) * ux);
-    // Beside: their along-track extents overlap by a quarter of the shorter
-    // one (the hops of a lawnmower only touch end to end).
-    const double overlap =
-        std::min(std::max(ta, tb), len) - std::max(std::min(ta, tb), 0.0);
-    const bool beside = overlap > 0.25 * std::min(len, od.len);
-    if (beside && d > 1e-6 && (!best || d < *best)) best = d;
+  return Lane{&segments[i], len, dirs[i].dx / len, dirs[i].dy / len};
+}
+
+// The across-track distance from lane i to segment j when j runs parallel
+// to it (within about 3 degrees) beside it (their along-track extents
+// overlap by a quarter of the shorter); nullopt when it does not.
+std::optional<double> Beside(const Lane& lane, const Segment& o,
+                             const Direction& od) {
+  const double ux = lane.ux;
+  const double uy = lane.uy;
+  if (!(od.len > 0) || std::abs(ux * od.dy - uy * od.dx) > 0.05 * od.len) {
+    return std::nullopt;
   }
-  if (best) *best /= 2;
-  return best;
+  const Segment& s = *lane.s;
+  // o's ends in s's frame: along-track t, across-track d.
+  const double ta = (o.a.x - s.a.x) * ux + (o.a.y - s.a.y) * uy;
+  const double tb = (o.b.x - s.a.x) * ux + (o.b.y - s.a.y) * uy;
+  const double d = std::abs((o.a.x - s.a.x) * uy - (o.a.y - s.a.y) * ux);
+  // Beside: their along-track extents overlap by a quarter of the shorter
+  // one (the hops of a lawnmower only touch end to end).
+  const double overlap =
+      std::min(std::max(ta, tb), lane.len) - std::max(std::min(ta, tb), 0.0);
+  if (overlap > 0.25 * std::min(lane.len, od.len) && d > 1e-6) return d;
+  return std::nullopt;
+}
+
+// Every pair: for inputs the index below does not take.
+std::vector<std::optional<double>> HalfLanesByPairs(
+    const std::vector<Segment>& segments, const std::vector<Direction>& dirs) {
+  std::vector<std::optional<double>> half(segments.size());
+  for (size_t i = 0; i < segments.size(); ++i) {
+    if (!(dirs[i].len > 0)) continue;
+    const Lane lane = LaneOf(segments, dirs, i);
+    std::optional<double> best;
+    for (size_t j = 0; j < segments.size(); ++j) {
+      if (j == i) continue;
+      const std::optional<double> d = Beside(lane, segments[j], dirs[j]);
+      if (d && (!best || *d < *best)) best = d;
+    }
+    if (best) half[i] = *best / 2;
+  }
+  return half;
+}
+
+// Directions modulo pi, in kBins buckets. Two segments that pass Beside's
+// parallel test (|sin| of their angle <= 0.05) are within asin(0.05) =
+// 0.050021 of each other modulo pi; kWindow adds a margin for rounding.
+constexpr int kBins = 64;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kBinWidth = kPi / kBins;
+constexpr double kWindow = 0.0502;
+
+double AngleModPi(const Direction& d) {
+  double phi = std::atan2(d.dy, d.dx);
+  if (phi < 0) phi += kPi;
+  if (phi >= kPi) phi -= kPi;
+  return phi;
+}
+
+// A bucket: its members sorted by p, the position of their first end
+// along the bucket's normal (-sin c, cos c), c the bucket's middle angle.
+struct Bucket {
+  double sin_c = 0;
+  double cos_c = 0;
+  double max_len = 0;
+  std::vector<std::pair<double, uint32_t>> by_p;
+  [[nodiscard]] double P(const Vec3& v) const {
+    return -v.x * sin_c + v.y * cos_c;
+  }
+};
+
+std::vector<Bucket> Buckets(const std::vector<Segment>& segments,
+                            const std::vector<Direction>& dirs,
+                            std::vector<int>& bin_of) {
+  std::vector<Bucket> buckets(kBins);
+  for (int b = 0; b < kBins; ++b) {
+    const double c = (b + 0.5) * kBinWidth;
+    buckets[b].sin_c = std::sin(c);
+    buckets[b].cos_c = std::cos(c);
+  }
+  bin_of.assign(segments.size(), -1);
+  for (uint32_t j = 0; j < segments.size(); ++j) {
+    if (!(dirs[j].len > 0)) continue;
+    const int b = std::clamp(static_cast<int>(AngleModPi(dirs[j]) / kBinWidth),
+                             0, kBins - 1);
+    bin_of[j] = b;
+    Bucket& bucket = buckets[b];
+    bucket.max_len = std::max(bucket.max_len, dirs[j].len);
+    bucket.by_p.emplace_back(bucket.P(segments[j].a), j);
+  }
+  for (Bucket& bucket : buckets)
+    std::sort(bucket.by_p.begin(), bucket.by_p.end());
+  return buckets;
+}
+
+// Looks in one bucket for lane i's nearest neighbour, outward from i's
+// own p. A member j that Beside accepts at a distance d <= D has
+// |p_j - p_i| <= D + |w| G: w, from i's first end to j's, is at most
+// len_i + len_j + D long (beside means j's along-track extent meets i's),
+// and G bounds the angle between i's normal and the bucket's. So the
+// search stops where |p_j - p_i| passes that bound for the best D so far;
+// the members it skips are farther or not beside.
+void ScanBucket(const Bucket& bucket, const Lane& lane,
+                const std::vector<Segment>& segments,
+                const std::vector<Direction>& dirs, size_t i, double slack,
+                std::optional<double>& best) {
+  constexpr double kAngle = kWindow + kBinWidth;
+  const double q = bucket.P(lane.s->a);
+  const auto& by_p = bucket.by_p;
+  auto bound = [&] {
+    const double d = best ? *best : std::numeric_limits<double>::infinity();
+    return (d + (lane.len + bucket.max_len + d) * kAngle) * (1 + 1e-9) + slack;
+  };
+  size_t right = static_cast<size_t>(
+      std::lower_bound(by_p.begin(), by_p.end(), std::pair{q, 0U}) -
+      by_p.begin());
+  size_t left = right;  // the next to the left is left - 1
+  while (left > 0 || right < by_p.size()) {
+    const double gap_left = left > 0 ? q - by_p[left - 1].first
+                                     : std::numeric_limits<double>::infinity();
+    const double gap_right = right < by_p.size()
+                                 ? by_p[right].first - q
+                                 : std::numeric_limits<double>::infinity();
+    const bool go_left = gap_left < gap_right;
+    if ((go_left ? gap_left : gap_right) > bound()) return;
+    const uint32_t j = go_left ? by_p[--left].second : by_p[right++].second;
+    if (j == i) continue;
+    const std::optional<double> d = Beside(lane, segments[j], dirs[j]);
+    if (d && (!best || *d < *best)) best = d;
+  }
+}
+
+// The index applies when every number is finite and far from overflow and
+// no direction is so short that dividing by its length loses precision.
+bool Indexable(const std::vector<Segment>& segments,
+               const std::vector<Direction>& dirs, double& max_abs) {
+  max_abs = 0;
+  for (size_t i = 0; i < segments.size(); ++i) {
+    for (double v :
+         {segments[i].a.x, segments[i].a.y, segments[i].b.x, segments[i].b.y}) {
+      if (!(std::abs(v) <= 1e150)) return false;
+      max_abs = std::max(max_abs, std::abs(v));
+    }
+    if (dirs[i].len != 0 && !(dirs[i].len >= 1e-100)) return false;
+  }
+  return true;
 }
 
 }  // namespace
+
+std::vector<std::optional<double>> HalfLanes(
+    const std::vector<Segment>& segments) {
+  const std::vector<Direction> dirs = Directions(segments);
+  double max_abs = 0;
+  if (!Indexable(segments, dirs, max_abs)) {
+    return HalfLanesByPairs(segments, dirs);
+  }
+  std::vector<int> bin_of;
+  const std::vector<Bucket> buckets = Buckets(segments, dirs, bin_of);
+  // Rounding in p and in Beside's arithmetic, with room to spare.
+  const double slack = 1e-9 * (1 + max_abs);
+  std::vector<std::optional<double>> half(segments.size());
+  for (size_t i = 0; i < segments.size(); ++i) {
+    if (bin_of[i] < 0) continue;
+    const Lane lane = LaneOf(segments, dirs, i);
+    const double phi = AngleModPi(dirs[i]);
+    std::optional<double> best;
+    const auto lo = static_cast<int>(std::floor((phi - kWindow) / kBinWidth));
+    const auto hi = static_cast<int>(std::floor((phi + kWindow) / kBinWidth));
+    for (int k = lo; k <= hi; ++k) {
+      const Bucket& bucket = buckets[((k % kBins) + kBins) % kBins];
+      ScanBucket(bucket, lane, segments, dirs, i, slack, best);
+    }
+    if (best) half[i] = *best / 2;
+  }
+  return half;
+}
 
 std::optional<Area> OperatingArea(const std::vector<Segment>& segments) {
   if (segments.empty()) return std::nullopt;
@@ -133,13 +289,10 @@ std::optional<Area> OperatingArea(const std::vector<Segment>& segments) {
   // on either side, across the track (never more than the swath). Segments
   // with no leg beside them (the hops between legs, transits) add only
   // their ends; a survey of lone tracks answers for their whole swaths.
-  std::vector<std::optional<double>> half(segments.size());
-  bool any_lane = false;
-  const std::vector<Direction> dirs = Directions(segments);
-  for (size_t i = 0; i < segments.size(); ++i) {
-    half[i] = HalfLane(segments, dirs, i);
-    any_lane = any_lane || half[i].has_value();
-  }
+  const std::vector<std::optional<double>> half = HalfLanes(segments);
+  const bool any_lane =
+      std::any_of(half.begin(), half.end(),
+                  [](const std::optional<double>& h) { return h.has_value(); });
   for (size_t i = 0; i < segments.size(); ++i) {
     const Segment& s = segments[i];
     double w = 0;

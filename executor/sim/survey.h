@@ -76,6 +76,18 @@ struct Area {
 // segments.
 std::optional<Area> OperatingArea(const std::vector<Segment>& segments);
 
+// For each segment, the half-width of its lane as OperatingArea uses it:
+// half the across-track distance to the nearest other segment that runs
+// parallel to it (the sine of the angle between them at most 0.05) beside
+// it (their along-track extents overlap by more than a quarter of the
+// shorter), or nullopt when none does. Segments are bucketed by direction
+// and, within a bucket, sorted across the track, so the search stops at
+// the first candidates that cannot be nearer than the nearest found: about
+// O(n log n) on surveys, where comparing every pair was O(n^2). Inputs
+// with a non-finite coordinate compare every pair.
+std::vector<std::optional<double>> HalfLanes(
+    const std::vector<Segment>& segments);
+
 // `count` mines uniformly over the operating area (whole decimetres), at
 // least `separation` metres apart, each at the depth of the track nearest
 // to it. Fewer when the area cannot hold them (rejection sampling with a

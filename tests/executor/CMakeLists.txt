@@ -11,6 +11,11 @@ biimaps_test(sim_test
   SOURCES sim_test.cc
   LIBS biimaps_sim biimaps_schema)
 
+# HalfLanes' index against the pairwise search it replaced.
+biimaps_test(survey_test
+  SOURCES survey_test.cc
+  LIBS biimaps_sim)
+
 # The executor's invariants on every step (executor/sim/invariants.h).
 biimaps_test(invariants_test
   SOURCES invariants_test.cc

@@ -226,8 +226,9 @@ TEST(StoplightRunTest, ReportsOfOneMineBySeveralVehiclesAreOneTarget) {
   const StoplightScript script = DefaultStoplightScript(plan, 3);
   ASSERT_EQ(script.vehicles[2].role, ScriptRole::kInspect);
   std::vector<std::unique_ptr<Controller>> c;
+  const GoalState initial(plan);
   for (uint32_t v = 0; v < 3; ++v) {
-    c.push_back(MakeStoplightController(plan, v, 3, script));
+    c.push_back(MakeStoplightController(initial, v, 3, script));
   }
   // Both surveyors' sonars report the same mine, 4 m apart.
   c[0]->Discover(Vec3{75, 200, 5}, 10);
