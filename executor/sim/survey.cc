@@ -154,40 +154,62 @@ double AngleModPi(const Direction& d) {
   return phi;
 }
 
-// A bucket: its members sorted by p, the position of their first end
-// along the bucket's normal (-sin c, cos c), c the bucket's middle angle.
+// A bucket: the segments of one direction bin and one length class (the
+// lengths in [2^e, 2^(e+1)), so max_len bounds a member's length closely),
+// sorted by p, the position of their first end along the bucket's normal
+// (-sin c, cos c), c the bin's middle angle. Each member keeps a copy of
+// what Beside reads, so that the scan reads memory in order.
+struct Member {
+  double p = 0;
+  Segment segment;
+  Direction dir;
+  uint32_t index = 0;
+};
+
 struct Bucket {
+  int length_class = 0;
   double sin_c = 0;
   double cos_c = 0;
   double max_len = 0;
-  std::vector<std::pair<double, uint32_t>> by_p;
+  std::vector<Member> by_p;
   [[nodiscard]] double P(const Vec3& v) const {
     return -v.x * sin_c + v.y * cos_c;
   }
 };
 
-std::vector<Bucket> Buckets(const std::vector<Segment>& segments,
-                            const std::vector<Direction>& dirs,
-                            std::vector<int>& bin_of) {
-  std::vector<Bucket> buckets(kBins);
-  for (int b = 0; b < kBins; ++b) {
-    const double c = (b + 0.5) * kBinWidth;
-    buckets[b].sin_c = std::sin(c);
-    buckets[b].cos_c = std::cos(c);
-  }
-  bin_of.assign(segments.size(), -1);
+int BinOf(const Direction& d) {
+  return std::clamp(static_cast<int>(AngleModPi(d) / kBinWidth), 0, kBins - 1);
+}
+
+// The buckets of every bin, by length class. REQUIRES: Indexable.
+std::vector<std::vector<Bucket>> Buckets(const std::vector<Segment>& segments,
+                                         const std::vector<Direction>& dirs) {
+  std::vector<std::vector<Bucket>> bins(kBins);
   for (uint32_t j = 0; j < segments.size(); ++j) {
     if (!(dirs[j].len > 0)) continue;
-    const int b = std::clamp(static_cast<int>(AngleModPi(dirs[j]) / kBinWidth),
-                             0, kBins - 1);
-    bin_of[j] = b;
-    Bucket& bucket = buckets[b];
-    bucket.max_len = std::max(bucket.max_len, dirs[j].len);
-    bucket.by_p.emplace_back(bucket.P(segments[j].a), j);
+    const int bin = BinOf(dirs[j]);
+    const int length_class = std::ilogb(dirs[j].len);
+    std::vector<Bucket>& classes = bins[bin];
+    auto it = std::find_if(
+        classes.begin(), classes.end(),
+        [&](const Bucket& b) { return b.length_class == length_class; });
+    if (it == classes.end()) {
+      const double c = (bin + 0.5) * kBinWidth;
+      classes.push_back(Bucket{length_class, std::sin(c), std::cos(c), 0, {}});
+      it = classes.end() - 1;
+    }
+    it->max_len = std::max(it->max_len, dirs[j].len);
+    it->by_p.push_back(Member{it->P(segments[j].a), segments[j], dirs[j], j});
   }
-  for (Bucket& bucket : buckets)
-    std::sort(bucket.by_p.begin(), bucket.by_p.end());
-  return buckets;
+  for (std::vector<Bucket>& classes : bins) {
+    for (Bucket& b : classes) {
+      std::sort(b.by_p.begin(), b.by_p.end(),
+                [](const Member& x, const Member& y) {
+                  return x.p < y.p || (x.p == y.p && x.index < y.index);
+                });
+    }
+  }
+  return bins;
 }
 
 // Looks in one bucket for lane i's nearest neighbour, outward from i's
@@ -197,32 +219,31 @@ std::vector<Bucket> Buckets(const std::vector<Segment>& segments,
 // and G bounds the angle between i's normal and the bucket's. So the
 // search stops where |p_j - p_i| passes that bound for the best D so far;
 // the members it skips are farther or not beside.
-void ScanBucket(const Bucket& bucket, const Lane& lane,
-                const std::vector<Segment>& segments,
-                const std::vector<Direction>& dirs, size_t i, double slack,
+void ScanBucket(const Bucket& bucket, const Lane& lane, size_t i, double slack,
                 std::optional<double>& best) {
   constexpr double kAngle = kWindow + kBinWidth;
   const double q = bucket.P(lane.s->a);
-  const auto& by_p = bucket.by_p;
+  const std::vector<Member>& by_p = bucket.by_p;
   auto bound = [&] {
     const double d = best ? *best : std::numeric_limits<double>::infinity();
     return (d + (lane.len + bucket.max_len + d) * kAngle) * (1 + 1e-9) + slack;
   };
   size_t right = static_cast<size_t>(
-      std::lower_bound(by_p.begin(), by_p.end(), std::pair{q, 0U}) -
+      std::lower_bound(by_p.begin(), by_p.end(), q,
+                       [](const Member& m, double v) { return m.p < v; }) -
       by_p.begin());
   size_t left = right;  // the next to the left is left - 1
   while (left > 0 || right < by_p.size()) {
-    const double gap_left = left > 0 ? q - by_p[left - 1].first
+    const double gap_left = left > 0 ? q - by_p[left - 1].p
                                      : std::numeric_limits<double>::infinity();
     const double gap_right = right < by_p.size()
-                                 ? by_p[right].first - q
+                                 ? by_p[right].p - q
                                  : std::numeric_limits<double>::infinity();
     const bool go_left = gap_left < gap_right;
     if ((go_left ? gap_left : gap_right) > bound()) return;
-    const uint32_t j = go_left ? by_p[--left].second : by_p[right++].second;
-    if (j == i) continue;
-    const std::optional<double> d = Beside(lane, segments[j], dirs[j]);
+    const Member& m = go_left ? by_p[--left] : by_p[right++];
+    if (m.index == i) continue;
+    const std::optional<double> d = Beside(lane, m.segment, m.dir);
     if (d && (!best || *d < *best)) best = d;
   }
 }
@@ -252,21 +273,21 @@ std::vector<std::optional<double>> HalfLanes(
   if (!Indexable(segments, dirs, max_abs)) {
     return HalfLanesByPairs(segments, dirs);
   }
-  std::vector<int> bin_of;
-  const std::vector<Bucket> buckets = Buckets(segments, dirs, bin_of);
+  const std::vector<std::vector<Bucket>> bins = Buckets(segments, dirs);
   // Rounding in p and in Beside's arithmetic, with room to spare.
   const double slack = 1e-9 * (1 + max_abs);
   std::vector<std::optional<double>> half(segments.size());
   for (size_t i = 0; i < segments.size(); ++i) {
-    if (bin_of[i] < 0) continue;
+    if (!(dirs[i].len > 0)) continue;
     const Lane lane = LaneOf(segments, dirs, i);
     const double phi = AngleModPi(dirs[i]);
     std::optional<double> best;
     const auto lo = static_cast<int>(std::floor((phi - kWindow) / kBinWidth));
     const auto hi = static_cast<int>(std::floor((phi + kWindow) / kBinWidth));
     for (int k = lo; k <= hi; ++k) {
-      const Bucket& bucket = buckets[((k % kBins) + kBins) % kBins];
-      ScanBucket(bucket, lane, segments, dirs, i, slack, best);
+      for (const Bucket& bucket : bins[((k % kBins) + kBins) % kBins]) {
+        ScanBucket(bucket, lane, i, slack, best);
+      }
     }
     if (best) half[i] = *best / 2;
   }
