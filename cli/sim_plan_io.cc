@@ -103,19 +103,27 @@ SimPlan LoadSimPlan(const std::string& path,
   DiagnosticList list;
   ErrorCounter counter(list);
   std::optional<Plan> plan;
+  bool linted = false;
   if (binary) {
     plan = CheckBinaryPlanFile(std::move(bytes), name, *trusted, counter).plan;
   } else if (source->text) {
     plan = ParsePlan(*source->text, name, schema::ValidatingOptions(), counter);
   } else {
-    LoadResult loaded = schema::LoadPlan(path, counter);
+    // On a big plan the linter runs while the schema validation is still
+    // going, as for lint and compile (LoadPlanFileThen).
+    LoadResult loaded =
+        LoadPlanFileThen(path, schema::ValidatingOptions(), counter,
+                         [](const Plan& built, DiagnosticSink& sink) {
+                           (void)lint::Lint(built, lint::LintOptions{}, sink);
+                         });
     if (!loaded.status.ok()) {
       io.err << "error: " << loaded.status.message() << '\n';
       return SimPlan{std::nullopt, kExitUsage};
     }
     plan = std::move(loaded.plan);
+    linted = loaded.then_ran;
   }
-  if (plan && counter.errors() == 0) {
+  if (plan && counter.errors() == 0 && !linted) {
     (void)lint::Lint(*plan, lint::LintOptions{}, counter);
   }
   if (!plan || counter.errors() > 0) {
