@@ -4,7 +4,7 @@
 
   sim_scaling.py --plangen build/test/tools/plangen \\
       --bin new=build/test/cli/biimaps [--bin old=/tmp/biimaps-old] \\
-      [--sizes 1000,10000] [--runs 5] [--hours 1] [--out DIR]
+      [--sizes 1000,10000] [--runs 5] [--hours 1] [--startup] [--out DIR]
 
 Generates plangen plans (seed 1) of each size, then runs `biimaps sim PLAN
 --max-time 3600*hours --format json` with every binary in turn, `runs`
@@ -14,7 +14,9 @@ time per simulated hour as median [min-max], the ratio of each size to the
 smallest, the paired ratio of each binary to the first (median of the
 per-round ratios), and the load average before and after. Also checks that
 every binary printed the same JSON for the same plan (the runs are
-deterministic).
+deterministic). With --startup, each round also runs every binary with
+--max-time 1 (loading the plan, building the boards, one step) and
+reports that start-up time per binary and size as well.
 """
 import argparse
 import os
@@ -52,6 +54,8 @@ def main():
     ap.add_argument("--sizes", default="1000,10000")
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--hours", type=float, default=1.0)
+    ap.add_argument("--startup", action="store_true",
+                    help="also time a 1-second run (the start-up)")
     ap.add_argument("--out", default="/tmp/sim_scaling")
     args = ap.parse_args()
     bins = [b.split("=", 1) for b in args.bin]
@@ -67,7 +71,9 @@ def main():
     seconds = int(3600 * args.hours)
     wall = {(b, n): [] for b, _ in bins for n in sizes}
     user = {(b, n): [] for b, _ in bins for n in sizes}
+    start = {(b, n): [] for b, _ in bins for n in sizes}
     outputs = {}
+    starts = {}
     for r in range(args.runs):
         for n in sizes:
             order = bins if r % 2 == 0 else list(reversed(bins))
@@ -76,6 +82,12 @@ def main():
                 wall[(name, n)].append(w / args.hours)
                 user[(name, n)].append(u / args.hours)
                 if outputs.setdefault(n, out) != out:
+                    sys.exit(f"{name} printed a different result for {n}")
+                if not args.startup:
+                    continue
+                w, _, out = run_once(path, plans[n], 1)
+                start[(name, n)].append(w)
+                if starts.setdefault(n, out) != out:
                     sys.exit(f"{name} printed a different result for {n}")
     print("load after:", open("/proc/loadavg").read().split()[:3])
     print(f"seconds per simulated hour ({args.runs} runs, median [min-max]):")
@@ -89,6 +101,14 @@ def main():
             print(f"  {name:6} {n:>8} goals: wall {fmt(wall[(name, n)])}  "
                   f"user {fmt(user[(name, n)])}  "
                   f"x{ratio:.2f} wall, x{uratio:.2f} user vs {base_size}")
+    if args.startup:
+        print("start-up (a 1-second run), seconds, median [min-max]:")
+        for name, _ in bins:
+            for n in sizes:
+                ratio = (statistics.median(start[(name, n)]) /
+                         statistics.median(start[(name, base_size)]))
+                print(f"  {name:6} {n:>8} goals: wall "
+                      f"{fmt(start[(name, n)])}  x{ratio:.2f} vs {base_size}")
     first = bins[0][0]
     for name, _ in bins[1:]:
         for n in sizes:
