@@ -81,10 +81,12 @@ std::optional<Area> OperatingArea(const std::vector<Segment>& segments);
 // parallel to it (the sine of the angle between them at most 0.05) beside
 // it (their along-track extents overlap by more than a quarter of the
 // shorter), or nullopt when none does. Segments are bucketed by direction
-// and, within a bucket, sorted across the track, so the search stops at
-// the first candidates that cannot be nearer than the nearest found: about
-// O(n log n) on surveys, where comparing every pair was O(n^2). Inputs
-// with a non-finite coordinate compare every pair.
+// and length and, within a bucket, sorted across the track, so a search
+// looks only at nearly parallel segments and stops at the first that
+// cannot be nearer than the nearest found (on a lawnmower, just past the
+// neighbouring legs). The result is the same as comparing every pair,
+// bit for bit; inputs with a non-finite or enormous coordinate, or a
+// length too small to divide by, are done that way.
 std::vector<std::optional<double>> HalfLanes(
     const std::vector<Segment>& segments);
 
