@@ -86,10 +86,10 @@ std::vector<Direction> Directions(const std::vector<Segment>& segments) {
 // Segment i with its unit direction: what every candidate is measured
 // against. REQUIRES: dirs[i].len > 0.
 struct Lane {
-  const Segment* s;
-  double len;
-  double ux;
-  double uy;
+  const Segment* s = nullptr;
+  double len = 0;
+  double ux = 0;
+  double uy = 0;
 };
 
 Lane LaneOf(const std::vector<Segment>& segments,
