@@ -76,6 +76,20 @@ struct Area {
 // segments.
 std::optional<Area> OperatingArea(const std::vector<Segment>& segments);
 
+// For each segment, the half-width of its lane as OperatingArea uses it:
+// half the across-track distance to the nearest other segment that runs
+// parallel to it (the sine of the angle between them at most 0.05) beside
+// it (their along-track extents overlap by more than a quarter of the
+// shorter), or nullopt when none does. Segments are bucketed by direction
+// and length and, within a bucket, sorted across the track, so a search
+// looks only at nearly parallel segments and stops at the first that
+// cannot be nearer than the nearest found (on a lawnmower, just past the
+// neighbouring legs). The result is the same as comparing every pair,
+// bit for bit; inputs with a non-finite or enormous coordinate, or a
+// length too small to divide by, are done that way.
+std::vector<std::optional<double>> HalfLanes(
+    const std::vector<Segment>& segments);
+
 // `count` mines uniformly over the operating area (whole decimetres), at
 // least `separation` metres apart, each at the depth of the track nearest
 // to it. Fewer when the area cannot hold them (rejection sampling with a
