@@ -98,10 +98,9 @@ inline std::vector<Json> ParseFrames(const std::string& bytes) {
   return out;
 }
 
-// Runs the server over `raw` bytes (frames already made).
-inline Session ServeRaw(const std::string& raw, ServerOptions options = {}) {
-  options.deep_check = false;
-  std::istringstream in(raw);
+// Runs the server with `options` as given over `in` until it ends or the
+// client says exit; what it wrote, parsed.
+inline Session RunServer(std::istream& in, const ServerOptions& options) {
   std::ostringstream out;
   Session session;
   {
@@ -110,6 +109,14 @@ inline Session ServeRaw(const std::string& raw, ServerOptions options = {}) {
   }
   session.messages = ParseFrames(out.str());
   return session;
+}
+
+// Runs the server over `raw` bytes (frames already made), without the deep
+// check.
+inline Session ServeRaw(const std::string& raw, ServerOptions options = {}) {
+  options.deep_check = false;
+  std::istringstream in(raw);
+  return RunServer(in, options);
 }
 
 inline std::string Framed(const std::vector<Json>& messages) {
@@ -168,14 +175,7 @@ class Feed : public std::streambuf {
 // is closed or the client says exit.
 inline Session ServeFeed(Feed& feed, const ServerOptions& options) {
   std::istream in(&feed);
-  std::ostringstream out;
-  Session session;
-  {
-    Server server(out, options);
-    session.exit_code = server.Run(in);
-  }
-  session.messages = ParseFrames(out.str());
-  return session;
+  return RunServer(in, options);
 }
 
 }  // namespace biimaps::lsp::testing
