@@ -126,10 +126,19 @@ class Decoder {
   bool OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f);
   // The value shapes of operation fields.
   bool OptionalNumber(Cursor& c, std::optional<double>& out);
-  bool NumberOperand(Cursor& c, std::optional<biimaps::Number>& out);
-  bool OptionalCoord(Cursor& c, std::optional<Coordinate>& out);
+  template <class Optional>  // std::optional or Box of a Number
+  bool NumberOperand(Cursor& c, Optional& out);
+  // Optional: std::optional or Box (compiler/compact.h) of a Coordinate.
+  template <class Optional>
+  bool OptionalCoord(Cursor& c, Optional& out);
   bool Symbol(Cursor& c, std::string& out);
-  bool EnableBits(Cursor& c, std::string& out);
+  bool EnableBits(Cursor& c, ShortString& out);
+  bool Symbol(Cursor& c, ShortString& out) {
+    std::string s;
+    if (!Symbol(c, s)) return false;
+    out = s;
+    return true;
+  }
   bool Params(Cursor& c, std::vector<ActionParam>& out);
   bool Coord(Cursor& c, Coordinate& out);
   bool CoordByMode(Cursor& c, bpl::CoordMode mode, uint64_t at,
@@ -1023,7 +1032,7 @@ bool Decoder::GeoPointEntry(Cursor& c) {
   if (!ValidLatitude(p.lat) || !ValidLongitude(p.lon)) {
     return Malformed(at, "a lat/lon point is not a valid WGS84 position");
   }
-  std::optional<GeoPoint>* slot = nullptr;
+  HeapOptional<GeoPoint>* slot = nullptr;
   using Owner = bpl::GeoPointOwner;
   if (owner == uint64_t(Owner::kDefinition) &&
       index < plan_.definitions.size() &&
@@ -1115,7 +1124,7 @@ bool Decoder::OperationV2(Cursor& c, GoalIndex g) {
 bool Decoder::FieldV2(Cursor& c, biimaps::Operation& op, bpl::OpField field) {
   using F = bpl::OpField;
   const auto column = static_cast<size_t>(field);
-  auto operand = [&](std::optional<biimaps::Number>& out) {
+  auto operand = [&](auto& out) {  // std::optional or HeapOptional
     out.emplace();
     const uint64_t at = c.offset();
     if (!c.in.ReadBool()) return CachedNumber(c, column, out->value);
@@ -1246,12 +1255,14 @@ bool Decoder::OptionalNumber(Cursor& c, std::optional<double>& out) {
   return true;
 }
 
-bool Decoder::NumberOperand(Cursor& c, std::optional<biimaps::Number>& out) {
+template <class Optional>
+bool Decoder::NumberOperand(Cursor& c, Optional& out) {
   out.emplace();
   return Num(c, *out);
 }
 
-bool Decoder::OptionalCoord(Cursor& c, std::optional<Coordinate>& out) {
+template <class Optional>
+bool Decoder::OptionalCoord(Cursor& c, Optional& out) {
   out.emplace();
   return Coord(c, *out);
 }
@@ -1263,10 +1274,12 @@ bool Decoder::Symbol(Cursor& c, std::string& out) {
   return true;
 }
 
-bool Decoder::EnableBits(Cursor& c, std::string& out) {
+bool Decoder::EnableBits(Cursor& c, ShortString& out) {
   uint64_t length = c.in.Read(bpl::kEnableLengthBits) + 1;
+  std::string bits;
   for (uint64_t i = 0; i < length; ++i)
-    out.push_back(c.in.ReadBool() ? '1' : '0');
+    bits.push_back(c.in.ReadBool() ? '1' : '0');
+  out = bits;
   return c.in.ok() || Malformed(c, "truncated enable bits");
 }
 

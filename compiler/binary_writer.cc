@@ -152,6 +152,7 @@ class Encoder {
   void Num(BitWriter& w, const Number& n);
 
   void WSym(BitWriter& w, const std::string& s);
+  void WSym(BitWriter& w, const ShortString& s) { WSym(w, s.str()); }
   void WNum(BitWriter& w, double v);
   void WCount(BitWriter& w, uint64_t n);
   void WIndex(BitWriter& w, uint64_t i, uint64_t size, uint32_t bits,
@@ -976,9 +977,9 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
       return Num(w, *op.heading_tolerance);
     case F::kEnable:
       if (op.enable.size() > 16 ||
-          op.enable.find_first_not_of("01") != std::string::npos) {
+          op.enable.view().find_first_not_of("01") != std::string::npos) {
         return Fail(fmt::format("enable '{}' is not 1 to 16 of '0' and '1'",
-                                op.enable));
+                                op.enable.view()));
       }
       w.Write(op.enable.size() - 1, bpl::kEnableLengthBits);
       for (char c : op.enable) w.WriteBool(c == '1');

@@ -141,11 +141,14 @@ class FingerprintWriter {
     h_.F64(v.y);
     h_.F64(v.z);
   }
-  void Coord(const std::optional<Coordinate>& c) {
+  // Optional: std::optional or Box (compiler/compact.h) of a Coordinate.
+  template <class Optional>
+  void Coord(const Optional& c) {
     h_.U8(!c ? 0 : c->target ? 2 : 1);
     if (c && !c->target) Vec(c->value);
   }
-  void Num(const std::optional<Number>& n) {
+  template <class Optional>
+  void Num(const Optional& n) {
     h_.U8(n.has_value());
     if (n) h_.F64(n->value);
   }

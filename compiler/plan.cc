@@ -71,7 +71,7 @@ bool IsMotion(OpKind kind) { return RowOf(kind).op_class == OpClass::kMotion; }
 std::vector<std::string> RequiredCapabilities(const Operation& op) {
   std::vector<std::string> caps = KindCapabilities(op.kind);
   if (RowOf(op.kind).has_capability_field && !op.capability.empty()) {
-    caps.push_back(op.capability);
+    caps.push_back(op.capability.str());
   }
   return caps;
 }

@@ -10,6 +10,14 @@
 //  - A goal's children have larger indices than the goal; so do an Expr's
 //    children. Iterating indices backwards visits children before parents,
 //    which is how analyses avoid recursion on plan depth.
+//
+// Width (docs/performance.md, "Memory"): a plan of a million goals is held
+// whole, so the per-goal records stay narrow. Fields that most goals leave
+// empty are HeapOptional (compiler/compact.h: std::optional's interface, 8
+// bytes when empty): a goal's operation, an operation's tolerances, a
+// coordinate's lat/lon form. The texts of expressions and operations are
+// ShortString (16 bytes, inline up to 15 characters). Readers use them as
+// they would std::optional and std::string_view.
 #ifndef BIIMAPS_COMPILER_PLAN_H_
 #define BIIMAPS_COMPILER_PLAN_H_
 
@@ -23,6 +31,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "compiler/compact.h"
 #include "compiler/diagnostic.h"
 #include "compiler/geodesy.h"
 #include "compiler/source_loc.h"
@@ -61,9 +70,9 @@ struct Definition {
   enum class Kind : uint8_t { kNumber, kCoordinate };
   Kind kind = Kind::kNumber;
   std::string name;
-  double number = 0;            // kNumber
-  Vec3 coordinate;              // kCoordinate
-  std::optional<GeoPoint> geo;  // kCoordinate written as lat/lon
+  double number = 0;           // kNumber
+  Vec3 coordinate;             // kCoordinate
+  HeapOptional<GeoPoint> geo;  // kCoordinate written as lat/lon
   SourceLoc loc;
 };
 
@@ -78,7 +87,7 @@ struct Number {
 // (ref="target", or an inspect without a coordinate, inside the template).
 struct Coordinate {
   Vec3 value;
-  std::optional<GeoPoint> geo;  // written inline as lat/lon
+  HeapOptional<GeoPoint> geo;  // written inline as lat/lon
   uint32_t definition = kNone;
   bool target = false;
   SourceLoc loc;
@@ -104,7 +113,7 @@ struct Vehicle {
   double speed = 0;                       // m/s
   std::vector<std::string> capabilities;  // as written, duplicates removed
   Vec3 start;
-  std::optional<GeoPoint> start_geo;  // start written as lat/lon
+  HeapOptional<GeoPoint> start_geo;  // start written as lat/lon
   SourceLoc loc;
 };
 
@@ -134,18 +143,18 @@ struct Expr {
   uint32_t n = 0;                   // kAtLeast
   // kCompleted: the name as written and what it resolved to. For
   // ref="this", is_this is set and goal == owner.
-  std::string ref;
+  ShortString ref;
   GoalIndex goal = kNone;
   bool is_this = false;
   // kMessage: text is the message type, source the module (may be empty).
-  std::string text;
-  std::string source;
+  ShortString text;
+  ShortString source;
   // kVar: variable index (kNone if undeclared), comparison, operand.
   // Bools compare 0/1. value_text is the operand as written.
   uint32_t variable = kNone;
   CompareOp op = CompareOp::kEq;
   double value = 0;
-  std::string value_text;
+  ShortString value_text;
   // Set on expressions the front end made up (default conditions,
   // dependency ref="X" shorthand) so writers can leave them implicit.
   bool implicit = false;
@@ -207,9 +216,9 @@ struct Operation {
   std::optional<Coordinate> position;
   std::optional<Number> heading;
   std::optional<Number> speed;
-  std::optional<Coordinate> position_tolerance;
-  std::optional<Number> heading_tolerance;
-  std::string enable;
+  HeapOptional<Coordinate> position_tolerance;
+  HeapOptional<Number> heading_tolerance;
+  ShortString enable;
   std::optional<bool> absolute;
   std::optional<bool> local;
   std::optional<uint32_t> mode;
@@ -219,8 +228,8 @@ struct Operation {
   std::optional<double> duration;
   std::optional<double> radius;
   std::optional<double> range;
-  std::string action_type;
-  std::string capability;
+  ShortString action_type;
+  ShortString capability;
   std::vector<ActionParam> params;
 };
 
@@ -254,8 +263,8 @@ struct Goal {
   // made explicit (leaf: completed this; non-leaf: and of the non-floating
   // sub-goals) with Expr::implicit set. Floating goals: kNone.
   ExprIndex condition = kNone;
-  std::optional<Operation> operation;
-  std::vector<Code> suppressed;  // the suppress attribute
+  HeapOptional<Operation> operation;  // on the heap: most goals' one allocation
+  std::vector<Code> suppressed;       // the suppress attribute
   SourceLoc suppress_loc;
 };
 

@@ -169,7 +169,7 @@ class PlanBuilder::Impl {
   void StartGeoOrigin(const Attributes& attrs, const ElementSite& site);
   void ReadPoint(std::string_view element, const Attributes& attrs,
                  const ElementSite& site, bool tolerance, Vec3& out,
-                 std::optional<GeoPoint>& geo);
+                 HeapOptional<GeoPoint>& geo);
   bool ReadLatLon(std::string_view element, const Attributes& attrs,
                   const ElementSite& site, GeoPoint& out);
   void CheckRadius(std::string_view element, const Vec3& at,

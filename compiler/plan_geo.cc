@@ -60,7 +60,7 @@ bool PlanBuilder::Impl::ReadLatLon(std::string_view element,
 void PlanBuilder::Impl::ReadPoint(std::string_view element,
                                   const Attributes& attrs,
                                   const ElementSite& site, bool tolerance,
-                                  Vec3& out, std::optional<GeoPoint>& geo) {
+                                  Vec3& out, HeapOptional<GeoPoint>& geo) {
   out = {attrs.Double("x").value_or(0), attrs.Double("y").value_or(0),
          attrs.Double("z").value_or(0)};
   const bool has_lat = attrs.Get("lat").has_value();

@@ -110,6 +110,9 @@ class XmlWriter {
   void Attr(const char* name, const std::string& value) {
     p_.PushAttribute(name, value.c_str());
   }
+  void Attr(const char* name, const ShortString& value) {
+    p_.PushAttribute(name, value.c_str());
+  }
   void Attr(const char* name, double value) {
     p_.PushAttribute(name, NumberText(value).c_str());
   }
@@ -117,7 +120,7 @@ class XmlWriter {
     p_.PushAttribute(name, NumberText(value).c_str());
   }
   // A point as written: lat/lon (with z) when the author gave it so.
-  void Xyz(const Vec3& v, const std::optional<GeoPoint>& geo = std::nullopt) {
+  void Xyz(const Vec3& v, const HeapOptional<GeoPoint>& geo = std::nullopt) {
     if (geo) {
       Attr("lat", geo->lat);
       Attr("lon", geo->lon);

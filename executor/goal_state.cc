@@ -90,7 +90,7 @@ void GoalState::Watch(SlotIndex s) {
     var_watchers_[e.variable].push_back(s);
   } else if (e.kind == ExprKind::kMessage) {
     message_slots_.push_back(s);
-    message_by_type_[e.text].push_back(s);
+    message_by_type_[e.text.str()].push_back(s);
   }
 }
 
@@ -144,7 +144,7 @@ bool GoalState::Evaluate(SlotIndex s, uint8_t layer) const {
       return n != kNone && complete_[layer][n];
     }
     case ExprKind::kMessage:
-      return Received(e.text, e.source);
+      return Received(e.text.str(), e.source.str());
     case ExprKind::kVar:
       return e.variable < world_.size() &&
              Compare(world_[e.variable], e.op, e.value);

@@ -39,7 +39,7 @@ class CapabilityCheck {
       GoalIndex p = facts_.parent[g];
       uint64_t above = p != kNone && p < g ? need[p] : 0;
       need[g] = above;
-      const std::optional<Operation>& op = plan_.goals[g].operation;
+      const HeapOptional<Operation>& op = plan_.goals[g].operation;
       if (!op) continue;
       uint64_t own = 0;
       for (const std::string& cap : RequiredCapabilities(*op)) {
@@ -113,7 +113,7 @@ class CapabilityCheck {
   // The nearest ancestor whose operation needs a capability.
   GoalIndex PayloadAncestor(GoalIndex g) const {
     for (GoalIndex a = facts_.parent[g]; a != kNone; a = facts_.parent[a]) {
-      const std::optional<Operation>& op = plan_.goals[a].operation;
+      const HeapOptional<Operation>& op = plan_.goals[a].operation;
       if (op && !RequiredCapabilities(*op).empty()) return a;
     }
     return kNone;
@@ -184,7 +184,7 @@ class ParameterCheck {
   }
 
   void CheckGoal(GoalIndex g) {
-    const std::optional<Operation>& op = plan_.goals[g].operation;
+    const HeapOptional<Operation>& op = plan_.goals[g].operation;
     if (!op) return;
     g_ = g;
     op_ = &*op;

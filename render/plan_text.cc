@@ -22,7 +22,7 @@ namespace {
 
 // "(x, y, z)", or as the author wrote it in a georeferenced plan:
 // "(56.3857962°N, 4.1995953°W, 3)".
-std::string PointText(const Vec3& v, const std::optional<GeoPoint>& geo) {
+std::string PointText(const Vec3& v, const HeapOptional<GeoPoint>& geo) {
   if (geo) {
     return fmt::format("({}°{}, {}°{}, {})", NumberText(std::fabs(geo->lat)),
                        geo->lat < 0 ? 'S' : 'N',
@@ -168,16 +168,16 @@ std::string LeafText(const Plan& plan, const Expr& e) {
     case ExprKind::kCompleted:
       if (e.is_this) return "this";
       if (e.goal < plan.goals.size()) return plan.goals[e.goal].name;
-      return e.ref;
+      return e.ref.str();
     case ExprKind::kMessage:
-      return "message " + e.text +
-             (e.source.empty() ? "" : " from " + e.source);
+      return "message " + e.text.str() +
+             (e.source.empty() ? "" : " from " + e.source.str());
     case ExprKind::kVar: {
       std::string name = e.variable < plan.variables.size()
                              ? plan.variables[e.variable].name
-                             : (e.ref.empty() ? "?" : e.ref);
+                             : (e.ref.empty() ? "?" : e.ref.str());
       std::string value =
-          e.value_text.empty() ? NumberText(e.value) : e.value_text;
+          e.value_text.empty() ? NumberText(e.value) : e.value_text.str();
       return fmt::format("{} {} {}", name, CompareText(e.op), value);
     }
     case ExprKind::kAnd:

@@ -58,6 +58,11 @@ biimaps_test(compiler_xml_escape_test
   SOURCES xml_escape_test.cc
   LIBS biimaps_compiler)
 
+# The lean IR's value types (compiler/compact.h).
+biimaps_test(compiler_compact_test
+  SOURCES compact_test.cc
+  LIBS biimaps_compiler)
+
 # compiler/geodesy.h against GeographicLib's CartConvert (geographiclib-tools).
 biimaps_test(compiler_geodesy_test
   SOURCES geodesy_test.cc
