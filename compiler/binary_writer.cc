@@ -151,8 +151,8 @@ class Encoder {
   void Coord(BitWriter& w, const Coordinate& c);
   void Num(BitWriter& w, const Number& n);
 
-  void WSym(BitWriter& w, const std::string& s);
-  void WSym(BitWriter& w, const ShortString& s) { WSym(w, s.str()); }
+  // s must live in plan_ (symbols_ keeps a view of it).
+  void WSym(BitWriter& w, std::string_view s);
   void WNum(BitWriter& w, double v);
   void WCount(BitWriter& w, uint64_t n);
   void WIndex(BitWriter& w, uint64_t i, uint64_t size, uint32_t bits,
@@ -433,7 +433,7 @@ void Encoder::Section(bpl::Tag tag, BitWriter& w) {
 
 // ------------------------------------------------------------ helpers
 
-void Encoder::WSym(BitWriter& w, const std::string& s) {
+void Encoder::WSym(BitWriter& w, std::string_view s) {
   if (collecting_) {
     // Checked when first seen: later uses of the same string would only
     // repeat the (first-wins) error.
