@@ -151,7 +151,8 @@ class Encoder {
   void Coord(BitWriter& w, const Coordinate& c);
   void Num(BitWriter& w, const Number& n);
 
-  void WSym(BitWriter& w, const std::string& s);
+  // s must live in plan_ (symbols_ keeps a view of it).
+  void WSym(BitWriter& w, std::string_view s);
   void WNum(BitWriter& w, double v);
   void WCount(BitWriter& w, uint64_t n);
   void WIndex(BitWriter& w, uint64_t i, uint64_t size, uint32_t bits,
@@ -432,7 +433,7 @@ void Encoder::Section(bpl::Tag tag, BitWriter& w) {
 
 // ------------------------------------------------------------ helpers
 
-void Encoder::WSym(BitWriter& w, const std::string& s) {
+void Encoder::WSym(BitWriter& w, std::string_view s) {
   if (collecting_) {
     // Checked when first seen: later uses of the same string would only
     // repeat the (first-wins) error.
@@ -976,9 +977,9 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
       return Num(w, *op.heading_tolerance);
     case F::kEnable:
       if (op.enable.size() > 16 ||
-          op.enable.find_first_not_of("01") != std::string::npos) {
+          op.enable.view().find_first_not_of("01") != std::string::npos) {
         return Fail(fmt::format("enable '{}' is not 1 to 16 of '0' and '1'",
-                                op.enable));
+                                op.enable.view()));
       }
       w.Write(op.enable.size() - 1, bpl::kEnableLengthBits);
       for (char c : op.enable) w.WriteBool(c == '1');
