@@ -29,12 +29,9 @@
 #include "report/terminal.h"
 
 namespace biimaps::cli {
-using report::CountDiagnostics;
 using report::FileEntry;
 using report::LintReport;
-using report::PrintTextReport;
 using report::SourceCache;
-using report::Tally;
 
 namespace {
 

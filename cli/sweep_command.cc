@@ -178,7 +178,7 @@ std::vector<std::string> GridArgs(const SweepCommandOptions& o) {
   for (const std::string& m : o.world.messages) {
     args.push_back("--message=" + m);
   }
-  if (o.world.check_invariants) args.push_back("--check-invariants");
+  if (o.world.check_invariants) args.emplace_back("--check-invariants");
   if (o.world.comm_restore >= 0) {
     args.push_back(fmt::format("--comm-restore-at={}", o.world.comm_restore));
   }

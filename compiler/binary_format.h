@@ -80,14 +80,14 @@ inline constexpr uint16_t kKnownFlags = kFlagNames;
   X(kGeo, 12, "geo")                 /* present iff the plan has <geo-origin> */
 
 enum class Tag : uint8_t {
-#define BIIMAPS_BPL_TAG_ENUM(tag, number, name) tag = number,
+#define BIIMAPS_BPL_TAG_ENUM(tag, number, name) tag = (number),
   BIIMAPS_BPL_SECTIONS(BIIMAPS_BPL_TAG_ENUM)
 #undef BIIMAPS_BPL_TAG_ENUM
 };
 inline constexpr uint8_t kFirstTag = 1;
 inline constexpr uint8_t kLastTag = [] {
   uint8_t last = 0;
-#define BIIMAPS_BPL_TAG_LAST(tag, number, name) last = number;
+#define BIIMAPS_BPL_TAG_LAST(tag, number, name) last = (number);
   BIIMAPS_BPL_SECTIONS(BIIMAPS_BPL_TAG_LAST)
 #undef BIIMAPS_BPL_TAG_LAST
   return last;

@@ -763,7 +763,7 @@ bool Decoder::Shape(Cursor& c, const std::vector<uint32_t>& counts) {
       parent.children.push_back(i);
       if (--stack.back().left == 0) stack.pop_back();
     }
-    if (counts[3 * i] > 0) stack.push_back({i, counts[3 * i]});
+    if (counts[size_t{3} * i] > 0) stack.push_back({i, counts[size_t{3} * i]});
     while (!stack.empty() && stack.back().left == 0) stack.pop_back();
   }
   if (!stack.empty())

@@ -9,6 +9,7 @@
 #include <cfloat>
 #include <cmath>
 #include <optional>
+#include <ranges>
 #include <string_view>
 #include <system_error>
 #include <thread>
@@ -836,8 +837,8 @@ void Encoder::Tree(BitWriter& w, ExprIndex root) {
     }
     const Expr& e = plan_.exprs[i];
     Node(w, e);
-    for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
-      stack.emplace_back(*it, i);
+    for (const auto child : std::views::reverse(e.children)) {
+      stack.emplace_back(child, i);
     }
   }
 }

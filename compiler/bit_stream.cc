@@ -76,7 +76,7 @@ std::string BitReader::ReadBytes(uint64_t n) {
   if (pos_ % 8 == 0) {  // byte-aligned: one copy
     const auto* begin = reinterpret_cast<const char*>(bytes_.data()) + pos_ / 8;
     pos_ += 8 * n;
-    return std::string(begin, static_cast<size_t>(n));
+    return {begin, static_cast<size_t>(n)};
   }
   std::string out;
   out.reserve(n);  // bounded by the bytes that remain

@@ -74,7 +74,7 @@ class BitWriter {
   [[nodiscard]] uint64_t bit_count() const { return bits_; }
   [[nodiscard]] const std::vector<uint8_t>& bytes() const { return bytes_; }
   [[nodiscard]] std::string str() const {
-    return std::string(bytes_.begin(), bytes_.end());
+    return {bytes_.begin(), bytes_.end()};
   }
 
  private:

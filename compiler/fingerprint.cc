@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <ranges>
 #include <vector>
 
 namespace biimaps {
@@ -105,8 +106,8 @@ class FingerprintWriter {
       }
       const Expr& e = plan_.exprs[i];
       Node(e);
-      for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
-        stack.emplace_back(*it, i);
+      for (const auto child : std::views::reverse(e.children)) {
+        stack.emplace_back(child, i);
       }
     }
   }

@@ -27,8 +27,13 @@ inline void AdviseHugePages(const void* data, size_t bytes) {
   uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
   uintptr_t last = (begin + bytes) & ~(kHuge - 1);
   if (last <= first) return;
-  // The result is ignored on purpose: without huge pages nothing changes.
-  (void)madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+  // The first whole page as an offset from data, not a pointer made from
+  // an integer, so the compiler keeps its provenance. madvise changes no
+  // bytes, so casting away const is safe. The result is ignored on
+  // purpose: without huge pages nothing changes.
+  void* start =
+      const_cast<char*>(static_cast<const char*>(data)) + (first - begin);
+  (void)madvise(start, last - first, MADV_HUGEPAGE);
 #else
   (void)data;
   (void)bytes;

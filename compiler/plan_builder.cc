@@ -11,9 +11,6 @@
 
 namespace biimaps {
 
-using plan_builder_internal::Ctx;
-using plan_builder_internal::Frame;
-
 // ------------------------------------------------------------- dispatch
 
 namespace {

@@ -101,7 +101,7 @@ std::optional<std::string> RootElementName(std::string_view xml) {
 std::optional<std::string> FileRootElementName(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  std::string head(64 * 1024, '\0');
+  std::string head(size_t{64} * 1024, '\0');
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<size_t>(in.gcount()));
   return RootElementName(head);

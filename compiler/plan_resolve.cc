@@ -13,8 +13,6 @@
 
 namespace biimaps {
 
-using plan_builder_internal::Ctx;
-
 // -------------------------------------------------------------- phase 2
 
 std::optional<Plan> PlanBuilder::Impl::Finish(bool phase1_clean) {

@@ -56,7 +56,7 @@ class PositionMap {
     return offset_;
   }
 
-  SourceLoc LocOf(size_t offset) const {
+  [[nodiscard]] SourceLoc LocOf(size_t offset) const {
     offset = std::min(offset, text_.size());
     // The last line starting at or before offset.
     size_t lo = 0;
@@ -83,8 +83,8 @@ class PositionMap {
   }
 
   // Loc of `offset`, which is at or before `anchor` (at `anchor_offset`).
-  SourceLoc LocAtOrBefore(size_t offset, SourceLoc anchor,
-                          size_t anchor_offset) const {
+  [[nodiscard]] SourceLoc LocAtOrBefore(size_t offset, SourceLoc anchor,
+                                        size_t anchor_offset) const {
     if (anchor.line == 0 || anchor.line > starts_.size() ||
         offset < Start(anchor.line)) {
       return LocOf(offset);  // on an earlier line
@@ -94,8 +94,8 @@ class PositionMap {
 
   // Loc of `offset`, known to be on the same line as `anchor` at
   // `anchor_offset` and before it.
-  SourceLoc LocBefore(size_t offset, SourceLoc anchor,
-                      size_t anchor_offset) const {
+  [[nodiscard]] SourceLoc LocBefore(size_t offset, SourceLoc anchor,
+                                    size_t anchor_offset) const {
     uint32_t units = 0;
     if (anchor.line != 0 && anchor.line <= starts_.size() &&
         Ascii(anchor.line)) {

@@ -39,9 +39,15 @@ tidy_log=$(mktemp)
 if [ "${BIIMAPS_TIDY:-0}" = 1 ]; then
   stage "clang-tidy, in the background (nice 19)"
   # Its own session, so that an early exit stops it and every clang-tidy
-  # it started.
-  setsid nice -n 19 bash scripts/tidy.sh "${BIIMAPS_TIDY_BUILD_DIR:-build/tidy}" \
-    "$jobs" >"$tidy_log" 2>&1 &
+  # it started (by process group, below). With kernel autogroup scheduling
+  # (/proc/sys/kernel/sched_autogroup_enabled) a new session is a new
+  # scheduling group, which the kernel weighs against this one by the
+  # group's own nice value, not its processes': nice 19 alone would still
+  # take half the cores from the builds. So the new group's nice is set to
+  # 19 first (a no-op where /proc/self/autogroup is absent).
+  setsid bash -c 'echo 19 >/proc/self/autogroup 2>/dev/null || true
+    exec nice -n 19 bash scripts/tidy.sh "$@"' tidy \
+    "${BIIMAPS_TIDY_BUILD_DIR:-build/tidy}" "$jobs" >"$tidy_log" 2>&1 &
   tidy_pid=$!
   trap 'kill -- -"$tidy_pid" 2>/dev/null || true' EXIT
 else
