@@ -189,7 +189,7 @@ class XercesHandler : public xc::DefaultHandler {
   [[nodiscard]] const std::string& file() const { return file_; }
 
  private:
-  SourceLoc Here() const {
+  [[nodiscard]] SourceLoc Here() const {
     if (locator_ == nullptr) return {};
     return SourceLoc{static_cast<uint32_t>(locator_->getLineNumber()),
                      static_cast<uint32_t>(locator_->getColumnNumber())};
@@ -258,7 +258,8 @@ class XercesHandler : public xc::DefaultHandler {
     }
     ++open_depth_;
   }
-  std::optional<SourceLoc> OffendingChild(std::string_view message) const {
+  [[nodiscard]] std::optional<SourceLoc> OffendingChild(
+      std::string_view message) const {
     constexpr std::string_view kHead = "element '";
     constexpr std::string_view kTail = "' is not allowed for content model";
     size_t tail = message.find(kTail);

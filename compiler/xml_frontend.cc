@@ -122,8 +122,10 @@ std::optional<Plan> ParseUncapped(std::string_view xml, std::string file,
   PlanContent content(builder);
   // The schema's names as "did you mean" help on BIM002 (schema_hints.h).
   SchemaHintSink hinted(options.schema_xsd, sink);
-  XercesReader reader(file, positions, content, hinted, validate, cancel);
-  reader_ptr = &reader;
+  XercesReader reader(std::move(file), positions, content, hinted, validate,
+                      cancel);
+  // Read through builder_sink's reference; the analyzer misses that.
+  reader_ptr = &reader;  // NOLINT(clang-analyzer-deadcode.DeadStores)
   if (!reader.Run(xml, utf8.has_value(), options.schema_xsd)) {
     return std::nullopt;
   }

@@ -217,14 +217,14 @@ class Scanner {
     return SkipPast(i, "?>");
   }
 
-  size_t NameEnd(size_t from) const {
+  [[nodiscard]] size_t NameEnd(size_t from) const {
     size_t i = from;
     while (i < xml_.size() && !kEndsName[static_cast<unsigned char>(xml_[i])])
       ++i;
     return i;
   }
 
-  size_t SkipSpaces(size_t from) const {
+  [[nodiscard]] size_t SkipSpaces(size_t from) const {
     while (from < xml_.size() && IsSpace(xml_[from])) ++from;
     return from;
   }

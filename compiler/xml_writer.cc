@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <ranges>
 #include <vector>
 
 #include "compiler/binary_writer.h"
@@ -64,7 +65,7 @@ class Printer : public tinyxml2::XMLPrinter {
     static constexpr std::string_view kSpaces{
         "                                                                "
         "                                                                "};
-    static_assert(kSpaces.size() == 2 * kMaxIndent);
+    static_assert(kSpaces.size() == size_t{2} * kMaxIndent);
     if (depth > 0)
       out_.append(kSpaces.substr(
           0, 2 * static_cast<size_t>(std::min(depth, kMaxIndent))));
@@ -140,7 +141,7 @@ class XmlWriter {
   void OperationBody(const biimaps::Operation& op);
   void Coord(const char* element, const Coordinate& c);
   void Num(const char* element, const Number& n);
-  const std::string& GoalName(GoalIndex g) const {
+  [[nodiscard]] const std::string& GoalName(GoalIndex g) const {
     static const std::string kUnresolved;
     return g < plan_.goals.size() ? plan_.goals[g].name : kUnresolved;
   }
@@ -335,8 +336,8 @@ void XmlWriter::Tree(ExprIndex root) {
     const Expr& e = plan_.exprs[s.expr];
     OpenNode(e);
     stack.push_back({s.expr, kNone, true});
-    for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
-      stack.push_back({*it, s.expr, false});
+    for (const auto child : std::views::reverse(e.children)) {
+      stack.push_back({child, s.expr, false});
     }
   }
 }

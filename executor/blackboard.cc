@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <ranges>
 
 namespace biimaps::executor {
 
@@ -85,8 +86,7 @@ void Blackboard::SetCurrent(uint32_t v, NodeIndex n, uint32_t post,
       locked.push_back(a);
     }
   }
-  for (auto it = locked.rbegin(); it != locked.rend(); ++it) {
-    const NodeIndex a = *it;
+  for (const NodeIndex a : std::views::reverse(locked)) {
     const bool known =
         std::any_of(view.commits.begin(), view.commits.end(),
                     [&](const Commit& c) { return c.node == a; });

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <deque>
 #include <optional>
+#include <ranges>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -322,9 +323,8 @@ std::string AbstractFleet::WhyNot(uint32_t v, NodeIndex n) const {
     for (NodeIndex a = n; a != kNone; a = graph.node(a).parent) {
       path.push_back(a);
     }
-    for (auto it = path.rbegin(); it != path.rend(); ++it) {
-      if (b.state().Enabled(*it)) continue;
-      const NodeIndex a = *it;
+    for (const NodeIndex a : std::views::reverse(path)) {
+      if (b.state().Enabled(a)) continue;
       std::string names;
       for (NodeIndex m : WaitedOn(b, a, 3)) {
         names += (names.empty() ? "" : ", ") + GoalText(b, m);

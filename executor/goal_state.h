@@ -26,6 +26,7 @@
 #ifndef BIIMAPS_EXECUTOR_GOAL_STATE_H_
 #define BIIMAPS_EXECUTOR_GOAL_STATE_H_
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -173,8 +174,10 @@ class GoalState {
   EvaluationMode mode_;
   std::vector<bool> op_done_;
   std::vector<Assertion> asserted_;
-  std::vector<bool> cond_[2];
-  std::vector<bool> complete_[2];
+  // std::array rather than C arrays: clang names the index of an implicit
+  // copy of a C array __i0, which bugprone-reserved-identifier reports.
+  std::array<std::vector<bool>, 2> cond_;
+  std::array<std::vector<bool>, 2> complete_;
   std::vector<uint32_t> unmet_;    // false dependency/constraint roots
   std::vector<uint8_t> in_set_;    // 0 none, 1 candidates_, 2 floating_
   std::set<NodeIndex> available_;  // the leaves in either set, by node
