@@ -9,7 +9,6 @@
 #include <cfloat>
 #include <cmath>
 #include <optional>
-#include <ranges>
 #include <string_view>
 #include <system_error>
 #include <thread>
@@ -837,8 +836,8 @@ void Encoder::Tree(BitWriter& w, ExprIndex root) {
     }
     const Expr& e = plan_.exprs[i];
     Node(w, e);
-    for (const auto child : std::views::reverse(e.children)) {
-      stack.emplace_back(child, i);
+    for (size_t k = e.children.size(); k > 0; --k) {
+      stack.emplace_back(e.children[k - 1], i);
     }
   }
 }

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <ranges>
 #include <vector>
 
 namespace biimaps {
@@ -106,8 +105,8 @@ class FingerprintWriter {
       }
       const Expr& e = plan_.exprs[i];
       Node(e);
-      for (const auto child : std::views::reverse(e.children)) {
-        stack.emplace_back(child, i);
+      for (size_t k = e.children.size(); k > 0; --k) {
+        stack.emplace_back(e.children[k - 1], i);
       }
     }
   }

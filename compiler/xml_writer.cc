@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <ranges>
 #include <vector>
 
 #include "compiler/binary_writer.h"
@@ -336,8 +335,8 @@ void XmlWriter::Tree(ExprIndex root) {
     const Expr& e = plan_.exprs[s.expr];
     OpenNode(e);
     stack.push_back({s.expr, kNone, true});
-    for (const auto child : std::views::reverse(e.children)) {
-      stack.push_back({child, s.expr, false});
+    for (size_t k = e.children.size(); k > 0; --k) {
+      stack.push_back({e.children[k - 1], s.expr, false});
     }
   }
 }

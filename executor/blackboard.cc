@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <ranges>
 
 namespace biimaps::executor {
 
@@ -86,7 +85,8 @@ void Blackboard::SetCurrent(uint32_t v, NodeIndex n, uint32_t post,
       locked.push_back(a);
     }
   }
-  for (const NodeIndex a : std::views::reverse(locked)) {
+  for (size_t k = locked.size(); k > 0; --k) {
+    const NodeIndex a = locked[k - 1];
     const bool known =
         std::any_of(view.commits.begin(), view.commits.end(),
                     [&](const Commit& c) { return c.node == a; });

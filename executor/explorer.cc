@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <deque>
 #include <optional>
-#include <ranges>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -323,7 +322,8 @@ std::string AbstractFleet::WhyNot(uint32_t v, NodeIndex n) const {
     for (NodeIndex a = n; a != kNone; a = graph.node(a).parent) {
       path.push_back(a);
     }
-    for (const NodeIndex a : std::views::reverse(path)) {
+    for (size_t k = path.size(); k > 0; --k) {
+      const NodeIndex a = path[k - 1];
       if (b.state().Enabled(a)) continue;
       std::string names;
       for (NodeIndex m : WaitedOn(b, a, 3)) {

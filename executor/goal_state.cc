@@ -98,8 +98,8 @@ void GoalState::Watch(SlotIndex s) {
 // slot is evaluated once, children first, and changes propagate.
 void GoalState::InitContext(uint32_t context,
                             const std::vector<ExprIndex>& exprs) {
-  for (auto it = exprs.rbegin(); it != exprs.rend(); ++it) {
-    const ExprIndex expr = *it;
+  for (size_t k = exprs.size(); k > 0; --k) {
+    const ExprIndex expr = exprs[k - 1];
     const SlotIndex s = graph_.SlotOf(expr, context);
     Watch(s);
     for (uint8_t layer = 0; layer < 2; ++layer) {

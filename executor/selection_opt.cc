@@ -71,6 +71,7 @@ std::vector<NodeIndex> Blackboard::MissionCandidates(uint32_t v,
                : graph().node(a.second).id < graph().node(b.second).id;
   });
   std::vector<NodeIndex> out;
+  out.reserve(near.size());
   for (const auto& c : near) out.push_back(c.second);
   return out;
 }

@@ -116,8 +116,8 @@ void Series(const Frame& f, const std::vector<const EfficiencyCell*>& cells,
     band += fmt::format("{:.1f},{:.1f} ", f.X(c->comm),
                         f.Y(std::min(c->mean + c->half_width, f.y_max)));
   }
-  for (auto it = cells.rbegin(); it != cells.rend(); ++it) {
-    const EfficiencyCell* cell = *it;
+  for (size_t k = cells.size(); k > 0; --k) {
+    const EfficiencyCell* cell = cells[k - 1];
     band += fmt::format("{:.1f},{:.1f} ", f.X(cell->comm),
                         f.Y(std::max(cell->mean - cell->half_width, 0.0)));
   }

@@ -83,6 +83,7 @@ std::string Clock(double t) {
 
 std::vector<std::string> FleetNames(const Plan& plan, uint32_t n) {
   std::vector<std::string> names;
+  names.reserve(n);
   for (uint32_t v = 0; v < n; ++v) names.push_back(plan.fleet[v].name);
   return names;
 }

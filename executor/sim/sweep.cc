@@ -83,6 +83,7 @@ void RunTasks(const Plan& plan, const SweepSpec& spec, std::vector<Task>& tasks,
   jobs = static_cast<unsigned>(
       std::min<size_t>(jobs, std::max<size_t>(tasks.size(), 1)));
   std::vector<std::thread> threads;
+  threads.reserve(jobs);
   for (unsigned j = 0; j < jobs; ++j) threads.emplace_back(work);
   while (progress && done.load() < tasks.size()) {
     progress(done.load(), tasks.size());
