@@ -22,9 +22,8 @@ InvariantChecker::InvariantChecker(const Plan& plan, const FrameLayout& layout,
                                   : 0) {}
 
 double InvariantChecker::ConvergenceBound(size_t items) const {
-  const auto frames =
-      static_cast<double>((items + per_frame_ - 1) / per_frame_);
-  return (frames + 1) * period_s_ + 2 * step_s_;
+  const size_t frames = (items + per_frame_ - 1) / per_frame_;  // rounded up
+  return (static_cast<double>(frames) + 1) * period_s_ + 2 * step_s_;
 }
 
 std::string InvariantChecker::Goal(const Blackboard& board, NodeIndex n) const {
@@ -88,7 +87,7 @@ std::optional<std::string> InvariantChecker::CheckIds(const Blackboard& board) {
     checked_nodes_.resize(self + 1, 0);
   }
   const GoalGraph& g = board.graph();
-  for (NodeIndex n = static_cast<NodeIndex>(checked_nodes_[self]); n < g.size();
+  for (auto n = static_cast<NodeIndex>(checked_nodes_[self]); n < g.size();
        ++n) {
     if (!seen_ids_[self].insert(g.node(n).id).second) {
       return fmt::format("allocated goal id {} twice ('{}')", g.node(n).id,

@@ -58,8 +58,9 @@ class InvariantChecker {
                                    uint64_t step, double t);
 
  private:
-  std::optional<std::string> CheckRunning(const Blackboard& board) const;
-  std::optional<std::string> CheckLocks(
+  [[nodiscard]] std::optional<std::string> CheckRunning(
+      const Blackboard& board) const;
+  [[nodiscard]] std::optional<std::string> CheckLocks(
       const Blackboard& board, std::span<const Blackboard* const> boards) const;
   std::optional<std::string> CheckIds(const Blackboard& board);
   std::optional<std::string> CheckConvergence(
