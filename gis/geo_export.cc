@@ -47,9 +47,9 @@ std::vector<Vec3> Hull(std::vector<Vec3> p) {
   if (p.size() < 3) return {};
   std::vector<Vec3> h(2 * p.size());
   size_t k = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && Cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
+  for (const Vec3& q : p) {
+    while (k >= 2 && Cross(h[k - 2], h[k - 1], q) <= 0) --k;
+    h[k++] = q;
   }
   for (size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
     while (k >= t && Cross(h[k - 2], h[k - 1], p[i - 1]) <= 0) --k;
@@ -213,7 +213,7 @@ std::string GeoJsonGeometry(const Feature& f, const GeoFrame& frame) {
 std::string GeoJson(const Plan& plan, const std::vector<Feature>& features,
                     const GeoFrame& frame) {
   std::string out =
-      fmt::format("{{\"type\":\"FeatureCollection\",\"name\":{},\"features\":[",
+      fmt::format(R"({{"type":"FeatureCollection","name":{},"features":[)",
                   Json(plan.name));
   for (size_t i = 0; i < features.size(); ++i) {
     const Feature& f = features[i];
@@ -334,7 +334,7 @@ std::string ExportPlanGeometry(const Plan& plan, const GeoFrame& frame,
 std::string ExportTracks(const Plan& plan, const executor::sim::RunResult& run,
                          const GeoFrame& frame) {
   std::string out =
-      fmt::format("{{\"type\":\"FeatureCollection\",\"name\":{},\"features\":[",
+      fmt::format(R"({{"type":"FeatureCollection","name":{},"features":[)",
                   Json(plan.name + " tracks"));
   for (size_t v = 0; v < run.tracks.size(); ++v) {
     std::vector<executor::sim::TrackSample> track = run.tracks[v];

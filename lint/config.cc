@@ -33,7 +33,7 @@ class ConfigReader {
   ConfigReader(std::string path, DiagnosticSink& sink)
       : path_(std::move(path)), sink_(sink) {}
 
-  bool ok() const { return found_.empty(); }
+  [[nodiscard]] bool ok() const { return found_.empty(); }
 
   // toml++ keeps a table's keys sorted, not in the file's order: the
   // findings go out sorted by place, as every other phase reports them.

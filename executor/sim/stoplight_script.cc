@@ -142,7 +142,7 @@ void SplitRun(const Plan& plan, const std::vector<Unit>& units, size_t first,
   for (uint32_t v : who) speeds += plan.fleet[v].speed;
   double start = 0;
   for (size_t u = first; u < last; ++u) {
-    const double size = static_cast<double>(units[u].leaves.size());
+    const auto size = static_cast<double>(units[u].leaves.size());
     const double middle = start + size / 2;
     start += size;
     double bound = 0;
