@@ -45,7 +45,7 @@ if [ "${BIIMAPS_TIDY:-0}" = 1 ]; then
   # group's own nice value, not its processes': nice 19 alone would still
   # take half the cores from the builds. So the new group's nice is set to
   # 19 first (a no-op where /proc/self/autogroup is absent).
-  setsid bash -c 'echo 19 >/proc/self/autogroup 2>/dev/null || true
+  setsid bash -c 'echo 19 2>/dev/null >/proc/self/autogroup || true
     exec nice -n 19 bash scripts/tidy.sh "$@"' tidy \
     "${BIIMAPS_TIDY_BUILD_DIR:-build/tidy}" "$jobs" >"$tidy_log" 2>&1 &
   tidy_pid=$!
