@@ -837,8 +837,8 @@ void Encoder::Tree(BitWriter& w, ExprIndex root) {
     }
     const Expr& e = plan_.exprs[i];
     Node(w, e);
-    for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
-      stack.emplace_back(*it, i);
+    for (size_t k = e.children.size(); k > 0; --k) {
+      stack.emplace_back(e.children[k - 1], i);
     }
   }
 }

@@ -105,8 +105,8 @@ class FingerprintWriter {
       }
       const Expr& e = plan_.exprs[i];
       Node(e);
-      for (auto it = e.children.rbegin(); it != e.children.rend(); ++it) {
-        stack.emplace_back(*it, i);
+      for (size_t k = e.children.size(); k > 0; --k) {
+        stack.emplace_back(e.children[k - 1], i);
       }
     }
   }

@@ -91,8 +91,8 @@ void Blackboard::SetCurrent(uint32_t v, NodeIndex n, uint32_t post,
       locked.push_back(a);
     }
   }
-  for (auto it = locked.rbegin(); it != locked.rend(); ++it) {
-    const NodeIndex a = *it;
+  for (size_t k = locked.size(); k > 0; --k) {
+    const NodeIndex a = locked[k - 1];
     const bool known =
         std::any_of(view.commits.begin(), view.commits.end(),
                     [&](const Commit& c) { return c.node == a; });

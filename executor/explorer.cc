@@ -322,9 +322,9 @@ std::string AbstractFleet::WhyNot(uint32_t v, NodeIndex n) const {
     for (NodeIndex a = n; a != kNone; a = graph.node(a).parent) {
       path.push_back(a);
     }
-    for (auto it = path.rbegin(); it != path.rend(); ++it) {
-      if (b.state().Enabled(*it)) continue;
-      const NodeIndex a = *it;
+    for (size_t k = path.size(); k > 0; --k) {
+      const NodeIndex a = path[k - 1];
+      if (b.state().Enabled(a)) continue;
       std::string names;
       for (NodeIndex m : WaitedOn(b, a, 3)) {
         names += (names.empty() ? "" : ", ") + GoalText(b, m);
