@@ -578,7 +578,8 @@ Json TextEdit(const FeatureContext& c, size_t begin, size_t end,
   return {{"range", RangeOfBytes(c, begin, end)}, {"newText", text}};
 }
 
-Json QuickFix(const FeatureContext& c, const std::string& title, Json edit) {
+Json QuickFix(const FeatureContext& c, const std::string& title,
+              const Json& edit) {
   return {{"title", title},
           {"kind", "quickfix"},
           {"isPreferred", true},
@@ -661,7 +662,7 @@ std::optional<Json> FixFor(const FeatureContext& c, const Diagnostic& d,
     std::string indent(element.begin - line_begin, ' ');
     std::string skeleton = "\n" + indent + "  <constraint><var name=\"" +
                            (vars.empty() ? "" : EscapeXml(vars[0])) +
-                           "\" op=\"eq\" value=\"true\"/></constraint>";
+                           R"(" op="eq" value="true"/></constraint>)";
     return QuickFix(c, "Add a <constraint> skeleton",
                     TextEdit(c, at, at, skeleton));
   }

@@ -33,16 +33,18 @@ class SchemaReader {
   }
 
  private:
-  uint32_t FirstRoot() const {
+  [[nodiscard]] uint32_t FirstRoot() const {
     for (uint32_t r : outline_.roots) {
       if (outline_.elements[r].name == "xs:schema") return r;
     }
     return outline_.roots.front();
   }
 
-  const XmlElement& At(uint32_t i) const { return outline_.elements[i]; }
+  [[nodiscard]] const XmlElement& At(uint32_t i) const {
+    return outline_.elements[i];
+  }
 
-  uint32_t Child(uint32_t parent, std::string_view name) const {
+  [[nodiscard]] uint32_t Child(uint32_t parent, std::string_view name) const {
     for (uint32_t c : At(parent).children) {
       if (At(c).name == name) return c;
     }
@@ -51,7 +53,7 @@ class SchemaReader {
 
   // The whitespace-collapsed text of the xs:documentation under
   // xs:annotation of `e`, or "".
-  std::string Doc(uint32_t e) const {
+  [[nodiscard]] std::string Doc(uint32_t e) const {
     uint32_t annotation = Child(e, "xs:annotation");
     if (annotation == kNoElement) return "";
     uint32_t doc = Child(annotation, "xs:documentation");

@@ -27,8 +27,10 @@
 
 namespace biimaps::lsp {
 
-// One item of the main thread's queue.
-struct Incoming {
+// One item of the main thread's queue. (clang-tidy 14 reports that its
+// implicit special members may throw where they must not: the moves,
+// which are noexcept for every member, nlohmann::json's included.)
+struct Incoming {  // NOLINT(bugprone-exception-escape)
   enum class Kind { kMessage, kBadBody, kEnd, kDeepResult };
   Kind kind = Kind::kEnd;
   Json message;

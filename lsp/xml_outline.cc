@@ -49,7 +49,7 @@ class Scanner {
     return true;
   }
 
-  size_t NameEnd(size_t i) const {
+  [[nodiscard]] size_t NameEnd(size_t i) const {
     while (i < text_.size() && IsNameChar(text_[i])) ++i;
     return i;
   }

@@ -18,7 +18,7 @@ namespace {
 // are all but straight, and this keeps their small curvature.
 constexpr int kSamples = 24;
 constexpr std::string_view kLabelAttributes =
-    "class=\"graticule-label\" font-size=\"10\" fill=\"#7f8c8d\"";
+    R"(class="graticule-label" font-size="10" fill="#7f8c8d")";
 
 // The view's extent in lat/lon: the corners and edge midpoints of the
 // world box, converted.

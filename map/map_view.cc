@@ -108,7 +108,7 @@ std::string FeatureShapes(const Projection& p, const GoalFeature& f) {
         Num(x), Num(y), Num(std::max(p.Length(f.radius), 3.0)));
   }
   if (f.kind == OpKind::kInspect) {
-    return fmt::format("<path class=\"inspect\" d=\"M{} {}l5 5l-5 5l-5 -5z\"/>",
+    return fmt::format(R"(<path class="inspect" d="M{} {}l5 5l-5 5l-5 -5z"/>)",
                        Num(x), Num(y - 5));
   }
   return WaypointShapes(p, f);
@@ -154,17 +154,16 @@ std::string TemplateShapes(const PlanGeometry& geometry, const Projection& p) {
 
 std::string LaunchShapes(const Plan& plan, const Projection& p) {
   std::string out;
-  for (size_t v = 0; v < plan.fleet.size(); ++v) {
-    const Vec3& at = plan.fleet[v].start;
+  for (const Vehicle& vehicle : plan.fleet) {
+    const Vec3& at = vehicle.start;
     const double x = p.X(at.x), y = p.Y(at.y);
     out += fmt::format(
         "<g class=\"launch-point\" data-vehicle=\"{}\"><title>{} launch</title>"
         "<path class=\"launch\" d=\"M{} {}l5 9h-10z\"/></g>\n",
-        EscapeXml(plan.fleet[v].name), EscapeXml(plan.fleet[v].name), Num(x),
-        Num(y - 6));
+        EscapeXml(vehicle.name), EscapeXml(vehicle.name), Num(x), Num(y - 6));
     // Left of the triangle: goal labels go to the right of their points.
-    out += Text(x - 7, y + 4, plan.fleet[v].name,
-                "class=\"label\" text-anchor=\"end\"");
+    out +=
+        Text(x - 7, y + 4, vehicle.name, R"(class="label" text-anchor="end")");
   }
   return out;
 }
@@ -207,7 +206,7 @@ std::string NorthArrow(const Projection& p) {
 }  // namespace
 
 Projection FitProjection(const Box& bounds) {
-  return Projection(bounds, kMapPx, kMargin, kTitlePx);
+  return {bounds, kMapPx, kMargin, kTitlePx};
 }
 
 std::vector<MapLayer> PlanLayers(const Plan& plan, const PlanGeometry& geometry,
@@ -247,7 +246,7 @@ MapLayer LabelLayer(const Plan& plan, const PlanGeometry& geometry,
               const bool left = p.X(at.x) > p.left() + p.width_px() * 0.75;
               out += Text(p.X(at.x) + (left ? -6 : 6), p.Y(at.y) - 6, text,
                           "class=\"label" + SeverityClass(marks, f.goal) +
-                              (left ? "\" text-anchor=\"end\"" : "\""));
+                              (left ? R"(" text-anchor="end")" : "\""));
             }
             return out;
           }};
@@ -331,7 +330,7 @@ std::string WriteMapSvg(const Plan& plan, const MapOptions& options) {
   for (const MapLayer& overlay : options.overlays)
     page.layers.push_back(overlay);
   page.layers.push_back(LabelLayer(plan, geometry, marks));
-  page.notes.push_back(
+  page.notes.emplace_back(
       plan.geo_origin
           ? "plan metres from the <geo-origin>, x east, y north, with the "
             "WGS84 lat/lon grid; tracks as the executor flies them"

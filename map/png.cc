@@ -32,7 +32,7 @@ Status Failed(std::string what, GError* error = nullptr) {
     what += std::string(": ") + error->message;
     g_error_free(error);
   }
-  return Status(StatusCode::kRenderError, std::move(what));
+  return {StatusCode::kRenderError, std::move(what)};
 }
 
 }  // namespace

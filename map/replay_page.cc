@@ -64,8 +64,8 @@ std::string Symbol(ReplayEvent::Kind kind, double x, double y,
   const std::string X = Num(x), Y = Num(y);
   switch (kind) {
     case ReplayEvent::Kind::kMineFound:
-      return fmt::format("<circle cx=\"{}\" cy=\"{}\" r=\"5\" fill=\"{}\"/>", X,
-                         Y, c);
+      return fmt::format(R"(<circle cx="{}" cy="{}" r="5" fill="{}"/>)", X, Y,
+                         c);
     case ReplayEvent::Kind::kTargetDiscovered:
       return fmt::format(
           "<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"none\" "
@@ -147,9 +147,9 @@ std::string VehicleKey(const Plan& plan, const Replay& replay,
   std::string out;
   for (uint32_t v = 0; v < replay.tracks.size(); ++v) {
     const double y = p.top() + 16 + 16 * static_cast<double>(v);
-    out += fmt::format(
-        "<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"8\" fill=\"{}\"/>",
-        Num(p.left() + 10), Num(y - 8), Colour(v));
+    out +=
+        fmt::format(R"(<rect x="{}" y="{}" width="12" height="8" fill="{}"/>)",
+                    Num(p.left() + 10), Num(y - 8), Colour(v));
     out += Text(p.left() + 28, y, plan.fleet[v].name, "class=\"label\"");
   }
   return out;

@@ -127,21 +127,17 @@ std::string MarkdownText(std::string_view text) {
   bool in_code = false;
   for (char c : text) {
     if (c == '`') in_code = !in_code;
-    if (in_code || c == '`') {
-      out += c;
-    } else if (c == '<') {
-      out += "&lt;";
-    } else if (c == '>') {
-      out += "&gt;";
-    } else if (c == '&') {
-      out += "&amp;";
-    } else if (c == '*' || c == '_' || c == '|' || c == '[' || c == ']' ||
-               c == '\\') {
-      out += '\\';
-      out += c;
-    } else {
-      out += c;
+    if (!in_code && c != '`') {
+      if (c == '<' || c == '>' || c == '&') {
+        out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : "&amp;";
+        continue;
+      }
+      if (c == '*' || c == '_' || c == '|' || c == '[' || c == ']' ||
+          c == '\\') {
+        out += '\\';
+      }
     }
+    out += c;
   }
   return out;
 }

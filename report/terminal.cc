@@ -60,12 +60,12 @@ std::string EscapeControls(std::string_view text) {
   out.reserve(text.size() + 16);
   for (size_t i = 0; i < text.size();) {
     const auto b = static_cast<unsigned char>(text[i]);
-    if (b < 0x20 || b == 0x7F) {
-      out += fmt::format("\\x{:02X}", b);
-      ++i;
-    } else if (b < 0x80) {
+    if (b >= 0x20 && b < 0x7F) {
       out.push_back(text[i++]);
-    } else if (const size_t n = SequenceAt(text, i); n == 0) {
+      continue;
+    }
+    // A control character, or a byte that starts no UTF-8 sequence.
+    if (const size_t n = b < 0x80 ? 0 : SequenceAt(text, i); n == 0) {
       out += fmt::format("\\x{:02X}", b);
       ++i;
     } else if (n == 2 && b == 0xC2 &&

@@ -12,16 +12,14 @@
 # Both builds compile biimaps' own code with -Werror (BIIMAPS_WERROR);
 # third-party headers come from system include directories, where neither
 # compiler warns.
-# With BIIMAPS_TIDY=1, clang-tidy (scripts/tidy.sh) runs beside the
-# stages, at the lowest CPU priority, so it takes only the cores the stages
-# leave idle; its findings fail the run at the end. It checks only the
-# files whose content key (scripts/tidy_keys.py: the file, every repository
-# header it includes, .clang-tidy, the flags) is not in
-# scripts/tidy-verified.txt, the keys of a run that found them clean: on a
-# change, the changed files and every file that includes a changed header.
-# It is off by default while that list does not cover the tree (each file
-# it does not cover costs about 20 s of CPU; docs/design.md, "Static
-# checks").
+# clang-tidy (scripts/tidy.sh) runs beside the stages, at the lowest CPU
+# priority, so it takes only the cores the stages leave idle; its findings
+# fail the run at the end. It checks only the files whose content key
+# (scripts/tidy_keys.py: the file, every repository header it includes,
+# .clang-tidy, the flags) is not in scripts/tidy-verified.txt, the keys of
+# a run that found them clean: on a change, the changed files and every
+# file that includes a changed header (each costs about 20 s of CPU;
+# docs/design.md, "Static checks"). BIIMAPS_TIDY=0 skips it.
 # BIIMAPS_SANITIZE_STAGE=0 skips stages 2 and 3 (for a quick local run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,7 +34,7 @@ jobs=$(nproc)
 build=${BIIMAPS_BUILD_DIR:-build/test}
 
 tidy_log=$(mktemp)
-if [ "${BIIMAPS_TIDY:-0}" = 1 ]; then
+if [ "${BIIMAPS_TIDY:-1}" = 1 ]; then
   stage "clang-tidy, in the background (nice 19)"
   # Its own session, so that an early exit stops it and every clang-tidy
   # it started (by process group, below). With kernel autogroup scheduling
@@ -51,7 +49,7 @@ if [ "${BIIMAPS_TIDY:-0}" = 1 ]; then
   tidy_pid=$!
   trap 'kill -- -"$tidy_pid" 2>/dev/null || true' EXIT
 else
-  echo "clang-tidy: not run (BIIMAPS_TIDY=1 runs it)" >"$tidy_log"
+  echo "clang-tidy: not run (BIIMAPS_TIDY=0)" >"$tidy_log"
   tidy_pid=
 fi
 
