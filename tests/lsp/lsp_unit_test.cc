@@ -95,7 +95,9 @@ TEST(PositionTest, LineMapMatchesACountOfEveryCharacter) {
   const std::string long_line(300, 'x');
   const std::vector<std::string> texts = {
       "ab\ncd\n\nefghijklmnop\n",
-      "a\xC3\xA9b\n" + long_line + "\xF0\x9F\x98\x80" + long_line + "\nz",
+      "a\xC3\xA9"
+      "b\n" +
+          long_line + "\xF0\x9F\x98\x80" + long_line + "\nz",
       "a\r\nb\rc\n\xC3\xA9" + long_line + "\xC3\xA9\r\n",
       long_line + "\n" + long_line,
   };
