@@ -91,7 +91,7 @@ check_one() {
 export -f check_one
 status=0
 : >"$build/tidy-clean.txt"
-xargs -P "$jobs" -L 1 bash -c 'check_one "$0" "$1" "'"$build"'"' <"$todo" ||
+xargs -r -P "$jobs" -L 1 bash -c 'check_one "$0" "$1" "'"$build"'"' <"$todo" ||
   status=$?
 # A clean verdict is cached under the key the file has now: one edited
 # while clang-tidy ran (its key changed) is left to the next run.
@@ -122,7 +122,9 @@ fi
 # our code; a finding is a "file:line:col: warning|error:" line.
 log=$build/clang-tidy.log
 cat "$logs"/*.log >"$log" 2>/dev/null || : >"$log"
-cpu=$(cat "$logs"/*.log.cpu 2>/dev/null |
+# No .cpu file when nothing was checked: cat's failure must not end the
+# script under pipefail.
+cpu=$({ cat "$logs"/*.log.cpu 2>/dev/null || true; } |
       awk '{ s += $1 + $2 } END { printf "%.0f", s / 60 }')
 echo "clang-tidy: $(wc -l <"$todo") files checked in ${cpu:-0} CPU-minutes"
 findings=$(grep -E '^[^ ]+:[0-9]+:[0-9]+: (warning|error):' "$log" | sort -u || true)
