@@ -117,13 +117,6 @@ TEST(SchemaShortcutTest, DecidesEveryValueAsXercesDoes) {
   EXPECT_FALSE(DecideAttributeValue("vehicle", "priority", "5").has_value());
 }
 
-std::string ReadPlan(const std::string& name) {
-  std::ifstream in(std::string(BIIMAPS_SOURCE_DIR) + "/plans/" + name);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // The number attributes are decided where their form is plain and left to
 // the schema otherwise; where decided, as xerces decides. Each is tried in
 // a real plan that has it, its first occurrence replaced.
@@ -170,7 +163,7 @@ TEST(SchemaShortcutTest, DecidesPlainNumbersAsXercesDoes) {
                                           std::string(31, '9')};
   for (const auto& [attribute, file] : where) {
     ASSERT_TRUE(IsDoubleAttribute(attribute)) << attribute;
-    const std::string text = ReadPlan(file);
+    const std::string text = testing::ReadSourceFile("plans/" + file);
     const std::string key = " " + attribute + "=\"";
     const size_t begin = text.find(key);
     ASSERT_NE(begin, std::string::npos) << attribute << " in " << file;

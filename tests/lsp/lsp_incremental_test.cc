@@ -18,30 +18,10 @@
 #include "lsp/analysis.h"
 #include "lsp/incremental.h"
 #include "lsp/xml_outline.h"
+#include "tests/lsp/lsp_test_util.h"
 
 namespace biimaps::lsp {
 namespace {
-
-std::string ReadPlan(const std::string& name) {
-  std::ifstream in(std::string(BIIMAPS_SOURCE_DIR) + "/plans/" + name);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Render(const std::vector<Diagnostic>& diagnostics) {
-  std::ostringstream out;
-  for (const Diagnostic& d : diagnostics) {
-    out << CodeName(d.code) << ' ' << static_cast<int>(d.severity) << ' '
-        << d.file << ':' << d.loc.line << ':' << d.loc.column << ' '
-        << d.message << " | " << d.help << '\n';
-    for (const Note& n : d.notes) {
-      out << "  " << n.file << ':' << n.loc.line << ':' << n.loc.column << ' '
-          << n.message << '\n';
-    }
-  }
-  return out.str();
-}
 
 std::string Render(const XmlOutline& outline) {
   std::ostringstream out;
@@ -73,7 +53,8 @@ std::string Render(const NameIndex& names) {
 void ExpectSame(const Analysis& incremental, const Analysis& fresh,
                 const std::string& what) {
   SCOPED_TRACE(what);
-  EXPECT_EQ(Render(incremental.diagnostics), Render(fresh.diagnostics));
+  EXPECT_EQ(testing::RenderDiagnostics(incremental.diagnostics),
+            testing::RenderDiagnostics(fresh.diagnostics));
   EXPECT_EQ(incremental.linted, fresh.linted);
   EXPECT_EQ(incremental.plan != nullptr, fresh.plan != nullptr);
   if (incremental.plan && fresh.plan) {
@@ -141,7 +122,7 @@ std::string Edit(const std::string& text, const std::string& original,
 }
 
 void RunEdits(const std::string& plan, uint64_t seed, int edits) {
-  const std::string original = ReadPlan(plan);
+  const std::string original = testing::ReadSourceFile("plans/" + plan);
   ASSERT_FALSE(original.empty()) << plan;
   Draws draws(seed);
   std::string text = original;

@@ -25,27 +25,6 @@
 namespace biimaps::lsp {
 namespace {
 
-std::string ReadSource(const std::string& path) {
-  std::ifstream in(std::string(BIIMAPS_SOURCE_DIR) + "/" + path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Render(const std::vector<Diagnostic>& diagnostics) {
-  std::ostringstream out;
-  for (const Diagnostic& d : diagnostics) {
-    out << CodeName(d.code) << ' ' << static_cast<int>(d.severity) << ' '
-        << d.file << ':' << d.loc.line << ':' << d.loc.column << ' '
-        << d.message << " | " << d.help << '\n';
-    for (const Note& n : d.notes) {
-      out << "  " << n.file << ':' << n.loc.line << ':' << n.loc.column << ' '
-          << n.message << '\n';
-    }
-  }
-  return out.str();
-}
-
 // The plan as the decompiler writes it, and its fingerprint (which covers
 // what the XML leaves out, such as ids).
 std::string Render(const std::shared_ptr<const Plan>& plan) {
@@ -125,7 +104,8 @@ std::string OneDigitPriorities(std::string text) {
 }
 
 int RunEdits(const std::string& path, uint64_t seed, int edits) {
-  const std::string original = OneDigitPriorities(ReadSource(path));
+  const std::string original =
+      OneDigitPriorities(testing::ReadSourceFile(path));
   EXPECT_FALSE(original.empty()) << path;
   Editor editor(original, seed);
   std::string text = original;
@@ -138,7 +118,8 @@ int RunEdits(const std::string& path, uint64_t seed, int edits) {
     patched += analysis.plan_patched ? 1 : 0;
     const Analysis fresh = Analyze(text, path);
     SCOPED_TRACE(path + " after edit " + std::to_string(k));
-    EXPECT_EQ(Render(analysis.diagnostics), Render(fresh.diagnostics));
+    EXPECT_EQ(testing::RenderDiagnostics(analysis.diagnostics),
+              testing::RenderDiagnostics(fresh.diagnostics));
     EXPECT_EQ(Render(analysis.plan), Render(fresh.plan));
     EXPECT_EQ(analysis.linted, fresh.linted);
     EXPECT_EQ(analysis.goal_at, fresh.goal_at);
@@ -167,24 +148,27 @@ TEST(PlanPatchTest, RandomEditsMatchAFreshAnalysis) {
 // finding but names the new priority.
 TEST(PlanPatchTest, RerunsTheChecksThatReadPriorities) {
   const std::string path = "tests/data/lint/bim404-floating-shadowed.xml";
-  const std::string text = ReadSource(path);
+  const std::string text = testing::ReadSourceFile(path);
   const size_t at = text.find("priority=\"9\"");
   ASSERT_NE(at, std::string::npos);
   std::string next = text;
   next[at + 10] = '3';
   Analysis before = Analyze(text, path);
-  ASSERT_NE(Render(before.diagnostics).find("(priority 9)"), std::string::npos);
+  ASSERT_NE(testing::RenderDiagnostics(before.diagnostics).find("(priority 9)"),
+            std::string::npos);
   const Analysis after = Reanalyze(std::move(before), text, next, path, {});
   EXPECT_TRUE(after.plan_patched);
-  EXPECT_NE(Render(after.diagnostics).find("(priority 3)"), std::string::npos);
-  EXPECT_EQ(Render(after.diagnostics), Render(Analyze(next, path).diagnostics));
+  EXPECT_NE(testing::RenderDiagnostics(after.diagnostics).find("(priority 3)"),
+            std::string::npos);
+  EXPECT_EQ(testing::RenderDiagnostics(after.diagnostics),
+            testing::RenderDiagnostics(Analyze(next, path).diagnostics));
 }
 
 // What does not take the patch: a priority of another length, an invalid
 // one, the <targets> priority, and a name.
 TEST(PlanPatchTest, TakesOnlySameLengthGoalPriorityEdits) {
   const std::string path = "tests/data/lint/bim404-floating-shadowed.xml";
-  const std::string text = ReadSource(path);
+  const std::string text = testing::ReadSourceFile(path);
   auto patched = [&](const std::string& from, const std::string& to) {
     std::string next = text;
     const size_t at = next.find(from);
@@ -208,8 +192,8 @@ TEST(PlanPatchTest, TakesOnlySameLengthGoalPriorityEdits) {
 // Over the protocol: the diagnostics published after each edit are the
 // bytes a server that analyses every version from scratch publishes.
 TEST(PlanPatchTest, PublishesWhatAFromScratchServerPublishes) {
-  const std::string text =
-      OneDigitPriorities(ReadSource("plans/harbour-inspection.xml"));
+  const std::string text = OneDigitPriorities(
+      testing::ReadSourceFile("plans/harbour-inspection.xml"));
   const std::string uri = "file:///plan-patch-test/harbour.xml";
   std::vector<Json> script = {testing::Initialize(), testing::Open(uri, text)};
   Editor editor(text, 21);

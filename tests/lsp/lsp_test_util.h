@@ -5,12 +5,14 @@
 #define BIIMAPS_TESTS_LSP_LSP_TEST_UTIL_H_
 
 #include <condition_variable>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <streambuf>
 #include <string>
 #include <vector>
 
+#include "compiler/diagnostic.h"
 #include "lsp/json_rpc.h"
 #include "lsp/server.h"
 
@@ -86,6 +88,30 @@ struct Session {
     return out;
   }
 };
+
+// The bytes of `path`, relative to the source tree ("plans/x.xml").
+inline std::string ReadSourceFile(const std::string& path) {
+  std::ifstream in(std::string(BIIMAPS_SOURCE_DIR) + "/" + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Diagnostics as text, every field and note, for comparing two analyses.
+inline std::string RenderDiagnostics(
+    const std::vector<Diagnostic>& diagnostics) {
+  std::ostringstream out;
+  for (const Diagnostic& d : diagnostics) {
+    out << CodeName(d.code) << ' ' << static_cast<int>(d.severity) << ' '
+        << d.file << ':' << d.loc.line << ':' << d.loc.column << ' '
+        << d.message << " | " << d.help << '\n';
+    for (const Note& n : d.notes) {
+      out << "  " << n.file << ':' << n.loc.line << ':' << n.loc.column << ' '
+          << n.message << '\n';
+    }
+  }
+  return out.str();
+}
 
 inline std::vector<Json> ParseFrames(const std::string& bytes) {
   std::istringstream in(bytes);
