@@ -2,11 +2,11 @@
 // Small value types that keep the plan IR (compiler/plan.h) lean, so a plan
 // of a million goals costs little more than its file (docs/performance.md,
 // "Memory"):
-//  - HeapOptional<T>: an optional T kept on the heap, 8 bytes when empty. It
-//  has
-//    std::optional's interface (has_value, *, ->, emplace, reset, = value,
-//    = std::nullopt) and its value semantics (deep copy, compare by value),
-//    so a field that is usually absent changes type and not its readers.
+//  - HeapOptional<T>: an optional T kept on the heap, 8 bytes when empty.
+//    It has std::optional's interface (has_value, *, ->, emplace, reset,
+//    = value, = std::nullopt) and its value semantics (deep copy, compare
+//    by value), so a field that is usually absent changes type and not its
+//    readers.
 //  - ShortString: a string of 16 bytes, its characters inline up to 15 and
 //    on the heap past that, for the short, usually empty texts of
 //    expressions and operations. It reads as a std::string_view and is
@@ -27,18 +27,17 @@
 
 namespace biimaps {
 
+// The converting constructors of both types are implicit on purpose: they
+// stand in for std::optional<T> and std::string fields, whose readers and
+// writers assign and pass plain values.
 template <class T>
 class HeapOptional {
  public:
   HeapOptional() = default;
-  HeapOptional(std::nullopt_t /*none*/) {
-  }                             // NOLINT(google-explicit-constructor)
-  HeapOptional(const T& value)  // NOLINT(google-explicit-constructor)
-      : p_(std::make_unique<T>(value)) {}
-  HeapOptional(T&& value)  // NOLINT(google-explicit-constructor)
-      : p_(std::make_unique<T>(std::move(value))) {}
-  HeapOptional(
-      const std::optional<T>& value)  // NOLINT(google-explicit-constructor)
+  HeapOptional(std::nullopt_t /*none*/) {}
+  HeapOptional(const T& value) : p_(std::make_unique<T>(value)) {}
+  HeapOptional(T&& value) : p_(std::make_unique<T>(std::move(value))) {}
+  HeapOptional(const std::optional<T>& value)
       : p_(value ? std::make_unique<T>(*value) : nullptr) {}
   HeapOptional(const HeapOptional& other)
       : p_(other.p_ ? std::make_unique<T>(*other.p_) : nullptr) {}
@@ -110,13 +109,9 @@ class ShortString {
   static constexpr size_t kInline = 15;
 
   ShortString() { Clear(); }
-  ShortString(std::string_view s) {  // NOLINT(google-explicit-constructor)
-    Set(s);
-  }
-  ShortString(const char* s)  // NOLINT(google-explicit-constructor)
-      : ShortString(std::string_view(s)) {}
-  ShortString(const std::string& s)  // NOLINT(google-explicit-constructor)
-      : ShortString(std::string_view(s)) {}
+  ShortString(std::string_view s) { Set(s); }
+  ShortString(const char* s) : ShortString(std::string_view(s)) {}
+  ShortString(const std::string& s) : ShortString(std::string_view(s)) {}
   ShortString(const ShortString& other) : ShortString(other.view()) {}
   ShortString(ShortString&& other) noexcept : u_(other.u_) { other.Clear(); }
   ~ShortString() { Free(); }
@@ -171,9 +166,7 @@ class ShortString {
   [[nodiscard]] char operator[](size_t i) const { return data()[i]; }
   [[nodiscard]] std::string_view view() const { return {data(), size()}; }
   [[nodiscard]] std::string str() const { return std::string(view()); }
-  operator std::string_view() const {  // NOLINT(google-explicit-constructor)
-    return view();
-  }
+  operator std::string_view() const { return view(); }
 
   friend bool operator==(const ShortString& a, const ShortString& b) {
     return a.view() == b.view();
