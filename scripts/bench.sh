@@ -3,16 +3,27 @@
 # Runs every benchmark and writes out/bench/ (docs/performance.md explains
 # the numbers). One command:
 #
-#   bash scripts/bench.sh [--sizes "1000 10000 100000 1000000"] [--runs N]
-#                         [--pairs K] [--quick] [--targets] [--no-build]
+#   bash scripts/bench.sh [--targets] [--rounds K] [--big-rounds K]
+#                         [--startup-rounds K] [--no-1m] [--quick]
+#                         [--sizes "1000 10000 100000 1000000"] [--runs N]
+#                         [--no-build]
 #
-#   --sizes   goal counts of the generated plans (tools/plangen, seed 1)
-#   --runs    hyperfine runs per command (default 5; 2 for files > 50 MB)
-#   --pairs   A/B pairs per ratio of the targets table (default 5)
-#   --quick   sizes 1000 10000, 3 runs and 3 pairs, the targets
-#             table one size down: a smoke test of the script
-#   --targets only the targets table (docs/performance.md, "Against the
-#             targets"): scripts/bench_targets.py on plans of 1k-1M goals
+#   --targets   only the targets table (docs/performance.md, "Against the
+#               targets"): scripts/bench_targets.py, written to
+#               out/bench/targets.md
+#   --rounds    paired rounds of the targets rows at 100k goals and below
+#               (default 5; --pairs is the same)
+#   --big-rounds  paired rounds of the 1M rows (default 3: each 1M run is
+#               about 20 s of CPU)
+#   --startup-rounds  rounds of the start-up row (default 30)
+#   --no-1m     leave out 1M goals (the peak RSS and growth rows, and the
+#               1M plan of the whole-commands tables)
+#   --quick     sizes 1000 10000, 3 runs and rounds, the targets table one
+#               size down: a smoke test of the script
+#   --sizes     goal counts of the whole-commands tables (tools/plangen,
+#               seed 1)
+#   --runs      hyperfine runs per command there (default 5; 2 for files
+#               > 50 MB)
 #   --no-build  use the binaries already in the build directory
 # Environment: BIIMAPS_BENCH_BUILD_DIR (default build/bench), a Release
 # build with BIIMAPS_BUILD_BENCHMARKS=ON.
@@ -29,11 +40,11 @@
 #  2. whole commands with hyperfine, `xmllint --noout --schema` beside
 #     `biimaps lint` on the same files: lint, compile, decompile,
 #     render -T dot at every size; one sim run and the 900-run sweep on
-#     plans/mcm-4auv.xml;
-#  3. wall, user and system time and peak memory of each command once more
-#     with GNU time (/usr/bin/time);
-#  4. the targets table: each comparison as paired A/B ratios from one run
-#     (scripts/bench_targets.py says how), with the load before and after.
+#     plans/mcm-4auv.xml (median wall with min-max);
+#  3. peak memory of each command with GNU time (/usr/bin/time);
+#  4. the targets table: every comparison as per-round ratios of commands
+#     run in the same rounds, the order alternating (scripts/pairing.py,
+#     used by scripts/bench_targets.py), with the load before and after.
 # out/bench/results.md collects them in tables (the targets table first);
 # the raw JSON sits beside it.
 set -euo pipefail
@@ -41,7 +52,8 @@ cd "$(dirname "$0")/.."
 
 sizes="1000 10000 100000 1000000"
 runs=5
-pairs=5
+target_opts=()
+no_1m=0
 quick=""
 targets_only=0
 build_it=1
@@ -49,8 +61,11 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --sizes) sizes="$2"; shift 2 ;;
     --runs) runs="$2"; shift 2 ;;
-    --pairs) pairs="$2"; shift 2 ;;
-    --quick) sizes="1000 10000"; runs=3; quick="--quick"; shift ;;
+    --rounds|--pairs) target_opts+=(--rounds "$2"); shift 2 ;;
+    --big-rounds) target_opts+=(--big-rounds "$2"); shift 2 ;;
+    --startup-rounds) target_opts+=(--startup-rounds "$2"); shift 2 ;;
+    --no-1m) no_1m=1; target_opts+=(--no-1m); shift ;;
+    --quick) sizes="1000 10000"; runs=3; quick="--quick"; target_opts+=(--quick); shift ;;
     --targets) targets_only=1; shift ;;
     --no-build) build_it=0; shift ;;
     *) echo "bench: unknown option $1 (see the head of scripts/bench.sh)" >&2; exit 2 ;;
@@ -62,8 +77,10 @@ build=${BIIMAPS_BENCH_BUILD_DIR:-build/bench}
 out=out/bench
 mkdir -p "$out/plans"
 if [ "$build_it" = 1 ]; then
+  launcher=()
+  if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DBIIMAPS_BUILD_TESTS=OFF \
-    -DBIIMAPS_BUILD_BENCHMARKS=ON >/dev/null
+    -DBIIMAPS_BUILD_BENCHMARKS=ON "${launcher[@]}" >/dev/null
   cmake --build "$build" -j"$(nproc)" --target biimaps plangen xsdcheck pipeline_bench hostile_bench
 fi
 bin=$build/cli/biimaps
@@ -85,6 +102,10 @@ mcm=plans/mcm-4auv.xml
 if [ "$targets_only" = 1 ]; then sizes=""; fi
 target_sizes="1000 10000 100000 1000000"
 [ -n "$quick" ] && target_sizes="1000 10000 100000"
+if [ "$no_1m" = 1 ]; then
+  target_sizes=${target_sizes% 1000000}
+  sizes=$(tr ' ' '\n' <<<"$sizes" | grep -vx 1000000 | tr '\n' ' ' || true)
+fi
 for n in $target_sizes; do
   f=$out/plans/plan-$n.xml
   if [ ! -f "$f" ] || [ "$build/tools/plangen" -nt "$f" ]; then
@@ -92,7 +113,7 @@ for n in $target_sizes; do
   fi
 done
 targets() {
-  python3 scripts/bench_targets.py --build "$build" --out "$out" --pairs "$pairs" $quick
+  python3 scripts/bench_targets.py --build "$build" --out "$out" "${target_opts[@]}"
 }
 if [ "$targets_only" = 1 ]; then
   targets
@@ -180,61 +201,37 @@ python3 - "$out" <<'PY'
 import json, os, sys
 
 out = sys.argv[1]
-rows = {}  # (size, label) -> dict
+rss = {}  # (size, label) -> (file bytes, peak RSS in MiB)
 with open(os.path.join(out, "time.tsv")) as f:
     for line in f:
         size, size_bytes, label, wall, user, sys_, kb = line.rstrip("\n").split("\t")
-        rows[(size, label)] = dict(bytes=int(size_bytes), rss_mb=int(kb) / 1024.0)
-order = []
+        rss[(size, label)] = (int(size_bytes), int(kb) / 1024.0)
+rows = []
 for name in sorted(os.listdir(out)):
     if not (name.startswith("commands-") and name.endswith(".json")):
         continue
     size = name[len("commands-"):-len(".json")]
     with open(os.path.join(out, name)) as f:
-        for r in json.load(f)["results"]:
-            row = rows.setdefault((size, r["command"]), {})
-            row.update(mean=r["mean"], sd=r["stddev"] or 0.0, user=r["user"], sys=r["system"])
-            order.append((size, r["command"]))
-
-def key(k):
-    size, _ = k
-    return (size == "mcm", int(size) if size.isdigit() else 0)
+        rows += [(size, r) for r in json.load(f)["results"]]
+rows.sort(key=lambda row: (row[0] == "mcm", int(row[0]) if row[0].isdigit() else 0))
 
 lines = []
 with open(os.path.join(out, "machine.txt")) as f:
     lines += ["```", f.read().rstrip(), "```", ""]
 with open(os.path.join(out, "targets.md")) as f:
     lines += [f.read().rstrip(), ""]
-lines += ["## Whole commands (hyperfine mean of the runs; peak memory from GNU time)", "",
-          "| goals | file | command | wall (s) | user (s) | sys (s) | peak RSS (MB) | RSS / file |",
-          "|---:|---:|---|---:|---:|---:|---:|---:|"]
-for k in sorted(set(order), key=lambda k: (key(k), order.index(k))):
-    r = rows[k]
-    size, label = k
-    mb = r.get("bytes", 0) / 1e6
-    ratio = r.get("rss_mb", 0) * 1024 * 1024 / r["bytes"] if r.get("bytes") else 0
+# hyperfine runs one command's runs one after the other, so these rows
+# are not paired: compare commands in the targets table, not here.
+lines += ["## Whole commands (hyperfine: median wall (min–max) of n runs; peak RSS from GNU time, one run)", "",
+          "| goals | file | command | n | wall (s) | mean user + sys (s) | peak RSS (MiB) | RSS / file |",
+          "|---:|---:|---|---:|---|---:|---:|---:|"]
+for size, r in rows:
+    size_bytes, mib = rss.get((size, r["command"]), (0, 0.0))
+    ratio = f"{mib * 2**20 / size_bytes:.1f}×" if size.isdigit() and size_bytes else "—"
     goals = f"{int(size):,}" if size.isdigit() else size
-    lines.append(f"| {goals} | {mb:.1f} MB | {label} | {r['mean']:.3f} ± {r['sd']:.3f} | "
-                 f"{r['user']:.3f} | {r['sys']:.3f} | {r.get('rss_mb', 0):.0f} | {ratio:.1f}× |")
-sizes = sorted({s for s, _ in rows if s.isdigit()}, key=int)
-lines += ["", "## biimaps lint against xmllint --schema (same file, same run)", "",
-          "| goals | lint wall (s) | xmllint wall (s) | wall ratio | lint CPU (s) | xmllint CPU (s) | CPU ratio |",
-          "|---:|---:|---:|---:|---:|---:|---:|"]
-for s in sizes:
-    a, b = rows.get((s, "biimaps lint")), rows.get((s, "xmllint --schema"))
-    if a and b and "mean" in a and "mean" in b:
-        ca, cb = a["user"] + a["sys"], b["user"] + b["sys"]
-        lines.append(f"| {int(s):,} | {a['mean']:.3f} | {b['mean']:.3f} | {a['mean'] / b['mean']:.2f} | "
-                     f"{ca:.3f} | {cb:.3f} | {ca / cb:.2f} |")
-lines += ["", "## Scaling: time of the next size over this size (target ≤ 12× per 10×)", "",
-          "| command | from | to | wall | CPU |", "|---|---:|---:|---:|---:|"]
-labels = ["biimaps lint", "xmllint --schema", "biimaps compile", "biimaps decompile", "biimaps render -T dot"]
-for label in labels:
-    for lo, hi in zip(sizes, sizes[1:]):
-        a, b = rows.get((lo, label)), rows.get((hi, label))
-        if a and b and "mean" in a and "mean" in b:
-            lines.append(f"| {label} | {int(lo):,} | {int(hi):,} | {b['mean'] / a['mean']:.1f}× | "
-                         f"{(b['user'] + b['sys']) / (a['user'] + a['sys']):.1f}× |")
+    lines.append(f"| {goals} | {size_bytes / 1e6:.1f} MB | {r['command']} | {len(r['times'])} | "
+                 f"{r['median']:.3f} ({r['min']:.3f}–{r['max']:.3f}) | "
+                 f"{r['user'] + r['system']:.3f} | {mib:.0f} | {ratio} |")
 pipeline = os.path.join(out, "pipeline.json")
 if os.path.exists(pipeline):
     with open(pipeline) as f:

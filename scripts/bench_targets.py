@@ -5,233 +5,287 @@
 scripts/bench.sh calls this after it has built the binaries and generated
 the plans; it can also be run alone:
 
-  python3 scripts/bench_targets.py --build build/bench --out out/bench \
-      [--pairs K] [--quick]
+  python3 scripts/bench_targets.py --build build/bench --out out/bench \\
+      [--rounds K] [--big-rounds K] [--startup-rounds K] [--no-1m] [--quick]
 
-How each row is measured (docs/performance.md, "How the figures are
-taken"):
-  - A comparison is a paired A/B ratio: one pair is one hyperfine call that
-    times A and B back to back (the order alternating between pairs), so
-    both sides of a ratio see the same machine state; the row gives the
-    median of the K pair ratios with their min-max.
+Every row is measured with scripts/pairing.py (docs/performance.md, "How
+the figures are taken"):
+  - Commands that are compared run in the same rounds, the order reversed
+    every other round; a ratio row is the median of the per-round ratios
+    with their min-max and n, the number of rounds.
   - An absolute time is the median with its min-max over the runs.
-  - Peak memory comes from GNU time (%M), a median over the runs.
-  - Sizes are exact: the same input gives the same bytes.
-  - The load average is read before and after each row and printed with it.
-Writes OUT/targets.md and OUT/targets.json.
+  - Peak RSS is GNU time's %M of the same runs.
+  - Sizes are exact: the same input gives the same bytes (n = 1).
+  - The load average is read before and after each group of rounds.
+Writes OUT/targets.md (the table, then every command's own figures) and
+OUT/targets.json (every sample).
 """
 import argparse
+import dataclasses
 import json
 import os
-import statistics
 import subprocess
 import sys
 import tempfile
 
-
-def load():
-    with open("/proc/loadavg") as f:
-        return float(f.read().split()[0])
+from pairing import loadavg, paired, run, spread
+from sim_scaling import sim_commands
 
 
-def spread(values, fmt="{:.2f}"):
-    """'median (min-max)' of values."""
-    med = statistics.median(values)
-    return (fmt.format(med) + " (" + fmt.format(min(values)) + "–" +
-            fmt.format(max(values)) + ")")
-
-
-def hyperfine(commands, runs, warmup):
-    """Times each (label, argv) `runs` times with hyperfine; returns
-    {label: {times, wall: their median, cpu: mean user+sys}}."""
-    with tempfile.NamedTemporaryFile(suffix=".json") as out:
-        argv = ["hyperfine", "-N", "--style", "none", "--runs", str(runs),
-                "--warmup", str(warmup), "--export-json", out.name]
-        for label, cmd in commands:
-            argv += ["-n", label, " ".join(cmd)]
-        subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
-        with open(out.name) as f:
-            results = json.load(f)["results"]
-    return {r["command"]: dict(times=r["times"], wall=statistics.median(r["times"]),
-                               cpu=r["user"] + r["system"])
-            for r in results}
-
-
-def paired(a, b, pairs, runs=1, warmup=0):
-    """K pair ratios a/b (wall and CPU); a and b are (label, argv)."""
-    wall, cpu, a_wall, b_wall = [], [], [], []
-    for k in range(pairs):
-        order = [a, b] if k % 2 == 0 else [b, a]
-        t = hyperfine(order, runs, warmup)
-        wall.append(t[a[0]]["wall"] / t[b[0]]["wall"])
-        cpu.append(t[a[0]]["cpu"] / t[b[0]]["cpu"])
-        a_wall.append(t[a[0]]["wall"])
-        b_wall.append(t[b[0]]["wall"])
-    return dict(wall=wall, cpu=cpu, a=a_wall, b=b_wall)
-
-
-def peak_rss(cmd, runs):
-    """Median peak RSS in bytes over runs (GNU time %M is in KiB)."""
-    values = []
-    for _ in range(runs):
-        with tempfile.NamedTemporaryFile(mode="r", suffix=".txt") as out:
-            subprocess.run(["/usr/bin/time", "-o", out.name, "-f", "%M"] + cmd,
-                           check=True, stdout=subprocess.DEVNULL,
-                           stderr=subprocess.DEVNULL)
-            values.append(int(out.read().split()[-1]) * 1024)
-    return values
-
-
-def compressed_size(tool, path):
-    data = subprocess.run(tool + ["-c", path], check=True,
-                          stdout=subprocess.PIPE).stdout
-    return len(data)
+def verdict(values, target):
+    """'met' when every value is within target, 'median met' when the
+    median is and the worst is not, else 'not met'."""
+    med, _, hi, _ = spread(values)
+    if hi <= target:
+        return "met"
+    return "median met" if med <= target else "not met"
 
 
 class Table:
     def __init__(self):
         self.rows = []
+        self.rounds = {}  # group -> pairing.Rounds
 
-    def add(self, measure, value, target, how, before, after, raw):
-        self.rows.append(dict(measure=measure, value=value, target=target,
-                              how=how, load=f"{before:.1f}–{after:.1f}",
-                              raw=raw))
-        print(f"bench_targets: {measure}: {value} (load {before:.1f}–{after:.1f})",
-              file=sys.stderr)
+    def add(self, measure, values, target, limit, notes, load, digits=2):
+        med, lo, hi, n = spread(values)
+        value = (f"{med:.{digits}f}" if n == 1 else
+                 f"{med:.{digits}f} ({lo:.{digits}f}–{hi:.{digits}f})")
+        row = dict(measure=measure, value=value, n=n, target=target,
+                   met=verdict(values, limit) if limit is not None else "—",
+                   notes=notes, load=load, values=values)
+        self.rows.append(row)
+        print(f"bench_targets: {measure}: {value}, n {n}, {row['met']} "
+              f"(load {load})", file=sys.stderr, flush=True)
+
+    def skip(self, measure, target, why):
+        self.rows.append(dict(measure=measure, value="not run", n=0,
+                              target=target, met="—", notes=why, load="",
+                              values=[]))
 
     def markdown(self):
-        lines = ["| measure | this run | target | how | load |",
-                 "|---|---|---|---|---|"]
+        lines = ["| measure | median (min–max) | n | target | met | notes | load |",
+                 "|---|---|---:|---|---|---|---|"]
         for r in self.rows:
-            lines.append(f"| {r['measure']} | {r['value']} | {r['target']} | "
-                         f"{r['how']} | {r['load']} |")
+            lines.append(f"| {r['measure']} | {r['value']} | {r['n']} | "
+                         f"{r['target']} | {r['met']} | {r['notes']} | {r['load']} |")
         return "\n".join(lines)
+
+    def commands_markdown(self):
+        """Every command's own wall, CPU and peak RSS, per group of rounds."""
+        lines = ["| rounds | command | n | wall (s) | CPU (s) | peak RSS (MiB) | load |",
+                 "|---|---|---:|---|---|---|---|"]
+        for group, r in self.rounds.items():
+            for name in r.order:
+                rss = r.values(name, "rss")
+                rss_text = fmt_s(rss, 1, 2**-20) if min(rss) > 0 else "—"
+                lines.append(f"| {group} | {name} | {len(rss)} | "
+                             f"{fmt_s(r.values(name), 3)} | "
+                             f"{fmt_s(r.values(name, 'cpu'), 3)} | {rss_text} | "
+                             f"{r.load()} |")
+        return "\n".join(lines)
+
+    def json(self):
+        return dict(rows=self.rows, rounds={
+            g: dict(load_before=r.load_before, load_after=r.load_after,
+                    samples={n: [dict(dataclasses.asdict(s), stdout=None)
+                                 for s in v] for n, v in r.samples.items()})
+            for g, r in self.rounds.items()})
+
+
+def fmt_s(values, digits, scale=1.0):
+    med, lo, hi, _ = spread([v * scale for v in values])
+    return f"{med:.{digits}f} ({lo:.{digits}f}–{hi:.{digits}f})"
+
+
+def goals(n):
+    return f"{int(n) // 1000}k" if int(n) < 1000000 else f"{int(n) // 1000000}M"
+
+
+class Bench:
+    """The binaries, the plans and the scratch directory of one run."""
+
+    def __init__(self, args):
+        self.bin = os.path.join(args.build, "cli", "biimaps")
+        self.xsdcheck = os.path.join(args.build, "tools", "xsdcheck")
+        self.xsd = "schema/biimaps.xsd"
+        self.big, self.huge = ("10000", "100000") if args.quick else ("100000", "1000000")
+        self.plan = {n: os.path.join(args.out, "plans", f"plan-{n}.xml")
+                     for n in ("1000", "10000", self.big, self.huge)}
+        self.scratch = tempfile.mkdtemp(prefix="bench-targets-")
+
+    def lint(self, f):
+        return [self.bin, "lint", f]
+
+    def xmllint(self, f):
+        return ["xmllint", "--noout", "--schema", self.xsd, f]
+
+    def bpl(self, n, tag=""):
+        return os.path.join(self.scratch, f"plan-{n}{tag}.bpl")
+
+    def compile(self, n, tag="", extra=()):
+        return [self.bin, "compile", self.plan[n], *extra, "-o", self.bpl(n, tag)]
+
+    def decompile(self, n):
+        return [self.bin, "decompile", self.bpl(n), "-o",
+                os.path.join(self.scratch, f"back-{n}.xml")]
+
+
+def against_yardsticks(b, t, rounds):
+    """lint at 100k against xmllint and against xerces' validating parse
+    alone, all three in the same rounds."""
+    f = b.plan[b.big]
+    r = paired([("lint", b.lint(f)), ("xmllint", b.xmllint(f)),
+                ("xsdcheck", [b.xsdcheck, "--no-content-handler", b.xsd, f])],
+               rounds, warmup=1)
+    t.rounds[f"{goals(b.big)}: lint, xmllint, xsdcheck"] = r
+    t.add(f"lint {goals(b.big)} / `xmllint --noout --schema`, wall",
+          r.ratios("lint", "xmllint"), "≤ 0.40", 0.40,
+          f"CPU {fmt_s(r.ratios('lint', 'xmllint', 'cpu'), 2)}", r.load())
+    t.add(f"lint {goals(b.big)} / xerces validating parse alone "
+          "(`xsdcheck --no-content-handler`), wall",
+          r.ratios("lint", "xsdcheck"), "≤ 1.10", 1.10,
+          f"CPU {fmt_s(r.ratios('lint', 'xsdcheck', 'cpu'), 2)}", r.load())
+
+
+def growth(b, t, rounds):
+    """Peak RSS at 1M and growth 100k -> 1M, from the same rounds: each
+    command at both sizes, GNU time around every run."""
+    subprocess.run(b.compile(b.big), check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(b.compile(b.huge), check=True, stdout=subprocess.DEVNULL)
+    commands = []
+    for n in (b.huge, b.big):
+        commands += [(f"lint {goals(n)}", b.lint(b.plan[n])),
+                     (f"compile {goals(n)}", b.compile(n, "-out")),
+                     (f"decompile {goals(n)}", b.decompile(n))]
+    r = paired(commands, rounds, rss=True)
+    t.rounds[f"{goals(b.big)} and {goals(b.huge)}: lint, compile, decompile"] = r
+    size = os.path.getsize(b.plan[b.huge])
+    for cmd in ("lint", "compile"):
+        t.add(f"peak RSS / file size, {cmd} {goals(b.huge)}",
+              [v / size for v in r.values(f"{cmd} {goals(b.huge)}", "rss")],
+              "≤ 2.5", 2.5, f"file {size / 2**20:.0f} MiB", r.load())
+    for cmd in ("lint", "compile", "decompile"):
+        for what, label in (("wall", "wall"), ("cpu", "CPU")):
+            t.add(f"growth {goals(b.big)} → {goals(b.huge)}, {cmd}, {label}",
+                  r.ratios(f"{cmd} {goals(b.huge)}", f"{cmd} {goals(b.big)}", what),
+                  "≤ 10.5", 10.5, "", r.load(), digits=1)
+
+
+def compressed_size(tool, path):
+    return len(subprocess.run(tool + ["-c", path], check=True,
+                              stdout=subprocess.PIPE).stdout)
+
+
+def sizes(b, t):
+    before = loadavg()[0]
+    subprocess.run(b.compile(b.big), check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(b.compile(b.big, "-stripped", ["--strip-names"]), check=True,
+                   stdout=subprocess.DEVNULL)
+    full = os.path.getsize(b.bpl(b.big))
+    stripped = os.path.getsize(b.bpl(b.big, "-stripped"))
+    f = b.plan[b.big]
+    xz = compressed_size(["xz", "-9"], f)
+    gz = compressed_size(["gzip", "-9"], f)
+    zst = compressed_size(["zstd", "-19", "-q"], f)
+    load = f"{before:.1f}–{loadavg()[0]:.1f}"
+    t.add(f"stripped `.bpl` / `xz -9` of the XML, {goals(b.big)}", [stripped / xz],
+          "≤ 0.5", 0.5, f"{stripped:,} / {xz:,} bytes; / gzip -9 {stripped / gz:.2f}, "
+          f"/ zstd -19 {stripped / zst:.2f}", load)
+    t.add(f"full `.bpl` / `xz -9` of the XML, {goals(b.big)}", [full / xz],
+          "≤ 1.0", 1.0, f"{full:,} / {xz:,} bytes; / gzip -9 {full / gz:.2f}, "
+          f"/ zstd -19 {full / zst:.2f}", load)
+
+
+def render(b, t, runs):
+    svg = os.path.join(b.scratch, "plan.svg")
+    r = paired([("render -T svg 10k", [b.bin, "render", b.plan["10000"], "-T",
+                                       "svg", "-o", svg])], runs, rss=True)
+    t.rounds["10k: render -T svg"] = r
+    t.add("`render -T svg`, 10k goals, wall (s)", r.values("render -T svg 10k"),
+          "≤ 5 s", 5.0,
+          f"CPU {fmt_s(r.values('render -T svg 10k', 'cpu'), 2)} s, peak RSS "
+          f"{fmt_s(r.values('render -T svg 10k', 'rss'), 0, 2**-20)} MiB", r.load())
+
+
+def simulated_hours(sample):
+    return json.loads(sample.stdout)["time_s"] / 3600.0
+
+
+def sim(b, t, rounds, hours):
+    """Wall per simulated hour of the 10k-goal plan over the 1k-goal plan
+    (scripts/sim_scaling.py's runs), paired round by round."""
+    plans = {n: b.plan[n] for n in ("1000", "10000")}
+    for h in hours:
+        r = paired(sim_commands([("sim", b.bin)], plans, int(3600 * h)), rounds,
+                   warmup=1, keep_stdout=True, ok=(0, 1))
+        t.rounds[f"1k and 10k: sim {h:g} h"] = r
+        ratios = [(x.wall / simulated_hours(x)) / (y.wall / simulated_hours(y))
+                  for x, y in zip(r.samples["sim@10000"], r.samples["sim@1000"])]
+        cpu = [(x.cpu / simulated_hours(x)) / (y.cpu / simulated_hours(y))
+               for x, y in zip(r.samples["sim@10000"], r.samples["sim@1000"])]
+        sim_h = simulated_hours(r.samples["sim@10000"][0])
+        t.add(f"sim wall per simulated hour, 10k / 1k goals, `--max-time` {h:g} h",
+              ratios, "≤ 3", 3.0,
+              f"CPU {fmt_s(cpu, 2)}; 10k simulated {sim_h:.2f} h, 1k "
+              f"{simulated_hours(r.samples['sim@1000'][0]):.2f} h", r.load())
+
+
+def startup(b, t, rounds):
+    small = "plans/loch-earn.xml"
+    r = paired([("lint loch-earn", b.lint(small)),
+                ("lint --no-deep loch-earn", [b.bin, "lint", "--no-deep", small]),
+                ("xmllint loch-earn", b.xmllint(small))], rounds, warmup=3)
+    t.rounds["loch-earn: lint, xmllint"] = r
+    t.add("lint of `plans/loch-earn.xml` / xmllint (start-up), wall",
+          r.ratios("lint loch-earn", "xmllint loch-earn"), "≤ 1.5", 1.5,
+          f"CPU {fmt_s(r.ratios('lint loch-earn', 'xmllint loch-earn', 'cpu'), 2)}; "
+          "`--no-deep`: wall "
+          f"{fmt_s(r.ratios('lint --no-deep loch-earn', 'xmllint loch-earn'), 2)}",
+          r.load())
 
 
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--build", default="build/bench")
     parser.add_argument("--out", default="out/bench")
-    parser.add_argument("--pairs", type=int, default=5)
+    parser.add_argument("--rounds", type=int, default=5,
+                        help="paired rounds at 100k and below")
+    parser.add_argument("--big-rounds", type=int, default=3,
+                        help="paired rounds of the 1M rows")
+    parser.add_argument("--startup-rounds", type=int, default=30)
+    parser.add_argument("--sim-hours", default="1,6",
+                        help="simulated hours of the sim rows")
+    parser.add_argument("--no-1m", action="store_true",
+                        help="leave out the peak RSS and growth rows (1M goals)")
     parser.add_argument("--quick", action="store_true",
                         help="10k in place of 100k and 100k in place of 1M, "
-                        "3 pairs: a smoke test of the script")
+                        "3 rounds: a smoke test of the script")
     args = parser.parse_args()
-
-    bin_ = os.path.join(args.build, "cli", "biimaps")
-    xsdcheck = os.path.join(args.build, "tools", "xsdcheck")
-    xsd = "schema/biimaps.xsd"
-    plans = os.path.join(args.out, "plans")
-    big, huge = ("10000", "100000") if args.quick else ("100000", "1000000")
-    pairs = 3 if args.quick else args.pairs
-    plan = {n: os.path.join(plans, f"plan-{n}.xml")
-            for n in ("1000", "10000", big, huge)}
-    for path in plan.values():
-        if not os.path.exists(path):
+    if args.quick:
+        args.rounds = args.big_rounds = 3
+        args.startup_rounds = 5
+    b = Bench(args)
+    for n, path in b.plan.items():
+        if not os.path.exists(path) and not (args.no_1m and n == b.huge):
             sys.exit(f"bench_targets: {path} is missing (scripts/bench.sh makes it)")
-    lint = lambda f: [bin_, "lint", "--no-deep", f]
-    xmllint = lambda f: ["xmllint", "--noout", "--schema", xsd, f]
-    scratch = tempfile.mkdtemp(prefix="bench-targets-")
-    bpl = lambda n, tag="": os.path.join(scratch, f"plan-{n}{tag}.bpl")
-    table = Table()
-
-    # 1. lint against xmllint, at 100k goals.
-    before = load()
-    r = paired(("lint", lint(plan[big])), ("xmllint", xmllint(plan[big])), pairs)
-    table.add(f"lint {int(big):,} goals / `xmllint --noout --schema`",
-              spread(r["wall"]), "≤ 0.40", f"wall, {pairs} pairs",
-              before, load(), r)
-
-    # 2. lint against xerces' validating parse alone.
-    before = load()
-    r = paired(("lint", lint(plan[big])),
-               ("xsdcheck", [xsdcheck, xsd, plan[big]]), pairs)
-    table.add(f"lint {int(big):,} / xerces validating parse alone (tools/xsdcheck)",
-              spread(r["wall"]), "≤ 1.10", f"wall, {pairs} pairs", before, load(), r)
-
-    # 3. Peak memory over file size at the largest size.
-    for label, cmd in (("lint", lint(plan[huge])),
-                       ("compile", [bin_, "compile", plan[huge], "-o", bpl(huge, "-rss")])):
-        before = load()
-        size = os.path.getsize(plan[huge])
-        rss = peak_rss(cmd, 3)
-        ratios = [v / size for v in rss]
-        table.add(f"peak RSS / file size, {label} at {int(huge):,} goals",
-                  spread(ratios), "≤ 2.5", "GNU time %M, 3 runs", before,
-                  load(), ratios)
-
-    # 4. Growth from big to huge, wall and CPU, per command.
-    subprocess.run([bin_, "compile", plan[big], "-o", bpl(big)], check=True,
-                   stdout=subprocess.DEVNULL)
-    subprocess.run([bin_, "compile", plan[huge], "-o", bpl(huge)], check=True,
-                   stdout=subprocess.DEVNULL)
-    growth = {
-        "lint": lambda n: lint(plan[n]),
-        "compile": lambda n: [bin_, "compile", plan[n], "-o", bpl(n, "-out")],
-        "decompile": lambda n: [bin_, "decompile", bpl(n), "-o",
-                                os.path.join(scratch, f"back-{n}.xml")],
-    }
-    for label, cmd in growth.items():
-        before = load()
-        r = paired((huge, cmd(huge)), (big, cmd(big)), max(3, pairs - 2))
-        table.add(f"growth {int(big):,} → {int(huge):,} goals, {label}",
-                  f"wall {spread(r['wall'], '{:.1f}')}, CPU {spread(r['cpu'], '{:.1f}')}",
-                  "≤ 10.5 each", f"{len(r['wall'])} pairs", before, load(), r)
-
-    # 5. Binary size against the general-purpose compressors, at 100k.
-    before = load()
-    subprocess.run([bin_, "compile", plan[big], "--strip-names", "-o",
-                    bpl(big, "-stripped")], check=True, stdout=subprocess.DEVNULL)
-    full = os.path.getsize(bpl(big))
-    stripped = os.path.getsize(bpl(big, "-stripped"))
-    xz = compressed_size(["xz", "-9"], plan[big])
-    gz = compressed_size(["gzip", "-9"], plan[big])
-    zst = compressed_size(["zstd", "-19", "-q"], plan[big])
-    sizes = dict(full=full, stripped=stripped, xz=xz, gzip=gz, zstd=zst)
-    table.add(f"stripped `.bpl` / `xz -9` of the XML, {int(big):,} goals",
-              f"{stripped / xz:.2f} (full {full / xz:.2f}; vs gzip -9 "
-              f"{stripped / gz:.2f} / {full / gz:.2f}; vs zstd -19 "
-              f"{stripped / zst:.2f} / {full / zst:.2f})",
-              "≤ 0.5 stripped, ≤ 1.0 full", "exact sizes", before, load(), sizes)
-
-    # 6. render -T svg at 10k goals.
-    before = load()
-    svg = os.path.join(scratch, "plan.svg")
-    render = [bin_, "render", plan["10000"], "-T", "svg", "-o", svg]
-    render_runs = 1 if args.quick else 3
-    times = hyperfine([("render", render)], render_runs, 0)["render"]["times"]
-    rss = peak_rss(render, 1)
-    table.add("`render -T svg`, 10k goals",
-              f"{spread(times)} s, {rss[0] / 2**20:.0f} MiB",
-              "≤ 5 s", f"{render_runs} runs; GNU time once", before, load(),
-              dict(times=times, rss=rss[0]))
-
-    # 7. Simulation: wall time per simulated hour, 10k against 1k goals.
-    before = load()
-    sim = lambda n: [bin_, "sim", plan[n], "--format", "json", "--seed", "1"]
-    hours = {}
-    for n in ("10000", "1000"):
-        out = subprocess.run(sim(n), check=True, stdout=subprocess.PIPE).stdout
-        hours[n] = json.loads(out)["time_s"] / 3600.0
-    r = paired(("10000", sim("10000")), ("1000", sim("1000")), max(3, pairs - 2))
-    per_hour = [w * hours["1000"] / hours["10000"] for w in r["wall"]]
-    table.add("sim wall time per simulated hour, 10k-goal / 1k-goal plan",
-              spread(per_hour, "{:.1f}"), "≤ 3", f"{len(per_hour)} pairs",
-              before, load(), dict(r, hours=hours))
-
-    # 8. A small plan: start-up dominates.
-    before = load()
-    small = "plans/loch-earn.xml"
-    r = paired(("lint", lint(small)), ("xmllint", xmllint(small)), pairs,
-               runs=10, warmup=2)
-    table.add("lint of `plans/loch-earn.xml` / xmllint", spread(r["wall"]), "≤ 1.5",
-              f"wall, {pairs} pairs of 10 runs", before, load(), r)
-
+    t = Table()
+    against_yardsticks(b, t, args.rounds)
+    if args.no_1m:
+        t.skip(f"peak RSS / file size and growth {goals(b.big)} → {goals(b.huge)}",
+               "≤ 2.5; ≤ 10.5", "--no-1m")
+    else:
+        growth(b, t, args.big_rounds)
+    sizes(b, t)
+    render(b, t, 1 if args.quick else 3)
+    sim(b, t, args.rounds, [float(h) for h in args.sim_hours.split(",")])
+    startup(b, t, args.startup_rounds)
     with open(os.path.join(args.out, "targets.json"), "w") as f:
-        json.dump(table.rows, f, indent=1)
+        json.dump(t.json(), f, indent=1)
     with open(os.path.join(args.out, "targets.md"), "w") as f:
-        f.write("## Targets (paired ratios: median (min–max) of the pairs)\n\n")
-        f.write(table.markdown() + "\n")
+        f.write("## Targets (ratios: median (min–max) of the per-round ratios)\n\n")
+        f.write(t.markdown() + "\n\n")
+        f.write("## The runs behind it (each command's own figures)\n\n")
+        f.write(t.commands_markdown() + "\n")
     print(f"bench_targets: table in {args.out}/targets.md", file=sys.stderr)
 
 

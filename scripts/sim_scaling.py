@@ -7,43 +7,55 @@
       [--sizes 1000,10000] [--runs 5] [--hours 1] [--startup] [--out DIR]
 
 Generates plangen plans (seed 1) of each size, then runs `biimaps sim PLAN
---max-time 3600*hours --format json` with every binary in turn, `runs`
-rounds, alternating the binaries within each round so that load affects
-them alike. Reports per binary and size the whole-process wall and user
-time per simulated hour as median [min-max], the ratio of each size to the
-smallest, the paired ratio of each binary to the first (median of the
-per-round ratios), and the load average before and after. Also checks that
-every binary printed the same JSON for the same plan (the runs are
+--max-time 3600*hours --format json` with every binary on every plan in
+the same rounds, `runs` rounds, the order reversed every other round
+(scripts/pairing.py) so that load affects them alike. Reports per binary
+and size the whole-process wall and user time per simulated hour as
+median [min-max], the paired ratio of each size to the smallest and of
+each binary to the first (medians of the per-round ratios, with
+min-max), and the load average before and after. Also checks that every
+binary printed the same JSON for the same plan (the runs are
 deterministic). With --startup, each round also runs every binary with
 --max-time 1 (loading the plan, building the boards, one step) and
 reports that start-up time per binary and size as well.
+scripts/bench_targets.py takes its sim row from sim_commands().
 """
 import argparse
 import os
-import statistics
 import subprocess
 import sys
-import time
+
+from pairing import paired, spread
 
 
-def run_once(binary, plan, seconds):
-    start = time.monotonic()
-    before = os.times()
-    proc = subprocess.run(
-        [binary, "sim", plan, "--max-time", str(seconds), "--format", "json"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, check=False)
-    after = os.times()
-    wall = time.monotonic() - start
-    user = after.children_user - before.children_user
-    if proc.returncode not in (0, 1):
-        sys.exit(f"{binary} sim {plan}: exit {proc.returncode}: "
-                 f"{proc.stderr.decode()}")
-    return wall, user, proc.stdout
+def sim_argv(binary, plan, seconds):
+    return [binary, "sim", plan, "--max-time", str(seconds), "--format", "json"]
+
+
+def sim_commands(bins, plans, seconds, startup=False):
+    """(name, argv) of every binary on every plan: name 'BIN@SIZE', and
+    'BIN@SIZE/start' for the 1-second run."""
+    commands = []
+    for n, plan in plans.items():
+        for name, binary in bins:
+            commands.append((f"{name}@{n}", sim_argv(binary, plan, seconds)))
+            if startup:
+                commands.append((f"{name}@{n}/start", sim_argv(binary, plan, 1)))
+    return commands
+
+
+def check_outputs(rounds, bins, sizes, suffix=""):
+    """Every binary printed the same JSON for a plan in every round."""
+    for n in sizes:
+        outs = {s.stdout for name, _ in bins
+                for s in rounds.samples[f"{name}@{n}{suffix}"]}
+        if len(outs) != 1:
+            sys.exit(f"sim_scaling: different results for the {n}-goal plan")
 
 
 def fmt(values):
-    return (f"{statistics.median(values):.3f} "
-            f"[{min(values):.3f}-{max(values):.3f}]")
+    med, lo, hi, _ = spread(values)
+    return f"{med:.3f} [{lo:.3f}-{hi:.3f}]"
 
 
 def main():
@@ -67,55 +79,36 @@ def main():
         subprocess.run([args.plangen, "--goals", str(n), "--seed", "1", "-o",
                         path], check=True)
         plans[n] = path
-    print("load before:", open("/proc/loadavg").read().split()[:3])
     seconds = int(3600 * args.hours)
-    wall = {(b, n): [] for b, _ in bins for n in sizes}
-    user = {(b, n): [] for b, _ in bins for n in sizes}
-    start = {(b, n): [] for b, _ in bins for n in sizes}
-    outputs = {}
-    starts = {}
-    for r in range(args.runs):
-        for n in sizes:
-            order = bins if r % 2 == 0 else list(reversed(bins))
-            for name, path in order:
-                w, u, out = run_once(path, plans[n], seconds)
-                wall[(name, n)].append(w / args.hours)
-                user[(name, n)].append(u / args.hours)
-                if outputs.setdefault(n, out) != out:
-                    sys.exit(f"{name} printed a different result for {n}")
-                if not args.startup:
-                    continue
-                w, _, out = run_once(path, plans[n], 1)
-                start[(name, n)].append(w)
-                if starts.setdefault(n, out) != out:
-                    sys.exit(f"{name} printed a different result for {n}")
-    print("load after:", open("/proc/loadavg").read().split()[:3])
-    print(f"seconds per simulated hour ({args.runs} runs, median [min-max]):")
-    base_size = sizes[0]
+    r = paired(sim_commands(bins, plans, seconds, args.startup), args.runs,
+               keep_stdout=True, ok=(0, 1))
+    check_outputs(r, bins, sizes)
+    if args.startup:
+        check_outputs(r, bins, sizes, "/start")
+    print(f"load before: {r.load_before}, after: {r.load_after}")
+    print(f"seconds per simulated hour ({args.runs} rounds, median [min-max]):")
+    per_hour = lambda v: [x / args.hours for x in v]
+    base = sizes[0]
     for name, _ in bins:
         for n in sizes:
-            ratio = (statistics.median(wall[(name, n)]) /
-                     statistics.median(wall[(name, base_size)]))
-            uratio = (statistics.median(user[(name, n)]) /
-                      statistics.median(user[(name, base_size)]))
-            print(f"  {name:6} {n:>8} goals: wall {fmt(wall[(name, n)])}  "
-                  f"user {fmt(user[(name, n)])}  "
-                  f"x{ratio:.2f} wall, x{uratio:.2f} user vs {base_size}")
+            key = f"{name}@{n}"
+            print(f"  {name:6} {n:>8} goals: wall "
+                  f"{fmt(per_hour(r.values(key)))}  user "
+                  f"{fmt(per_hour(r.values(key, 'user')))}  paired vs {base}: "
+                  f"wall x{fmt(r.ratios(key, f'{name}@{base}'))}, user "
+                  f"x{fmt(r.ratios(key, f'{name}@{base}', 'user'))}")
     if args.startup:
         print("start-up (a 1-second run), seconds, median [min-max]:")
         for name, _ in bins:
             for n in sizes:
-                ratio = (statistics.median(start[(name, n)]) /
-                         statistics.median(start[(name, base_size)]))
-                print(f"  {name:6} {n:>8} goals: wall "
-                      f"{fmt(start[(name, n)])}  x{ratio:.2f} vs {base_size}")
+                key = f"{name}@{n}/start"
+                print(f"  {name:6} {n:>8} goals: wall {fmt(r.values(key))}  "
+                      f"paired vs {base}: x{fmt(r.ratios(key, f'{name}@{base}/start'))}")
     first = bins[0][0]
     for name, _ in bins[1:]:
         for n in sizes:
-            pairs = [o / b for o, b in zip(wall[(name, n)], wall[(first, n)])]
             print(f"  paired {name}/{first} at {n}: wall "
-                  f"{statistics.median(pairs):.3f} "
-                  f"[{min(pairs):.3f}-{max(pairs):.3f}]")
+                  f"{fmt(r.ratios(f'{name}@{n}', f'{first}@{n}'))}")
     print("outputs identical across binaries: yes")
 
 

@@ -5,8 +5,14 @@
 // in a whole process, with the reader configured as biimaps' front end
 // configures it (compiler/xerces_reader.cc), grammar loaded from a file.
 //
-//   xsdcheck SCHEMA.xsd PLAN.xml     exit 0: valid; 1: invalid; 2: usage/IO
+//   xsdcheck [--no-content-handler] SCHEMA.xsd PLAN.xml
+//                                    exit 0: valid; 1: invalid; 2: usage/IO
+//
+// With --no-content-handler only the error handler is set, as the front
+// end's validator beside the build sets it (ValidateOnly): SAX2 then
+// builds no attribute lists, which is the validating parse alone.
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <xercesc/framework/LocalFileInputSource.hpp>
 #include <xercesc/sax/SAXParseException.hpp>
@@ -53,10 +59,10 @@ std::unique_ptr<xc::SAX2XMLReader> MakeReader() {
   return reader;
 }
 
-int Check(const char* schema, const char* plan) {
+int Check(const char* schema, const char* plan, bool content_handler) {
   auto reader = MakeReader();
   CountingHandler handler;
-  reader->setContentHandler(&handler);
+  if (content_handler) reader->setContentHandler(&handler);
   reader->setErrorHandler(&handler);
   XMLCh* schema_path = xc::XMLString::transcode(schema);
   XMLCh* plan_path = xc::XMLString::transcode(plan);
@@ -80,14 +86,18 @@ int Check(const char* schema, const char* plan) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: xsdcheck SCHEMA.xsd PLAN.xml\n");
+  const bool content_handler =
+      argc != 4 || std::strcmp(argv[1], "--no-content-handler") != 0;
+  if (argc != (content_handler ? 3 : 4)) {
+    std::fprintf(stderr,
+                 "usage: xsdcheck [--no-content-handler] SCHEMA.xsd "
+                 "PLAN.xml\n");
     return 2;
   }
   xc::XMLPlatformUtils::Initialize();
   int rc = 2;
   try {
-    rc = Check(argv[1], argv[2]);
+    rc = Check(argv[argc - 2], argv[argc - 1], content_handler);
   } catch (const xc::XMLException& e) {
     char* text = xc::XMLString::transcode(e.getMessage());
     std::fprintf(stderr, "xsdcheck: %s\n", text);
