@@ -130,6 +130,12 @@ class Bench:
                 os.path.join(self.scratch, f"back-{n}.xml")]
 
 
+def quietly(argv):
+    """Runs a preparation step; its output is not what is measured."""
+    subprocess.run(argv, check=True, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+
+
 def against_yardsticks(b, t, rounds):
     """lint at 100k against xmllint and against xerces' validating parse
     alone, all three in the same rounds."""
@@ -150,8 +156,8 @@ def against_yardsticks(b, t, rounds):
 def growth(b, t, rounds):
     """Peak RSS at 1M and growth 100k -> 1M, from the same rounds: each
     command at both sizes, GNU time around every run."""
-    subprocess.run(b.compile(b.big), check=True, stdout=subprocess.DEVNULL)
-    subprocess.run(b.compile(b.huge), check=True, stdout=subprocess.DEVNULL)
+    quietly(b.compile(b.big))
+    quietly(b.compile(b.huge))
     commands = []
     for n in (b.huge, b.big):
         commands += [(f"lint {goals(n)}", b.lint(b.plan[n])),
@@ -178,9 +184,8 @@ def compressed_size(tool, path):
 
 def sizes(b, t):
     before = loadavg()[0]
-    subprocess.run(b.compile(b.big), check=True, stdout=subprocess.DEVNULL)
-    subprocess.run(b.compile(b.big, "-stripped", ["--strip-names"]), check=True,
-                   stdout=subprocess.DEVNULL)
+    quietly(b.compile(b.big))
+    quietly(b.compile(b.big, "-stripped", ["--strip-names"]))
     full = os.path.getsize(b.bpl(b.big))
     stripped = os.path.getsize(b.bpl(b.big, "-stripped"))
     f = b.plan[b.big]
