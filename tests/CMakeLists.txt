@@ -47,6 +47,12 @@ add_test(NAME paired_time
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paired_time_test.sh
                  ${PROJECT_SOURCE_DIR})
 
+# The pairing core of the benchmark scripts (docs/performance.md, "How the
+# figures are taken").
+add_test(NAME pairing
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/pairing_test.sh
+                 ${PROJECT_SOURCE_DIR})
+
 # Style: every C++ source is clang-format clean. The sources are the same
 # in every build, so a sanitizer build (which runs the suite a second time
 # in CI) leaves the check to the normal one.
