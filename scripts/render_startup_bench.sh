@@ -6,8 +6,9 @@
 #
 # BUILD_DIR (default build/test) holds cli/biimaps, its drawing module and
 # tools/plangen. For each generated plan (1k, 10k, 100k goals, seed 1):
-# `render -T svg` RUNS times (default 3) under GNU time: wall, CPU, peak
-# RSS. Then `biimaps lint plans/loch-earn.xml` against `xmllint --noout
+# `render -T svg` RUNS rounds (default 3) through scripts/pairing.py, the
+# three sizes in alternating order: wall, CPU and peak RSS (GNU time) as
+# median (min-max). Then `biimaps lint plans/loch-earn.xml` against `xmllint --noout
 # --schema` and the start-up floors, interleaved by
 # scripts/paired_commands.py (40 rounds). Prints the load before and after.
 set -euo pipefail
@@ -20,11 +21,19 @@ trap 'rm -rf "$out"' EXIT
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg)"
 for n in 1000 10000 100000; do
   "$build/tools/plangen" --goals "$n" --seed 1 -o "$out/plan-$n.xml"
-  for _ in $(seq "$runs"); do
-    /usr/bin/time -f "render -T svg $n goals: %e s wall, %U+%S s CPU, %M KB peak RSS" \
-      "$bin" render "$out/plan-$n.xml" -T svg -o "$out/plan-$n.svg" 2>&1 | grep '^render'
-  done
 done
+PYTHONPATH=scripts python3 - "$bin" "$out" "$runs" <<'PY'
+import sys
+from pairing import fmt, paired
+bin_, out, runs = sys.argv[1], sys.argv[2], int(sys.argv[3])
+r = paired([(n, [bin_, "render", f"{out}/plan-{n}.xml", "-T", "svg", "-o",
+                 f"{out}/plan-{n}.svg"]) for n in ("1000", "10000", "100000")],
+           runs, rss=True)
+for n in r.order:
+    print(f"render -T svg {n} goals, {runs} runs, median (min-max): "
+          f"wall {fmt(r.values(n))} s, CPU {fmt(r.values(n, 'cpu'))} s, "
+          f"peak RSS {fmt(r.values(n, 'rss'), 1, 2**-20)} MiB")
+PY
 echo "libraries loaded: biimaps $(ldd "$bin" | wc -l), xmllint $(ldd "$(command -v xmllint)" | wc -l)"
 plan=plans/loch-earn.xml
 python3 scripts/paired_commands.py 40 \
