@@ -3,6 +3,7 @@ biimaps_library(biimaps_compiler
   attribute_values.cc
   binary_reader.cc
   binary_writer.cc
+  prefix_code.cc
   bit_stream.cc
   diagnostic.cc
   effective_priority.cc

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The binary plan format (.bpl), version 2 (version 1 is still read):
+// The binary plan format (.bpl), version 3 (versions 1 and 2 are still
+// read):
 // constants and tags shared by
 // the writer, the reader and `biimaps inspect`. The layout, byte by byte
 // and bit by bit, is docs/binary-format.md. The numbers below are written
@@ -32,8 +33,8 @@ inline constexpr std::array<uint8_t, 8> kMagic = {0x89, 'B',  'P',  'L',
                                                   '\r', '\n', 0x1A, '\n'};
 // What the writer writes. The reader also reads every version from
 // kOldestVersion on (docs/binary-format.md, "Versions"): vehicles in the
-// field hold version-1 uploads.
-inline constexpr uint16_t kVersion = 2;
+// field hold version-1 and version-2 uploads.
+inline constexpr uint16_t kVersion = 3;
 inline constexpr uint16_t kOldestVersion = 1;
 
 // Byte offsets of the fixed header.
@@ -270,6 +271,74 @@ class NumberCache {
  private:
   std::vector<uint64_t> values_;
 };
+// Version 3's joint records (docs/binary-format.md, "Version 3: joint
+// records under prefix codes"). A goal's head: its sub-goal, dependency
+// and constraint counts (each clipped at kHeadClip, the excess in
+// Exp-Golomb after the head), its priority and whether it is ordinary, as
+// one key below kGoalHeadKeys.
+inline constexpr uint32_t kHeadClip = 3;
+inline constexpr uint64_t kGoalHeadKeys = 4 * 10 * 2 * 4 * 4;
+struct GoalHead {
+  uint32_t children = 0;  // each clipped at kHeadClip
+  uint32_t priority = 1;  // 1..10
+  bool ordinary = false;
+  uint32_t dependencies = 0;
+  uint32_t constraints = 0;
+};
+constexpr uint64_t GoalHeadKey(const GoalHead& h) {
+  return ((((uint64_t{h.children} * 10 + (h.priority - 1)) * 2 +
+            (h.ordinary ? 1 : 0)) *
+               4 +
+           h.dependencies) *
+          4) +
+         h.constraints;
+}
+// REQUIRES: key < kGoalHeadKeys.
+constexpr GoalHead SplitGoalHead(uint64_t key) {
+  GoalHead h;
+  h.constraints = static_cast<uint32_t>(key % 4);
+  h.dependencies = static_cast<uint32_t>(key / 4 % 4);
+  h.ordinary = key / 16 % 2 != 0;
+  h.priority = static_cast<uint32_t>(key / 32 % 10) + 1;
+  h.children = static_cast<uint32_t>(key / 320);
+  return h;
+}
+// An operation's head: its shape's place in the shape list (kShapeListSize
+// for a new one), the same-as-template bits of its present fields (bit j
+// for the j-th present field in field order), and the mode of its position
+// and of its tolerance when written (kCoordNone when absent or copied,
+// kCoordDefinition, kCoordTarget, or kCoordValue plus three bits: x, y, z
+// each set when it equals its column's last value).
+inline constexpr uint64_t kCoordNone = 0;
+inline constexpr uint64_t kCoordDefinition = 1;
+inline constexpr uint64_t kCoordTarget = 2;
+inline constexpr uint64_t kCoordValue = 3;
+inline constexpr uint64_t kCoordModes = 11;
+inline constexpr uint64_t kShapePlaces = kShapeListSize + 1;
+inline constexpr uint64_t kOpHeadKeys =
+    kShapePlaces * kCoordModes * kCoordModes << kOpFieldCount;
+struct OpHead {
+  uint64_t place = 0;
+  uint64_t position = kCoordNone;
+  uint64_t tolerance = kCoordNone;
+  uint64_t same = 0;  // below 2^(present fields)
+};
+constexpr uint64_t OpHeadKey(const OpHead& h) {
+  return h.place +
+         kShapePlaces * (h.position + kCoordModes *
+                                          (h.tolerance + kCoordModes * h.same));
+}
+// REQUIRES: key < kOpHeadKeys.
+constexpr OpHead SplitOpHead(uint64_t key) {
+  OpHead h;
+  h.place = key % kShapePlaces;
+  key /= kShapePlaces;
+  h.position = key % kCoordModes;
+  key /= kCoordModes;
+  h.tolerance = key % kCoordModes;
+  h.same = key / kCoordModes;
+  return h;
+}
 // A name's numeric suffix: at most this many trailing decimal digits.
 inline constexpr uint32_t kNameNumberDigits = 9;
 // Decimal pool entries: m * 10^q with m below 10^17 (the longest

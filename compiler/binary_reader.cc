@@ -16,6 +16,7 @@
 #include "compiler/bit_stream.h"
 #include "compiler/fingerprint.h"
 #include "compiler/memory_hint.h"
+#include "compiler/prefix_code.h"
 #include "compiler/xml_writer.h"
 
 namespace biimaps {
@@ -164,11 +165,30 @@ class Decoder {
                  bpl::OpField f);
   bool NamesV2(Cursor& c, uint64_t n);
 
+  // Version 3's pieces (docs/binary-format.md, "Version 3: joint records
+  // under prefix codes").
+  bool SectionForm(Cursor& c, bpl::PrefixCode& code, uint64_t key_limit,
+                   bool& modelled);
+  bool GoalV3(Cursor& c, Goal& g, uint64_t& children, uint64_t& priority,
+              uint64_t& deps, uint64_t& constraints, uint8_t& mode,
+              bool& has_op);
+  bool GoalTail(Cursor& c, Goal& g, uint8_t& mode, bool& has_op);
+  bool NewShape(Cursor& c, uint64_t at, GoalIndex g);
+  bool OperationV3(Cursor& c, GoalIndex g);
+  bool CoordV3(Cursor& c, Coordinate& out, bpl::OpField f, uint64_t mode);
+
   std::string_view bytes_;
   const std::string& file_;
   DiagnosticSink& sink_;
   bool failed_ = false;
   bool v2_ = true;
+  bool v3_ = true;
+  // Version 3: whether the goals and operations sections are in their
+  // modelled form, and the codes of their heads.
+  bool goals_modelled_ = false;
+  bool ops_modelled_ = false;
+  bpl::PrefixCode goal_code_;
+  bpl::PrefixCode op_code_;
   // Version 2's operation shapes, most recent first, each with the goal
   // of its last operation, and the coordinate columns (the writer's).
   bpl::ShapeList shapes_;
@@ -383,6 +403,14 @@ bool Decoder::Index(Cursor& c, uint32_t width, uint64_t size, uint32_t& out,
 }
 
 bool Decoder::Number(Cursor& c, double& out) {
+  if (v3_) {
+    const uint64_t at = c.offset();
+    if (numbers_.empty()) return Malformed(at, "a number, but the pool is empty");
+    const uint64_t i = c.in.ReadMinimal(numbers_.size());
+    if (c.in.failed()) return Malformed(at, "truncated number reference");
+    out = numbers_[i];
+    return true;
+  }
   uint32_t i = 0;
   if (!Index(c, widths_.number, numbers_.size(), i, "number")) return false;
   out = numbers_[i];
@@ -641,16 +669,23 @@ bool Decoder::GoalRecord(Cursor& c, GoalIndex i,
   // Built in place (a Goal is large); on failure the plan is dropped.
   Goal& g = plan_.goals.emplace_back();
   uint64_t at = c.offset();
-  uint64_t children = v2_ ? c.in.ReadExpGolomb(32) : c.in.Read(widths_.count);
-  uint64_t priority = c.in.Read(bpl::kPriorityBits);
+  uint64_t children = 0;
+  uint64_t priority = 0;
   uint64_t deps = 0;
   uint64_t constraints = 0;
   uint8_t mode = 0;
   bool has_op = false;
-  if (v2_) {
+  if (goals_modelled_) {
+    if (!GoalV3(c, g, children, priority, deps, constraints, mode, has_op))
+      return false;
+  } else if (v2_) {
+    children = c.in.ReadExpGolomb(32);
+    priority = c.in.Read(bpl::kPriorityBits);
     if (!GoalV2(c, g, children == 0, deps, constraints, mode, has_op))
       return false;
   } else {
+    children = c.in.Read(widths_.count);
+    priority = c.in.Read(bpl::kPriorityBits);
     g.floating = c.in.ReadBool();
     g.execution_lock = c.in.ReadBool();
     g.completion_lock = c.in.ReadBool();
@@ -715,6 +750,40 @@ bool Decoder::GoalV2(Cursor& c, Goal& g, bool leaf, uint64_t& deps,
     has_op = leaf;
     return true;
   }
+  return GoalTail(c, g, mode, has_op);
+}
+
+// Version 3's goal record up to the suppressed codes (the writer's
+// GoalV3): the head under the goal-head code, the counts' excess, and
+// an unordinary goal's fields.
+bool Decoder::GoalV3(Cursor& c, Goal& g, uint64_t& children,
+                     uint64_t& priority, uint64_t& deps, uint64_t& constraints,
+                     uint8_t& mode, bool& has_op) {
+  const uint64_t at = c.offset();
+  uint64_t key = 0;
+  if (!goal_code_.Read(c.in, key))
+    return Malformed(at, "truncated or unknown goal head code");
+  const bpl::GoalHead head = bpl::SplitGoalHead(key);
+  priority = head.priority;
+  ordinary_ = head.ordinary;
+  uint64_t* counts[3] = {&children, &deps, &constraints};
+  const uint32_t clipped[3] = {head.children, head.dependencies,
+                               head.constraints};
+  for (size_t k = 0; k < 3; ++k) {
+    *counts[k] = clipped[k];
+    if (clipped[k] == bpl::kHeadClip) *counts[k] += c.in.ReadExpGolomb(32);
+  }
+  if (c.in.failed()) return Malformed(at, "truncated goal record");
+  if (ordinary_) {
+    mode = uint8_t(bpl::ConditionMode::kDefault);
+    has_op = children == 0;
+    return true;
+  }
+  return GoalTail(c, g, mode, has_op);
+}
+
+// The fields of a goal that is not ordinary (the writer's GoalTail).
+bool Decoder::GoalTail(Cursor& c, Goal& g, uint8_t& mode, bool& has_op) {
   g.floating = c.in.ReadBool();
   g.execution_lock = c.in.ReadBool();
   g.completion_lock = c.in.ReadBool();
@@ -780,8 +849,24 @@ bool Decoder::Shape(Cursor& c, const std::vector<uint32_t>& counts) {
   return true;
 }
 
+// Version 3: the form bit of a section of records, and the table of the
+// modelled form.
+bool Decoder::SectionForm(Cursor& c, bpl::PrefixCode& code, uint64_t key_limit,
+                          bool& modelled) {
+  modelled = false;
+  if (!v3_) return true;
+  const uint64_t at = c.offset();
+  modelled = c.in.ReadBool();
+  if (c.in.failed()) return Malformed(at, "truncated section form bit");
+  if (!modelled) return true;
+  std::string problem = code.ReadTable(c.in, key_limit);
+  return problem.empty() || Malformed(at, problem);
+}
+
 bool Decoder::GoalsSection() {
   Cursor c = Open(Tag::kGoals);
+  if (!SectionForm(c, goal_code_, bpl::kGoalHeadKeys, goals_modelled_))
+    return false;
   if (goal_count_ > c.in.remaining_bits()) {
     return Malformed(c, fmt::format("{} goals cannot fit in {} bytes",
                                     goal_count_, c.in.remaining_bits() / 8));
@@ -790,7 +875,8 @@ bool Decoder::GoalsSection() {
   // min_bits), so that a count the bytes cannot back reserves nothing
   // large, and a real plan's goals are never moved as the vector grows.
   const uint64_t min_bits =
-      v2_ ? bpl::kPriorityBits + 4  // three one-bit codes and a bit
+      goals_modelled_ ? 1  // a head code
+      : v2_           ? bpl::kPriorityBits + 4  // three one-bit codes and a bit
           : 4 * uint64_t{widths_.count} + bpl::kPriorityBits + 7;
   const auto room = static_cast<size_t>(
       std::min<uint64_t>(goal_count_, c.in.remaining_bits() / min_bits));
@@ -983,11 +1069,13 @@ bool Decoder::VarNode(Cursor& c, Expr& e, uint64_t at) {
 
 bool Decoder::OperationsSection() {
   Cursor c = Open(Tag::kOperations);
+  if (!SectionForm(c, op_code_, bpl::kOpHeadKeys, ops_modelled_)) return false;
   caches_.assign(bpl::kOpFieldCount, {});
   for (GoalIndex i = 0; i < goal_count_; ++i) {
     if (!has_op_[i]) continue;
-    if (v2_ ? !OperationV2(c, i)
-            : !Operation(c, plan_.goals[i].operation.emplace())) {
+    if (ops_modelled_ ? !OperationV3(c, i)
+        : v2_         ? !OperationV2(c, i)
+                      : !Operation(c, plan_.goals[i].operation.emplace())) {
       return false;
     }
   }
@@ -1091,18 +1179,7 @@ bool Decoder::OperationV2(Cursor& c, GoalIndex g) {
   biimaps::Operation& op = plan_.goals[g].operation.emplace();
   const biimaps::Operation* tmpl = nullptr;
   if (pos == shapes_.size()) {
-    const uint64_t kind = c.in.Read(bpl::kOpKindBits);
-    if (c.in.failed() || kind >= bpl::kOpFieldsByKind.size()) {
-      return Malformed(at, fmt::format("operation kind {} is unknown", kind));
-    }
-    const uint32_t allowed = bpl::kOpFieldsByKind[kind];
-    uint32_t present = 0;
-    for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
-      if (((allowed >> f) & 1) && c.in.ReadBool()) present |= 1u << f;
-    }
-    if (shapes_.Find(static_cast<uint32_t>(kind), present) != shapes_.size())
-      return Malformed(at, "a new operation shape repeats a listed one");
-    shapes_.Add(static_cast<uint32_t>(kind), present, g);
+    if (!NewShape(c, at, g)) return false;
   } else {
     tmpl = &*plan_.goals[shapes_.Use(pos, g)].operation;
   }
@@ -1118,6 +1195,107 @@ bool Decoder::OperationV2(Cursor& c, GoalIndex g) {
     if (!FieldV2(c, op, field)) return false;
   }
   return c.in.ok() || Malformed(at, "truncated operation");
+}
+
+// A new shape's kind and presence bits, put at the front of the list.
+bool Decoder::NewShape(Cursor& c, uint64_t at, GoalIndex g) {
+  const uint64_t kind = c.in.Read(bpl::kOpKindBits);
+  if (c.in.failed() || kind >= bpl::kOpFieldsByKind.size()) {
+    return Malformed(at, fmt::format("operation kind {} is unknown", kind));
+  }
+  const uint32_t allowed = bpl::kOpFieldsByKind[kind];
+  uint32_t present = 0;
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (((allowed >> f) & 1) && c.in.ReadBool()) present |= 1u << f;
+  }
+  if (c.in.failed()) return Malformed(at, "truncated operation shape");
+  if (shapes_.Find(static_cast<uint32_t>(kind), present) != shapes_.size())
+    return Malformed(at, "a new operation shape repeats a listed one");
+  shapes_.Add(static_cast<uint32_t>(kind), present, g);
+  return true;
+}
+
+// Version 3's operation (the writer's OperationV3): the head, a new
+// shape's bits, the values of the fields not copied.
+bool Decoder::OperationV3(Cursor& c, GoalIndex g) {
+  const uint64_t at = c.offset();
+  uint64_t key = 0;
+  if (!op_code_.Read(c.in, key))
+    return Malformed(at, "truncated or unknown operation head code");
+  const bpl::OpHead head = bpl::SplitOpHead(key);
+  if (head.place > shapes_.size()) {
+    return Malformed(at,
+                     fmt::format("operation shape {} is unknown", head.place));
+  }
+  const bool fresh = head.place == shapes_.size();
+  biimaps::Operation& op = plan_.goals[g].operation.emplace();
+  const biimaps::Operation* tmpl = nullptr;
+  if (fresh) {
+    if (!NewShape(c, at, g)) return false;
+  } else {
+    tmpl = &*plan_.goals[shapes_.Use(head.place, g)].operation;
+  }
+  op.kind = static_cast<OpKind>(shapes_.front_kind());
+  const uint32_t present = shapes_.front_present();
+  const auto fields = static_cast<uint32_t>(std::popcount(present));
+  const uint32_t params_place = static_cast<uint32_t>(std::popcount(
+      present & (bpl::Bit(bpl::OpField::kParams) - 1)));
+  if ((head.same >> fields) != 0 || (fresh && head.same != 0) ||
+      ((present & bpl::Bit(bpl::OpField::kParams)) &&
+       ((head.same >> params_place) & 1))) {
+    return Malformed(at, "an operation head copies a field it cannot");
+  }
+  uint64_t modes[2] = {bpl::kCoordNone, bpl::kCoordNone};
+  uint32_t j = 0;
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (((present >> f) & 1) == 0) continue;
+    const auto field = static_cast<bpl::OpField>(f);
+    if ((head.same >> j++) & 1) {
+      CopyField(op, *tmpl, field);
+      continue;
+    }
+    bool ok = true;
+    if (field == bpl::OpField::kPosition) {
+      modes[0] = head.position;
+      ok = CoordV3(c, op.position.emplace(), field, head.position);
+    } else if (field == bpl::OpField::kPositionTolerance) {
+      modes[1] = head.tolerance;
+      ok = CoordV3(c, op.position_tolerance.emplace(), field, head.tolerance);
+    } else {
+      ok = FieldV2(c, op, field);
+    }
+    if (!ok) return false;
+  }
+  if (modes[0] != head.position || modes[1] != head.tolerance) {
+    return Malformed(at, "an operation head gives a mode for no coordinate");
+  }
+  return c.in.ok() || Malformed(at, "truncated operation");
+}
+
+// Version 3's coordinate values under the head's mode (the writer's
+// CoordValues).
+bool Decoder::CoordV3(Cursor& c, Coordinate& out, bpl::OpField f,
+                      uint64_t mode) {
+  const uint64_t at = c.offset();
+  if (mode == bpl::kCoordNone)
+    return Malformed(at, "an operation head gives no mode for a coordinate");
+  if (mode == bpl::kCoordTarget || mode == bpl::kCoordDefinition) {
+    const auto m = mode == bpl::kCoordTarget ? bpl::CoordMode::kTarget
+                                             : bpl::CoordMode::kDefinition;
+    return CoordByMode(c, m, at, out);
+  }
+  const uint64_t same = mode - bpl::kCoordValue;
+  const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
+  double* values[3] = {&out.value.x, &out.value.y, &out.value.z};
+  for (size_t k = 0; k < 3; ++k) {
+    if ((same >> (2 - k)) & 1) {
+      *values[k] = std::bit_cast<double>(column_[base + k]);
+    } else if (!Number(c, *values[k])) {
+      return false;
+    }
+    column_[base + k] = std::bit_cast<uint64_t>(*values[k]);
+  }
+  return c.in.ok() || Malformed(at, "truncated coordinate");
 }
 
 // Version 2's field values (the writer's NumberFieldV2).
@@ -1581,6 +1759,7 @@ bool Decoder::Canonical(const BinaryInfo& info) {
 std::optional<Plan> Decoder::Body(const BinaryInfo& info) {
   info_ = &info;
   v2_ = info.version >= 2;
+  v3_ = info.version >= 3;
   bool ok = PlanSection() && SymbolsSection() && NumbersSection() &&
             DefinitionsSection() && WorldSection() && FleetSection() &&
             TargetsSection() && GoalsSection() && ExpressionsSection() &&

@@ -19,6 +19,7 @@
 #include "compiler/binary_format.h"
 #include "compiler/bit_stream.h"
 #include "compiler/fingerprint.h"
+#include "compiler/prefix_code.h"
 
 namespace biimaps {
 namespace {
@@ -114,7 +115,11 @@ class NumberTable {
 class Encoder {
  public:
   Encoder(const Plan& plan, const BinaryWriteOptions& options, uint16_t version)
-      : plan_(plan), options_(options), v2_(version >= 2), version_(version) {}
+      : plan_(plan),
+        options_(options),
+        v2_(version >= 2),
+        v3_(version >= 3),
+        version_(version) {}
 
   BinaryWriteResult Run();
 
@@ -175,12 +180,33 @@ class Encoder {
   void NumberFieldV2(BitWriter& w, const biimaps::Operation& op,
                      bpl::OpField field);
   void GoalV2(BitWriter& w, GoalIndex i);
+  void GoalTail(BitWriter& w, const Goal& g, bool explicit_condition);
   void CachedNum(BitWriter& w, size_t column, double v);
+
+  // Version 3's pieces (docs/binary-format.md, "Version 3: joint records
+  // under prefix codes").
+  template <typename Records>
+  void Modelled(BitWriter& w, bpl::PrefixCode& code, Records records);
+  void GoalRecords(BitWriter& w, bool modelled);
+  void GoalV3(BitWriter& w, GoalIndex i);
+  void OperationRecords(BitWriter& w, bool modelled);
+  void OperationV3(BitWriter& w, GoalIndex g);
+  uint64_t CoordHead(const Coordinate& c, bpl::OpField f) const;
+  void CoordValues(BitWriter& w, const Coordinate& c, bpl::OpField f);
+  void Put(BitWriter& w, bpl::PrefixCode& code, uint64_t key) {
+    if (collecting_) return code.Count(key);
+    code.Write(w, key);
+  }
 
   const Plan& plan_;
   BinaryWriteOptions options_;
   bool v2_ = true;
+  bool v3_ = true;
   uint16_t version_ = bpl::kVersion;
+  // Version 3: the codes of goal heads and operation heads, counted in
+  // the first pass and built by Finalise.
+  bpl::PrefixCode goal_code_;
+  bpl::PrefixCode op_code_;
   bool collecting_ = true;
   // Version 2: the goal whose expressions are being written (goal
   // references are deltas from it), the recent operation shapes (kind,
@@ -378,6 +404,8 @@ void Encoder::Finalise() {
   i = 0;
   for (uint64_t bits : pool32_) numbers_.SetIndex(bits, i++);
   for (uint64_t bits : pool64_) numbers_.SetIndex(bits, i++);
+  goal_code_.Build();
+  op_code_.Build();
   widths_.goal = IndexBits(plan_.goals.size());
   widths_.symbol = IndexBits(symbols_.size());
   widths_.number = IndexBits(numbers.size());
@@ -448,6 +476,7 @@ void Encoder::WSym(BitWriter& w, std::string_view s) {
 void Encoder::WNum(BitWriter& w, double v) {
   auto bits = std::bit_cast<uint64_t>(v);
   if (collecting_) return numbers_.Insert(bits);
+  if (v3_) return w.WriteMinimal(numbers_.IndexOf(bits), pool32_.size());
   w.Write(numbers_.IndexOf(bits), widths_.number);
 }
 
@@ -706,9 +735,41 @@ void Encoder::TargetsSection(BitWriter& w) {
   w.Write(static_cast<uint32_t>(plan_.targets->priority), bpl::kPriorityBits);
 }
 
+// Version 3: a section of records in two forms, the direct one (0, then
+// the records as version 2 codes them) and the modelled one (1, the
+// prefix code's table, then the records with their heads coded by it);
+// the writer keeps the shorter, the direct one on a tie. The first pass
+// runs both, to collect the tables and count the heads.
+template <typename Records>
+void Encoder::Modelled(BitWriter& w, bpl::PrefixCode& code, Records records) {
+  if (collecting_) {
+    records(w, false);
+    records(w, true);
+    return;
+  }
+  BitWriter direct;
+  direct.WriteBool(false);
+  records(direct, false);
+  BitWriter modelled;
+  modelled.WriteBool(true);
+  code.WriteTable(modelled);
+  records(modelled, true);
+  w.Append(modelled.bit_count() < direct.bit_count() ? modelled : direct);
+}
+
 void Encoder::GoalsSection(BitWriter& w) {
+  if (!v3_) return GoalRecords(w, false);
+  Modelled(w, goal_code_,
+           [this](BitWriter& out, bool modelled) { GoalRecords(out, modelled); });
+}
+
+void Encoder::GoalRecords(BitWriter& w, bool modelled) {
   for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
     const Goal& g = plan_.goals[i];
+    if (modelled) {
+      GoalV3(w, i);
+      continue;
+    }
     WCount(w, g.children.size());
     w.Write(static_cast<uint32_t>(g.priority), bpl::kPriorityBits);
     if (v2_) {
@@ -753,7 +814,39 @@ void Encoder::GoalV2(BitWriter& w, GoalIndex i) {
   w.WriteBool(ordinary);
   WCount(w, g.dependencies.size());
   WCount(w, g.constraints.size());
-  if (ordinary) return;
+  if (!ordinary) GoalTail(w, g, explicit_condition);
+}
+
+// Version 3's goal record: the head under the goal-head code, the counts'
+// excess over kHeadClip, then what an unordinary goal adds (as in
+// version 2).
+void Encoder::GoalV3(BitWriter& w, GoalIndex i) {
+  const Goal& g = plan_.goals[i];
+  const bool explicit_condition =
+      g.condition != kNone && !default_condition_[i];
+  bpl::GoalHead head;
+  head.ordinary = !g.floating && !g.execution_lock && !g.completion_lock &&
+                  !g.explicit_id && g.suppressed.empty() &&
+                  !explicit_condition &&
+                  g.operation.has_value() == g.children.empty();
+  const uint64_t counts[3] = {g.children.size(), g.dependencies.size(),
+                              g.constraints.size()};
+  uint32_t* clipped[3] = {&head.children, &head.dependencies,
+                          &head.constraints};
+  for (size_t k = 0; k < 3; ++k) {
+    *clipped[k] = static_cast<uint32_t>(std::min<uint64_t>(counts[k],
+                                                             bpl::kHeadClip));
+  }
+  head.priority = static_cast<uint32_t>(g.priority);
+  Put(w, goal_code_, bpl::GoalHeadKey(head));
+  for (uint64_t n : counts) {
+    if (n >= bpl::kHeadClip) WCount(w, n - bpl::kHeadClip);
+  }
+  if (!head.ordinary) GoalTail(w, g, explicit_condition);
+}
+
+// The fields of a goal that is not ordinary, after its head.
+void Encoder::GoalTail(BitWriter& w, const Goal& g, bool explicit_condition) {
   w.WriteBool(g.floating);
   w.WriteBool(g.execution_lock);
   w.WriteBool(g.completion_lock);
@@ -799,12 +892,21 @@ void Encoder::ExpressionsSection(BitWriter& w) {
 }
 
 void Encoder::OperationsSection(BitWriter& w) {
+  if (!v3_) return OperationRecords(w, false);
+  Modelled(w, op_code_, [this](BitWriter& out, bool modelled) {
+    OperationRecords(out, modelled);
+  });
+}
+
+void Encoder::OperationRecords(BitWriter& w, bool modelled) {
   caches_.assign(bpl::kOpFieldCount, {});
   shapes_ = {};
   column_.fill(0);
   for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
     if (!plan_.goals[i].operation) continue;
-    if (v2_) {
+    if (modelled) {
+      OperationV3(w, i);
+    } else if (v2_) {
       OperationV2(w, i);
     } else {
       Operation(w, *plan_.goals[i].operation);
@@ -1057,6 +1159,106 @@ void Encoder::OperationV2(BitWriter& w, GoalIndex g) {
       if (same) continue;
     }
     NumberFieldV2(w, op, field);
+  }
+}
+
+// Version 3: the operation's head (shape place, same-as-template bits,
+// coordinate modes) as one key under the operation-head code; then a new
+// shape's kind and presence bits; then the values of the fields not
+// copied, as in version 2 less what the head already says.
+void Encoder::OperationV3(BitWriter& w, GoalIndex g) {
+  const biimaps::Operation& op = *plan_.goals[g].operation;
+  const auto kind = static_cast<uint32_t>(op.kind);
+  if (kind >= bpl::kOpFieldsByKind.size())
+    return Fail("unknown operation kind");
+  const uint32_t allowed = bpl::kOpFieldsByKind[kind];
+  uint32_t present = 0;
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (HasField(op, static_cast<bpl::OpField>(f))) present |= 1u << f;
+  }
+  if (uint32_t stray = present & ~allowed) {
+    return Fail(fmt::format("a {} operation cannot hold field {}",
+                            OpKindName(op.kind), std::countr_zero(stray)));
+  }
+  bpl::OpHead head;
+  head.place = shapes_.Find(kind, present);
+  const bool fresh = head.place == shapes_.size();
+  const biimaps::Operation* tmpl =
+      fresh ? nullptr : &*plan_.goals[shapes_.Use(head.place, g)].operation;
+  if (fresh) shapes_.Add(kind, present, g);
+  uint32_t copied = 0;  // fields equal to the template's
+  uint32_t j = 0;
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (((present >> f) & 1) == 0) continue;
+    const auto field = static_cast<bpl::OpField>(f);
+    if (tmpl && field != bpl::OpField::kParams &&
+        SameField(op, *tmpl, field)) {
+      copied |= 1u << f;
+      head.same |= uint64_t{1} << j;
+    }
+    ++j;
+  }
+  const uint32_t written = present & ~copied;
+  if (written & bpl::Bit(bpl::OpField::kPosition))
+    head.position = CoordHead(*op.position, bpl::OpField::kPosition);
+  if (written & bpl::Bit(bpl::OpField::kPositionTolerance)) {
+    head.tolerance = CoordHead(*op.position_tolerance,
+                               bpl::OpField::kPositionTolerance);
+  }
+  Put(w, op_code_, bpl::OpHeadKey(head));
+  if (fresh) {
+    w.Write(kind, bpl::kOpKindBits);
+    for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+      if ((allowed >> f) & 1) w.WriteBool((present >> f) & 1);
+    }
+  }
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (((written >> f) & 1) == 0) continue;
+    const auto field = static_cast<bpl::OpField>(f);
+    if (field == bpl::OpField::kPosition) {
+      CoordValues(w, *op.position, field);
+    } else if (field == bpl::OpField::kPositionTolerance) {
+      CoordValues(w, *op.position_tolerance, field);
+    } else {
+      NumberFieldV2(w, op, field);
+    }
+  }
+}
+
+// A written coordinate's mode in an operation head: definition, target,
+// or a value with its x, y, z same-as-column bits (4, 2, 1).
+uint64_t Encoder::CoordHead(const Coordinate& c, bpl::OpField f) const {
+  if (c.target) return bpl::kCoordTarget;
+  if (c.definition != kNone) return bpl::kCoordDefinition;
+  const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
+  const double values[3] = {c.value.x, c.value.y, c.value.z};
+  uint64_t same = 0;
+  for (size_t k = 0; k < 3; ++k) {
+    same = (same << 1) |
+           (std::bit_cast<uint64_t>(values[k]) == column_[base + k] ? 1 : 0);
+  }
+  return bpl::kCoordValue + same;
+}
+
+// What a coordinate adds to its head: a definition's index, or the
+// numbers of the components that differ from their columns.
+void Encoder::CoordValues(BitWriter& w, const Coordinate& c, bpl::OpField f) {
+  if (c.target) return;
+  if (c.definition != kNone) {
+    WIndex(w, c.definition, plan_.definitions.size(), widths_.definition,
+           "definition");
+    if (c.definition < plan_.definitions.size() &&
+        plan_.definitions[c.definition].kind != Definition::Kind::kCoordinate) {
+      Fail("a coordinate refers to a number definition");
+    }
+    return;
+  }
+  const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
+  const double values[3] = {c.value.x, c.value.y, c.value.z};
+  for (size_t k = 0; k < 3; ++k) {
+    const auto bits = std::bit_cast<uint64_t>(values[k]);
+    if (bits != column_[base + k]) WNum(w, values[k]);
+    column_[base + k] = bits;
   }
 }
 

@@ -11,6 +11,19 @@ void BitWriter::WriteVarint(uint64_t value) {
   } while (value != 0);
 }
 
+void BitWriter::Append(const BitWriter& other) {
+  const uint64_t whole = other.bits_ / 8;
+  if ((bits_ & 7) == 0) {  // aligned: the bytes as they are
+    bytes_.insert(bytes_.end(), other.bytes_.begin(),
+                  other.bytes_.begin() + static_cast<long>(whole));
+    bits_ += 8 * whole;
+  } else {
+    for (uint64_t i = 0; i < whole; ++i) Write(other.bytes_[i], 8);
+  }
+  if (const auto rest = static_cast<uint32_t>(other.bits_ & 7); rest != 0)
+    Write(other.bytes_[whole] >> (8 - rest), rest);
+}
+
 void BitWriter::WriteBytes(std::string_view text) {
   if (bits_ % 8 == 0) {  // byte-aligned: the bytes as they are
     bytes_.insert(bytes_.end(), text.begin(), text.end());

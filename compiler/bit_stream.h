@@ -62,6 +62,17 @@ class BitWriter {
   void WriteBytes(std::string_view text);
   // Little-endian bytes of a 32- or 64-bit pattern.
   void WriteLittleEndian(uint64_t value, uint32_t bytes);
+  // Every bit of `other`, after this stream's bits.
+  void Append(const BitWriter& other);
+  // Index i of a table of n entries (i < n) in the minimal binary code:
+  // with b = IndexBits(n) and u = 2^b - n, i < u in b - 1 bits, the rest
+  // as i + u in b bits (a pool of 20,000 numbers: 14 or 15 bits).
+  void WriteMinimal(uint64_t i, uint64_t n) {
+    const auto b = static_cast<uint32_t>(std::bit_width((n - 1) | 1));
+    const uint64_t u = (uint64_t{1} << b) - n;
+    if (i < u) return Write(i, b - 1);
+    Write(i + u, b);
+  }
   // Zero bits up to the next byte boundary.
   void Align() { bits_ = (bits_ + 7) & ~uint64_t{7}; }
   // Empties the stream, keeping its buffer for the next use.
@@ -121,6 +132,16 @@ class BitReader {
   uint64_t ReadExpGolomb(uint32_t max_bits = 32);
   // The signed form (BitWriter::WriteSignedExpGolomb), |value| < 2^max_bits.
   int64_t ReadSignedExpGolomb(uint32_t max_bits = 32);
+  // An index written by BitWriter::WriteMinimal for a table of n >= 1
+  // entries: always below n (every spelling is some index), so only a
+  // truncation (failed()) can go wrong.
+  uint64_t ReadMinimal(uint64_t n) {
+    const auto b = static_cast<uint32_t>(std::bit_width((n - 1) | 1));
+    const uint64_t u = (uint64_t{1} << b) - n;
+    const uint64_t v = Read(b - 1);
+    if (v < u) return v;
+    return ((v << 1) | Read(1)) - u;
+  }
   // `n` bytes as a string. REQUIRES: n <= remaining_bits() / 8 (checked:
   // fails otherwise, returning "").
   std::string ReadBytes(uint64_t n);
