@@ -52,9 +52,9 @@ std::string AnnotatedHex(const std::string& bytes, const BinaryInfo& info) {
 }
 
 void CheckGolden(bool strip, const std::string& hex_path,
-                 const std::string& bpl_path) {
-  std::optional<Plan> plan =
-      testing::LoadCleanPlan("tests/data/binary/small.xml");
+                 const std::string& bpl_path,
+                 const std::string& xml_path = "tests/data/binary/small.xml") {
+  std::optional<Plan> plan = testing::LoadCleanPlan(xml_path);
   ASSERT_TRUE(plan);
   BinaryWriteResult written = WriteBinaryPlan(*plan, {.strip_names = strip});
   ASSERT_TRUE(written.ok()) << written.status().message();
@@ -82,12 +82,32 @@ TEST(BinaryGolden, StrippedSmallPlan) {
               "tests/data/binary/small-stripped.bpl");
 }
 
+// A version-3 golden in the modelled form: its goals and operations
+// sections start with the form bit 1 and a prefix-code table.
+TEST(BinaryGolden, ModelledPlan) {
+  CheckGolden(true, "tests/data/binary/modelled-stripped.bpl.hex",
+              "tests/data/binary/modelled-stripped.bpl",
+              "tests/data/binary/modelled.xml");
+  const std::string bytes = ReadFile("tests/data/binary/modelled-stripped.bpl");
+  DiagnosticList list;
+  std::optional<BinaryInfo> info = ReadBinaryInfo(bytes, "m.bpl", list);
+  ASSERT_TRUE(info);
+  int modelled = 0;
+  for (const BinarySection& s : info->sections) {
+    if (s.tag == uint8_t(bpl::Tag::kGoals) ||
+        s.tag == uint8_t(bpl::Tag::kOperations)) {
+      modelled += (static_cast<uint8_t>(bytes[s.offset]) >> 7) & 1;
+    }
+  }
+  EXPECT_EQ(modelled, 2);
+}
+
 TEST(BinaryGolden, HeaderFieldsOfTheSmallPlan) {
   std::string bytes = ReadFile("tests/data/binary/small-named.bpl");
   DiagnosticList list;
   std::optional<BinaryInfo> info = ReadBinaryInfo(bytes, "small.bpl", list);
   ASSERT_TRUE(info);
-  EXPECT_EQ(info->version, 2);
+  EXPECT_EQ(info->version, 3);
   EXPECT_TRUE(info->has_names);
   EXPECT_EQ(info->length, bytes.size());
   EXPECT_EQ(FingerprintHex(info->fingerprint), "0x0eec1ea7b0c4e75a");
@@ -99,41 +119,51 @@ TEST(BinaryGolden, HeaderFieldsOfTheSmallPlan) {
             "expressions operations ");
 }
 
-// Version-1 files, as biimaps wrote them before version 2, still read
-// (vehicles in the field hold them): the same plan as the version-2
-// golden, names and all, which re-encodes to the version-2 bytes.
-TEST(BinaryGolden, VersionOneFilesStillReadAsTheSamePlan) {
+// Files of an older version, as biimaps wrote them before the current
+// one, still read (vehicles in the field hold them): the same plan as the
+// current golden, names and all, which re-encodes to the current bytes
+// and is larger than them.
+void CheckOldVersion(uint16_t version, const std::string& named,
+                     const std::string& stripped) {
   for (bool strip : {false, true}) {
     SCOPED_TRACE(strip ? "stripped" : "named");
-    const std::string v1 =
-        ReadFile(strip ? "tests/data/binary/small-v1-stripped.bpl"
-                       : "tests/data/binary/small-v1-named.bpl");
-    const std::string v2 =
+    const std::string old_bytes = ReadFile(strip ? stripped : named);
+    const std::string now =
         ReadFile(strip ? "tests/data/binary/small-stripped.bpl"
                        : "tests/data/binary/small-named.bpl");
     DiagnosticList list;
     BinaryInfo info1;
     BinaryInfo info2;
-    std::optional<Plan> old_plan = ReadBinaryPlan(v1, "v1.bpl", list, &info1);
-    std::optional<Plan> new_plan = ReadBinaryPlan(v2, "v2.bpl", list, &info2);
+    std::optional<Plan> old_plan =
+        ReadBinaryPlan(old_bytes, "old.bpl", list, &info1);
+    std::optional<Plan> new_plan = ReadBinaryPlan(now, "now.bpl", list, &info2);
     ASSERT_TRUE(old_plan && new_plan);
     EXPECT_TRUE(list.items().empty());
-    EXPECT_EQ(info1.version, 1);
-    EXPECT_EQ(info2.version, 2);
+    EXPECT_EQ(info1.version, version);
+    EXPECT_EQ(info2.version, bpl::kVersion);
     EXPECT_EQ(info1.fingerprint, info2.fingerprint);
     BinaryWriteResult again =
         WriteBinaryPlan(*old_plan, {.strip_names = strip});
     ASSERT_TRUE(again.ok());
-    EXPECT_EQ(again->bytes, v2);
+    EXPECT_EQ(again->bytes, now);
     std::vector<std::string> names1;
     std::vector<std::string> names2;
     for (const Goal& g : old_plan->goals) names1.push_back(g.name);
     for (const Goal& g : new_plan->goals) names2.push_back(g.name);
     EXPECT_EQ(names1, names2);
     EXPECT_EQ(old_plan->name, new_plan->name);
-    // Version 1 is smaller by nothing: version 2 is the smaller file.
-    EXPECT_LT(v2.size(), v1.size());
+    EXPECT_LT(now.size(), old_bytes.size());
   }
+}
+
+TEST(BinaryGolden, VersionOneFilesStillReadAsTheSamePlan) {
+  CheckOldVersion(1, "tests/data/binary/small-v1-named.bpl",
+                  "tests/data/binary/small-v1-stripped.bpl");
+}
+
+TEST(BinaryGolden, VersionTwoFilesStillReadAsTheSamePlan) {
+  CheckOldVersion(2, "tests/data/binary/small-v2-named.bpl",
+                  "tests/data/binary/small-v2-stripped.bpl");
 }
 
 TEST(BinaryGolden, Crc32OfTheCheckString) {

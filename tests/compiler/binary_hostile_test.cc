@@ -30,11 +30,23 @@ const std::string& Small(bool stripped) {
   return stripped ? bare : named;
 }
 
-// The version-1 golden (the reader still reads version 1).
+// The version-1 and version-2 goldens (the reader still reads them).
 const std::string& SmallV1() {
   static const std::string named =
       ReadFile("tests/data/binary/small-v1-named.bpl");
   return named;
+}
+const std::string& SmallV2() {
+  static const std::string named =
+      ReadFile("tests/data/binary/small-v2-named.bpl");
+  return named;
+}
+// A version-3 golden whose goals and operations sections are in the
+// modelled form (prefix-code tables and coded heads), stripped.
+const std::string& Modelled() {
+  static const std::string bytes =
+      ReadFile("tests/data/binary/modelled-stripped.bpl");
+  return bytes;
 }
 
 // What the writer gives for `plan` in the version of `bytes` (the reader
@@ -75,20 +87,27 @@ std::string FixCrc(std::string bytes) {
   return bytes;
 }
 
-// The goldens every sweep below runs over: version 2 named and stripped,
-// and the version-1 named file.
+// The goldens every sweep below runs over: version 3 named and stripped
+// (direct form), version 3 in the modelled form (stripped), and the
+// version-1 and version-2 named files.
 struct Golden {
   const std::string* bytes;
   bool stripped;
 };
 std::vector<Golden> Goldens() {
-  return {{&Small(false), false}, {&Small(true), true}, {&SmallV1(), false}};
+  return {{&Small(false), false},
+          {&Small(true), true},
+          {&Modelled(), true},
+          {&SmallV1(), false},
+          {&SmallV2(), false}};
 }
 
 TEST(BinaryHostile, TheSmallBinariesRead) {
   EXPECT_TRUE(ReadChecked(Small(false), "named"));
   EXPECT_TRUE(ReadChecked(Small(true), "stripped"));
   EXPECT_TRUE(ReadChecked(SmallV1(), "version 1"));
+  EXPECT_TRUE(ReadChecked(SmallV2(), "version 2"));
+  EXPECT_TRUE(ReadChecked(Modelled(), "version 3, modelled"));
 }
 
 TEST(BinaryHostile, EveryTruncationIsRefused) {
@@ -167,7 +186,7 @@ TEST(BinaryHostile, RandomBytes) {
     // section parsers see the noise and not only the magic check.
     if (i % 2 == 0 && bytes.size() >= 29) {
       std::copy(bpl::kMagic.begin(), bpl::kMagic.end(), bytes.begin());
-      bytes[8] = static_cast<char>(1 + (i / 2) % 2);  // both versions
+      bytes[8] = static_cast<char>(1 + (i / 2) % 3);  // every version
       bytes[9] = 0;
       for (int k = 0; k < 4; ++k)
         bytes[20 + k] = static_cast<char>(bytes.size() >> (8 * k));
@@ -212,14 +231,14 @@ TEST(BinaryHostile, ExactMessages) {
             "0a 1a 0a) at byte 0");
   EXPECT_EQ(list.items()[1].code, Code::kNotABinaryPlan);
   EXPECT_EQ(list.items()[2].message,
-            "malformed binary plan at byte 20: truncated: the header says 204 "
+            "malformed binary plan at byte 20: truncated: the header says 200 "
             "bytes, the "
             "file has 30");
   EXPECT_EQ(
       list.items()[3].message,
-      fmt::format("checksum mismatch: the file says 0xfd971b45, its bytes give "
-                  "0x{:08x} (checksum at byte 200)",
-                  bpl::Crc32(std::string_view(bytes).substr(0, 200))));
+      fmt::format("checksum mismatch: the file says 0xf932aa6a, its bytes give "
+                  "0x{:08x} (checksum at byte 196)",
+                  bpl::Crc32(std::string_view(bytes).substr(0, 196))));
 }
 
 }  // namespace

@@ -6,7 +6,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <bit>
+#include <cstdint>
 #include <cstdio>
 #include <random>
 #include <set>
@@ -277,31 +280,35 @@ TEST(BinarySize, LochEarnStrippedIsAtMostHalfOfGzip9) {
   EXPECT_LE(2 * static_cast<long>(stripped->bytes.size()), gzip_bytes);
 }
 
-// Version 2 is never larger than version 1, named or stripped, for every
-// example plan (the georeferenced one included: its metres converted from
-// lat/lon have long decimals and go to the pool as raw bits).
-TEST(BinarySize, VersionTwoIsNoLargerThanVersionOne) {
+// Each version is never larger than the one before, named or stripped,
+// for every example plan (the georeferenced one included: its metres
+// converted from lat/lon have long decimals and go to the pool as raw
+// bits), and every version reads back, as itself, to the same fingerprint.
+TEST(BinarySize, EachVersionIsNoLargerThanTheOneBefore) {
   for (const char* path :
        {"plans/figure2-waypoint.xml", "plans/harbour-inspection.xml",
         "plans/loch-earn.xml", "plans/loch-earn-geo.xml", "plans/mcm-4auv.xml",
-        "plans/minefield-crossing.xml", "tests/data/binary/small.xml"}) {
+        "plans/minefield-crossing.xml", "tests/data/binary/small.xml",
+        "tests/data/binary/modelled.xml"}) {
     std::optional<Plan> plan = LoadCleanPlan(path);
     ASSERT_TRUE(plan) << path;
     for (bool strip : {false, true}) {
-      BinaryWriteResult v1 =
-          internal::WriteBinaryPlanVersion(*plan, {.strip_names = strip}, 1);
-      BinaryWriteResult v2 = WriteBinaryPlan(*plan, {.strip_names = strip});
-      ASSERT_TRUE(v1.ok() && v2.ok()) << path;
-      EXPECT_LE(v2->bytes.size(), v1->bytes.size()) << path << " " << strip;
-      // Both read back, each as its own version, to the same fingerprint.
-      DiagnosticList list;
-      BinaryInfo i1;
-      BinaryInfo i2;
-      ASSERT_TRUE(ReadBinaryPlan(v1->bytes, "v1.bpl", list, &i1)) << path;
-      ASSERT_TRUE(ReadBinaryPlan(v2->bytes, "v2.bpl", list, &i2)) << path;
-      EXPECT_EQ(i1.version, 1);
-      EXPECT_EQ(i2.version, 2);
-      EXPECT_EQ(i1.fingerprint, i2.fingerprint);
+      size_t previous = SIZE_MAX;
+      uint64_t fingerprint = 0;
+      for (uint16_t version = 1; version <= bpl::kVersion; ++version) {
+        SCOPED_TRACE(fmt::format("{} v{} strip {}", path, version, strip));
+        BinaryWriteResult w = internal::WriteBinaryPlanVersion(
+            *plan, {.strip_names = strip}, version);
+        ASSERT_TRUE(w.ok());
+        EXPECT_LE(w->bytes.size(), previous);
+        previous = w->bytes.size();
+        DiagnosticList list;
+        BinaryInfo info;
+        ASSERT_TRUE(ReadBinaryPlan(w->bytes, "v.bpl", list, &info));
+        EXPECT_EQ(info.version, version);
+        if (version > 1) EXPECT_EQ(info.fingerprint, fingerprint);
+        fingerprint = info.fingerprint;
+      }
     }
   }
 }

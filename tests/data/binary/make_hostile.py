@@ -45,7 +45,7 @@ def main():
     small = bytearray(open(DIR + "small-named.bpl", "rb").read())
     out = {}
     b = bytearray(small); b[0] = 0x88; out["bad-magic"] = b
-    b = bytearray(small); b[8] = 3; out["bad-version"] = b
+    b = bytearray(small); b[8] = 4; out["bad-version"] = b
     sym, _ = section(small, 3)
     b = bytearray(small); b[sym + 2] ^= 0x20; out["bad-checksum"] = b
     out["truncated"] = bytearray(small[:100])
