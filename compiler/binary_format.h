@@ -315,8 +315,8 @@ inline constexpr uint64_t kCoordTarget = 2;
 inline constexpr uint64_t kCoordValue = 3;
 inline constexpr uint64_t kCoordModes = 11;
 inline constexpr uint64_t kShapePlaces = kShapeListSize + 1;
-inline constexpr uint64_t kOpHeadKeys =
-    kShapePlaces * kCoordModes * kCoordModes << kOpFieldCount;
+inline constexpr uint64_t kOpHeadKeys = kShapePlaces * kCoordModes * kCoordModes
+                                        << kOpFieldCount;
 struct OpHead {
   uint64_t place = 0;
   uint64_t position = kCoordNone;
@@ -325,8 +325,8 @@ struct OpHead {
 };
 constexpr uint64_t OpHeadKey(const OpHead& h) {
   return h.place +
-         kShapePlaces * (h.position + kCoordModes *
-                                          (h.tolerance + kCoordModes * h.same));
+         kShapePlaces *
+             (h.position + kCoordModes * (h.tolerance + kCoordModes * h.same));
 }
 // REQUIRES: key < kOpHeadKeys.
 constexpr OpHead SplitOpHead(uint64_t key) {

@@ -405,7 +405,8 @@ bool Decoder::Index(Cursor& c, uint32_t width, uint64_t size, uint32_t& out,
 bool Decoder::Number(Cursor& c, double& out) {
   if (v3_) {
     const uint64_t at = c.offset();
-    if (numbers_.empty()) return Malformed(at, "a number, but the pool is empty");
+    if (numbers_.empty())
+      return Malformed(at, "a number, but the pool is empty");
     const uint64_t i = c.in.ReadMinimal(numbers_.size());
     if (c.in.failed()) return Malformed(at, "truncated number reference");
     out = numbers_[i];
@@ -756,9 +757,9 @@ bool Decoder::GoalV2(Cursor& c, Goal& g, bool leaf, uint64_t& deps,
 // Version 3's goal record up to the suppressed codes (the writer's
 // GoalV3): the head under the goal-head code, the counts' excess, and
 // an unordinary goal's fields.
-bool Decoder::GoalV3(Cursor& c, Goal& g, uint64_t& children,
-                     uint64_t& priority, uint64_t& deps, uint64_t& constraints,
-                     uint8_t& mode, bool& has_op) {
+bool Decoder::GoalV3(Cursor& c, Goal& g, uint64_t& children, uint64_t& priority,
+                     uint64_t& deps, uint64_t& constraints, uint8_t& mode,
+                     bool& has_op) {
   const uint64_t at = c.offset();
   uint64_t key = 0;
   if (!goal_code_.Read(c.in, key))
@@ -875,9 +876,9 @@ bool Decoder::GoalsSection() {
   // min_bits), so that a count the bytes cannot back reserves nothing
   // large, and a real plan's goals are never moved as the vector grows.
   const uint64_t min_bits =
-      goals_modelled_ ? 1  // a head code
+      goals_modelled_ ? 1                       // a head code
       : v2_           ? bpl::kPriorityBits + 4  // three one-bit codes and a bit
-          : 4 * uint64_t{widths_.count} + bpl::kPriorityBits + 7;
+                      : 4 * uint64_t{widths_.count} + bpl::kPriorityBits + 7;
   const auto room = static_cast<size_t>(
       std::min<uint64_t>(goal_count_, c.in.remaining_bits() / min_bits));
   plan_.goals.reserve(room);
@@ -1238,8 +1239,8 @@ bool Decoder::OperationV3(Cursor& c, GoalIndex g) {
   op.kind = static_cast<OpKind>(shapes_.front_kind());
   const uint32_t present = shapes_.front_present();
   const auto fields = static_cast<uint32_t>(std::popcount(present));
-  const uint32_t params_place = static_cast<uint32_t>(std::popcount(
-      present & (bpl::Bit(bpl::OpField::kParams) - 1)));
+  const uint32_t params_place = static_cast<uint32_t>(
+      std::popcount(present & (bpl::Bit(bpl::OpField::kParams) - 1)));
   if ((head.same >> fields) != 0 || (fresh && head.same != 0) ||
       ((present & bpl::Bit(bpl::OpField::kParams)) &&
        ((head.same >> params_place) & 1))) {

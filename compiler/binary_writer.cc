@@ -759,8 +759,9 @@ void Encoder::Modelled(BitWriter& w, bpl::PrefixCode& code, Records records) {
 
 void Encoder::GoalsSection(BitWriter& w) {
   if (!v3_) return GoalRecords(w, false);
-  Modelled(w, goal_code_,
-           [this](BitWriter& out, bool modelled) { GoalRecords(out, modelled); });
+  Modelled(w, goal_code_, [this](BitWriter& out, bool modelled) {
+    GoalRecords(out, modelled);
+  });
 }
 
 void Encoder::GoalRecords(BitWriter& w, bool modelled) {
@@ -834,8 +835,8 @@ void Encoder::GoalV3(BitWriter& w, GoalIndex i) {
   uint32_t* clipped[3] = {&head.children, &head.dependencies,
                           &head.constraints};
   for (size_t k = 0; k < 3; ++k) {
-    *clipped[k] = static_cast<uint32_t>(std::min<uint64_t>(counts[k],
-                                                             bpl::kHeadClip));
+    *clipped[k] =
+        static_cast<uint32_t>(std::min<uint64_t>(counts[k], bpl::kHeadClip));
   }
   head.priority = static_cast<uint32_t>(g.priority);
   Put(w, goal_code_, bpl::GoalHeadKey(head));
@@ -1191,8 +1192,7 @@ void Encoder::OperationV3(BitWriter& w, GoalIndex g) {
   for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
     if (((present >> f) & 1) == 0) continue;
     const auto field = static_cast<bpl::OpField>(f);
-    if (tmpl && field != bpl::OpField::kParams &&
-        SameField(op, *tmpl, field)) {
+    if (tmpl && field != bpl::OpField::kParams && SameField(op, *tmpl, field)) {
       copied |= 1u << f;
       head.same |= uint64_t{1} << j;
     }
@@ -1202,8 +1202,8 @@ void Encoder::OperationV3(BitWriter& w, GoalIndex g) {
   if (written & bpl::Bit(bpl::OpField::kPosition))
     head.position = CoordHead(*op.position, bpl::OpField::kPosition);
   if (written & bpl::Bit(bpl::OpField::kPositionTolerance)) {
-    head.tolerance = CoordHead(*op.position_tolerance,
-                               bpl::OpField::kPositionTolerance);
+    head.tolerance =
+        CoordHead(*op.position_tolerance, bpl::OpField::kPositionTolerance);
   }
   Put(w, op_code_, bpl::OpHeadKey(head));
   if (fresh) {

@@ -65,8 +65,8 @@ class PrefixCode {
   void Assign();
 
   std::unordered_map<uint64_t, uint64_t> counts_;
-  std::vector<uint64_t> keys_;      // ascending
-  std::vector<uint32_t> lengths_;   // per key in keys_
+  std::vector<uint64_t> keys_;     // ascending
+  std::vector<uint32_t> lengths_;  // per key in keys_
   std::unordered_map<uint64_t, Entry> codes_;
   // Decoding: keys in canonical order (length, then key), and the number
   // of codes of each length.

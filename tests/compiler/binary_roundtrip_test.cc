@@ -3,10 +3,9 @@
 // that lints clean compiles deterministically, reads back, decompiles to
 // XML that lints clean, and recompiles to the same bytes, named and
 // stripped alike.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <fmt/format.h>
 
 #include <bit>
 #include <cstdint>

@@ -166,8 +166,8 @@ std::string WithSection(const std::string& bytes, bpl::Tag tag,
     table.WriteVarint(b.size());
     bodies += b;
   }
-  std::string out = bytes.substr(0, bpl::kSectionCountOffset) + table.str() +
-                    bodies + "0000";
+  std::string out =
+      bytes.substr(0, bpl::kSectionCountOffset) + table.str() + bodies + "0000";
   for (int k = 0; k < 4; ++k)
     out[bpl::kLengthOffset + k] = static_cast<char>(out.size() >> (8 * k));
   const uint32_t crc =
@@ -254,10 +254,9 @@ TEST(BinaryV3Malformed, GoalHeads) {
                       std::string(1, '\0')),
       "truncated goal record");
   // Five goals promised in one bit of records.
-  ExpectMalformed(
-      WithSection(Small(), bpl::Tag::kGoals,
-                  Body().OneKeyTable(bpl::GoalHeadKey(leaf)).str()),
-      "goals cannot fit");
+  ExpectMalformed(WithSection(Small(), bpl::Tag::kGoals,
+                              Body().OneKeyTable(bpl::GoalHeadKey(leaf)).str()),
+                  "goals cannot fit");
 }
 
 TEST(BinaryV3Malformed, OperationHeads) {
@@ -280,21 +279,33 @@ TEST(BinaryV3Malformed, OperationHeads) {
   // A surface (no fields) with a position mode.
   head = {};
   head.position = bpl::kCoordValue;
-  std::string surface = Body().OneKeyTable(bpl::OpHeadKey(head)).Bits(0, 1)
-                            .Bits(7, bpl::kOpKindBits).str();
+  std::string surface = Body()
+                            .OneKeyTable(bpl::OpHeadKey(head))
+                            .Bits(0, 1)
+                            .Bits(7, bpl::kOpKindBits)
+                            .str();
   ExpectMalformed(WithSection(Small(), bpl::Tag::kOperations, surface),
                   "an operation head gives a mode for no coordinate");
   // A waypoint with a position and no mode for it.
   head = {};
-  std::string waypoint = Body().OneKeyTable(bpl::OpHeadKey(head)).Bits(0, 1)
-                             .Bits(0, bpl::kOpKindBits).Bits(1, 1)
-                             .Bits(0, 8).str();
+  std::string waypoint = Body()
+                             .OneKeyTable(bpl::OpHeadKey(head))
+                             .Bits(0, 1)
+                             .Bits(0, bpl::kOpKindBits)
+                             .Bits(1, 1)
+                             .Bits(0, 8)
+                             .str();
   ExpectMalformed(WithSection(Small(), bpl::Tag::kOperations, waypoint),
                   "an operation head gives no mode for a coordinate");
   // A waypoint with a position of three new numbers, cut off.
   head.position = bpl::kCoordValue;
-  waypoint = Body().OneKeyTable(bpl::OpHeadKey(head)).Bits(0, 1)
-                 .Bits(0, bpl::kOpKindBits).Bits(1, 1).Bits(0, 8).str();
+  waypoint = Body()
+                 .OneKeyTable(bpl::OpHeadKey(head))
+                 .Bits(0, 1)
+                 .Bits(0, bpl::kOpKindBits)
+                 .Bits(1, 1)
+                 .Bits(0, 8)
+                 .str();
   ExpectMalformed(WithSection(Small(), bpl::Tag::kOperations, waypoint),
                   "truncated number reference");
 }
@@ -318,7 +329,8 @@ std::string GeneratedXml(uint64_t seed, int groups) {
     x += "<goal name=\"Group " + std::to_string(g) + "\" priority=\"" +
          std::to_string(1 + draw(9)) + "\">\n";
     for (int i = 0; i < 12; ++i) {
-      const std::string leaf = "G" + std::to_string(g) + "." + std::to_string(i);
+      const std::string leaf =
+          "G" + std::to_string(g) + "." + std::to_string(i);
       x += "<goal name=\"" + leaf + "\" priority=\"" +
            std::to_string(1 + draw(9)) + "\">\n";
       if (i > 0 && draw(3) == 0) {
@@ -329,9 +341,8 @@ std::string GeneratedXml(uint64_t seed, int groups) {
         x += "<constraint><var name=\"battery\" op=\"gt\" value=\"" +
              std::to_string(20 + draw(20)) + "\"/></constraint>\n";
       }
-      const std::string at = "x=\"" + std::to_string(draw(2000)) +
-                             ".5\" y=\"" + std::to_string(draw(2000)) +
-                             "\" z=\"5\"";
+      const std::string at = "x=\"" + std::to_string(draw(2000)) + ".5\" y=\"" +
+                             std::to_string(draw(2000)) + "\" z=\"5\"";
       switch (draw(3)) {
         case 0:
           x += "<operation><waypoint><request><coordinate " + at +
@@ -375,7 +386,8 @@ TEST(BinaryV3, GeneratedPlansRoundTripInTheModelledForm) {
         testing::ParseCleanPlan(GeneratedXml(seed, 20), list);
     ASSERT_TRUE(plan) << seed;
     for (bool strip : {false, true}) {
-      SCOPED_TRACE(::testing::Message() << "seed " << seed << " strip " << strip);
+      SCOPED_TRACE(::testing::Message()
+                   << "seed " << seed << " strip " << strip);
       BinaryWriteResult v3 = WriteBinaryPlan(*plan, {.strip_names = strip});
       BinaryWriteResult v2 =
           internal::WriteBinaryPlanVersion(*plan, {.strip_names = strip}, 2);
@@ -385,7 +397,8 @@ TEST(BinaryV3, GeneratedPlansRoundTripInTheModelledForm) {
       EXPECT_LT(v3->bytes.size(), v2->bytes.size());
       DiagnosticList read;
       BinaryInfo info;
-      std::optional<Plan> back = ReadBinaryPlan(v3->bytes, "g.bpl", read, &info);
+      std::optional<Plan> back =
+          ReadBinaryPlan(v3->bytes, "g.bpl", read, &info);
       ASSERT_TRUE(back) << (read.items().empty() ? ""
                                                  : read.items()[0].message);
       EXPECT_EQ(info.version, 3);
@@ -419,8 +432,8 @@ TEST(BinaryV3, EverySectionCutShortIsRefused) {
   int cuts = 0;
   for (const BinarySection& s : info->sections) {
     for (size_t n = 0; n < s.size; ++n) {
-      const std::string cut = WithSection(
-          bytes, static_cast<bpl::Tag>(s.tag), bytes.substr(s.offset, n));
+      const std::string cut = WithSection(bytes, static_cast<bpl::Tag>(s.tag),
+                                          bytes.substr(s.offset, n));
       DiagnosticList refused;
       EXPECT_FALSE(ReadBinaryPlan(cut, "cut.bpl", refused));
       ASSERT_EQ(refused.items().size(), 1u) << int(s.tag) << " " << n;
