@@ -775,6 +775,9 @@ bool Decoder::GoalV3(Cursor& c, Goal& g, uint64_t& children, uint64_t& priority,
     if (clipped[k] == bpl::kHeadClip) *counts[k] += c.in.ReadExpGolomb(32);
   }
   if (c.in.failed()) return Malformed(at, "truncated goal record");
+  // The counts are kept in 32 bits (as version 2's Exp-Golomb counts).
+  if (std::max({children, deps, constraints}) > UINT32_MAX)
+    return Malformed(at, "a goal's count is over 2^32 - 1");
   if (ordinary_) {
     mode = uint8_t(bpl::ConditionMode::kDefault);
     has_op = children == 0;

@@ -253,6 +253,16 @@ TEST(BinaryV3Malformed, GoalHeads) {
                   Body().OneKeyTable(bpl::GoalHeadKey(root)).Bits(0, 1).str() +
                       std::string(1, '\0')),
       "truncated goal record");
+  // A clipped dependency count whose excess takes it past 32 bits.
+  bpl::GoalHead many = leaf;
+  many.dependencies = bpl::kHeadClip;
+  ExpectMalformed(WithSection(Small(), bpl::Tag::kGoals,
+                              Body()
+                                  .OneKeyTable(bpl::GoalHeadKey(many))
+                                  .Bits(0, 1)
+                                  .Eg(UINT32_MAX)
+                                  .str()),
+                  "a goal's count is over 2^32 - 1");
   // Five goals promised in one bit of records.
   ExpectMalformed(WithSection(Small(), bpl::Tag::kGoals,
                               Body().OneKeyTable(bpl::GoalHeadKey(leaf)).str()),
