@@ -60,7 +60,7 @@ TEST_F(BinaryCli, CompileWritesTheBinaryAndSaysWhat) {
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.out,
             Path("s.bpl") +
-                ": 204 bytes, 5 goals (1 in the target template), fingerprint "
+                ": 200 bytes, 5 goals (1 in the target template), fingerprint "
                 "0x0eec1ea7b0c4e75a\n");
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(ReadFile(Path("s.bpl")),
@@ -72,7 +72,7 @@ TEST_F(BinaryCli, CompileWritesTheBinaryAndSaysWhat) {
   EXPECT_EQ(
       run.out,
       Path("t.bpl") +
-          ": 146 bytes, 5 goals (1 in the target template), names stripped, "
+          ": 142 bytes, 5 goals (1 in the target template), names stripped, "
           "fingerprint 0x0eec1ea7b0c4e75a\n");
   EXPECT_EQ(ReadFile(Path("t.bpl")),
             ReadFile("tests/data/binary/small-stripped.bpl"));
@@ -189,9 +189,9 @@ TEST_F(BinaryCli, CompileSignsAndInspectVerifies) {
   CliRun run = Biimaps({"compile", "tests/data/binary/small.xml", "-o",
                         Path("s.bpl"), "--sign", Path("k.key")});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_NE(run.out.find(": 284 bytes, 5 goals"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find(": 280 bytes, 5 goals"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find(", signed by key "), std::string::npos);
-  EXPECT_EQ(ReadFile(Path("s.bpl")).substr(0, 204),
+  EXPECT_EQ(ReadFile(Path("s.bpl")).substr(0, 200),
             ReadFile("tests/data/binary/small-named.bpl"));
 
   run = Biimaps({"inspect", Path("s.bpl"), "--verify", Path("j.pub"),
