@@ -2,12 +2,28 @@
 // lsp_bench: a scripted client for `biimaps lsp` (docs/performance.md,
 // "Language server"). It opens PLAN, then times, over real pipes:
 //  - one-character edits (incremental didChange, one every --gap ms, as a
-//    typist would) until the publishDiagnostics of that version arrives.
-//    --edit priority (the default) types over a goal's one-digit priority
-//    (toggled with 6, or 5 if it is 6), which the server patches into the last
-//    plan (lsp/plan_patch.h); --edit coordinate types over the first digit of
-//    an operation's x coordinate, which takes the general path: the plan
-//    rebuilt and every check run (docs/editors.md, "Edit speed");
+//    typist would) until the publishDiagnostics of that version arrives,
+//    each edit toggling the text between two versions (even edits make
+//    the change, odd ones undo it). --edit KIND says where:
+//      priority   (the default) a goal's one-digit priority typed over
+//                 (5 <-> 6), which the server patches into the last plan
+//                 (lsp/plan_patch.h);
+//      coordinate the first digit of an operation's x coordinate typed
+//                 over with the next digit;
+//      name       the first character of a goal name that a
+//                 <completed ref="..."> names (plangen's "G0.0") typed
+//                 over with X: that reference is then unknown (BIM103);
+//      ref        the last character of the first <completed ref="...">
+//                 typed over (G0.0 -> G0.1, another goal);
+//      space      a space inserted between a goal's name and its next
+//                 attribute, then removed;
+//      newline    a line break inserted into the indentation before a
+//                 goal (between elements), then removed;
+//      comment    a character inside the first comment typed over (a
+//                 comment line is added at open when the plan has none);
+//      break      the '>' of a goal's start tag deleted (the document is
+//                 malformed), then typed again;
+//    (docs/editors.md, "Edit speed", says what path each takes);
 //  - hover and definition requests on a goal reference.
 // Prints median, min and max of each, and the load average.
 //
@@ -23,7 +39,7 @@
 // in one run), and --a none starts A without a flag.
 //
 //   lsp_bench BIIMAPS PLAN [--edits N] [--requests N] [--gap MS] [--ab 1]
-//             [--a FLAG] [--a-binary PATH] [--edit priority|coordinate]
+//             [--a FLAG] [--a-binary PATH] [--edit KIND]
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/wait.h>
@@ -138,6 +154,7 @@ Json Position(uint32_t line, uint32_t column) {
 }
 
 const char* kUri = "file:///bench/plan.xml";
+const char* kKinds = "priority|coordinate|name|ref|space|newline|comment|break";
 
 std::string LoadAverage() {
   std::ifstream load("/proc/loadavg");
@@ -171,14 +188,23 @@ void OpenPlan(Server& server, const std::string& text) {
   server.WaitFor(Published(1));
 }
 
-// One incremental edit (the character at line, column becomes `digit`)
-// to `version`; the time until that version's diagnostics arrive.
-double EditOnce(Server& server, int version, uint32_t line, uint32_t column,
-                const std::string& digit) {
+// One incremental change: the range [start, end) of the text becomes
+// `text` (0-based lines and columns, ASCII plans).
+struct Change {
+  uint32_t line = 0;
+  uint32_t column = 0;
+  uint32_t end_line = 0;
+  uint32_t end_column = 0;
+  std::string text;
+};
+
+// Sends `change` as `version`; the time until that version's diagnostics
+// arrive.
+double EditOnce(Server& server, int version, const Change& c) {
   auto start = Clock::now();
-  Json range = {{"start", Position(line, column)},
-                {"end", Position(line, column + 1)}};
-  Json change = {{"range", range}, {"text", digit}};
+  Json range = {{"start", Position(c.line, c.column)},
+                {"end", Position(c.end_line, c.end_column)}};
+  Json change = {{"range", range}, {"text", c.text}};
   Json params = {{"textDocument", {{"uri", kUri}, {"version", version}}},
                  {"contentChanges", Json::array({change})}};
   server.Send({{"jsonrpc", "2.0"},
@@ -195,20 +221,20 @@ void Stop(Server& server) {
   server.Send({{"jsonrpc", "2.0"}, {"method", "exit"}});
 }
 
-// The paired A/B run of --ab (see the top of the file).
-// Where the edits type, and the two characters they alternate between.
+// Where the edits type: the change of even edits, then the one of odd
+// edits, which puts the text back as it was.
 struct EditSpot {
-  uint32_t line = 0;
-  uint32_t column = 0;
-  std::string first;   // typed on even edits
-  std::string second;  // typed on odd edits: the character as written
+  Change first;
+  Change second;
+  [[nodiscard]] const Change& For(int k) const {
+    return k % 2 == 0 ? first : second;
+  }
 };
 
+// The paired A/B run of --ab (see the top of the file).
 int PairedEdits(const char* binary, const std::string& a_binary,
                 const std::string& a_flag, const std::string& text, int edits,
                 int gap_ms, const EditSpot& spot) {
-  const uint32_t line = spot.line;
-  const uint32_t column = spot.column;
   std::printf("load average before: %s\n", LoadAverage().c_str());
   Server a(a_binary.empty() ? binary : a_binary,
            a_flag == "none" ? nullptr : a_flag.c_str());
@@ -219,15 +245,14 @@ int PairedEdits(const char* binary, const std::string& a_binary,
   for (int k = 0; k < edits; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(gap_ms));
     const int version = k + 2;
-    const std::string& digit = (k % 2 == 0) ? spot.first : spot.second;
     double ta = 0;
     double tb = 0;
     if (k % 2 == 0) {
-      ta = EditOnce(a, version, line, column, digit);
-      tb = EditOnce(b, version, line, column, digit);
+      ta = EditOnce(a, version, spot.For(k));
+      tb = EditOnce(b, version, spot.For(k));
     } else {
-      tb = EditOnce(b, version, line, column, digit);
-      ta = EditOnce(a, version, line, column, digit);
+      tb = EditOnce(b, version, spot.For(k));
+      ta = EditOnce(a, version, spot.For(k));
     }
     a_ms.push_back(ta);
     b_ms.push_back(tb);
@@ -242,26 +267,155 @@ int PairedEdits(const char* binary, const std::string& a_binary,
   return 0;
 }
 
-// The edit spot of --edit: a one-digit priority, so that toggling it
-// between 5 and 6 keeps the plan valid (the template's priority="10" would
-// become an invalid 60); or the first digit of an inline coordinate's x,
-// toggled with its neighbour digit (any digit keeps the number valid).
-bool FindEditSpot(const std::vector<std::string>& lines, bool priority,
-                  EditSpot& spot) {
-  const char* needle = priority ? "priority=\"" : "<coordinate x=\"";
-  const uint32_t skip = priority ? 10 : 15;
-  for (size_t from = 0; Find(lines, needle, from, spot.line, spot.column);
-       from = spot.line + 1) {
-    const std::string& l = lines[spot.line];
-    const size_t at = spot.column + skip;
-    if (at + 1 >= l.size() || l[at] < '0' || l[at] > '9') continue;
-    if (priority && l[at + 1] != '"') continue;
-    spot.column = static_cast<uint32_t>(at);
-    spot.second = std::string(1, l[at]);
-    spot.first =
-        priority
-            ? (l[at] == '6' ? "5" : "6")
-            : std::string(1, static_cast<char>(l[at] == '9' ? '8' : l[at] + 1));
+// A change of the one character at `line`, `column` into `text`.
+Change Replace(uint32_t line, uint32_t column, std::string text) {
+  return {line, column, line, column + 1, std::move(text)};
+}
+
+// The same character typed over with `other` and back.
+EditSpot Toggle(const std::vector<std::string>& lines, uint32_t line,
+                uint32_t column, std::string other) {
+  return {Replace(line, column, std::move(other)),
+          Replace(line, column, std::string(1, lines[line][column]))};
+}
+
+// `text` (one line's worth, or "\n") inserted at line, column, then
+// removed.
+EditSpot Insert(uint32_t line, uint32_t column, const std::string& text) {
+  Change insert{line, column, line, column, text};
+  Change remove = text == "\n"
+                      ? Change{line, column, line + 1, 0, ""}
+                      : Change{line, column, line,
+                               column + static_cast<uint32_t>(text.size()), ""};
+  return {insert, remove};
+}
+
+// The first line holding `needle` whose character `skip` bytes after it
+// passes `ok`: its line and the column of that character.
+template <typename Pred>
+bool FindAfter(const std::vector<std::string>& lines, const char* needle,
+               uint32_t skip, Pred ok, uint32_t& line, uint32_t& column) {
+  for (size_t from = 0; Find(lines, needle, from, line, column);
+       from = line + 1) {
+    const std::string& l = lines[line];
+    const size_t at = column + skip;
+    if (at < l.size() && ok(l, at)) {
+      column = static_cast<uint32_t>(at);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+
+// A goal whose name a <completed ref="..."> elsewhere names (plangen's
+// leaves "G<section>.<n>"): the line, and the column of the name's first
+// character.
+bool FindReferencedGoal(const std::vector<std::string>& lines, uint32_t& line,
+                        uint32_t& column) {
+  uint32_t ref_line = 0;
+  uint32_t ref_column = 0;
+  if (!Find(lines, "<completed ref=\"", 0, ref_line, ref_column)) {
+    return false;
+  }
+  const std::string& l = lines[ref_line];
+  const size_t begin = ref_column + 16;
+  const size_t end = l.find('"', begin);
+  if (end == std::string::npos || end == begin) return false;
+  const std::string needle =
+      "<goal name=\"" + l.substr(begin, end - begin) + "\"";
+  if (!Find(lines, needle, 0, line, column)) return false;
+  column += 12;
+  return true;
+}
+
+// The spot of --edit KIND (see the top of the file); false when the plan
+// has none.
+bool FindEditSpot(const std::vector<std::string>& lines,
+                  const std::string& kind, EditSpot& spot) {
+  uint32_t line = 0;
+  uint32_t column = 0;
+  if (kind == "priority") {
+    // A one-digit priority, so that 5 <-> 6 keeps the plan valid (the
+    // template's priority="10" would become an invalid 60).
+    auto one_digit = [](const std::string& l, size_t at) {
+      return IsDigit(l[at]) && at + 1 < l.size() && l[at + 1] == '"';
+    };
+    if (!FindAfter(lines, "priority=\"", 10, one_digit, line, column)) {
+      return false;
+    }
+    spot = Toggle(lines, line, column, lines[line][column] == '6' ? "5" : "6");
+    return true;
+  }
+  if (kind == "coordinate") {
+    auto digit = [](const std::string& l, size_t at) { return IsDigit(l[at]); };
+    if (!FindAfter(lines, "<coordinate x=\"", 15, digit, line, column)) {
+      return false;
+    }
+    const char c = lines[line][column];
+    spot = Toggle(lines, line, column,
+                  std::string(1, static_cast<char>(c == '9' ? '8' : c + 1)));
+    return true;
+  }
+  if (kind == "name") {
+    // The name's first character typed over: every reference to it is
+    // then unknown (BIM103), and back.
+    if (!FindReferencedGoal(lines, line, column)) return false;
+    spot = Toggle(lines, line, column, lines[line][column] == 'X' ? "Y" : "X");
+    return true;
+  }
+  if (kind == "ref") {
+    // The last character of the first <completed ref="...">'s name.
+    auto last = [](const std::string& l, size_t at) {
+      return l.find('"', at) != std::string::npos;
+    };
+    if (!FindAfter(lines, "<completed ref=\"", 16, last, line, column)) {
+      return false;
+    }
+    column = static_cast<uint32_t>(lines[line].find('"', column) - 1);
+    const char c = lines[line][column];
+    spot =
+        Toggle(lines, line, column,
+               std::string(
+                   1, static_cast<char>(IsDigit(c) && c != '9' ? c + 1 : '0')));
+    return true;
+  }
+  if (kind == "space" || kind == "break") {
+    // Between a goal's name and its next attribute: a space inserted
+    // after the name's closing quote and removed; or (break) the start
+    // tag's '>' deleted and typed again.
+    if (!Find(lines, "<goal name=\"", 0, line, column)) return false;
+    const std::string& l = lines[line];
+    if (kind == "space") {
+      const size_t quote = l.find('"', column + 12);
+      if (quote == std::string::npos) return false;
+      spot = Insert(line, static_cast<uint32_t>(quote + 1), " ");
+      return true;
+    }
+    const size_t close = l.find('>', column);
+    if (close == std::string::npos) return false;
+    const auto at = static_cast<uint32_t>(close);
+    spot = {Change{line, at, line, at + 1, ""},
+            Change{line, at, line, at, ">"}};
+    return true;
+  }
+  if (kind == "newline") {
+    // A line break in the indentation before a goal (between elements).
+    if (!Find(lines, "<goal name=\"", 0, line, column) || column == 0) {
+      return false;
+    }
+    spot = Insert(line, column - 1, "\n");
+    return true;
+  }
+  if (kind == "comment") {
+    // A character inside the first comment (Run adds one when the plan
+    // has none) typed over and back.
+    auto inside = [](const std::string& l, size_t at) {
+      return l[at] != '-' && l[at] != ' ';
+    };
+    if (!FindAfter(lines, "<!-- ", 5, inside, line, column)) return false;
+    spot = Toggle(lines, line, column, lines[line][column] == 'X' ? "Y" : "X");
     return true;
   }
   return false;
@@ -272,7 +426,8 @@ int Run(int argc, char** argv) {
     std::fprintf(stderr,
                  "usage: lsp_bench BIIMAPS PLAN [--edits N] "
                  "[--requests N] [--gap MS] [--ab 1] [--a FLAG] "
-                 "[--a-binary PATH] [--edit priority|coordinate]\n");
+                 "[--a-binary PATH] [--edit %s]\n",
+                 kKinds);
     return 2;
   }
   int edits = 30;
@@ -296,22 +451,27 @@ int Run(int argc, char** argv) {
   std::ifstream file(argv[2]);
   std::stringstream slurp;
   slurp << file.rdbuf();
-  const std::string text = slurp.str();
+  std::string text = slurp.str();
   std::vector<std::string> lines;
   std::istringstream split(text);
   for (std::string l; std::getline(split, l);) lines.push_back(l);
+  if (text.find("<!--") == std::string::npos && lines.size() > 1) {
+    // --edit comment types in a comment: give a plan without one a line
+    // of comment after its first line.
+    text.insert(lines[0].size() + 1, "<!-- added by lsp_bench -->\n");
+    lines.insert(lines.begin() + 1, "<!-- added by lsp_bench -->");
+  }
   EditSpot spot;
-  if (edit_kind != "priority" && edit_kind != "coordinate") {
-    std::fprintf(stderr, "lsp_bench: --edit takes priority or coordinate\n");
-    return 2;
-  }
-  if (!FindEditSpot(lines, edit_kind == "priority", spot)) {
+  if (!FindEditSpot(lines, edit_kind, spot)) {
     std::fprintf(stderr,
-                 "lsp_bench: the plan needs a one-digit priority attribute "
-                 "(--edit priority) or a <coordinate x=\"D...\"> with a "
-                 "digit first (--edit coordinate)\n");
+                 "lsp_bench: --edit takes %s, and the plan needs a spot for "
+                 "it (see the top of bench/lsp_bench.cc)\n",
+                 kKinds);
     return 2;
   }
+  std::printf("--edit %s: line %u, column %u, \"%s\" and back\n",
+              edit_kind.c_str(), spot.first.line + 1, spot.first.column + 1,
+              spot.first.text == "\n" ? "\\n" : spot.first.text.c_str());
   uint32_t rline = 0, rcol = 0;
   if (!Find(lines, "<dependency ref=\"", 0, rline, rcol)) {
     std::fprintf(stderr,
@@ -323,17 +483,21 @@ int Run(int argc, char** argv) {
     return PairedEdits(argv[1], a_binary, a_flag, text, edits, gap_ms, spot);
   }
   const std::string uri = kUri;
+  std::printf("load average before: %s\n", LoadAverage().c_str());
   Server server(argv[1]);
   auto t0 = Clock::now();
   OpenPlan(server, text);
   std::printf("open and first diagnostics: %.1f ms (%zu bytes, %zu lines)\n",
               Ms(Clock::now() - t0), text.size(), lines.size());
-  std::vector<double> edit_ms;
+  std::vector<double> edit_ms, even_ms, odd_ms;
   for (int k = 0; k < edits; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(gap_ms));
-    edit_ms.push_back(EditOnce(server, k + 2, spot.line, spot.column,
-                               k % 2 == 0 ? spot.first : spot.second));
+    edit_ms.push_back(EditOnce(server, k + 2, spot.For(k)));
+    (k % 2 == 0 ? even_ms : odd_ms).push_back(edit_ms.back());
   }
+  // Hover and definition on the text as opened: an odd number of edits
+  // is put back first, untimed.
+  if (edits % 2 == 1) EditOnce(server, edits + 2, spot.second);
   std::vector<double> hover_ms, definition_ms;
   int id = 10;
   for (int k = 0; k < requests; ++k) {
@@ -359,10 +523,12 @@ int Run(int argc, char** argv) {
     }
   }
   Report("one-character edit -> diagnostics", edit_ms);
+  if (!even_ms.empty()) Report("  the edit (even)", even_ms);
+  if (!odd_ms.empty()) Report("  and back (odd)", odd_ms);
   Report("hover", hover_ms);
   Report("definition", definition_ms);
   Stop(server);
-  std::printf("load average: %s\n", LoadAverage().c_str());
+  std::printf("load average after: %s\n", LoadAverage().c_str());
   return 0;
 }
 

@@ -48,6 +48,18 @@ void IndexGoals(Analysis& analysis) {
   }
 }
 
+Phase PhaseOf(Code code) { return RuleOf(code).phase; }
+Phase PhaseOf(const Diagnostic& d) { return RuleOf(d.code).phase; }
+
+// No document-phase code (BIM001-BIM005: the XML parser, the schema, the
+// input screen) among `items`.
+template <typename Items>
+bool NoDocumentCode(const Items& items) {
+  return std::none_of(items.begin(), items.end(), [](const auto& item) {
+    return PhaseOf(item) == Phase::kDocument;
+  });
+}
+
 // The front end and the linter (the part every version runs), and the
 // line map.
 Analysis LintText(std::string_view text, const std::string& path,
@@ -66,6 +78,9 @@ Analysis LintText(std::string_view text, const std::string& path,
   analysis.diagnostics = std::move(linted.diagnostics);
   analysis.plan = std::move(linted.plan);
   analysis.linted = linted.linted;
+  analysis.schema_valid =
+      options.known_schema_valid || (NoDocumentCode(analysis.diagnostics) &&
+                                     NoDocumentCode(options.disabled));
   analysis.disabled = options.disabled;
   analysis.locations =
       options.lines ? options.lines : std::make_shared<const LineMap>(text);
@@ -121,6 +136,7 @@ std::optional<Analysis> PatchPriority(Analysis& previous, std::string_view text,
   analysis.diagnostics = std::move(patched->diagnostics);
   analysis.plan = std::move(patched->plan);
   analysis.linted = true;
+  analysis.schema_valid = true;  // known (the caller's condition)
   analysis.disabled = options.disabled;
   analysis.locations =
       options.lines ? options.lines : std::make_shared<const LineMap>(text);
@@ -149,11 +165,13 @@ Analysis Reanalyze(Analysis previous, std::string_view old_text,
       FindValueEdit(old_text, previous.outline, text, edit);
   AnalyzeOptions how = options;
   // The last version was valid against the schema when its front end
-  // found no error (linted); an edit inside one attribute value may then
-  // not need the schema pass (lsp/schema_shortcut.h).
-  if (schema_shortcut && previous.linted && (edit.empty() || value_edit)) {
-    how.known_schema_valid = how.known_schema_valid || edit.empty() ||
-                             KnownSchemaValid(previous.outline, *value_edit);
+  // reported no document-phase problem (schema_valid); an edit inside one
+  // attribute value, of whitespace between markup or inside a comment may
+  // then not need the schema pass (lsp/schema_shortcut.h).
+  if (schema_shortcut && previous.schema_valid && !how.known_schema_valid) {
+    how.known_schema_valid =
+        value_edit ? KnownSchemaValid(previous.outline, *value_edit)
+                   : KnownNeutral(old_text, previous.outline, text, edit);
   }
   if (how.known_schema_valid && value_edit && options.patch_plan) {
     std::optional<Analysis> patched =

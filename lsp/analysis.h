@@ -32,6 +32,11 @@ struct Analysis {
   // be in error). Shared so the deep check's worker can hold it.
   std::shared_ptr<const Plan> plan;
   bool linted = false;  // the front end found no error; the linter ran
+  // The schema accepted the text: the front end reported no
+  // document-phase diagnostic (BIM001-BIM005) and none of those codes is
+  // disabled, or the caller knew it valid (known_schema_valid). What the
+  // schema shortcut of the next edit starts from (lsp/schema_shortcut.h).
+  bool schema_valid = false;
   XmlOutline outline;
   NameIndex names;
   // Byte offset of each goal's '<' -> its index in plan->goals.

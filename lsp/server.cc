@@ -639,7 +639,7 @@ void ServerState::AnalysePlan(const std::string& path, OpenDocument& open) {
     // Every version from scratch, but for the schema shortcut
     // (lsp/schema_shortcut.h), as before lsp/incremental.h.
     how.known_schema_valid =
-        options_.schema_shortcut && open.analysis.linted &&
+        options_.schema_shortcut && open.analysis.schema_valid &&
         KnownSchemaValid(open.analysed_text, open.analysis.outline, text);
     open.analysis = Analyze(text, path, how);
   }

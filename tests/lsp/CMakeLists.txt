@@ -5,7 +5,7 @@ biimaps_test(lsp_test
   SOURCES lsp_unit_test.cc lsp_protocol_test.cc lsp_pipe_test.cc
           lsp_format_test.cc lsp_cancel_test.cc lsp_edit_speed_test.cc
           lsp_incremental_test.cc lsp_deep_stop_test.cc lsp_config_test.cc
-          lsp_plan_patch_test.cc
+          lsp_plan_patch_test.cc lsp_neutral_edit_test.cc
   LIBS biimaps_lsp)
 add_dependencies(lsp_test biimaps)
 

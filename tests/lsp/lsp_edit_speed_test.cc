@@ -113,7 +113,7 @@ TEST(SchemaShortcutTest, DecidesEveryValueAsXercesDoes) {
     }
   }
   // Undecided: the schema runs.
-  EXPECT_FALSE(DecideAttributeValue("goal", "name", "x").has_value());
+  EXPECT_FALSE(DecideAttributeValue("goal", "id", "7").has_value());
   EXPECT_FALSE(DecideAttributeValue("vehicle", "priority", "5").has_value());
 }
 
@@ -242,8 +242,10 @@ TEST(SchemaShortcutTest, AppliesOnlyToAnEditInsideOneDecidedValue) {
   EXPECT_FALSE(known("priority=\"5\"", "priority=\"5&#10;\""));
   EXPECT_FALSE(known("priority=\"5\"", "priority=\"5\" x=\"1\""));
   EXPECT_FALSE(known("priority=\"5\"", "priority=\"<5\""));
-  EXPECT_FALSE(known("name=\"Survey\"", "name=\"Surveys\""));  // undecided
-  EXPECT_FALSE(known("<surface/>", "<surface/> "));  // outside a value
+  EXPECT_TRUE(known("name=\"Survey\"", "name=\"Surveys\""));  // a Name
+  EXPECT_FALSE(known("name=\"ready\"", "name=\"readx\""));    // xs:unique
+  EXPECT_FALSE(known("name=\"Survey\"", "name=\" \""));       // blank
+  EXPECT_FALSE(known("<surface/>", "<surface/> "));           // outside a value
   // Two values at once.
   std::string two = old_text;
   two.replace(two.find("priority=\"5\""), 12, "priority=\"6\"");
