@@ -88,10 +88,11 @@ Analysis LintText(std::string_view text, const std::string& path,
 }
 
 // The outline and names of `text` into `analysis`, from `previous` (of
-// the text before `edit`) when lsp/incremental.h allows.
+// the text before `edit`) when lsp/incremental.h allows: `value_edit`
+// found, or `neutral` (KnownNeutral on a schema-valid last version).
 void CarryOutline(Analysis previous, std::string_view text,
                   const TextEdit& edit,
-                  const std::optional<ValueEdit>& value_edit,
+                  const std::optional<ValueEdit>& value_edit, bool neutral,
                   Analysis& analysis) {
   if (edit.empty()) {
     analysis.outline = std::move(previous.outline);
@@ -107,6 +108,13 @@ void CarryOutline(Analysis previous, std::string_view text,
                            static_cast<ptrdiff_t>(edit.new_end) -
                                static_cast<ptrdiff_t>(edit.old_end));
     }
+  } else if (neutral) {
+    analysis.outline = std::move(previous.outline);
+    ShiftOutline(analysis.outline, edit);
+    analysis.names = std::move(previous.names);
+    analysis.names.Shift(edit.old_end,
+                         static_cast<ptrdiff_t>(edit.new_end) -
+                             static_cast<ptrdiff_t>(edit.old_end));
   } else {
     analysis.outline = ScanOutline(text);
     analysis.names = IndexNames(analysis.outline);
@@ -142,7 +150,7 @@ std::optional<Analysis> PatchPriority(Analysis& previous, std::string_view text,
       options.lines ? options.lines : std::make_shared<const LineMap>(text);
   analysis.goal_at = std::move(previous.goal_at);  // no byte moved
   analysis.plan_patched = true;
-  CarryOutline(std::move(previous), text, edit, value_edit, analysis);
+  CarryOutline(std::move(previous), text, edit, value_edit, false, analysis);
   return analysis;
 }
 
@@ -163,15 +171,18 @@ Analysis Reanalyze(Analysis previous, std::string_view old_text,
   const TextEdit edit = Difference(old_text, text);
   const std::optional<ValueEdit> value_edit =
       FindValueEdit(old_text, previous.outline, text, edit);
+  // Whitespace between markup or in a tag, or inside a comment, of a text
+  // the schema accepted (lsp/schema_shortcut.h): the schema's verdict and
+  // the outline carry over.
+  const bool neutral = !value_edit && previous.schema_valid &&
+                       KnownNeutral(old_text, previous.outline, text, edit);
   AnalyzeOptions how = options;
   // The last version was valid against the schema when its front end
   // reported no document-phase problem (schema_valid); an edit inside one
-  // attribute value, of whitespace between markup or inside a comment may
-  // then not need the schema pass (lsp/schema_shortcut.h).
+  // attribute value, or a neutral one, may then not need the schema pass.
   if (schema_shortcut && previous.schema_valid && !how.known_schema_valid) {
     how.known_schema_valid =
-        value_edit ? KnownSchemaValid(previous.outline, *value_edit)
-                   : KnownNeutral(old_text, previous.outline, text, edit);
+        value_edit ? KnownSchemaValid(previous.outline, *value_edit) : neutral;
   }
   if (how.known_schema_valid && value_edit && options.patch_plan) {
     std::optional<Analysis> patched =
@@ -179,7 +190,7 @@ Analysis Reanalyze(Analysis previous, std::string_view old_text,
     if (patched) return std::move(*patched);
   }
   Analysis analysis = LintText(text, path, how);
-  CarryOutline(std::move(previous), text, edit, value_edit, analysis);
+  CarryOutline(std::move(previous), text, edit, value_edit, neutral, analysis);
   IndexGoals(analysis);
   return analysis;
 }

@@ -101,6 +101,26 @@ void PatchOutline(XmlOutline& outline, const ValueEdit& v) {
   edited.value = DecodeXmlText(v.value);
 }
 
+void ShiftOutline(XmlOutline& outline, const TextEdit& edit) {
+  const auto delta = static_cast<ptrdiff_t>(edit.new_end) -
+                     static_cast<ptrdiff_t>(edit.old_end);
+  if (delta == 0) return;
+  const size_t at = edit.old_end;        // offsets at a character
+  const size_t past = edit.old_end + 1;  // offsets just past one
+  for (XmlElement& element : outline.elements) {
+    Shift(element.begin, at, delta);
+    Shift(element.name_end, past, delta);
+    Shift(element.tag_end, past, delta);
+    Shift(element.end, past, delta);
+    for (XmlAttribute& a : element.attributes) {
+      Shift(a.name_begin, at, delta);
+      Shift(a.name_end, past, delta);
+      Shift(a.value_begin, at, delta);
+      Shift(a.value_end, at, delta);
+    }
+  }
+}
+
 bool EditsNames(const XmlOutline& outline, const ValueEdit& v) {
   const std::string& name =
       outline.elements[v.element].attributes[v.attribute].name;

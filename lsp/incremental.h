@@ -66,6 +66,25 @@ struct ValueEdit {
 // new one, for a value edit FindValueEdit found.
 void PatchOutline(XmlOutline& outline, const ValueEdit& value_edit);
 
+// Makes `outline`, ScanOutline of the old text, into ScanOutline of the
+// new one, for an edit that lsp/schema_shortcut.h's KnownNeutral accepted
+// on a text the schema accepted: whitespace only, in a start tag outside
+// every value or between a '>' and a '<', or characters inside one
+// comment that keep it a comment. The outline records elements and
+// attributes only; the scanner skips whitespace in a tag and between
+// markup, and a comment up to its first "-->", so it reads the same
+// markup in the new text, the part after the edit moved by the edit's
+// length difference: offsets that stand at a character (an element's
+// '<', an attribute's name and value) move when they are at or past the
+// edit's old end, and those just past one (name ends, tag ends, element
+// ends) when they are past it. No offset stands inside the edited bytes,
+// nor just past one of them. Every look-ahead the scanner makes from
+// before the edit (the next '<', the comment's "-->", the closing quote)
+// finds the same byte, moved, since the edit makes or removes none:
+// whitespace next to '>' and '<' makes no "-->" or "?>", and the comment
+// edit makes no "--". The name index moves with NameIndex::Shift(old_end).
+void ShiftOutline(XmlOutline& outline, const TextEdit& edit);
+
 // Whether the edited attribute is one IndexNames reads (a name or ref):
 // then the names must be indexed again from the patched outline; else
 // NameIndex::Shift by the edit carries them over.

@@ -23,31 +23,7 @@
 namespace biimaps::lsp {
 namespace {
 
-std::string Render(const XmlOutline& outline) {
-  std::ostringstream out;
-  for (const XmlElement& e : outline.elements) {
-    out << e.name << ' ' << e.begin << ' ' << e.name_end << ' ' << e.tag_end
-        << ' ' << e.end << ' ' << e.parent << ' ' << e.tag_closed << " [";
-    for (uint32_t c : e.children) out << c << ',';
-    out << "]\n";
-    for (const XmlAttribute& a : e.attributes) {
-      out << "  " << a.name << ' ' << a.name_begin << ' ' << a.name_end << ' '
-          << a.has_value << ' ' << a.value_begin << ' ' << a.value_end << " '"
-          << a.value << "'\n";
-    }
-  }
-  for (uint32_t r : outline.roots) out << r << ',';
-  return out.str();
-}
-
-std::string Render(const NameIndex& names) {
-  std::ostringstream out;
-  for (const NameSite& s : names.sites()) {
-    out << static_cast<int>(s.kind) << ' ' << s.name << ' ' << s.begin << ' '
-        << s.end << ' ' << s.declaration << ' ' << s.element << '\n';
-  }
-  return out.str();
-}
+using testing::Render;
 
 // Fails the test, naming `what`, where the two analyses differ.
 void ExpectSame(const Analysis& incremental, const Analysis& fresh,

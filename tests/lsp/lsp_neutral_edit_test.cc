@@ -5,7 +5,9 @@
 // declares what the proofs rely on, and after many seeded one-character
 // edits of those kinds (and of a '>' deleted and typed again) the
 // incremental analysis equals a from-scratch one, diagnostics byte for
-// byte, and the server publishes what a from-scratch server publishes.
+// byte, plan, outline and names alike (lsp/incremental.h's ShiftOutline
+// carries the outline over such an edit), and the server publishes what
+// a from-scratch server publishes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -378,8 +380,8 @@ class Editor {
   Draws draws_;
 };
 
-void RunEdits(const std::string& path, uint64_t seed, int edits,
-              int& shortcut) {
+void RunEdits(const std::string& path, uint64_t seed, int edits, int& shortcut,
+              int& shifted) {
   std::string text = testing::ReadSourceFile(path);
   Editor editor(text, seed);
   Analysis analysis = Analyze(text, path);
@@ -389,8 +391,12 @@ void RunEdits(const std::string& path, uint64_t seed, int edits,
         KnownSchemaValid(text, analysis.outline, next) && next != text) {
       ++shortcut;
     }
+    const TextEdit edit = Difference(text, next);
+    const bool in_value =
+        FindValueEdit(text, analysis.outline, next, edit).has_value();
     analysis = Reanalyze(std::move(analysis), text, next, path, {});
     text = std::move(next);
+    if (analysis.outline_reused && !in_value && !edit.empty()) ++shifted;
     const Analysis fresh = Analyze(text, path);
     SCOPED_TRACE(path + " after edit " + std::to_string(k));
     EXPECT_EQ(testing::RenderDiagnostics(analysis.diagnostics),
@@ -401,16 +407,24 @@ void RunEdits(const std::string& path, uint64_t seed, int edits,
     EXPECT_EQ(analysis.schema_valid,
               SchemaAccepts(text, schema::ValidatingOptions()));
     EXPECT_EQ(analysis.goal_at, fresh.goal_at);
+    EXPECT_EQ(testing::Render(analysis.outline),
+              testing::Render(fresh.outline));
+    EXPECT_EQ(testing::Render(analysis.names), testing::Render(fresh.names));
     if (::testing::Test::HasFailure()) break;
   }
 }
 
 TEST(NeutralEditTest, RandomEditsMatchAFreshAnalysis) {
   int shortcut = 0;
+  int shifted = 0;
   uint64_t seed = 41;
-  for (const char* path : kPlans) RunEdits(path, seed++, 120, shortcut);
-  // The edits took the shortcut, not only the schema.
+  for (const char* path : kPlans) {
+    RunEdits(path, seed++, 120, shortcut, shifted);
+  }
+  // The edits took the shortcut, not only the schema, and the outline
+  // was carried over whitespace and comment edits.
   EXPECT_GT(shortcut, 100);
+  EXPECT_GT(shifted, 50);
 }
 
 TEST(NeutralEditTest, PublishesWhatAFromScratchServerPublishes) {

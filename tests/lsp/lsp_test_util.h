@@ -14,7 +14,9 @@
 
 #include "compiler/diagnostic.h"
 #include "lsp/json_rpc.h"
+#include "lsp/name_index.h"
 #include "lsp/server.h"
+#include "lsp/xml_outline.h"
 
 namespace biimaps::lsp::testing {
 
@@ -95,6 +97,34 @@ inline std::string ReadSourceFile(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// The outline and the name index as text, every field, for comparing two
+// analyses.
+inline std::string Render(const XmlOutline& outline) {
+  std::ostringstream out;
+  for (const XmlElement& e : outline.elements) {
+    out << e.name << ' ' << e.begin << ' ' << e.name_end << ' ' << e.tag_end
+        << ' ' << e.end << ' ' << e.parent << ' ' << e.tag_closed << " [";
+    for (uint32_t c : e.children) out << c << ',';
+    out << "]\n";
+    for (const XmlAttribute& a : e.attributes) {
+      out << "  " << a.name << ' ' << a.name_begin << ' ' << a.name_end << ' '
+          << a.has_value << ' ' << a.value_begin << ' ' << a.value_end << " '"
+          << a.value << "'\n";
+    }
+  }
+  for (uint32_t r : outline.roots) out << r << ',';
+  return out.str();
+}
+
+inline std::string Render(const NameIndex& names) {
+  std::ostringstream out;
+  for (const NameSite& s : names.sites()) {
+    out << static_cast<int>(s.kind) << ' ' << s.name << ' ' << s.begin << ' '
+        << s.end << ' ' << s.declaration << ' ' << s.element << '\n';
+  }
+  return out.str();
 }
 
 // Diagnostics as text, every field and note, for comparing two analyses.
