@@ -100,13 +100,14 @@ void CarryOutline(Analysis previous, std::string_view text,
   } else if (value_edit) {
     analysis.outline = std::move(previous.outline);
     PatchOutline(analysis.outline, *value_edit);
+    analysis.names = std::move(previous.names);
+    const auto delta = static_cast<ptrdiff_t>(edit.new_end) -
+                       static_cast<ptrdiff_t>(edit.old_end);
     if (EditsNames(analysis.outline, *value_edit)) {
-      analysis.names = IndexNames(analysis.outline);
+      analysis.names.Reindex(analysis.outline, value_edit->element,
+                             value_edit->old_value_end, delta);
     } else {
-      analysis.names = std::move(previous.names);
-      analysis.names.Shift(value_edit->old_value_end,
-                           static_cast<ptrdiff_t>(edit.new_end) -
-                               static_cast<ptrdiff_t>(edit.old_end));
+      analysis.names.Shift(value_edit->old_value_end, delta);
     }
   } else if (neutral) {
     analysis.outline = std::move(previous.outline);

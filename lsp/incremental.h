@@ -86,8 +86,9 @@ void PatchOutline(XmlOutline& outline, const ValueEdit& value_edit);
 void ShiftOutline(XmlOutline& outline, const TextEdit& edit);
 
 // Whether the edited attribute is one IndexNames reads (a name or ref):
-// then the names must be indexed again from the patched outline; else
-// NameIndex::Shift by the edit carries them over.
+// then the element's own name site is classified again
+// (NameIndex::Reindex); else NameIndex::Shift by the edit carries the
+// names over.
 [[nodiscard]] bool EditsNames(const XmlOutline& outline,
                               const ValueEdit& value_edit);
 

@@ -2,6 +2,7 @@
 #include "lsp/name_index.h"
 
 #include <algorithm>
+#include <optional>
 #include <unordered_set>
 
 namespace biimaps::lsp {
@@ -44,6 +45,16 @@ const XmlAttribute* Classify(const XmlOutline& outline, const XmlElement& e,
   }
   kind = NameKind::kDefinition;
   return ref->value == "target" ? nullptr : ref;
+}
+
+// The site element `i` of `outline` declares or uses, if any.
+std::optional<NameSite> SiteOf(const XmlOutline& outline, uint32_t i) {
+  const XmlElement& e = outline.elements[i];
+  NameKind kind{};
+  bool declaration = false;
+  const XmlAttribute* a = Classify(outline, e, kind, declaration);
+  if (a == nullptr || !a->has_value) return std::nullopt;
+  return NameSite{kind, a->value, a->value_begin, a->value_end, declaration, i};
 }
 
 }  // namespace
@@ -97,16 +108,23 @@ std::vector<std::string> NameIndex::Declared(NameKind kind) const {
   return out;
 }
 
+void NameIndex::Reindex(const XmlOutline& outline, uint32_t element,
+                        size_t from, ptrdiff_t delta) {
+  Shift(from, delta);
+  // Sites are in element order: the element's own one, if any, is here.
+  auto it = std::lower_bound(
+      sites_.begin(), sites_.end(), element,
+      [](const NameSite& site, uint32_t e) { return site.element < e; });
+  if (it != sites_.end() && it->element == element) it = sites_.erase(it);
+  std::optional<NameSite> site = SiteOf(outline, element);
+  if (site) sites_.insert(it, std::move(*site));
+}
+
 NameIndex IndexNames(const XmlOutline& outline) {
   NameIndex index;
   for (uint32_t i = 0; i < outline.elements.size(); ++i) {
-    const XmlElement& e = outline.elements[i];
-    NameKind kind{};
-    bool declaration = false;
-    const XmlAttribute* a = Classify(outline, e, kind, declaration);
-    if (a == nullptr || !a->has_value) continue;
-    index.sites_.push_back(
-        {kind, a->value, a->value_begin, a->value_end, declaration, i});
+    std::optional<NameSite> site = SiteOf(outline, i);
+    if (site) index.sites_.push_back(std::move(*site));
   }
   return index;
 }

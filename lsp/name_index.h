@@ -47,6 +47,15 @@ class NameIndex {
   // where one attribute value that is no name or ref (lsp/incremental.h)
   // ending at `from` changed length by `delta`.
   void Shift(size_t from, ptrdiff_t delta);
+  // Makes the index of the old outline that of `outline`, the old one
+  // after PatchOutline of an edit of one value of element `element` that
+  // ended at `from` and changed length by `delta`: every other site moves
+  // with Shift, and the element's own site is classified again from
+  // `outline`. Exact because IndexNames gives each element at most one
+  // site, from that element's name, its parent's name and its attributes
+  // alone, in element order.
+  void Reindex(const XmlOutline& outline, uint32_t element, size_t from,
+               ptrdiff_t delta);
 
  private:
   friend NameIndex IndexNames(const XmlOutline& outline);
