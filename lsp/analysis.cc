@@ -168,7 +168,19 @@ Analysis Analyze(std::string_view text, const std::string& path,
 
 Analysis Reanalyze(Analysis previous, std::string_view old_text,
                    std::string_view text, const std::string& path,
-                   const AnalyzeOptions& options, bool schema_shortcut) {
+                   const AnalyzeOptions& options, bool schema_shortcut,
+                   SchemaBase* base) {
+  if (base != nullptr && base->valid && !previous.schema_valid &&
+      schema_shortcut && KnownSchemaValid(base->text, base->outline, text)) {
+    // Back to the last valid version, or one edit from it: start there.
+    Analysis start;
+    start.outline = std::move(base->outline);
+    start.names = std::move(base->names);
+    start.schema_valid = true;
+    const std::string base_text = std::move(base->text);
+    *base = SchemaBase{};
+    return Reanalyze(std::move(start), base_text, text, path, options, true);
+  }
   const TextEdit edit = Difference(old_text, text);
   const std::optional<ValueEdit> value_edit =
       FindValueEdit(old_text, previous.outline, text, edit);
@@ -188,9 +200,22 @@ Analysis Reanalyze(Analysis previous, std::string_view old_text,
   if (how.known_schema_valid && value_edit && options.patch_plan) {
     std::optional<Analysis> patched =
         PatchPriority(previous, text, edit, *value_edit, options);
-    if (patched) return std::move(*patched);
+    if (patched) {
+      if (base != nullptr) *base = SchemaBase{};
+      return std::move(*patched);
+    }
   }
   Analysis analysis = LintText(text, path, how);
+  const bool rescan = !edit.empty() && !value_edit && !neutral;
+  if (base != nullptr && analysis.schema_valid) {
+    *base = SchemaBase{};
+  } else if (base != nullptr && previous.schema_valid && rescan) {
+    // The outline is scanned again, so the valid one can be kept.
+    base->valid = true;
+    base->text = std::string(old_text);
+    base->outline = std::move(previous.outline);
+    base->names = std::move(previous.names);
+  }
   CarryOutline(std::move(previous), text, edit, value_edit, neutral, analysis);
   IndexGoals(analysis);
   return analysis;

@@ -88,10 +88,26 @@ struct AnalyzeOptions {
 // lsp/plan_patch.h can absorb (and options.patch_plan) the plan is the
 // last one patched and only the lint checks that read priorities run;
 // otherwise the front end and the whole linter run.
+//
+// `base` (may be null) carries the last version the schema accepted over
+// versions it did not: when an edit the outline cannot be carried over
+// (a '>' deleted, a '<' typed) makes a schema-valid version invalid, its
+// text, outline and names are kept there; when a later text differs from
+// that one as lsp/schema_shortcut.h's KnownSchemaValid accepts (the '>'
+// typed again: no difference at all), it starts from them instead of
+// from the invalid last version, with the same proof. Once a version is
+// schema-valid, the base is dropped.
+struct SchemaBase {
+  bool valid = false;
+  std::string text;
+  XmlOutline outline;
+  NameIndex names;
+};
 [[nodiscard]] Analysis Reanalyze(Analysis previous, std::string_view old_text,
                                  std::string_view text, const std::string& path,
                                  const AnalyzeOptions& options,
-                                 bool schema_shortcut = true);
+                                 bool schema_shortcut = true,
+                                 SchemaBase* base = nullptr);
 
 // Whether the deep check applies: a linted plan with a fleet and no
 // error among `diagnostics`.

@@ -81,6 +81,8 @@ struct OpenDocument {
   std::vector<Diagnostic> published;  // front end + linter + deep
   // The text `analysis` is of: what the next version is compared with.
   std::string analysed_text;
+  // The last schema-valid version, while later ones are not (Reanalyze).
+  SchemaBase schema_base;
   // What biimaps.toml set for `analysis` (lsp/project_config.h).
   PlanSettings settings;
 };
@@ -633,8 +635,9 @@ void ServerState::AnalysePlan(const std::string& path, OpenDocument& open) {
   how.disabled = open.settings.disabled;
   if (options_.incremental) {
     how.lines = open.document->lines().map();
-    open.analysis = Reanalyze(std::move(open.analysis), open.analysed_text,
-                              text, path, how, options_.schema_shortcut);
+    open.analysis =
+        Reanalyze(std::move(open.analysis), open.analysed_text, text, path, how,
+                  options_.schema_shortcut, &open.schema_base);
   } else {
     // Every version from scratch, but for the schema shortcut
     // (lsp/schema_shortcut.h), as before lsp/incremental.h.

@@ -3,7 +3,8 @@
 // (lsp/schema_shortcut.h, docs/editors.md "Edit speed"): each decision
 // agrees with xerces on values and edits of every class, the XSD still
 // declares what the proofs rely on, and after many seeded one-character
-// edits of those kinds (and of a '>' deleted and typed again) the
+// edits of those kinds (and of a '>' deleted and typed again, which
+// starts from the version before the deletion: SchemaBase) the
 // incremental analysis equals a from-scratch one, diagnostics byte for
 // byte, plan, outline and names alike (lsp/incremental.h's ShiftOutline
 // carries the outline over such an edit), and the server publishes what
@@ -381,10 +382,11 @@ class Editor {
 };
 
 void RunEdits(const std::string& path, uint64_t seed, int edits, int& shortcut,
-              int& shifted) {
+              int& shifted, int& restored) {
   std::string text = testing::ReadSourceFile(path);
   Editor editor(text, seed);
   Analysis analysis = Analyze(text, path);
+  SchemaBase base;
   for (int k = 0; k < edits; ++k) {
     std::string next = editor.Next();
     if (analysis.schema_valid &&
@@ -394,9 +396,12 @@ void RunEdits(const std::string& path, uint64_t seed, int edits, int& shortcut,
     const TextEdit edit = Difference(text, next);
     const bool in_value =
         FindValueEdit(text, analysis.outline, next, edit).has_value();
-    analysis = Reanalyze(std::move(analysis), text, next, path, {});
+    const bool was_valid = analysis.schema_valid;
+    analysis =
+        Reanalyze(std::move(analysis), text, next, path, {}, true, &base);
     text = std::move(next);
     if (analysis.outline_reused && !in_value && !edit.empty()) ++shifted;
+    if (analysis.outline_reused && !was_valid) ++restored;
     const Analysis fresh = Analyze(text, path);
     SCOPED_TRACE(path + " after edit " + std::to_string(k));
     EXPECT_EQ(testing::RenderDiagnostics(analysis.diagnostics),
@@ -417,14 +422,18 @@ void RunEdits(const std::string& path, uint64_t seed, int edits, int& shortcut,
 TEST(NeutralEditTest, RandomEditsMatchAFreshAnalysis) {
   int shortcut = 0;
   int shifted = 0;
+  int restored = 0;
   uint64_t seed = 41;
   for (const char* path : kPlans) {
-    RunEdits(path, seed++, 120, shortcut, shifted);
+    RunEdits(path, seed++, 120, shortcut, shifted, restored);
   }
   // The edits took the shortcut, not only the schema, and the outline
   // was carried over whitespace and comment edits.
   EXPECT_GT(shortcut, 100);
   EXPECT_GT(shifted, 50);
+  // A deleted '>' typed again started from the version before it
+  // (SchemaBase), not from the malformed one.
+  EXPECT_GT(restored, 20);
 }
 
 TEST(NeutralEditTest, PublishesWhatAFromScratchServerPublishes) {
