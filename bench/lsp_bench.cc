@@ -261,6 +261,19 @@ int PairedEdits(const char* binary, const std::string& a_binary,
   Report(("A " + a_binary + " " + a_flag).c_str(), a_ms);
   Report("B default", b_ms);
   Report("A - B, per edit", diff_ms);
+  // Each direction alone (an edit and its undo may take different paths).
+  for (int parity : {0, 1}) {
+    std::vector<double> a_part, b_part;
+    for (size_t k = parity; k < a_ms.size(); k += 2) {
+      a_part.push_back(a_ms[k]);
+      b_part.push_back(b_ms[k]);
+    }
+    if (a_part.empty()) continue;
+    Report(parity == 0 ? "  A, the edit (even)" : "  A, and back (odd)",
+           a_part);
+    Report(parity == 0 ? "  B, the edit (even)" : "  B, and back (odd)",
+           b_part);
+  }
   Stop(a);
   Stop(b);
   std::printf("load average after: %s\n", LoadAverage().c_str());
