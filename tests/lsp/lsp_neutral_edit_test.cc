@@ -187,6 +187,9 @@ TEST(NameShortcutTest, TheSchemaStillDeclaresWhatTheShortcutReads) {
   EXPECT_NE(std::find(std::begin(kUniqueNameElements),
                       std::end(kUniqueNameElements), "variable"),
             std::end(kUniqueNameElements));
+  // Every attribute in a valid plan is declared (no wildcard), so one
+  // named `name` or `ref` is one of the declarations above.
+  EXPECT_EQ(xsd.find("<xs:any"), std::string::npos);
   EXPECT_EQ(xsd.find("mixed="), std::string::npos);
   EXPECT_EQ(xsd.find("simpleContent"), std::string::npos);
 }
