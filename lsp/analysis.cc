@@ -48,6 +48,18 @@ void IndexGoals(Analysis& analysis) {
   }
 }
 
+Phase PhaseOf(Code code) { return RuleOf(code).phase; }
+Phase PhaseOf(const Diagnostic& d) { return RuleOf(d.code).phase; }
+
+// No document-phase code (BIM001-BIM005: the XML parser, the schema, the
+// input screen) among `items`.
+template <typename Items>
+bool NoDocumentCode(const Items& items) {
+  return std::none_of(items.begin(), items.end(), [](const auto& item) {
+    return PhaseOf(item) == Phase::kDocument;
+  });
+}
+
 // The front end and the linter (the part every version runs), and the
 // line map.
 Analysis LintText(std::string_view text, const std::string& path,
@@ -66,6 +78,9 @@ Analysis LintText(std::string_view text, const std::string& path,
   analysis.diagnostics = std::move(linted.diagnostics);
   analysis.plan = std::move(linted.plan);
   analysis.linted = linted.linted;
+  analysis.schema_valid =
+      options.known_schema_valid || (NoDocumentCode(analysis.diagnostics) &&
+                                     NoDocumentCode(options.disabled));
   analysis.disabled = options.disabled;
   analysis.locations =
       options.lines ? options.lines : std::make_shared<const LineMap>(text);
@@ -73,10 +88,11 @@ Analysis LintText(std::string_view text, const std::string& path,
 }
 
 // The outline and names of `text` into `analysis`, from `previous` (of
-// the text before `edit`) when lsp/incremental.h allows.
+// the text before `edit`) when lsp/incremental.h allows: `value_edit`
+// found, or `neutral` (KnownNeutral on a schema-valid last version).
 void CarryOutline(Analysis previous, std::string_view text,
                   const TextEdit& edit,
-                  const std::optional<ValueEdit>& value_edit,
+                  const std::optional<ValueEdit>& value_edit, bool neutral,
                   Analysis& analysis) {
   if (edit.empty()) {
     analysis.outline = std::move(previous.outline);
@@ -84,14 +100,22 @@ void CarryOutline(Analysis previous, std::string_view text,
   } else if (value_edit) {
     analysis.outline = std::move(previous.outline);
     PatchOutline(analysis.outline, *value_edit);
+    analysis.names = std::move(previous.names);
+    const auto delta = static_cast<ptrdiff_t>(edit.new_end) -
+                       static_cast<ptrdiff_t>(edit.old_end);
     if (EditsNames(analysis.outline, *value_edit)) {
-      analysis.names = IndexNames(analysis.outline);
+      analysis.names.Reindex(analysis.outline, value_edit->element,
+                             value_edit->old_value_end, delta);
     } else {
-      analysis.names = std::move(previous.names);
-      analysis.names.Shift(value_edit->old_value_end,
-                           static_cast<ptrdiff_t>(edit.new_end) -
-                               static_cast<ptrdiff_t>(edit.old_end));
+      analysis.names.Shift(value_edit->old_value_end, delta);
     }
+  } else if (neutral) {
+    analysis.outline = std::move(previous.outline);
+    ShiftOutline(analysis.outline, edit);
+    analysis.names = std::move(previous.names);
+    analysis.names.Shift(edit.old_end,
+                         static_cast<ptrdiff_t>(edit.new_end) -
+                             static_cast<ptrdiff_t>(edit.old_end));
   } else {
     analysis.outline = ScanOutline(text);
     analysis.names = IndexNames(analysis.outline);
@@ -121,12 +145,13 @@ std::optional<Analysis> PatchPriority(Analysis& previous, std::string_view text,
   analysis.diagnostics = std::move(patched->diagnostics);
   analysis.plan = std::move(patched->plan);
   analysis.linted = true;
+  analysis.schema_valid = true;  // known (the caller's condition)
   analysis.disabled = options.disabled;
   analysis.locations =
       options.lines ? options.lines : std::make_shared<const LineMap>(text);
   analysis.goal_at = std::move(previous.goal_at);  // no byte moved
   analysis.plan_patched = true;
-  CarryOutline(std::move(previous), text, edit, value_edit, analysis);
+  CarryOutline(std::move(previous), text, edit, value_edit, false, analysis);
   return analysis;
 }
 
@@ -143,25 +168,55 @@ Analysis Analyze(std::string_view text, const std::string& path,
 
 Analysis Reanalyze(Analysis previous, std::string_view old_text,
                    std::string_view text, const std::string& path,
-                   const AnalyzeOptions& options, bool schema_shortcut) {
+                   const AnalyzeOptions& options, bool schema_shortcut,
+                   SchemaBase* base) {
+  if (base != nullptr && base->valid && !previous.schema_valid &&
+      schema_shortcut && KnownSchemaValid(base->text, base->outline, text)) {
+    // Back to the last valid version, or one edit from it: start there.
+    Analysis start;
+    start.outline = std::move(base->outline);
+    start.names = std::move(base->names);
+    start.schema_valid = true;
+    const std::string base_text = std::move(base->text);
+    *base = SchemaBase{};
+    return Reanalyze(std::move(start), base_text, text, path, options, true);
+  }
   const TextEdit edit = Difference(old_text, text);
   const std::optional<ValueEdit> value_edit =
       FindValueEdit(old_text, previous.outline, text, edit);
+  // Whitespace between markup or in a tag, or inside a comment, of a text
+  // the schema accepted (lsp/schema_shortcut.h): the schema's verdict and
+  // the outline carry over.
+  const bool neutral = !value_edit && previous.schema_valid &&
+                       KnownNeutral(old_text, previous.outline, text, edit);
   AnalyzeOptions how = options;
   // The last version was valid against the schema when its front end
-  // found no error (linted); an edit inside one attribute value may then
-  // not need the schema pass (lsp/schema_shortcut.h).
-  if (schema_shortcut && previous.linted && (edit.empty() || value_edit)) {
-    how.known_schema_valid = how.known_schema_valid || edit.empty() ||
-                             KnownSchemaValid(previous.outline, *value_edit);
+  // reported no document-phase problem (schema_valid); an edit inside one
+  // attribute value, or a neutral one, may then not need the schema pass.
+  if (schema_shortcut && previous.schema_valid && !how.known_schema_valid) {
+    how.known_schema_valid =
+        value_edit ? KnownSchemaValid(previous.outline, *value_edit) : neutral;
   }
   if (how.known_schema_valid && value_edit && options.patch_plan) {
     std::optional<Analysis> patched =
         PatchPriority(previous, text, edit, *value_edit, options);
-    if (patched) return std::move(*patched);
+    if (patched) {
+      if (base != nullptr) *base = SchemaBase{};
+      return std::move(*patched);
+    }
   }
   Analysis analysis = LintText(text, path, how);
-  CarryOutline(std::move(previous), text, edit, value_edit, analysis);
+  const bool rescan = !edit.empty() && !value_edit && !neutral;
+  if (base != nullptr && analysis.schema_valid) {
+    *base = SchemaBase{};
+  } else if (base != nullptr && previous.schema_valid && rescan) {
+    // The outline is scanned again, so the valid one can be kept.
+    base->valid = true;
+    base->text = std::string(old_text);
+    base->outline = std::move(previous.outline);
+    base->names = std::move(previous.names);
+  }
+  CarryOutline(std::move(previous), text, edit, value_edit, neutral, analysis);
   IndexGoals(analysis);
   return analysis;
 }
