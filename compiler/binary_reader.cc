@@ -132,8 +132,14 @@ class Decoder {
   template <class Optional>
   bool OptionalCoord(Cursor& c, Optional& out);
   bool Symbol(Cursor& c, std::string& out);
-  bool EnableBits(Cursor& c, ShortString& out);
+  bool EnableBits(Cursor& c, HeapString& out);
   bool Symbol(Cursor& c, ShortString& out) {
+    std::string s;
+    if (!Symbol(c, s)) return false;
+    out = s;
+    return true;
+  }
+  bool Symbol(Cursor& c, HeapString& out) {
     std::string s;
     if (!Symbol(c, s)) return false;
     out = s;
@@ -1274,7 +1280,7 @@ bool Decoder::Symbol(Cursor& c, std::string& out) {
   return true;
 }
 
-bool Decoder::EnableBits(Cursor& c, ShortString& out) {
+bool Decoder::EnableBits(Cursor& c, HeapString& out) {
   uint64_t length = c.in.Read(bpl::kEnableLengthBits) + 1;
   std::string bits;
   for (uint64_t i = 0; i < length; ++i)

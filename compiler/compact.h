@@ -11,19 +11,32 @@
 //    on the heap past that, for the short, usually empty texts of
 //    expressions and operations. It reads as a std::string_view and is
 //    NUL-terminated (c_str).
+//  - HeapString: the same interface in 8 bytes, every character on the
+//    heap, for texts that almost every record leaves empty (a message's
+//    text and source, an operation's enable, action type and capability).
+//  - CompactVector<T>: a vector of a trivially copyable T in 8 bytes
+//    (size, capacity and elements in one heap block, none when empty), for
+//    the index lists of goals and expressions. It has the part of
+//    std::vector's interface the IR's readers and writers use; its
+//    iterators are pointers, so it converts to std::span.
 #ifndef BIIMAPS_COMPILER_COMPACT_H_
 #define BIIMAPS_COMPILER_COMPACT_H_
 
+#include <algorithm>
 #include <compare>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace biimaps {
 
@@ -229,6 +242,253 @@ class ShortString {
   }
 
   Rep u_{};
+};
+
+class HeapString {
+ public:
+  HeapString() = default;
+  HeapString(std::string_view s) { Set(s); }
+  HeapString(const char* s) : HeapString(std::string_view(s)) {}
+  HeapString(const std::string& s) : HeapString(std::string_view(s)) {}
+  HeapString(const HeapString& other) : HeapString(other.view()) {}
+  HeapString(HeapString&& other) noexcept = default;
+  ~HeapString() = default;
+
+  HeapString& operator=(const HeapString& other) {
+    if (this != &other) assign(other.view());
+    return *this;
+  }
+  HeapString& operator=(HeapString&& other) noexcept = default;
+  HeapString& operator=(std::string_view s) {
+    assign(s);
+    return *this;
+  }
+  HeapString& operator=(const char* s) {
+    assign(std::string_view(s));
+    return *this;
+  }
+  HeapString& operator=(const std::string& s) {
+    assign(std::string_view(s));
+    return *this;
+  }
+  void assign(std::string_view s) {
+    // s may point into this string's own characters: copy first.
+    HeapString copy(s);
+    *this = std::move(copy);
+  }
+  void clear() { p_.reset(); }
+
+  [[nodiscard]] bool empty() const { return !p_; }
+  [[nodiscard]] size_t size() const { return p_ ? p_->size() : 0; }
+  [[nodiscard]] size_t length() const { return size(); }
+  [[nodiscard]] const char* data() const { return p_ ? p_->c_str() : ""; }
+  [[nodiscard]] const char* c_str() const { return data(); }
+  [[nodiscard]] const char* begin() const { return data(); }
+  [[nodiscard]] const char* end() const { return data() + size(); }
+  [[nodiscard]] char operator[](size_t i) const { return data()[i]; }
+  [[nodiscard]] std::string_view view() const {
+    return p_ ? std::string_view(*p_) : std::string_view();
+  }
+  [[nodiscard]] std::string str() const { return std::string(view()); }
+  operator std::string_view() const { return view(); }
+
+  friend bool operator==(const HeapString& a, const HeapString& b) {
+    return a.view() == b.view();
+  }
+  friend bool operator==(const HeapString& a, std::string_view b) {
+    return a.view() == b;
+  }
+  friend bool operator==(const HeapString& a, const char* b) {
+    return a.view() == std::string_view(b);
+  }
+  friend bool operator==(const HeapString& a, const std::string& b) {
+    return a.view() == std::string_view(b);
+  }
+  friend std::strong_ordering operator<=>(const HeapString& a,
+                                          const HeapString& b) {
+    return a.view() <=> b.view();
+  }
+  friend std::ostream& operator<<(std::ostream& os, const HeapString& s) {
+    return os << s.view();
+  }
+
+ private:
+  // Empty is no allocation, so a non-null p_ always holds characters.
+  void Set(std::string_view s) {
+    if (s.empty()) {
+      p_.reset();
+    } else {
+      p_ = std::make_unique<std::string>(s);
+    }
+  }
+  std::unique_ptr<std::string> p_;
+};
+
+inline std::string operator+(std::string a, const HeapString& b) {
+  a.append(b.view());
+  return a;
+}
+
+template <class T>
+class CompactVector {
+  static_assert(std::is_trivially_copyable_v<T>,
+                "CompactVector copies its elements as bytes");
+
+ public:
+  using value_type = T;
+  using size_type = size_t;
+  using iterator = T*;
+  using const_iterator = const T*;
+  using reference = T&;
+  using const_reference = const T&;
+
+  CompactVector() = default;
+  CompactVector(std::initializer_list<T> items) {
+    assign(items.begin(), items.end());
+  }
+  CompactVector(const CompactVector& other) {
+    assign(other.begin(), other.end());
+  }
+  CompactVector(CompactVector&& other) noexcept : b_(other.b_) {
+    other.b_ = nullptr;
+  }
+  ~CompactVector() { ::operator delete(b_); }
+  CompactVector& operator=(const CompactVector& other) {
+    if (this != &other) assign(other.begin(), other.end());
+    return *this;
+  }
+  CompactVector& operator=(CompactVector&& other) noexcept {
+    if (this != &other) {
+      ::operator delete(b_);
+      b_ = other.b_;
+      other.b_ = nullptr;
+    }
+    return *this;
+  }
+  CompactVector& operator=(std::initializer_list<T> items) {
+    assign(items.begin(), items.end());
+    return *this;
+  }
+
+  [[nodiscard]] size_t size() const { return b_ ? b_->size : 0; }
+  [[nodiscard]] size_t capacity() const { return b_ ? b_->capacity : 0; }
+  [[nodiscard]] bool empty() const { return size() == 0; }
+  [[nodiscard]] T* data() { return b_ ? Items(b_) : nullptr; }
+  [[nodiscard]] const T* data() const { return b_ ? Items(b_) : nullptr; }
+  [[nodiscard]] T* begin() { return data(); }
+  [[nodiscard]] T* end() { return data() + size(); }
+  [[nodiscard]] const T* begin() const { return data(); }
+  [[nodiscard]] const T* end() const { return data() + size(); }
+  [[nodiscard]] const T* cbegin() const { return begin(); }
+  [[nodiscard]] const T* cend() const { return end(); }
+  [[nodiscard]] std::reverse_iterator<T*> rbegin() {
+    return std::reverse_iterator<T*>(end());
+  }
+  [[nodiscard]] std::reverse_iterator<T*> rend() {
+    return std::reverse_iterator<T*>(begin());
+  }
+  [[nodiscard]] std::reverse_iterator<const T*> rbegin() const {
+    return std::reverse_iterator<const T*>(end());
+  }
+  [[nodiscard]] std::reverse_iterator<const T*> rend() const {
+    return std::reverse_iterator<const T*>(begin());
+  }
+  [[nodiscard]] T& operator[](size_t i) { return data()[i]; }
+  [[nodiscard]] const T& operator[](size_t i) const { return data()[i]; }
+  [[nodiscard]] T& front() { return data()[0]; }
+  [[nodiscard]] const T& front() const { return data()[0]; }
+  [[nodiscard]] T& back() { return data()[size() - 1]; }
+  [[nodiscard]] const T& back() const { return data()[size() - 1]; }
+
+  void reserve(size_t n) {
+    if (n > capacity()) Grow(n);
+  }
+  void push_back(const T& value) {
+    const T copy = value;  // value may be one of this vector's elements
+    if (size() == capacity()) Grow(std::max<size_t>(4, 2 * capacity()));
+    Items(b_)[b_->size++] = copy;
+  }
+  template <class... Args>
+  T& emplace_back(Args&&... args) {
+    push_back(T{std::forward<Args>(args)...});
+    return back();
+  }
+  void pop_back() { --b_->size; }
+  void clear() {
+    if (b_) b_->size = 0;
+  }
+  void resize(size_t n, const T& value = T{}) {
+    reserve(n);
+    for (size_t i = size(); i < n; ++i) Items(b_)[i] = value;
+    if (b_) b_->size = static_cast<uint32_t>(n);
+  }
+  void assign(size_t n, const T& value) {
+    clear();
+    resize(n, value);
+  }
+  template <class It>
+  requires(!std::is_integral_v<It>) void assign(It first, It last) {
+    clear();
+    insert(end(), first, last);
+  }
+  // Appends or inserts [first, last), which must not point into *this.
+  template <class It>
+  requires(!std::is_integral_v<It>) T* insert(const T* at, It first, It last) {
+    const size_t pos = static_cast<size_t>(at - begin());
+    const auto n = static_cast<size_t>(std::distance(first, last));
+    if (n == 0) return begin() + pos;
+    if (size() + n > capacity()) Grow(std::max(size() + n, 2 * capacity()));
+    T* items = Items(b_);
+    std::memmove(items + pos + n, items + pos, (size() - pos) * sizeof(T));
+    std::copy(first, last, items + pos);
+    b_->size += static_cast<uint32_t>(n);
+    return items + pos;
+  }
+  T* erase(const T* first, const T* last) {
+    const size_t pos = static_cast<size_t>(first - begin());
+    const auto n = static_cast<size_t>(last - first);
+    if (n == 0) return begin() + pos;
+    T* items = Items(b_);
+    std::memmove(items + pos, items + pos + n, (size() - pos - n) * sizeof(T));
+    b_->size -= static_cast<uint32_t>(n);
+    return items + pos;
+  }
+  T* erase(const T* at) { return erase(at, at + 1); }
+
+  friend bool operator==(const CompactVector& a, const CompactVector& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end());
+  }
+  friend bool operator==(const CompactVector& a, const std::vector<T>& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end());
+  }
+
+ private:
+  struct Block {
+    uint32_t size;
+    uint32_t capacity;
+  };
+  static_assert(alignof(T) <= alignof(std::max_align_t));
+  static constexpr size_t kHeader =
+      (sizeof(Block) + alignof(T) - 1) / alignof(T) * alignof(T);
+  static T* Items(Block* b) {
+    return reinterpret_cast<T*>(reinterpret_cast<char*>(b) + kHeader);
+  }
+  static const T* Items(const Block* b) {
+    return reinterpret_cast<const T*>(reinterpret_cast<const char*>(b) +
+                                      kHeader);
+  }
+  void Grow(size_t n) {
+    auto* fresh = static_cast<Block*>(::operator new(kHeader + n * sizeof(T)));
+    fresh->size = static_cast<uint32_t>(size());
+    fresh->capacity = static_cast<uint32_t>(n);
+    if (b_ != nullptr) {
+      std::memcpy(Items(fresh), Items(b_), size() * sizeof(T));
+      ::operator delete(b_);
+    }
+    b_ = fresh;
+  }
+
+  Block* b_ = nullptr;
 };
 
 inline std::string operator+(std::string a, const ShortString& b) {

@@ -16,8 +16,10 @@
 // empty are HeapOptional (compiler/compact.h: std::optional's interface, 8
 // bytes when empty): a goal's operation, an operation's tolerances, a
 // coordinate's lat/lon form. The texts of expressions and operations are
-// ShortString (16 bytes, inline up to 15 characters). Readers use them as
-// they would std::optional and std::string_view.
+// ShortString (16 bytes, inline up to 15 characters), or HeapString (8
+// bytes, on the heap) for those almost every record leaves empty; the index
+// lists of goals and expressions are CompactVector (8 bytes). Readers use
+// them as they would std::optional, std::string_view and std::vector.
 #ifndef BIIMAPS_COMPILER_PLAN_H_
 #define BIIMAPS_COMPILER_PLAN_H_
 
@@ -137,27 +139,27 @@ enum class CompareOp : uint8_t { kEq, kNe, kLt, kLe, kGt, kGe };
 
 struct Expr {
   ExprKind kind = ExprKind::kAnd;
-  SourceLoc loc;
-  GoalIndex owner = kNone;          // the goal whose element holds it
-  std::vector<ExprIndex> children;  // kAnd, kOr, kAtLeast, kNot
-  uint32_t n = 0;                   // kAtLeast
-  // kCompleted: the name as written and what it resolved to. For
-  // ref="this", is_this is set and goal == owner.
-  ShortString ref;
-  GoalIndex goal = kNone;
-  bool is_this = false;
-  // kMessage: text is the message type, source the module (may be empty).
-  ShortString text;
-  ShortString source;
-  // kVar: variable index (kNone if undeclared), comparison, operand.
-  // Bools compare 0/1. value_text is the operand as written.
-  uint32_t variable = kNone;
-  CompareOp op = CompareOp::kEq;
-  double value = 0;
-  ShortString value_text;
+  CompareOp op = CompareOp::kEq;  // kVar (below)
+  bool is_this = false;           // kCompleted (below)
   // Set on expressions the front end made up (default conditions,
   // dependency ref="X" shorthand) so writers can leave them implicit.
   bool implicit = false;
+  SourceLoc loc;
+  GoalIndex owner = kNone;            // the goal whose element holds it
+  CompactVector<ExprIndex> children;  // kAnd, kOr, kAtLeast, kNot
+  uint32_t n = 0;                     // kAtLeast
+  // kCompleted: the name as written and what it resolved to. For
+  // ref="this", is_this is set and goal == owner.
+  GoalIndex goal = kNone;
+  ShortString ref;
+  // kMessage: text is the message type, source the module (may be empty).
+  HeapString text;
+  HeapString source;
+  // kVar: variable index (kNone if undeclared), comparison (op), operand.
+  // Bools compare 0/1. value_text is the operand as written.
+  uint32_t variable = kNone;
+  double value = 0;
+  ShortString value_text;
 };
 
 // ------------------------------------------------------------ operations
@@ -218,7 +220,7 @@ struct Operation {
   std::optional<Number> speed;
   HeapOptional<Coordinate> position_tolerance;
   HeapOptional<Number> heading_tolerance;
-  ShortString enable;
+  HeapString enable;
   std::optional<bool> absolute;
   std::optional<bool> local;
   std::optional<uint32_t> mode;
@@ -228,8 +230,8 @@ struct Operation {
   std::optional<double> duration;
   std::optional<double> radius;
   std::optional<double> range;
-  ShortString action_type;
-  ShortString capability;
+  HeapString action_type;
+  HeapString capability;
   std::vector<ActionParam> params;
 };
 
@@ -244,27 +246,27 @@ struct Goal {
   std::string name;
   SourceLoc loc;
   GoalIndex parent = kNone;
-  std::vector<GoalIndex> children;
   uint32_t depth = 0;  // root: 0
+  CompactVector<GoalIndex> children;
   // Static goals: the allocated id (docs/design.md, "Goal ids"). Template
   // goals: the offset of the goal inside its target's id block (0 for the
   // template root).
   uint32_t id = 0;
-  bool explicit_id = false;
-  SourceLoc id_loc;
   int priority = 5;
+  SourceLoc id_loc;
+  bool explicit_id = false;
   bool floating = false;
   bool execution_lock = false;
   bool completion_lock = false;
   bool in_template = false;
-  std::vector<ExprIndex> dependencies;  // each a goal-logic root; ANDed
-  std::vector<ExprIndex> constraints;   // each a world-logic root; ANDed
   // The condition; never kNone after the front end: a missing condition is
   // made explicit (leaf: completed this; non-leaf: and of the non-floating
   // sub-goals) with Expr::implicit set. Floating goals: kNone.
   ExprIndex condition = kNone;
+  CompactVector<ExprIndex> dependencies;  // each a goal-logic root; ANDed
+  CompactVector<ExprIndex> constraints;   // each a world-logic root; ANDed
   HeapOptional<Operation> operation;  // on the heap: most goals' one allocation
-  std::vector<Code> suppressed;       // the suppress attribute
+  CompactVector<Code> suppressed;     // the suppress attribute
   SourceLoc suppress_loc;
 };
 

@@ -113,6 +113,9 @@ class XmlWriter {
   void Attr(const char* name, const ShortString& value) {
     p_.PushAttribute(name, value.c_str());
   }
+  void Attr(const char* name, const HeapString& value) {
+    p_.PushAttribute(name, value.c_str());
+  }
   void Attr(const char* name, double value) {
     p_.PushAttribute(name, NumberText(value).c_str());
   }

@@ -20,7 +20,7 @@ void ForEachExpr(const Plan& plan, ExprIndex root, Fn&& fn) {
     ExprIndex e = stack.back();
     stack.pop_back();
     fn(e);
-    const std::vector<ExprIndex>& children = plan.exprs[e].children;
+    const CompactVector<ExprIndex>& children = plan.exprs[e].children;
     for (size_t i = children.size(); i-- > 0;) {
       // Children have larger indices; anything else would loop.
       ExprIndex c = children[i];

@@ -21,7 +21,7 @@ Filter::Verdict Filter::Judge(const Plan& plan, GoalIndex owner,
                               Code code) const {
   if (Disabled(code)) return Verdict::kDrop;
   if (owner != kNone && owner < plan.goals.size()) {
-    const std::vector<Code>& silenced = plan.goals[owner].suppressed;
+    const CompactVector<Code>& silenced = plan.goals[owner].suppressed;
     if (std::find(silenced.begin(), silenced.end(), code) != silenced.end()) {
       return Verdict::kSuppress;
     }

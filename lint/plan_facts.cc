@@ -2,11 +2,12 @@
 #include "lint/plan_facts.h"
 
 #include <algorithm>
+#include <span>
 
 namespace biimaps::lint {
 namespace {
 
-void MarkRoots(const std::vector<ExprIndex>& roots, ExprRole role,
+void MarkRoots(std::span<const ExprIndex> roots, ExprRole role,
                std::vector<ExprRole>& roles) {
   for (ExprIndex e : roots) {
     if (e < roles.size()) roles[e] = role;
@@ -59,7 +60,7 @@ void PlanFacts::ComputeExprFacts(const Plan& plan) {
     MarkRoots(goal.dependencies, ExprRole::kDependency, expr_role);
     MarkRoots(goal.constraints, ExprRole::kConstraint, expr_role);
     if (goal.condition != kNone) {
-      MarkRoots({goal.condition}, ExprRole::kCondition, expr_role);
+      MarkRoots({&goal.condition, 1}, ExprRole::kCondition, expr_role);
     }
   }
   // An expression's children have larger indices, so its role is known

@@ -33,7 +33,7 @@ void ShowSubtree(const Plan& plan, GoalIndex root,
       view.role[item.goal] = Role::kGoal;
       if (limit && item.level >= *limit) owner = item.goal;
     }
-    const std::vector<GoalIndex>& children = plan.goals[item.goal].children;
+    const auto& children = plan.goals[item.goal].children;
     for (size_t k = children.size(); k-- > 0;) {
       const GoalIndex child = children[k];
       if (child > item.goal && child < plan.goals.size()) {
