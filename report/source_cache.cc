@@ -1,24 +1,24 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "report/source_cache.h"
 
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <system_error>
-
+#include "compiler/file_io.h"
 #include "compiler/xml_frontend.h"
 
 namespace biimaps::report {
 namespace {
 
+// One read into a buffer of the file's size (ReadFileBytes): read through
+// a stream iterator, a plan of hundreds of megabytes grew its string by
+// doubling, so the old and the new buffer were both held at the end, three
+// times the file, when the printers asked for a line (docs/performance.md,
+// "Memory").
 bool ReadSmallFile(const std::string& path, std::string& out) {
-  std::error_code ec;
-  uintmax_t size = std::filesystem::file_size(path, ec);
-  if (ec || size > FrontEndLimits{}.max_file_bytes) return false;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  out.assign(std::istreambuf_iterator<char>(in), {});
-  return !in.bad();
+  bool too_large = false;
+  if (!ReadFileBytes(path, FrontEndLimits{}.max_file_bytes, out, too_large)
+           .ok()) {
+    return false;
+  }
+  return !too_large;
 }
 
 }  // namespace
