@@ -37,6 +37,7 @@ biimaps_library(biimaps_cli
   binary_plan_io.cc
   commands.cc
   draw_module_loader.cc
+  exit_keep.cc
   lint_config.cc
   output_paths.cc
   sim_plan_io.cc

@@ -20,6 +20,7 @@
 
 #include "cli/binary_plan_io.h"
 #include "cli/command.h"
+#include "cli/exit_keep.h"
 #include "cli/output_paths.h"
 #include "cli/plan_input.h"
 #include "compiler/atomic_file.h"
@@ -154,6 +155,7 @@ int RunCompile(const CompileCommandOptions& options, const Io& io) {
   if (!loaded.then_ran) encoded.reset();
   if (!loaded.plan || counter.errors() > 0 || !encoded) {
     io.err << "error: '" << name << "' has errors; nothing written\n";
+    if (loaded.plan) KeepUntilExit(std::move(*loaded.plan));
     return kExitFindings;
   }
   BinaryWriteResult& written = *encoded;
@@ -177,6 +179,8 @@ int RunCompile(const CompileCommandOptions& options, const Io& io) {
     return kExitUsage;
   }
   io.out << Summary(out, *loaded.plan, written, options.strip_names, *key);
+  // Not freed here but at exit, with the process (cli/exit_keep.h).
+  KeepUntilExit(std::move(*loaded.plan));
   return kExitOk;
 }
 

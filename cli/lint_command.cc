@@ -12,6 +12,7 @@
 #include "biimaps/version.h"
 #include "cli/binary_plan_io.h"
 #include "cli/command.h"
+#include "cli/exit_keep.h"
 #include "cli/lint_config.h"
 #include "cli/lint_pipeline.h"
 #include "cli/plan_input.h"
@@ -170,6 +171,8 @@ FileEntry LintArgument(const std::string& arg,
     report.diagnostics.push_back(std::move(d));
   }
   report.suppressed += result.suppressed;
+  // Not freed here but at exit, with the process (cli/exit_keep.h).
+  KeepUntilExit(std::move(result.plan));
   return entry;
 }
 

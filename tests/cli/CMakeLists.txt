@@ -2,7 +2,8 @@
 # golden runner over tests/data and the checks that keep the diagnostics
 # table, its tests and its docs in step.
 biimaps_test(cli_unit_test
-  SOURCES app_test.cc config_command_test.cc habits_test.cc
+  SOURCES app_test.cc config_command_test.cc exit_keep_test.cc
+          habits_test.cc
   LIBS biimaps_cli)
 
 biimaps_test(cli_golden_test
