@@ -132,7 +132,7 @@ class PlanMaker {
       plan_.exprs.push_back(all);
       auto and_index = static_cast<ExprIndex>(plan_.exprs.size() - 1);
       plan_.goals[g].condition = and_index;
-      std::vector<GoalIndex> children = plan_.goals[g].children;
+      const CompactVector<GoalIndex> children = plan_.goals[g].children;
       for (GoalIndex c : children) {
         if (plan_.goals[c].floating) continue;
         ExprIndex ref = Completed(g, c, true);
