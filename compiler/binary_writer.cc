@@ -173,6 +173,11 @@ class Encoder {
   void EachName(BitWriter& w, Write write);
   void NumbersV2(BitWriter& w);
   void GoalRef(BitWriter& w, GoalIndex goal);
+  struct OpShape {
+    uint32_t allowed = 0;  // the fields the kind may hold
+    uint32_t present = 0;  // the fields op holds
+  };
+  std::optional<OpShape> Shape(const biimaps::Operation& op);
   void OperationV2(BitWriter& w, GoalIndex g);
   bool SameField(const biimaps::Operation& a, const biimaps::Operation& b,
                  bpl::OpField f) const;
@@ -1119,6 +1124,27 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
   }
 }
 
+// The fields op's kind may hold and those it holds, as bits of
+// bpl::OpField; nullopt, after Fail, for an unknown kind or a field the
+// kind cannot hold. Both versions' operation records start from it.
+std::optional<Encoder::OpShape> Encoder::Shape(const biimaps::Operation& op) {
+  const auto kind = static_cast<uint32_t>(op.kind);
+  if (kind >= bpl::kOpFieldsByKind.size()) {
+    Fail("unknown operation kind");
+    return std::nullopt;
+  }
+  OpShape shape{.allowed = bpl::kOpFieldsByKind[kind], .present = 0};
+  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
+    if (HasField(op, static_cast<bpl::OpField>(f))) shape.present |= 1u << f;
+  }
+  if (uint32_t stray = shape.present & ~shape.allowed) {
+    Fail(fmt::format("a {} operation cannot hold field {}", OpKindName(op.kind),
+                     std::countr_zero(stray)));
+    return std::nullopt;
+  }
+  return shape;
+}
+
 // Version 2: the operation's shape (kind and presence bits) by its place
 // in the list of recent shapes, or "new" (the list's size) and the shape;
 // then per present field 1 when it equals that field of the last
@@ -1128,17 +1154,9 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
 void Encoder::OperationV2(BitWriter& w, GoalIndex g) {
   const biimaps::Operation& op = *plan_.goals[g].operation;
   const auto kind = static_cast<uint32_t>(op.kind);
-  if (kind >= bpl::kOpFieldsByKind.size())
-    return Fail("unknown operation kind");
-  const uint32_t allowed = bpl::kOpFieldsByKind[kind];
-  uint32_t present = 0;
-  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
-    if (HasField(op, static_cast<bpl::OpField>(f))) present |= 1u << f;
-  }
-  if (uint32_t stray = present & ~allowed) {
-    return Fail(fmt::format("a {} operation cannot hold field {}",
-                            OpKindName(op.kind), std::countr_zero(stray)));
-  }
+  const std::optional<OpShape> shape = Shape(op);
+  if (!shape) return;
+  const auto [allowed, present] = *shape;
   const size_t pos = shapes_.Find(kind, present);
   w.WriteExpGolomb(pos);
   const biimaps::Operation* tmpl = nullptr;
@@ -1170,17 +1188,9 @@ void Encoder::OperationV2(BitWriter& w, GoalIndex g) {
 void Encoder::OperationV3(BitWriter& w, GoalIndex g) {
   const biimaps::Operation& op = *plan_.goals[g].operation;
   const auto kind = static_cast<uint32_t>(op.kind);
-  if (kind >= bpl::kOpFieldsByKind.size())
-    return Fail("unknown operation kind");
-  const uint32_t allowed = bpl::kOpFieldsByKind[kind];
-  uint32_t present = 0;
-  for (uint32_t f = 0; f < bpl::kOpFieldCount; ++f) {
-    if (HasField(op, static_cast<bpl::OpField>(f))) present |= 1u << f;
-  }
-  if (uint32_t stray = present & ~allowed) {
-    return Fail(fmt::format("a {} operation cannot hold field {}",
-                            OpKindName(op.kind), std::countr_zero(stray)));
-  }
+  const std::optional<OpShape> shape = Shape(op);
+  if (!shape) return;
+  const auto [allowed, present] = *shape;
   bpl::OpHead head;
   head.place = shapes_.Find(kind, present);
   const bool fresh = head.place == shapes_.size();

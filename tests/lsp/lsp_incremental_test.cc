@@ -14,7 +14,6 @@
 #include <string>
 #include <vector>
 
-#include "executor/sim/random.h"
 #include "lsp/analysis.h"
 #include "lsp/incremental.h"
 #include "lsp/xml_outline.h"
@@ -41,19 +40,7 @@ void ExpectSame(const Analysis& incremental, const Analysis& fresh,
   EXPECT_EQ(incremental.goal_at, fresh.goal_at);
 }
 
-// Seeded draws (executor/sim/random.h's mixer, so the same seed gives the
-// same edits everywhere).
-class Draws {
- public:
-  explicit Draws(uint64_t seed) : state_(seed) {}
-  size_t Below(size_t n) {
-    state_ = executor::sim::Mix64(state_);
-    return n == 0 ? 0 : static_cast<size_t>(state_ % n);
-  }
-
- private:
-  uint64_t state_;
-};
+using testing::Draws;
 
 // A few characters, some of which break the structure.
 std::string Snippet(Draws& draws) {

@@ -20,7 +20,6 @@
 #include "compiler/fingerprint.h"
 #include "compiler/xml_frontend.h"
 #include "compiler/xml_writer.h"
-#include "executor/sim/random.h"
 #include "lsp/analysis.h"
 #include "lsp/incremental.h"
 #include "lsp/schema_shortcut.h"
@@ -37,17 +36,7 @@ const char* const kPlans[] = {
     "plans/loch-earn-geo.xml",    "plans/loch-earn.xml",
     "plans/mcm-4auv.xml",         "plans/minefield-crossing.xml"};
 
-class Draws {
- public:
-  explicit Draws(uint64_t seed) : state_(seed) {}
-  size_t Below(size_t n) {
-    state_ = executor::sim::Mix64(state_);
-    return n == 0 ? 0 : static_cast<size_t>(state_ % n);
-  }
-
- private:
-  uint64_t state_;
-};
+using testing::Draws;
 
 // `text` with the value of the first `attribute` on an `element` replaced
 // by `value`; empty when there is none.

@@ -15,7 +15,6 @@
 
 #include "compiler/fingerprint.h"
 #include "compiler/xml_writer.h"
-#include "executor/sim/random.h"
 #include "lsp/analysis.h"
 #include "lsp/plan_patch.h"
 #include "lsp/server.h"
@@ -32,17 +31,7 @@ std::string Render(const std::shared_ptr<const Plan>& plan) {
   return WritePlanXml(*plan) + FingerprintHex(PlanFingerprint(*plan));
 }
 
-class Draws {
- public:
-  explicit Draws(uint64_t seed) : state_(seed) {}
-  size_t Below(size_t n) {
-    state_ = executor::sim::Mix64(state_);
-    return n == 0 ? 0 : static_cast<size_t>(state_ % n);
-  }
-
- private:
-  uint64_t state_;
-};
+using testing::Draws;
 
 // Seeded random one-character edits: mostly a digit of a priority value
 // replaced by a digit (valid or not); else a character replaced, inserted

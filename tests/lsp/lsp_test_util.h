@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "compiler/diagnostic.h"
+#include "executor/sim/random.h"
 #include "lsp/json_rpc.h"
 #include "lsp/name_index.h"
 #include "lsp/server.h"
@@ -233,6 +234,20 @@ inline Session ServeFeed(Feed& feed, const ServerOptions& options) {
   std::istream in(&feed);
   return RunServer(in, options);
 }
+
+// Seeded draws for the edit tests (executor/sim/random.h's mixer, so the
+// same seed gives the same edits everywhere).
+class Draws {
+ public:
+  explicit Draws(uint64_t seed) : state_(seed) {}
+  size_t Below(size_t n) {
+    state_ = executor::sim::Mix64(state_);
+    return n == 0 ? 0 : static_cast<size_t>(state_ % n);
+  }
+
+ private:
+  uint64_t state_;
+};
 
 }  // namespace biimaps::lsp::testing
 
