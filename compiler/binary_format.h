@@ -277,7 +277,7 @@ class NumberCache {
 // Exp-Golomb after the head), its priority and whether it is ordinary, as
 // one key below kGoalHeadKeys.
 inline constexpr uint32_t kHeadClip = 3;
-inline constexpr uint64_t kGoalHeadKeys = 4 * 10 * 2 * 4 * 4;
+inline constexpr uint64_t kGoalHeadKeys = uint64_t{4} * 10 * 2 * 4 * 4;
 struct GoalHead {
   uint32_t children = 0;  // each clipped at kHeadClip
   uint32_t priority = 1;  // 1..10

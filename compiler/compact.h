@@ -434,7 +434,7 @@ class CompactVector {
   // Appends or inserts [first, last), which must not point into *this.
   template <class It>
   requires(!std::is_integral_v<It>) T* insert(const T* at, It first, It last) {
-    const size_t pos = static_cast<size_t>(at - begin());
+    const auto pos = static_cast<size_t>(at - begin());
     const auto n = static_cast<size_t>(std::distance(first, last));
     if (n == 0) return begin() + pos;
     if (size() + n > capacity()) Grow(std::max(size() + n, 2 * capacity()));
@@ -445,7 +445,7 @@ class CompactVector {
     return items + pos;
   }
   T* erase(const T* first, const T* last) {
-    const size_t pos = static_cast<size_t>(first - begin());
+    const auto pos = static_cast<size_t>(first - begin());
     const auto n = static_cast<size_t>(last - first);
     if (n == 0) return begin() + pos;
     T* items = Items(b_);
