@@ -1248,7 +1248,7 @@ bool Decoder::OperationV3(Cursor& c, GoalIndex g) {
   op.kind = static_cast<OpKind>(shapes_.front_kind());
   const uint32_t present = shapes_.front_present();
   const auto fields = static_cast<uint32_t>(std::popcount(present));
-  const uint32_t params_place = static_cast<uint32_t>(
+  const auto params_place = static_cast<uint32_t>(
       std::popcount(present & (bpl::Bit(bpl::OpField::kParams) - 1)));
   if ((head.same >> fields) != 0 || (fresh && head.same != 0) ||
       ((present & bpl::Bit(bpl::OpField::kParams)) &&
