@@ -17,6 +17,9 @@ option(BIIMAPS_FUZZ "Build libFuzzer targets (clang only)" OFF)
 option(BIIMAPS_BUILD_BENCHMARKS "Build the Google Benchmark suite (bench/)" OFF)
 option(BIIMAPS_WERROR
        "Warnings in biimaps' own code are errors (CI builds with it ON)" OFF)
+option(BIIMAPS_UNOPTIMIZED_TESTS
+       "Compile the test executables' own sources with -O0; the libraries they test keep the build type's flags (CI builds with it ON)"
+       OFF)
 set(BIIMAPS_SANITIZE "" CACHE STRING
     "Sanitizers to build with, e.g. address,undefined")
 

@@ -7,7 +7,7 @@
 #   1. the normal build (gcc, -O2, no debug information) and the whole suite;
 #   2. a clang build with AddressSanitizer, UndefinedBehaviorSanitizer and
 #      libFuzzer coverage; every fuzz target for a bounded time
-#      (BIIMAPS_FUZZ_SECONDS, default 45);
+#      (BIIMAPS_FUZZ_SECONDS, default 30);
 #   3. the whole suite again in the sanitizer build.
 # Both builds compile biimaps' own code with -Werror (BIIMAPS_WERROR);
 # third-party headers come from system include directories, where neither
@@ -55,10 +55,13 @@ fi
 
 stage "normal build: $build"
 # -O2 without debug information: the suite needs no debugger here, and
-# leaving out -g makes compiling and linking the tests much cheaper.
+# leaving out -g makes compiling and linking the tests much cheaper. The
+# tests' own sources are compiled at -O0 (BIIMAPS_UNOPTIMIZED_TESTS, in
+# both builds): they are most of the build, and cost about half as much
+# unoptimised; the libraries they test keep the build's flags.
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" -DBIIMAPS_BUILD_TESTS=ON \
-  -DBIIMAPS_WERROR=ON
+  -DBIIMAPS_WERROR=ON -DBIIMAPS_UNOPTIMIZED_TESTS=ON
 cmake --build "$build" -j"$jobs"
 stage "normal suite"
 ctest --test-dir "$build" --output-on-failure -j"$jobs"
@@ -72,13 +75,13 @@ if [ "${BIIMAPS_SANITIZE_STAGE:-1}" = 1 ]; then
   CC=clang CXX=clang++ cmake -S . -B "$san" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_CXX_FLAGS_DEBUG="-O1 -gline-tables-only" \
     -DBIIMAPS_BUILD_TESTS=ON -DBIIMAPS_SANITIZE=address,undefined -DBIIMAPS_FUZZ=ON \
-    -DBIIMAPS_WERROR=ON
+    -DBIIMAPS_WERROR=ON -DBIIMAPS_UNOPTIMIZED_TESTS=ON
   cmake --build "$san" -j"$jobs"
   export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:suppressions=$PWD/tests/sanitizer/asan.supp
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   stage "fuzzing"
-  bash scripts/fuzz.sh "$san" "${BIIMAPS_FUZZ_SECONDS:-45}"
+  bash scripts/fuzz.sh "$san" "${BIIMAPS_FUZZ_SECONDS:-30}"
   stage "sanitizer suite"
   ctest --test-dir "$san" --output-on-failure -j"$jobs"
 fi

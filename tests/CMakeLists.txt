@@ -7,6 +7,11 @@ include(GoogleTest)
 function(biimaps_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  # Compiling the tests' own sources is most of a CI build, and halves at
+  # -O0 (the libraries under test are not affected: they are other targets).
+  if(BIIMAPS_UNOPTIMIZED_TESTS)
+    target_compile_options(${name} PRIVATE -O0)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest
                         GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
