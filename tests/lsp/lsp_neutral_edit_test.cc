@@ -431,33 +431,19 @@ TEST(NeutralEditTest, RandomEditsMatchAFreshAnalysis) {
 TEST(NeutralEditTest, PublishesWhatAFromScratchServerPublishes) {
   const std::string text =
       testing::ReadSourceFile("plans/harbour-inspection.xml");
-  const std::string uri = "file:///neutral-edit-test/harbour.xml";
-  std::vector<Json> script = {testing::Initialize(), testing::Open(uri, text)};
   Editor editor(text, 51);
   constexpr int kEdits = 80;
-  for (int k = 0; k < kEdits; ++k) {
-    script.push_back(testing::Notification(
-        "textDocument/didChange",
-        {{"textDocument", {{"uri", uri}, {"version", k + 2}}},
-         {"contentChanges", Json::array({{{"text", editor.Next()}}})}}));
-    script.push_back(testing::Request(100 + k, "textDocument/documentSymbol",
-                                      {{"textDocument", {{"uri", uri}}}}));
-  }
-  script.push_back(testing::Request(2, "shutdown"));
-  script.push_back(testing::Notification("exit"));
+  std::vector<std::string> versions;
+  for (int k = 0; k < kEdits; ++k) versions.push_back(editor.Next());
   ServerOptions incremental;
   incremental.project_config = false;
   ServerOptions scratch = incremental;
   scratch.incremental = false;
   scratch.schema_shortcut = false;
-  const testing::Session a = testing::Serve(script, incremental);
-  const testing::Session b = testing::Serve(script, scratch);
-  for (int k = 0; k < kEdits; ++k) {
-    const Json published = a.PublishedBefore(100 + k);
-    ASSERT_FALSE(published.is_null()) << k;
-    EXPECT_EQ(published.value("version", -1), k + 2);
-    EXPECT_EQ(published.dump(), b.PublishedBefore(100 + k).dump()) << k;
-  }
+  testing::ExpectSamePublished(
+      testing::EditScript("file:///neutral-edit-test/harbour.xml", text,
+                          versions),
+      kEdits, incremental, scratch);
 }
 
 }  // namespace

@@ -183,35 +183,17 @@ TEST(PlanPatchTest, TakesOnlySameLengthGoalPriorityEdits) {
 TEST(PlanPatchTest, PublishesWhatAFromScratchServerPublishes) {
   const std::string text = OneDigitPriorities(
       testing::ReadSourceFile("plans/harbour-inspection.xml"));
-  const std::string uri = "file:///plan-patch-test/harbour.xml";
-  std::vector<Json> script = {testing::Initialize(), testing::Open(uri, text)};
   Editor editor(text, 21);
-  for (int k = 0; k < 60; ++k) {
-    const std::string next = editor.Next();
-    script.push_back(testing::Notification(
-        "textDocument/didChange",
-        {{"textDocument", {{"uri", uri}, {"version", k + 2}}},
-         {"contentChanges", Json::array({{{"text", next}}})}}));
-    // A request on the document: its diagnostics are published first.
-    script.push_back(testing::Request(100 + k, "textDocument/documentSymbol",
-                                      {{"textDocument", {{"uri", uri}}}}));
-  }
-  script.push_back(testing::Request(2, "shutdown"));
-  script.push_back(testing::Notification("exit"));
+  std::vector<std::string> versions;
+  for (int k = 0; k < 60; ++k) versions.push_back(editor.Next());
   ServerOptions incremental;
   incremental.project_config = false;
   ServerOptions scratch = incremental;
   scratch.incremental = false;
-  const testing::Session a = testing::Serve(script, incremental);
-  const testing::Session b = testing::Serve(script, scratch);
-  // What was published before each answer is that version's diagnostics
-  // (whether the open's were published too depends on timing).
-  for (int k = 0; k < 60; ++k) {
-    const Json published = a.PublishedBefore(100 + k);
-    ASSERT_FALSE(published.is_null()) << k;
-    EXPECT_EQ(published.value("version", -1), k + 2);
-    EXPECT_EQ(published.dump(), b.PublishedBefore(100 + k).dump()) << k;
-  }
+  testing::ExpectSamePublished(
+      testing::EditScript("file:///plan-patch-test/harbour.xml", text,
+                          versions),
+      60, incremental, scratch);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #ifndef BIIMAPS_TESTS_LSP_LSP_TEST_UTIL_H_
 #define BIIMAPS_TESTS_LSP_LSP_TEST_UTIL_H_
 
+#include <gtest/gtest.h>
+
 #include <condition_variable>
 #include <fstream>
 #include <mutex>
@@ -233,6 +235,47 @@ class Feed : public std::streambuf {
 inline Session ServeFeed(Feed& feed, const ServerOptions& options) {
   std::istream in(&feed);
   return RunServer(in, options);
+}
+
+// Opens `text` at `uri`, then replaces the whole text with each of
+// `versions` in turn (document versions 2, 3, ...), asking for the
+// document's symbols after each (request 100 + k for versions[k]): the
+// server publishes a version's diagnostics before it answers a request on
+// it. Then shuts down.
+inline std::vector<Json> EditScript(const std::string& uri,
+                                    const std::string& text,
+                                    const std::vector<std::string>& versions) {
+  std::vector<Json> script = {Initialize(), Open(uri, text)};
+  for (size_t k = 0; k < versions.size(); ++k) {
+    const int version = static_cast<int>(k) + 2;
+    script.push_back(Notification(
+        "textDocument/didChange",
+        {{"textDocument", {{"uri", uri}, {"version", version}}},
+         {"contentChanges", Json::array({{{"text", versions[k]}}})}}));
+    script.push_back(Request(100 + static_cast<int>(k),
+                             "textDocument/documentSymbol",
+                             {{"textDocument", {{"uri", uri}}}}));
+  }
+  script.push_back(Request(2, "shutdown"));
+  script.push_back(Notification("exit"));
+  return script;
+}
+
+// Serves an EditScript of `edits` versions with `options` and with
+// `reference`, and expects that before each answer both servers had
+// published that version's diagnostics, byte for byte the same. (Whether
+// the open's were published too depends on timing.)
+inline void ExpectSamePublished(const std::vector<Json>& script, int edits,
+                                const ServerOptions& options,
+                                const ServerOptions& reference) {
+  const Session a = Serve(script, options);
+  const Session b = Serve(script, reference);
+  for (int k = 0; k < edits; ++k) {
+    const Json published = a.PublishedBefore(100 + k);
+    ASSERT_FALSE(published.is_null()) << k;
+    EXPECT_EQ(published.value("version", -1), k + 2);
+    EXPECT_EQ(published.dump(), b.PublishedBefore(100 + k).dump()) << k;
+  }
 }
 
 // Seeded draws for the edit tests (executor/sim/random.h's mixer, so the
