@@ -198,6 +198,9 @@ class Encoder {
   void OperationV3(BitWriter& w, GoalIndex g);
   uint64_t CoordHead(const Coordinate& c, bpl::OpField f) const;
   void CoordValues(BitWriter& w, const Coordinate& c, bpl::OpField f);
+  // A coordinate's definition index (versions 2 and 3); a number
+  // definition there fails the encoding.
+  void CoordDefinition(BitWriter& w, const Coordinate& c);
   void Put(BitWriter& w, bpl::PrefixCode& code, uint64_t key) {
     if (collecting_) return code.Count(key);
     code.Write(w, key);
@@ -1255,12 +1258,7 @@ uint64_t Encoder::CoordHead(const Coordinate& c, bpl::OpField f) const {
 void Encoder::CoordValues(BitWriter& w, const Coordinate& c, bpl::OpField f) {
   if (c.target) return;
   if (c.definition != kNone) {
-    WIndex(w, c.definition, plan_.definitions.size(), widths_.definition,
-           "definition");
-    if (c.definition < plan_.definitions.size() &&
-        plan_.definitions[c.definition].kind != Definition::Kind::kCoordinate) {
-      Fail("a coordinate refers to a number definition");
-    }
+    CoordDefinition(w, c);
     return;
   }
   const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
@@ -1269,6 +1267,15 @@ void Encoder::CoordValues(BitWriter& w, const Coordinate& c, bpl::OpField f) {
     const auto bits = std::bit_cast<uint64_t>(values[k]);
     if (bits != column_[base + k]) WNum(w, values[k]);
     column_[base + k] = bits;
+  }
+}
+
+void Encoder::CoordDefinition(BitWriter& w, const Coordinate& c) {
+  WIndex(w, c.definition, plan_.definitions.size(), widths_.definition,
+         "definition");
+  if (c.definition < plan_.definitions.size() &&
+      plan_.definitions[c.definition].kind != Definition::Kind::kCoordinate) {
+    Fail("a coordinate refers to a number definition");
   }
 }
 
@@ -1379,12 +1386,7 @@ void Encoder::CoordV2(BitWriter& w, const Coordinate& c, bpl::OpField f) {
   if (c.target || c.definition != kNone) {
     w.WriteBool(c.target);
     if (c.target) return;
-    WIndex(w, c.definition, plan_.definitions.size(), widths_.definition,
-           "definition");
-    if (c.definition < plan_.definitions.size() &&
-        plan_.definitions[c.definition].kind != Definition::Kind::kCoordinate) {
-      Fail("a coordinate refers to a number definition");
-    }
+    CoordDefinition(w, c);
     return;
   }
   const size_t base = f == bpl::OpField::kPosition ? 0 : 3;
