@@ -154,7 +154,7 @@ class Decoder {
   bool NamesSection();
   void GenerateNames();
   bool AllocateIds();
-  void DefaultConditions();
+  void RefNames();
   bool Canonical(const BinaryInfo& info);
 
   // Version 2's pieces (docs/binary-format.md,
@@ -902,13 +902,11 @@ bool Decoder::GoalsSection() {
   if (!Finish(c, Tag::kGoals) || !Shape(c, counts)) return false;
   Cursor e = Open(Tag::kExpressions);
   // The expressions: each takes at least kExprKindBits of their section
-  // (room for up to four per goal is reserved; more grow the vector); the
-  // default conditions (DefaultConditions) add at most one per goal and
-  // one per sub-goal.
+  // (room for up to four per goal is reserved; more grow the vector).
+  // Default conditions add none (plan.h, HasDefaultCondition).
   const uint64_t goals = goal_count_;
   plan_.exprs.reserve(static_cast<size_t>(
-      std::min(e.in.remaining_bits() / bpl::kExprKindBits, 4 * goals) +
-      2 * goals));
+      std::min(e.in.remaining_bits() / bpl::kExprKindBits, 4 * goals)));
   AdviseHugePages(plan_.exprs.data(), plan_.exprs.capacity() * sizeof(Expr));
   uint64_t roots = 0;  // each root takes at least one bit of the section
   for (GoalIndex i = 0; i < goal_count_; ++i) {
@@ -1701,35 +1699,10 @@ bool Decoder::AllocateIds() {
   return true;
 }
 
-// What the front end materialises for a goal without <condition>.
-void Decoder::DefaultConditions() {
-  auto make = [&](GoalIndex owner, ExprKind kind, GoalIndex ref) {
-    Expr e;
-    e.kind = kind;
-    e.owner = owner;
-    e.implicit = true;
-    if (kind == ExprKind::kCompleted) {
-      e.goal = ref;
-      e.is_this = ref == owner;
-    }
-    plan_.exprs.push_back(std::move(e));
-    return static_cast<ExprIndex>(plan_.exprs.size() - 1);
-  };
-  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
-    if (condition_mode_[i] != uint8_t(bpl::ConditionMode::kDefault)) continue;
-    const Goal& g = plan_.goals[i];
-    if (IsLeaf(g)) {
-      plan_.goals[i].condition = make(i, ExprKind::kCompleted, i);
-      continue;
-    }
-    ExprIndex all = make(i, ExprKind::kAnd, kNone);
-    plan_.goals[i].condition = all;
-    for (GoalIndex child : plan_.goals[i].children) {
-      if (plan_.goals[child].floating) continue;
-      ExprIndex e = make(i, ExprKind::kCompleted, child);
-      plan_.exprs[all].children.push_back(e);
-    }
-  }
+// The names the front end keeps on `completed` references. (A default
+// condition, kDefault, is no expression: the goal's condition stays kNone,
+// as the front end leaves it; plan.h, HasDefaultCondition.)
+void Decoder::RefNames() {
   for (Expr& e : plan_.exprs) {
     if (e.kind == ExprKind::kCompleted)
       e.ref = e.is_this ? "this" : plan_.goals[e.goal].name;
@@ -1776,7 +1749,7 @@ std::optional<Plan> Decoder::Body(const BinaryInfo& info) {
             OperationsSection() && GeoSection() && AllocateIds() &&
             (info.has_names ? NamesSection() : (GenerateNames(), true));
   if (!ok) return std::nullopt;
-  DefaultConditions();
+  RefNames();
   IndexPlan(plan_);
   if (!Canonical(info)) return std::nullopt;
   plan_.file = file_;

@@ -230,8 +230,6 @@ class Encoder {
   uint64_t max_count_ = 0;
   std::vector<uint64_t> pool32_;
   std::vector<uint64_t> pool64_;
-  // Per goal: IsDefaultCondition, asked once instead of once per use.
-  std::vector<uint8_t> default_condition_;
   bpl::Widths widths_;
   std::string error_;
   // Tree's stack, kept between calls: one allocation, not one per tree.
@@ -275,11 +273,6 @@ BinaryWriteResult Encoder::Run() {
 
 void Encoder::Encode(BitWriter& body,
                      std::vector<std::pair<bpl::Tag, uint64_t>>& sections) {
-  default_condition_.resize(plan_.goals.size());
-  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
-    default_condition_[i] =
-        plan_.goals[i].condition != kNone && IsDefaultCondition(plan_, i);
-  }
   for (int pass = 0; pass < 2 && error_.empty(); ++pass) {
     if (pass == 1) Finalise();
     sections.clear();
@@ -383,9 +376,6 @@ void Encoder::Check() {
     if (g.condition != kNone && g.condition >= plan_.exprs.size()) {
       return Fail(
           fmt::format("goal '{}' has a condition out of range", g.name));
-    }
-    if (g.condition == kNone && !g.floating) {
-      return Fail(fmt::format("goal '{}' has no condition", g.name));
     }
   }
 }
@@ -789,10 +779,10 @@ void Encoder::GoalRecords(BitWriter& w, bool modelled) {
     if (g.explicit_id) w.Write(g.id, plan_.id_bits);
     WCount(w, g.dependencies.size());
     WCount(w, g.constraints.size());
-    bpl::ConditionMode mode = g.condition == kNone ? bpl::ConditionMode::kNone
-                              : default_condition_[i]
-                                  ? bpl::ConditionMode::kDefault
-                                  : bpl::ConditionMode::kExplicit;
+    bpl::ConditionMode mode =
+        HasDefaultCondition(g) ? bpl::ConditionMode::kDefault
+        : g.condition == kNone ? bpl::ConditionMode::kNone
+                               : bpl::ConditionMode::kExplicit;
     w.Write(static_cast<uint32_t>(mode), 2);
     w.WriteBool(g.operation.has_value());
     WCount(w, g.suppressed.size());
@@ -811,8 +801,7 @@ void Encoder::GoalRecords(BitWriter& w, bool modelled) {
 // the counts, and each of those fields.
 void Encoder::GoalV2(BitWriter& w, GoalIndex i) {
   const Goal& g = plan_.goals[i];
-  const bool explicit_condition =
-      g.condition != kNone && !default_condition_[i];
+  const bool explicit_condition = g.condition != kNone;
   const bool ordinary = !g.floating && !g.execution_lock &&
                         !g.completion_lock && !g.explicit_id &&
                         g.suppressed.empty() && !explicit_condition &&
@@ -828,8 +817,7 @@ void Encoder::GoalV2(BitWriter& w, GoalIndex i) {
 // version 2).
 void Encoder::GoalV3(BitWriter& w, GoalIndex i) {
   const Goal& g = plan_.goals[i];
-  const bool explicit_condition =
-      g.condition != kNone && !default_condition_[i];
+  const bool explicit_condition = g.condition != kNone;
   bpl::GoalHead head;
   head.ordinary = !g.floating && !g.execution_lock && !g.completion_lock &&
                   !g.explicit_id && g.suppressed.empty() &&
@@ -891,9 +879,7 @@ void Encoder::ExpressionsSection(BitWriter& w) {
     owner_ = i;
     for (ExprIndex e : g.dependencies) Dependency(w, e);
     for (ExprIndex e : g.constraints) Tree(w, e);
-    if (g.condition != kNone && !default_condition_[i]) {
-      Tree(w, g.condition);
-    }
+    if (g.condition != kNone) Tree(w, g.condition);
   }
 }
 
@@ -1430,30 +1416,6 @@ void Encoder::Num(BitWriter& w, const Number& n) {
 }
 
 }  // namespace
-
-bool IsDefaultCondition(const Plan& plan, GoalIndex g) {
-  const Goal& goal = plan.goals[g];
-  const Expr& root = plan.exprs[goal.condition];
-  if (!root.implicit || goal.floating) return false;
-  if (IsLeaf(goal)) {
-    return root.kind == ExprKind::kCompleted && root.is_this &&
-           root.children.empty();
-  }
-  if (root.kind != ExprKind::kAnd) return false;
-  size_t next = 0;
-  for (GoalIndex child : goal.children) {
-    if (plan.goals[child].floating) continue;
-    if (next >= root.children.size()) return false;
-    ExprIndex c = root.children[next++];
-    if (c >= plan.exprs.size()) return false;
-    const Expr& e = plan.exprs[c];
-    if (e.kind != ExprKind::kCompleted || e.is_this || e.goal != child ||
-        !e.children.empty()) {
-      return false;
-    }
-  }
-  return next == root.children.size();
-}
 
 BinaryWriteResult WriteBinaryPlan(const Plan& plan,
                                   const BinaryWriteOptions& options) {

@@ -43,13 +43,6 @@ namespace internal {
     const Plan& plan, const BinaryWriteOptions& options, uint16_t version);
 }  // namespace internal
 
-// True when goal `g`'s condition is the default the front end made up for
-// a goal without <condition> (Expr::implicit, and shaped as the default:
-// leaf -> completed this; else the and of the non-floating sub-goals).
-// The binary stores only "default" for it and decompile leaves it out.
-// REQUIRES: g < plan.goals.size(), its condition is not kNone.
-bool IsDefaultCondition(const Plan& plan, GoalIndex g);
-
 }  // namespace biimaps
 
 #endif  // BIIMAPS_COMPILER_BINARY_WRITER_H_

@@ -72,7 +72,8 @@ class FingerprintWriter {
   void Goals() {
     h_.U32(plan_.static_goal_count);
     h_.U32(static_cast<uint32_t>(plan_.goals.size()));
-    for (const Goal& g : plan_.goals) {
+    for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
+      const Goal& g = plan_.goals[i];
       h_.U32(g.id);
       h_.U32(static_cast<uint32_t>(g.priority));
       h_.U8(static_cast<uint8_t>(g.floating | (g.execution_lock << 1) |
@@ -83,11 +84,34 @@ class FingerprintWriter {
       for (ExprIndex e : g.dependencies) Tree(e);
       h_.U32(static_cast<uint32_t>(g.constraints.size()));
       for (ExprIndex e : g.constraints) Tree(e);
-      h_.U8(g.condition != kNone);
-      if (g.condition != kNone) Tree(g.condition);
+      Condition(i);
       h_.U8(g.operation.has_value());
       if (g.operation) Op(*g.operation);
     }
+  }
+
+  // A default condition hashes as the expression it means (written out,
+  // it is the same plan): `completed this`, or the `and` of `completed`
+  // for each goal it waits for.
+  void Condition(GoalIndex i) {
+    const Goal& g = plan_.goals[i];
+    const bool has = g.condition != kNone || HasDefaultCondition(g);
+    h_.U8(has);
+    if (g.condition != kNone) return Tree(g.condition);
+    if (!has) return;
+    if (IsLeaf(g)) return Completed(true, i);
+    uint32_t count = 0;
+    ForEachDefaultConditionGoal(plan_, i, [&](GoalIndex) { ++count; });
+    h_.U8(static_cast<uint8_t>(ExprKind::kAnd));
+    h_.U32(count);
+    ForEachDefaultConditionGoal(plan_, i,
+                                [&](GoalIndex c) { Completed(false, c); });
+  }
+
+  void Completed(bool is_this, GoalIndex goal) {
+    h_.U8(static_cast<uint8_t>(ExprKind::kCompleted));
+    h_.U8(is_this);
+    h_.U32(goal);
   }
 
   // Pre-order, iteratively. An index that breaks the plan.h invariant

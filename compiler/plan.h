@@ -141,8 +141,9 @@ struct Expr {
   ExprKind kind = ExprKind::kAnd;
   CompareOp op = CompareOp::kEq;  // kVar (below)
   bool is_this = false;           // kCompleted (below)
-  // Set on expressions the front end made up (default conditions,
-  // dependency ref="X" shorthand) so writers can leave them implicit.
+  // Set on the expressions of the dependency ref="X" shorthand, which the
+  // front end makes up, so writers can leave them implicit. (Default
+  // conditions are no expressions at all: HasDefaultCondition.)
   bool implicit = false;
   SourceLoc loc;
   GoalIndex owner = kNone;            // the goal whose element holds it
@@ -259,9 +260,11 @@ struct Goal {
   bool execution_lock = false;
   bool completion_lock = false;
   bool in_template = false;
-  // The condition; never kNone after the front end: a missing condition is
-  // made explicit (leaf: completed this; non-leaf: and of the non-floating
-  // sub-goals) with Expr::implicit set. Floating goals: kNone.
+  // The written condition; kNone when there is none. A non-floating goal
+  // without one has the default condition (HasDefaultCondition, its
+  // meaning ForEachDefaultConditionGoal), which is no expression: plans
+  // have a goal's worth of them, so none is made. Floating goals: kNone
+  // or a written condition (which lint reports, BIM405).
   ExprIndex condition = kNone;
   CompactVector<ExprIndex> dependencies;  // each a goal-logic root; ANDed
   CompactVector<ExprIndex> constraints;   // each a world-logic root; ANDed
@@ -334,6 +337,31 @@ uint32_t FindDefinition(const Plan& plan, std::string_view name);
 uint32_t FindVariable(const Plan& plan, std::string_view name);
 
 inline bool IsLeaf(const Goal& goal) { return goal.children.empty(); }
+
+// docs/design.md, "Conditions": a non-floating goal without a written
+// condition completes by the default one.
+inline bool HasDefaultCondition(const Goal& goal) {
+  return goal.condition == kNone && !goal.floating;
+}
+
+// The one definition of what the default condition means: the goals it
+// waits for, all of them (an `and`), in order. A leaf waits for itself,
+// that is its own operation (`completed this`: fn(g)); a goal with
+// sub-goals for each non-floating sub-goal (`completed` each: fn(child)),
+// so one whose sub-goals all float holds as soon as it is ready. Every
+// reader that gives the default its meaning goes through here.
+// REQUIRES: HasDefaultCondition(plan.goals[g]).
+template <typename Fn>
+void ForEachDefaultConditionGoal(const Plan& plan, GoalIndex g, Fn&& fn) {
+  const Goal& goal = plan.goals[g];
+  if (IsLeaf(goal)) {
+    fn(g);
+    return;
+  }
+  for (GoalIndex child : goal.children) {
+    if (!plan.goals[child].floating) fn(child);
+  }
+}
 
 // True when `ancestor` is a strict ancestor of `goal`. O(depth).
 bool IsAncestor(const Plan& plan, GoalIndex ancestor, GoalIndex goal);

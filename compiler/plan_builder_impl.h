@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The plan builder's state (compiler/plan_builder.h): the element
 // handlers that turn XML into IR are in compiler/plan_builder.cc, the
-// resolve passes of phase 2 (names, references, ids, default conditions)
+// resolve passes of phase 2 (names, references, ids, unused definitions)
 // in compiler/plan_resolve.cc. Internal to those two files.
 #ifndef BIIMAPS_COMPILER_PLAN_BUILDER_IMPL_H_
 #define BIIMAPS_COMPILER_PLAN_BUILDER_IMPL_H_
@@ -133,7 +133,6 @@ class PlanBuilder::Impl {
   void CheckIdSpace();
   void CheckVehicles();
   void CheckUnusedDefinitions();
-  void MaterializeDefaultConditions();
 
   void Push(Ctx ctx, const ElementSite& site, uint32_t expr = kNone) {
     Frame f;

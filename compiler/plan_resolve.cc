@@ -26,7 +26,6 @@ std::optional<Plan> PlanBuilder::Impl::Finish(bool phase1_clean) {
   CheckIdSpace();
   CheckVehicles();
   CheckUnusedDefinitions();
-  MaterializeDefaultConditions();
   for (Diagnostic& d : phase2_.Take()) sink_.Report(std::move(d));
   return std::move(plan_);
 }
@@ -258,41 +257,6 @@ void PlanBuilder::Impl::CheckUnusedDefinitions() {
         MakeDiagnostic<Code::kUnusedDefinition>(plan_.file, def.loc, def.name);
     d.help = "remove it, or refer to it with ref=\"" + def.name + "\"";
     phase2_.Report(std::move(d));
-  }
-}
-
-// docs/design.md, "Conditions": a leaf completes when its operation finishes; a
-// non-leaf when all its non-floating sub-goals complete. Floating goals have
-// none.
-void PlanBuilder::Impl::MaterializeDefaultConditions() {
-  for (GoalIndex i = 0; i < plan_.goals.size(); ++i) {
-    Goal& g = plan_.goals[i];
-    if (g.condition != kNone || g.floating) continue;
-    auto make = [&](ExprKind kind, GoalIndex ref) {
-      Expr e;
-      e.kind = kind;
-      e.loc = g.loc;
-      e.owner = i;
-      e.implicit = true;
-      if (kind == ExprKind::kCompleted) {
-        e.goal = ref;
-        e.is_this = ref == i;
-        e.ref = e.is_this ? "this" : plan_.goals[ref].name;
-      }
-      plan_.exprs.push_back(std::move(e));
-      return static_cast<ExprIndex>(plan_.exprs.size() - 1);
-    };
-    if (IsLeaf(g)) {
-      g.condition = make(ExprKind::kCompleted, i);
-      continue;
-    }
-    ExprIndex all = make(ExprKind::kAnd, kNone);
-    g.condition = all;
-    for (GoalIndex child : plan_.goals[i].children) {
-      if (plan_.goals[child].floating) continue;
-      ExprIndex c = make(ExprKind::kCompleted, child);
-      plan_.exprs[all].children.push_back(c);
-    }
   }
 }
 

@@ -316,7 +316,7 @@ void XmlWriter::GoalBody(GoalIndex i) {
     Tree(c);
     p_.CloseElement();
   }
-  if (g.condition < plan_.exprs.size() && !IsDefaultCondition(plan_, i)) {
+  if (g.condition < plan_.exprs.size()) {
     p_.OpenElement("condition");
     Tree(g.condition);
     p_.CloseElement();

@@ -469,28 +469,16 @@ std::vector<uint32_t> VehicleClasses(const Plan& plan, bool symmetry) {
 
 namespace {
 
-// Goals some expression tells apart: any reference but the default
-// condition of their parent.
+// Goals some expression tells apart: any reference (the default
+// condition of their parent, which names them all alike, is none).
 std::vector<bool> NamedGoals(const Plan& plan) {
   const auto count = static_cast<uint32_t>(plan.goals.size());
-  std::vector<ExprIndex> parent(plan.exprs.size(), kNone);
-  for (ExprIndex e = 0; e < plan.exprs.size(); ++e) {
-    for (ExprIndex c : plan.exprs[e].children) parent[c] = e;
-  }
   std::vector<bool> named(count, false);
-  for (ExprIndex e = 0; e < plan.exprs.size(); ++e) {
-    const Expr& expr = plan.exprs[e];
-    if (expr.kind != ExprKind::kCompleted || expr.is_this ||
-        expr.goal >= count) {
-      continue;
+  for (const Expr& expr : plan.exprs) {
+    if (expr.kind == ExprKind::kCompleted && !expr.is_this &&
+        expr.goal < count) {
+      named[expr.goal] = true;
     }
-    ExprIndex root = e;
-    while (parent[root] != kNone) root = parent[root];
-    const GoalIndex owner = expr.owner;
-    const bool default_condition =
-        owner != kNone && owner == plan.goals[expr.goal].parent &&
-        plan.goals[owner].condition == root && plan.exprs[root].implicit;
-    if (!default_condition) named[expr.goal] = true;
   }
   return named;
 }
@@ -502,14 +490,13 @@ bool MayShareClass(const Plan& plan, const std::vector<bool>& named,
                    GoalIndex g) {
   const Goal& goal = plan.goals[g];
   if (!goal.children.empty() || goal.in_template || goal.floating || named[g] ||
-      goal.parent == kNone || !goal.dependencies.empty() ||
-      goal.condition == kNone) {
+      goal.parent == kNone || !goal.dependencies.empty()) {
     return false;
   }
-  const Goal& up = plan.goals[goal.parent];
+  if (!HasDefaultCondition(plan.goals[goal.parent])) return false;
+  if (HasDefaultCondition(goal)) return true;
   const Expr& cond = plan.exprs[goal.condition];
-  return cond.kind == ExprKind::kCompleted && cond.is_this &&
-         up.condition != kNone && plan.exprs[up.condition].implicit;
+  return cond.kind == ExprKind::kCompleted && cond.is_this;
 }
 
 // A class of one is no class.

@@ -16,6 +16,7 @@ void AddSorted(std::vector<uint32_t>& set, uint32_t value) {
 GoalGraph::GoalGraph(const Plan& plan) : plan_(&plan) {
   BuildCapabilities();
   BuildStatic();
+  BuildDefaultConditions();
   BuildExprTables();
   BuildAlternatives();
 }
@@ -100,27 +101,64 @@ void GoalGraph::BuildStatic() {
   }
 }
 
+// The expressions a default condition means, as the plan would hold them
+// written out: `completed this` for a leaf, else the `and` of `completed`
+// for each goal ForEachDefaultConditionGoal names (its children follow it).
+void GoalGraph::BuildDefaultConditions() {
+  const Plan& plan = *plan_;
+  condition_.resize(plan.goals.size());
+  for (GoalIndex g = 0; g < plan.goals.size(); ++g) {
+    const Goal& goal = plan.goals[g];
+    condition_[g] = goal.condition;
+    if (!HasDefaultCondition(goal)) continue;
+    if (IsLeaf(goal)) {
+      condition_[g] = AddDefaultExpr(ExprKind::kCompleted, g, g);
+      continue;
+    }
+    const ExprIndex all = AddDefaultExpr(ExprKind::kAnd, g, kNone);
+    condition_[g] = all;
+    ForEachDefaultConditionGoal(plan, g, [&](GoalIndex x) {
+      const ExprIndex c = AddDefaultExpr(ExprKind::kCompleted, g, x);
+      default_exprs_[all - plan.exprs.size()].children.push_back(c);
+    });
+  }
+}
+
+ExprIndex GoalGraph::AddDefaultExpr(ExprKind kind, GoalIndex owner,
+                                    GoalIndex goal) {
+  Expr e;
+  e.kind = kind;
+  e.owner = owner;
+  e.goal = goal;
+  e.is_this = kind == ExprKind::kCompleted && goal == owner;
+  default_exprs_.push_back(std::move(e));
+  return static_cast<ExprIndex>(plan_->exprs.size() + default_exprs_.size() -
+                                1);
+}
+
 void GoalGraph::BuildExprTables() {
   const Plan& plan = *plan_;
-  expr_parent_.assign(plan.exprs.size(), kNone);
-  expr_role_.assign(plan.exprs.size(), ExprRole::kNone);
-  template_expr_local_.assign(plan.exprs.size(), kNone);
-  for (ExprIndex e = 0; e < plan.exprs.size(); ++e) {
-    for (ExprIndex c : plan.exprs[e].children) {
-      if (c < plan.exprs.size()) expr_parent_[c] = e;
+  const uint32_t count = expr_count();
+  expr_parent_.assign(count, kNone);
+  expr_role_.assign(count, ExprRole::kNone);
+  template_expr_local_.assign(count, kNone);
+  for (ExprIndex e = 0; e < count; ++e) {
+    for (ExprIndex c : expr(e).children) {
+      if (c < count) expr_parent_[c] = e;
     }
-    const GoalIndex owner = plan.exprs[e].owner;
+    const GoalIndex owner = expr(e).owner;
     if (owner != kNone && owner < plan.goals.size() &&
         plan.goals[owner].in_template) {
       template_expr_local_[e] = static_cast<uint32_t>(template_exprs_.size());
       template_exprs_.push_back(e);
     }
   }
-  for (const Goal& goal : plan.goals) {
+  for (GoalIndex g = 0; g < plan.goals.size(); ++g) {
+    const Goal& goal = plan.goals[g];
     for (ExprIndex e : goal.dependencies) expr_role_[e] = ExprRole::kDependency;
     for (ExprIndex e : goal.constraints) expr_role_[e] = ExprRole::kConstraint;
-    if (goal.condition != kNone)
-      expr_role_[goal.condition] = ExprRole::kCondition;
+    if (condition_[g] != kNone)
+      expr_role_[condition_[g]] = ExprRole::kCondition;
   }
 }
 
@@ -129,19 +167,19 @@ void GoalGraph::BuildExprTables() {
 void GoalGraph::BuildAlternatives() {
   const Plan& plan = *plan_;
   for (GoalIndex g = 0; g < plan.static_goal_count; ++g) {
-    const ExprIndex root = plan.goals[g].condition;
-    if (root == kNone || root >= plan.exprs.size()) continue;
+    const ExprIndex root = condition_[g];
+    if (root == kNone || root >= expr_count()) continue;
     std::vector<ExprIndex> stack{root};
     while (!stack.empty()) {
       const ExprIndex e = stack.back();
       stack.pop_back();
-      const Expr& expr = plan.exprs[e];
+      const Expr& expr = this->expr(e);
       if (expr.kind == ExprKind::kNot) continue;
       if (expr.kind == ExprKind::kOr || expr.kind == ExprKind::kAtLeast) {
         AddAlternatives(g, e);
       }
       for (ExprIndex c : expr.children) {
-        if (c < plan.exprs.size()) stack.push_back(c);
+        if (c < expr_count()) stack.push_back(c);
       }
     }
   }
@@ -151,9 +189,9 @@ void GoalGraph::BuildAlternatives() {
 void GoalGraph::AddAlternatives(GoalIndex owner, ExprIndex e) {
   const Plan& plan = *plan_;
   std::vector<NodeIndex> group;
-  for (ExprIndex c : plan.exprs[e].children) {
-    if (c >= plan.exprs.size()) continue;
-    const Expr& ref = plan.exprs[c];
+  for (ExprIndex c : expr(e).children) {
+    if (c >= expr_count()) continue;
+    const Expr& ref = expr(c);
     if (ref.kind != ExprKind::kCompleted || ref.is_this) continue;
     const GoalIndex x = ref.goal;
     if (x == owner || x >= plan.static_goal_count || !Contains(owner, x)) {
@@ -271,25 +309,25 @@ bool GoalGraph::CanDo(uint32_t vehicle, NodeIndex n) const {
 }
 
 SlotIndex GoalGraph::slot_count() const {
-  return static_cast<SlotIndex>(plan_->exprs.size() +
+  return static_cast<SlotIndex>(expr_count() +
                                 instances_.size() * template_exprs_.size());
 }
 
 ExprIndex GoalGraph::ExprOf(SlotIndex s) const {
-  const size_t base = plan_->exprs.size();
+  const size_t base = expr_count();
   if (s < base) return s;
   return template_exprs_[(s - base) % template_exprs_.size()];
 }
 
 uint32_t GoalGraph::ContextOf(SlotIndex s) const {
-  const size_t base = plan_->exprs.size();
+  const size_t base = expr_count();
   if (s < base) return 0;
   return static_cast<uint32_t>((s - base) / template_exprs_.size()) + 1;
 }
 
 SlotIndex GoalGraph::SlotOf(ExprIndex e, uint32_t context) const {
   if (context == 0 || template_expr_local_[e] == kNone) return e;
-  return static_cast<SlotIndex>(plan_->exprs.size() +
+  return static_cast<SlotIndex>(expr_count() +
                                 (context - 1) * template_exprs_.size() +
                                 template_expr_local_[e]);
 }

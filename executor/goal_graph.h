@@ -116,6 +116,22 @@ class GoalGraph {
     return alternative_groups_[group];
   }
 
+  // ---- expressions: the plan's, then one tree made here for each default
+  // condition (plan.h, HasDefaultCondition; the plan holds none), in goal
+  // order, so the evaluator treats every condition alike. Indices below
+  // plan().exprs.size() are the plan's.
+  [[nodiscard]] const Expr& expr(ExprIndex e) const {
+    const size_t base = plan_->exprs.size();
+    return e < base ? plan_->exprs[e] : default_exprs_[e - base];
+  }
+  [[nodiscard]] uint32_t expr_count() const {
+    return static_cast<uint32_t>(plan_->exprs.size() + default_exprs_.size());
+  }
+  // Goal g's condition, written or default; kNone for a floating goal.
+  [[nodiscard]] ExprIndex ConditionOf(GoalIndex g) const {
+    return condition_[g];
+  }
+
   // ---- expression slots
   [[nodiscard]] SlotIndex slot_count() const;
   [[nodiscard]] ExprIndex ExprOf(SlotIndex s) const;
@@ -135,6 +151,8 @@ class GoalGraph {
 
  private:
   void BuildStatic();
+  void BuildDefaultConditions();
+  ExprIndex AddDefaultExpr(ExprKind kind, GoalIndex owner, GoalIndex goal);
   void BuildExprTables();
   void BuildCapabilities();
   void BuildAlternatives();
@@ -144,6 +162,8 @@ class GoalGraph {
   uint32_t CapabilityIndex(const std::string& name);
 
   const Plan* plan_;
+  std::vector<Expr> default_exprs_;   // index plan_->exprs.size() + i
+  std::vector<ExprIndex> condition_;  // per goal: ConditionOf
   std::vector<Node> nodes_;
   std::vector<Instance> instances_;
   std::unordered_map<uint64_t, uint32_t> instance_by_block_;  // v*M + k

@@ -46,11 +46,11 @@ GoalState::GoalState(const Plan& plan, EvaluationMode mode)
     world_.push_back(InitialValue(v));
   var_watchers_.assign(plan.variables.size(), {});
   var_index_.assign(plan.variables.size(), {});
-  slots_.assign(plan.exprs.size(), Slot{});
+  slots_.assign(graph_.expr_count(), Slot{});
   InitNodes(0, graph_.size());
   std::vector<ExprIndex> statics;
-  for (ExprIndex e = 0; e < plan.exprs.size(); ++e) {
-    const GoalIndex owner = plan.exprs[e].owner;
+  for (ExprIndex e = 0; e < graph_.expr_count(); ++e) {
+    const GoalIndex owner = graph_.expr(e).owner;
     if (owner == kNone || owner >= plan.goals.size() ||
         !plan.goals[owner].in_template) {
       statics.push_back(e);
@@ -79,7 +79,7 @@ void GoalState::InitNodes(NodeIndex first, NodeIndex end) {
 }
 
 void GoalState::Watch(SlotIndex s) {
-  const Expr& e = graph_.plan().exprs[graph_.ExprOf(s)];
+  const Expr& e = graph_.expr(graph_.ExprOf(s));
   const uint32_t context = graph_.ContextOf(s);
   if (e.kind == ExprKind::kCompleted) {
     const NodeIndex n = e.is_this ? graph_.NodeOf(e.owner, context)
@@ -130,8 +130,7 @@ bool GoalState::Received(const std::string& type,
 }
 
 bool GoalState::Evaluate(SlotIndex s, uint8_t layer) const {
-  const Plan& plan = graph_.plan();
-  const Expr& e = plan.exprs[graph_.ExprOf(s)];
+  const Expr& e = graph_.expr(graph_.ExprOf(s));
   const uint32_t context = graph_.ContextOf(s);
   const uint32_t count = slots_[s].count[layer];
   switch (e.kind) {
@@ -182,8 +181,7 @@ void GoalState::UpdateSlot(SlotIndex s, uint8_t layer) {
 
 void GoalState::RootChanged(SlotIndex s, uint8_t layer, bool value) {
   const ExprIndex e = graph_.ExprOf(s);
-  const NodeIndex n =
-      graph_.NodeOf(graph_.plan().exprs[e].owner, graph_.ContextOf(s));
+  const NodeIndex n = graph_.NodeOf(graph_.expr(e).owner, graph_.ContextOf(s));
   if (n == kNone) return;
   switch (graph_.RoleOf(e)) {
     case ExprRole::kDependency:
@@ -314,10 +312,9 @@ std::vector<SlotIndex> GoalState::VarDirty(uint32_t variable, double from,
   if (std::isnan(from) || std::isnan(to)) return watchers;
   ThresholdIndex& index = var_index_[variable];
   if (index.indexed != watchers.size()) {
-    const Plan& plan = graph_.plan();
     index.entries.clear();
     for (uint32_t i = 0; i < watchers.size(); ++i) {
-      const double c = plan.exprs[graph_.ExprOf(watchers[i])].value;
+      const double c = graph_.expr(graph_.ExprOf(watchers[i])).value;
       if (!std::isnan(c)) index.entries.emplace_back(c, i);
     }
     std::sort(index.entries.begin(), index.entries.end());

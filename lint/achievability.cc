@@ -161,7 +161,17 @@ class ReasonWalk {
     }
     NodeId ready = graph_.ReadyNode(x);
     if (!Holds(ready)) return ready;
-    return FirstFailing(graph_.CompleteNode(x), ready);
+    NodeId failing = FirstFailing(graph_.CompleteNode(x), ready);
+    // A C -> C edge is the default condition's (plan.h,
+    // HasDefaultCondition): the step a written `completed` would note.
+    if (failing != kNever && graph_.KindOf(failing) == NodeKind::kComplete) {
+      const Goal& sub = plan_.goals[graph_.GoalOf(failing)];
+      Emit(NoteAt(sub.loc,
+                  fmt::format("'{}' completes only when its sub-goal '{}' "
+                              "does",
+                              goal.name, sub.name)));
+    }
+    return failing;
   }
 
   NodeId FromReady(GoalIndex x) {
@@ -200,11 +210,6 @@ class ReasonWalk {
     if (context_.facts().expr_role[e] == ExprRole::kDependency) {
       Emit(NoteAt(ExprLoc(plan_, e),
                   fmt::format("'{}' depends on '{}'", owner, target.name)));
-    } else if (expr.implicit) {
-      Emit(NoteAt(target.loc,
-                  fmt::format("'{}' completes only when its sub-goal '{}' "
-                              "does",
-                              owner, target.name)));
     } else {
       Emit(NoteAt(ExprLoc(plan_, e),
                   fmt::format("'{}' completes only when '{}' does", owner,

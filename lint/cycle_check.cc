@@ -157,26 +157,59 @@ class ComponentEvaluator {
 
 // The shortest cycle through `start` among nodes `allowed` accepts, as
 // start -> ... -> last (last waits on start). Empty if there is none.
+// A default condition's C(g) -> C(X) edges count as the three steps they
+// stand for (C(g) -> its `and` -> `completed X` -> C(X), how the condition
+// would read written out), taken in the same order, so the cycle chosen
+// does not depend on whether the condition is written.
 template <typename Allowed>
 std::vector<NodeId> ShortestCycle(const WaitGraph& graph, NodeId start,
                                   Allowed&& allowed) {
+  // stage 0: a node to expand; 1: n's default `and`; 2: its `completed`
+  // operand for `to`.
+  struct Item {
+    NodeId n;
+    uint8_t stage;
+    NodeId to;
+  };
   std::unordered_map<NodeId, NodeId> previous;
-  std::deque<NodeId> queue{start};
+  std::deque<Item> queue{{start, 0, kNever}};
   previous.emplace(start, kNever);
+  auto path_to = [&](NodeId n) {
+    std::vector<NodeId> path;
+    for (NodeId at = n; at != kNever; at = previous[at]) path.push_back(at);
+    std::reverse(path.begin(), path.end());
+    return path;
+  };
+  auto default_edge = [&](NodeId n, NodeId w) {
+    return graph.KindOf(n) == NodeKind::kComplete &&
+           graph.KindOf(w) == NodeKind::kComplete;
+  };
   while (!queue.empty()) {
-    NodeId n = queue.front();
+    const Item item = queue.front();
     queue.pop_front();
-    for (NodeId w : CycleInputs(graph, n)) {
-      if (w == start) {
-        std::vector<NodeId> path;
-        for (NodeId at = n; at != kNever; at = previous[at]) path.push_back(at);
-        std::reverse(path.begin(), path.end());
-        return path;
-      }
+    const NodeId n = item.n;
+    if (item.stage == 2) {
+      const NodeId w = item.to;
+      if (w == start) return path_to(n);
       if (!allowed(w) || previous.count(w) != 0) continue;
       previous.emplace(w, n);
-      queue.push_back(w);
+      queue.push_back({w, 0, kNever});
+      continue;
     }
+    bool and_queued = false;
+    for (NodeId w : CycleInputs(graph, n)) {
+      if (default_edge(n, w)) {
+        if (item.stage == 1) queue.push_back({n, 2, w});
+        and_queued = and_queued || (item.stage == 0 && allowed(w));
+        continue;
+      }
+      if (item.stage == 1) continue;
+      if (w == start) return path_to(n);
+      if (!allowed(w) || previous.count(w) != 0) continue;
+      previous.emplace(w, n);
+      queue.push_back({w, 0, kNever});
+    }
+    if (and_queued) queue.push_back({n, 1, kNever});
   }
   return {};
 }

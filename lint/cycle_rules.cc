@@ -28,6 +28,18 @@ struct Step {
   std::string note;
 };
 
+// The step of a default condition (plan.h, HasDefaultCondition): C(from)
+// waits on C(to) with no expression between.
+Step DefaultStep(const Plan& plan, GoalIndex from, GoalIndex to) {
+  Step step;
+  step.from = from;
+  step.to = to;
+  step.loc = plan.goals[to].loc;
+  step.note = fmt::format("'{}' completes only when its sub-goal '{}' does",
+                          plan.goals[from].name, plan.goals[to].name);
+  return step;
+}
+
 bool MakeRefStep(const Plan& plan, const PlanFacts& facts, ExprIndex e,
                  Step& step) {
   const Expr& expr = plan.exprs[e];
@@ -39,10 +51,6 @@ bool MakeRefStep(const Plan& plan, const PlanFacts& facts, ExprIndex e,
   if (facts.expr_role[e] == ExprRole::kDependency) {
     step.loc = ExprLoc(plan, e);
     step.note = fmt::format("'{}' depends on '{}'", from, to);
-  } else if (expr.implicit) {
-    step.loc = plan.goals[step.to].loc;
-    step.note = fmt::format("'{}' completes only when its sub-goal '{}' does",
-                            from, to);
   } else {
     step.loc = ExprLoc(plan, e);
     step.note = fmt::format("'{}' completes only when '{}' does", from, to);
@@ -74,6 +82,9 @@ std::vector<Step> StepsOf(const LintContext& context,
                graph.KindOf(b) == NodeKind::kComplete &&
                MakeRefStep(plan, context.facts(), graph.ExprOf(a), step)) {
       steps.push_back(std::move(step));
+    } else if (graph.KindOf(a) == NodeKind::kComplete &&
+               graph.KindOf(b) == NodeKind::kComplete) {
+      steps.push_back(DefaultStep(plan, graph.GoalOf(a), graph.GoalOf(b)));
     }
   }
   auto first = std::min_element(

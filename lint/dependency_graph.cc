@@ -59,12 +59,12 @@ void WaitGraph::AddCompleteNode(const Plan& plan, GoalIndex g) {
   if (goal.condition < exprs_) {
     inputs_.push_back(ExprNode(goal.condition));
   } else {
-    // No condition (a plan not from the front end): the default one.
-    for (GoalIndex child : goal.children) {
-      if (child < goals_ && !plan.goals[child].floating) {
-        inputs_.push_back(CompleteNode(child));
-      }
-    }
+    // The default condition, as edges with no expression node between: a
+    // leaf's own operation (it can finish once the leaf is ready, already
+    // an input), a non-leaf's sub-goals' completions.
+    ForEachDefaultConditionGoal(plan, g, [&](GoalIndex x) {
+      if (x != g && x < goals_) inputs_.push_back(CompleteNode(x));
+    });
   }
   Seal(static_cast<uint32_t>(inputs_.size() - first));
 }

@@ -7,7 +7,10 @@
 //   R(g) waits on R(parent) and on every dependency of g (all of them);
 //        a goal is ready only if its ancestors' dependencies hold too.
 //   C(g) waits on R(g) and on g's condition (both); a floating goal never
-//        completes (it has no condition and does not count).
+//        completes (it has no condition and does not count). The default
+//        condition (plan.h, HasDefaultCondition) is no expression: C(g)
+//        waits on C(X) directly for each non-floating sub-goal X, and a
+//        leaf's on R(g) alone. So a C -> C edge is always a default's.
 //   E(completed X) waits on C(X); E(completed this) on R(owner);
 //   E(and) on all children; E(or) on one; E(atleast n) on n;
 //   E(message) on nothing: a message may always arrive.

@@ -82,6 +82,12 @@ void CheckPublished(const Plan& plan, GoalIndex g, Reporter& reporter) {
 // ready (an `and` over sub-goals that are all floating, atleast n="0").
 bool HoldsFromTheStart(const Plan& plan, GoalIndex g) {
   const Goal& goal = plan.goals[g];
+  if (HasDefaultCondition(goal)) {
+    // An `and` of completions, none of which has happened yet.
+    bool waits = false;
+    ForEachDefaultConditionGoal(plan, g, [&](GoalIndex) { waits = true; });
+    return !waits;
+  }
   if (goal.floating || goal.condition >= plan.exprs.size()) return false;
   std::vector<ExprIndex> order;
   ForEachExpr(plan, goal.condition, [&](ExprIndex e) { order.push_back(e); });
@@ -164,9 +170,11 @@ class FloatingRules {
         fmt::format("floating goal '{}' can never run: '{}' completes as soon "
                     "as it is ready",
                     goal.name, plan_.goals[done].name));
+    const Goal& above = plan_.goals[done];
+    const bool by_default = HasDefaultCondition(above);
     d.notes.push_back(NoteAt(
-        ExprLoc(plan_, plan_.goals[done].condition),
-        plan_.exprs[plan_.goals[done].condition].implicit
+        by_default ? above.loc : ExprLoc(plan_, above.condition),
+        by_default
             ? fmt::format("no sub-goal of '{}' counts toward its completion: "
                           "floating goals do not",
                           plan_.goals[done].name)

@@ -173,7 +173,7 @@ std::string GoalTooltip(const Plan& plan, GoalIndex g,
   if (goal.execution_lock) text += "\nexecution lock";
   if (goal.completion_lock) text += "\ncompletion lock";
   if (DescribeCondition(plan, g).kind != ConditionSummary::Kind::kDefault) {
-    text += "\ncompletes when: " + ExprText(plan, goal.condition);
+    text += "\ncompletes when: " + ConditionText(plan, g);
   }
   const std::string constraint = ConstraintText(plan, goal);
   if (!constraint.empty()) text += "\nconstraint: " + constraint;

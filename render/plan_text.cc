@@ -260,6 +260,18 @@ std::string ExprText(const Plan& plan, ExprIndex root) {
   return done[root];
 }
 
+std::string ConditionText(const Plan& plan, GoalIndex g) {
+  const Goal& goal = plan.goals[g];
+  if (!HasDefaultCondition(goal)) return ExprText(plan, goal.condition);
+  if (IsLeaf(goal)) return "this";
+  std::string out;
+  ForEachDefaultConditionGoal(plan, g, [&](GoalIndex x) {
+    if (!out.empty()) out += " and ";
+    out += Truncate(plan.goals[x].name, kMaxExprText);
+  });
+  return out.empty() ? "(empty and)" : Truncate(out, kMaxExprText);
+}
+
 std::string ConstraintText(const Plan& plan, const Goal& goal) {
   std::vector<std::string> parts;
   for (ExprIndex c : goal.constraints) {
@@ -296,6 +308,14 @@ bool CombinesSubgoals(const Plan& plan, const Expr& e, GoalIndex goal) {
 ConditionSummary DescribeCondition(const Plan& plan, GoalIndex index) {
   using Kind = ConditionSummary::Kind;
   const Goal& goal = plan.goals[index];
+  if (HasDefaultCondition(goal)) {
+    // As CombinesSubgoals reads the `and` the default means.
+    if (IsLeaf(goal)) return {};
+    bool waits = false;
+    ForEachDefaultConditionGoal(plan, index, [&](GoalIndex) { waits = true; });
+    if (waits) return {Kind::kAnd, "and"};
+    return {Kind::kExpression, ConditionText(plan, index)};
+  }
   if (goal.condition >= plan.exprs.size()) return {};
   const Expr& e = plan.exprs[goal.condition];
   if (e.kind == ExprKind::kCompleted && e.is_this) return {};

@@ -35,6 +35,12 @@ OperationText DescribeOperation(const Plan& plan, const Operation& op,
 // or goal logic ("at least 2 of (A, B, C) or D", "message mine from cad").
 std::string ExprText(const Plan& plan, ExprIndex root);
 
+// The goal's condition as text: ExprText of the written one, or the
+// default (plan.h, HasDefaultCondition) as it would read written out
+// ("this"; "A and B" of the non-floating sub-goals). "?" for none.
+// REQUIRES: g < plan.goals.size().
+std::string ConditionText(const Plan& plan, GoalIndex g);
+
 // The goal's constraints ANDed, "" when it has none.
 std::string ConstraintText(const Plan& plan, const Goal& goal);
 

@@ -312,5 +312,50 @@ TEST(BinarySize, EachVersionIsNoLargerThanTheOneBefore) {
   }
 }
 
+// A default condition is a flag, not an expression (compiler/plan.h,
+// HasDefaultCondition): it stays one through the binary, is left out of
+// the decompiled XML, and hashes as the condition written out.
+TEST(BinaryRoundTrip, DefaultConditionsStayImplicit) {
+  const std::string body =
+      "<goal name=\"a\"><operation><surface/></operation></goal>"
+      "<goal name=\"f\" floating=\"true\"><operation><surface/>"
+      "</operation></goal>";
+  DiagnosticList diags;
+  std::optional<Plan> plan =
+      ParseCleanPlan("<plan name=\"P\" format=\"1\"><goal name=\"r\">" + body +
+                         "</goal></plan>",
+                     diags);
+  ASSERT_TRUE(plan);
+  ASSERT_TRUE(plan->exprs.empty());
+  BinaryWriteResult bpl = WriteBinaryPlan(*plan, {});
+  ASSERT_TRUE(bpl.ok()) << bpl.status().message();
+  DiagnosticList read_diags;
+  std::optional<Plan> read = ReadBinaryPlan(bpl->bytes, "x.bpl", read_diags);
+  ASSERT_TRUE(read);
+  EXPECT_TRUE(read->exprs.empty());
+  EXPECT_TRUE(HasDefaultCondition(read->goals[0]));
+  EXPECT_TRUE(HasDefaultCondition(read->goals[1]));
+  EXPECT_FALSE(HasDefaultCondition(read->goals[2]));
+  const std::string xml = WritePlanXml(*read);
+  EXPECT_THAT(xml, ::testing::Not(HasSubstr("<condition")));
+
+  // The same plan with the defaults written: another plan text, the same
+  // plan (fingerprint), but written conditions, so other bytes.
+  std::optional<Plan> written = ParseCleanPlan(
+      "<plan name=\"P\" format=\"1\"><goal name=\"r\"><condition><and>"
+      "<completed ref=\"a\"/></and></condition>"
+      "<goal name=\"a\"><condition><completed ref=\"this\"/></condition>"
+      "<operation><surface/></operation></goal>"
+      "<goal name=\"f\" floating=\"true\"><operation><surface/>"
+      "</operation></goal></goal></plan>",
+      diags);
+  ASSERT_TRUE(written);
+  EXPECT_EQ(PlanFingerprint(*written), PlanFingerprint(*plan));
+  BinaryWriteResult written_bpl = WriteBinaryPlan(*written, {});
+  ASSERT_TRUE(written_bpl.ok());
+  EXPECT_NE(written_bpl->bytes, bpl->bytes);
+  EXPECT_THAT(WritePlanXml(*written), HasSubstr("<condition"));
+}
+
 }  // namespace
 }  // namespace biimaps

@@ -63,19 +63,36 @@ TEST(PlanBuilderTest, TemplateGoalsFollowTheStaticTree) {
             (std::vector<std::string>{"camera", "hover"}));
 }
 
-TEST(PlanBuilderTest, DefaultConditionsAreMaterialized) {
+TEST(PlanBuilderTest, DefaultConditionsAreAFlagNotExpressions) {
   auto parsed = ParseText(InPlan("<goal name=\"r\">" + Leaf("a") +
                                  Leaf("f", " floating=\"true\"") + "</goal>"));
   const Plan& p = *parsed.plan;
-  const Expr& root = p.exprs[p.goals[0].condition];
-  EXPECT_EQ(root.kind, ExprKind::kAnd);
-  EXPECT_TRUE(root.implicit);
-  ASSERT_EQ(root.children.size(), 1u);  // the floating goal does not count
-  EXPECT_EQ(p.exprs[root.children[0]].goal, 1u);
-  const Expr& leaf = p.exprs[p.goals[1].condition];
-  EXPECT_TRUE(leaf.is_this);
-  EXPECT_EQ(leaf.goal, 1u);
-  EXPECT_EQ(p.goals[2].condition, kNone);
+  EXPECT_TRUE(p.exprs.empty());  // no expression is made for a default
+  EXPECT_TRUE(HasDefaultCondition(p.goals[0]));
+  EXPECT_TRUE(HasDefaultCondition(p.goals[1]));
+  EXPECT_FALSE(HasDefaultCondition(p.goals[2]));  // floating: none
+  for (const Goal& g : p.goals) EXPECT_EQ(g.condition, kNone);
+  auto waits_for = [&](GoalIndex g) {
+    std::vector<GoalIndex> out;
+    ForEachDefaultConditionGoal(p, g, [&](GoalIndex x) { out.push_back(x); });
+    return out;
+  };
+  // The floating goal does not count; a leaf waits for itself.
+  EXPECT_EQ(waits_for(0), std::vector<GoalIndex>{1});
+  EXPECT_EQ(waits_for(1), std::vector<GoalIndex>{1});
+}
+
+TEST(PlanBuilderTest, WrittenConditionIsNotTheDefault) {
+  // Written out as the default reads, it is still a written condition.
+  auto parsed = ParseText(
+      InPlan("<goal name=\"r\"><condition><and><completed ref=\"a\"/></and>"
+             "</condition>" +
+             Leaf("a") + "</goal>"));
+  const Plan& p = *parsed.plan;
+  EXPECT_FALSE(HasDefaultCondition(p.goals[0]));
+  ASSERT_NE(p.goals[0].condition, kNone);
+  EXPECT_FALSE(p.exprs[p.goals[0].condition].implicit);
+  EXPECT_TRUE(HasDefaultCondition(p.goals[1]));
 }
 
 TEST(PlanBuilderTest, ExpressionsKeepTheirShape) {

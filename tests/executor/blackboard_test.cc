@@ -421,5 +421,35 @@ TEST(GoalStateTest, DeepPlansPropagateWithoutRecursion) {
   EXPECT_TRUE(state.candidates().empty());
 }
 
+// Default conditions (no expression in the plan: compiler/plan.h,
+// HasDefaultCondition): a non-leaf completes when its non-floating
+// sub-goals have, a leaf when its operation has; a floating goal never.
+// Mission 0, S 1, L1 2, L2 3, F 4, G 5.
+TEST(GoalStateTest, DefaultConditionsWaitForTheNonFloatingSubGoals) {
+  const Plan plan = ParseClean(PlanXml(
+      "<goal name=\"S\">" + Waypoint("L1", 10, 0) + Waypoint("L2", 20, 0) +
+      Waypoint("F", 30, 0, "floating=\"true\"") + "</goal>" +
+      Waypoint("G", 100, 0)));
+  ASSERT_TRUE(plan.exprs.empty());
+  GoalState state(plan);
+  ASSERT_EQ(state.graph().node(4).name, "F");
+  EXPECT_EQ(state.graph().ConditionOf(4), kNone);
+  const Expr& s = state.graph().expr(state.graph().ConditionOf(1));
+  EXPECT_EQ(s.kind, ExprKind::kAnd);
+  EXPECT_EQ(s.children.size(), 2u);  // L1 and L2, not F
+  state.SetOpDone(2);
+  EXPECT_TRUE(state.Complete(2));
+  EXPECT_FALSE(state.Complete(1));
+  state.SetOpDone(3);
+  EXPECT_TRUE(state.Complete(1));
+  EXPECT_FALSE(state.Complete(4));
+  EXPECT_FALSE(state.Complete(0));
+  state.SetOpDone(5);
+  EXPECT_TRUE(state.Complete(0));
+  state.ClearOpDone(3);
+  EXPECT_FALSE(state.Complete(1));
+  EXPECT_FALSE(state.Complete(0));
+}
+
 }  // namespace
 }  // namespace biimaps::executor

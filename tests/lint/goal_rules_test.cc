@@ -123,8 +123,8 @@ TEST(GoalRulesTest, EmptyLogicAndAtLeastOutOfRange) {
 }
 
 TEST(GoalRulesTest, DefaultConditionsAreNotFlagged) {
-  // The front end makes the default conditions explicit (implicit=true):
-  // they name every non-floating sub-goal and are never empty by mistake.
+  // A default condition (no expression: plan.h, HasDefaultCondition)
+  // names every non-floating sub-goal and is never empty by mistake.
   EXPECT_EQ(LintText(R"(<plan name="P" format="1">
   <goal name="Mission">
     <goal name="Leg 1"><operation><surface/></operation></goal>

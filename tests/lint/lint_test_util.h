@@ -69,8 +69,9 @@ inline std::string LintText(std::string_view xml, Code code) {
 }
 
 // Builds a Plan in code, as the front end would: goals in pre-order,
-// default conditions materialized on Finish(), which also gives every
-// leaf without an operation a <surface/> (something to do).
+// goals without a condition keep the default one (plan.h,
+// HasDefaultCondition); Finish() gives every leaf without an operation a
+// <surface/> (something to do).
 class PlanMaker {
  public:
   // `goals`: how many goals will be added (saves reallocating big plans).
@@ -113,30 +114,9 @@ class PlanMaker {
   biimaps::Goal& operator[](GoalIndex g) { return plan_.goals[g]; }
 
   Plan Finish() {
-    for (GoalIndex g = 0; g < plan_.goals.size(); ++g) {
-      biimaps::Goal& goal = plan_.goals[g];
+    for (biimaps::Goal& goal : plan_.goals) {
       if (goal.children.empty() && !goal.operation) {
         goal.operation = Operation{};
-      }
-      if (goal.floating || goal.condition != kNone) continue;
-      if (goal.children.empty()) {
-        goal.condition = Completed(g, g, true);
-        plan_.exprs[goal.condition].is_this = true;
-        continue;
-      }
-      Expr all;
-      all.kind = ExprKind::kAnd;
-      all.owner = g;
-      all.implicit = true;
-      all.loc = goal.loc;
-      plan_.exprs.push_back(all);
-      auto and_index = static_cast<ExprIndex>(plan_.exprs.size() - 1);
-      plan_.goals[g].condition = and_index;
-      const CompactVector<GoalIndex> children = plan_.goals[g].children;
-      for (GoalIndex c : children) {
-        if (plan_.goals[c].floating) continue;
-        ExprIndex ref = Completed(g, c, true);
-        plan_.exprs[and_index].children.push_back(ref);
       }
     }
     plan_.static_goal_count = static_cast<uint32_t>(plan_.goals.size());
