@@ -318,21 +318,25 @@ TEST(BinarySize, EachVersionIsNoLargerThanTheOneBefore) {
 TEST(BinaryRoundTrip, DefaultConditionsStayImplicit) {
   const std::string body =
       "<goal name=\"a\"><operation><surface/></operation></goal>"
-      "<goal name=\"f\" floating=\"true\"><operation><surface/>"
-      "</operation></goal>";
+      "<goal name=\"f\" floating=\"true\"><constraint><var "
+      "name=\"leak\" op=\"eq\" value=\"true\"/></constraint><operation>"
+      "<surface/></operation></goal>";
+  const std::string world =
+      "<world><variable name=\"leak\" type=\"bool\" initial=\"false\" "
+      "source=\"sensors\"/></world>";
   DiagnosticList diags;
   std::optional<Plan> plan =
-      ParseCleanPlan("<plan name=\"P\" format=\"1\"><goal name=\"r\">" + body +
-                         "</goal></plan>",
+      ParseCleanPlan("<plan name=\"P\" format=\"1\">" + world +
+                         "<goal name=\"r\">" + body + "</goal></plan>",
                      diags);
-  ASSERT_TRUE(plan);
-  ASSERT_TRUE(plan->exprs.empty());
+  ASSERT_TRUE(plan) << (diags.items().empty() ? "" : diags.items()[0].message);
+  ASSERT_EQ(plan->exprs.size(), 1u);  // the constraint, no default
   BinaryWriteResult bpl = WriteBinaryPlan(*plan, {});
   ASSERT_TRUE(bpl.ok()) << bpl.status().message();
   DiagnosticList read_diags;
   std::optional<Plan> read = ReadBinaryPlan(bpl->bytes, "x.bpl", read_diags);
   ASSERT_TRUE(read);
-  EXPECT_TRUE(read->exprs.empty());
+  EXPECT_EQ(read->exprs.size(), 1u);
   EXPECT_TRUE(HasDefaultCondition(read->goals[0]));
   EXPECT_TRUE(HasDefaultCondition(read->goals[1]));
   EXPECT_FALSE(HasDefaultCondition(read->goals[2]));
@@ -342,14 +346,15 @@ TEST(BinaryRoundTrip, DefaultConditionsStayImplicit) {
   // The same plan with the defaults written: another plan text, the same
   // plan (fingerprint), but written conditions, so other bytes.
   std::optional<Plan> written = ParseCleanPlan(
-      "<plan name=\"P\" format=\"1\"><goal name=\"r\"><condition><and>"
-      "<completed ref=\"a\"/></and></condition>"
-      "<goal name=\"a\"><condition><completed ref=\"this\"/></condition>"
-      "<operation><surface/></operation></goal>"
-      "<goal name=\"f\" floating=\"true\"><operation><surface/>"
-      "</operation></goal></goal></plan>",
+      "<plan name=\"P\" format=\"1\">" + world +
+          "<goal name=\"r\"><condition><and><completed ref=\"a\"/></and>"
+          "</condition><goal name=\"a\"><condition><completed "
+          "ref=\"this\"/></condition><operation><surface/></operation>"
+          "</goal>" +
+          body.substr(body.find("<goal name=\"f\"")) + "</goal></plan>",
       diags);
-  ASSERT_TRUE(written);
+  ASSERT_TRUE(written) << (diags.items().empty() ? ""
+                                                 : diags.items()[0].message);
   EXPECT_EQ(PlanFingerprint(*written), PlanFingerprint(*plan));
   BinaryWriteResult written_bpl = WriteBinaryPlan(*written, {});
   ASSERT_TRUE(written_bpl.ok());
