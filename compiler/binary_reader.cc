@@ -1338,7 +1338,7 @@ bool Decoder::FieldV2(Cursor& c, biimaps::Operation& op, bpl::OpField field) {
     case F::kSpeed:
       return operand(op.speed);
     case F::kHeadingTolerance:
-      return operand(op.heading_tolerance);
+      return operand(op.mutable_extra().heading_tolerance);
     case F::kLegLength:
       return CachedNumber(c, column, op.leg_length);
     case F::kSpacing:
@@ -1348,7 +1348,7 @@ bool Decoder::FieldV2(Cursor& c, biimaps::Operation& op, bpl::OpField field) {
     case F::kRadius:
       return optional(op.radius);
     case F::kRange:
-      return optional(op.range);
+      return optional(op.mutable_extra().range);
     default:
       return OpField(c, op, field);
   }
@@ -1372,19 +1372,19 @@ void Decoder::CopyField(biimaps::Operation& op, const biimaps::Operation& from,
       op.position_tolerance = from.position_tolerance;
       return;
     case F::kHeadingTolerance:
-      op.heading_tolerance = from.heading_tolerance;
+      op.mutable_extra().heading_tolerance = from.extra().heading_tolerance;
       return;
     case F::kEnable:
-      op.enable = from.enable;
+      op.mutable_extra().enable = from.extra().enable;
       return;
     case F::kAbsolute:
-      op.absolute = from.absolute;
+      op.mutable_extra().absolute = from.extra().absolute;
       return;
     case F::kLocal:
-      op.local = from.local;
+      op.mutable_extra().local = from.extra().local;
       return;
     case F::kMode:
-      op.mode = from.mode;
+      op.mutable_extra().mode = from.extra().mode;
       return;
     case F::kLegs:
       op.legs = from.legs;
@@ -1402,13 +1402,13 @@ void Decoder::CopyField(biimaps::Operation& op, const biimaps::Operation& from,
       op.radius = from.radius;
       return;
     case F::kRange:
-      op.range = from.range;
+      op.mutable_extra().range = from.extra().range;
       return;
     case F::kActionType:
-      op.action_type = from.action_type;
+      op.mutable_extra().action_type = from.extra().action_type;
       return;
     case F::kCapability:
-      op.capability = from.capability;
+      op.mutable_extra().capability = from.extra().capability;
       return;
     case F::kParams:
       return;  // never copied (the writer's OperationV2)
@@ -1494,18 +1494,18 @@ bool Decoder::OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f) {
     case F::kPositionTolerance:
       return OptionalCoord(c, op.position_tolerance);
     case F::kHeadingTolerance:
-      return NumberOperand(c, op.heading_tolerance);
+      return NumberOperand(c, op.mutable_extra().heading_tolerance);
     case F::kEnable:
-      return EnableBits(c, op.enable);
+      return EnableBits(c, op.mutable_extra().enable);
     case F::kAbsolute:
-      op.absolute = c.in.ReadBool();
+      op.mutable_extra().absolute = c.in.ReadBool();
       return true;
     case F::kLocal:
-      op.local = c.in.ReadBool();
+      op.mutable_extra().local = c.in.ReadBool();
       return true;
     case F::kMode:
-      op.mode = static_cast<uint32_t>(v2_ ? c.in.ReadExpGolomb(32)
-                                          : c.in.ReadVarint(32));
+      op.mutable_extra().mode = static_cast<uint32_t>(
+          v2_ ? c.in.ReadExpGolomb(32) : c.in.ReadVarint(32));
       return true;
     case F::kLegs:
       op.legs = static_cast<uint32_t>(v2_ ? c.in.ReadExpGolomb(32)
@@ -1520,13 +1520,13 @@ bool Decoder::OpField(Cursor& c, biimaps::Operation& op, bpl::OpField f) {
     case F::kRadius:
       return OptionalNumber(c, op.radius);
     case F::kRange:
-      return OptionalNumber(c, op.range);
+      return OptionalNumber(c, op.mutable_extra().range);
     case F::kActionType:
-      return Symbol(c, op.action_type);
+      return Symbol(c, op.mutable_extra().action_type);
     case F::kCapability:
-      return Symbol(c, op.capability);
+      return Symbol(c, op.mutable_extra().capability);
     case F::kParams:
-      return Params(c, op.params);
+      return Params(c, op.mutable_extra().params);
   }
   return false;
 }

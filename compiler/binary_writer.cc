@@ -997,6 +997,7 @@ void Encoder::Node(BitWriter& w, const Expr& e) {
 // --------------------------------------------------------- operations
 
 bool Encoder::HasField(const biimaps::Operation& op, bpl::OpField f) const {
+  const OperationExtra& x = op.extra();
   using F = bpl::OpField;
   switch (f) {
     case F::kPosition:
@@ -1008,15 +1009,15 @@ bool Encoder::HasField(const biimaps::Operation& op, bpl::OpField f) const {
     case F::kPositionTolerance:
       return op.position_tolerance.has_value();
     case F::kHeadingTolerance:
-      return op.heading_tolerance.has_value();
+      return x.heading_tolerance.has_value();
     case F::kEnable:
-      return !op.enable.empty();
+      return !x.enable.empty();
     case F::kAbsolute:
-      return op.absolute.has_value();
+      return x.absolute.has_value();
     case F::kLocal:
-      return op.local.has_value();
+      return x.local.has_value();
     case F::kMode:
-      return op.mode.has_value();
+      return x.mode.has_value();
     case F::kLegs:
       return op.legs != 0;
     case F::kLegLength:
@@ -1028,13 +1029,13 @@ bool Encoder::HasField(const biimaps::Operation& op, bpl::OpField f) const {
     case F::kRadius:
       return op.radius.has_value();
     case F::kRange:
-      return op.range.has_value();
+      return x.range.has_value();
     case F::kActionType:
-      return !op.action_type.empty();
+      return !x.action_type.empty();
     case F::kCapability:
-      return !op.capability.empty();
+      return !x.capability.empty();
     case F::kParams:
-      return !op.params.empty();
+      return !x.params.empty();
   }
   return false;
 }
@@ -1071,6 +1072,7 @@ void Encoder::Operation(BitWriter& w, const biimaps::Operation& op) {
 
 void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
                       bpl::OpField f) {
+  const OperationExtra& x = op.extra();
   using F = bpl::OpField;
   switch (f) {
     case F::kPosition:
@@ -1082,22 +1084,22 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
     case F::kPositionTolerance:
       return Coord(w, *op.position_tolerance);
     case F::kHeadingTolerance:
-      return Num(w, *op.heading_tolerance);
+      return Num(w, *x.heading_tolerance);
     case F::kEnable:
-      if (op.enable.size() > 16 ||
-          op.enable.view().find_first_not_of("01") != std::string::npos) {
+      if (x.enable.size() > 16 ||
+          x.enable.view().find_first_not_of("01") != std::string::npos) {
         return Fail(fmt::format("enable '{}' is not 1 to 16 of '0' and '1'",
-                                op.enable.view()));
+                                x.enable.view()));
       }
-      w.Write(op.enable.size() - 1, bpl::kEnableLengthBits);
-      for (char c : op.enable) w.WriteBool(c == '1');
+      w.Write(x.enable.size() - 1, bpl::kEnableLengthBits);
+      for (char c : x.enable) w.WriteBool(c == '1');
       return;
     case F::kAbsolute:
-      return w.WriteBool(*op.absolute);
+      return w.WriteBool(*x.absolute);
     case F::kLocal:
-      return w.WriteBool(*op.local);
+      return w.WriteBool(*x.local);
     case F::kMode:
-      return v2_ ? w.WriteExpGolomb(*op.mode) : w.WriteVarint(*op.mode);
+      return v2_ ? w.WriteExpGolomb(*x.mode) : w.WriteVarint(*x.mode);
     case F::kLegs:
       return v2_ ? w.WriteExpGolomb(op.legs) : w.WriteVarint(op.legs);
     case F::kLegLength:
@@ -1109,14 +1111,14 @@ void Encoder::OpField(BitWriter& w, const biimaps::Operation& op,
     case F::kRadius:
       return WNum(w, *op.radius);
     case F::kRange:
-      return WNum(w, *op.range);
+      return WNum(w, *x.range);
     case F::kActionType:
-      return WSym(w, op.action_type);
+      return WSym(w, x.action_type);
     case F::kCapability:
-      return WSym(w, op.capability);
+      return WSym(w, x.capability);
     case F::kParams:
-      WCount(w, op.params.size());
-      for (const ActionParam& p : op.params) {
+      WCount(w, x.params.size());
+      for (const ActionParam& p : x.params) {
         WSym(w, p.name);
         WSym(w, p.value);
       }
@@ -1293,7 +1295,7 @@ void Encoder::NumberFieldV2(BitWriter& w, const biimaps::Operation& op,
     case F::kSpeed:
       return operand(*op.speed);
     case F::kHeadingTolerance:
-      return operand(*op.heading_tolerance);
+      return operand(*op.extra().heading_tolerance);
     case F::kLegLength:
       return CachedNum(w, column, op.leg_length);
     case F::kSpacing:
@@ -1303,7 +1305,7 @@ void Encoder::NumberFieldV2(BitWriter& w, const biimaps::Operation& op,
     case F::kRadius:
       return CachedNum(w, column, *op.radius);
     case F::kRange:
-      return CachedNum(w, column, *op.range);
+      return CachedNum(w, column, *op.extra().range);
     default:
       return OpField(w, op, field);
   }
@@ -1339,15 +1341,15 @@ bool Encoder::SameField(const biimaps::Operation& a,
     case F::kPositionTolerance:
       return coord(*a.position_tolerance, *b.position_tolerance);
     case F::kHeadingTolerance:
-      return num(*a.heading_tolerance, *b.heading_tolerance);
+      return num(*a.extra().heading_tolerance, *b.extra().heading_tolerance);
     case F::kEnable:
-      return a.enable == b.enable;
+      return a.extra().enable == b.extra().enable;
     case F::kAbsolute:
-      return a.absolute == b.absolute;
+      return a.extra().absolute == b.extra().absolute;
     case F::kLocal:
-      return a.local == b.local;
+      return a.extra().local == b.extra().local;
     case F::kMode:
-      return a.mode == b.mode;
+      return a.extra().mode == b.extra().mode;
     case F::kLegs:
       return a.legs == b.legs;
     case F::kLegLength:
@@ -1359,11 +1361,11 @@ bool Encoder::SameField(const biimaps::Operation& a,
     case F::kRadius:
       return opt(a.radius, b.radius);
     case F::kRange:
-      return opt(a.range, b.range);
+      return opt(a.extra().range, b.extra().range);
     case F::kActionType:
-      return a.action_type == b.action_type;
+      return a.extra().action_type == b.extra().action_type;
     case F::kCapability:
-      return a.capability == b.capability;
+      return a.extra().capability == b.extra().capability;
     case F::kParams:
       return false;
   }

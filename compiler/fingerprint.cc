@@ -154,27 +154,28 @@ class FingerprintWriter {
   }
 
   void Op(const Operation& op) {
+    const OperationExtra& x = op.extra();
     h_.U8(static_cast<uint8_t>(op.kind));
     Coord(op.position);
     Num(op.heading);
     Num(op.speed);
     Coord(op.position_tolerance);
-    Num(op.heading_tolerance);
-    h_.Str(op.enable);
-    h_.U8(op.absolute ? 1 + *op.absolute : 0);
-    h_.U8(op.local ? 1 + *op.local : 0);
-    h_.U8(op.mode.has_value());
-    h_.U32(op.mode.value_or(0));
+    Num(x.heading_tolerance);
+    h_.Str(x.enable);
+    h_.U8(x.absolute ? 1 + *x.absolute : 0);
+    h_.U8(x.local ? 1 + *x.local : 0);
+    h_.U8(x.mode.has_value());
+    h_.U32(x.mode.value_or(0));
     h_.U32(op.legs);
     h_.F64(op.leg_length);
     h_.F64(op.spacing);
     OptionalF64(op.duration);
     OptionalF64(op.radius);
-    OptionalF64(op.range);
-    h_.Str(op.action_type);
-    h_.Str(op.capability);
-    h_.U32(static_cast<uint32_t>(op.params.size()));
-    for (const ActionParam& p : op.params) {
+    OptionalF64(x.range);
+    h_.Str(x.action_type);
+    h_.Str(x.capability);
+    h_.U32(static_cast<uint32_t>(x.params.size()));
+    for (const ActionParam& p : x.params) {
       h_.Str(p.name);
       h_.Str(p.value);
     }

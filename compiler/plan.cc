@@ -68,10 +68,22 @@ bool IsPayload(OpKind kind) {
 
 bool IsMotion(OpKind kind) { return RowOf(kind).op_class == OpClass::kMotion; }
 
+const OperationExtra& Operation::extra() const {
+  // Shared by every operation without a side record; never written.
+  static const OperationExtra kNoExtra;
+  return extra_ ? *extra_ : kNoExtra;
+}
+
+OperationExtra& Operation::mutable_extra() {
+  if (!extra_) extra_.emplace();
+  return *extra_;
+}
+
 std::vector<std::string> RequiredCapabilities(const Operation& op) {
   std::vector<std::string> caps = KindCapabilities(op.kind);
-  if (RowOf(op.kind).has_capability_field && !op.capability.empty()) {
-    caps.push_back(op.capability.str());
+  const HeapString& capability = op.extra().capability;
+  if (RowOf(op.kind).has_capability_field && !capability.empty()) {
+    caps.push_back(capability.str());
   }
   return caps;
 }

@@ -19,7 +19,9 @@
 // ShortString (16 bytes, inline up to 15 characters), or HeapString (8
 // bytes, on the heap) for those almost every record leaves empty; the index
 // lists of goals and expressions are CompactVector (8 bytes). Readers use
-// them as they would std::optional, std::string_view and std::vector.
+// them as they would std::optional, std::string_view and std::vector. An
+// operation's fields that few kinds or goals set are in its side record,
+// read through Operation::extra() and written through mutable_extra().
 #ifndef BIIMAPS_COMPILER_PLAN_H_
 #define BIIMAPS_COMPILER_PLAN_H_
 
@@ -208,31 +210,55 @@ struct ActionParam {
   std::string value;
 };
 
-// One operation. Which fields apply depends on kind: the fields column of
-// compiler/operations.def (waypoint's position is its request coordinate,
-// lawnmower's its origin; inspect's position is optional inside the
-// template).
-struct Operation {
-  OpKind kind = OpKind::kSurface;
-  SourceLoc loc;
-  std::optional<Coordinate> position;
-  std::optional<Number> heading;
-  std::optional<Number> speed;
-  HeapOptional<Coordinate> position_tolerance;
+// The fields of an operation that few kinds or few goals set (a
+// waypoint's heading tolerance, enable mask, absolute, local and mode; a
+// payload's range; an action's type, capability and params): one side
+// record, on the heap, allocated only for an operation that sets one.
+struct OperationExtra {
   HeapOptional<Number> heading_tolerance;
   HeapString enable;
   std::optional<bool> absolute;
   std::optional<bool> local;
   std::optional<uint32_t> mode;
-  uint32_t legs = 0;
-  double leg_length = 0;
-  double spacing = 0;
-  std::optional<double> duration;
-  std::optional<double> radius;
   std::optional<double> range;
   HeapString action_type;
   HeapString capability;
   std::vector<ActionParam> params;
+};
+
+// One operation. Which fields apply depends on kind: the fields column of
+// compiler/operations.def (waypoint's position is its request coordinate,
+// lawnmower's its origin; inspect's position is optional inside the
+// template).
+//
+// Width (docs/performance.md, "Memory"): the fields the common kinds use
+// (waypoint, lawnmower, loiter: position, heading, speed, position
+// tolerance, legs, leg length, spacing, duration, radius) are members; the
+// rest are in an OperationExtra behind one pointer. Readers read those
+// through extra() (a shared empty record when none is set, so an unset
+// field reads as its default, as a member would); writers write through
+// mutable_extra(), which allocates the record on first use. Write through
+// mutable_extra() only to set a value: an allocated record of defaults
+// reads the same as none, it only costs memory.
+struct Operation {
+  OpKind kind = OpKind::kSurface;
+  uint32_t legs = 0;
+  SourceLoc loc;
+  std::optional<Coordinate> position;
+  std::optional<Number> heading;
+  std::optional<Number> speed;
+  HeapOptional<Coordinate> position_tolerance;
+  double leg_length = 0;
+  double spacing = 0;
+  std::optional<double> duration;
+  std::optional<double> radius;
+
+  [[nodiscard]] const OperationExtra& extra() const;
+  [[nodiscard]] OperationExtra& mutable_extra();
+  [[nodiscard]] bool has_extra() const { return extra_.has_value(); }
+
+ private:
+  HeapOptional<OperationExtra> extra_;
 };
 
 // Capabilities an operation needs: its kind's capabilities column in

@@ -556,11 +556,16 @@ void PlanBuilder::Impl::StartOperation(std::string_view name,
   op.loc = site.loc();
   switch (op.kind) {
     case OpKind::kWaypoint:
-      op.enable = attrs.String("enable");
-      if (auto v = attrs.Get("absolute")) op.absolute = ParseBool(*v);
-      if (auto v = attrs.Get("local")) op.local = ParseBool(*v);
+      // The side record only for a waypoint that sets one of its fields.
+      if (auto v = attrs.Get("enable"); v && !v->empty()) {
+        op.mutable_extra().enable = *v;
+      }
+      if (auto v = attrs.Get("absolute")) {
+        op.mutable_extra().absolute = ParseBool(*v);
+      }
+      if (auto v = attrs.Get("local")) op.mutable_extra().local = ParseBool(*v);
       if (auto v = attrs.Unsigned("mode"); v && *v <= UINT32_MAX) {
-        op.mode = static_cast<uint32_t>(*v);
+        op.mutable_extra().mode = static_cast<uint32_t>(*v);
       }
       break;
     case OpKind::kLawnmower:
@@ -581,12 +586,13 @@ void PlanBuilder::Impl::StartOperation(std::string_view name,
     case OpKind::kSidescan:
     case OpKind::kCamera:
     case OpKind::kVideo:
-      op.range = attrs.Double("range");
+      if (auto v = attrs.Double("range")) op.mutable_extra().range = v;
       break;
     case OpKind::kAction:
-      op.action_type = attrs.String("type");
+      op.mutable_extra().action_type = attrs.String("type");
       // An xs:token, which the schema trims (its pattern has no spaces).
-      op.capability = std::string(Trim(attrs.Get("capability").value_or("")));
+      op.mutable_extra().capability =
+          std::string(Trim(attrs.Get("capability").value_or("")));
       op.duration = attrs.Double("duration");
       break;
     case OpKind::kSurface:
@@ -694,7 +700,7 @@ void PlanBuilder::Impl::StartOperand(std::string_view name,
   } else if (name == "heading") {
     auto n = ParseNumber(name, attrs, site);
     if (ctx == Ctx::kTolerance) {
-      op.heading_tolerance = n;
+      op.mutable_extra().heading_tolerance = n;
     } else {
       op.heading = n;
     }
@@ -704,7 +710,7 @@ void PlanBuilder::Impl::StartOperand(std::string_view name,
 }
 
 void PlanBuilder::Impl::StartParam(const Attributes& attrs) {
-  CurrentOp().params.push_back(
+  CurrentOp().mutable_extra().params.push_back(
       ActionParam{attrs.String("name"), attrs.String("value")});
 }
 

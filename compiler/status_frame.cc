@@ -64,8 +64,8 @@ struct Box {
     }
   }
   void AddOperation(const Operation& op) {
-    if (op.range && std::isfinite(*op.range)) {
-      max_range = std::clamp(*op.range, max_range, kMaxRangeMargin);
+    if (op.extra().range && std::isfinite(*op.extra().range)) {
+      max_range = std::clamp(*op.extra().range, max_range, kMaxRangeMargin);
     }
     if (!op.position || op.position->target) return;
     const Vec3& p = op.position->value;

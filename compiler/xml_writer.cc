@@ -396,12 +396,13 @@ void XmlWriter::Operation(const biimaps::Operation& op) {
   // XMLPrinter keeps the name pointer until CloseElement: OpKindName views
   // a NUL-terminated literal of compiler/operations.def.
   p_.OpenElement(OpKindName(op.kind).data());
+  const OperationExtra& x = op.extra();
   switch (op.kind) {
     case OpKind::kWaypoint:
-      if (!op.enable.empty()) Attr("enable", op.enable);
-      if (op.absolute) Attr("absolute", *op.absolute ? "true" : "false");
-      if (op.local) Attr("local", *op.local ? "true" : "false");
-      if (op.mode) Int("mode", *op.mode);
+      if (!x.enable.empty()) Attr("enable", x.enable);
+      if (x.absolute) Attr("absolute", *x.absolute ? "true" : "false");
+      if (x.local) Attr("local", *x.local ? "true" : "false");
+      if (x.mode) Int("mode", *x.mode);
       break;
     case OpKind::kLawnmower:
       Int("legs", op.legs);
@@ -413,8 +414,8 @@ void XmlWriter::Operation(const biimaps::Operation& op) {
     case OpKind::kInspect:
     case OpKind::kAction:
       if (op.kind == OpKind::kAction) {
-        Attr("type", op.action_type);
-        if (!op.capability.empty()) Attr("capability", op.capability);
+        Attr("type", x.action_type);
+        if (!x.capability.empty()) Attr("capability", x.capability);
       }
       if (op.duration) Attr("duration", *op.duration);
       if (op.radius) Attr("radius", *op.radius);
@@ -422,7 +423,7 @@ void XmlWriter::Operation(const biimaps::Operation& op) {
     case OpKind::kSidescan:
     case OpKind::kCamera:
     case OpKind::kVideo:
-      if (op.range) Attr("range", *op.range);
+      if (x.range) Attr("range", *x.range);
       break;
     case OpKind::kSurface:
     case OpKind::kAbort:
@@ -441,10 +442,11 @@ void XmlWriter::OperationBody(const biimaps::Operation& op) {
       if (op.heading) Num("heading", *op.heading);
       if (op.speed) Num("speed", *op.speed);
       p_.CloseElement();
-      if (op.position_tolerance || op.heading_tolerance) {
+      if (op.position_tolerance || op.extra().heading_tolerance) {
         p_.OpenElement("tolerance");
         if (op.position_tolerance) Coord("coordinate", *op.position_tolerance);
-        if (op.heading_tolerance) Num("heading", *op.heading_tolerance);
+        if (op.extra().heading_tolerance)
+          Num("heading", *op.extra().heading_tolerance);
         p_.CloseElement();
       }
       return;
@@ -457,7 +459,7 @@ void XmlWriter::OperationBody(const biimaps::Operation& op) {
       if (op.position) Coord("coordinate", *op.position);
       return;
     case OpKind::kAction:
-      for (const ActionParam& param : op.params) {
+      for (const ActionParam& param : op.extra().params) {
         p_.OpenElement("param");
         Attr("name", param.name);
         Attr("value", param.value);

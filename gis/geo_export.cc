@@ -124,9 +124,9 @@ void AreaFeatures(const Plan& plan, const std::vector<Vec3>& survey,
   double range = 0;
   for (GoalIndex g = 0; g < plan.static_goal_count; ++g) {
     const auto& op = plan.goals[g].operation;
-    if (op && op->kind == OpKind::kSidescan && op->range &&
-        std::isfinite(*op->range))
-      range = std::max(range, *op->range);
+    if (op && op->kind == OpKind::kSidescan && op->extra().range &&
+        std::isfinite(*op->extra().range))
+      range = std::max(range, *op->extra().range);
   }
   double x0 = hull[0].x;
   double x1 = x0;

@@ -195,10 +195,10 @@ class ParameterCheck {
     if (op->heading)
       CheckFinite("heading", op->heading->value, Loc(*op->heading),
                   op->heading->definition);
-    if (op->heading_tolerance)
-      CheckPositive("heading tolerance", op->heading_tolerance->value,
-                    Loc(*op->heading_tolerance),
-                    op->heading_tolerance->definition);
+    if (op->extra().heading_tolerance)
+      CheckPositive("heading tolerance", op->extra().heading_tolerance->value,
+                    Loc(*op->extra().heading_tolerance),
+                    op->extra().heading_tolerance->definition);
     if (op->speed) CheckSpeed(*op->speed);
     CheckShape(*op);
   }
@@ -292,7 +292,8 @@ class ParameterCheck {
     }
     if (op.duration) CheckPositive("duration", *op.duration, op.loc, kNone);
     if (op.radius) CheckPositive("radius", *op.radius, op.loc, kNone);
-    if (op.range) CheckPositive("range", *op.range, op.loc, kNone);
+    if (op.extra().range)
+      CheckPositive("range", *op.extra().range, op.loc, kNone);
   }
 
   const Plan& plan_;

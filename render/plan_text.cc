@@ -99,12 +99,13 @@ OperationText DescribeHold(const Plan& plan, const Operation& op) {
 }
 
 OperationText DescribeAction(const Operation& op) {
-  OperationText text{"action " + op.action_type, ""};
+  OperationText text{"action " + op.extra().action_type, ""};
   std::vector<std::string> detail;
-  for (const ActionParam& param : op.params) {
+  for (const ActionParam& param : op.extra().params) {
     detail.push_back(param.name + "=" + param.value);
   }
-  if (!op.capability.empty()) detail.push_back("needs " + op.capability);
+  if (!op.extra().capability.empty())
+    detail.push_back("needs " + op.extra().capability);
   if (op.duration) detail.push_back(NumberText(*op.duration) + " s");
   text.detail = Truncate(JoinParts(detail), kMaxExprText);
   return text;
@@ -130,7 +131,8 @@ OperationText DescribeOperation(const Plan& plan, const Operation& op,
     case OpKind::kCamera:
     case OpKind::kVideo: {
       OperationText text{std::string(OpKindName(op.kind)), ""};
-      if (op.range) text.detail = "range " + NumberText(*op.range) + " m";
+      if (op.extra().range)
+        text.detail = "range " + NumberText(*op.extra().range) + " m";
       return text;
     }
     case OpKind::kAction:

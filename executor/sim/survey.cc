@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "executor/cost_model.h"
@@ -15,7 +16,8 @@ double SidescanRange(const GoalGraph& graph, NodeIndex n) {
   for (NodeIndex a = n; a != kNone; a = graph.node(a).parent) {
     const Operation* op = graph.OperationOf(a);
     if (op != nullptr && op->kind == OpKind::kSidescan) {
-      return op->range && *op->range > 0 ? *op->range : kDefaultSidescanRange;
+      const std::optional<double>& range = op->extra().range;
+      return range && *range > 0 ? *range : kDefaultSidescanRange;
     }
   }
   return 0;

@@ -12,6 +12,7 @@ biimaps_test(compiler_binary_test
   SOURCES binary_roundtrip_test.cc binary_golden_test.cc binary_hostile_test.cc
           fingerprint_test.cc status_frame_test.cc binary_rule_help_test.cc
           binary_bitstream_test.cc operations_table_test.cc binary_v3_test.cc
+          operation_extra_test.cc
   LIBS biimaps_lint biimaps_schema biimaps_compiler)
 # Signed plans: Ed25519 trailer, key files, the trusted loader.
 biimaps_test(compiler_plan_signature_test

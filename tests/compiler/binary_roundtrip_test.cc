@@ -175,9 +175,13 @@ TEST(BinaryWriter, RefusesWhatTheFormatCannotHold) {
               p.exprs[p.goals[2].dependencies[0]].goal = kNone;
             }),
             "unresolved reference to a goal");
-  EXPECT_EQ(error_of([](Plan& p) { p.goals[1].operation->enable = "012"; }),
+  EXPECT_EQ(error_of([](Plan& p) {
+              p.goals[1].operation->mutable_extra().enable = "012";
+            }),
             "a lawnmower operation cannot hold field 5");
-  EXPECT_EQ(error_of([](Plan& p) { p.goals[2].operation->enable = "012"; }),
+  EXPECT_EQ(error_of([](Plan& p) {
+              p.goals[2].operation->mutable_extra().enable = "012";
+            }),
             "enable '012' is not 1 to 16 of '0' and '1'");
 }
 

@@ -123,7 +123,7 @@ TEST(OperationsTableTest, ActionNeedsItsCapability) {
   Operation op;
   op.kind = OpKind::kAction;
   EXPECT_TRUE(RequiredCapabilities(op).empty());
-  op.capability = "winch";
+  op.mutable_extra().capability = "winch";
   EXPECT_EQ(RequiredCapabilities(op), std::vector<std::string>{"winch"});
   op.kind = OpKind::kInspect;
   EXPECT_EQ(RequiredCapabilities(op),

@@ -213,11 +213,11 @@ TEST(ExamplePlansTest, HarbourInspectionIdsAreAsDocumented) {
   EXPECT_FALSE(IsLeaf(survey));
   const Goal& bottle = GoalNamed(plan, "Sample Bottle 2");
   ASSERT_TRUE(bottle.operation.has_value());
-  EXPECT_EQ(bottle.operation->action_type, "water-sample");
-  EXPECT_EQ(bottle.operation->capability, "sampler");
-  ASSERT_EQ(bottle.operation->params.size(), 3u);
-  EXPECT_EQ(bottle.operation->params[1].name, "depth");
-  EXPECT_EQ(bottle.operation->params[1].value, "6");
+  EXPECT_EQ(bottle.operation->extra().action_type, "water-sample");
+  EXPECT_EQ(bottle.operation->extra().capability, "sampler");
+  ASSERT_EQ(bottle.operation->extra().params.size(), 3u);
+  EXPECT_EQ(bottle.operation->extra().params[1].name, "depth");
+  EXPECT_EQ(bottle.operation->extra().params[1].value, "6");
 }
 
 TEST(ExamplePlansTest, ExplicitIdsAreSkippedWhereverTheyAre) {
