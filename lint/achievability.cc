@@ -21,9 +21,9 @@ Achievability ComputeAchievability(const Plan& plan, const WaitGraph& graph,
                                    const ConstraintChains& constraints) {
   Achievability result;
   result.goal_count = static_cast<uint32_t>(plan.goals.size());
-  result.blocked.assign(plan.goals.size(), 0);
+  result.blocked = BitVector(plan.goals.size());
   for (GoalIndex g = 0; g < plan.goals.size(); ++g) {
-    result.blocked[g] = constraints.Satisfiable(g) ? 0 : 1;
+    if (!constraints.Satisfiable(g)) result.blocked.Set(g);
   }
   result.holds = Solve(graph, result.blocked);
   return result;
@@ -50,12 +50,14 @@ class ReasonWalk {
       : context_(context),
         plan_(context.plan()),
         graph_(context.wait_graph()),
-        reach_(context.achievability()),
-        visit_(plan_.goals.size(), 0),
-        memo_length_(plan_.goals.size(), kNever),
-        memo_tail_(plan_.goals.size(), 0) {}
+        reach_(context.achievability()) {}
 
   std::vector<Note> Explain(NodeId start) {
+    if (visit_.empty()) {
+      visit_.assign(plan_.goals.size(), 0);
+      memo_length_.assign(plan_.goals.size(), kNever);
+      memo_tail_.assign(plan_.goals.size(), 0);
+    }
     Reset();
     NodeId n = start;
     for (uint32_t budget = graph_.node_count(); budget > 0 && n != kNever;
@@ -131,7 +133,7 @@ class ReasonWalk {
     return notes;
   }
 
-  [[nodiscard]] bool Holds(NodeId n) const { return reach_.holds[n] != 0; }
+  [[nodiscard]] bool Holds(NodeId n) const { return reach_.holds[n]; }
 
   [[nodiscard]] NodeId FirstFailing(NodeId n, NodeId skip) const {
     for (NodeId input : graph_.Inputs(n)) {

@@ -14,19 +14,20 @@
 #include <vector>
 
 #include "compiler/diagnostic.h"
+#include "lint/bit_vector.h"
 #include "lint/constraint_domain.h"
 #include "lint/dependency_graph.h"
 
 namespace biimaps::lint {
 
 struct Achievability {
-  std::vector<uint8_t> blocked;  // per goal: its constraint chain is empty
-  std::vector<uint8_t> holds;    // per wait-graph node
+  BitVector blocked;  // per goal: its constraint chain is empty
+  BitVector holds;    // per wait-graph node
   uint32_t goal_count = 0;
 
-  [[nodiscard]] bool CanBeReady(GoalIndex g) const { return holds[g] != 0; }
+  [[nodiscard]] bool CanBeReady(GoalIndex g) const { return holds[g]; }
   [[nodiscard]] bool CanComplete(GoalIndex g) const {
-    return holds[goal_count + g] != 0;
+    return holds[goal_count + g];
   }
 };
 

@@ -4,7 +4,12 @@
 // table order; a check whose codes are all disabled is skipped.
 //
 // Checks share analyses through the LintContext, which computes each one
-// on first use (all linear or n log n in plan size, none recursive).
+// on first use (all linear or n log n in plan size, none recursive). Each
+// check lists the analyses it reads; `Lint` releases an analysis after the
+// last check of the run that reads it, so the passes after it do not hold
+// its memory (docs/performance.md, "Memory"). A check that reads an
+// analysis it does not list still works (the analysis is computed again),
+// it only costs time.
 #ifndef BIIMAPS_LINT_CHECK_H_
 #define BIIMAPS_LINT_CHECK_H_
 
@@ -18,6 +23,14 @@
 #include "lint/reporter.h"
 
 namespace biimaps::lint {
+
+// The analyses of a LintContext that can be released, as bits.
+enum Analysis : uint8_t {
+  kWaitGraphAnalysis = 1U << 0,
+  kConstraintAnalysis = 1U << 1,
+  kAchievabilityAnalysis = 1U << 2,
+  kCycleAnalysis = 1U << 3,
+};
 
 class ConstraintChains;
 class WaitGraph;
@@ -43,6 +56,10 @@ class LintContext {
   // The cycles of the wait graph (cycle_check.h).
   [[nodiscard]] const CycleAnalysis& cycles() const;
 
+  // Frees the analyses of `analyses` (Analysis bits); a later use
+  // computes them again. References taken before are invalidated.
+  void Release(uint8_t analyses);
+
  private:
   const Plan& plan_;
   PlanFacts facts_;
@@ -56,6 +73,7 @@ struct Check {
   std::string_view name;        // e.g. "cycles"
   std::span<const Code> codes;  // every code it may report
   void (*run)(const LintContext& context, Reporter& reporter);
+  uint8_t reads = 0;  // the Analysis bits of what it reads
 };
 
 // Every check, in the order Lint runs them.

@@ -262,17 +262,18 @@ Domain OwnDomain(const Plan& plan, GoalIndex g, bool use_ranges) {
 
 ConstraintChains::ConstraintChains(const Plan& plan, const PlanFacts& facts) {
   const size_t goals = plan.goals.size();
-  pool_.push_back(AlwaysDomain());
+  domain_start_.push_back(0);
+  box_start_.push_back(0);
+  Store(AlwaysDomain());  // id 0
   own_.assign(goals, 0);
   chain_.assign(goals, 0);
   for (GoalIndex g = 0; g < goals; ++g) {
     if (!plan.goals[g].constraints.empty()) {
-      own_[g] = static_cast<uint32_t>(pool_.size());
-      pool_.push_back(OwnDomain(plan, g, true));
+      own_[g] = Store(OwnDomain(plan, g, true));
     }
     GoalIndex parent = facts.parent[g];
     uint32_t above = parent != kNone && parent < g ? chain_[parent] : 0;
-    if (own_[g] == 0 || pool_[above].Never()) {
+    if (own_[g] == 0 || BoxCount(above) == 0) {
       chain_[g] = above;  // nothing added, or impossible already
       continue;
     }
@@ -280,14 +281,72 @@ ConstraintChains::ConstraintChains(const Plan& plan, const PlanFacts& facts) {
       chain_[g] = own_[g];
       continue;
     }
-    Domain chain = Meet(pool_[above], pool_[own_[g]]);
-    chain_[g] = static_cast<uint32_t>(pool_.size());
-    pool_.push_back(std::move(chain));
+    chain_[g] = Store(Meet(Stored(above), Stored(own_[g])));
   }
 }
 
+uint32_t ConstraintChains::Store(const Domain& domain) {
+  const auto id = static_cast<uint32_t>(domain_start_.size() - 1);
+  for (const Box& box : domain.boxes) {
+    for (const Bound& b : box) {
+      bounds_.push_back({b.range.lo, b.range.hi, b.variable, b.range.lo_open,
+                         b.range.hi_open});
+    }
+    box_start_.push_back(static_cast<uint32_t>(bounds_.size()));
+  }
+  domain_start_.push_back(static_cast<uint32_t>(box_start_.size() - 1));
+  return id;
+}
+
+Domain ConstraintChains::Stored(uint32_t id) const {
+  Domain domain;
+  domain.boxes.resize(BoxCount(id));
+  for (uint32_t i = 0; i < domain.boxes.size(); ++i) {
+    const uint32_t box = domain_start_[id] + i;
+    Box& out = domain.boxes[i];
+    out.reserve(box_start_[box + 1] - box_start_[box]);
+    for (uint32_t j = box_start_[box]; j < box_start_[box + 1]; ++j) {
+      const StoredBound& b = bounds_[j];
+      out.push_back({b.variable, {b.lo, b.hi, b.lo_open, b.hi_open}});
+    }
+  }
+  return domain;
+}
+
+// !Meet(Chain(a), Chain(b)).Never() without building either domain (BIM404
+// asks this of many pairs): some box of one meets some box of the other.
 bool ConstraintChains::Compatible(GoalIndex a, GoalIndex b) const {
-  return !Meet(Chain(a), Chain(b)).Never();
+  const uint32_t da = chain_[a];
+  const uint32_t db = chain_[b];
+  for (uint32_t x = domain_start_[da]; x < domain_start_[da + 1]; ++x) {
+    for (uint32_t y = domain_start_[db]; y < domain_start_[db + 1]; ++y) {
+      if (BoxesMeet(x, y)) return true;
+    }
+  }
+  return false;
+}
+
+bool ConstraintChains::BoxesMeet(uint32_t x, uint32_t y) const {
+  uint32_t i = box_start_[x];
+  uint32_t j = box_start_[y];
+  while (i < box_start_[x + 1] && j < box_start_[y + 1]) {
+    const StoredBound& a = bounds_[i];
+    const StoredBound& b = bounds_[j];
+    if (a.variable < b.variable) {
+      ++i;
+    } else if (b.variable < a.variable) {
+      ++j;
+    } else {
+      if (Intersect({a.lo, a.hi, a.lo_open, a.hi_open},
+                    {b.lo, b.hi, b.lo_open, b.hi_open})
+              .Empty()) {
+        return false;
+      }
+      ++i;
+      ++j;
+    }
+  }
+  return true;
 }
 
 }  // namespace biimaps::lint

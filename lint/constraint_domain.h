@@ -67,26 +67,50 @@ Domain OwnDomain(const Plan& plan, GoalIndex g, bool use_ranges);
 // its own and all its ancestors' constraints (what readiness needs), with
 // declared ranges. Chains are shared between a goal and its descendants
 // that add no constraint, so memory stays linear in the constraints.
+//
+// The distinct domains are stored flat (docs/performance.md, "Memory"): one
+// array of bounds, one of box starts and one of domain starts, instead of a
+// heap block per domain and per box; Own and Chain rebuild a Domain.
 class ConstraintChains {
  public:
   ConstraintChains(const Plan& plan, const PlanFacts& facts);
 
-  [[nodiscard]] const Domain& Own(GoalIndex g) const { return pool_[own_[g]]; }
-  [[nodiscard]] const Domain& Chain(GoalIndex g) const {
-    return pool_[chain_[g]];
-  }
-  // Chains of equal id are the same domain.
+  [[nodiscard]] Domain Own(GoalIndex g) const { return Stored(own_[g]); }
+  [[nodiscard]] Domain Chain(GoalIndex g) const { return Stored(chain_[g]); }
+  // Chains of equal id are the same domain; ids are below chain_id_count().
   [[nodiscard]] uint32_t ChainId(GoalIndex g) const { return chain_[g]; }
+  [[nodiscard]] uint32_t chain_id_count() const {
+    return static_cast<uint32_t>(domain_start_.size() - 1);
+  }
   // The readiness constraints of g and of its ancestors can all be true.
   [[nodiscard]] bool Satisfiable(GoalIndex g) const {
-    return !Chain(g).Never();
+    return BoxCount(chain_[g]) != 0;
   }
   // Both goals' chains can be true at the same time.
   [[nodiscard]] bool Compatible(GoalIndex a, GoalIndex b) const;
 
  private:
-  std::vector<Domain> pool_;  // [0] is the always-true domain
-  std::vector<uint32_t> own_;
+  // A Bound in 24 bytes instead of 32 (the variable sits beside the flags).
+  struct StoredBound {
+    double lo;
+    double hi;
+    uint32_t variable;
+    bool lo_open;
+    bool hi_open;
+  };
+
+  uint32_t Store(const Domain& domain);
+  [[nodiscard]] Domain Stored(uint32_t id) const;
+  // Boxes x and y (indices into box_start_) have a common point.
+  [[nodiscard]] bool BoxesMeet(uint32_t x, uint32_t y) const;
+  [[nodiscard]] uint32_t BoxCount(uint32_t id) const {
+    return domain_start_[id + 1] - domain_start_[id];
+  }
+
+  std::vector<uint32_t> domain_start_;  // per domain: first box, then end
+  std::vector<uint32_t> box_start_;     // per box: first bound, then end
+  std::vector<StoredBound> bounds_;
+  std::vector<uint32_t> own_;  // [0] is the always-true domain
   std::vector<uint32_t> chain_;
 };
 

@@ -27,20 +27,26 @@ std::span<const NodeId> CycleInputs(const WaitGraph& graph, NodeId n) {
   return graph.Inputs(n);
 }
 
-// Tarjan's algorithm with an explicit call stack instead of recursion.
+// Strongly connected components by Pearce's variant of Tarjan's algorithm
+// ("A space-efficient algorithm for finding strongly connected
+// components", 2016), with an explicit call stack instead of recursion:
+// one rank per node serves as Tarjan's index and low link, and a finished
+// node's rank is its component's number, counted down from the node count
+// so that it is above every rank still in use. One array of 4 bytes per
+// node and a bit, where Tarjan keeps two arrays and a byte.
 class Tarjan {
  public:
   explicit Tarjan(const WaitGraph& graph)
       : graph_(graph),
-        index_(graph.node_count(), kNever),
-        low_(graph.node_count(), 0),
-        on_stack_(graph.node_count(), 0) {}
+        rank_(graph.node_count(), 0),
+        root_(graph.node_count()),
+        component_(graph.node_count()) {}
 
   // The components of more than one node, each sorted.
   std::vector<std::vector<NodeId>> Run() {
-    for (NodeId root = 0; root < graph_.node_count(); ++root) {
-      if (index_[root] != kNever) continue;
-      Enter(root);
+    for (NodeId start = 0; start < graph_.node_count(); ++start) {
+      if (rank_[start] != 0) continue;
+      Enter(start);
       while (!calls_.empty()) Step();
     }
     return std::move(components_);
@@ -53,10 +59,17 @@ class Tarjan {
   };
 
   void Enter(NodeId n) {
-    index_[n] = low_[n] = counter_++;
-    stack_.push_back(n);
-    on_stack_[n] = 1;
+    rank_[n] = next_rank_++;
+    root_.Set(n);
     calls_.push_back({n, 0});
+  }
+
+  // v waits on w, which is finished or on the stack.
+  void Lower(NodeId v, NodeId w) {
+    if (rank_[w] < rank_[v]) {
+      rank_[v] = rank_[w];
+      root_.Assign(v, false);
+    }
   }
 
   void Step() {
@@ -64,30 +77,33 @@ class Tarjan {
     std::span<const NodeId> inputs = CycleInputs(graph_, v);
     if (calls_.back().next < inputs.size()) {
       NodeId w = inputs[calls_.back().next++];
-      if (index_[w] == kNever) {
+      if (rank_[w] == 0) {
         Enter(w);
-      } else if (on_stack_[w]) {
-        low_[v] = std::min(low_[v], index_[w]);
+      } else {
+        Lower(v, w);
       }
       return;
     }
     calls_.pop_back();
-    if (!calls_.empty()) {
-      NodeId caller = calls_.back().node;
-      low_[caller] = std::min(low_[caller], low_[v]);
-    }
-    if (low_[v] == index_[v]) PopComponent(v);
+    Finish(v);
+    if (!calls_.empty()) Lower(calls_.back().node, v);
   }
 
-  void PopComponent(NodeId v) {
-    std::vector<NodeId> component;
-    NodeId w = kNever;
-    do {
-      w = stack_.back();
+  void Finish(NodeId v) {
+    if (!root_[v]) {
+      stack_.push_back(v);
+      return;
+    }
+    std::vector<NodeId> component{v};
+    --next_rank_;
+    while (!stack_.empty() && rank_[v] <= rank_[stack_.back()]) {
+      NodeId w = stack_.back();
       stack_.pop_back();
-      on_stack_[w] = 0;
+      rank_[w] = component_;
+      --next_rank_;
       component.push_back(w);
-    } while (w != v);
+    }
+    rank_[v] = component_--;
     if (component.size() > 1) {
       std::sort(component.begin(), component.end());
       components_.push_back(std::move(component));
@@ -95,21 +111,24 @@ class Tarjan {
   }
 
   const WaitGraph& graph_;
-  std::vector<uint32_t> index_;
-  std::vector<uint32_t> low_;
-  std::vector<uint8_t> on_stack_;
+  std::vector<uint32_t> rank_;  // 0: not visited yet
+  BitVector root_;              // no input found of a lower rank yet
   std::vector<NodeId> stack_;
   std::vector<Frame> calls_;
   std::vector<std::vector<NodeId>> components_;
-  uint32_t counter_ = 0;
+  uint32_t next_rank_ = 1;
+  uint32_t component_;  // the next component's number (never 0)
 };
 
 // Evaluates one component alone: its inputs from outside (and exempt
 // edges) are taken to hold. Sets holds[n] for the members that can hold.
+// Made only when there is a component, after the search has freed its
+// arrays, so the two never hold memory together.
 class ComponentEvaluator {
  public:
   explicit ComponentEvaluator(const WaitGraph& graph)
       : graph_(graph),
+        watchers_(graph),
         mark_(graph.node_count(), 0),
         remaining_(graph.node_count(), 0),
         holds_(graph.node_count(), 0) {}
@@ -133,7 +152,7 @@ class ComponentEvaluator {
     while (!work.empty()) {
       NodeId n = work.back();
       work.pop_back();
-      for (NodeId w : graph_.Watchers(n)) {
+      for (NodeId w : watchers_.Of(n)) {
         if (!Inside(w) || graph_.CycleExempt(w) || holds_[w]) continue;
         if (remaining_[w] == kNever) continue;
         if (--remaining_[w] == 0) {
@@ -149,6 +168,7 @@ class ComponentEvaluator {
 
  private:
   const WaitGraph& graph_;
+  const WaitWatchers watchers_;
   std::vector<uint32_t> mark_;
   std::vector<uint32_t> remaining_;
   std::vector<uint8_t> holds_;
@@ -248,8 +268,9 @@ void ClassifyCycle(const Plan& plan, const WaitGraph& graph,
 CycleAnalysis AnalyzeCycles(const Plan& plan, const WaitGraph& graph) {
   CycleAnalysis analysis;
   analysis.in_deadlock.assign(plan.goals.size(), 0);
-  ComponentEvaluator evaluator(graph);
   std::vector<std::vector<NodeId>> components = Tarjan(graph).Run();
+  if (components.empty()) return analysis;
+  ComponentEvaluator evaluator(graph);
   // Deterministic order: by smallest member.
   std::sort(components.begin(), components.end());
   for (uint32_t id = 0; id < components.size(); ++id) {

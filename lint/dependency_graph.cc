@@ -1,23 +1,44 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "lint/dependency_graph.h"
 
+#include <algorithm>
+
 namespace biimaps::lint {
 
 WaitGraph::WaitGraph(const Plan& plan, const PlanFacts& facts)
-    : goals_(static_cast<uint32_t>(plan.goals.size())),
-      exprs_(static_cast<uint32_t>(plan.exprs.size())) {
+    : plan_(&plan),
+      goals_(static_cast<uint32_t>(plan.goals.size())),
+      exprs_(static_cast<uint32_t>(plan.exprs.size())),
+      cycle_exempt_(exprs_) {
   const uint32_t nodes = 2 * goals_ + exprs_;
-  needed_.reserve(nodes);
+  need_.reserve(nodes);
   input_start_.reserve(nodes + 1);
   input_start_.push_back(0);
-  cycle_exempt_.assign(exprs_, 0);
-  expr_owner_.assign(exprs_, kNone);
+  inputs_.reserve(CountInputs(plan, facts));
   // Nodes are added in id order, each appending its inputs: the input
   // lists come out in compressed-row form without a second pass.
   for (GoalIndex g = 0; g < goals_; ++g) AddReadyNode(plan, facts, g);
   for (GoalIndex g = 0; g < goals_; ++g) AddCompleteNode(plan, g);
   for (ExprIndex e = 0; e < exprs_; ++e) AddExprNode(plan, facts, e);
-  BuildWatchers();
+}
+
+// At least as many inputs as the Add* functions append (each list at most
+// what it is built from), so the one array is reserved once instead of
+// doubling: a grown vector holds up to twice what it uses.
+uint32_t WaitGraph::CountInputs(const Plan& plan,
+                                const PlanFacts& facts) const {
+  size_t count = 0;
+  for (const Goal& goal : plan.goals) {
+    count += 1 + goal.dependencies.size();                   // R
+    count += 1 + std::max<size_t>(1, goal.children.size());  // C
+  }
+  for (ExprIndex e = 0; e < exprs_; ++e) {
+    ExprRole role = facts.expr_role[e];
+    if (role == ExprRole::kDependency || role == ExprRole::kCondition) {
+      count += std::max<size_t>(1, plan.exprs[e].children.size());
+    }
+  }
+  return static_cast<uint32_t>(count);
 }
 
 WaitGraph::NodeKind WaitGraph::KindOf(NodeId n) const {
@@ -29,32 +50,45 @@ WaitGraph::NodeKind WaitGraph::KindOf(NodeId n) const {
 GoalIndex WaitGraph::GoalOf(NodeId n) const {
   if (n < goals_) return n;
   if (n < 2 * goals_) return n - goals_;
-  return expr_owner_[n - 2 * goals_];
+  GoalIndex owner = plan_->exprs[n - 2 * goals_].owner;
+  return owner < goals_ ? owner : kNone;
 }
 
 ExprIndex WaitGraph::ExprOf(NodeId n) const {
   return n < 2 * goals_ ? kNone : n - 2 * goals_;
 }
 
-void WaitGraph::Seal(uint32_t needed) {
-  needed_.push_back(needed);
+uint32_t WaitGraph::Needed(NodeId n) const {
+  switch (need_[n]) {
+    case Need::kAll:
+      return input_start_[n + 1] - input_start_[n];
+    case Need::kOne:
+      return 1;
+    case Need::kNever:
+      return kNever;
+    case Need::kAtLeastN:
+      return plan_->exprs[ExprOf(n)].n;
+  }
+  return kNever;
+}
+
+void WaitGraph::Seal(Need need) {
+  need_.push_back(need);
   input_start_.push_back(static_cast<uint32_t>(inputs_.size()));
 }
 
 void WaitGraph::AddReadyNode(const Plan& plan, const PlanFacts& facts,
                              GoalIndex g) {
-  size_t first = inputs_.size();
   if (facts.parent[g] != kNone) inputs_.push_back(ReadyNode(facts.parent[g]));
   for (ExprIndex e : plan.goals[g].dependencies) {
     if (e < exprs_) inputs_.push_back(ExprNode(e));
   }
-  Seal(static_cast<uint32_t>(inputs_.size() - first));
+  Seal(Need::kAll);
 }
 
 void WaitGraph::AddCompleteNode(const Plan& plan, GoalIndex g) {
   const Goal& goal = plan.goals[g];
-  if (goal.floating) return Seal(kNever);
-  size_t first = inputs_.size();
+  if (goal.floating) return Seal(Need::kNever);
   inputs_.push_back(ReadyNode(g));
   if (goal.condition < exprs_) {
     inputs_.push_back(ExprNode(goal.condition));
@@ -66,36 +100,35 @@ void WaitGraph::AddCompleteNode(const Plan& plan, GoalIndex g) {
       }
     }
   }
-  Seal(static_cast<uint32_t>(inputs_.size() - first));
+  Seal(Need::kAll);
 }
 
 void WaitGraph::AddExprNode(const Plan& plan, const PlanFacts& facts,
                             ExprIndex e) {
   const Expr& expr = plan.exprs[e];
-  expr_owner_[e] = expr.owner < goals_ ? expr.owner : kNone;
   ExprRole role = facts.expr_role[e];
   if (role != ExprRole::kDependency && role != ExprRole::kCondition) {
-    return Seal(0);  // world logic: not part of the wait graph
+    return Seal(Need::kAll);  // world logic: no inputs, always holds
   }
   size_t first = inputs_.size();
   switch (expr.kind) {
     case ExprKind::kCompleted: {
-      GoalIndex owner = expr_owner_[e];
+      GoalIndex owner = expr.owner < goals_ ? expr.owner : kNone;
       if (expr.is_this) {
-        if (owner == kNone) return Seal(kNever);
+        if (owner == kNone) return Seal(Need::kNever);
         inputs_.push_back(ReadyNode(owner));
-        return Seal(1);
+        return Seal(Need::kAll);
       }
-      if (expr.goal >= goals_) return Seal(kNever);
+      if (expr.goal >= goals_) return Seal(Need::kNever);
       inputs_.push_back(CompleteNode(expr.goal));
       if (owner != kNone) {
         bool lineage = role == ExprRole::kDependency
                            ? facts.IsAncestor(expr.goal, owner) ||
                                  facts.IsAncestor(owner, expr.goal)
                            : facts.IsAncestor(expr.goal, owner);
-        cycle_exempt_[e] = lineage ? 1 : 0;
+        if (lineage) cycle_exempt_.Set(e);
       }
-      return Seal(1);
+      return Seal(Need::kAll);
     }
     case ExprKind::kAnd:
     case ExprKind::kOr:
@@ -105,50 +138,59 @@ void WaitGraph::AddExprNode(const Plan& plan, const PlanFacts& facts,
       }
       break;
     default:
-      return Seal(0);  // a message may always arrive
+      return Seal(Need::kAll);  // a message may always arrive: no inputs
   }
   auto count = static_cast<uint32_t>(inputs_.size() - first);
-  if (expr.kind == ExprKind::kAnd) return Seal(count);
-  if (expr.kind == ExprKind::kOr) return Seal(count > 0 ? 1 : kNever);
-  Seal(expr.n <= count ? expr.n : kNever);
+  if (expr.kind == ExprKind::kAnd) return Seal(Need::kAll);
+  if (expr.kind == ExprKind::kOr) {
+    return Seal(count > 0 ? Need::kOne : Need::kNever);
+  }
+  Seal(expr.n <= count ? Need::kAtLeastN : Need::kNever);
 }
 
-void WaitGraph::BuildWatchers() {
-  const uint32_t nodes = node_count();
-  watcher_start_.assign(nodes + 1, 0);
-  for (NodeId input : inputs_) ++watcher_start_[input + 1];
-  for (uint32_t n = 0; n < nodes; ++n) {
-    watcher_start_[n + 1] += watcher_start_[n];
-  }
-  watchers_.resize(inputs_.size());
-  std::vector<uint32_t> fill(watcher_start_.begin(), watcher_start_.end() - 1);
-  for (NodeId n = 0; n < nodes; ++n) {
-    for (NodeId input : Inputs(n)) watchers_[fill[input]++] = n;
-  }
-}
-
-std::vector<uint8_t> Solve(const WaitGraph& graph,
-                           const std::vector<uint8_t>& blocked) {
+// Counting sort of the edges by input: visiting the nodes in id order
+// fills each list in ascending order, whatever order the edges came in.
+WaitWatchers::WaitWatchers(const WaitGraph& graph) {
   const uint32_t nodes = graph.node_count();
+  // start_[n + 2] counts n's watchers first; after the prefix sum,
+  // start_[n + 1] is where n's list begins and advances as it is filled,
+  // ending where it ends, which is start_[n + 1]'s final meaning.
+  start_.assign(static_cast<size_t>(nodes) + 2, 0);
+  size_t edges = 0;
+  for (NodeId n = 0; n < nodes; ++n) {
+    for (NodeId input : graph.Inputs(n)) ++start_[input + 2];
+    edges += graph.Inputs(n).size();
+  }
+  for (size_t i = 2; i < start_.size(); ++i) start_[i] += start_[i - 1];
+  watchers_.resize(edges);
+  for (NodeId n = 0; n < nodes; ++n) {
+    for (NodeId input : graph.Inputs(n)) watchers_[start_[input + 1]++] = n;
+  }
+  start_.pop_back();
+}
+
+BitVector Solve(const WaitGraph& graph, const BitVector& blocked) {
+  const uint32_t nodes = graph.node_count();
+  const WaitWatchers watchers(graph);
   std::vector<uint32_t> remaining(nodes);
-  std::vector<uint8_t> holds(nodes, 0);
+  BitVector holds(nodes);
   std::vector<NodeId> work;
   for (NodeId n = 0; n < nodes; ++n) {
     bool is_blocked = graph.KindOf(n) == WaitGraph::NodeKind::kReady &&
-                      n < blocked.size() && blocked[n] != 0;
+                      n < blocked.size() && blocked[n];
     remaining[n] = is_blocked ? kNever : graph.Needed(n);
     if (remaining[n] == 0) {
-      holds[n] = 1;
+      holds.Set(n);
       work.push_back(n);
     }
   }
   while (!work.empty()) {
     NodeId n = work.back();
     work.pop_back();
-    for (NodeId w : graph.Watchers(n)) {
+    for (NodeId w : watchers.Of(n)) {
       if (holds[w] || remaining[w] == kNever) continue;
       if (--remaining[w] == 0) {
-        holds[w] = 1;
+        holds.Set(w);
         work.push_back(w);
       }
     }

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "compiler/plan.h"
+#include "lint/bit_vector.h"
 #include "lint/plan_facts.h"
 
 namespace biimaps::lint {
@@ -33,14 +34,21 @@ using NodeId = uint32_t;
 // reference to an unknown goal, an atleast asking for more than it has).
 inline constexpr uint32_t kNever = UINT32_MAX;
 
+// Memory (docs/performance.md, "Memory"): the inputs are one compressed-row
+// table (an offset per node, one array of inputs, reserved from an exact
+// count), Needed() is a one-byte code per node decoded against the plan,
+// and the cycle exemptions one bit per expression. The reverse edges
+// (WaitWatchers) are not kept: the two passes that need them build them
+// and drop them.
 class WaitGraph {
  public:
   enum class NodeKind : uint8_t { kReady, kComplete, kExpr };
 
+  // `plan` must outlive the graph.
   WaitGraph(const Plan& plan, const PlanFacts& facts);
 
   [[nodiscard]] uint32_t node_count() const {
-    return static_cast<uint32_t>(needed_.size());
+    return static_cast<uint32_t>(need_.size());
   }
   [[nodiscard]] NodeId ReadyNode(GoalIndex g) const { return g; }
   [[nodiscard]] NodeId CompleteNode(GoalIndex g) const { return goals_ + g; }
@@ -55,45 +63,58 @@ class WaitGraph {
     return {inputs_.data() + input_start_[n],
             inputs_.data() + input_start_[n + 1]};
   }
-  // The nodes that list n as an input (once per listing).
-  [[nodiscard]] std::span<const NodeId> Watchers(NodeId n) const {
-    return {watchers_.data() + watcher_start_[n],
-            watchers_.data() + watcher_start_[n + 1]};
-  }
   // How many inputs must hold for n to hold; kNever.
-  [[nodiscard]] uint32_t Needed(NodeId n) const { return needed_[n]; }
+  [[nodiscard]] uint32_t Needed(NodeId n) const;
 
   // True for an E(completed X) node whose edge to C(X) is left out of
   // cycle detection because another rule already reports it: a
   // dependency on an ancestor or descendant (BIM204), a condition naming
   // an ancestor (BIM206).
   [[nodiscard]] bool CycleExempt(NodeId n) const {
-    return KindOf(n) == NodeKind::kExpr && cycle_exempt_[ExprOf(n)] != 0;
+    return KindOf(n) == NodeKind::kExpr && cycle_exempt_[ExprOf(n)];
   }
 
  private:
+  // What Needed() is, per node: all of its inputs, one, never, or the n of
+  // its atleast expression.
+  enum class Need : uint8_t { kAll, kOne, kNever, kAtLeastN };
+
+  [[nodiscard]] uint32_t CountInputs(const Plan& plan,
+                                     const PlanFacts& facts) const;
   void AddReadyNode(const Plan& plan, const PlanFacts& facts, GoalIndex g);
   void AddCompleteNode(const Plan& plan, GoalIndex g);
   void AddExprNode(const Plan& plan, const PlanFacts& facts, ExprIndex e);
-  void Seal(uint32_t needed);
-  void BuildWatchers();
+  void Seal(Need need);
 
+  const Plan* plan_;
   uint32_t goals_ = 0;
   uint32_t exprs_ = 0;
-  std::vector<uint32_t> needed_;
+  std::vector<Need> need_;
   std::vector<uint32_t> input_start_;
   std::vector<NodeId> inputs_;
-  std::vector<uint32_t> watcher_start_;
+  BitVector cycle_exempt_;
+};
+
+// The wait graph's edges reversed: the nodes that list n as an input (once
+// per listing), in compressed-row form. Built from the graph's input lists
+// in one counting pass; each list comes out in ascending node order.
+class WaitWatchers {
+ public:
+  explicit WaitWatchers(const WaitGraph& graph);
+
+  [[nodiscard]] std::span<const NodeId> Of(NodeId n) const {
+    return {watchers_.data() + start_[n], watchers_.data() + start_[n + 1]};
+  }
+
+ private:
+  std::vector<uint32_t> start_;
   std::vector<NodeId> watchers_;
-  std::vector<uint8_t> cycle_exempt_;
-  std::vector<GoalIndex> expr_owner_;  // kNone when unknown
 };
 
 // The least fixed point: which nodes can ever hold, given that R(g) for
-// every g with blocked[g] != 0 never holds. Linear in the graph size
-// (counter-based, as in Horn satisfiability).
-std::vector<uint8_t> Solve(const WaitGraph& graph,
-                           const std::vector<uint8_t>& blocked);
+// every g with blocked[g] set never holds (g < blocked.size()). Linear in
+// the graph size (counter-based, as in Horn satisfiability).
+BitVector Solve(const WaitGraph& graph, const BitVector& blocked);
 
 }  // namespace biimaps::lint
 

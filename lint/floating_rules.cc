@@ -184,17 +184,21 @@ class FloatingRules {
   // The best-ranked non-floating leaf that can be ready of each distinct
   // constraint chain (compatibility depends on the chain alone), best
   // first, at most kMaxShadowChains of them.
+  // `best` is indexed by chain id (a hash map of the same entries held
+  // ten times the memory at 100k goals); the order is restored by the sort.
   void CollectShadowers() {
-    std::unordered_map<uint32_t, GoalIndex> best;
+    std::vector<GoalIndex> best(chains_.chain_id_count(), kNone);
     for (GoalIndex g = 0; g < plan_.goals.size(); ++g) {
       const Goal& goal = plan_.goals[g];
       if (!IsLeaf(goal) || context_.facts().floating_scope[g] != kNone)
         continue;
       if (!reach_.CanBeReady(g)) continue;
-      auto [it, fresh] = best.try_emplace(chains_.ChainId(g), g);
-      if (!fresh && Before(g, it->second)) it->second = g;
+      GoalIndex& slot = best[chains_.ChainId(g)];
+      if (slot == kNone || Before(g, slot)) slot = g;
     }
-    for (const auto& entry : best) shadowers_.push_back(entry.second);
+    for (GoalIndex g : best) {
+      if (g != kNone) shadowers_.push_back(g);
+    }
     std::sort(shadowers_.begin(), shadowers_.end(),
               [&](GoalIndex a, GoalIndex b) { return Before(a, b); });
     if (shadowers_.size() > kMaxShadowChains) {

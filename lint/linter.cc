@@ -34,14 +34,23 @@ constexpr std::array kOperationCodes = {
     Code::kMissingCapability, Code::kBadOperationParameter,
     Code::kMotionOnNonLeaf, Code::kTargetTemplateProblem};
 
+// What each check reads, to release it after the last reader. The
+// achievability analysis and its explainer read the wait graph and the
+// constraint chains too.
+constexpr uint8_t kReachReads =
+    kWaitGraphAnalysis | kConstraintAnalysis | kAchievabilityAnalysis;
+
 constexpr std::array kChecks = {
-    Check{"goal-structure", kGoalCodes, RunGoalRules},
-    Check{"cycles", kCycleCodes, RunCycleCheck},
-    Check{"achievability", kAchievabilityCodes, RunAchievabilityCheck},
-    Check{"constraint-domains", kConstraintCodes, RunConstraintCheck},
-    Check{"floating-goals", kFloatingCodes, RunFloatingRules},
-    Check{"locks", kLockCodes, RunLockRules},
-    Check{"operations", kOperationCodes, RunOperationRules},
+    Check{"goal-structure", kGoalCodes, RunGoalRules, 0},
+    Check{"cycles", kCycleCodes, RunCycleCheck,
+          kWaitGraphAnalysis | kCycleAnalysis},
+    Check{"achievability", kAchievabilityCodes, RunAchievabilityCheck,
+          kReachReads | kCycleAnalysis},
+    Check{"constraint-domains", kConstraintCodes, RunConstraintCheck,
+          kConstraintAnalysis},
+    Check{"floating-goals", kFloatingCodes, RunFloatingRules, kReachReads},
+    Check{"locks", kLockCodes, RunLockRules, 0},
+    Check{"operations", kOperationCodes, RunOperationRules, 0},
 };
 
 // Of kChecks, those that read Goal::priority: "floating-goals" ranks
@@ -92,6 +101,14 @@ const CycleAnalysis& LintContext::cycles() const {
   return *cycles_;
 }
 
+void LintContext::Release(uint8_t analyses) {
+  // The derived analyses first: they were computed from the others.
+  if ((analyses & kCycleAnalysis) != 0) cycles_.reset();
+  if ((analyses & kAchievabilityAnalysis) != 0) achievability_.reset();
+  if ((analyses & kWaitGraphAnalysis) != 0) wait_graph_.reset();
+  if ((analyses & kConstraintAnalysis) != 0) constraints_.reset();
+}
+
 std::span<const Check> AllChecks() { return kChecks; }
 
 std::span<const std::string_view> ChecksReadingPriority() {
@@ -104,9 +121,19 @@ LintSummary Lint(const Plan& plan, const LintOptions& options,
   LintSummary summary;
   if (plan.goals.empty()) return summary;
   LintContext context(plan);
-  for (const Check& check : kChecks) {
-    if (!Selected(check, options) || AllDisabled(check, reporter)) continue;
-    check.run(context, reporter);
+  std::array<bool, kChecks.size()> runs{};
+  for (size_t i = 0; i < kChecks.size(); ++i) {
+    runs[i] =
+        Selected(kChecks[i], options) && !AllDisabled(kChecks[i], reporter);
+  }
+  for (size_t i = 0; i < kChecks.size(); ++i) {
+    if (!runs[i]) continue;
+    kChecks[i].run(context, reporter);
+    uint8_t read_later = 0;
+    for (size_t j = i + 1; j < kChecks.size(); ++j) {
+      if (runs[j]) read_later |= kChecks[j].reads;
+    }
+    context.Release(kChecks[i].reads & ~read_later);
   }
   summary.suppressed = reporter.suppressed();
   return summary;

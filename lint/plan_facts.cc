@@ -54,7 +54,6 @@ void PlanFacts::ComputeGoalFacts(const Plan& plan) {
 
 void PlanFacts::ComputeExprFacts(const Plan& plan) {
   const auto expr_count = static_cast<ExprIndex>(plan.exprs.size());
-  expr_parent.assign(expr_count, kNone);
   expr_role.assign(expr_count, ExprRole::kNone);
   for (const Goal& goal : plan.goals) {
     MarkRoots(goal.dependencies, ExprRole::kDependency, expr_role);
@@ -68,7 +67,6 @@ void PlanFacts::ComputeExprFacts(const Plan& plan) {
   for (ExprIndex e = 0; e < expr_count; ++e) {
     for (ExprIndex c : plan.exprs[e].children) {
       if (c <= e || c >= expr_count) continue;
-      expr_parent[c] = e;
       expr_role[c] = expr_role[e];
     }
   }

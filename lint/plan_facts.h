@@ -3,8 +3,8 @@
 // linear time without recursion: the effective parent of every goal (a
 // target template's root behaves as a child of the plan's root, which is
 // where its instances go), pre-order subtree ranges for O(1) ancestor
-// tests, and for every expression its parent and which part of a goal
-// (dependency, constraint, condition) it belongs to.
+// tests, and for every expression which part of a goal (dependency,
+// constraint, condition) it belongs to.
 #ifndef BIIMAPS_LINT_PLAN_FACTS_H_
 #define BIIMAPS_LINT_PLAN_FACTS_H_
 
@@ -28,7 +28,6 @@ struct PlanFacts {
   std::vector<GoalIndex> subtree_end;
   // The innermost floating goal that is g or an ancestor of g; kNone.
   std::vector<GoalIndex> floating_scope;
-  std::vector<ExprIndex> expr_parent;  // kNone for a root
   std::vector<ExprRole> expr_role;
 
   // True when `goal` is `root` or inside its subtree.

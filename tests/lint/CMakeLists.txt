@@ -3,6 +3,7 @@
 biimaps_test(lint_test
   SOURCES
     achievability_test.cc
+    compact_structures_test.cc
     constraint_domain_test.cc
     cycle_check_test.cc
     floating_rules_test.cc
