@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// A hint to the kernel for large buffers that are about to be filled.
+// Hints to the kernel for large buffers: about to be filled, or no longer
+// needed in part.
 #ifndef BIIMAPS_COMPILER_MEMORY_HINT_H_
 #define BIIMAPS_COMPILER_MEMORY_HINT_H_
 
@@ -37,6 +38,33 @@ inline void AdviseHugePages(const void* data, size_t bytes) {
 #else
   (void)data;
   (void)bytes;
+#endif
+}
+
+// Gives the whole 2 MiB-aligned blocks inside [data, data + bytes) back to
+// the system (madvise MADV_DONTNEED) and returns the offset from `data`
+// where the first block not given back begins (data + bytes when none
+// was). The contents there are gone: the memory reads as zeros from then
+// on, so only for a buffer whose owner will not read that part again.
+// Elsewhere than Linux, gives nothing back and returns 0.
+inline size_t ReleaseWholeBlocks(const void* data, size_t bytes) {
+#if defined(__linux__) && defined(MADV_DONTNEED)
+  constexpr size_t kBlock = size_t{2} << 20;
+  if (data == nullptr) return 0;
+  auto begin = reinterpret_cast<uintptr_t>(data);
+  uintptr_t first = (begin + kBlock - 1) & ~(kBlock - 1);
+  uintptr_t last = (begin + bytes) & ~(kBlock - 1);
+  if (last <= first) return 0;
+  // As in AdviseHugePages: a pointer from `data` by offset. The buffer is
+  // the caller's own (see above), so casting away const is its promise.
+  void* start =
+      const_cast<char*>(static_cast<const char*>(data)) + (first - begin);
+  if (madvise(start, last - first, MADV_DONTNEED) != 0) return 0;
+  return last - begin;
+#else
+  (void)data;
+  (void)bytes;
+  return 0;
 #endif
 }
 

@@ -15,6 +15,7 @@
 #include <xercesc/sax2/DefaultHandler.hpp>
 #include <xercesc/sax2/SAX2XMLReader.hpp>
 #include <xercesc/sax2/XMLReaderFactory.hpp>
+#include <xercesc/util/BinMemInputStream.hpp>
 #include <xercesc/util/OutOfMemoryException.hpp>
 #include <xercesc/util/PlatformUtils.hpp>
 #include <xercesc/util/SecurityManager.hpp>
@@ -532,9 +533,46 @@ bool XercesReader::Run(std::string_view xml, bool transcoded,
   return ok;
 }
 
+namespace {
+
+// xerces' memory stream over the document, in place, saying after every
+// read how far it has got (ReadProgress).
+class ProgressStream : public xc::BinMemInputStream {
+ public:
+  ProgressStream(std::string_view xml, ReadProgress& progress)
+      : BinMemInputStream(reinterpret_cast<const XMLByte*>(xml.data()),
+                          xml.size(), BufOpt_Reference),
+        progress_(progress) {}
+  XMLSize_t readBytes(XMLByte* to, XMLSize_t max) override {
+    const XMLSize_t got = BinMemInputStream::readBytes(to, max);
+    progress_.ReadUpTo(static_cast<size_t>(curPos()));
+    return got;
+  }
+
+ private:
+  ReadProgress& progress_;
+};
+
+// MemBufInputSource's "plan", with a ProgressStream.
+class ProgressSource : public xc::InputSource {
+ public:
+  ProgressSource(std::string_view xml, ReadProgress& progress)
+      : InputSource("plan"), xml_(xml), progress_(progress) {}
+  [[nodiscard]] xc::BinInputStream* makeStream() const override {
+    return new ProgressStream(xml_, progress_);
+  }
+
+ private:
+  std::string_view xml_;
+  ReadProgress& progress_;
+};
+
+}  // namespace
+
 SchemaVerdict ValidateOnly(std::string_view xml, std::string_view xsd,
                            uint64_t max_file_bytes,
-                           const std::atomic<bool>* cancel) {
+                           const std::atomic<bool>* cancel,
+                           ReadProgress* progress) {
   // What the reference parse would report before xerces, or treats
   // specially (UTF-16), is left to it: "no".
   if (xsd.empty() || xml.size() > max_file_bytes ||
@@ -550,11 +588,18 @@ SchemaVerdict ValidateOnly(std::string_view xml, std::string_view xsd,
     if (pool == nullptr) return SchemaVerdict::kInvalid;
     auto reader = MakeReader(handler, security, /*validate=*/true, pool,
                              /*content=*/false);
-    xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
-                                 xml.size(), "plan", false);
-    source.setCopyBufToStream(false);
+    std::unique_ptr<xc::InputSource> source;
+    if (progress != nullptr) {
+      source = std::make_unique<ProgressSource>(xml, *progress);
+    } else {
+      auto memory = std::make_unique<xc::MemBufInputSource>(
+          reinterpret_cast<const XMLByte*>(xml.data()), xml.size(), "plan",
+          false);
+      memory->setCopyBufToStream(false);
+      source = std::move(memory);
+    }
     xc::XMLPScanToken token;
-    bool more = reader->parseFirst(source, token);
+    bool more = reader->parseFirst(*source, token);
     if (SawDoctype(*reader)) return SchemaVerdict::kInvalid;
     while (more) {
       if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) {

@@ -61,16 +61,28 @@ class XercesReader {
 
 enum class SchemaVerdict : uint8_t { kValid, kInvalid, kCancelled };
 
+// Told, as a validating parse goes, how far into its document xerces has
+// read: the bytes before `offset` are in xerces' own buffers by then, and
+// the parse never reads them from the document again. Called on the
+// validating thread, with offsets that only grow.
+class ReadProgress {
+ public:
+  virtual ~ReadProgress() = default;
+  virtual void ReadUpTo(size_t offset) = 0;
+};
+
 // Whether `xml` is valid against `xsd`, by a parse that builds nothing and
 // ends at the first error. What the reference parse refuses before xerces
 // (over max_file_bytes, empty, a DOCTYPE) or reads specially (UTF-16) is
 // kInvalid. Read token by token (xerces' progressive parse), so that
 // *cancel, once set, ends it within one token with kCancelled: the caller
-// no longer needs the answer. Thread-safe.
+// no longer needs the answer. `progress`, if set, hears how far xerces
+// has read. Thread-safe.
 [[nodiscard]] SchemaVerdict ValidateOnly(std::string_view xml,
                                          std::string_view xsd,
                                          uint64_t max_file_bytes,
-                                         const std::atomic<bool>* cancel);
+                                         const std::atomic<bool>* cancel,
+                                         ReadProgress* progress = nullptr);
 
 }  // namespace biimaps
 

@@ -8,6 +8,7 @@
 
 #include "compiler/file_io.h"
 #include "compiler/input_screen.h"
+#include "compiler/memory_hint.h"
 #include "compiler/plan_builder.h"
 #include "compiler/position_map.h"
 #include "compiler/schema_hints.h"
@@ -233,6 +234,42 @@ LoadResult ReferenceLoad(const std::string& bytes, const std::string& path,
   return result;
 }
 
+// What of the file's bytes neither reader needs any more, given back to
+// the system as the validator reads on: nothing while the build beside it
+// may still read them, then (Allow) every whole 2 MiB block the
+// validator has read past (compiler/memory_hint.h). The validator lags
+// the build, so the file then costs only what it has still to read
+// (docs/performance.md, "Memory").
+class PageReleaser : public ReadProgress {
+ public:
+  explicit PageReleaser(const std::string& bytes) : bytes_(bytes) {}
+  void Allow() { allowed_.store(true, std::memory_order_release); }
+  void ReadUpTo(size_t offset) override {
+    if (offset < released_ + kStep ||
+        !allowed_.load(std::memory_order_acquire)) {
+      return;
+    }
+    const size_t done =
+        ReleaseWholeBlocks(bytes_.data() + released_, offset - released_);
+    if (done > 0) {
+      released_ += done;
+      released_any_.store(true, std::memory_order_relaxed);
+    }
+  }
+  // Whether some bytes are gone: the buffer must be read again to be
+  // read at all.
+  [[nodiscard]] bool released_any() const {
+    return released_any_.load(std::memory_order_relaxed);
+  }
+
+ private:
+  static constexpr size_t kStep = size_t{2} << 20;
+  const std::string& bytes_;
+  std::atomic<bool> allowed_{false};
+  std::atomic<bool> released_any_{false};
+  size_t released_ = 0;  // the validator thread's own
+};
+
 // SchemaAccepts on a thread of its own from construction; on every way
 // out (an exception from the build, say memory, too) the thread is told to
 // stop first and then joined, so nothing waits for a validation whose
@@ -240,11 +277,11 @@ LoadResult ReferenceLoad(const std::string& bytes, const std::string& path,
 class BackgroundValidator {
  public:
   BackgroundValidator(const std::string& bytes, const FrontEndOptions& options)
-      : thread_([this, &bytes, &options] {
+      : releaser_(bytes), thread_([this, &bytes, &options] {
           try {
-            SchemaVerdict verdict =
-                ValidateOnly(bytes, options.schema_xsd,
-                             options.limits.max_file_bytes, &cancel_);
+            SchemaVerdict verdict = ValidateOnly(bytes, options.schema_xsd,
+                                                 options.limits.max_file_bytes,
+                                                 &cancel_, &releaser_);
             if (verdict == SchemaVerdict::kInvalid) invalid_ = true;
             if (verdict == SchemaVerdict::kCancelled) cancelled_ = true;
           } catch (...) {
@@ -267,11 +304,17 @@ class BackgroundValidator {
   void Join() { thread_.join(); }
   // After Join: whether Cancel stopped it before it finished.
   [[nodiscard]] bool cancelled() const { return cancelled_; }
+  // The build is done with the bytes: the validator may give back what
+  // it has read past.
+  void ReleaseBehind() { releaser_.Allow(); }
+  // After Join: whether it did (the bytes must then be read again).
+  [[nodiscard]] bool released() const { return releaser_.released_any(); }
 
  private:
   std::atomic<bool> invalid_{false};
   std::atomic<bool> cancel_{false};
   bool cancelled_ = false;
+  PageReleaser releaser_;
   std::jthread thread_;  // last: it starts once the flags exist
 };
 
@@ -284,13 +327,13 @@ class BackgroundValidator {
 // and the schema has nothing to add. When it is not, the work is thrown
 // away (the build stops as soon as the validator knows) and nullopt tells
 // the caller to run the reference from the start; validator_cancelled
-// then says whether the validator was stopped before it finished.
-std::optional<LoadResult> BuildBesideValidation(const std::string& bytes,
-                                                const std::string& path,
-                                                const FrontEndOptions& options,
-                                                DiagnosticSink& sink,
-                                                const Then& then,
-                                                bool& validator_cancelled) {
+// then says whether the validator was stopped before it finished, and
+// bytes_released whether `bytes` lost pages behind the validator, so the
+// reference must read the file again.
+std::optional<LoadResult> BuildBesideValidation(
+    const std::string& bytes, const std::string& path,
+    const FrontEndOptions& options, DiagnosticSink& sink, const Then& then,
+    bool& validator_cancelled, bool& bytes_released) {
   BackgroundValidator validator(bytes, options);
   FrontEndOptions build_options = options;
   build_options.schema_xsd = {};
@@ -305,10 +348,15 @@ std::optional<LoadResult> BuildBesideValidation(const std::string& bytes,
   // hostile document (100,000 levels deep) it would take minutes.
   const bool stopped = !plan || HasCode(built_report, Code::kLimitExceeded);
   const bool clean = plan && !built_report.HasErrors();
-  if (clean && !validator.invalid()) then(*plan, then_report);
+  // From here on this thread reads the plan, never the bytes.
+  if (clean && !validator.invalid()) {
+    validator.ReleaseBehind();
+    then(*plan, then_report);
+  }
   if (stopped) validator.Cancel();
   validator.Join();
   validator_cancelled = validator.cancelled();
+  bytes_released = validator.released();
   if (stopped || validator.invalid()) return std::nullopt;
   Replay(built_report, sink);
   Replay(then_report, sink);
@@ -330,9 +378,18 @@ LoadResult LoadPlanFileThen(const std::string& path,
     return ReferenceLoad(bytes, path, options, sink, then);
   }
   bool validator_cancelled = false;
-  if (std::optional<LoadResult> built = BuildBesideValidation(
-          bytes, path, options, sink, then, validator_cancelled)) {
+  bool bytes_released = false;
+  if (std::optional<LoadResult> built =
+          BuildBesideValidation(bytes, path, options, sink, then,
+                                validator_cancelled, bytes_released)) {
     return std::move(*built);
+  }
+  // The validator gave back what it had read of a document it then
+  // rejected: the reference reads the file again (and so reports on the
+  // file as it is now, as a load started now would).
+  if (bytes_released) {
+    if (auto early = ReadPlanBytes(path, options, sink, bytes))
+      return std::move(*early);
   }
   LoadResult result = ReferenceLoad(bytes, path, options, sink, then);
   result.validator_cancelled = validator_cancelled;

@@ -232,6 +232,7 @@ std::string SummaryLine(const Tally& tally) {
 
 void PrintTextReport(const LintReport& report, SourceCache& sources, bool color,
                      std::ostream& out) {
+  WantLinesOf(report.diagnostics, sources);
   for (const Diagnostic& d : report.diagnostics) {
     PrintDiagnostic(d, sources, color, out);
   }

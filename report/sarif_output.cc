@@ -280,6 +280,7 @@ void WriteSarifReport(const LintReport& report, SourceCache& sources,
                   Json{{"text", "the directory biimaps was run from"}}}}}};
   run["columnKind"] = "utf16CodeUnits";
   Json results = Json::array();
+  WantLinesOf(report.diagnostics, sources);
   Fingerprints fingerprints(sources);
   for (const Diagnostic& d : report.diagnostics) {
     results.push_back(ResultJson(d, fingerprints));

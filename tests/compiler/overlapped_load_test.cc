@@ -13,7 +13,9 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compiler/binary_writer.h"
@@ -281,6 +283,62 @@ TEST(OverlappedLoadTest, FastAndReferencePathsReportTheSame) {
     fast_calls += overlapped.calls;
   }
   EXPECT_GT(fast_calls, 20);
+}
+
+// A plan of `leaves` waypoint leaves in groups of 50, each after the one
+// before it in its group: big enough (about 230 bytes a leaf) for the
+// validator to give back pages of the file behind it.
+std::string ManyLeavesXml(int leaves) {
+  std::string xml =
+      "<plan name=\"big\" format=\"1\" id-bits=\"20\">\n  <fleet>\n"
+      "    <vehicle name=\"V\" id=\"1\" speed=\"2\"/>\n  </fleet>\n"
+      "  <goal name=\"Mission\">\n";
+  for (int i = 0; i < leaves; ++i) {
+    if (i % 50 == 0) {
+      xml += "    <goal name=\"group-" + std::to_string(i / 50) + "\">\n";
+    }
+    xml += "      <goal name=\"leaf-" + std::to_string(i) + "\">\n";
+    if (i % 50 != 0) {
+      xml +=
+          "        <dependency ref=\"leaf-" + std::to_string(i - 1) + "\"/>\n";
+    }
+    xml += "        <operation><waypoint><request><coordinate x=\"" +
+           std::to_string(i % 97) + "\" y=\"" + std::to_string(i % 89) +
+           "\" z=\"5\"/></request></waypoint></operation>\n      </goal>\n";
+    if (i % 50 == 49) xml += "    </goal>\n";
+  }
+  return xml + "  </goal>\n</plan>\n";
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// A plan of tens of megabytes whose build is clean, so the validator gives
+// back what it has read while `then` runs, and that the schema rejects at
+// its end: the reference must read the file again, not the pages given
+// back (they read as zeros), and report what it reports alone. Clean, the
+// kept result is the reference's.
+TEST(OverlappedLoadTest, PagesGivenBackAreReadAgainWhenTheSchemaRejects) {
+  const int leaves = ::biimaps::testing::kSanitized ? 20'000 : 60'000;
+  const std::string clean = ManyLeavesXml(leaves);
+  ASSERT_GT(clean.size(), size_t{4} << 20);
+  std::string late = clean;
+  late.insert(late.rfind("<operation>"), "<bogus/>");
+  for (const auto& [name, xml] :
+       {std::pair{"clean", clean}, std::pair{"late", late}}) {
+    const std::string path =
+        WriteTemp(std::string("given-back-") + name + ".xml", xml);
+    const ThenRun reference = LoadThen(path, UINT64_MAX);
+    const ThenRun overlapped = LoadThen(path, 0);
+    EXPECT_EQ(overlapped.report, reference.report) << name;
+    EXPECT_TRUE(overlapped.plan == reference.plan) << name;
+    EXPECT_EQ(overlapped.then_ran, reference.then_ran) << name;
+  }
+  EXPECT_THAT(LoadThen(WriteTemp("given-back-late.xml", late), 0).report,
+              HasSubstr("BIM002"));
 }
 
 TEST(OverlappedLoadTest, UnreadableFileIsAnIoErrorOnBothPaths) {
