@@ -385,8 +385,9 @@ LoadResult LoadPlanFileThen(const std::string& path,
     return std::move(*built);
   }
   // The validator gave back what it had read of a document it then
-  // rejected: the reference reads the file again (and so reports on the
-  // file as it is now, as a load started now would).
+  // rejected: the reference reads the file again, and so reports on the
+  // file as it is at this second read, as a load started now would. The
+  // header's "the sequence above runs from the start" includes the read.
   if (bytes_released) {
     if (auto early = ReadPlanBytes(path, options, sink, bytes))
       return std::move(*early);
