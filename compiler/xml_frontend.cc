@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "compiler/xml_frontend.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <atomic>
 #include <thread>
@@ -219,6 +221,11 @@ namespace {
 
 using Then = std::function<void(const Plan&, DiagnosticSink&)>;
 
+bool IsRegularFile(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
 // LoadPlanFileThen's reference: one validating parse, then `then` on a
 // clean plan.
 LoadResult ReferenceLoad(const std::string& bytes, const std::string& path,
@@ -329,11 +336,12 @@ class BackgroundValidator {
 // the caller to run the reference from the start; validator_cancelled
 // then says whether the validator was stopped before it finished, and
 // bytes_released whether `bytes` lost pages behind the validator, so the
-// reference must read the file again.
+// reference must read the file again. Only a `rereadable` file (a regular
+// one: a pipe read again is empty) has its pages given back.
 std::optional<LoadResult> BuildBesideValidation(
     const std::string& bytes, const std::string& path,
     const FrontEndOptions& options, DiagnosticSink& sink, const Then& then,
-    bool& validator_cancelled, bool& bytes_released) {
+    bool rereadable, bool& validator_cancelled, bool& bytes_released) {
   BackgroundValidator validator(bytes, options);
   FrontEndOptions build_options = options;
   build_options.schema_xsd = {};
@@ -350,7 +358,7 @@ std::optional<LoadResult> BuildBesideValidation(
   const bool clean = plan && !built_report.HasErrors();
   // From here on this thread reads the plan, never the bytes.
   if (clean && !validator.invalid()) {
-    validator.ReleaseBehind();
+    if (rereadable) validator.ReleaseBehind();
     then(*plan, then_report);
   }
   if (stopped) validator.Cancel();
@@ -379,9 +387,9 @@ LoadResult LoadPlanFileThen(const std::string& path,
   }
   bool validator_cancelled = false;
   bool bytes_released = false;
-  if (std::optional<LoadResult> built =
-          BuildBesideValidation(bytes, path, options, sink, then,
-                                validator_cancelled, bytes_released)) {
+  if (std::optional<LoadResult> built = BuildBesideValidation(
+          bytes, path, options, sink, then, IsRegularFile(path),
+          validator_cancelled, bytes_released)) {
     return std::move(*built);
   }
   // The validator gave back what it had read of a document it then

@@ -10,11 +10,14 @@
 // the front-end fuzzer does the same on what it generates.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -339,6 +342,27 @@ TEST(OverlappedLoadTest, PagesGivenBackAreReadAgainWhenTheSchemaRejects) {
   }
   EXPECT_THAT(LoadThen(WriteTemp("given-back-late.xml", late), 0).report,
               HasSubstr("BIM002"));
+}
+
+// The same through a pipe, which cannot be read twice: its bytes are not
+// given back, and the reference parses what was read (the schema error),
+// not an empty second read.
+TEST(OverlappedLoadTest, APipeIsReadOnceAndItsBytesKept) {
+  std::string late =
+      ManyLeavesXml(::biimaps::testing::kSanitized ? 20'000 : 30'000);
+  late.insert(late.rfind("<operation>"), "<bogus/>");
+  const std::string reference =
+      LoadThen(WriteTemp("pipe-reference.xml", late), UINT64_MAX).report;
+  const std::string fifo = ::testing::TempDir() + "/plan.fifo";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::thread writer([&] { std::ofstream(fifo, std::ios::binary) << late; });
+  const ThenRun piped = LoadThen(fifo, 0);
+  writer.join();
+  std::filesystem::remove(fifo);
+  EXPECT_EQ(piped.report, reference);
+  EXPECT_THAT(piped.report, HasSubstr("BIM002"));
+  EXPECT_FALSE(piped.then_ran);
 }
 
 TEST(OverlappedLoadTest, UnreadableFileIsAnIoErrorOnBothPaths) {
