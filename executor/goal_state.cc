@@ -40,14 +40,14 @@ uint64_t KeyOf(const Node& n) {
 }  // namespace
 
 GoalState::GoalState(const Plan& plan, EvaluationMode mode)
-    : graph_(plan), mode_(mode) {
+    : shape_(std::make_shared<Shape>(plan)), mode_(mode) {
   world_.reserve(plan.variables.size());
   for (const WorldVariable& v : plan.variables)
     world_.push_back(InitialValue(v));
-  var_watchers_.assign(plan.variables.size(), {});
+  shape_->var_watchers.assign(plan.variables.size(), {});
   var_index_.assign(plan.variables.size(), {});
   slots_.assign(plan.exprs.size(), Slot{});
-  InitNodes(0, graph_.size());
+  InitNodes(0, graph().size());
   std::vector<ExprIndex> statics;
   for (ExprIndex e = 0; e < plan.exprs.size(); ++e) {
     const GoalIndex owner = plan.exprs[e].owner;
@@ -57,40 +57,52 @@ GoalState::GoalState(const Plan& plan, EvaluationMode mode)
     }
   }
   InitContext(0, statics);
-  for (NodeIndex n = 0; n < graph_.size(); ++n) Refresh(n);
+  for (NodeIndex n = 0; n < graph().size(); ++n) Refresh(n);
+}
+
+GoalState::Shape& GoalState::MutableShape() {
+  // A state shared with nobody else may write its shape in place; use_count
+  // is exact here, as the copies sharing a shape live in one thread (each
+  // simulated run builds its own).
+  if (shape_.use_count() > 1) shape_ = std::make_shared<Shape>(*shape_);
+  return *shape_;
 }
 
 // Sizes the per-node tables for [first, end).
 void GoalState::InitNodes(NodeIndex first, NodeIndex end) {
-  const Plan& plan = graph_.plan();
+  const Plan& plan = graph().plan();
+  Shape& shape = MutableShape();
   op_done_.resize(end, false);
   asserted_.resize(end, Assertion::kNone);
   for (auto& v : cond_) v.resize(end, false);
   for (auto& v : complete_) v.resize(end, false);
   unmet_.resize(end, 0);
   in_set_.resize(end, 0);
-  completion_watchers_.resize(end);
-  this_watchers_.resize(end);
+  shape.completion_watchers.resize(end);
+  shape.this_watchers.resize(end);
   for (NodeIndex n = first; n < end; ++n) {
-    const Goal& goal = plan.goals[graph_.node(n).goal];
+    const Goal& goal = plan.goals[graph().node(n).goal];
     unmet_[n] = static_cast<uint32_t>(goal.dependencies.size() +
                                       goal.constraints.size());
   }
 }
 
 void GoalState::Watch(SlotIndex s) {
-  const Expr& e = graph_.plan().exprs[graph_.ExprOf(s)];
-  const uint32_t context = graph_.ContextOf(s);
+  Shape& shape = MutableShape();
+  const Expr& e = shape.graph.plan().exprs[shape.graph.ExprOf(s)];
+  const uint32_t context = shape.graph.ContextOf(s);
   if (e.kind == ExprKind::kCompleted) {
-    const NodeIndex n = e.is_this ? graph_.NodeOf(e.owner, context)
-                                  : graph_.NodeOf(e.goal, context);
+    const NodeIndex n = e.is_this ? shape.graph.NodeOf(e.owner, context)
+                                  : shape.graph.NodeOf(e.goal, context);
     if (n == kNone) return;
-    (e.is_this ? this_watchers_ : completion_watchers_)[n].push_back(s);
-  } else if (e.kind == ExprKind::kVar && e.variable < var_watchers_.size()) {
-    var_watchers_[e.variable].push_back(s);
+    (e.is_this ? shape.this_watchers : shape.completion_watchers)[n].push_back(
+        s);
+  } else if (e.kind == ExprKind::kVar &&
+             e.variable < shape.var_watchers.size()) {
+    shape.var_watchers[e.variable].push_back(s);
   } else if (e.kind == ExprKind::kMessage) {
-    message_slots_.push_back(s);
-    message_by_type_[e.text.str()].push_back(s);
+    shape.message_slots.push_back(s);
+    shape.message_by_type[e.text.str()].push_back(s);
   }
 }
 
@@ -100,7 +112,7 @@ void GoalState::InitContext(uint32_t context,
                             const std::vector<ExprIndex>& exprs) {
   for (size_t k = exprs.size(); k > 0; --k) {
     const ExprIndex expr = exprs[k - 1];
-    const SlotIndex s = graph_.SlotOf(expr, context);
+    const SlotIndex s = graph().SlotOf(expr, context);
     Watch(s);
     for (uint8_t layer = 0; layer < 2; ++layer) {
       queue_.push_back(Work{false, layer, s});
@@ -130,17 +142,17 @@ bool GoalState::Received(const std::string& type,
 }
 
 bool GoalState::Evaluate(SlotIndex s, uint8_t layer) const {
-  const Plan& plan = graph_.plan();
-  const Expr& e = plan.exprs[graph_.ExprOf(s)];
-  const uint32_t context = graph_.ContextOf(s);
+  const Plan& plan = graph().plan();
+  const Expr& e = plan.exprs[graph().ExprOf(s)];
+  const uint32_t context = graph().ContextOf(s);
   const uint32_t count = slots_[s].count[layer];
   switch (e.kind) {
     case ExprKind::kCompleted: {
       if (e.is_this) {
-        const NodeIndex n = graph_.NodeOf(e.owner, context);
+        const NodeIndex n = graph().NodeOf(e.owner, context);
         return n != kNone && op_done_[n];
       }
-      const NodeIndex n = graph_.NodeOf(e.goal, context);
+      const NodeIndex n = graph().NodeOf(e.goal, context);
       return n != kNone && complete_[layer][n];
     }
     case ExprKind::kMessage:
@@ -165,13 +177,13 @@ void GoalState::UpdateSlot(SlotIndex s, uint8_t layer) {
   Slot& slot = slots_[s];
   if (slot.value[layer] == value) return;
   slot.value[layer] = value;
-  const ExprIndex e = graph_.ExprOf(s);
-  const ExprIndex parent = graph_.ExprParent(e);
+  const ExprIndex e = graph().ExprOf(s);
+  const ExprIndex parent = graph().ExprParent(e);
   if (parent == kNone) {
     RootChanged(s, layer, value);
     return;
   }
-  const SlotIndex ps = graph_.SlotOf(parent, graph_.ContextOf(s));
+  const SlotIndex ps = graph().SlotOf(parent, graph().ContextOf(s));
   if (value) {
     ++slots_[ps].count[layer];
   } else {
@@ -181,18 +193,18 @@ void GoalState::UpdateSlot(SlotIndex s, uint8_t layer) {
 }
 
 void GoalState::RootChanged(SlotIndex s, uint8_t layer, bool value) {
-  const ExprIndex e = graph_.ExprOf(s);
+  const ExprIndex e = graph().ExprOf(s);
   const NodeIndex n =
-      graph_.NodeOf(graph_.plan().exprs[e].owner, graph_.ContextOf(s));
+      graph().NodeOf(graph().plan().exprs[e].owner, graph().ContextOf(s));
   if (n == kNone) return;
-  switch (graph_.RoleOf(e)) {
+  switch (graph().RoleOf(e)) {
     case ExprRole::kDependency:
     case ExprRole::kConstraint:
       if (layer != kBelieved) return;  // readiness uses what is believed
       if (value) {
-        if (--unmet_[n] == 0) Reconsider(n, graph_.SubtreeEnd(n));
+        if (--unmet_[n] == 0) Reconsider(n, graph().SubtreeEnd(n));
       } else {
-        if (unmet_[n]++ == 0) Withdraw(n, graph_.SubtreeEnd(n));
+        if (unmet_[n]++ == 0) Withdraw(n, graph().SubtreeEnd(n));
       }
       ++version_;
       return;
@@ -206,7 +218,7 @@ void GoalState::RootChanged(SlotIndex s, uint8_t layer, bool value) {
 }
 
 bool GoalState::ComputeComplete(NodeIndex n, uint8_t layer) const {
-  const Node& node = graph_.node(n);
+  const Node& node = graph().node(n);
   if (node.floating) return false;  // floating goals run, never complete
   const Assertion a = asserted_[n];
   bool complete = a == Assertion::kConfirmed ||
@@ -221,8 +233,8 @@ void GoalState::UpdateCompletion(NodeIndex n, uint8_t layer) {
   const bool value = ComputeComplete(n, layer);
   if (complete_[layer][n] == value) return;
   complete_[layer][n] = value;
-  PushAll(completion_watchers_[n], layer);
-  const Node& node = graph_.node(n);
+  PushAll(shape_->completion_watchers[n], layer);
+  const Node& node = graph().node(n);
   if (node.instance != kNone && node.parent == 0 &&
       !duplicate_[node.instance]) {
     if (value) {
@@ -237,9 +249,9 @@ void GoalState::UpdateCompletion(NodeIndex n, uint8_t layer) {
   flips_.emplace_back(n, value);
   if (!node.leaf) {
     if (value) {
-      Withdraw(n + 1, graph_.SubtreeEnd(n));
+      Withdraw(n + 1, graph().SubtreeEnd(n));
     } else {
-      Reconsider(n + 1, graph_.SubtreeEnd(n));
+      Reconsider(n + 1, graph().SubtreeEnd(n));
     }
   }
   Refresh(n);
@@ -257,34 +269,34 @@ void GoalState::Withdraw(NodeIndex first, NodeIndex end) {
 
 void GoalState::Reconsider(NodeIndex first, NodeIndex end) {
   for (NodeIndex m = first; m < end; ++m) {
-    if (graph_.node(m).leaf) Refresh(m);
+    if (graph().node(m).leaf) Refresh(m);
   }
 }
 
 bool GoalState::Enabled(NodeIndex n) const {
-  for (NodeIndex a = n; a != kNone; a = graph_.node(a).parent) {
+  for (NodeIndex a = n; a != kNone; a = graph().node(a).parent) {
     if (unmet_[a] > 0) return false;
   }
   return true;
 }
 
 bool GoalState::Needed(NodeIndex n) const {
-  for (NodeIndex a = graph_.node(n).parent; a != kNone;
-       a = graph_.node(a).parent) {
+  for (NodeIndex a = graph().node(n).parent; a != kNone;
+       a = graph().node(a).parent) {
     if (complete_[kBelieved][a]) return false;
   }
   return true;
 }
 
 bool GoalState::Available(NodeIndex n) const {
-  const Node& node = graph_.node(n);
+  const Node& node = graph().node(n);
   return node.leaf && !complete_[kBelieved][n] &&
          (node.instance == kNone || !duplicate_[node.instance]) && Needed(n) &&
          Enabled(n);
 }
 
 void GoalState::Refresh(NodeIndex n) {
-  const Node& node = graph_.node(n);
+  const Node& node = graph().node(n);
   const uint8_t want = Available(n) ? (node.in_floating ? 2 : 1) : 0;
   if (want == in_set_[n]) return;
   const CandidateKey key{KeyOf(node), n};
@@ -310,14 +322,14 @@ void GoalState::Refresh(NodeIndex n) {
 // queue changes nothing else, and the rest keep their relative order.
 std::vector<SlotIndex> GoalState::VarDirty(uint32_t variable, double from,
                                            double to) {
-  const std::vector<SlotIndex>& watchers = var_watchers_[variable];
+  const std::vector<SlotIndex>& watchers = shape_->var_watchers[variable];
   if (std::isnan(from) || std::isnan(to)) return watchers;
   ThresholdIndex& index = var_index_[variable];
   if (index.indexed != watchers.size()) {
-    const Plan& plan = graph_.plan();
+    const Plan& plan = graph().plan();
     index.entries.clear();
     for (uint32_t i = 0; i < watchers.size(); ++i) {
-      const double c = plan.exprs[graph_.ExprOf(watchers[i])].value;
+      const double c = plan.exprs[graph().ExprOf(watchers[i])].value;
       if (!std::isnan(c)) index.entries.emplace_back(c, i);
     }
     std::sort(index.entries.begin(), index.entries.end());
@@ -347,7 +359,7 @@ void GoalState::SetWorld(uint32_t variable, double value) {
   world_[variable] = value;
   if (mode_ == EvaluationMode::kFull) {
     for (uint8_t layer = 0; layer < 2; ++layer) {
-      PushAll(var_watchers_[variable], layer);
+      PushAll(shape_->var_watchers[variable], layer);
     }
   } else {
     const std::vector<SlotIndex> dirty = VarDirty(variable, before, value);
@@ -360,10 +372,10 @@ void GoalState::SetWorld(uint32_t variable, double value) {
 // other type reads none of the pairs added.
 void GoalState::PostMessage(std::string_view type, std::string_view source) {
   if (!messages_.emplace(std::string(type), std::string(source)).second) return;
-  const std::vector<SlotIndex>* readers = &message_slots_;
+  const std::vector<SlotIndex>* readers = &shape_->message_slots;
   if (mode_ == EvaluationMode::kDirty) {
-    const auto it = message_by_type_.find(type);
-    if (it == message_by_type_.end()) return;
+    const auto it = shape_->message_by_type.find(type);
+    if (it == shape_->message_by_type.end()) return;
     readers = &it->second;
   }
   for (uint8_t layer = 0; layer < 2; ++layer) PushAll(*readers, layer);
@@ -374,7 +386,7 @@ void GoalState::SetOpDone(NodeIndex n) {
   if (op_done_[n]) return;
   op_done_[n] = true;
   for (uint8_t layer = 0; layer < 2; ++layer) {
-    PushAll(this_watchers_[n], layer);
+    PushAll(shape_->this_watchers[n], layer);
   }
   Run();
 }
@@ -383,18 +395,18 @@ void GoalState::ClearOpDone(NodeIndex n) {
   if (!op_done_[n]) return;
   op_done_[n] = false;
   for (uint8_t layer = 0; layer < 2; ++layer) {
-    PushAll(this_watchers_[n], layer);
+    PushAll(shape_->this_watchers[n], layer);
   }
   Run();
 }
 
 bool GoalState::DependenciesHold(NodeIndex n) const {
-  const Plan& plan = graph_.plan();
-  for (NodeIndex a = n; a != kNone; a = graph_.node(a).parent) {
-    const Node& node = graph_.node(a);
+  const Plan& plan = graph().plan();
+  for (NodeIndex a = n; a != kNone; a = graph().node(a).parent) {
+    const Node& node = graph().node(a);
     const uint32_t context = node.instance == kNone ? 0 : node.instance + 1;
     for (ExprIndex e : plan.goals[node.goal].dependencies) {
-      if (!slots_[graph_.SlotOf(e, context)].value[kBelieved]) return false;
+      if (!slots_[graph().SlotOf(e, context)].value[kBelieved]) return false;
     }
   }
   return true;
@@ -411,30 +423,30 @@ void GoalState::SetAssertion(NodeIndex n, Assertion a) {
 
 uint32_t GoalState::Instantiate(uint32_t vehicle, uint32_t k,
                                 const Vec3& position) {
-  const NodeIndex first = graph_.size();
-  const uint32_t index = graph_.Instantiate(vehicle, k, position);
+  const NodeIndex first = graph().size();
+  const uint32_t index = MutableShape().graph.Instantiate(vehicle, k, position);
   duplicate_.push_back(false);
-  InitNodes(first, graph_.size());
-  slots_.resize(graph_.slot_count(), Slot{});
+  InitNodes(first, graph().size());
+  slots_.resize(graph().slot_count(), Slot{});
   for (uint32_t& count : incomplete_targets_) ++count;
-  for (NodeIndex n = first; n < graph_.size(); ++n) Refresh(n);
+  for (NodeIndex n = first; n < graph().size(); ++n) Refresh(n);
   Refresh(0);  // the root may have been a leaf
   for (uint8_t layer = 0; layer < 2; ++layer) {
     queue_.push_back(Work{true, layer, 0});
   }
-  InitContext(index + 1, graph_.template_exprs());
+  InitContext(index + 1, graph().template_exprs());
   return index;
 }
 
 void GoalState::SetDuplicate(uint32_t instance) {
   if (duplicate_[instance]) return;
   duplicate_[instance] = true;
-  const NodeIndex first = graph_.instances()[instance].first;
+  const NodeIndex first = graph().instances()[instance].first;
   for (uint8_t layer = 0; layer < 2; ++layer) {
     if (!complete_[layer][first]) --incomplete_targets_[layer];
     queue_.push_back(Work{true, layer, 0});
   }
-  for (NodeIndex n = first; n < graph_.SubtreeEnd(first); ++n) Refresh(n);
+  for (NodeIndex n = first; n < graph().SubtreeEnd(first); ++n) Refresh(n);
   ++version_;
   Run();
 }

@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <string_view>
@@ -67,14 +68,19 @@ class GoalState {
   // would from here. A copy of a fresh state is the same as a fresh one,
   // and much cheaper to make than building the graph and evaluating every
   // slot again: the simulator builds one per run and copies it into every
-  // board and the truth (docs/executor.md, "Incremental evaluation").
+  // board and the truth (docs/executor.md, "The simulator's start-up").
+  // Copies share the graph and the watcher tables, which only Instantiate
+  // changes, until one of them instantiates a target: that one then takes
+  // a copy of its own first (copy on write). So graph() of a state may
+  // refer to a different object after its Instantiate; a reference taken
+  // before must not be used after.
   GoalState(const GoalState&) = default;
   GoalState& operator=(const GoalState&) = default;
   GoalState(GoalState&&) noexcept = default;
   GoalState& operator=(GoalState&&) noexcept = default;
   ~GoalState() = default;
 
-  [[nodiscard]] const GoalGraph& graph() const { return graph_; }
+  [[nodiscard]] const GoalGraph& graph() const { return shape_->graph; }
 
   // ---- inputs; each one propagates before it returns
   void SetWorld(uint32_t variable, double value);
@@ -134,8 +140,20 @@ class GoalState {
   [[nodiscard]] EvaluationMode mode() const { return mode_; }
 
  private:
+  // What only Instantiate changes: the graph and which slots read what.
+  // Shared by copies of a state until one of them changes it (Shape()).
+  struct Shape {
+    explicit Shape(const Plan& plan) : graph(plan) {}
+    GoalGraph graph;
+    std::vector<std::vector<SlotIndex>> completion_watchers;  // by node
+    std::vector<std::vector<SlotIndex>> this_watchers;        // by node
+    std::vector<std::vector<SlotIndex>> var_watchers;         // by variable
+    std::vector<SlotIndex> message_slots;
+    // message_slots by message type, each in message_slots order.
+    std::map<std::string, std::vector<SlotIndex>, std::less<>> message_by_type;
+  };
   // A world variable's comparisons by constant: (constant, position in
-  // var_watchers_), sorted; rebuilt when watchers were added. Comparisons
+  // Shape::var_watchers), sorted; rebuilt when watchers were added. Comparisons
   // with a NaN constant never change value and are left out.
   struct ThresholdIndex {
     std::vector<std::pair<double, uint32_t>> entries;
@@ -151,6 +169,8 @@ class GoalState {
     uint32_t index;
   };
 
+  // This state's own shape, copied first when another state shares it.
+  Shape& MutableShape();
   void InitContext(uint32_t context, const std::vector<ExprIndex>& exprs);
   void InitNodes(NodeIndex first, NodeIndex end);
   void Watch(SlotIndex s);
@@ -167,20 +187,14 @@ class GoalState {
   void Refresh(NodeIndex n);
   void PushAll(const std::vector<SlotIndex>& slots, uint8_t layer);
   // The watchers of `variable` a change from `from` to `to` can flip, in
-  // var_watchers_ order.
+  // Shape::var_watchers order.
   std::vector<SlotIndex> VarDirty(uint32_t variable, double from, double to);
 
-  GoalGraph graph_;
+  std::shared_ptr<Shape> shape_;  // never null; written only via MutableShape
   std::vector<double> world_;
   std::set<std::pair<std::string, std::string>> messages_;
   std::vector<Slot> slots_;
-  std::vector<std::vector<SlotIndex>> completion_watchers_;  // by node
-  std::vector<std::vector<SlotIndex>> this_watchers_;        // by node
-  std::vector<std::vector<SlotIndex>> var_watchers_;         // by variable
-  std::vector<SlotIndex> message_slots_;
   std::vector<ThresholdIndex> var_index_;  // by variable
-  // message_slots_ by message type, each in message_slots_ order.
-  std::map<std::string, std::vector<SlotIndex>, std::less<>> message_by_type_;
   EvaluationMode mode_;
   std::vector<bool> op_done_;
   std::vector<Assertion> asserted_;

@@ -441,12 +441,13 @@ void Simulation::Found(uint32_t v, size_t mine, double t) {
   if (found_[mine]) return;
   found_[mine] = true;
   if (config_.trace != nullptr) config_.trace->MineFound(t, v, mine);
-  const GoalGraph& graph = truth_.graph();
   for (uint32_t u = 0; u < truth_k_.size(); ++u) {
-    if (!graph.ValidBlock(u, truth_k_[u])) continue;
+    if (!truth_.graph().ValidBlock(u, truth_k_[u])) continue;
     const uint32_t instance =
         truth_.Instantiate(u, truth_k_[u]++, channel_.Quantise(mines_[mine]));
-    truth_target_[mine] = graph.instances()[instance].first;
+    // Instantiate gave the truth a graph of its own (GoalState shares one
+    // between copies until then): read it afresh.
+    truth_target_[mine] = truth_.graph().instances()[instance].first;
     TruthChanged(truth_target_[mine]);
     return;
   }
