@@ -4,11 +4,14 @@
 #include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <vector>
 
 #include "cli/binary_plan_io.h"
 #include "cli/plan_input.h"
+#include "compiler/binary_format.h"
 #include "compiler/binary_reader.h"
 #include "compiler/diagnostic.h"
 #include "compiler/file_io.h"
@@ -68,6 +71,22 @@ SimPlan Refuse(const std::string& path, std::vector<Diagnostic> diagnostics,
   return SimPlan{std::nullopt, kExitFindings};
 }
 
+// Whether `path` is a regular file that does not begin with the binary
+// plan's magic: then it is XML (or no plan) for the front end, which reads
+// it itself, and reading it whole here first would read it twice (a
+// 10,000-goal plan is 3 MB). Anything else (no such file, not a regular
+// file, a binary) takes the whole read, as before.
+bool BeginsAsXml(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) return false;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::string head(bpl::kMagic.size(), '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  return !LooksLikeBinaryPlan(head);
+}
+
 }  // namespace
 
 SimPlan LoadSimPlan(const std::string& path,
@@ -75,8 +94,9 @@ SimPlan LoadSimPlan(const std::string& path,
                     const std::string& stdin_name) {
   std::optional<std::vector<PublicKey>> trusted = ReadPublicKeyFiles(trust, io);
   if (!trusted) return SimPlan{std::nullopt, kExitUsage};
-  // Read once, to tell a binary from XML by its magic; a binary is then
-  // checked from these bytes, an XML plan file read again by the front end.
+  // A binary is told from XML by its magic: a file that does not begin
+  // with it goes to the front end unread; a binary is read whole here and
+  // checked from these bytes.
   std::optional<PlanSource> source = OpenPlanArgument(path, stdin_name, io);
   if (!source) return SimPlan{std::nullopt, kExitUsage};
   const std::string& name = source->name;
@@ -84,12 +104,14 @@ SimPlan LoadSimPlan(const std::string& path,
   bool too_large = false;
   if (source->text) {
     bytes = *source->text;
-  } else if (Status read = ReadFileBytes(
-                 path, kMaxBinaryPlanBytes + kSignatureTrailerBytes, bytes,
-                 too_large);
-             !read.ok()) {
-    io.err << "error: " << read.message() << '\n';
-    return SimPlan{std::nullopt, kExitUsage};
+  } else if (!BeginsAsXml(path)) {
+    if (Status read =
+            ReadFileBytes(path, kMaxBinaryPlanBytes + kSignatureTrailerBytes,
+                          bytes, too_large);
+        !read.ok()) {
+      io.err << "error: " << read.message() << '\n';
+      return SimPlan{std::nullopt, kExitUsage};
+    }
   }
   const bool binary =
       !too_large &&

@@ -76,3 +76,9 @@ endif()
 biimaps_test(dirty_set_test
   SOURCES dirty_set_test.cc
   LIBS biimaps_sim biimaps_schema)
+
+# Copies of a goal state sharing its graph until one instantiates a target
+# (copy on write) against states built alone, after every input.
+biimaps_test(shared_shape_test
+  SOURCES shared_shape_test.cc
+  LIBS biimaps_sim biimaps_schema)
