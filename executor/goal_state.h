@@ -176,11 +176,12 @@ class GoalState {
   void Watch(SlotIndex s);
   void Run();
   void UpdateSlot(SlotIndex s, uint8_t layer);
-  bool Evaluate(SlotIndex s, uint8_t layer) const;
-  bool Received(const std::string& type, const std::string& source) const;
+  [[nodiscard]] bool Evaluate(SlotIndex s, uint8_t layer) const;
+  [[nodiscard]] bool Received(const std::string& type,
+                              const std::string& source) const;
   void RootChanged(SlotIndex s, uint8_t layer, bool value);
   void UpdateCompletion(NodeIndex n, uint8_t layer);
-  bool ComputeComplete(NodeIndex n, uint8_t layer) const;
+  [[nodiscard]] bool ComputeComplete(NodeIndex n, uint8_t layer) const;
   // Leaves in [first, end) may have lost availability / may have gained it.
   void Withdraw(NodeIndex first, NodeIndex end);
   void Reconsider(NodeIndex first, NodeIndex end);
