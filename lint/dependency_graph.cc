@@ -64,7 +64,7 @@ uint32_t WaitGraph::Needed(NodeId n) const {
       return input_start_[n + 1] - input_start_[n];
     case Need::kOne:
       return 1;
-    case Need::kNever:
+    case Need::kImpossible:
       return kNever;
     case Need::kAtLeastN:
       return plan_->exprs[ExprOf(n)].n;
@@ -88,7 +88,7 @@ void WaitGraph::AddReadyNode(const Plan& plan, const PlanFacts& facts,
 
 void WaitGraph::AddCompleteNode(const Plan& plan, GoalIndex g) {
   const Goal& goal = plan.goals[g];
-  if (goal.floating) return Seal(Need::kNever);
+  if (goal.floating) return Seal(Need::kImpossible);
   inputs_.push_back(ReadyNode(g));
   if (goal.condition < exprs_) {
     inputs_.push_back(ExprNode(goal.condition));
@@ -115,11 +115,11 @@ void WaitGraph::AddExprNode(const Plan& plan, const PlanFacts& facts,
     case ExprKind::kCompleted: {
       GoalIndex owner = expr.owner < goals_ ? expr.owner : kNone;
       if (expr.is_this) {
-        if (owner == kNone) return Seal(Need::kNever);
+        if (owner == kNone) return Seal(Need::kImpossible);
         inputs_.push_back(ReadyNode(owner));
         return Seal(Need::kAll);
       }
-      if (expr.goal >= goals_) return Seal(Need::kNever);
+      if (expr.goal >= goals_) return Seal(Need::kImpossible);
       inputs_.push_back(CompleteNode(expr.goal));
       if (owner != kNone) {
         bool lineage = role == ExprRole::kDependency
@@ -143,9 +143,9 @@ void WaitGraph::AddExprNode(const Plan& plan, const PlanFacts& facts,
   auto count = static_cast<uint32_t>(inputs_.size() - first);
   if (expr.kind == ExprKind::kAnd) return Seal(Need::kAll);
   if (expr.kind == ExprKind::kOr) {
-    return Seal(count > 0 ? Need::kOne : Need::kNever);
+    return Seal(count > 0 ? Need::kOne : Need::kImpossible);
   }
-  Seal(expr.n <= count ? Need::kAtLeastN : Need::kNever);
+  Seal(expr.n <= count ? Need::kAtLeastN : Need::kImpossible);
 }
 
 // Counting sort of the edges by input: visiting the nodes in id order

@@ -80,7 +80,7 @@ class WaitGraph {
  private:
   // What Needed() is, per node: all of its inputs, one, never, or the n of
   // its atleast expression.
-  enum class Need : uint8_t { kAll, kOne, kNever, kAtLeastN };
+  enum class Need : uint8_t { kAll, kOne, kImpossible, kAtLeastN };
 
   [[nodiscard]] uint32_t CountInputs(const Plan& plan,
                                      const PlanFacts& facts) const;
