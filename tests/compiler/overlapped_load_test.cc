@@ -325,7 +325,7 @@ std::string WriteTemp(const std::string& name, const std::string& text) {
 // back (they read as zeros), and report what it reports alone. Clean, the
 // kept result is the reference's.
 TEST(OverlappedLoadTest, PagesGivenBackAreReadAgainWhenTheSchemaRejects) {
-  const int leaves = ::biimaps::testing::kSanitized ? 20'000 : 30'000;
+  const int leaves = ::biimaps::testing::kSanitized ? 24'000 : 30'000;
   const std::string clean = ManyLeavesXml(leaves);
   ASSERT_GT(clean.size(), size_t{4} << 20);
   std::string late = clean;
