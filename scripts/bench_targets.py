@@ -218,21 +218,44 @@ def simulated_hours(sample):
 
 def sim(b, t, rounds, hours):
     """Wall per simulated hour of the 10k-goal plan over the 1k-goal plan
-    (scripts/sim_scaling.py's runs), paired round by round."""
+    (scripts/sim_scaling.py's runs), paired round by round: each run as a
+    whole process (load and start-up included), and the marginal hour
+    between the shortest and the longest run, which leaves out what a run
+    costs before its first step. All runs of one round are in one pairing,
+    so the difference is taken within a round."""
     plans = {n: b.plan[n] for n in ("1000", "10000")}
+    commands = []
     for h in hours:
-        r = paired(sim_commands([("sim", b.bin)], plans, int(3600 * h)), rounds,
-                   warmup=1, keep_stdout=True, ok=(0, 1))
-        t.rounds[f"1k and 10k: sim {h:g} h"] = r
+        commands += [(f"{name}/{h:g}h", argv) for name, argv in
+                     sim_commands([("sim", b.bin)], plans, int(3600 * h))]
+    r = paired(commands, rounds, warmup=1, keep_stdout=True, ok=(0, 1))
+    t.rounds["1k and 10k: sim " + ", ".join(f"{h:g} h" for h in hours)] = r
+    for h in hours:
+        big, small = r.samples[f"sim@10000/{h:g}h"], r.samples[f"sim@1000/{h:g}h"]
         ratios = [(x.wall / simulated_hours(x)) / (y.wall / simulated_hours(y))
-                  for x, y in zip(r.samples["sim@10000"], r.samples["sim@1000"])]
+                  for x, y in zip(big, small)]
         cpu = [(x.cpu / simulated_hours(x)) / (y.cpu / simulated_hours(y))
-               for x, y in zip(r.samples["sim@10000"], r.samples["sim@1000"])]
-        sim_h = simulated_hours(r.samples["sim@10000"][0])
-        t.add(f"sim wall per simulated hour, 10k / 1k goals, `--max-time` {h:g} h",
-              ratios, "≤ 3", 3.0,
-              f"CPU {fmt_s(cpu, 2)}; 10k simulated {sim_h:.2f} h, 1k "
-              f"{simulated_hours(r.samples['sim@1000'][0]):.2f} h", r.load())
+               for x, y in zip(big, small)]
+        t.add(f"sim wall per simulated hour, 10k / 1k goals, `--max-time` {h:g} h, "
+              "whole process", ratios, "≤ 3", 3.0,
+              f"CPU {fmt_s(cpu, 2)}; 10k simulated {simulated_hours(big[0]):.2f} h, "
+              f"1k {simulated_hours(small[0]):.2f} h", r.load())
+    if len(hours) < 2:
+        return
+    lo, hi = f"{min(hours):g}h", f"{max(hours):g}h"
+
+    def marginal(size, what):
+        # Seconds per simulated hour between the two runs of one round.
+        return [(getattr(x, what) - getattr(y, what)) /
+                (simulated_hours(x) - simulated_hours(y))
+                for x, y in zip(r.samples[f"sim@{size}/{hi}"],
+                                r.samples[f"sim@{size}/{lo}"])]
+    wall = [x / y for x, y in zip(marginal("10000", "wall"), marginal("1000", "wall"))]
+    cpu = [x / y for x, y in zip(marginal("10000", "cpu"), marginal("1000", "cpu"))]
+    t.add(f"sim wall per simulated hour, 10k / 1k goals, marginal hour "
+          f"({min(hours):g} h → {max(hours):g} h)", wall, "≤ 3", 3.0,
+          f"CPU {fmt_s(cpu, 2)}; 10k {fmt_s(marginal('10000', 'wall'), 3)} s/h, "
+          f"1k {fmt_s(marginal('1000', 'wall'), 3)} s/h", r.load())
 
 
 def startup(b, t, rounds):
