@@ -153,16 +153,14 @@ void PrintHeader(const std::string& file, SourceLoc loc, Severity severity,
 void PrintSource(const std::string& file, SourceLoc loc, SourceCache& sources,
                  bool color, std::ostream& out) {
   if (!loc.valid()) return;
-  const LineMap* lines = sources.Lines(file);
+  const SourceLines* lines = sources.Lines(file);
   if (lines == nullptr || loc.line > lines->line_count()) return;
   std::string_view text = lines->Line(loc.line);
   if (loc.column == 0) {
     out << MakeSnippet(text, 0).line << '\n';
     return;
   }
-  size_t line_start = lines->OffsetOf({loc.line, 1});
-  size_t caret_byte = lines->OffsetOf(loc) - line_start;
-  SourceSnippet snippet = MakeSnippet(text, caret_byte);
+  SourceSnippet snippet = MakeSnippet(text, lines->ColumnByte(loc));
   out << snippet.line << '\n';
   Paint(out, color, kGreen, snippet.caret);
   out << '\n';

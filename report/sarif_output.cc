@@ -120,7 +120,7 @@ class Fingerprints {
     std::string uri = ArtifactUri(d.file, relative);
     std::string_view line;
     if (d.loc.valid()) {
-      if (const LineMap* lines = sources_.Lines(d.file))
+      if (const SourceLines* lines = sources_.Lines(d.file))
         line = lines->Line(d.loc.line);
     }
     std::string hash = LineHash(CodeName(d.code), uri, Trim(line));

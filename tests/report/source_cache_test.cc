@@ -94,6 +94,26 @@ TEST(SourceCacheTest, ALineEndCutBetweenChunksIsOneLineEnd) {
   ExpectSameReport(path, text, ds);
 }
 
+TEST(SourceCacheTest, LinesCountedInBlocksAreTheFilesLines) {
+  // Lines of 0 to 40 bytes, so that the lines skipped between wanted ones
+  // end anywhere in the blocks they are counted in; the second half has
+  // CRLF endings and a lone CR, so some 1 MiB chunks are read line by line.
+  std::string text;
+  for (uint32_t i = 0; i < 120'000; ++i) {
+    text += std::string(i * 7 % 41, static_cast<char>('a' + i % 26));
+    text += i < 60'000 ? "\n" : (i % 1000 == 0 ? "\r" : "\r\n");
+  }
+  text += "</plan>";
+  const std::string path = WriteTemp("blocks.xml", text);
+  std::vector<Diagnostic> ds;
+  for (uint32_t line : {1U, 2U, 3U, 17U, 18U, 1000U, 32'768U, 59'999U, 60'000U,
+                        60'001U, 60'002U, 90'001U, 119'999U, 120'001U}) {
+    ds.push_back(At(path, {line, 5}));
+  }
+  ExpectSameReport(path, text, ds);
+  ExpectSameReport(path, text, {At(path, {120'001, 2})});
+}
+
 TEST(SourceCacheTest, NotesInOtherFilesAndLaterWantsAreRead) {
   const std::string a_text = "<plan>\n  one\n  two\n  three\n</plan>\n";
   const std::string b_text = "<x>\n  bee\n</x>\n";
