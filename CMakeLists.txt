@@ -44,7 +44,6 @@ include(GNUInstallDirs)
 configure_file(cmake/version.h.in
                ${PROJECT_BINARY_DIR}/generated/biimaps/version.h @ONLY)
 
-find_package(XercesC REQUIRED)
 find_package(tinyxml2 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -71,6 +70,9 @@ set(BIIMAPS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion
 if(BIIMAPS_WERROR)
   list(APPEND BIIMAPS_WARNINGS -Werror)
 endif()
+
+# xerces-c, static where Debian's archive links (biimaps_xerces).
+include(cmake/xerces.cmake)
 
 # biimaps_library(NAME SOURCES...): a static component library whose
 # headers are included from the repository root ("compiler/plan.h").

@@ -32,7 +32,7 @@ biimaps_library(biimaps_compiler
   xml_scan.cc
   xml_writer.cc
 )
-target_link_libraries(biimaps_compiler PUBLIC fmt::fmt PRIVATE XercesC::XercesC tinyxml2::tinyxml2
+target_link_libraries(biimaps_compiler PUBLIC fmt::fmt PRIVATE biimaps_xerces tinyxml2::tinyxml2
   PkgConfig::SODIUM PkgConfig::GEOGRAPHICLIB)
 
 # The docs' address in SARIF helpUri and the language server's links
