@@ -52,8 +52,7 @@ bool ResolveAll(void* library, CurlFunctions& f, std::string& error) {
          Resolve(library, "curl_easy_getinfo", f.easy_getinfo, error) &&
          Resolve(library, "curl_multi_init", f.multi_init, error) &&
          Resolve(library, "curl_multi_cleanup", f.multi_cleanup, error) &&
-         Resolve(library, "curl_multi_add_handle", f.multi_add_handle,
-                 error) &&
+         Resolve(library, "curl_multi_add_handle", f.multi_add_handle, error) &&
          Resolve(library, "curl_multi_remove_handle", f.multi_remove_handle,
                  error) &&
          Resolve(library, "curl_multi_perform", f.multi_perform, error) &&
@@ -152,8 +151,7 @@ const CurlFunctions* Curl() { return ProcessCurl().Get(); }
 // general register or stack slot, and none is a double: reading it as one
 // pointer-sized integer and passing that on hands curl the same bits it
 // would have read from the caller.
-static_assert(sizeof(void*) == 8 && sizeof(long) == 8 &&
-                  sizeof(long long) == 8,
+static_assert(sizeof(void*) == 8 && sizeof(long) == 8 && sizeof(long long) == 8,
               "the va_list forwarding assumes an LP64 target");
 
 }  // namespace

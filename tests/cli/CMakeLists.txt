@@ -105,3 +105,12 @@ biimaps_test(map_command_test
 add_test(NAME cli_startup_libs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/startup_libs_test.sh
                  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# With BIIMAPS_STATIC_XERCES the executables neither link nor load libcurl
+# and its ~30 libraries (cmake/xerces.cmake); skipped, with a message, in
+# a build with the shared xerces-c.
+add_test(NAME cli_static_xerces
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/static_xerces_test.sh
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${BIIMAPS_STATIC_XERCES})
+set_tests_properties(cli_static_xerces PROPERTIES SKIP_RETURN_CODE 77)

@@ -73,3 +73,11 @@ biimaps_test(compiler_geodesy_test
 biimaps_test(compiler_geo_plan_test
   SOURCES geo_plan_test.cc
   LIBS biimaps_lint biimaps_schema biimaps_compiler)
+
+# libcurl on demand (compiler/curl_on_demand.h): only in a build that
+# links xerces statically (cmake/xerces.cmake), where it replaces libcurl.
+if(BIIMAPS_STATIC_XERCES)
+  biimaps_test(compiler_curl_on_demand_test
+    SOURCES curl_on_demand_test.cc
+    LIBS biimaps_compiler)
+endif()
