@@ -10,8 +10,8 @@
 # libraries that every process maps and relocates at start-up although
 # biimaps never lets xerces fetch anything; the archive plus the lazy
 # loader links none of them, and loads libcurl only if a fetch is ever
-# made (docs/performance.md, "Start-up"; docs/design.md, "xerces-c,
-# linked statically").
+# made (docs/performance.md, "Start-up"; docs/design.md,
+# "Dependencies").
 #
 # Without it (no archive, or the check below fails to link): the shared
 # library, XercesC::XercesC, as before.

@@ -3,8 +3,8 @@
 // xerces-c (libxerces-c.a, its CurlNetAccessor and CurlURLInputStream)
 // calls, defined here, so that an executable linked with that archive
 // does not link libcurl and the ~30 libraries libcurl pulls in
-// (docs/performance.md, "Start-up"; docs/design.md, "xerces-c, linked
-// statically"). biimaps never lets xerces fetch anything (docs/limits.md),
+// (docs/performance.md, "Start-up"; docs/design.md,
+// "Dependencies"). biimaps never lets xerces fetch anything (docs/limits.md),
 // so in practice libcurl is never loaded; if it is ever asked, it works:
 //
 // - curl_global_init only records its flags (and how many times it was
