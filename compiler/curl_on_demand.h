@@ -36,10 +36,11 @@ extern "C" {
 
 // curl.h's types, as an application sees them. The enums are int-sized
 // in C; only the values this file and its tests use are named.
-typedef void CURL;
-typedef void CURLM;
+using CURL = void;
+using CURLM = void;
 struct curl_slist;
 struct CURLMsg;
+// NOLINTBEGIN(readability-identifier-naming): curl.h's names.
 enum CURLcode : int {
   CURLE_OK = 0,
   CURLE_FAILED_INIT = 2,
@@ -48,6 +49,7 @@ enum CURLMcode : int {
   CURLM_OK = 0,
   CURLM_BAD_HANDLE = 1,
 };
+// NOLINTEND(readability-identifier-naming)
 enum CURLoption : int {};
 enum CURLINFO : int {};
 
