@@ -50,8 +50,10 @@ enum CURLMcode : int {
   CURLM_BAD_HANDLE = 1,
 };
 // NOLINTEND(readability-identifier-naming)
-enum CURLoption : int {};
-enum CURLINFO : int {};
+// Enums in curl.h too; int here, the same in the C ABI, because an enum
+// as va_start's last named argument undergoes promotion in C++.
+using CURLoption = int;
+using CURLINFO = int;
 
 CURLcode curl_global_init(long flags);
 void curl_global_cleanup(void);
