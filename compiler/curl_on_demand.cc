@@ -180,6 +180,7 @@ CURLcode curl_easy_setopt(CURL* handle, CURLoption option, ...) {
   va_start(args, option);
   const unsigned long long parameter = va_arg(args, unsigned long long);
   va_end(args);
+  if (handle == nullptr) return CURLE_BAD_FUNCTION_ARGUMENT;
   const CurlFunctions* f = Curl();
   if (f == nullptr) return CURLE_FAILED_INIT;
   return f->easy_setopt(handle, option, parameter);
@@ -190,6 +191,7 @@ CURLcode curl_easy_getinfo(CURL* handle, CURLINFO info, ...) {
   va_start(args, info);
   void* out = va_arg(args, void*);
   va_end(args);
+  if (handle == nullptr) return CURLE_BAD_FUNCTION_ARGUMENT;
   const CurlFunctions* f = Curl();
   if (f == nullptr) return CURLE_FAILED_INIT;
   return f->easy_getinfo(handle, info, out);
@@ -201,21 +203,25 @@ CURLM* curl_multi_init(void) {
 }
 
 CURLMcode curl_multi_cleanup(CURLM* multi) {
+  if (multi == nullptr) return CURLM_BAD_HANDLE;  // curl's answer too
   const CurlFunctions* f = Curl();
   return f ? f->multi_cleanup(multi) : CURLM_BAD_HANDLE;
 }
 
 CURLMcode curl_multi_add_handle(CURLM* multi, CURL* easy) {
+  if (multi == nullptr) return CURLM_BAD_HANDLE;  // curl's answer too
   const CurlFunctions* f = Curl();
   return f ? f->multi_add_handle(multi, easy) : CURLM_BAD_HANDLE;
 }
 
 CURLMcode curl_multi_remove_handle(CURLM* multi, CURL* easy) {
+  if (multi == nullptr) return CURLM_BAD_HANDLE;  // curl's answer too
   const CurlFunctions* f = Curl();
   return f ? f->multi_remove_handle(multi, easy) : CURLM_BAD_HANDLE;
 }
 
 CURLMcode curl_multi_perform(CURLM* multi, int* running_handles) {
+  if (multi == nullptr) return CURLM_BAD_HANDLE;  // curl's answer too
   const CurlFunctions* f = Curl();
   return f ? f->multi_perform(multi, running_handles) : CURLM_BAD_HANDLE;
 }
@@ -223,12 +229,14 @@ CURLMcode curl_multi_perform(CURLM* multi, int* running_handles) {
 CURLMcode curl_multi_fdset(CURLM* multi, fd_set* read_fd_set,
                            fd_set* write_fd_set, fd_set* exc_fd_set,
                            int* max_fd) {
+  if (multi == nullptr) return CURLM_BAD_HANDLE;
   const CurlFunctions* f = Curl();
   if (f == nullptr) return CURLM_BAD_HANDLE;
   return f->multi_fdset(multi, read_fd_set, write_fd_set, exc_fd_set, max_fd);
 }
 
 CURLMcode curl_multi_timeout(CURLM* multi, long* milliseconds) {
+  if (multi == nullptr) return CURLM_BAD_HANDLE;  // curl's answer too
   const CurlFunctions* f = Curl();
   return f ? f->multi_timeout(multi, milliseconds) : CURLM_BAD_HANDLE;
 }

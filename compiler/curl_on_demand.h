@@ -17,8 +17,9 @@
 // - If libcurl cannot be loaded (or its global init fails), every
 //   function fails as curl documents failure: NULL handles and lists,
 //   CURLE_FAILED_INIT, CURLM_BAD_HANDLE; xerces turns those into its
-//   own NetAccessorException. curl_global_cleanup before any load only
-//   takes back one recorded init.
+//   own NetAccessorException. A NULL handle or list is answered as curl
+//   answers it, without loading anything. curl_global_cleanup before any load
+//   only takes back one recorded init.
 // Thread-safe. The declarations below have curl.h's C signatures (curl's
 // headers are not installed: libcurl*-dev is not a build dependency); the
 // handle types are opaque, as curl.h makes them for applications.
@@ -44,6 +45,7 @@ struct CURLMsg;
 enum CURLcode : int {
   CURLE_OK = 0,
   CURLE_FAILED_INIT = 2,
+  CURLE_BAD_FUNCTION_ARGUMENT = 43,
 };
 enum CURLMcode : int {
   CURLM_OK = 0,

@@ -77,6 +77,12 @@ TEST(CurlOnDemandTest, XercesValidatesWithoutLibcurlInTheProcess) {
                 " xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\""
                 " xsi:noNamespaceSchemaLocation=\"http://127.0.0.1:9/p.xsd\"");
   (void)ValidateOnly(remote, xsd, 64u << 20, nullptr);
+  // NULL handles are answered as curl answers them, without a load.
+  EXPECT_EQ(curl_easy_setopt(nullptr, kOptUrl, "file:///dev/null"),
+            CURLE_BAD_FUNCTION_ARGUMENT);
+  EXPECT_EQ(curl_multi_cleanup(nullptr), CURLM_BAD_HANDLE);
+  curl_easy_cleanup(nullptr);
+  curl_slist_free_all(nullptr);
   EXPECT_THAT(Maps(), Not(HasSubstr("libcurl")));
   EXPECT_FALSE(ProcessCurl().loaded());
 }
