@@ -57,8 +57,11 @@ if(BIIMAPS_STATIC_XERCES AND NOT BIIMAPS_STATIC_XERCES_DEFAULT)
   message(FATAL_ERROR "BIIMAPS_STATIC_XERCES is ON, but libxerces-c.a "
                       "(libxerces-c-dev) or ICU was not found, or does not link")
 endif()
-message(STATUS "xerces-c: ${BIIMAPS_STATIC_XERCES_DEFAULT} static "
-               "(BIIMAPS_STATIC_XERCES=${BIIMAPS_STATIC_XERCES})")
+if(BIIMAPS_STATIC_XERCES)
+  message(STATUS "xerces-c: static, ${BIIMAPS_XERCES_ARCHIVE}")
+else()
+  message(STATUS "xerces-c: shared (BIIMAPS_STATIC_XERCES is OFF)")
+endif()
 
 add_library(biimaps_xerces INTERFACE)
 if(BIIMAPS_STATIC_XERCES)
