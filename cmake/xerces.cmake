@@ -24,8 +24,8 @@ find_package(ICU COMPONENTS uc data)
 set(BIIMAPS_STATIC_XERCES_DEFAULT OFF)
 if(BIIMAPS_XERCES_ARCHIVE AND ICU_FOUND)
   # A program that initializes xerces and validates nothing, linked the
-  # way biimaps_xerces links: the archive, the lazy loader, ICU. Run in
-  # the configure step's compiler and flags (sanitizers included).
+  # way biimaps_xerces links: the archive, the lazy loader, ICU, with
+  # the configured compiler and CMAKE_CXX_FLAGS.
   set(_check_dir ${PROJECT_BINARY_DIR}/CMakeFiles/static_xerces_check)
   file(WRITE ${_check_dir}/main.cc [=[
 #include <xercesc/util/PlatformUtils.hpp>
