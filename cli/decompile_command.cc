@@ -9,6 +9,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 #include "cli/binary_plan_io.h"
 #include "cli/command.h"
@@ -36,12 +37,23 @@ int RunDecompile(const DecompileCommandOptions& options, const Io& io) {
       FingerprintHex(file->info->fingerprint),
       file->info->has_names ? ""
                             : "; names were stripped, these are generated");
-  std::string xml = WritePlanXml(*file->plan, comment);
+  // The XML is streamed in pieces, never held whole (compiler/xml_writer.h):
+  // at a million goals it is 370 MB (docs/performance.md, "Decompile's
+  // growth").
   if (options.output.empty()) {
-    io.out << xml;
+    WritePlanXml(*file->plan, comment, [&io](std::string_view piece) {
+      io.out.write(piece.data(), static_cast<std::streamsize>(piece.size()));
+    });
     return kExitOk;
   }
-  if (Status error = WriteFileAtomically(options.output, xml); !error.ok()) {
+  StatusOr<AtomicFileWriter> out = AtomicFileWriter::Open(options.output);
+  Status error = out.ok() ? Status() : out.status();
+  if (out.ok()) {
+    WritePlanXml(*file->plan, comment,
+                 [&out](std::string_view piece) { out->Append(piece); });
+    error = out->Commit();
+  }
+  if (!error.ok()) {
     io.err << "error: " << error.message() << '\n';
     return kExitUsage;
   }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 namespace biimaps {
 namespace {
@@ -32,22 +33,6 @@ int WriteAll(int fd, std::string_view bytes) {
   return 0;
 }
 
-}  // namespace
-
-namespace {
-
-// Writes to a file that is not a regular file (a device such as
-// /dev/null, a FIFO, a terminal) where it is: renaming over it would
-// replace the device node itself (as root) with a regular file.
-Status WriteThrough(const std::string& path, std::string_view bytes) {
-  int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
-  if (fd < 0) return ErrnoError("write", path, errno);
-  int err = WriteAll(fd, bytes);
-  if (::close(fd) != 0 && err == 0) err = errno;
-  if (err != 0) return ErrnoError("write", path, err);
-  return {};
-}
-
 // Where the bytes must end up: `path`, or the final target of a
 // symbolic link at `path`, so that the link stays a link.
 std::string Target(const std::string& path) {
@@ -60,29 +45,117 @@ std::string Target(const std::string& path) {
   return target;
 }
 
-Status WriteWithMode(const std::string& path, std::string_view bytes,
-                     mode_t mode) {
+// How much is appended between two starts of writeback (below).
+constexpr uint64_t kWritebackBytes = uint64_t{8} << 20;
+
+}  // namespace
+
+AtomicFileWriter::AtomicFileWriter(std::string path, std::string target,
+                                   std::string temp, int fd, mode_t mode)
+    : path_(std::move(path)),
+      target_(std::move(target)),
+      temp_(std::move(temp)),
+      fd_(fd),
+      mode_(mode) {}
+
+AtomicFileWriter::AtomicFileWriter(AtomicFileWriter&& other) noexcept
+    : path_(std::move(other.path_)),
+      target_(std::move(other.target_)),
+      temp_(std::move(other.temp_)),
+      fd_(std::exchange(other.fd_, -1)),
+      mode_(other.mode_),
+      error_(other.error_),
+      written_(other.written_),
+      flushed_(other.flushed_) {}
+
+AtomicFileWriter& AtomicFileWriter::operator=(
+    AtomicFileWriter&& other) noexcept {
+  if (this != &other) {
+    Discard();
+    path_ = std::move(other.path_);
+    target_ = std::move(other.target_);
+    temp_ = std::move(other.temp_);
+    fd_ = std::exchange(other.fd_, -1);
+    mode_ = other.mode_;
+    error_ = other.error_;
+    written_ = other.written_;
+    flushed_ = other.flushed_;
+  }
+  return *this;
+}
+
+AtomicFileWriter::~AtomicFileWriter() { Discard(); }
+
+void AtomicFileWriter::Discard() {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  fd_ = -1;
+  if (!temp_.empty()) ::unlink(temp_.c_str());
+}
+
+StatusOr<AtomicFileWriter> AtomicFileWriter::Open(const std::string& path,
+                                                  mode_t mode) {
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) &&
       !S_ISDIR(st.st_mode)) {
-    return WriteThrough(path, bytes);
+    // A device, a FIFO, a terminal: written where it is (atomic_file.h).
+    int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) return ErrnoError("write", path, errno);
+    return AtomicFileWriter(path, path, std::string(), fd, mode);
   }
-  const std::string target = Target(path);
+  std::string target = Target(path);
   std::string temp = target + ".tmp-XXXXXX";
   int fd = ::mkstemp(temp.data());
   if (fd < 0) return ErrnoError("write", path, errno);
-  int err = WriteAll(fd, bytes);
-  if (err == 0 && ::fsync(fd) != 0) err = errno;
+  return AtomicFileWriter(path, std::move(target), std::move(temp), fd, mode);
+}
+
+void AtomicFileWriter::Append(std::string_view bytes) {
+  if (fd_ < 0 || error_ != 0) return;
+  error_ = WriteAll(fd_, bytes);
+  written_ += bytes.size();
+  // Start the disk writes of what is appended while the rest is still
+  // being made, so that Commit's fsync has little left to wait for: on a
+  // file of hundreds of megabytes that wait was a tenth of `decompile`'s
+  // wall time. Only a hint; fsync remains what makes the bytes durable.
+#if defined(SYNC_FILE_RANGE_WRITE)
+  if (error_ == 0 && !temp_.empty() && written_ - flushed_ >= kWritebackBytes) {
+    (void)::sync_file_range(fd_, static_cast<off_t>(flushed_),
+                            static_cast<off_t>(written_ - flushed_),
+                            SYNC_FILE_RANGE_WRITE);
+    flushed_ = written_;
+  }
+#endif
+}
+
+Status AtomicFileWriter::Commit() {
+  if (fd_ < 0) return ErrnoError("write", path_, EBADF);
+  int err = error_;
+  const bool through = temp_.empty();
+  if (err == 0 && !through && ::fsync(fd_) != 0) err = errno;
   // mkstemp creates 0600, so a secret is never readable by others, not
   // even for a moment; ordinary outputs are then opened up to 0644.
-  if (err == 0 && mode != 0600 && ::fchmod(fd, mode) != 0) err = errno;
-  if (::close(fd) != 0 && err == 0) err = errno;
-  if (err == 0 && std::rename(temp.c_str(), target.c_str()) != 0) err = errno;
+  if (err == 0 && !through && mode_ != 0600 && ::fchmod(fd_, mode_) != 0)
+    err = errno;
+  if (::close(fd_) != 0 && err == 0) err = errno;
+  fd_ = -1;
+  if (err == 0 && !through && std::rename(temp_.c_str(), target_.c_str()) != 0)
+    err = errno;
   if (err != 0) {
-    ::unlink(temp.c_str());
-    return ErrnoError("write", path, err);
+    if (!through) ::unlink(temp_.c_str());
+    return ErrnoError("write", path_, err);
   }
   return {};
+}
+
+namespace {
+
+Status WriteWithMode(const std::string& path, std::string_view bytes,
+                     mode_t mode) {
+  StatusOr<AtomicFileWriter> file = AtomicFileWriter::Open(path, mode);
+  if (!file.ok()) return file.status();
+  file->Append(bytes);
+  return file->Commit();
 }
 
 }  // namespace

@@ -5,6 +5,9 @@
 #ifndef BIIMAPS_COMPILER_ATOMIC_FILE_H_
 #define BIIMAPS_COMPILER_ATOMIC_FILE_H_
 
+#include <sys/types.h>
+
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -28,6 +31,49 @@ Status WriteFileAtomically(const std::string& path, std::string_view bytes);
 // can read it at any moment. Special files are written through as above.
 Status WriteSecretFileAtomically(const std::string& path,
                                  std::string_view bytes);
+
+// WriteFileAtomically in pieces, for output too large to hold whole
+// (`decompile` of a large plan): Open, Append each piece in order, then
+// Commit. The file at the path changes only at a successful Commit, to
+// exactly the bytes appended, as WriteFileAtomically would leave it; a
+// writer destroyed without one removes its temporary file and leaves an
+// earlier file intact. Special files are written through as above (each
+// Append reaches the device at once). Move-only.
+class AtomicFileWriter {
+ public:
+  // The temporary file beside `path`, or `path` itself when it is a
+  // special file. Fails as WriteFileAtomically does. The file is created
+  // 0600 and gets `mode` at Commit (0600: a secret, never widened).
+  static StatusOr<AtomicFileWriter> Open(const std::string& path,
+                                         mode_t mode = 0644);
+
+  AtomicFileWriter(AtomicFileWriter&& other) noexcept;
+  AtomicFileWriter& operator=(AtomicFileWriter&& other) noexcept;
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  ~AtomicFileWriter();
+
+  // Writes `bytes` after those appended before. After a failure later
+  // calls do nothing: Commit reports the first failure.
+  void Append(std::string_view bytes);
+  // Flushes the file to disk and puts it in place. REQUIRES: called at
+  // most once; the writer is done after it, whatever it returns.
+  Status Commit();
+
+ private:
+  AtomicFileWriter(std::string path, std::string target, std::string temp,
+                   int fd, mode_t mode);
+  void Discard();
+
+  std::string path_;    // as given, for messages
+  std::string target_;  // what is replaced: path_, or a link's target
+  std::string temp_;    // empty when writing through to a special file
+  int fd_ = -1;
+  mode_t mode_ = 0644;
+  int error_ = 0;  // errno of the first failed write
+  uint64_t written_ = 0;
+  uint64_t flushed_ = 0;  // writeback started up to here (regular files)
+};
 
 }  // namespace biimaps
 

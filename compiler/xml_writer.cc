@@ -46,12 +46,34 @@ class NumberText {
 // XMLPrinter indents by four spaces; plans in this project use two. The
 // output goes straight into a std::string: XMLPrinter's own buffer grows
 // by copying itself, which for a large plan costs more than the printing.
+//
+// With a sink the text is handed on in pieces of about kPieceBytes: a
+// buffer that small is reused while it is still in the cache, where
+// holding the whole text (370 MB at a million goals) touched as much
+// fresh memory again, which on this machine costs more per byte the
+// more of it a process takes (docs/performance.md, "Decompile's growth").
 class Printer : public tinyxml2::XMLPrinter {
  public:
+  using Sink = std::function<void(std::string_view)>;
+  static constexpr size_t kPieceBytes = size_t{256} << 10;
+
   Printer() : tinyxml2::XMLPrinter(nullptr, false, 0) {}
   void Reserve(size_t bytes) {
     out_.reserve(bytes);
     AdviseHugePages(out_.data(), out_.capacity());
+  }
+  void SetSink(const Sink* sink) {
+    sink_ = sink;
+    out_.reserve(2 * kPieceBytes);
+  }
+  // Hands the text so far to the sink once there is a piece of it.
+  void MaybeFlush() {
+    if (sink_ != nullptr && out_.size() >= kPieceBytes) Flush();
+  }
+  void Flush() {
+    if (sink_ == nullptr || out_.empty()) return;
+    (*sink_)(out_);
+    out_.clear();
   }
   std::string Take() { return std::move(out_); }
 
@@ -92,6 +114,7 @@ class Printer : public tinyxml2::XMLPrinter {
 
  private:
   std::string out_;
+  const Sink* sink_ = nullptr;
 };
 
 constexpr const char* kOpNames[] = {"eq", "ne", "lt", "le", "gt", "ge"};
@@ -99,7 +122,10 @@ constexpr const char* kOpNames[] = {"eq", "ne", "lt", "le", "gt", "ge"};
 class XmlWriter {
  public:
   explicit XmlWriter(const Plan& plan) : plan_(plan) {}
+  // The whole text, as one string.
   std::string Run(std::string_view comment);
+  // The whole text, to `sink` in pieces.
+  void Run(std::string_view comment, const Printer::Sink& sink);
 
  private:
   // XMLPrinter wants NUL-terminated values: std::strings and literals as
@@ -133,6 +159,7 @@ class XmlWriter {
     }
     Attr("z", v.z);
   }
+  void Document(std::string_view comment);
   void GeoOrigin();
   void Definitions();
   void World();
@@ -169,6 +196,17 @@ std::string XmlWriter::Run(std::string_view comment) {
   size_t names = plan_.name.size();
   for (const Goal& g : plan_.goals) names += g.name.size();
   p_.Reserve(4096 + 512 * plan_.goals.size() + 2 * names);
+  Document(comment);
+  return p_.Take();
+}
+
+void XmlWriter::Run(std::string_view comment, const Printer::Sink& sink) {
+  p_.SetSink(&sink);
+  Document(comment);
+  p_.Flush();
+}
+
+void XmlWriter::Document(std::string_view comment) {
   p_.PushDeclaration(R"(xml version="1.0" encoding="UTF-8")");
   if (!comment.empty()) p_.PushComment(fmt::format(" {} ", comment).c_str());
   p_.OpenElement("plan");
@@ -188,7 +226,6 @@ std::string XmlWriter::Run(std::string_view comment) {
   }
   if (!plan_.goals.empty()) Goals(0);
   p_.CloseElement();
-  return p_.Take();
 }
 
 void XmlWriter::GeoOrigin() {
@@ -282,6 +319,7 @@ void XmlWriter::Goals(GoalIndex root) {
 }
 
 void XmlWriter::OpenGoal(GoalIndex i) {
+  p_.MaybeFlush();
   const Goal& g = plan_.goals[i];
   p_.OpenElement("goal");
   Attr("name", g.name);
@@ -507,6 +545,11 @@ std::string XmlNumber(double value) { return NumberText(value).c_str(); }
 
 std::string WritePlanXml(const Plan& plan, std::string_view comment) {
   return XmlWriter(plan).Run(comment);
+}
+
+void WritePlanXml(const Plan& plan, std::string_view comment,
+                  const std::function<void(std::string_view)>& sink) {
+  XmlWriter(plan).Run(comment, sink);
 }
 
 }  // namespace biimaps

@@ -13,6 +13,7 @@
 #ifndef BIIMAPS_COMPILER_XML_WRITER_H_
 #define BIIMAPS_COMPILER_XML_WRITER_H_
 
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -25,6 +26,12 @@ namespace biimaps {
 // unresolved references (kNone) writes them as empty refs, which the
 // front end will then report.
 std::string WritePlanXml(const Plan& plan, std::string_view comment = {});
+
+// The same bytes handed to `sink` in order, in pieces of a few hundred
+// kilobytes (the last may be shorter; none is empty), so that a large
+// plan's XML is never held whole: `decompile` streams it to its output.
+void WritePlanXml(const Plan& plan, std::string_view comment,
+                  const std::function<void(std::string_view)>& sink);
 
 // A double as xs:double text: shortest round-trip form, or INF/-INF/NaN.
 std::string XmlNumber(double value);

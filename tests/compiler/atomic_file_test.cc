@@ -71,5 +71,73 @@ TEST_F(AtomicFileTest, MissingDirectoryIsAnError) {
   EXPECT_THAT(error.message(), HasSubstr("No such file or directory"));
 }
 
+TEST_F(AtomicFileTest, WriterInPiecesGivesTheSameFile) {
+  fs::path out = dir_ / "out.xml";
+  ASSERT_TRUE(WriteFileAtomically(out.string(), "earlier").ok());
+  StatusOr<AtomicFileWriter> writer = AtomicFileWriter::Open(out.string());
+  ASSERT_TRUE(writer.ok()) << writer.status().message();
+  // Enough pieces to pass the writer's writeback step (8 MiB) twice.
+  const std::string piece(size_t{3} << 20, 'x');
+  std::string expected;
+  for (int i = 0; i < 7; ++i) {
+    writer->Append(piece);
+    writer->Append(std::to_string(i));
+    expected += piece + std::to_string(i);
+  }
+  // Nothing changes at the path before Commit.
+  EXPECT_EQ(ReadFile(out), "earlier");
+  ASSERT_TRUE(writer->Commit().ok());
+  EXPECT_EQ(ReadFile(out), expected);
+  EXPECT_EQ(fs::status(out).permissions() & fs::perms::all,
+            fs::perms(0644) & fs::perms::all);
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
+TEST_F(AtomicFileTest, WriterDroppedWithoutCommitLeavesTheEarlierFile) {
+  fs::path out = dir_ / "out.xml";
+  ASSERT_TRUE(WriteFileAtomically(out.string(), "earlier").ok());
+  {
+    StatusOr<AtomicFileWriter> writer = AtomicFileWriter::Open(out.string());
+    ASSERT_TRUE(writer.ok());
+    writer->Append("half of a new file");
+    // A move leaves one owner of the temporary file.
+    AtomicFileWriter moved = std::move(*writer);
+    moved.Append(" and more");
+  }
+  EXPECT_EQ(ReadFile(out), "earlier");
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
+TEST_F(AtomicFileTest, WriterFailsAsTheWholeWriteDoes) {
+  StatusOr<AtomicFileWriter> missing =
+      AtomicFileWriter::Open((dir_ / "no" / "such" / "file").string());
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.status().code(), StatusCode::kIoError);
+  EXPECT_THAT(missing.status().message(),
+              HasSubstr("No such file or directory"));
+  // The rename fails (a directory is in the way): the temporary file goes.
+  fs::path blocked = dir_ / "blocked";
+  fs::create_directories(blocked / "child");
+  StatusOr<AtomicFileWriter> writer = AtomicFileWriter::Open(blocked.string());
+  ASSERT_TRUE(writer.ok());
+  writer->Append("new");
+  Status error = writer->Commit();
+  ASSERT_FALSE(error.ok());
+  EXPECT_THAT(error.message(),
+              HasSubstr("cannot write '" + blocked.string() + "'"));
+  EXPECT_EQ(
+      std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+}
+
+TEST_F(AtomicFileTest, WriterWritesThroughToADevice) {
+  StatusOr<AtomicFileWriter> writer = AtomicFileWriter::Open("/dev/null");
+  ASSERT_TRUE(writer.ok()) << writer.status().message();
+  writer->Append("into the device");
+  EXPECT_TRUE(writer->Commit().ok());
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+}
+
 }  // namespace
 }  // namespace biimaps

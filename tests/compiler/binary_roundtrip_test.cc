@@ -46,6 +46,13 @@ void CheckRoundTrip(const Plan& plan, bool strip) {
   EXPECT_EQ(PlanFingerprint(*read), first->fingerprint);
 
   std::string xml = WritePlanXml(*read);
+  // Streamed, the same bytes (decompile writes them so).
+  std::string streamed;
+  WritePlanXml(*read, {}, [&streamed](std::string_view piece) {
+    EXPECT_FALSE(piece.empty());
+    streamed += piece;
+  });
+  EXPECT_EQ(streamed, xml);
   DiagnosticList parse_diags;
   std::optional<Plan> reparsed = ParseCleanPlan(xml, parse_diags);
   ASSERT_TRUE(reparsed) << xml << "\n"

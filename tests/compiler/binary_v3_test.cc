@@ -378,6 +378,28 @@ std::string GeneratedXml(uint64_t seed, int groups) {
   return x + "</goal>\n</plan>\n";
 }
 
+// A plan whose XML is several pieces long comes out of the streaming
+// writer in pieces that are, joined, exactly the whole text.
+TEST(XmlWriter, StreamedPiecesAreTheWholeText) {
+  DiagnosticList list;
+  std::optional<Plan> plan =
+      testing::ParseCleanPlan(GeneratedXml(7, 150), list);
+  ASSERT_TRUE(plan);
+  const std::string whole = WritePlanXml(*plan, "a comment");
+  ASSERT_GT(whole.size(), size_t{512} << 10);
+  std::vector<std::string> pieces;
+  WritePlanXml(*plan, "a comment", [&pieces](std::string_view piece) {
+    pieces.emplace_back(piece);
+  });
+  ASSERT_GE(pieces.size(), 2U);
+  std::string joined;
+  for (const std::string& piece : pieces) {
+    EXPECT_FALSE(piece.empty());
+    joined += piece;
+  }
+  EXPECT_EQ(joined, whole);
+}
+
 // The form bit of section `tag` (1: modelled).
 bool Modelled(const std::string& bytes, bpl::Tag tag) {
   DiagnosticList list;
