@@ -45,9 +45,6 @@ std::string Target(const std::string& path) {
   return target;
 }
 
-// How much is appended between two starts of writeback (below).
-constexpr uint64_t kWritebackBytes = uint64_t{8} << 20;
-
 }  // namespace
 
 AtomicFileWriter::AtomicFileWriter(std::string path, std::string target,
@@ -64,9 +61,7 @@ AtomicFileWriter::AtomicFileWriter(AtomicFileWriter&& other) noexcept
       temp_(std::move(other.temp_)),
       fd_(std::exchange(other.fd_, -1)),
       mode_(other.mode_),
-      error_(other.error_),
-      written_(other.written_),
-      flushed_(other.flushed_) {}
+      error_(other.error_) {}
 
 AtomicFileWriter& AtomicFileWriter::operator=(
     AtomicFileWriter&& other) noexcept {
@@ -78,8 +73,6 @@ AtomicFileWriter& AtomicFileWriter::operator=(
     fd_ = std::exchange(other.fd_, -1);
     mode_ = other.mode_;
     error_ = other.error_;
-    written_ = other.written_;
-    flushed_ = other.flushed_;
   }
   return *this;
 }
@@ -113,19 +106,6 @@ StatusOr<AtomicFileWriter> AtomicFileWriter::Open(const std::string& path,
 void AtomicFileWriter::Append(std::string_view bytes) {
   if (fd_ < 0 || error_ != 0) return;
   error_ = WriteAll(fd_, bytes);
-  written_ += bytes.size();
-  // Start the disk writes of what is appended while the rest is still
-  // being made, so that Commit's fsync has little left to wait for: on a
-  // file of hundreds of megabytes that wait was a tenth of `decompile`'s
-  // wall time. Only a hint; fsync remains what makes the bytes durable.
-#if defined(SYNC_FILE_RANGE_WRITE)
-  if (error_ == 0 && !temp_.empty() && written_ - flushed_ >= kWritebackBytes) {
-    (void)::sync_file_range(fd_, static_cast<off_t>(flushed_),
-                            static_cast<off_t>(written_ - flushed_),
-                            SYNC_FILE_RANGE_WRITE);
-    flushed_ = written_;
-  }
-#endif
 }
 
 Status AtomicFileWriter::Commit() {

@@ -7,7 +7,6 @@
 
 #include <sys/types.h>
 
-#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -71,8 +70,6 @@ class AtomicFileWriter {
   int fd_ = -1;
   mode_t mode_ = 0644;
   int error_ = 0;  // errno of the first failed write
-  uint64_t written_ = 0;
-  uint64_t flushed_ = 0;  // writeback started up to here (regular files)
 };
 
 }  // namespace biimaps
