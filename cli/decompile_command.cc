@@ -38,8 +38,8 @@ int RunDecompile(const DecompileCommandOptions& options, const Io& io) {
       file->info->has_names ? ""
                             : "; names were stripped, these are generated");
   // The XML is streamed in pieces, never held whole (compiler/xml_writer.h):
-  // at a million goals it is 370 MB (docs/performance.md, "Decompile's
-  // growth").
+  // at a million goals it is 370 MB (docs/performance.md, "Against the
+  // targets", on decompile's growth).
   if (options.output.empty()) {
     WritePlanXml(*file->plan, comment, [&io](std::string_view piece) {
       io.out.write(piece.data(), static_cast<std::streamsize>(piece.size()));

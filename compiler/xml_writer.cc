@@ -51,7 +51,8 @@ class NumberText {
 // buffer that small is reused while it is still in the cache, where
 // holding the whole text (370 MB at a million goals) touched as much
 // fresh memory again, which on this machine costs more per byte the
-// more of it a process takes (docs/performance.md, "Decompile's growth").
+// more of it a process takes (docs/performance.md, "Against the targets",
+// on decompile's growth).
 class Printer : public tinyxml2::XMLPrinter {
  public:
   using Sink = std::function<void(std::string_view)>;
