@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "compiler/byte_hash.h"
 #include "compiler/status.h"
 
 namespace biimaps {
@@ -17,9 +18,13 @@ namespace biimaps {
 // set, `out` empty, nothing read past the limit; a regular file is refused
 // before its first byte is read: that is not a failure, the status is ok).
 // Returns kIoError ("cannot open 'x.xml': No such file or directory") when
-// the file cannot be read.
+// the file cannot be read. `hash`, if set, is fed every byte that ends up
+// in `out`, in order, as it is read (in pieces of 1 MiB or less, while
+// they are in the cache); when too_large is set, what it was fed means
+// nothing.
 Status ReadFileBytes(const std::string& path, uint64_t max_bytes,
-                     std::string& out, bool& too_large);
+                     std::string& out, bool& too_large,
+                     ByteHasher* hash = nullptr);
 
 }  // namespace biimaps
 

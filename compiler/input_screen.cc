@@ -231,14 +231,15 @@ bool PrecheckDocument(std::string_view xml, const std::string& file,
   return true;
 }
 
-bool CheckUtf8(std::string_view xml, bool transcoded,
-               const PositionMap& positions, const std::string& file,
+bool CheckUtf8(std::string_view xml, bool transcoded, const std::string& file,
                DiagnosticSink& sink) {
   if (transcoded || !DeclaresUtf8(xml)) return true;
   std::optional<BadUtf8> bad = FindBadUtf8(xml);
   if (!bad) return true;
   sink.Report(MakeDiagnostic<Code::kXmlNotWellFormed>(
-      file, positions.LocOf(bad->offset),
+      // Every byte before it is valid UTF-8, which LocOfOffset reads
+      // exactly.
+      file, LocOfOffset(xml, bad->offset),
       fmt::format("invalid UTF-8: {} does not encode a character",
                   bad->bytes)));
   return false;

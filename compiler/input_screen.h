@@ -59,9 +59,10 @@ void AppendUtf16AsUtf8(const char16_t* s, size_t n, std::string& out);
 
 // xerces reports broken UTF-8 where its decode buffer ends, often lines
 // away; this finds it first and reports it where it is. False when it
-// reported. `transcoded`: the document was UTF-16, now UTF-8.
+// reported. `transcoded`: the document was UTF-16, now UTF-8. One pass
+// over the text; the location of a bad byte (as PositionMap::LocOf gives
+// it) is found by a second walk up to it, so no line table is needed.
 [[nodiscard]] bool CheckUtf8(std::string_view xml, bool transcoded,
-                             const PositionMap& positions,
                              const std::string& file, DiagnosticSink& sink);
 
 }  // namespace biimaps

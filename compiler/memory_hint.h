@@ -43,10 +43,10 @@ inline void AdviseHugePages(const void* data, size_t bytes) {
 
 // Gives the whole 2 MiB-aligned blocks inside [data, data + bytes) back to
 // the system (madvise MADV_DONTNEED) and returns the offset from `data`
-// where the first block not given back begins (data + bytes when none
-// was). The contents there are gone: the memory reads as zeros from then
-// on, so only for a buffer whose owner will not read that part again.
-// Elsewhere than Linux, gives nothing back and returns 0.
+// just past the last block given back (0 when none was). The contents there are
+// gone: the memory reads as zeros from then on, so only for a buffer whose
+// owner will not read that part again. Elsewhere than Linux, gives nothing back
+// and returns 0.
 inline size_t ReleaseWholeBlocks(const void* data, size_t bytes) {
 #if defined(__linux__) && defined(MADV_DONTNEED)
   constexpr size_t kBlock = size_t{2} << 20;

@@ -21,11 +21,15 @@ bool IsAscii(const char* p, size_t n) {
 
 }  // namespace
 
-PositionMap::PositionMap(std::string_view text) : text_(text) {
+bool PositionMap::Usable(std::string_view text) {
   // Byte arithmetic only holds for UTF-8 (or ASCII) documents.
-  utf8_ = !(text.size() >= 2 && ((text[0] == '\xFE' && text[1] == '\xFF') ||
-                                 (text[0] == '\xFF' && text[1] == '\xFE') ||
-                                 text[0] == '\0' || text[1] == '\0'));
+  return !(text.size() >= 2 && ((text[0] == '\xFE' && text[1] == '\xFF') ||
+                                (text[0] == '\xFF' && text[1] == '\xFE') ||
+                                text[0] == '\0' || text[1] == '\0'));
+}
+
+PositionMap::PositionMap(std::string_view text)
+    : text_(text), utf8_(Usable(text)) {
   const char* data = text.data();
   const size_t size = text.size();
   const bool has_cr = size > 0 && std::memchr(data, '\r', size) != nullptr;
@@ -46,6 +50,61 @@ PositionMap::PositionMap(std::string_view text) : text_(text) {
     pos = eol + 1;
     if (data[eol] == '\r' && pos < size && data[pos] == '\n') ++pos;
   }
+}
+
+void LineTracker::Walk(Position& at, size_t offset) const {
+  constexpr uint64_t kOnes = 0x0101010101010101ULL;
+  constexpr uint64_t kHigh = 0x8080808080808080ULL;
+  // Nonzero when some byte of `w` is b.
+  const auto has = [](uint64_t w, unsigned char b) {
+    const uint64_t x = w ^ (kOnes * b);
+    return (x - kOnes) & ~x & kHigh;
+  };
+  const auto* p = reinterpret_cast<const unsigned char*>(text_.data());
+  size_t i = at.offset;
+  uint32_t line = at.loc.line;
+  uint32_t column = at.loc.column;
+  while (i < offset) {
+    // Eight ASCII bytes that end no line: eight columns.
+    if (offset - i >= 8) {
+      uint64_t word = 0;
+      std::memcpy(&word, p + i, 8);
+      if (((word & kHigh) | has(word, '\n') | has(word, '\r')) == 0) {
+        column += 8;
+        i += 8;
+        continue;
+      }
+    }
+    const unsigned char c = p[i];
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else if (c == '\r') {
+      // A CR before an LF is a column of its line, as PositionMap counts
+      // it; the LF ends the line.
+      if (i + 1 < text_.size() && p[i + 1] == '\n') {
+        ++column;
+      } else {
+        ++line;
+        column = 1;
+      }
+    } else if (c < 0x80) {
+      ++column;
+    } else if ((c & 0xC0) != 0x80) {
+      // A sequence's first byte: its UTF-16 units (two for four bytes);
+      // the bytes that continue it add none.
+      column += c >= 0xF0 && c < 0xF8 ? 2 : 1;
+    }
+    ++i;
+  }
+  at.offset = i;
+  at.loc = SourceLoc{line, column};
+}
+
+SourceLoc LocOfOffset(std::string_view text, size_t offset) {
+  LineTracker lines(text);
+  lines.AdvanceTo(offset);
+  return lines.loc();
 }
 
 size_t FindAttribute(std::string_view tag, std::string_view name) {

@@ -3,7 +3,8 @@
 // (line, UTF-16 column) just past a start tag; diagnostics want the tag's
 // '<' and its attributes. PositionMap maps between those positions and
 // byte offsets; TagSite is the ElementSite (compiler/plan_builder.h) of
-// one start tag, built from either xerces' position or ScanXml's offsets.
+// one start tag, from xerces' position. LineTracker and ScannedTagSite
+// give the same locations for ScanXml's offsets, reading forward only.
 // Internal to the front end (compiler/xml_frontend.cc,
 // compiler/xerces_reader.cc).
 #ifndef BIIMAPS_COMPILER_POSITION_MAP_H_
@@ -32,6 +33,9 @@ class PositionMap {
   // map.
   explicit PositionMap(std::string_view text);
 
+  // Whether byte arithmetic holds for `text`: not UTF-16 or UTF-32 by its
+  // first two bytes. What usable() says of a map of `text`.
+  [[nodiscard]] static bool Usable(std::string_view text);
   [[nodiscard]] bool usable() const { return utf8_; }
   [[nodiscard]] std::string_view text() const { return text_; }
 
@@ -146,6 +150,51 @@ class PositionMap {
   size_t offset_ = 0;
 };
 
+// The locations PositionMap::LocOf gives, for offsets met in increasing
+// order, with no line table and without reading the text before the last
+// offset moved to: the build that gives back the bytes behind its scan
+// uses it (compiler/xml_frontend.cc). It keeps the line and column of
+// where it is and counts on from there (LF, CRLF and lone CR end a line;
+// columns in UTF-16 units). Exact on valid UTF-8, which is all it is given
+// (CheckUtf8 runs first); on other bytes it still reads only inside the
+// text.
+class LineTracker {
+ public:
+  // `text` must outlive the tracker.
+  explicit LineTracker(std::string_view text) : text_(text) {}
+
+  // Moves to `offset` (clamped to the text), at or after where it is.
+  void AdvanceTo(size_t offset) {
+    offset = std::min(offset, text_.size());
+    if (offset > at_.offset) Walk(at_, offset);
+  }
+  // The location of where it is.
+  [[nodiscard]] SourceLoc loc() const { return at_.loc; }
+  // The location of `offset`, at or after where it is (an earlier one
+  // gives where it is), found by reading the text in between.
+  [[nodiscard]] SourceLoc LocOf(size_t offset) const {
+    Position at = at_;
+    Walk(at, std::min(offset, text_.size()));
+    return at.loc;
+  }
+
+ private:
+  struct Position {
+    size_t offset = 0;
+    SourceLoc loc{1, 1};
+  };
+  // Moves `at` forward to `offset`.
+  void Walk(Position& at, size_t offset) const;
+
+  std::string_view text_;
+  Position at_;
+};
+
+// The location of `offset` in `text`, as PositionMap::LocOf gives it on
+// valid UTF-8, by one walk from the start: for the one location of a
+// check that reads the whole text (CheckUtf8), without a line table.
+[[nodiscard]] SourceLoc LocOfOffset(std::string_view text, size_t offset);
+
 // Finds the start of attribute `name` in the start-tag text `tag`
 // ("<goal name='a' id='3'>"); npos when absent.
 size_t FindAttribute(std::string_view tag, std::string_view name);
@@ -171,17 +220,6 @@ class TagSite : public ElementSite {
     loc_ = Locate(lt);
   }
 
-  // The start tag at [tag_begin, tag_end) of the text, as ScanXml
-  // reports it: the same sites as xerces' position just past its '>'.
-  TagSite(PositionMap& positions, size_t tag_begin, size_t tag_end)
-      : positions_(positions) {
-    end_offset_ = tag_end;
-    end_ = positions.LocOf(tag_end);
-    tag_ = positions.text().substr(tag_begin, tag_end - tag_begin);
-    tag_offset_ = tag_begin;
-    loc_ = Locate(tag_begin);
-  }
-
   [[nodiscard]] SourceLoc loc() const override { return loc_; }
 
   [[nodiscard]] SourceLoc AttributeLoc(std::string_view name) const override {
@@ -201,6 +239,34 @@ class TagSite : public ElementSite {
   size_t end_offset_ = 0;
   size_t tag_offset_ = 0;
   std::string_view tag_;
+};
+
+// The ElementSite of a start tag that ScanXml reports at [tag_begin,
+// tag_end) of the text, with `lines` moved to tag_begin: the same sites
+// as TagSite gives from xerces' position just past its '>'. It reads the
+// text only inside the tag.
+class ScannedTagSite : public ElementSite {
+ public:
+  ScannedTagSite(const LineTracker& lines, std::string_view text,
+                 size_t tag_begin, size_t tag_end)
+      : lines_(lines),
+        tag_(text.substr(tag_begin, tag_end - tag_begin)),
+        tag_offset_(tag_begin),
+        loc_(lines.loc()) {}
+
+  [[nodiscard]] SourceLoc loc() const override { return loc_; }
+
+  [[nodiscard]] SourceLoc AttributeLoc(std::string_view name) const override {
+    size_t at = FindAttribute(tag_, name);
+    if (at == std::string_view::npos) return loc_;
+    return lines_.LocOf(tag_offset_ + at);
+  }
+
+ private:
+  const LineTracker& lines_;
+  std::string_view tag_;
+  size_t tag_offset_;
+  SourceLoc loc_;
 };
 
 }  // namespace biimaps

@@ -1,7 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "compiler/xerces_reader.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <mutex>
 #include <vector>
 #include <xercesc/framework/MemBufInputSource.hpp>
@@ -15,7 +21,7 @@
 #include <xercesc/sax2/DefaultHandler.hpp>
 #include <xercesc/sax2/SAX2XMLReader.hpp>
 #include <xercesc/sax2/XMLReaderFactory.hpp>
-#include <xercesc/util/BinMemInputStream.hpp>
+#include <xercesc/util/BinInputStream.hpp>
 #include <xercesc/util/OutOfMemoryException.hpp>
 #include <xercesc/util/PlatformUtils.hpp>
 #include <xercesc/util/SecurityManager.hpp>
@@ -535,52 +541,98 @@ bool XercesReader::Run(std::string_view xml, bool transcoded,
 
 namespace {
 
-// xerces' memory stream over the document, in place, saying after every
-// read how far it has got (ReadProgress).
-class ProgressStream : public xc::BinMemInputStream {
+// The file behind a FileStream: read 1 MiB at a time with pread into a
+// buffer of its own, every byte read hashed while it is in the cache.
+class FileFeed {
  public:
-  ProgressStream(std::string_view xml, ReadProgress& progress)
-      : BinMemInputStream(reinterpret_cast<const XMLByte*>(xml.data()),
-                          xml.size(), BufOpt_Reference),
-        progress_(progress) {}
+  FileFeed(int fd, uint64_t max_bytes)
+      : fd_(fd), max_bytes_(max_bytes), buffer_(kPiece) {}
+
+  // Up to `max` bytes of the file, after those given before; 0 at its end
+  // (or on a failure, or past max_bytes: failed() then says so).
+  size_t Read(unsigned char* to, size_t max) {
+    if (next_ == end_ && !Fill()) return 0;
+    const size_t n = std::min(max, end_ - next_);
+    std::memcpy(to, buffer_.data() + next_, n);
+    next_ += n;
+    return n;
+  }
+  // Reads and hashes what is left of the file, unparsed.
+  void Drain() {
+    while (Fill()) {
+    }
+  }
+  [[nodiscard]] uint64_t position() const { return offset_ - (end_ - next_); }
+  [[nodiscard]] bool failed() const { return failed_; }
+  [[nodiscard]] ByteDigest digest() const { return hasher_.Digest(); }
+
+ private:
+  static constexpr size_t kPiece = size_t{1} << 20;
+
+  // The next piece into the buffer; false at the end of the file.
+  bool Fill() {
+    if (failed_) return false;
+    ssize_t got = 0;
+    do {
+      got = ::pread(fd_, buffer_.data(), buffer_.size(),
+                    static_cast<off_t>(offset_));
+    } while (got < 0 && errno == EINTR);
+    if (got <= 0) {
+      if (got < 0) failed_ = true;
+      return false;
+    }
+    const auto n = static_cast<size_t>(got);
+    hasher_.Update(buffer_.data(), n);
+    offset_ += n;
+    if (offset_ > max_bytes_) {
+      failed_ = true;
+      return false;
+    }
+    next_ = 0;
+    end_ = n;
+    return true;
+  }
+
+  int fd_;
+  uint64_t max_bytes_;
+  std::vector<unsigned char> buffer_;
+  size_t next_ = 0;  // buffer_[next_, end_) not yet given
+  size_t end_ = 0;
+  uint64_t offset_ = 0;  // of the file, read so far
+  bool failed_ = false;
+  ByteHasher hasher_;
+};
+
+// xerces' input stream over a FileFeed, which outlives it.
+class FileStream : public xc::BinInputStream {
+ public:
+  explicit FileStream(FileFeed& feed) : feed_(feed) {}
+  [[nodiscard]] XMLFilePos curPos() const override { return feed_.position(); }
   XMLSize_t readBytes(XMLByte* to, XMLSize_t max) override {
-    const XMLSize_t got = BinMemInputStream::readBytes(to, max);
-    progress_.ReadUpTo(static_cast<size_t>(curPos()));
-    return got;
+    return feed_.Read(to, max);
   }
+  [[nodiscard]] const XMLCh* getContentType() const override { return nullptr; }
 
  private:
-  ReadProgress& progress_;
+  FileFeed& feed_;
 };
 
-// MemBufInputSource's "plan", with a ProgressStream.
-class ProgressSource : public xc::InputSource {
+// The source "plan" that xerces reads through a FileStream.
+class FileSource : public xc::InputSource {
  public:
-  ProgressSource(std::string_view xml, ReadProgress& progress)
-      : InputSource("plan"), xml_(xml), progress_(progress) {}
+  explicit FileSource(FileFeed& feed) : InputSource("plan"), feed_(feed) {}
   [[nodiscard]] xc::BinInputStream* makeStream() const override {
-    return new ProgressStream(xml_, progress_);
+    return new FileStream(feed_);
   }
 
  private:
-  std::string_view xml_;
-  ReadProgress& progress_;
+  FileFeed& feed_;
 };
 
-}  // namespace
-
-SchemaVerdict ValidateOnly(std::string_view xml, std::string_view xsd,
-                           uint64_t max_file_bytes,
-                           const std::atomic<bool>* cancel,
-                           ReadProgress* progress) {
-  // What the reference parse would report before xerces, or treats
-  // specially (UTF-16), is left to it: "no".
-  if (xsd.empty() || xml.size() > max_file_bytes ||
-      xml.find_first_not_of(" \t\r\n") == std::string_view::npos ||
-      FindDoctype(xml) || HasUtf16Bom(xml)) {
-    return SchemaVerdict::kInvalid;
-  }
-  EnsureXercesInitialized();
+// The validating parse of ValidateOnly and ValidateFile, from `source`.
+// xerces is initialized (the source needs it too).
+SchemaVerdict Validate(xc::InputSource& source, std::string_view xsd,
+                       const std::atomic<bool>* cancel) {
   ValidityHandler handler;
   xc::SecurityManager security;
   try {
@@ -588,18 +640,8 @@ SchemaVerdict ValidateOnly(std::string_view xml, std::string_view xsd,
     if (pool == nullptr) return SchemaVerdict::kInvalid;
     auto reader = MakeReader(handler, security, /*validate=*/true, pool,
                              /*content=*/false);
-    std::unique_ptr<xc::InputSource> source;
-    if (progress != nullptr) {
-      source = std::make_unique<ProgressSource>(xml, *progress);
-    } else {
-      auto memory = std::make_unique<xc::MemBufInputSource>(
-          reinterpret_cast<const XMLByte*>(xml.data()), xml.size(), "plan",
-          false);
-      memory->setCopyBufToStream(false);
-      source = std::move(memory);
-    }
     xc::XMLPScanToken token;
-    bool more = reader->parseFirst(*source, token);
+    bool more = reader->parseFirst(source, token);
     if (SawDoctype(*reader)) return SchemaVerdict::kInvalid;
     while (more) {
       if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) {
@@ -614,6 +656,57 @@ SchemaVerdict ValidateOnly(std::string_view xml, std::string_view xsd,
     return SchemaVerdict::kInvalid;
   }
   return handler.failed() ? SchemaVerdict::kInvalid : SchemaVerdict::kValid;
+}
+
+}  // namespace
+
+bool ValidatorReads(std::string_view xml, uint64_t max_file_bytes) {
+  return xml.size() <= max_file_bytes && !HasUtf16Bom(xml) &&
+         xml.find_first_not_of(" \t\r\n") != std::string_view::npos &&
+         !FindDoctype(xml);
+}
+
+SchemaVerdict ValidateOnly(std::string_view xml, std::string_view xsd,
+                           uint64_t max_file_bytes,
+                           const std::atomic<bool>* cancel) {
+  // What the reference parse would report before xerces, or treats
+  // specially (UTF-16), is left to it: "no".
+  if (xsd.empty() || !ValidatorReads(xml, max_file_bytes)) {
+    return SchemaVerdict::kInvalid;
+  }
+  // Before any xerces object: a source transcodes its name.
+  EnsureXercesInitialized();
+  xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
+                               xml.size(), "plan", false);
+  source.setCopyBufToStream(false);
+  return Validate(source, xsd, cancel);
+}
+
+SchemaVerdict ValidateFile(const std::string& path, std::string_view xsd,
+                           uint64_t max_file_bytes,
+                           const std::atomic<bool>* cancel, ByteDigest& fed) {
+  fed = ByteDigest{};
+  if (xsd.empty()) return SchemaVerdict::kInvalid;
+  EnsureXercesInitialized();  // before FileSource, which transcodes its name
+  // Not blocking: what is at `path` now may be a FIFO with no writer.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return SchemaVerdict::kInvalid;
+  struct stat st {};
+  SchemaVerdict verdict = SchemaVerdict::kInvalid;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    FileFeed feed(fd, max_file_bytes);
+    FileSource source(feed);
+    verdict = Validate(source, xsd, cancel);
+    // The verdict holds for the whole file only if xerces' bytes were
+    // all of it: what it left unread is hashed too.
+    if (verdict == SchemaVerdict::kValid) feed.Drain();
+    if (feed.failed() && verdict == SchemaVerdict::kValid) {
+      verdict = SchemaVerdict::kInvalid;
+    }
+    fed = feed.digest();
+  }
+  ::close(fd);
+  return verdict;
 }
 
 }  // namespace biimaps

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "compiler/byte_hash.h"
 #include "compiler/diagnostic.h"
 #include "compiler/position_map.h"
 #include "compiler/xml_document.h"
@@ -61,28 +62,41 @@ class XercesReader {
 
 enum class SchemaVerdict : uint8_t { kValid, kInvalid, kCancelled };
 
-// Told, as a validating parse goes, how far into its document xerces has
-// read: the bytes before `offset` are in xerces' own buffers by then, and
-// the parse never reads them from the document again. Called on the
-// validating thread, with offsets that only grow.
-class ReadProgress {
- public:
-  virtual ~ReadProgress() = default;
-  virtual void ReadUpTo(size_t offset) = 0;
-};
-
 // Whether `xml` is valid against `xsd`, by a parse that builds nothing and
 // ends at the first error. What the reference parse refuses before xerces
 // (over max_file_bytes, empty, a DOCTYPE) or reads specially (UTF-16) is
-// kInvalid. Read token by token (xerces' progressive parse), so that
-// *cancel, once set, ends it within one token with kCancelled: the caller
-// no longer needs the answer. `progress`, if set, hears how far xerces
-// has read. Thread-safe.
+// kInvalid (ValidatorReads). Read token by token (xerces' progressive
+// parse), so that *cancel, once set, ends it within one token with
+// kCancelled: the caller no longer needs the answer. Thread-safe.
 [[nodiscard]] SchemaVerdict ValidateOnly(std::string_view xml,
                                          std::string_view xsd,
                                          uint64_t max_file_bytes,
+                                         const std::atomic<bool>* cancel);
+
+// Whether ValidateOnly would give xerces `xml` at all: false for what the
+// reference parse refuses before xerces or reads specially (over
+// max_file_bytes, empty, a DOCTYPE, UTF-16), which ValidateOnly calls
+// kInvalid without a parse. Reads the prolog only (for a document in
+// UTF-16 or UTF-32 without a byte order mark, in a narrowed copy).
+[[nodiscard]] bool ValidatorReads(std::string_view xml,
+                                  uint64_t max_file_bytes);
+
+// ValidateOnly on the file at `path` as this call reads it: xerces reads
+// it through a stream of its own that pread()s it 1 MiB at a time (so the
+// file costs this parse no more than that in memory, whatever the
+// caller does with a copy it read before), and `fed` gets the count and
+// hash (compiler/byte_hash.h) of every byte read, to the end of the file
+// when the verdict is kValid. The verdict is about those bytes. It does
+// not screen them: the caller checks ValidatorReads on bytes it holds and
+// that it shows to be these by their digest. kInvalid also when the file
+// cannot be opened or read, is not a regular file, or holds more than
+// max_file_bytes (it reads no more than one piece past that).
+// Thread-safe.
+[[nodiscard]] SchemaVerdict ValidateFile(const std::string& path,
+                                         std::string_view xsd,
+                                         uint64_t max_file_bytes,
                                          const std::atomic<bool>* cancel,
-                                         ReadProgress* progress = nullptr);
+                                         ByteDigest& fed);
 
 }  // namespace biimaps
 

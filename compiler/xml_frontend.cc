@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "compiler/byte_hash.h"
 #include "compiler/file_io.h"
 #include "compiler/input_screen.h"
 #include "compiler/memory_hint.h"
@@ -22,11 +23,21 @@ namespace biimaps {
 namespace {
 
 // Feeds the builder from ScanXml, ending the scan once *cancel is set.
+// Locations come from a LineTracker, which, like the scan, reads forward
+// only. With `released` set, every whole 2 MiB block of the text before
+// the start tag at hand is given back to the system as the scan passes it
+// (compiler/memory_hint.h; *released then says whether any was): neither
+// the scan nor the builder reads behind that tag (compiler/xml_scan.h;
+// the builder copies what it keeps of a tag before the call returns).
 class ScanFeeder : public XmlScanHandler {
  public:
-  ScanFeeder(PositionMap& positions, PlanBuilder& builder,
-             const std::atomic<bool>* cancel)
-      : positions_(positions), builder_(builder), cancel_(cancel) {}
+  ScanFeeder(std::string_view xml, PlanBuilder& builder,
+             const std::atomic<bool>* cancel, bool* released)
+      : xml_(xml),
+        lines_(xml),
+        builder_(builder),
+        cancel_(cancel),
+        released_(released) {}
 
   bool StartElement(std::string_view name,
                     std::span<const XmlAttribute> attributes, size_t tag_begin,
@@ -34,16 +45,34 @@ class ScanFeeder : public XmlScanHandler {
     if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) {
       return false;
     }
-    TagSite site(positions_, tag_begin, tag_end);
+    lines_.AdvanceTo(tag_begin);
+    if (released_ != nullptr && tag_begin >= given_back_ + kBlock) {
+      GiveBack(tag_begin);
+    }
+    ScannedTagSite site(lines_, xml_, tag_begin, tag_end);
     return builder_.StartElement(name, attributes, site) !=
            PlanBuilder::Status::kStop;
   }
   void EndElement() override { builder_.EndElement(); }
 
  private:
-  PositionMap& positions_;
+  static constexpr size_t kBlock = size_t{2} << 20;
+
+  void GiveBack(size_t before) {
+    const size_t done =
+        ReleaseWholeBlocks(xml_.data() + given_back_, before - given_back_);
+    if (done > 0) {
+      given_back_ += done;
+      *released_ = true;
+    }
+  }
+
+  std::string_view xml_;
+  LineTracker lines_;
   PlanBuilder& builder_;
   const std::atomic<bool>* cancel_;
+  bool* released_;
+  size_t given_back_ = 0;  // xml_[0, given_back_) may be gone
 };
 
 bool HasCode(const DiagnosticList& list, Code code) {
@@ -90,7 +119,7 @@ std::optional<Plan> ParseUncapped(std::string_view xml, std::string file,
                                   const FrontEndOptions& options,
                                   DiagnosticSink& sink,
                                   const std::atomic<bool>* cancel,
-                                  bool accepted) {
+                                  bool accepted, bool* released) {
   if (!PrecheckDocument(xml, file, options.limits.max_file_bytes,
                         "a plan starts with a <plan> element", sink)) {
     return std::nullopt;
@@ -100,24 +129,25 @@ std::optional<Plan> ParseUncapped(std::string_view xml, std::string file,
   // declaration's "UTF-16" is not believed.
   std::optional<std::string> utf8 = Utf16ToUtf8(xml);
   if (utf8) xml = *utf8;
-  PositionMap positions(xml);
-  if (!CheckUtf8(xml, utf8.has_value(), positions, file, sink)) {
-    return std::nullopt;
-  }
+  if (!CheckUtf8(xml, utf8.has_value(), file, sink)) return std::nullopt;
   const bool validate = !options.schema_xsd.empty();
-  if (accepted && !validate && !utf8 && positions.usable()) {
+  if (accepted && !validate && !utf8 && PositionMap::Usable(xml)) {
     // Held until the scan is known to have read the whole document: what
     // it does not read, xerces reads from the start.
     DiagnosticList held;
     PlanBuilder builder(file, options.limits, held);
     builder.ReserveFor(xml.size());
-    ScanFeeder feeder(positions, builder, cancel);
+    ScanFeeder feeder(xml, builder, cancel, released);
     if (ScanXml(xml, feeder) != ScanStatus::kNotRead) {
       std::optional<Plan> plan = builder.Finish(!held.HasErrors());
       Replay(held, sink);
       return plan;
     }
+    // xerces would read from the start what is partly gone: not built,
+    // and the caller reads the file again (LoadPlanFileThen).
+    if (released != nullptr && *released) return std::nullopt;
   }
+  PositionMap positions(xml);
   XercesReader* reader_ptr = nullptr;
   CountingSink builder_sink(reader_ptr);
   PlanBuilder builder(file, options.limits, builder_sink);
@@ -140,14 +170,18 @@ std::optional<Plan> ParseUncapped(std::string_view xml, std::string file,
 // result) the schema's word that the document is valid, so a document
 // without the schema may be read with ScanXml. At most
 // limits.max_diagnostics are reported, the last with a note of the rest.
+// `released`, if set: `xml` is the caller's to give back, and the scan of
+// an accepted document gives back what it has read (*released then says
+// whether it did; if so, and the scan then cannot read the document,
+// nullopt and nothing reported: the caller must read it again).
 std::optional<Plan> ParseCancellable(std::string_view xml, std::string file,
                                      const FrontEndOptions& options,
                                      DiagnosticSink& sink,
                                      const std::atomic<bool>* cancel,
-                                     bool accepted) {
+                                     bool accepted, bool* released = nullptr) {
   CappedSink capped(sink, std::max<size_t>(options.limits.max_diagnostics, 1));
-  std::optional<Plan> plan =
-      ParseUncapped(xml, std::move(file), options, capped, cancel, accepted);
+  std::optional<Plan> plan = ParseUncapped(xml, std::move(file), options,
+                                           capped, cancel, accepted, released);
   capped.Finish();
   return plan;
 }
@@ -181,8 +215,8 @@ bool ParseValidatedXml(std::string_view xml, const std::string& file,
   EnsureXercesInitialized();
   std::optional<std::string> utf8 = Utf16ToUtf8(xml);
   if (utf8) xml = *utf8;
+  if (!CheckUtf8(xml, utf8.has_value(), file, sink)) return false;
   PositionMap positions(xml);
-  if (!CheckUtf8(xml, utf8.has_value(), positions, file, sink)) return false;
   XercesReader reader(file, positions, content, sink, /*validating=*/true,
                       /*cancel=*/nullptr);
   return reader.Run(xml, utf8.has_value(), xsd) && reader.errors() == 0;
@@ -197,14 +231,16 @@ namespace {
 
 // Reads `path` for LoadPlanFile and LoadPlanFileThen: the bytes, or the
 // result to return (a failed read, or nothing after a size BIM004).
+// `hash`, if set, hashes what is read (ReadFileBytes).
 std::optional<LoadResult> ReadPlanBytes(const std::string& path,
                                         const FrontEndOptions& options,
                                         DiagnosticSink& sink,
-                                        std::string& bytes) {
+                                        std::string& bytes,
+                                        ByteHasher* hash = nullptr) {
   LoadResult result;
   bool too_large = false;
-  result.status =
-      ReadFileBytes(path, options.limits.max_file_bytes, bytes, too_large);
+  result.status = ReadFileBytes(path, options.limits.max_file_bytes, bytes,
+                                too_large, hash);
   if (!result.status.ok()) return result;
   if (too_large) {
     sink.Report(MakeDiagnostic<Code::kLimitExceeded>(
@@ -214,10 +250,6 @@ std::optional<LoadResult> ReadPlanBytes(const std::string& path,
   }
   return std::nullopt;
 }
-
-}  // namespace
-
-namespace {
 
 using Then = std::function<void(const Plan&, DiagnosticSink&)>;
 
@@ -241,54 +273,33 @@ LoadResult ReferenceLoad(const std::string& bytes, const std::string& path,
   return result;
 }
 
-// What of the file's bytes neither reader needs any more, given back to
-// the system as the validator reads on: nothing while the build beside it
-// may still read them, then (Allow) every whole 2 MiB block the
-// validator has read past (compiler/memory_hint.h). The validator lags
-// the build, so the file then costs only what it has still to read
-// (docs/performance.md, "Memory").
-class PageReleaser : public ReadProgress {
- public:
-  explicit PageReleaser(const std::string& bytes) : bytes_(bytes) {}
-  void Allow() { allowed_.store(true, std::memory_order_release); }
-  void ReadUpTo(size_t offset) override {
-    if (offset < released_ + kStep ||
-        !allowed_.load(std::memory_order_acquire)) {
-      return;
-    }
-    const size_t done =
-        ReleaseWholeBlocks(bytes_.data() + released_, offset - released_);
-    if (done > 0) {
-      released_ += done;
-      released_any_.store(true, std::memory_order_relaxed);
-    }
-  }
-  // Whether some bytes are gone: the buffer must be read again to be
-  // read at all.
-  [[nodiscard]] bool released_any() const {
-    return released_any_.load(std::memory_order_relaxed);
-  }
-
- private:
-  static constexpr size_t kStep = size_t{2} << 20;
-  const std::string& bytes_;
-  std::atomic<bool> allowed_{false};
-  std::atomic<bool> released_any_{false};
-  size_t released_ = 0;  // the validator thread's own
-};
-
-// SchemaAccepts on a thread of its own from construction; on every way
-// out (an exception from the build, say memory, too) the thread is told to
-// stop first and then joined, so nothing waits for a validation whose
-// answer is no longer needed.
+// SchemaAccepts on a thread of its own from construction: of the file at
+// `path` as that thread reads it (ValidateFile), or, without a path, of
+// `bytes` (a pipe's, which cannot be read twice). What ValidateOnly would
+// refuse before a parse is screened on `bytes` first, here, before the
+// build beside it can give any of them back; with a path, the digest of
+// what the thread read then tells whether that screen was about the same
+// bytes. On every way out (an exception from the build, say memory, too)
+// the thread is told to stop first and then joined, so nothing waits for
+// a validation whose answer is no longer needed.
 class BackgroundValidator {
  public:
-  BackgroundValidator(const std::string& bytes, const FrontEndOptions& options)
-      : releaser_(bytes), thread_([this, &bytes, &options] {
+  BackgroundValidator(const std::string& bytes, const std::string* path,
+                      const FrontEndOptions& options)
+      : screened_(ValidatorReads(bytes, options.limits.max_file_bytes)),
+        thread_([this, &bytes, path, &options] {
           try {
-            SchemaVerdict verdict = ValidateOnly(bytes, options.schema_xsd,
-                                                 options.limits.max_file_bytes,
-                                                 &cancel_, &releaser_);
+            SchemaVerdict verdict = SchemaVerdict::kInvalid;
+            if (!screened_) {
+              // Left to the reference, as ValidateOnly leaves it.
+            } else if (path != nullptr) {
+              verdict =
+                  ValidateFile(*path, options.schema_xsd,
+                               options.limits.max_file_bytes, &cancel_, fed_);
+            } else {
+              verdict = ValidateOnly(bytes, options.schema_xsd,
+                                     options.limits.max_file_bytes, &cancel_);
+            }
             if (verdict == SchemaVerdict::kInvalid) invalid_ = true;
             if (verdict == SchemaVerdict::kCancelled) cancelled_ = true;
           } catch (...) {
@@ -311,18 +322,25 @@ class BackgroundValidator {
   void Join() { thread_.join(); }
   // After Join: whether Cancel stopped it before it finished.
   [[nodiscard]] bool cancelled() const { return cancelled_; }
-  // The build is done with the bytes: the validator may give back what
-  // it has read past.
-  void ReleaseBehind() { releaser_.Allow(); }
-  // After Join: whether it did (the bytes must then be read again).
-  [[nodiscard]] bool released() const { return releaser_.released_any(); }
+  // After Join, of a file it read itself: what it read (ValidateFile).
+  [[nodiscard]] const ByteDigest& fed() const { return fed_; }
 
  private:
+  const bool screened_;
   std::atomic<bool> invalid_{false};
   std::atomic<bool> cancel_{false};
   bool cancelled_ = false;
-  PageReleaser releaser_;
+  ByteDigest fed_;
   std::jthread thread_;  // last: it starts once the flags exist
+};
+
+// How BuildBesideValidation went, when its build was not kept.
+struct Abandoned {
+  bool validator_cancelled = false;
+  // The file must be read again for the reference: the build gave back
+  // part of `bytes`, or the validator read other bytes than they are.
+  bool read_again = false;
+  bool given_back = false;
 };
 
 // LoadPlanFileThen's fast way: validate on a second thread while this one
@@ -333,44 +351,50 @@ class BackgroundValidator {
 // overlapped_load_test.cc and the front-end fuzzer hold the two to it),
 // and the schema has nothing to add. When it is not, the work is thrown
 // away (the build stops as soon as the validator knows) and nullopt tells
-// the caller to run the reference from the start; validator_cancelled
-// then says whether the validator was stopped before it finished, and
-// bytes_released whether `bytes` lost pages behind the validator, so the
-// reference must read the file again. Only a `rereadable` file (a regular
-// one: a pipe read again is empty) has its pages given back.
+// the caller to run the reference from the start, `abandoned` saying how.
+//
+// Of a `regular` file (one that can be read again; a pipe cannot), the
+// validator reads its own copy and the build gives back `bytes` behind
+// its scan, so that by the end of the build the file costs next to
+// nothing (docs/performance.md, "The file's bytes"); `loaded` is the
+// digest of `bytes`, which the validator's must equal for the build to be
+// kept: else the file changed between the two reads.
 std::optional<LoadResult> BuildBesideValidation(
-    const std::string& bytes, const std::string& path,
+    const std::string& bytes, const ByteDigest& loaded, const std::string& path,
     const FrontEndOptions& options, DiagnosticSink& sink, const Then& then,
-    bool rereadable, bool& validator_cancelled, bool& bytes_released) {
-  BackgroundValidator validator(bytes, options);
+    bool regular, Abandoned& abandoned) {
+  if (regular && options.between_reads) options.between_reads();
+  BackgroundValidator validator(bytes, regular ? &path : nullptr, options);
   FrontEndOptions build_options = options;
   build_options.schema_xsd = {};
   DiagnosticList built_report;
   DiagnosticList then_report;
-  std::optional<Plan> plan =
-      ParseCancellable(bytes, path, build_options, built_report,
-                       &validator.invalid(), /*accepted=*/true);
+  bool released = false;
+  std::optional<Plan> plan = ParseCancellable(
+      bytes, path, build_options, built_report, &validator.invalid(),
+      /*accepted=*/true, regular ? &released : nullptr);
   // A build that stopped at a limit is not kept whatever the schema says
   // (the reference stops there too, having reported what comes before
   // it): the validator's answer is not worth waiting for, and on a
   // hostile document (100,000 levels deep) it would take minutes.
   const bool stopped = !plan || HasCode(built_report, Code::kLimitExceeded);
   const bool clean = plan && !built_report.HasErrors();
-  // From here on this thread reads the plan, never the bytes.
-  if (clean && !validator.invalid()) {
-    if (rereadable) validator.ReleaseBehind();
-    then(*plan, then_report);
-  }
+  if (clean && !validator.invalid()) then(*plan, then_report);
   if (stopped) validator.Cancel();
   validator.Join();
-  validator_cancelled = validator.cancelled();
-  bytes_released = validator.released();
-  if (stopped || validator.invalid()) return std::nullopt;
+  // Compared only when the validator read the whole file (it said kValid).
+  const bool changed =
+      regular && !stopped && !validator.invalid() && validator.fed() != loaded;
+  abandoned.validator_cancelled = validator.cancelled();
+  abandoned.read_again = released || changed;
+  abandoned.given_back = released;
+  if (stopped || validator.invalid() || changed) return std::nullopt;
   Replay(built_report, sink);
   Replay(then_report, sink);
   LoadResult result;
   result.plan = std::move(plan);
   result.then_ran = clean;
+  result.bytes_given_back = released;
   return result;
 }
 
@@ -380,28 +404,37 @@ LoadResult LoadPlanFileThen(const std::string& path,
                             const FrontEndOptions& options,
                             DiagnosticSink& sink, const Then& then) {
   std::string bytes;
-  if (auto early = ReadPlanBytes(path, options, sink, bytes))
+  // A regular file validated beside the build is read twice, once here and
+  // once by the validator: the two are compared by their digests.
+  const bool regular = !options.schema_xsd.empty() && IsRegularFile(path);
+  ByteHasher hasher;
+  if (auto early = ReadPlanBytes(path, options, sink, bytes,
+                                 regular ? &hasher : nullptr)) {
     return std::move(*early);
+  }
   if (options.schema_xsd.empty() || bytes.size() < options.overlap_min_bytes) {
     return ReferenceLoad(bytes, path, options, sink, then);
   }
-  bool validator_cancelled = false;
-  bool bytes_released = false;
-  if (std::optional<LoadResult> built = BuildBesideValidation(
-          bytes, path, options, sink, then, IsRegularFile(path),
-          validator_cancelled, bytes_released)) {
+  Abandoned abandoned;
+  if (std::optional<LoadResult> built =
+          BuildBesideValidation(bytes, hasher.Digest(), path, options, sink,
+                                then, regular, abandoned)) {
     return std::move(*built);
   }
-  // The validator gave back what it had read of a document it then
-  // rejected: the reference reads the file again, and so reports on the
-  // file as it is at this second read, as a load started now would. The
-  // header's "the sequence above runs from the start" includes the read.
-  if (bytes_released) {
-    if (auto early = ReadPlanBytes(path, options, sink, bytes))
+  // The build gave back what it had read of a document it then did not
+  // keep, or the file changed under the load: the reference reads the
+  // file again, and so reports on the file as it is at this second read,
+  // as a load started now would. The header's "the sequence above runs
+  // from the start" includes the read.
+  if (abandoned.read_again) {
+    if (auto early = ReadPlanBytes(path, options, sink, bytes)) {
+      early->bytes_given_back = abandoned.given_back;
       return std::move(*early);
+    }
   }
   LoadResult result = ReferenceLoad(bytes, path, options, sink, then);
-  result.validator_cancelled = validator_cancelled;
+  result.validator_cancelled = abandoned.validator_cancelled;
+  result.bytes_given_back = abandoned.given_back;
   return result;
 }
 

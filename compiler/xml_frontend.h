@@ -55,6 +55,12 @@ struct FrontEndOptions {
   // LoadPlanFileThen validates files of at least this many bytes on a
   // second thread (0: every file; UINT64_MAX: none).
   uint64_t overlap_min_bytes = 1 << 20;
+  // A seam for tests, empty otherwise: LoadPlanFileThen calls it on a
+  // regular file that it validates beside the build, after its own read of
+  // the file and before the validating thread starts its read, so that a
+  // test can change the file between the two reads
+  // (tests/compiler/overlapped_load_test.cc).
+  std::function<void()> between_reads;
 };
 
 // Parses `xml`, reporting to `sink` with `file` as the path. Returns the
@@ -77,6 +83,11 @@ struct LoadResult {
   // finished, because the build beside it stopped at a limit (BIM004) or
   // failed, so its answer was not needed. The reference parse ran.
   bool validator_cancelled = false;
+  // LoadPlanFileThen: the build beside the validator gave back blocks of
+  // its copy of the file behind its scan (docs/performance.md, "The
+  // file's bytes"). Whenever that build was then not kept, the reference
+  // read the file again.
+  bool bytes_given_back = false;
 };
 [[nodiscard]] LoadResult LoadPlanFile(const std::string& path,
                                       const FrontEndOptions& options,
@@ -95,6 +106,12 @@ struct LoadResult {
 // above runs from the start, so `then` may run twice, or once and be
 // thrown away: it must report only to the sink it is given, and its
 // caller keeps what else it did only when the result says then_ran.
+//
+// Of a regular file, the validating thread reads a copy of its own and
+// the build gives back its buffer behind its scan; the two reads are
+// compared by their digests (compiler/byte_hash.h), and a file that
+// changed between them is loaded by the sequence above from a new read.
+// `then` must not need the file's bytes.
 [[nodiscard]] LoadResult LoadPlanFileThen(
     const std::string& path, const FrontEndOptions& options,
     DiagnosticSink& sink,

@@ -234,9 +234,10 @@ class Scanner {
     const std::string_view name = xml_.substr(lt + 2, name_end - lt - 2);
     const size_t gt = SkipSpaces(name_end);
     if (open_.empty() || gt >= xml_.size() || xml_[gt] != '>' ||
-        name != open_.back()) {
+        name != std::string_view(open_names_).substr(open_.back())) {
       return false;
     }
+    open_names_.resize(open_.back());
     open_.pop_back();
     if (open_.empty()) root_done_ = true;
     at_ = gt + 1;
@@ -298,7 +299,8 @@ class Scanner {
       handler_.EndElement();
       if (open_.empty()) root_done_ = true;
     } else {
-      open_.push_back(name);
+      open_.push_back(open_names_.size());
+      open_names_ += name;
     }
     return Tag::kRead;
   }
@@ -336,7 +338,11 @@ class Scanner {
   size_t at_ = 0;
   bool root_done_ = false;
   bool bad_text_ = false;
-  std::vector<std::string_view> open_;  // names of the open elements
+  // The names of the open elements, one after another, and where each
+  // starts: copied, so that the scan never reads the document behind the
+  // start tag it is at (its caller may give those bytes back).
+  std::string open_names_;
+  std::vector<size_t> open_;
   std::vector<XmlAttribute> attributes_;
   // Normalized values, reused; a deque, so that growing it leaves the
   // views into earlier ones valid.

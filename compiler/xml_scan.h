@@ -16,6 +16,12 @@
 // never reports more ends than starts. What it reports for a malformed
 // document that it does not notice is meaningless, which is why only a
 // document that the schema accepts may depend on it.
+//
+// It reads the document front to back and never looks back: once it has
+// reported a start tag, it reads nothing before that tag's '<' again (it
+// keeps copies of the open elements' names), so a handler may give back
+// the bytes before it (compiler/xml_frontend.cc does, and
+// tests/compiler/xml_scan_test.cc overwrites them to show it).
 #ifndef BIIMAPS_COMPILER_XML_SCAN_H_
 #define BIIMAPS_COMPILER_XML_SCAN_H_
 

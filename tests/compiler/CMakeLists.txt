@@ -4,7 +4,7 @@ biimaps_test(compiler_frontend_test
   SOURCES xml_frontend_test.cc plan_builder_test.cc source_loc_test.cc
           diagnostic_test.cc atomic_file_test.cc frontend_cache_test.cc
           overlapped_load_test.cc xml_scan_test.cc spelling_test.cc
-          plan_files_test.cc
+          plan_files_test.cc byte_hash_test.cc position_map_test.cc
   LIBS biimaps_schema biimaps_compiler Threads::Threads)
 
 # The binary plan format, fingerprint and status frame (docs/binary-format.md).

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -248,11 +249,15 @@ struct ThenRun {
   int calls = 0;          // how often `then` ran
   std::string then_seen;  // what the last `then` saw
   bool then_ran = false;
+  bool given_back = false;  // LoadResult::bytes_given_back
 };
 
-ThenRun LoadThen(const std::string& path, uint64_t overlap_min_bytes) {
+// `between`: FrontEndOptions::between_reads.
+ThenRun LoadThen(const std::string& path, uint64_t overlap_min_bytes,
+                 std::function<void()> between = {}) {
   FrontEndOptions options = schema::ValidatingOptions();
   options.overlap_min_bytes = overlap_min_bytes;
+  options.between_reads = std::move(between);
   DiagnosticList list;
   ThenRun run;
   LoadResult loaded = LoadPlanFileThen(
@@ -266,6 +271,7 @@ ThenRun LoadThen(const std::string& path, uint64_t overlap_min_bytes) {
   run.report = Summary(list.Take());
   if (loaded.plan) run.plan = Dump(*loaded.plan);
   run.then_ran = loaded.then_ran;
+  run.given_back = loaded.bytes_given_back;
   if (!loaded.status.ok()) run.report += "io: " + loaded.status.message();
   return run;
 }
@@ -319,11 +325,12 @@ std::string WriteTemp(const std::string& name, const std::string& text) {
   return path;
 }
 
-// A plan of tens of megabytes whose build is clean, so the validator gives
-// back what it has read while `then` runs, and that the schema rejects at
-// its end: the reference must read the file again, not the pages given
-// back (they read as zeros), and report what it reports alone. Clean, the
-// kept result is the reference's.
+// A plan of megabytes whose build is clean, so the build gives back the
+// file's bytes behind its scan while the validator reads its own copy;
+// and the same plan with an element the schema rejects at its end: the
+// reference must read the file again, not the pages given back (they
+// read as zeros), and report what it reports alone. Clean, the kept
+// result is the reference's.
 TEST(OverlappedLoadTest, PagesGivenBackAreReadAgainWhenTheSchemaRejects) {
   const int leaves = ::biimaps::testing::kSanitized ? 24'000 : 30'000;
   const std::string clean = ManyLeavesXml(leaves);
@@ -339,14 +346,96 @@ TEST(OverlappedLoadTest, PagesGivenBackAreReadAgainWhenTheSchemaRejects) {
     EXPECT_EQ(overlapped.report, reference.report) << name;
     EXPECT_TRUE(overlapped.plan == reference.plan) << name;
     EXPECT_EQ(overlapped.then_ran, reference.then_ran) << name;
+    EXPECT_FALSE(reference.given_back) << name;
+#if defined(__linux__)
+    // A clean build scans to the end whatever the validator does, so it
+    // has passed whole blocks of the file.
+    if (std::string(name) == "clean") EXPECT_TRUE(overlapped.given_back);
+#endif
   }
   EXPECT_THAT(LoadThen(WriteTemp("given-back-late.xml", late), 0).report,
               HasSubstr("BIM002"));
 }
 
-// The same through a pipe, which cannot be read twice: its bytes are not
-// given back, and the reference parses what was read (the schema error),
-// not an empty second read.
+// A big document that the scanner stops reading (kNotRead, here a
+// malformed reference) after it has given back blocks of the file: xerces
+// cannot read it from the start in memory, so the build is abandoned and
+// the reference reads the file again.
+TEST(OverlappedLoadTest, ADocumentTheScanCannotReadIsReadAgain) {
+  const std::string clean =
+      ManyLeavesXml(::biimaps::testing::kSanitized ? 24'000 : 30'000);
+  for (const char* broken : {"&bogus;", "&#0;"}) {
+    std::string xml = clean;
+    const size_t at = xml.rfind("y=\"") + 3;
+    xml.insert(at, broken);
+    const std::string path = WriteTemp("not-read.xml", xml);
+    const ThenRun reference = LoadThen(path, UINT64_MAX);
+    const ThenRun overlapped = LoadThen(path, 0);
+    EXPECT_EQ(overlapped.report, reference.report) << broken;
+    EXPECT_THAT(overlapped.report, HasSubstr("BIM001")) << broken;
+    EXPECT_FALSE(overlapped.then_ran);
+  }
+}
+
+// The file changes between the load's read and the validator's (written
+// in FrontEndOptions::between_reads, after the first read and before the
+// second): the build of the first bytes must never be kept on the
+// strength of a verdict on the second. The load gives what the reference
+// gives on the file as it is afterwards, from a new read.
+TEST(OverlappedLoadTest, AFileChangedBetweenTheTwoReadsIsLoadedAgain) {
+  const std::string clean =
+      ManyLeavesXml(::biimaps::testing::kSanitized ? 24'000 : 30'000);
+  ASSERT_GT(clean.size(), size_t{4} << 20);
+  std::string rejected = clean;  // the schema rejects it at its end
+  rejected.insert(rejected.rfind("<operation>"), "<bogus/>");
+  std::string moved = clean;  // the same length, one coordinate moved
+  const size_t digit = moved.rfind("z=\"5\"") + 3;
+  moved[digit] = '6';
+  std::string small = ManyLeavesXml(20);  // under the 2 MiB of a block
+  std::string small_moved = small;
+  small_moved[small_moved.rfind("z=\"5\"") + 3] = '7';
+  const struct {
+    const char* what;
+    const std::string& first;
+    const std::string& second;
+  } cases[] = {
+      {"clean, then rejected", clean, rejected},
+      {"rejected, then clean", rejected, clean},
+      {"clean, then moved", clean, moved},
+      {"moved, then clean", moved, clean},
+      {"small, then moved", small, small_moved},
+      {"clean, then cut short", clean, clean.substr(0, clean.size() / 2)},
+  };
+  for (const auto& c : cases) {
+    const std::string path = WriteTemp("changed.xml", c.second);
+    const ThenRun reference = LoadThen(path, UINT64_MAX);
+    WriteTemp("changed.xml", c.first);
+    const ThenRun overlapped =
+        LoadThen(path, 0, [&] { WriteTemp("changed.xml", c.second); });
+    EXPECT_EQ(overlapped.report, reference.report) << c.what;
+    EXPECT_TRUE(overlapped.plan == reference.plan) << c.what;
+    EXPECT_EQ(overlapped.then_ran, reference.then_ran) << c.what;
+    if (overlapped.then_ran) {
+      EXPECT_EQ(overlapped.then_seen, reference.then_seen) << c.what;
+    }
+  }
+  // Unchanged, the build is kept: `then` runs once.
+  const std::string path = WriteTemp("changed.xml", moved);
+  const ThenRun kept = LoadThen(path, 0, [] {});
+  EXPECT_TRUE(kept.then_ran);
+  EXPECT_EQ(kept.calls, 1);
+  // Moved in place (same length): the first build's `then` ran and was
+  // thrown away, and the reference's ran on the new bytes.
+  const ThenRun again =
+      LoadThen(path, 0, [&] { WriteTemp("changed.xml", clean); });
+  EXPECT_EQ(again.calls, 2);
+  EXPECT_TRUE(again.then_ran);
+  EXPECT_TRUE(again.plan == LoadThen(path, UINT64_MAX).plan);
+}
+
+// The same through a pipe, which cannot be read twice: the validator reads
+// the load's bytes, which are not given back, and the reference parses
+// what was read (the schema error), not an empty second read.
 TEST(OverlappedLoadTest, APipeIsReadOnceAndItsBytesKept) {
   std::string late =
       ManyLeavesXml(::biimaps::testing::kSanitized ? 20'000 : 30'000);
@@ -363,6 +452,7 @@ TEST(OverlappedLoadTest, APipeIsReadOnceAndItsBytesKept) {
   EXPECT_EQ(piped.report, reference);
   EXPECT_THAT(piped.report, HasSubstr("BIM002"));
   EXPECT_FALSE(piped.then_ran);
+  EXPECT_FALSE(piped.given_back);
 }
 
 TEST(OverlappedLoadTest, UnreadableFileIsAnIoErrorOnBothPaths) {

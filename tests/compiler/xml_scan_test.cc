@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -209,6 +211,48 @@ TEST(XmlScanTest, BuildAcceptedReadsWithTheScannerOrWithXerces) {
     EXPECT_EQ(built->goals.size(), validated->goals.size());
     EXPECT_EQ(built->goals.back().loc, validated->goals.back().loc);
   }
+}
+
+// The build beside validation gives back the bytes before each start
+// tag as the scan reports it (compiler/xml_frontend.cc): the scan must
+// never read them again. Here they are overwritten with NULs before each
+// event is recorded, and every document in the repository (and the
+// attribute normalization cases) must scan as it does untouched.
+class Overwriter : public Recorder {
+ public:
+  explicit Overwriter(std::string& text) : text_(text) {}
+  bool StartElement(std::string_view name,
+                    std::span<const XmlAttribute> attributes, size_t tag_begin,
+                    size_t tag_end) override {
+    std::fill(text_.begin() + static_cast<std::ptrdiff_t>(done_),
+              text_.begin() + static_cast<std::ptrdiff_t>(tag_begin), '\0');
+    done_ = std::max(done_, tag_begin);
+    return Recorder::StartElement(name, attributes, tag_begin, tag_end);
+  }
+
+ private:
+  std::string& text_;
+  size_t done_ = 0;
+};
+
+TEST(XmlScanTest, NeverReadsBehindTheTagItReported) {
+  std::vector<std::string> texts = {
+      "<a v=' x&#10;y\r\nz '>\n <b w='&amp;'/><!-- c --><c>t</c>\n</a>\n",
+      "<a>" + std::string(5000, ' ') + "<b/>\r\n<b/></a>"};
+  for (const std::string& file : testing::RepositoryXmlFiles()) {
+    texts.push_back(testing::ReadFile(testing::SourcePath(file)));
+  }
+  int read = 0;
+  for (const std::string& xml : texts) {
+    Recorder plain;
+    const ScanStatus status = ScanXml(xml, plain);
+    std::string overwritten = xml;
+    Overwriter overwriter(overwritten);
+    EXPECT_EQ(ScanXml(overwritten, overwriter), status) << xml.substr(0, 200);
+    EXPECT_EQ(overwriter.events, plain.events) << xml.substr(0, 200);
+    if (status == ScanStatus::kDone) ++read;
+  }
+  EXPECT_GT(read, 20);  // the repository's plans are read, not left
 }
 
 }  // namespace
