@@ -9,6 +9,7 @@ set(BIIMAPS_PUBLIC_HEADERS
   compiler/atomic_file.h
   compiler/binary_reader.h
   compiler/binary_writer.h
+  compiler/byte_hash.h
   compiler/compact.h
   compiler/diagnostic.h
   compiler/diagnostics.def
