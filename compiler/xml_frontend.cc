@@ -338,7 +338,8 @@ class BackgroundValidator {
 struct Abandoned {
   bool validator_cancelled = false;
   // The file must be read again for the reference: the build gave back
-  // part of `bytes`, or the validator read other bytes than they are.
+  // part of `bytes`, or the validator read other bytes than they are, or
+  // rejected what it read (which may not be `bytes`).
   bool read_again = false;
   bool given_back = false;
 };
@@ -386,7 +387,12 @@ std::optional<LoadResult> BuildBesideValidation(
   const bool changed =
       regular && !stopped && !validator.invalid() && validator.fed() != loaded;
   abandoned.validator_cancelled = validator.cancelled();
-  abandoned.read_again = released || changed;
+  // A rejection by the validator of a regular file is about the bytes it
+  // read itself, which need not be `bytes`: the reference reads the file
+  // again, so that it reports on what was rejected, not on an earlier
+  // version (its digest, cut short by the rejection, cannot tell).
+  abandoned.read_again =
+      released || changed || (regular && validator.invalid());
   abandoned.given_back = released;
   if (stopped || validator.invalid() || changed) return std::nullopt;
   Replay(built_report, sink);

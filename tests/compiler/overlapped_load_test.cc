@@ -394,6 +394,12 @@ TEST(OverlappedLoadTest, AFileChangedBetweenTheTwoReadsIsLoadedAgain) {
   std::string small = ManyLeavesXml(20);  // under the 2 MiB of a block
   std::string small_moved = small;
   small_moved[small_moved.rfind("z=\"5\"") + 3] = '7';
+  // Well-formed and under one 2 MiB block, so the build is clean and
+  // gives nothing back: only the validator's rejection of what it read
+  // says the file must be read again.
+  const std::string small_clean = ManyLeavesXml(50);
+  std::string small_rejected = small_clean;
+  small_rejected.insert(small_rejected.rfind("<operation>"), "<bogus/>");
   const struct {
     const char* what;
     const std::string& first;
@@ -404,6 +410,7 @@ TEST(OverlappedLoadTest, AFileChangedBetweenTheTwoReadsIsLoadedAgain) {
       {"clean, then moved", clean, moved},
       {"moved, then clean", moved, clean},
       {"small, then moved", small, small_moved},
+      {"small, then rejected", small_clean, small_rejected},
       {"clean, then cut short", clean, clean.substr(0, clean.size() / 2)},
   };
   for (const auto& c : cases) {
