@@ -62,17 +62,8 @@ bool AllAscii(std::string_view text, size_t begin, size_t end) {
 }  // namespace
 
 LineMap::LineMap(std::string_view text) : text_(text) {
-  // Reserved for every line end, counted first: growing by doubling would
-  // hold the old and the new table at once, which for a report's sparse
-  // copy of a 300 MB plan (8 million lines) is the command's peak
-  // (docs/performance.md, "Memory").
-  const bool has_cr = text.find('\r') != std::string_view::npos;
-  starts_.reserve(
-      1 + static_cast<size_t>(std::count(text.begin(), text.end(), '\n')) +
-      (has_cr ? static_cast<size_t>(std::count(text.begin(), text.end(), '\r'))
-              : 0));
   starts_.push_back(0);
-  if (!has_cr) {
+  if (text.find('\r') == std::string_view::npos) {
     // Only "\n" ends lines: memchr finds them.
     for (size_t i = text.find('\n'); i != std::string_view::npos;
          i = text.find('\n', i + 1)) {
