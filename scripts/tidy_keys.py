@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # The content key of each translation unit for scripts/tidy.sh: a SHA-256
 # over what clang-tidy's verdict on the file depends on in this repository:
-#   the clang-tidy version, the .clang-tidy files that apply to it (the
+#   the clang-tidy version (its --version text without the line that
+#   names the host's processor), the .clang-tidy files that apply to it (the
 #   root's and any between the root and the file), its compile command
 #   (with the repository and build paths taken out, so that a clone
 #   elsewhere has the same keys), and the bytes of the file and of every repository file
@@ -27,8 +28,14 @@ def main():
     root = os.getcwd()
     build_abs = os.path.abspath(build)
     tidy = os.environ.get("CLANG_TIDY", "clang-tidy-14")
-    version = subprocess.run([tidy, "--version"], capture_output=True,
-                             check=True).stdout
+    # Its "Host CPU:" line names the machine's processor (or "(unknown)"),
+    # which says nothing about the verdict: left out, so that keys do not
+    # change from one machine to the next.
+    version = b"".join(
+        line for line in subprocess.run(
+            [tidy, "--version"], capture_output=True,
+            check=True).stdout.splitlines(keepends=True)
+        if not line.strip().startswith(b"Host CPU:"))
     with open(os.path.join(build, "compile_commands.json")) as f:
         commands = {os.path.relpath(e["file"], root): e for e in json.load(f)}
     search = [root, os.path.join(build_abs, "generated")]
