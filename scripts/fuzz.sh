@@ -4,16 +4,22 @@
 # tests/data/, and saves what it finds under out/fuzz/<target>/.
 #   scripts/fuzz.sh BUILD_DIR [SECONDS_PER_TARGET]
 # BUILD_DIR must be configured with -DBIIMAPS_FUZZ=ON (clang). Every target
-# runs even when an earlier one fails; the script then exits 1 and names
+# runs even when another one fails; the script then exits 1 and names
 # each crash, timeout or leak input (out/fuzz/<target>/crash-*, timeout-*,
 # leak-*, oom-*). Reproduce one with: BUILD_DIR/tests/fuzz/TARGET FILE
+# The targets run BIIMAPS_FUZZ_JOBS at a time (default: one per core), each
+# a single process for SECONDS of wall time, so each still gets a core of
+# its own; their summaries are printed in the order below once all end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:?usage: scripts/fuzz.sh BUILD_DIR [SECONDS]}
 seconds=${2:-60}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizer/lsan.supp}
-failed=()
+jobs=${BIIMAPS_FUZZ_JOBS:-$(nproc)}
+targets=()
 
+# One target's run; its summary goes to standard output, and a file
+# `failed` in its directory marks a finding.
 run() {
   local target=$1; shift
   local dir=out/fuzz/$target
@@ -37,20 +43,41 @@ run() {
     echo "fuzz: $target FAILED (exit $status); report from $log:"
     grep -n -m1 -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error|deadly signal|timeout after' "$log" || true
     tail -n 40 "$log"
-    failed+=("$target")
+    : >"$dir/failed"
   fi
   # Every artifact ever found for this target stays listed until removed.
   find "$dir" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'timeout-*' \
     -o -name 'leak-*' -o -name 'oom-*' -o -name 'slow-unit-*' \) -printf 'fuzz: artifact %p\n'
 }
 
+# Starts `run` in the background once fewer than `jobs` runs are going.
+start() {
+  local dir=out/fuzz/$1
+  mkdir -p "$dir"
+  rm -f "$dir/failed" "$dir/status"
+  targets+=("$1")
+  while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+  # The inner subshell runs under `set -e`; the outer one records how it
+  # ended, so that a run stopped by an error counts as a failure too.
+  ( set +e; (set -e; run "$@"); echo $? >"$dir/status" ) >"$dir/summary.txt" 2>&1 &
+}
+
 mapfile -t xml_seeds < <(find plans tests/data -name '*.xml' -size -64k | sort)
 mapfile -t bpl_seeds < <(find tests/data -name '*.bpl' -size -64k | sort)
-FUZZ_DICT=tests/fuzz/plan.dict run frontend_fuzz "${xml_seeds[@]}"
-run binary_plan_fuzz "${bpl_seeds[@]}"
-run status_frame_fuzz
-run blackboard_fuzz
+FUZZ_DICT=tests/fuzz/plan.dict start frontend_fuzz "${xml_seeds[@]}"
+start binary_plan_fuzz "${bpl_seeds[@]}"
+start status_frame_fuzz
+start blackboard_fuzz
+wait
 
+failed=()
+for target in "${targets[@]}"; do
+  dir=out/fuzz/$target
+  cat "$dir/summary.txt"
+  if [ -e "$dir/failed" ] || [ "$(cat "$dir/status" 2>/dev/null)" != 0 ]; then
+    failed+=("$target")
+  fi
+done
 if [ "${#failed[@]}" -gt 0 ]; then
   echo "fuzz: findings in ${failed[*]}" >&2
   exit 1
