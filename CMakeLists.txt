@@ -58,6 +58,9 @@ pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # (/usr/share/cmake/geographiclib) and a pkg-config file: pkg-config, like
 # libsodium.
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+# XXH64 (compiler/byte_hash.cc): libxxhash-dev's header, compiled in
+# (XXH_INLINE_ALL), so nothing is linked.
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 
 # Warnings for our own code only (a switch over an enum that misses a
 # value is an error: per-kind code of compiler/operations.def does not

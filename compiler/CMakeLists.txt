@@ -5,6 +5,7 @@ biimaps_library(biimaps_compiler
   binary_writer.cc
   prefix_code.cc
   bit_stream.cc
+  byte_hash.cc
   diagnostic.cc
   effective_priority.cc
   file_io.cc

@@ -4,22 +4,6 @@
 #include <cstring>
 
 namespace biimaps {
-namespace {
-
-// True when every byte of [p, p + n) is ASCII; eight bytes at a time.
-bool IsAscii(const char* p, size_t n) {
-  uint64_t acc = 0;
-  size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
-    uint64_t word;
-    std::memcpy(&word, p + i, 8);
-    acc |= word;
-  }
-  for (; i < n; ++i) acc |= static_cast<unsigned char>(p[i]);
-  return (acc & 0x8080808080808080ull) == 0;
-}
-
-}  // namespace
 
 bool PositionMap::Usable(std::string_view text) {
   // Byte arithmetic only holds for UTF-8 (or ASCII) documents.
@@ -45,7 +29,9 @@ PositionMap::PositionMap(std::string_view text)
       for (eol = pos; eol < size && data[eol] != '\n' && data[eol] != '\r';)
         ++eol;
     }
-    starts_.push_back(pos | (IsAscii(data + pos, eol - pos) ? 0 : kNonAscii));
+    starts_.push_back(
+        pos |
+        (IsAscii(std::string_view(data + pos, eol - pos)) ? 0 : kNonAscii));
     if (eol >= size) break;
     pos = eol + 1;
     if (data[eol] == '\r' && pos < size && data[pos] == '\n') ++pos;

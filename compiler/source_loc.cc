@@ -42,24 +42,17 @@ Utf8Step Utf8StepAt(std::string_view s, size_t i) {
   return {n, units};
 }
 
-namespace {
-
-// Whether text[begin, end) is all ASCII, eight bytes at a time (the
-// language server builds a map of a multi-megabyte text on every edit).
-bool AllAscii(std::string_view text, size_t begin, size_t end) {
-  size_t i = begin;
-  for (; i + 8 <= end; i += 8) {
+bool IsAscii(std::string_view text) {
+  uint64_t acc = 0;
+  size_t i = 0;
+  for (; i + 8 <= text.size(); i += 8) {
     uint64_t word = 0;
     std::memcpy(&word, text.data() + i, sizeof word);
-    if ((word & 0x8080808080808080ULL) != 0) return false;
+    acc |= word;
   }
-  for (; i < end; ++i) {
-    if ((text[i] & 0x80) != 0) return false;
-  }
-  return true;
+  for (; i < text.size(); ++i) acc |= static_cast<unsigned char>(text[i]);
+  return (acc & 0x8080808080808080ULL) == 0;
 }
-
-}  // namespace
 
 LineMap::LineMap(std::string_view text) : text_(text) {
   starts_.push_back(0);
@@ -79,14 +72,14 @@ LineMap::LineMap(std::string_view text) : text_(text) {
       }
     }
   }
-  const bool all_ascii = AllAscii(text, 0, text.size());
+  const bool all_ascii = IsAscii(text);
   ascii_.assign(starts_.size(), all_ascii);
   if (all_ascii) return;
   for (size_t line = 0; line < starts_.size(); ++line) {
     const size_t begin = starts_[line];
     const size_t end =
         line + 1 < starts_.size() ? starts_[line + 1] : text.size();
-    ascii_[line] = AllAscii(text, begin, end);
+    ascii_[line] = IsAscii(text.substr(begin, end - begin));
     if (!ascii_[line] && end - begin > kStride) AddCheckpoints(begin, end);
   }
 }

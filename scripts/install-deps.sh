@@ -4,7 +4,7 @@
 # Idempotent: a second run installs nothing and does not touch the network.
 set -euo pipefail
 
-PACKAGES="build-essential libtomlplusplus-dev cmake ninja-build pkg-config git clang clang-14 libclang-rt-14-dev clang-format clang-tidy libxerces-c-dev libtinyxml2-dev libcli11-dev libfmt-dev libgraphviz-dev graphviz nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils python3 python3-jsonschema librsvg2-bin slurm-wlm munge parallel neovim libsodium-dev man-db groff-base zsh fish libgeographiclib-dev geographiclib-tools gdal-bin librsvg2-dev chromium"
+PACKAGES="build-essential libtomlplusplus-dev cmake ninja-build pkg-config git clang clang-14 libclang-rt-14-dev clang-format clang-tidy libxerces-c-dev libtinyxml2-dev libcli11-dev libfmt-dev libgraphviz-dev graphviz nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils python3 python3-jsonschema librsvg2-bin slurm-wlm munge parallel neovim libsodium-dev libxxhash-dev man-db groff-base zsh fish libgeographiclib-dev geographiclib-tools gdal-bin librsvg2-dev chromium"
 
 # Optional groups: --bench adds what scripts/bench.sh uses.
 for arg in "$@"; do
