@@ -6,6 +6,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -17,7 +18,8 @@
 
 namespace biimaps::cli {
 
-std::unique_ptr<CLI::App> MakeCommandTree(std::vector<Subcommand>* subs) {
+std::unique_ptr<CLI::App> MakeCommandTree(std::vector<Subcommand>* subs,
+                                          std::string_view only) {
   auto app = std::make_unique<CLI::App>(
       "biimaps: lint, compile, render and simulate BIIMAPS "
       "multi-vehicle mission plans",
@@ -27,6 +29,7 @@ std::unique_ptr<CLI::App> MakeCommandTree(std::vector<Subcommand>* subs) {
   // Lets `biimaps lint --version` (and so `biimaps-lint --version`) work.
   app->fallthrough();
   for (const Command& command : AllCommands()) {
+    if (!only.empty() && command.name != only) continue;
     CLI::App* sub = app->add_subcommand(std::string(command.name),
                                         std::string(command.summary));
     RunFn run = command.setup(*sub);
@@ -154,8 +157,15 @@ bool OutputsAllowed(const CLI::App& sub, const Io& io) {
 
 int ParseAndRun(std::span<const std::string> args, const Io& io) {
   if (ReportUnknownCommand(args, io)) return kExitUsage;
+  // A line that starts with its command needs no other command's options
+  // (ReportUnknownCommand has checked the name). One that starts with an
+  // option (`--help`, which lists every command) gets the whole tree.
+  const std::string_view only =
+      !args.empty() && !args[0].empty() && args[0][0] != '-'
+          ? std::string_view(args[0])
+          : std::string_view();
   std::vector<Subcommand> subcommands;
-  std::unique_ptr<CLI::App> app = MakeCommandTree(&subcommands);
+  std::unique_ptr<CLI::App> app = MakeCommandTree(&subcommands, only);
   // CLI11 consumes its argument vector from the back.
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {

@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "cli/command.h"
@@ -20,8 +21,13 @@ struct Subcommand {
 
 // The top-level app with one subcommand per row of the command table
 // (cli/commands.cc), every option bound. When `subs` is given, each
-// subcommand's run function is appended to it in table order.
-std::unique_ptr<CLI::App> MakeCommandTree(std::vector<Subcommand>* subs);
+// subcommand's run function is appended to it in table order. With
+// `only`, the name of a command, the app has that subcommand alone:
+// enough to parse a command line that starts with it (its options, its
+// --help, --version), and cheaper to build than all of them, which is a
+// start-up cost of every run (docs/performance.md, "Start-up").
+std::unique_ptr<CLI::App> MakeCommandTree(std::vector<Subcommand>* subs,
+                                          std::string_view only = {});
 
 }  // namespace biimaps::cli
 

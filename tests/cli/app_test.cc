@@ -4,9 +4,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "biimaps/version.h"
+#include "cli/command_tree.h"
 #include "compiler/diagnostic.h"
 #include "report/terminal.h"
 #include "schema/plan_schema.h"
@@ -44,6 +50,39 @@ TEST(AppTest, VersionAndHelp) {
   run = RunBiimaps({"lint", "--help"});
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_THAT(run.out, HasSubstr("Usage: biimaps lint [OPTIONS] files..."));
+}
+
+// What parsing `args` prints (help, errors) and returns, with `tree`.
+std::string Parsed(CLI::App& tree, std::vector<std::string> args) {
+  std::reverse(args.begin(), args.end());
+  std::ostringstream out;
+  try {
+    tree.parse(args);
+    out << "parsed";
+  } catch (const CLI::ParseError& error) {
+    out << tree.exit(error, out, out);
+  }
+  return out.str();
+}
+
+// A command line that starts with its command is parsed with a tree of
+// that command alone: every command's help, and a missing argument or
+// an unknown option, come out exactly as with the whole tree.
+TEST(AppTest, ATreeOfOneCommandParsesAsTheWholeTree) {
+  for (const Command& command : AllCommands()) {
+    const std::string name(command.name);
+    for (const std::vector<std::string>& args :
+         std::vector<std::vector<std::string>>{{name, "--help"},
+                                               {name},
+                                               {name, "--no-such-option"},
+                                               {name, "--version"}}) {
+      std::unique_ptr<CLI::App> whole = MakeCommandTree(nullptr);
+      std::unique_ptr<CLI::App> one = MakeCommandTree(nullptr, name);
+      EXPECT_EQ(one->get_subcommands({}).size(), 1U);
+      EXPECT_EQ(Parsed(*one, args), Parsed(*whole, args))
+          << name << ' ' << args.back();
+    }
+  }
 }
 
 TEST(AppTest, UsageErrorsExitWith2) {
