@@ -26,6 +26,7 @@ biimaps_library(biimaps_compiler
   source_loc.cc
   spelling.cc
   stoplight_script_file.cc
+  text_scan.cc
   status_frame.cc
   xerces_reader.cc
   xml_frontend.cc

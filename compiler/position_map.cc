@@ -3,6 +3,8 @@
 
 #include <cstring>
 
+#include "compiler/text_scan.h"
+
 namespace biimaps {
 
 bool PositionMap::Usable(std::string_view text) {

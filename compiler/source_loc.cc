@@ -7,6 +7,8 @@
 #include <cstring>
 #include <limits>
 
+#include "compiler/text_scan.h"
+
 namespace biimaps {
 void AppendCodePointUtf8(uint32_t cp, std::string& out) {
   if (cp < 0x80) {
@@ -40,18 +42,6 @@ Utf8Step Utf8StepAt(std::string_view s, size_t i) {
   }
   if (i + n > s.size()) return {1, 1};
   return {n, units};
-}
-
-bool IsAscii(std::string_view text) {
-  uint64_t acc = 0;
-  size_t i = 0;
-  for (; i + 8 <= text.size(); i += 8) {
-    uint64_t word = 0;
-    std::memcpy(&word, text.data() + i, sizeof word);
-    acc |= word;
-  }
-  for (; i < text.size(); ++i) acc |= static_cast<unsigned char>(text[i]);
-  return (acc & 0x8080808080808080ULL) == 0;
 }
 
 LineMap::LineMap(std::string_view text) : text_(text) {

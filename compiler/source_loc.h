@@ -25,11 +25,6 @@ struct SourceLoc {
   friend auto operator<=>(const SourceLoc&, const SourceLoc&) = default;
 };
 
-// Whether every byte of `text` is ASCII, eight bytes at a time (the
-// language server maps a multi-megabyte text on every edit, and the
-// position map checks each line of a big plan).
-[[nodiscard]] bool IsAscii(std::string_view text);
-
 // The UTF-8 sequence that starts at s[i]: its length in bytes and the
 // UTF-16 units it stands for. A byte that starts no sequence, or one cut
 // short by the end of `s`, counts as one byte and one unit, so every
