@@ -10,6 +10,7 @@
 #include <cstring>
 #include <mutex>
 #include <vector>
+#include <xercesc/framework/BinOutputStream.hpp>
 #include <xercesc/framework/MemBufInputSource.hpp>
 #include <xercesc/framework/XMLGrammarPoolImpl.hpp>
 #include <xercesc/framework/XMLPScanToken.hpp>
@@ -22,6 +23,7 @@
 #include <xercesc/sax2/SAX2XMLReader.hpp>
 #include <xercesc/sax2/XMLReaderFactory.hpp>
 #include <xercesc/util/BinInputStream.hpp>
+#include <xercesc/util/BinMemInputStream.hpp>
 #include <xercesc/util/OutOfMemoryException.hpp>
 #include <xercesc/util/PlatformUtils.hpp>
 #include <xercesc/util/SecurityManager.hpp>
@@ -369,6 +371,11 @@ void Configure(xc::SAX2XMLReader* reader, xc::SecurityManager& security,
   reader->setFeature(xc::XMLUni::fgXercesUseCachedGrammarInParse, true);
   reader->setFeature(xc::XMLUni::fgXercesCacheGrammarFromParse, false);
   reader->setFeature(xc::XMLUni::fgXercesHandleMultipleImports, false);
+  // The schema's <xs:annotation>s are documentation, which validation never
+  // reads. Kept, they would be stored in a table ordered by their
+  // addresses, and the serialised grammar (SerializeGrammar) would differ
+  // from run to run.
+  reader->setFeature(xc::XMLUni::fgXercesIgnoreAnnotations, true);
   security.setEntityExpansionLimit(16);
   reader->setProperty(xc::XMLUni::fgXercesSecurityManager, &security);
 }
@@ -428,17 +435,16 @@ class SchemaLoadErrors : public xc::DefaultHandler {
   size_t count = 0;
 };
 
-// Loads `xsd` into a new grammar pool and locks the pool. nullptr when
+// Loads `xsd` into `pool` as the grammar every parse validates against
+// (Configure's settings; the embedded schema imports nothing). False when
 // the schema does not load cleanly.
-std::unique_ptr<xc::XMLGrammarPool> LoadGrammarPool(std::string_view xsd) {
-  auto pool = std::make_unique<xc::XMLGrammarPoolImpl>(
-      xc::XMLPlatformUtils::fgMemoryManager);
+bool LoadSchemaInto(xc::XMLGrammarPoolImpl& pool, std::string_view xsd) {
   try {
     SchemaLoadErrors errors;
     xc::SecurityManager security;
     std::unique_ptr<xc::SAX2XMLReader> reader(
         xc::XMLReaderFactory::createXMLReader(
-            xc::XMLPlatformUtils::fgMemoryManager, pool.get()));
+            xc::XMLPlatformUtils::fgMemoryManager, &pool));
     Configure(reader.get(), security, true);
     reader->setErrorHandler(&errors);
     reader->setEntityResolver(&errors);
@@ -447,23 +453,121 @@ std::unique_ptr<xc::XMLGrammarPool> LoadGrammarPool(std::string_view xsd) {
     source.setCopyBufToStream(false);
     xc::Grammar* grammar =
         reader->loadGrammar(source, xc::Grammar::SchemaGrammarType, true);
-    if (grammar == nullptr || errors.count != 0) return nullptr;
+    return grammar != nullptr && errors.count == 0;
   } catch (...) {  // an XMLException, SAXException or OutOfMemoryException
-    return nullptr;
+    return false;
   }
+}
+
+// Loads `xsd` into a new grammar pool and locks the pool. nullptr when
+// the schema does not load cleanly.
+std::unique_ptr<xc::XMLGrammarPool> LoadGrammarPool(std::string_view xsd) {
+  auto pool = std::make_unique<xc::XMLGrammarPoolImpl>(
+      xc::XMLPlatformUtils::fgMemoryManager);
+  if (!LoadSchemaInto(*pool, xsd)) return nullptr;
   pool->lockPool();
   return pool;
 }
 
+// SerializeGrammar's blob (compiler/xerces_reader.h): its magic, the
+// header's four words, and where the payload starts.
+constexpr std::string_view kGrammarMagic = "biimapsG";
+constexpr size_t kGrammarHeaderBytes = kGrammarMagic.size() + 4 * 8;
+
+ByteDigest DigestOf(const void* data, size_t n) {
+  ByteHasher hasher;
+  hasher.Update(data, n);
+  return hasher.Digest();
+}
+
+void AppendWord(std::vector<unsigned char>& out, uint64_t word) {
+  unsigned char bytes[8];
+  std::memcpy(bytes, &word, sizeof bytes);
+  out.insert(out.end(), bytes, bytes + sizeof bytes);
+}
+
+uint64_t WordAt(std::span<const unsigned char> blob, size_t at) {
+  uint64_t word = 0;
+  std::memcpy(&word, blob.data() + at, sizeof word);
+  return word;
+}
+
+// The payload of `blob` if the blob was made from this `xsd` text and
+// its payload is what was written: xerces is never given bytes that
+// SerializeGrammar did not write for this schema text.
+std::optional<std::span<const unsigned char>> GrammarPayload(
+    std::string_view xsd, std::span<const unsigned char> blob) {
+  if (blob.size() < kGrammarHeaderBytes ||
+      std::memcmp(blob.data(), kGrammarMagic.data(), kGrammarMagic.size()) !=
+          0) {
+    return std::nullopt;
+  }
+  constexpr size_t kWords = kGrammarMagic.size();
+  const ByteDigest made_from{WordAt(blob, kWords), WordAt(blob, kWords + 8)};
+  const ByteDigest written{WordAt(blob, kWords + 16),
+                           WordAt(blob, kWords + 24)};
+  std::span<const unsigned char> payload = blob.subspan(kGrammarHeaderBytes);
+  if (made_from != DigestOf(xsd.data(), xsd.size()) ||
+      written != DigestOf(payload.data(), payload.size())) {
+    return std::nullopt;
+  }
+  return payload;
+}
+
+// xerces' output stream into a vector.
+class VectorOutput : public xc::BinOutputStream {
+ public:
+  explicit VectorOutput(std::vector<unsigned char>& out) : out_(out) {}
+  [[nodiscard]] XMLFilePos curPos() const override { return out_.size(); }
+  void writeBytes(const XMLByte* const bytes, const XMLSize_t n) override {
+    out_.insert(out_.end(), bytes, bytes + n);
+  }
+
+ private:
+  std::vector<unsigned char>& out_;
+};
+
+// The locked pool that `blob` holds for `xsd`; nullptr when it holds none
+// (GrammarPayload), or this xerces does not read it: another
+// serialisation level (a shared library other than the one the blob was
+// made with) or anything else it throws for.
+std::unique_ptr<xc::XMLGrammarPool> DeserializeGrammarPool(
+    std::string_view xsd, std::span<const unsigned char> blob) {
+  std::optional<std::span<const unsigned char>> payload =
+      GrammarPayload(xsd, blob);
+  if (!payload) return nullptr;
+  auto pool = std::make_unique<xc::XMLGrammarPoolImpl>(
+      xc::XMLPlatformUtils::fgMemoryManager);
+  try {
+    xc::BinMemInputStream in(payload->data(), payload->size(),
+                             xc::BinMemInputStream::BufOpt_Reference);
+    pool->deserializeGrammars(&in);
+    if (!pool->getGrammarEnumerator().hasMoreElements()) return nullptr;
+    pool->lockPool();
+  } catch (...) {  // an XMLException or OutOfMemoryException
+    return nullptr;
+  }
+  // A pool stored locked comes back locked but without the synchronised
+  // string pool that lockPool makes, which parses on threads share.
+  if (pool->getURIStringPool() == nullptr) return nullptr;
+  return pool;
+}
+
 // The XSD's grammar, loaded once per schema text and shared by every parse
-// after it: loading it costs more than parsing a small plan does. A locked
-// pool is read-only, and xerces lets parsers on any number of threads use
-// one (the sweep and the tests parse in threads). nullptr when the schema
-// does not load: the parse then loads it itself, which reports why.
-xc::XMLGrammarPool* CachedGrammar(std::string_view xsd) {
+// after it: loading it costs more than parsing a small plan does, and
+// reading its serialised form (`grammar`, when it is this text's) costs
+// much less than parsing the text. A locked pool is read-only, and xerces lets
+// parsers on any number of threads use one (the sweep and the tests parse in
+// threads). nullptr when the schema does not load: the parse then loads
+// it itself, which reports why. `origin`, if set, says how the entry was
+// made.
+xc::XMLGrammarPool* CachedGrammar(std::string_view xsd,
+                                  std::span<const unsigned char> grammar,
+                                  GrammarOrigin* origin = nullptr) {
   struct Entry {
     std::string xsd;
     std::unique_ptr<xc::XMLGrammarPool> pool;  // nullptr: does not load
+    GrammarOrigin origin;
   };
   // A handful of schema texts at most (the embedded one, tests' variants);
   // beyond that, parses load their schema themselves.
@@ -474,10 +578,24 @@ xc::XMLGrammarPool* CachedGrammar(std::string_view xsd) {
   static auto* entries = new std::vector<Entry>();
   std::lock_guard<std::mutex> lock(mutex);
   for (const Entry& e : *entries) {
-    if (e.xsd == xsd) return e.pool.get();
+    if (e.xsd == xsd) {
+      if (origin != nullptr) *origin = e.origin;
+      return e.pool.get();
+    }
   }
-  if (entries->size() >= kMaxEntries) return nullptr;
-  entries->push_back(Entry{std::string(xsd), LoadGrammarPool(xsd)});
+  if (entries->size() >= kMaxEntries) {
+    if (origin != nullptr) *origin = GrammarOrigin::kUnloaded;
+    return nullptr;
+  }
+  Entry entry{std::string(xsd), DeserializeGrammarPool(xsd, grammar),
+              GrammarOrigin::kDeserialized};
+  if (entry.pool == nullptr) {
+    entry.pool = LoadGrammarPool(xsd);
+    entry.origin = entry.pool == nullptr ? GrammarOrigin::kUnloaded
+                                         : GrammarOrigin::kParsed;
+  }
+  entries->push_back(std::move(entry));
+  if (origin != nullptr) *origin = entries->back().origin;
   return entries->back().pool.get();
 }
 
@@ -486,6 +604,42 @@ xc::XMLGrammarPool* CachedGrammar(std::string_view xsd) {
 void EnsureXercesInitialized() {
   static std::once_flag once;
   std::call_once(once, [] { xc::XMLPlatformUtils::Initialize(); });
+}
+
+std::optional<std::vector<unsigned char>> SerializeGrammar(
+    std::string_view xsd) {
+  EnsureXercesInitialized();
+  std::vector<unsigned char> payload;
+  {
+    xc::XMLGrammarPoolImpl pool(xc::XMLPlatformUtils::fgMemoryManager);
+    if (!LoadSchemaInto(pool, xsd)) return std::nullopt;
+    // Stored unlocked: a pool read back locked would lack the string pool
+    // that lockPool makes (DeserializeGrammarPool).
+    try {
+      VectorOutput out(payload);
+      pool.serializeGrammars(&out);
+    } catch (...) {  // an XMLException or OutOfMemoryException
+      return std::nullopt;
+    }
+  }
+  std::vector<unsigned char> blob(kGrammarMagic.begin(), kGrammarMagic.end());
+  blob.reserve(kGrammarHeaderBytes + payload.size());
+  const ByteDigest made_from = DigestOf(xsd.data(), xsd.size());
+  const ByteDigest written = DigestOf(payload.data(), payload.size());
+  for (uint64_t word :
+       {made_from.length, made_from.hash, written.length, written.hash}) {
+    AppendWord(blob, word);
+  }
+  blob.insert(blob.end(), payload.begin(), payload.end());
+  return blob;
+}
+
+GrammarOrigin CachedGrammarOrigin(std::string_view xsd,
+                                  std::span<const unsigned char> grammar) {
+  EnsureXercesInitialized();
+  GrammarOrigin origin = GrammarOrigin::kUnloaded;
+  (void)CachedGrammar(xsd, grammar, &origin);
+  return origin;
 }
 
 XercesReader::XercesReader(std::string file, PositionMap& positions,
@@ -501,14 +655,15 @@ void XercesReader::Report(Diagnostic d) { handler_->Report(std::move(d)); }
 size_t XercesReader::errors() const { return handler_->errors(); }
 
 bool XercesReader::Run(std::string_view xml, bool transcoded,
-                       std::string_view xsd) {
+                       std::string_view xsd,
+                       std::span<const unsigned char> grammar) {
   XercesHandler& handler = *handler_;
   const std::string& file = handler.file();
   const bool validate = !xsd.empty();
   xc::SecurityManager security;
   bool ok = true;
   try {
-    xc::XMLGrammarPool* pool = validate ? CachedGrammar(xsd) : nullptr;
+    xc::XMLGrammarPool* pool = validate ? CachedGrammar(xsd, grammar) : nullptr;
     auto reader = MakeReader(handler, security, validate, pool);
     handler.set_reader(reader.get());
     if (validate && pool == nullptr && !LoadSchema(*reader, xsd, handler)) {
@@ -632,11 +787,12 @@ class FileSource : public xc::InputSource {
 // The validating parse of ValidateOnly and ValidateFile, from `source`.
 // xerces is initialized (the source needs it too).
 SchemaVerdict Validate(xc::InputSource& source, std::string_view xsd,
+                       std::span<const unsigned char> grammar,
                        const std::atomic<bool>* cancel) {
   ValidityHandler handler;
   xc::SecurityManager security;
   try {
-    xc::XMLGrammarPool* pool = CachedGrammar(xsd);
+    xc::XMLGrammarPool* pool = CachedGrammar(xsd, grammar);
     if (pool == nullptr) return SchemaVerdict::kInvalid;
     auto reader = MakeReader(handler, security, /*validate=*/true, pool,
                              /*content=*/false);
@@ -668,7 +824,8 @@ bool ValidatorReads(std::string_view xml, uint64_t max_file_bytes) {
 
 SchemaVerdict ValidateOnly(std::string_view xml, std::string_view xsd,
                            uint64_t max_file_bytes,
-                           const std::atomic<bool>* cancel) {
+                           const std::atomic<bool>* cancel,
+                           std::span<const unsigned char> grammar) {
   // What the reference parse would report before xerces, or treats
   // specially (UTF-16), is left to it: "no".
   if (xsd.empty() || !ValidatorReads(xml, max_file_bytes)) {
@@ -679,12 +836,13 @@ SchemaVerdict ValidateOnly(std::string_view xml, std::string_view xsd,
   xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
                                xml.size(), "plan", false);
   source.setCopyBufToStream(false);
-  return Validate(source, xsd, cancel);
+  return Validate(source, xsd, grammar, cancel);
 }
 
 SchemaVerdict ValidateFile(const std::string& path, std::string_view xsd,
                            uint64_t max_file_bytes,
-                           const std::atomic<bool>* cancel, ByteDigest& fed) {
+                           const std::atomic<bool>* cancel, ByteDigest& fed,
+                           std::span<const unsigned char> grammar) {
   fed = ByteDigest{};
   if (xsd.empty()) return SchemaVerdict::kInvalid;
   EnsureXercesInitialized();  // before FileSource, which transcodes its name
@@ -696,7 +854,7 @@ SchemaVerdict ValidateFile(const std::string& path, std::string_view xsd,
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
     FileFeed feed(fd, max_file_bytes);
     FileSource source(feed);
-    verdict = Validate(source, xsd, cancel);
+    verdict = Validate(source, xsd, grammar, cancel);
     // The verdict holds for the whole file only if xerces' bytes were
     // all of it: what it left unread is hashed too.
     if (verdict == SchemaVerdict::kValid) feed.Drain();

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // The xerces-c side of the front end: SAX2 with every DTD, entity and
 // external resource refused, errors located at the tag they are about,
-// the XSD grammar loaded once per schema text and shared by every parse
-// (and thread), and the validation-only parse that LoadPlanFileThen runs
-// beside the build, which can be cancelled between tokens. No xerces type
+// the XSD grammar loaded once per schema text (from its serialised form
+// when it comes with one) and shared by every parse (and thread), and the
+// validation-only parse that LoadPlanFileThen runs beside the build,
+// which can be cancelled between tokens. No xerces type
 // crosses this header. Internal to the front end
 // (compiler/xml_frontend.cc); documents reach it screened
 // (compiler/input_screen.h).
@@ -14,8 +15,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "compiler/byte_hash.h"
 #include "compiler/diagnostic.h"
@@ -26,6 +30,33 @@ namespace biimaps {
 
 // Initializes xerces-c once per process. Every parse calls it first.
 void EnsureXercesInitialized();
+
+// The grammar of `xsd`, loaded as every parse loads it, serialised for
+// the grammar cache to read instead of parsing `xsd` (schema/ makes one
+// of the plan schema at build time: FrontEndOptions::schema_grammar).
+// The blob: 8 bytes "biimapsG"; four 64-bit words in the machine's byte
+// order, the length and hash (compiler/byte_hash.h) of `xsd`, then of the
+// payload; the payload, xerces-c's XMLGrammarPoolImpl::serializeGrammars
+// output of the unlocked pool. The same `xsd` and xerces give the same
+// bytes. nullopt when `xsd` does not load cleanly.
+[[nodiscard]] std::optional<std::vector<unsigned char>> SerializeGrammar(
+    std::string_view xsd);
+
+// Where the grammar cache's grammar of a schema text came from.
+enum class GrammarOrigin : uint8_t {
+  kDeserialized,  // the serialised grammar it was given
+  kParsed,        // the XSD text (no usable serialised grammar)
+  kUnloaded,      // neither: the XSD does not load, or the cache is full
+};
+
+// The grammar cache's entry for `xsd`, made now if there is none: from
+// `grammar` when that is SerializeGrammar's blob of this very `xsd` text
+// (its digest says so, and its payload is whole) and this xerces-c reads
+// it; else by parsing `xsd`. Every parse that validates against `xsd`
+// uses this entry, made by whichever call came first; parses report the
+// same either way. Thread-safe.
+[[nodiscard]] GrammarOrigin CachedGrammarOrigin(
+    std::string_view xsd, std::span<const unsigned char> grammar);
 
 class XercesHandler;  // the SAX2 callbacks, compiler/xerces_reader.cc
 
@@ -49,12 +80,14 @@ class XercesReader {
   // Errors reported so far, the parser's and Report's.
   [[nodiscard]] size_t errors() const;
 
-  // Parses `xml`, validating against `xsd` unless it is empty.
-  // `transcoded`: `xml` is a UTF-16 document re-encoded as UTF-8, whose
-  // declaration is not to be believed. False when the schema itself did
-  // not load (reported): a build defect.
+  // Parses `xml`, validating against `xsd` unless it is empty (with the
+  // grammar cache's entry: CachedGrammarOrigin, `grammar` its serialised
+  // form or empty). `transcoded`: `xml` is a UTF-16 document re-encoded
+  // as UTF-8, whose declaration is not to be believed. False when the
+  // schema itself did not load (reported): a build defect.
   [[nodiscard]] bool Run(std::string_view xml, bool transcoded,
-                         std::string_view xsd);
+                         std::string_view xsd,
+                         std::span<const unsigned char> grammar = {});
 
  private:
   std::unique_ptr<XercesHandler> handler_;
@@ -67,11 +100,12 @@ enum class SchemaVerdict : uint8_t { kValid, kInvalid, kCancelled };
 // (over max_file_bytes, empty, a DOCTYPE) or reads specially (UTF-16) is
 // kInvalid (ValidatorReads). Read token by token (xerces' progressive
 // parse), so that *cancel, once set, ends it within one token with
-// kCancelled: the caller no longer needs the answer. Thread-safe.
-[[nodiscard]] SchemaVerdict ValidateOnly(std::string_view xml,
-                                         std::string_view xsd,
-                                         uint64_t max_file_bytes,
-                                         const std::atomic<bool>* cancel);
+// kCancelled: the caller no longer needs the answer. `grammar`: as in
+// XercesReader::Run. Thread-safe.
+[[nodiscard]] SchemaVerdict ValidateOnly(
+    std::string_view xml, std::string_view xsd, uint64_t max_file_bytes,
+    const std::atomic<bool>* cancel,
+    std::span<const unsigned char> grammar = {});
 
 // Whether ValidateOnly would give xerces `xml` at all: false for what the
 // reference parse refuses before xerces or reads specially (over
@@ -90,13 +124,12 @@ enum class SchemaVerdict : uint8_t { kValid, kInvalid, kCancelled };
 // not screen them: the caller checks ValidatorReads on bytes it holds and
 // that it shows to be these by their digest. kInvalid also when the file
 // cannot be opened or read, is not a regular file, or holds more than
-// max_file_bytes (it reads no more than one piece past that).
-// Thread-safe.
-[[nodiscard]] SchemaVerdict ValidateFile(const std::string& path,
-                                         std::string_view xsd,
-                                         uint64_t max_file_bytes,
-                                         const std::atomic<bool>* cancel,
-                                         ByteDigest& fed);
+// max_file_bytes (it reads no more than one piece past that). `grammar`:
+// as in XercesReader::Run. Thread-safe.
+[[nodiscard]] SchemaVerdict ValidateFile(
+    const std::string& path, std::string_view xsd, uint64_t max_file_bytes,
+    const std::atomic<bool>* cancel, ByteDigest& fed,
+    std::span<const unsigned char> grammar = {});
 
 }  // namespace biimaps
 

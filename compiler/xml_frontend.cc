@@ -159,7 +159,8 @@ std::optional<Plan> ParseUncapped(std::string_view xml, std::string file,
                       cancel);
   // Read through builder_sink's reference; the analyzer misses that.
   reader_ptr = &reader;  // NOLINT(clang-analyzer-deadcode.DeadStores)
-  if (!reader.Run(xml, utf8.has_value(), options.schema_xsd)) {
+  if (!reader.Run(xml, utf8.has_value(), options.schema_xsd,
+                  options.schema_grammar)) {
     return std::nullopt;
   }
   return builder.Finish(reader.errors() == 0);
@@ -200,6 +201,7 @@ std::optional<Plan> BuildAccepted(std::string_view xml, std::string file,
                                   DiagnosticSink& sink) {
   FrontEndOptions build_options = options;
   build_options.schema_xsd = {};
+  build_options.schema_grammar = {};
   return ParseCancellable(xml, std::move(file), build_options, sink, nullptr,
                           /*accepted=*/true);
 }
@@ -224,7 +226,7 @@ bool ParseValidatedXml(std::string_view xml, const std::string& file,
 
 bool SchemaAccepts(std::string_view xml, const FrontEndOptions& options) {
   return ValidateOnly(xml, options.schema_xsd, options.limits.max_file_bytes,
-                      nullptr) == SchemaVerdict::kValid;
+                      nullptr, options.schema_grammar) == SchemaVerdict::kValid;
 }
 
 namespace {
@@ -293,12 +295,13 @@ class BackgroundValidator {
             if (!screened_) {
               // Left to the reference, as ValidateOnly leaves it.
             } else if (path != nullptr) {
-              verdict =
-                  ValidateFile(*path, options.schema_xsd,
-                               options.limits.max_file_bytes, &cancel_, fed_);
+              verdict = ValidateFile(*path, options.schema_xsd,
+                                     options.limits.max_file_bytes, &cancel_,
+                                     fed_, options.schema_grammar);
             } else {
               verdict = ValidateOnly(bytes, options.schema_xsd,
-                                     options.limits.max_file_bytes, &cancel_);
+                                     options.limits.max_file_bytes, &cancel_,
+                                     options.schema_grammar);
             }
             if (verdict == SchemaVerdict::kInvalid) invalid_ = true;
             if (verdict == SchemaVerdict::kCancelled) cancelled_ = true;
@@ -368,6 +371,7 @@ std::optional<LoadResult> BuildBesideValidation(
   BackgroundValidator validator(bytes, regular ? &path : nullptr, options);
   FrontEndOptions build_options = options;
   build_options.schema_xsd = {};
+  build_options.schema_grammar = {};
   DiagnosticList built_report;
   DiagnosticList then_report;
   bool released = false;

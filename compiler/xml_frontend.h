@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -51,6 +52,13 @@ struct FrontEndOptions {
   // schema validation (the builder's tests, and the build that
   // LoadPlanFileThen overlaps with validation).
   std::string_view schema_xsd;
+  // schema_xsd's grammar as serialised at build time (SerializeGrammar in
+  // compiler/xerces_reader.h), which the first validating parse of the
+  // process reads instead of parsing schema_xsd: schema::
+  // ValidatingOptions() sets it. Optional, and never trusted: empty, made
+  // from another XSD text, damaged, or unreadable by this xerces-c, it is
+  // ignored and schema_xsd parsed. Either way every parse reports the same.
+  std::span<const unsigned char> schema_grammar;
   FrontEndLimits limits;
   // LoadPlanFileThen validates files of at least this many bytes on a
   // second thread (0: every file; UINT64_MAX: none).

@@ -3,6 +3,7 @@
 #ifndef BIIMAPS_SCHEMA_PLAN_SCHEMA_H_
 #define BIIMAPS_SCHEMA_PLAN_SCHEMA_H_
 
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -13,7 +14,12 @@ namespace biimaps::schema {
 // The text of schema/biimaps.xsd, as built into this binary.
 std::string_view PlanSchema();
 
-// Front-end options that validate against PlanSchema().
+// PlanSchema()'s grammar, serialised when this binary was built
+// (SerializeGrammar, compiler/xerces_reader.h); empty in a cross build.
+std::span<const unsigned char> PlanGrammar();
+
+// Front-end options that validate against PlanSchema(), with
+// PlanGrammar() as its grammar (FrontEndOptions::schema_grammar).
 FrontEndOptions ValidatingOptions();
 
 // LoadPlanFile with the embedded schema: what every command uses.

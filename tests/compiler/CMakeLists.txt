@@ -81,3 +81,10 @@ if(BIIMAPS_STATIC_XERCES)
     SOURCES curl_on_demand_test.cc
     LIBS biimaps_compiler)
 endif()
+
+# The plan schema's grammar serialised at build time: read at start-up,
+# reporting what the parsed grammar reports, and never used when it was
+# made from another schema text or is damaged.
+biimaps_test(compiler_serialized_grammar_test
+  SOURCES serialized_grammar_test.cc
+  LIBS biimaps_schema biimaps_compiler)
