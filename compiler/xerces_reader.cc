@@ -472,7 +472,8 @@ std::unique_ptr<xc::XMLGrammarPool> LoadGrammarPool(std::string_view xsd) {
 // SerializeGrammar's blob (compiler/xerces_reader.h): its magic, the
 // header's four words, and where the payload starts.
 constexpr std::string_view kGrammarMagic = "biimapsG";
-constexpr size_t kGrammarHeaderBytes = kGrammarMagic.size() + 4 * 8;
+constexpr size_t kGrammarHeaderBytes =
+    kGrammarMagic.size() + 4 * sizeof(uint64_t);
 
 ByteDigest DigestOf(const void* data, size_t n) {
   ByteHasher hasher;
@@ -556,11 +557,11 @@ std::unique_ptr<xc::XMLGrammarPool> DeserializeGrammarPool(
 // The XSD's grammar, loaded once per schema text and shared by every parse
 // after it: loading it costs more than parsing a small plan does, and
 // reading its serialised form (`grammar`, when it is this text's) costs
-// much less than parsing the text. A locked pool is read-only, and xerces lets
-// parsers on any number of threads use one (the sweep and the tests parse in
-// threads). nullptr when the schema does not load: the parse then loads
-// it itself, which reports why. `origin`, if set, says how the entry was
-// made.
+// much less than parsing the text. A locked pool is read-only, and xerces
+// lets parsers on any number of threads use one (the sweep and the tests
+// parse in threads). nullptr when the schema does not load: the parse
+// then loads it itself, which reports why. `origin`, if set, says how the
+// entry was made.
 xc::XMLGrammarPool* CachedGrammar(std::string_view xsd,
                                   std::span<const unsigned char> grammar,
                                   GrammarOrigin* origin = nullptr) {
