@@ -7,11 +7,12 @@
 // (compiled in from its header, so no library is loaded at start-up):
 // about as fast as memory delivers the bytes.
 // The digest depends only on the bytes and their count, never on how they
-// were cut into pieces (tests/compiler/byte_hash_test.cc). Words are read
-// in the machine's byte order, so digests are compared within one
-// process, never stored; the one exception is the serialised schema
-// grammar (SerializeGrammar, compiler/xerces_reader.h), which the build
-// makes on the machine type it builds for (a cross build makes none).
+// were cut into pieces (tests/compiler/byte_hash_test.cc), nor on the
+// machine (XXH64 reads its words little-endian everywhere). Digests are
+// compared within one process; the one that is stored is in the
+// serialised schema grammar (SerializeGrammar, compiler/xerces_reader.h),
+// which the build makes on the machine type it builds for (a cross build
+// makes none).
 #ifndef BIIMAPS_COMPILER_BYTE_HASH_H_
 #define BIIMAPS_COMPILER_BYTE_HASH_H_
 
