@@ -209,6 +209,22 @@ size_t SkipXmlProlog(std::string_view xml) {
   }
 }
 
+HeadScreen ScreenHead(std::string_view head, bool whole) {
+  const HeadScreen short_of = whole ? HeadScreen::kRefuses : HeadScreen::kMore;
+  if (HasUtf16Bom(head)) return HeadScreen::kRefuses;
+  // The layout is read from four bytes.
+  if (head.size() < 4 && !whole) return HeadScreen::kMore;
+  if (DetectLayout(head).step != 1) return HeadScreen::kRefuses;
+  const size_t at = SkipXmlProlog(head);
+  // SkipXmlProlog tells "<!--" and "<?" from what follows the prolog by
+  // up to four bytes; with fewer after `at` it may have stopped at the
+  // start of a comment cut short.
+  if (at == std::string_view::npos || head.size() - at < 4) return short_of;
+  if (head[at] != '<' || head[at + 1] == '!') return HeadScreen::kRefuses;
+  // The prolog, declaration included, ended within `head`.
+  return DeclaresUtf8(head) ? HeadScreen::kReads : HeadScreen::kRefuses;
+}
+
 bool PrecheckDocument(std::string_view xml, const std::string& file,
                       uint64_t max_file_bytes, std::string_view what,
                       DiagnosticSink& sink) {

@@ -48,6 +48,21 @@ void AppendUtf16AsUtf8(const char16_t* s, size_t n, std::string& out);
 // both read the prolog with it.
 [[nodiscard]] size_t SkipXmlProlog(std::string_view xml);
 
+// What a validator that reads a file itself (ValidateFile, compiler/
+// xerces_reader.h) makes of the file's first bytes, `head`, before xerces
+// reads any of them; `whole`: `head` is all of the file. kReads when they
+// show a prolog that ends within them, read a byte at a time (the layout
+// FindDoctype detects), UTF-8 by its declaration or for want of one, and
+// followed by '<' and anything but '!': then every document that starts
+// with `head` has no UTF-16 byte order mark, is not blank and has no
+// DOCTYPE (ValidatorReads, size aside), and xerces reads its prolog as
+// SkipXmlProlog does. kMore when `head` ends before it shows as much.
+// kRefuses otherwise: a UTF-16 or UTF-32 layout (with a byte order mark
+// or without), another encoding declared, a blank document, a DOCTYPE,
+// or anything else after the prolog that starts with "<!".
+enum class HeadScreen : uint8_t { kReads, kMore, kRefuses };
+[[nodiscard]] HeadScreen ScreenHead(std::string_view head, bool whole);
+
 // What is refused before any parse: too large, empty, a DOCTYPE. False
 // when it reported one of them.
 // `what` completes "the document is empty: ".

@@ -548,6 +548,17 @@ class FileFeed {
   FileFeed(int fd, uint64_t max_bytes)
       : fd_(fd), max_bytes_(max_bytes), buffer_(kPiece) {}
 
+  // Reads the first piece, before anything is given: whether ScreenHead
+  // lets xerces read a file that starts so. A prolog that does not end
+  // within the piece is refused rather than read on: the screen then
+  // never holds more than the feed holds anyway.
+  [[nodiscard]] bool ScreenFirstPiece() {
+    const bool filled = Fill();
+    if (failed_) return false;
+    const std::string_view head(reinterpret_cast<const char*>(buffer_.data()),
+                                filled ? end_ : 0);
+    return ScreenHead(head, /*whole=*/at_end_) == HeadScreen::kReads;
+  }
   // Up to `max` bytes of the file, after those given before; 0 at its end
   // (or on a failure, or past max_bytes: failed() then says so).
   size_t Read(unsigned char* to, size_t max) {
@@ -567,21 +578,28 @@ class FileFeed {
   [[nodiscard]] ByteDigest digest() const { return hasher_.Digest(); }
 
  private:
-  static constexpr size_t kPiece = size_t{1} << 20;
+  static constexpr size_t kPiece = kScreenedHeadBytes;
 
-  // The next piece into the buffer; false at the end of the file.
+  // The next piece into the buffer, as full as the file allows (pread may
+  // return less than asked); false at the end of the file.
   bool Fill() {
-    if (failed_) return false;
-    ssize_t got = 0;
-    do {
-      got = ::pread(fd_, buffer_.data(), buffer_.size(),
-                    static_cast<off_t>(offset_));
-    } while (got < 0 && errno == EINTR);
-    if (got <= 0) {
-      if (got < 0) failed_ = true;
-      return false;
+    if (failed_ || at_end_) return false;
+    size_t n = 0;
+    while (n < buffer_.size()) {
+      const ssize_t got = ::pread(fd_, buffer_.data() + n, buffer_.size() - n,
+                                  static_cast<off_t>(offset_ + n));
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0) {
+        failed_ = true;
+        return false;
+      }
+      if (got == 0) {
+        at_end_ = true;
+        break;
+      }
+      n += static_cast<size_t>(got);
     }
-    const auto n = static_cast<size_t>(got);
+    if (n == 0) return false;
     hasher_.Update(buffer_.data(), n);
     offset_ += n;
     if (offset_ > max_bytes_) {
@@ -599,6 +617,7 @@ class FileFeed {
   size_t next_ = 0;  // buffer_[next_, end_) not yet given
   size_t end_ = 0;
   uint64_t offset_ = 0;  // of the file, read so far
+  bool at_end_ = false;  // a read found the end of the file
   bool failed_ = false;
   ByteHasher hasher_;
 };
@@ -670,10 +689,9 @@ SchemaVerdict ValidateOnly(std::string_view xml, std::string_view xsd,
                            uint64_t max_file_bytes,
                            const std::atomic<bool>* cancel) {
   // What the reference parse would report before xerces, or treats
-  // specially (UTF-16), is left to it: "no".
-  if (xsd.empty() || !ValidatorReads(xml, max_file_bytes)) {
-    return SchemaVerdict::kInvalid;
-  }
+  // specially (UTF-16), is left to it: refused, unparsed.
+  if (xsd.empty()) return SchemaVerdict::kInvalid;
+  if (!ValidatorReads(xml, max_file_bytes)) return SchemaVerdict::kRefused;
   // Before any xerces object: a source transcodes its name.
   EnsureXercesInitialized();
   xc::MemBufInputSource source(reinterpret_cast<const XMLByte*>(xml.data()),
@@ -695,13 +713,22 @@ SchemaVerdict ValidateFile(const std::string& path, std::string_view xsd,
   SchemaVerdict verdict = SchemaVerdict::kInvalid;
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
     FileFeed feed(fd, max_file_bytes);
-    FileSource source(feed);
-    verdict = Validate(source, xsd, cancel);
-    // The verdict holds for the whole file only if xerces' bytes were
-    // all of it: what it left unread is hashed too.
-    if (verdict == SchemaVerdict::kValid) feed.Drain();
-    if (feed.failed() && verdict == SchemaVerdict::kValid) {
-      verdict = SchemaVerdict::kInvalid;
+    if (!feed.ScreenFirstPiece()) {
+      // Refused before xerces exists: no screen of the caller's own copy
+      // vouches for these bytes (the caller may not have read yet), and
+      // xerces would read a DOCTYPE's internal subset before any cancel
+      // reached it.
+      verdict =
+          feed.failed() ? SchemaVerdict::kInvalid : SchemaVerdict::kRefused;
+    } else {
+      FileSource source(feed);
+      verdict = Validate(source, xsd, cancel);
+      // The verdict holds for the whole file only if xerces' bytes were
+      // all of it: what it left unread is hashed too.
+      if (verdict == SchemaVerdict::kValid) feed.Drain();
+      if (feed.failed() && verdict == SchemaVerdict::kValid) {
+        verdict = SchemaVerdict::kInvalid;
+      }
     }
     fed = feed.digest();
   }

@@ -60,12 +60,14 @@ class XercesReader {
   std::unique_ptr<XercesHandler> handler_;
 };
 
-enum class SchemaVerdict : uint8_t { kValid, kInvalid, kCancelled };
+// kRefused: not valid, and not one byte of it was given to xerces (the
+// screen before the parse refused it).
+enum class SchemaVerdict : uint8_t { kValid, kInvalid, kCancelled, kRefused };
 
 // Whether `xml` is valid against `xsd`, by a parse that builds nothing and
 // ends at the first error. What the reference parse refuses before xerces
 // (over max_file_bytes, empty, a DOCTYPE) or reads specially (UTF-16) is
-// kInvalid (ValidatorReads). Read token by token (xerces' progressive
+// kRefused (ValidatorReads). Read token by token (xerces' progressive
 // parse), so that *cancel, once set, ends it within one token with
 // kCancelled: the caller no longer needs the answer. Thread-safe.
 [[nodiscard]] SchemaVerdict ValidateOnly(std::string_view xml,
@@ -76,19 +78,29 @@ enum class SchemaVerdict : uint8_t { kValid, kInvalid, kCancelled };
 // Whether ValidateOnly would give xerces `xml` at all: false for what the
 // reference parse refuses before xerces or reads specially (over
 // max_file_bytes, empty, a DOCTYPE, UTF-16), which ValidateOnly calls
-// kInvalid without a parse. Reads the prolog only (for a document in
+// kRefused without a parse. Reads the prolog only (for a document in
 // UTF-16 or UTF-32 without a byte order mark, in a narrowed copy).
 [[nodiscard]] bool ValidatorReads(std::string_view xml,
                                   uint64_t max_file_bytes);
+
+// The first bytes that ValidateFile screens before xerces reads any: a
+// file's prolog must end within them (ScreenHead, compiler/
+// input_screen.h), else it is kRefused. One piece of the file as it is
+// read, so the screen needs no buffer or read of its own.
+inline constexpr size_t kScreenedHeadBytes = size_t{1} << 20;
 
 // ValidateOnly on the file at `path` as this call reads it: xerces reads
 // it through a stream of its own that pread()s it 1 MiB at a time (so the
 // file costs this parse no more than that in memory, whatever the
 // caller does with a copy it read before), and `fed` gets the count and
 // hash (compiler/byte_hash.h) of every byte read, to the end of the file
-// when the verdict is kValid. The verdict is about those bytes. It does
-// not screen them: the caller checks ValidatorReads on bytes it holds and
-// that it shows to be these by their digest. kInvalid also when the file
+// when the verdict is kValid. The verdict is about those bytes. Before
+// xerces reads any of them, the first kScreenedHeadBytes (the whole
+// file, if shorter) are screened (ScreenHead, compiler/input_screen.h):
+// kRefused, and xerces never created, unless they show a byte-oriented
+// UTF-8 prolog that ends within them and is followed by no DOCTYPE, so
+// that what ValidatorReads refuses (blank, a DOCTYPE, UTF-16) never
+// reaches xerces whoever holds what bytes. kInvalid also when the file
 // cannot be opened or read, is not a regular file, or holds more than
 // max_file_bytes (it reads no more than one piece past that).
 // Thread-safe.

@@ -253,9 +253,13 @@ std::optional<LoadResult> ReadPlanBytes(const std::string& path,
 
 using Then = std::function<void(const Plan&, DiagnosticSink&)>;
 
-bool IsRegularFile(const std::string& path) {
+// The size of `path` by stat when it is a regular file, else nullopt.
+std::optional<uint64_t> RegularFileSize(const std::string& path) {
   struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
+    return std::nullopt;
+  }
+  return static_cast<uint64_t>(st.st_size);
 }
 
 // LoadPlanFileThen's reference: one validating parse, then `then` on a
@@ -273,35 +277,38 @@ LoadResult ReferenceLoad(const std::string& bytes, const std::string& path,
   return result;
 }
 
+// What a BackgroundValidator reads: the file at a path, or bytes in hand.
+enum class ValidatorInput : uint8_t { kFile, kBytes };
+
 // SchemaAccepts on a thread of its own from construction: of the file at
-// `path` as that thread reads it (ValidateFile), or, without a path, of
-// `bytes` (a pipe's, which cannot be read twice). What ValidateOnly would
-// refuse before a parse is screened on `bytes` first, here, before the
-// build beside it can give any of them back; with a path, the digest of
-// what the thread read then tells whether that screen was about the same
-// bytes. On every way out (an exception from the build, say memory, too)
-// the thread is told to stop first and then joined, so nothing waits for
-// a validation whose answer is no longer needed.
+// `source` as that thread reads it (kFile: ValidateFile, which screens
+// the prolog it reads before xerces sees a byte of it, so the thread may
+// start before the load has read anything), or of the bytes `source`
+// (kBytes: a pipe's, which cannot be read twice, screened again by
+// ValidateOnly). Of a file, the digest of what the thread read then tells
+// whether it was the load's bytes. On every way out (an early return, an
+// exception from the build, say memory, too) the thread is told to stop
+// first and then joined, so nothing waits for a validation whose answer
+// is no longer needed.
 class BackgroundValidator {
  public:
-  BackgroundValidator(const std::string& bytes, const std::string* path,
+  BackgroundValidator(ValidatorInput input, const std::string& source,
                       const FrontEndOptions& options)
-      : screened_(ValidatorReads(bytes, options.limits.max_file_bytes)),
-        thread_([this, &bytes, path, &options] {
+      : thread_([this, input, &source, &options] {
           try {
-            SchemaVerdict verdict = SchemaVerdict::kInvalid;
-            if (!screened_) {
-              // Left to the reference, as ValidateOnly leaves it.
-            } else if (path != nullptr) {
-              verdict =
-                  ValidateFile(*path, options.schema_xsd,
-                               options.limits.max_file_bytes, &cancel_, fed_);
-            } else {
-              verdict = ValidateOnly(bytes, options.schema_xsd,
-                                     options.limits.max_file_bytes, &cancel_);
+            const SchemaVerdict verdict =
+                input == ValidatorInput::kFile
+                    ? ValidateFile(source, options.schema_xsd,
+                                   options.limits.max_file_bytes, &cancel_,
+                                   fed_)
+                    : ValidateOnly(source, options.schema_xsd,
+                                   options.limits.max_file_bytes, &cancel_);
+            if (verdict == SchemaVerdict::kInvalid ||
+                verdict == SchemaVerdict::kRefused) {
+              invalid_ = true;
             }
-            if (verdict == SchemaVerdict::kInvalid) invalid_ = true;
-            if (verdict == SchemaVerdict::kCancelled) cancelled_ = true;
+            refused_ = verdict == SchemaVerdict::kRefused;
+            cancelled_ = verdict == SchemaVerdict::kCancelled;
           } catch (...) {
             invalid_ = true;
           }
@@ -319,17 +326,23 @@ class BackgroundValidator {
   // it watches this and stops.
   [[nodiscard]] const std::atomic<bool>& invalid() const { return invalid_; }
   void Cancel() { cancel_ = true; }
-  void Join() { thread_.join(); }
+  // Waits for the thread to end; again, it returns at once.
+  void Join() {
+    if (thread_.joinable()) thread_.join();
+  }
   // After Join: whether Cancel stopped it before it finished.
   [[nodiscard]] bool cancelled() const { return cancelled_; }
+  // After Join: whether its screen refused what it read (kRefused), so
+  // that xerces read none of it.
+  [[nodiscard]] bool refused() const { return refused_; }
   // After Join, of a file it read itself: what it read (ValidateFile).
   [[nodiscard]] const ByteDigest& fed() const { return fed_; }
 
  private:
-  const bool screened_;
   std::atomic<bool> invalid_{false};
   std::atomic<bool> cancel_{false};
   bool cancelled_ = false;
+  bool refused_ = false;
   ByteDigest fed_;
   std::jthread thread_;  // last: it starts once the flags exist
 };
@@ -342,6 +355,7 @@ struct Abandoned {
   // rejected what it read (which may not be `bytes`).
   bool read_again = false;
   bool given_back = false;
+  bool validator_refused = false;
 };
 
 // LoadPlanFileThen's fast way: validate on a second thread while this one
@@ -355,17 +369,16 @@ struct Abandoned {
 // the caller to run the reference from the start, `abandoned` saying how.
 //
 // Of a `regular` file (one that can be read again; a pipe cannot), the
-// validator reads its own copy and the build gives back `bytes` behind
+// `validator` reads its own copy and the build gives back `bytes` behind
 // its scan, so that by the end of the build the file costs next to
 // nothing (docs/performance.md, "The file's bytes"); `loaded` is the
 // digest of `bytes`, which the validator's must equal for the build to be
-// kept: else the file changed between the two reads.
+// kept: else the file changed between the two reads. `bytes` passed
+// ValidatorReads, so the build may give them back.
 std::optional<LoadResult> BuildBesideValidation(
     const std::string& bytes, const ByteDigest& loaded, const std::string& path,
     const FrontEndOptions& options, DiagnosticSink& sink, const Then& then,
-    bool regular, Abandoned& abandoned) {
-  if (regular && options.between_reads) options.between_reads();
-  BackgroundValidator validator(bytes, regular ? &path : nullptr, options);
+    bool regular, BackgroundValidator& validator, Abandoned& abandoned) {
   FrontEndOptions build_options = options;
   build_options.schema_xsd = {};
   DiagnosticList built_report;
@@ -387,6 +400,7 @@ std::optional<LoadResult> BuildBesideValidation(
   const bool changed =
       regular && !stopped && !validator.invalid() && validator.fed() != loaded;
   abandoned.validator_cancelled = validator.cancelled();
+  abandoned.validator_refused = validator.refused();
   // A rejection by the validator of a regular file is about the bytes it
   // read itself, which need not be `bytes`: the reference reads the file
   // again, so that it reports on what was rejected, not on an earlier
@@ -404,29 +418,76 @@ std::optional<LoadResult> BuildBesideValidation(
   return result;
 }
 
+// Of a regular file to be validated beside the build (by its size from
+// stat), the validator that starts before the load's read, so that the
+// validation, the critical path, does not wait for it (docs/
+// performance.md, "Validation on a second thread"): it screens what it
+// reads itself (ValidateFile). With FrontEndOptions::between_reads set,
+// its read comes first for certain: the thread is waited for, and then
+// the hook runs, before the load reads.
+void StartBeforeTheRead(std::optional<BackgroundValidator>& validator,
+                        const std::string& path, const FrontEndOptions& options,
+                        std::optional<uint64_t> size) {
+  if (size && *size >= options.overlap_min_bytes &&
+      *size <= options.limits.max_file_bytes) {
+    validator.emplace(ValidatorInput::kFile, path, options);
+    if (options.between_reads) {
+      validator->Join();
+      options.between_reads();
+    }
+  }
+}
+
 }  // namespace
 
 LoadResult LoadPlanFileThen(const std::string& path,
                             const FrontEndOptions& options,
                             DiagnosticSink& sink, const Then& then) {
+  // Before the validator, which may read it (kBytes) until it is joined.
   std::string bytes;
-  // A regular file validated beside the build is read twice, once here and
-  // once by the validator: the two are compared by their digests.
-  const bool regular = !options.schema_xsd.empty() && IsRegularFile(path);
+  const bool validate = !options.schema_xsd.empty();
+  // A regular file validated beside the build is read twice, once by the
+  // load and once by the validator: the two are compared by their digests.
+  const std::optional<uint64_t> size =
+      validate ? RegularFileSize(path) : std::nullopt;
+  const bool regular = size.has_value();
+  std::optional<BackgroundValidator> validator;
+  StartBeforeTheRead(validator, path, options, size);
+  // From here on, every return stops and joins a validator that runs
+  // (its destructor) before the result leaves.
   ByteHasher hasher;
   if (auto early = ReadPlanBytes(path, options, sink, bytes,
                                  regular ? &hasher : nullptr)) {
     return std::move(*early);
   }
-  if (options.schema_xsd.empty() || bytes.size() < options.overlap_min_bytes) {
-    return ReferenceLoad(bytes, path, options, sink, then);
+  // What the validator must not read is screened on the load's bytes too:
+  // those the build may give back. Refused, the reference reports why.
+  if (!validate || bytes.size() < options.overlap_min_bytes ||
+      !ValidatorReads(bytes, options.limits.max_file_bytes)) {
+    bool refused = false;
+    if (validator) {
+      validator->Cancel();
+      validator->Join();
+      refused = validator->refused();
+      validator.reset();
+    }
+    LoadResult result = ReferenceLoad(bytes, path, options, sink, then);
+    result.validator_refused = refused;
+    return result;
+  }
+  if (!validator) {
+    // A file that grew past overlap_min_bytes after the stat, or a pipe.
+    if (regular && options.between_reads) options.between_reads();
+    validator.emplace(regular ? ValidatorInput::kFile : ValidatorInput::kBytes,
+                      regular ? path : bytes, options);
   }
   Abandoned abandoned;
   if (std::optional<LoadResult> built =
           BuildBesideValidation(bytes, hasher.Digest(), path, options, sink,
-                                then, regular, abandoned)) {
+                                then, regular, *validator, abandoned)) {
     return std::move(*built);
   }
+  validator.reset();
   // The build gave back what it had read of a document it then did not
   // keep, or the file changed under the load: the reference reads the
   // file again, and so reports on the file as it is at this second read,
@@ -435,12 +496,14 @@ LoadResult LoadPlanFileThen(const std::string& path,
   if (abandoned.read_again) {
     if (auto early = ReadPlanBytes(path, options, sink, bytes)) {
       early->bytes_given_back = abandoned.given_back;
+      early->validator_refused = abandoned.validator_refused;
       return std::move(*early);
     }
   }
   LoadResult result = ReferenceLoad(bytes, path, options, sink, then);
   result.validator_cancelled = abandoned.validator_cancelled;
   result.bytes_given_back = abandoned.given_back;
+  result.validator_refused = abandoned.validator_refused;
   return result;
 }
 

@@ -56,10 +56,16 @@ struct FrontEndOptions {
   // second thread (0: every file; UINT64_MAX: none).
   uint64_t overlap_min_bytes = 1 << 20;
   // A seam for tests, empty otherwise: LoadPlanFileThen calls it on a
-  // regular file that it validates beside the build, after its own read of
-  // the file and before the validating thread starts its read, so that a
-  // test can change the file between the two reads
-  // (tests/compiler/overlapped_load_test.cc).
+  // regular file that it validates on a second thread, between the two
+  // reads of the file, so that a test can change the file in between
+  // (tests/compiler/overlapped_load_test.cc). Of a file whose size by
+  // stat is at least overlap_min_bytes (and within the size limit), the
+  // validator's read comes first: the validating thread starts before the
+  // load's read, and when this is set the load waits for that thread to
+  // end (its read, its screen and its verdict), calls this, and only then
+  // reads. Of a file that reaches overlap_min_bytes only by the load's
+  // read, the load's read comes first: this runs after it, before the
+  // validating thread starts.
   std::function<void()> between_reads;
 };
 
@@ -88,6 +94,11 @@ struct LoadResult {
   // file's bytes"). Whenever that build was then not kept, the reference
   // read the file again.
   bool bytes_given_back = false;
+  // LoadPlanFileThen: the validating thread's own screen of the prolog it
+  // read refused the file (a DOCTYPE, UTF-16, a prolog past its first
+  // MiB, ...: ValidateFile, compiler/xerces_reader.h), so that xerces read
+  // none of it there. The reference parse ran.
+  bool validator_refused = false;
 };
 [[nodiscard]] LoadResult LoadPlanFile(const std::string& path,
                                       const FrontEndOptions& options,
@@ -107,11 +118,13 @@ struct LoadResult {
 // thrown away: it must report only to the sink it is given, and its
 // caller keeps what else it did only when the result says then_ran.
 //
-// Of a regular file, the validating thread reads a copy of its own and
-// the build gives back its buffer behind its scan; the two reads are
-// compared by their digests (compiler/byte_hash.h), and a file that
-// changed between them is loaded by the sequence above from a new read.
-// `then` must not need the file's bytes.
+// Of a regular file, the validating thread reads a copy of its own (and
+// starts before this thread's read of the file, when stat shows it to be
+// of overlap_min_bytes or more) and the build gives back its buffer
+// behind its scan; the two reads are compared by their digests
+// (compiler/byte_hash.h), and a file that changed between them is loaded
+// by the sequence above from a new read. `then` must not need the file's
+// bytes.
 [[nodiscard]] LoadResult LoadPlanFileThen(
     const std::string& path, const FrontEndOptions& options,
     DiagnosticSink& sink,

@@ -23,6 +23,8 @@
 #include <vector>
 
 #include "compiler/binary_writer.h"
+#include "compiler/input_screen.h"
+#include "compiler/xerces_reader.h"
 #include "compiler/xml_frontend.h"
 #include "compiler/xml_writer.h"
 #include "schema/plan_schema.h"
@@ -250,14 +252,17 @@ struct ThenRun {
   std::string then_seen;  // what the last `then` saw
   bool then_ran = false;
   bool given_back = false;  // LoadResult::bytes_given_back
+  bool refused = false;     // LoadResult::validator_refused
 };
 
 // `between`: FrontEndOptions::between_reads.
 ThenRun LoadThen(const std::string& path, uint64_t overlap_min_bytes,
-                 std::function<void()> between = {}) {
+                 std::function<void()> between = {},
+                 uint64_t max_file_bytes = FrontEndLimits{}.max_file_bytes) {
   FrontEndOptions options = schema::ValidatingOptions();
   options.overlap_min_bytes = overlap_min_bytes;
   options.between_reads = std::move(between);
+  options.limits.max_file_bytes = max_file_bytes;
   DiagnosticList list;
   ThenRun run;
   LoadResult loaded = LoadPlanFileThen(
@@ -272,6 +277,7 @@ ThenRun LoadThen(const std::string& path, uint64_t overlap_min_bytes,
   if (loaded.plan) run.plan = Dump(*loaded.plan);
   run.then_ran = loaded.then_ran;
   run.given_back = loaded.bytes_given_back;
+  run.refused = loaded.validator_refused;
   if (!loaded.status.ok()) run.report += "io: " + loaded.status.message();
   return run;
 }
@@ -377,11 +383,12 @@ TEST(OverlappedLoadTest, ADocumentTheScanCannotReadIsReadAgain) {
   }
 }
 
-// The file changes between the load's read and the validator's (written
-// in FrontEndOptions::between_reads, after the first read and before the
-// second): the build of the first bytes must never be kept on the
-// strength of a verdict on the second. The load gives what the reference
-// gives on the file as it is afterwards, from a new read.
+// The file changes between the two reads (written in
+// FrontEndOptions::between_reads, after the first read and before the
+// second; of these files, all at least overlap_min_bytes, the validator's
+// read is the first): the build of the second bytes must never be kept on
+// the strength of a verdict on the first. The load gives what the
+// reference gives on the file as it is afterwards, from a new read.
 TEST(OverlappedLoadTest, AFileChangedBetweenTheTwoReadsIsLoadedAgain) {
   const std::string clean =
       ManyLeavesXml(::biimaps::testing::kSanitized ? 24'000 : 30'000);
@@ -466,6 +473,236 @@ TEST(OverlappedLoadTest, UnreadableFileIsAnIoErrorOnBothPaths) {
   const std::string missing = SourcePath("tests/data/no-such-plan.xml");
   EXPECT_EQ(LoadThen(missing, 0).report, LoadThen(missing, UINT64_MAX).report);
   EXPECT_THAT(LoadThen(missing, 0).report, HasSubstr("io: cannot open"));
+}
+
+// The validating thread of a file at least overlap_min_bytes long starts
+// before the load's read and screens its own first bytes (ValidateFile,
+// ScreenHead): what follows holds it to refusing, before xerces reads a
+// byte, everything the load's screen (ValidatorReads) refuses, and to the
+// same results as the reference in every such case. Its refusal is
+// observed by its verdict, kRefused, which only the screen gives: xerces
+// itself would call a DOCTYPE kInvalid (startDTD).
+TEST(ValidatorScreenTest, ScreenHeadReadsOnlyAByteOrientedPrologThatEnds) {
+  const std::string decl = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  const std::string root = "<plan name=\"p\" format=\"1\"/>\n";
+  EXPECT_EQ(ScreenHead(decl + "<!-- c -->\n<?pi x?>\n" + root, false),
+            HeadScreen::kReads);
+  EXPECT_EQ(ScreenHead("\xEF\xBB\xBF" + root, false), HeadScreen::kReads);
+  EXPECT_EQ(ScreenHead(root, true), HeadScreen::kReads);
+  EXPECT_EQ(
+      ScreenHead("<?xml version=\"1.0\" encoding=\"utf-8\"?>" + root, false),
+      HeadScreen::kReads);
+  // Cut short: more is needed, and at the end of the file it is refused.
+  for (const std::string& cut :
+       {decl.substr(0, 20), decl + "<!-- c", decl + "  ", decl + "<!-",
+        decl + "<", decl + "<pl", std::string("<?")}) {
+    EXPECT_EQ(ScreenHead(cut, false), HeadScreen::kMore) << cut;
+    EXPECT_EQ(ScreenHead(cut, true), HeadScreen::kRefuses) << cut;
+  }
+  const std::string refused[] = {
+      decl + "<!DOCTYPE plan [<!ENTITY a \"b\">]>\n" + root,
+      decl + "<!-- c -->\n<!DOCTYPE plan>\n" + root,
+      decl + "<!doctype plan>\n" + root,
+      decl + "<![CDATA[x]]>" + root,
+      "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>" + root,
+      "<?xml version=\"1.0\" encoding=\"UTF-16\"?>" + root,
+      std::string("\xFF\xFE<\0?\0x\0m\0l\0", 12),
+      std::string("\xFE\xFF\0<\0?\0x\0m\0l", 12),
+      std::string("<\0?\0x\0m\0l\0 \0", 12),
+      std::string("\0<\0?\0x\0m\0l\0 ", 12),
+      std::string("<\0\0\0?\0\0\0x\0\0\0", 12),
+      "\x4C\x6F\xA7\x94\x93\x40",  // "<?xml " in EBCDIC
+      "plan",
+  };
+  for (const std::string& head : refused) {
+    EXPECT_EQ(ScreenHead(head, false), HeadScreen::kRefuses) << head;
+    EXPECT_EQ(ScreenHead(head, true), HeadScreen::kRefuses) << head;
+  }
+  EXPECT_EQ(ScreenHead(" \n\t ", true), HeadScreen::kRefuses);
+  EXPECT_EQ(ScreenHead("", true), HeadScreen::kRefuses);
+  EXPECT_EQ(ScreenHead("", false), HeadScreen::kMore);
+}
+
+// A DOCTYPE whose internal subset declares entities, before a plan of
+// megabytes.
+std::string DoctypePlan(int leaves) {
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+         "<!DOCTYPE plan [\n"
+         "  <!ENTITY a \"aaaaaaaaaaaaaaaa\">\n"
+         "  <!ENTITY b \"&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;\">\n"
+         "  <!ENTITY c \"&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;&b;\">\n"
+         "]>\n" +
+         ManyLeavesXml(leaves);
+}
+
+// A plan after a comment of `comment_bytes` in its prolog.
+std::string LongPrologPlan(size_t comment_bytes, int leaves) {
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!--" +
+         std::string(comment_bytes, 'x') + "-->\n" + ManyLeavesXml(leaves);
+}
+
+SchemaVerdict ValidateFileAt(const std::string& path) {
+  ByteDigest fed;
+  return ValidateFile(path, schema::PlanSchema(),
+                      FrontEndLimits{}.max_file_bytes, nullptr, fed);
+}
+
+constexpr uint64_t kOverlap = uint64_t{1} << 20;
+
+TEST(ValidatorScreenTest, ValidateFileRefusesADoctypeBeforeXercesReadsIt) {
+  const std::string xml = DoctypePlan(6000);
+  ASSERT_GE(xml.size(), kOverlap);
+  const std::string path = WriteTemp("screen-doctype.xml", xml);
+  EXPECT_EQ(ValidateFileAt(path), SchemaVerdict::kRefused);
+  // After a prolog of more than the first piece, too.
+  const std::string late_path = WriteTemp(
+      "screen-late-doctype.xml",
+      "<!--" + std::string(kScreenedHeadBytes, '-').replace(0, 1, " ") +
+          " -->\n" + xml.substr(xml.find("<!DOCTYPE")));
+  EXPECT_EQ(ValidateFileAt(late_path), SchemaVerdict::kRefused);
+  // The same plan without it is read and valid.
+  const std::string clean_path =
+      WriteTemp("screen-clean.xml", ManyLeavesXml(6000));
+  EXPECT_EQ(ValidateFileAt(clean_path), SchemaVerdict::kValid);
+}
+
+TEST(ValidatorScreenTest, APrologLongerThanTheFirstPieceIsRefused) {
+  const std::string under =
+      WriteTemp("prolog-under.xml", LongPrologPlan(kScreenedHeadBytes / 2, 50));
+  EXPECT_EQ(ValidateFileAt(under), SchemaVerdict::kValid);
+  const std::string over =
+      WriteTemp("prolog-over.xml", LongPrologPlan(kScreenedHeadBytes, 50));
+  EXPECT_EQ(ValidateFileAt(over), SchemaVerdict::kRefused);
+}
+
+TEST(ValidatorScreenTest, ADoctypeGetsTheReferenceDiagnostic) {
+  const std::string path = WriteTemp("load-doctype.xml", DoctypePlan(6000));
+  const ThenRun reference = LoadThen(path, UINT64_MAX);
+  EXPECT_EQ(reference.report,
+            "2:1: BIM003: a DOCTYPE declaration is not allowed in a plan\n");
+  EXPECT_FALSE(reference.refused);
+  // With between_reads set, the validator has ended before the load
+  // reads: it refused the file itself.
+  const ThenRun waited = LoadThen(path, kOverlap, [] {});
+  EXPECT_EQ(waited.report, reference.report);
+  EXPECT_TRUE(waited.refused);
+  EXPECT_EQ(waited.calls, 0);
+  // Without, the load's own screen may stop the validator first; the
+  // result is the same.
+  const ThenRun overlapped = LoadThen(path, kOverlap);
+  EXPECT_EQ(overlapped.report, reference.report);
+  EXPECT_EQ(overlapped.calls, 0);
+}
+
+TEST(ValidatorScreenTest, AFileThatLosesItsDoctypeBetweenTheReads) {
+  // The validator reads first: it refuses the DOCTYPE, the load reads the
+  // clean plan, and the reference runs on what the file now is.
+  const std::string clean = ManyLeavesXml(6000);
+  const std::string doctype = DoctypePlan(6000);
+  const std::string path = WriteTemp("loses-doctype.xml", clean);
+  const ThenRun reference = LoadThen(path, UINT64_MAX);
+  WriteTemp("loses-doctype.xml", doctype);
+  const ThenRun lost =
+      LoadThen(path, kOverlap, [&] { WriteTemp("loses-doctype.xml", clean); });
+  EXPECT_TRUE(lost.refused);
+  EXPECT_EQ(lost.report, reference.report);
+  EXPECT_TRUE(lost.plan == reference.plan);
+  EXPECT_TRUE(lost.then_ran);
+  // The other way: the validator accepts, the load's screen refuses.
+  const ThenRun gained = LoadThen(
+      path, kOverlap, [&] { WriteTemp("loses-doctype.xml", doctype); });
+  EXPECT_FALSE(gained.refused);
+  EXPECT_EQ(gained.report,
+            "2:1: BIM003: a DOCTYPE declaration is not allowed in a plan\n");
+  EXPECT_EQ(gained.calls, 0);
+}
+
+TEST(ValidatorScreenTest, APrologPastTheFirstPieceTakesTheReferencePath) {
+  for (const bool waited : {false, true}) {
+    const std::string path = WriteTemp("load-long-prolog.xml",
+                                       LongPrologPlan(kScreenedHeadBytes, 50));
+    const ThenRun reference = LoadThen(path, UINT64_MAX);
+    const ThenRun overlapped =
+        waited ? LoadThen(path, kOverlap, [] {}) : LoadThen(path, kOverlap);
+    EXPECT_EQ(overlapped.report, reference.report);
+    EXPECT_TRUE(overlapped.plan == reference.plan);
+    EXPECT_TRUE(overlapped.then_ran);
+    // The validator refused it without xerces; nothing cancels it before
+    // its verdict on a valid plan, so this holds without the wait too.
+    EXPECT_TRUE(overlapped.refused);
+  }
+  // A prolog that ends within it is read, and the build is kept.
+  const std::string path = WriteTemp(
+      "load-long-prolog.xml", LongPrologPlan(kScreenedHeadBytes / 2, 50));
+  const ThenRun kept = LoadThen(path, kOverlap, [] {});
+  EXPECT_FALSE(kept.refused);
+  EXPECT_TRUE(kept.then_ran);
+  EXPECT_EQ(kept.calls, 1);
+  EXPECT_EQ(kept.report, LoadThen(path, UINT64_MAX).report);
+}
+
+// UTF-16 with a byte order mark, which the load's screen refuses too, and
+// without, which only the validator's (by its layout) refuses.
+TEST(ValidatorScreenTest, Utf16GoesToTheReference) {
+  const std::string utf8 =
+      "<?xml version=\"1.0\" encoding=\"UTF-16\"?>\n" + ManyLeavesXml(4000);
+  std::string le;
+  for (char c : utf8) le += std::string{c, '\0'};
+  for (const auto& [what, xml] :
+       {std::pair{"with a BOM", "\xFF\xFE" + le}, std::pair{"without", le}}) {
+    ASSERT_GE(xml.size(), kOverlap);
+    const std::string path = WriteTemp("load-utf16.xml", xml);
+    EXPECT_EQ(ValidateFileAt(path), SchemaVerdict::kRefused) << what;
+    const ThenRun reference = LoadThen(path, UINT64_MAX);
+    const ThenRun waited = LoadThen(path, kOverlap, [] {});
+    EXPECT_TRUE(waited.refused) << what;
+    EXPECT_EQ(waited.report, reference.report) << what;
+    EXPECT_TRUE(waited.plan == reference.plan) << what;
+    EXPECT_EQ(waited.then_ran, reference.then_ran) << what;
+    const ThenRun overlapped = LoadThen(path, kOverlap);
+    EXPECT_EQ(overlapped.report, reference.report) << what;
+    EXPECT_TRUE(overlapped.plan == reference.plan) << what;
+  }
+}
+
+// The validator has read the file (between_reads waits for it) when the
+// load's read fails or finds the file too large: the load returns what
+// the reference returns on the file as it then is.
+TEST(ValidatorScreenTest, AReadThatFailsAfterTheValidatorsIsTheReference) {
+  const std::string clean = ManyLeavesXml(6000);
+  const std::string path = WriteTemp("vanishing.xml", clean);
+  const ThenRun gone =
+      LoadThen(path, kOverlap, [&] { std::filesystem::remove(path); });
+  EXPECT_EQ(gone.report, LoadThen(path, UINT64_MAX).report);
+  EXPECT_THAT(gone.report, HasSubstr("io: cannot open"));
+  // Replaced by a directory.
+  const std::string dir = WriteTemp("vanishing-dir.xml", clean);
+  const ThenRun directory = LoadThen(dir, kOverlap, [&] {
+    std::filesystem::remove(dir);
+    std::filesystem::create_directory(dir);
+  });
+  EXPECT_EQ(directory.report, LoadThen(dir, UINT64_MAX).report);
+  EXPECT_THAT(directory.report, HasSubstr("io: cannot"));
+  std::filesystem::remove(dir);
+}
+
+TEST(ValidatorScreenTest, AFileThatGrowsPastTheLimitIsRefusedByTheLoad) {
+  const std::string clean = ManyLeavesXml(6000);
+  const uint64_t max = clean.size() + 10;
+  const std::string grown = clean + std::string(100, '\n');
+  const std::string path = WriteTemp("growing.xml", grown);
+  const ThenRun reference = LoadThen(path, UINT64_MAX, {}, max);
+  EXPECT_THAT(reference.report, HasSubstr("BIM004"));
+  // Too large by stat: the validator does not start.
+  EXPECT_EQ(LoadThen(path, kOverlap, {}, max).report, reference.report);
+  // Within the limit when the validator starts, past it at the load's
+  // read.
+  WriteTemp("growing.xml", clean);
+  const ThenRun grew = LoadThen(
+      path, kOverlap, [&] { WriteTemp("growing.xml", grown); }, max);
+  EXPECT_EQ(grew.report, reference.report);
+  EXPECT_EQ(grew.calls, 0);
+  EXPECT_FALSE(grew.then_ran);
 }
 
 TEST(OverlappedLoadTest, SchemaAcceptsOnlyWhatValidates) {
