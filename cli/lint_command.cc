@@ -150,7 +150,13 @@ FileEntry LintArgument(const std::string& arg,
     result = LintXml(*source->text, name, settings.disabled, settings.deep);
     run.sources.Add(name, std::move(*source->text));
   } else {
-    result = LintFile(arg, settings.disabled, settings.deep);
+    // The source lines of the findings are read while the validation is
+    // still going, for the printers that show them; --fix changes the
+    // file after this lint, so it leaves them to be read at the end.
+    const bool shows_lines =
+        options.format == "text" || options.format == "sarif";
+    result = LintFile(arg, settings.disabled, settings.deep,
+                      shows_lines && !options.fix ? &run.sources : nullptr);
     if (options.fix && result.status.ok()) {
       run.fixes += FixFile(arg, options, settings, io, result);
     }

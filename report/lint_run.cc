@@ -157,7 +157,7 @@ FileResult Chain(std::string_view xml, const std::string& path,
 }  // namespace
 
 FileResult LintFile(const std::string& path, std::span<const Code> disabled,
-                    const DeepCheckOptions& deep) {
+                    const DeepCheckOptions& deep, SourceCache* sources) {
   FileResult result;
   const lint::Filter filter(disabled);
   DiagnosticList kept;
@@ -169,7 +169,15 @@ FileResult LintFile(const std::string& path, std::span<const Code> disabled,
   LoadResult loaded =
       LoadPlanFileThen(path, schema::ValidatingOptions(), counter,
                        [&](const Plan& plan, DiagnosticSink& sink) {
-                         part = LintPlan(plan, disabled, deep, sink);
+                         if (sources == nullptr) {
+                           part = LintPlan(plan, disabled, deep, sink);
+                           return;
+                         }
+                         DiagnosticList found;
+                         part = LintPlan(plan, disabled, deep, found);
+                         std::vector<Diagnostic> list = found.Take();
+                         WantLinesOf(list, *sources);
+                         for (Diagnostic& d : list) sink.Report(std::move(d));
                        });
   if (!loaded.status.ok()) {
     result.status = std::move(loaded.status);

@@ -28,6 +28,7 @@
 #include "compiler/xml_frontend.h"
 #include "executor/explorer.h"
 #include "report/lint_report.h"
+#include "report/source_cache.h"
 
 namespace biimaps::report {
 
@@ -63,9 +64,16 @@ struct FileResult {
 // disabled and the linter reported no error that is not disabled (with errors
 // it is skipped, and the result says so). A deep finding whose goal suppresses
 // its code is counted as suppressed.
+// With `sources`, the lines the linter's findings point at are read into
+// it (SourceCache::Want) as soon as the linter has run: on a big plan that
+// is while the validation beside it is still going (LoadPlanFileThen), so
+// the printers find them there instead of reading the file after the
+// verdict. A caller that changes the file after this (--fix) must not
+// pass it.
 [[nodiscard]] FileResult LintFile(const std::string& path,
                                   std::span<const Code> disabled,
-                                  const DeepCheckOptions& deep = {});
+                                  const DeepCheckOptions& deep = {},
+                                  SourceCache* sources = nullptr);
 // How LintXml runs its front end.
 struct XmlLintOptions {
   // On a text of this many bytes or more, as LintFile does with big files

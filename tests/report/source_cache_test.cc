@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // SourceCache::Want: a report printed from the lines it keeps is the
 // report printed from the whole file, whatever ends its lines, and the
-// whole file is never held.
+// whole file is never held. LintFile reads its findings' lines into a
+// cache it is given before it returns.
 #include "report/source_cache.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "report/diagnostic_printer.h"
+#include "report/lint_run.h"
 #include "report/sarif_output.h"
 
 namespace biimaps::report {
@@ -149,6 +151,50 @@ TEST(SourceCacheTest, WholeTextGivenIsKeptWhole) {
   cache.Add("given.xml", "one\ntwo\n");
   cache.Want("given.xml", {1});
   EXPECT_EQ(cache.Lines("given.xml")->Line(2), "two");
+}
+
+// The lines of LintFile's findings are in the cache it was given when it
+// returns, read during the lint: the file overwritten after it does not
+// change the report. Without a cache they are read when printed. Both for
+// a small plan and for one big enough to be validated beside the build
+// (the padding comment after the root: overlap_min_bytes is 1 MiB).
+TEST(SourceCacheTest, LintFileReadsItsFindingsLinesIntoTheCache) {
+  // BIM301 is the linter's (a resolver's finding, such as an unused
+  // definition, is the build's and read when printed).
+  const std::string plan =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<plan name=\"Lock on a leaf\" format=\"1\">\n"
+      "  <goal name=\"Mission\">\n"
+      "    <goal name=\"Leg 1\" execution-lock=\"true\">\n"
+      "      <operation><waypoint><request><coordinate x=\"0\" "
+      "y=\"200\"/></request></waypoint></operation>\n"
+      "    </goal>\n"
+      "  </goal>\n"
+      "</plan>\n";
+  const std::string padding =
+      "<!-- " + std::string(size_t{1} << 21, 'p') + " -->\n";
+  for (const bool big : {false, true}) {
+    const std::string text = big ? plan + padding : plan;
+    for (const bool given : {true, false}) {
+      const std::string path = WriteTemp("prefetch.xml", text);
+      SourceCache cache;
+      FileResult result = LintFile(path, {}, {}, given ? &cache : nullptr);
+      ASSERT_TRUE(result.status.ok());
+      ASSERT_EQ(result.diagnostics.size(), 1U) << big;
+      EXPECT_EQ(result.diagnostics[0].code, Code::kLockOnLeaf);
+      // Every line changed, none longer.
+      WriteTemp("prefetch.xml",
+                std::string(text.size(), '\n').replace(0, 8, "changed!"));
+      LintReport report;
+      report.diagnostics = std::move(result.diagnostics);
+      std::ostringstream out;
+      PrintTextReport(report, cache, false, out);
+      EXPECT_EQ(out.str().find("<goal name=\"Leg 1\"") != std::string::npos,
+                given)
+          << "big " << big << ", given " << given << ":\n"
+          << out.str();
+    }
+  }
 }
 
 }  // namespace
