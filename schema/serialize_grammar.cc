@@ -13,22 +13,39 @@
 // that wrote it.
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "compiler/atomic_file.h"
+#include "compiler/file_io.h"
+#include "compiler/status.h"
 #include "compiler/xerces_reader.h"
 
 namespace {
 
-std::optional<std::string> ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  return std::string(std::istreambuf_iterator<char>(in), {});
+using biimaps::ReadFileBytes;
+using biimaps::Status;
+using biimaps::WriteFileAtomically;
+
+// Schema and generated source alike are small; this bounds a wrong path.
+constexpr uint64_t kMaxFileBytes = uint64_t{64} << 20;
+
+// The whole of `path`; nullopt when it cannot be read (`why`, if set,
+// says why) or is larger than kMaxFileBytes.
+std::optional<std::string> ReadAll(const std::string& path,
+                                   std::string* why = nullptr) {
+  std::string text;
+  bool too_large = false;
+  Status status = ReadFileBytes(path, kMaxFileBytes, text, too_large);
+  if (status.ok() && !too_large) return text;
+  if (why != nullptr) {
+    *why = status.ok() ? "'" + path + "' is too large" : status.message();
+  }
+  return std::nullopt;
 }
 
 std::string Source(const std::string& xsd_name, const std::string& symbol,
@@ -69,9 +86,10 @@ int main(int argc, char** argv) {
   const std::string xsd_path = argv[1];
   const std::string symbol = argv[2];
   const std::string output = argv[3];
-  std::optional<std::string> xsd = ReadAll(xsd_path);
+  std::string why;
+  std::optional<std::string> xsd = ReadAll(xsd_path, &why);
   if (!xsd) {
-    fmt::print(stderr, "serialize_grammar: cannot read {}\n", xsd_path);
+    fmt::print(stderr, "serialize_grammar: {}\n", why);
     return 1;
   }
   std::optional<std::vector<unsigned char>> blob =
@@ -83,19 +101,8 @@ int main(int argc, char** argv) {
   const std::string source = Source(
       std::filesystem::path(xsd_path).filename().string(), symbol, *blob);
   if (ReadAll(output) == source) return 0;
-  const std::string temporary = output + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << source;
-    if (!out.flush()) {
-      fmt::print(stderr, "serialize_grammar: cannot write {}\n", temporary);
-      return 1;
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, output, error);
-  if (error) {
-    fmt::print(stderr, "serialize_grammar: cannot write {}\n", output);
+  if (Status written = WriteFileAtomically(output, source); !written.ok()) {
+    fmt::print(stderr, "serialize_grammar: {}\n", written.message());
     return 1;
   }
   return 0;
